@@ -1,0 +1,53 @@
+"""The ``nlnav`` command: a thin dispatcher over subcommands that live with their layers.
+
+Each subcommand module exposes ``register(subparsers)``, which adds its parser
+and sets ``func`` to a ``run(args) -> int``. A subcommand whose module is not
+there yet is left out rather than breaking the others.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+# (module, attribute) pairs; each module's register() adds one or more subcommands.
+SUBCOMMANDS: tuple[str, ...] = (
+    "nlnav_cli.ui.chat_cmd",  # nlnav (chat, default), nlnav run FILE
+    "nlnav_cli.control.rcl_cmd",  # nlnav rcl
+    "nlnav_cli.language.parse_cmd",  # nlnav parse
+    "nlnav_cli.eval.eval_cmd",  # nlnav eval
+    "nlnav_cli.eval.bench_cmd",  # nlnav bench
+    "nlnav_cli.ui.map_cmd",  # nlnav map
+)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="nlnav",
+        description="Steer a simulated Turtlebot3 through a house with plain English.",
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for modname in SUBCOMMANDS:
+        try:
+            module = importlib.import_module(modname)
+        except ModuleNotFoundError as exc:
+            if exc.name and modname.startswith(exc.name):
+                continue  # not built yet
+            raise
+        module.register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser()
+    known = set(parser._subparsers._group_actions[0].choices) if parser._subparsers else set()
+    # A bare `nlnav` (or one with only chat options) is the chat.
+    if "chat" in known and (not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help"))):
+        argv = ["chat", *argv]
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 0
+    return int(args.func(args) or 0)

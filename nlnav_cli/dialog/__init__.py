@@ -1,0 +1,1 @@
+"""Dialog: the session core (Session.handle(line) -> Reply), the knowledge base, questions."""

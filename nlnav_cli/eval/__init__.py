@@ -1,0 +1,1 @@
+"""Eval and bench: the thesis's user study as a command, and the speed figures."""

@@ -1,0 +1,1 @@
+"""Language: English text -> command blocks -> frames -> an RCL queue."""

@@ -1,0 +1,111 @@
+"""The Robot Control Language: the contract between the language and control layers.
+
+A command is written as a JSON array, as in the thesis (section 3.3):
+``["turn_right"]``, ``["count_left", 2]``, ``["down_hall_turn", "right"]``,
+``["save_location", "kitchen"]``. The language layer produces a queue of
+``Command``; the control layer runs it. Neither imports the other.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from typing import Any
+
+# name -> kind of argument: None (no argument), "count" (whole number >= 1),
+# "side" ("left" | "right"), "name" (a place name), "distance" (optional metres > 0).
+SPEC: dict[str, str | None] = {
+    "move_forward": "distance",  # the thesis's increase_linear_speed; optional distance in metres
+    "stop": None,
+    "turn_left": None,  # 90 degrees by odometry heading
+    "turn_right": None,
+    "turn_around": None,  # 180 degrees
+    "count_left": "count",  # drive forward counting openings on that side, enter the Nth
+    "count_right": "count",
+    "last_left": "count",  # drive to the end remembering openings, enter the Nth from the end
+    "last_right": "count",
+    "go_down_hall": None,  # follow the hallway until the front is close
+    "down_hall_turn": "side",  # go to the end, then turn to that side if it is open
+    "save_location": "name",
+    "go_to_location": "name",
+}
+
+SIDES = ("left", "right")
+
+
+class RclError(ValueError):
+    """A queue or command that is not valid RCL; the message says why, for a person."""
+
+
+@dataclass(frozen=True)
+class Command:
+    """One RCL command. ``arg`` is None, an int count, a side, a place name or metres."""
+
+    name: str
+    arg: int | float | str | None = None
+
+    def __post_init__(self) -> None:
+        validate(self)
+
+    def to_json(self) -> list[Any]:
+        return [self.name] if self.arg is None else [self.name, self.arg]
+
+    def __str__(self) -> str:
+        return json.dumps(self.to_json())
+
+
+def validate(cmd: Command) -> None:
+    if cmd.name not in SPEC:
+        raise RclError(f"unknown command {cmd.name!r}")
+    kind = SPEC[cmd.name]
+    arg = cmd.arg
+    if kind is None:
+        if arg is not None:
+            raise RclError(f"{cmd.name} takes no argument")
+    elif kind == "count":
+        if isinstance(arg, bool) or not isinstance(arg, int) or arg < 1:
+            raise RclError(f"{cmd.name} needs a whole number of 1 or more, got {arg!r}")
+    elif kind == "side":
+        if arg not in SIDES:
+            raise RclError(f"{cmd.name} needs 'left' or 'right', got {arg!r}")
+    elif kind == "name":
+        if not isinstance(arg, str) or not arg.strip():
+            raise RclError(f"{cmd.name} needs a place name")
+    elif kind == "distance" and arg is not None:
+        ok = isinstance(arg, int | float) and not isinstance(arg, bool)
+        if not ok or not math.isfinite(float(arg)) or float(arg) <= 0:
+            raise RclError(f"{cmd.name} needs a distance in metres above 0, got {arg!r}")
+
+
+def command_from_json(item: Any) -> Command:
+    if isinstance(item, str):
+        item = [item]
+    if not isinstance(item, list) or not item or not isinstance(item[0], str):
+        raise RclError(f"each command is a JSON array like [\"turn_left\"], got {item!r}")
+    if len(item) > 2:
+        raise RclError(f"a command has at most one argument, got {item!r}")
+    name = item[0].lower()
+    arg = item[1] if len(item) == 2 else None
+    if SPEC.get(name) == "count" and isinstance(arg, float) and arg.is_integer():
+        arg = int(arg)
+    return Command(name, arg)
+
+
+def parse_queue(text: str) -> tuple[Command, ...]:
+    """Parse a JSON list of commands; raises RclError with a reason a person can act on."""
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise RclError(f"not JSON ({exc.msg} at column {exc.colno})") from None
+    if not isinstance(data, list):
+        raise RclError("a queue is a JSON list of commands, e.g. [[\"count_left\", 2]]")
+    if data and (isinstance(data[0], str) and len(data) <= 2 and data[0] in SPEC):
+        # a single bare command such as ["count_left", 2]
+        if len(data) == 1 or not isinstance(data[1], list):
+            return (command_from_json(data),)
+    return tuple(command_from_json(item) for item in data)
+
+
+def queue_to_json(queue: tuple[Command, ...] | list[Command]) -> list[list[Any]]:
+    return [c.to_json() for c in queue]

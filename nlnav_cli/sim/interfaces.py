@@ -1,0 +1,112 @@
+"""What a robot's controller may see and do: the honest boundary.
+
+The control layer imports this module and nothing else from ``nlnav_cli.sim``
+(tests/test_boundaries.py enforces it). A controller reads the lidar scan and
+wheel odometry and sends velocity commands; it never sees the world file, the
+regions or the simulator's true pose.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Pose2D:
+    x_m: float
+    y_m: float
+    yaw_rad: float  # counter-clockwise from +x, wrapped to (-pi, pi]
+
+
+@dataclass(frozen=True)
+class Twist:
+    """A velocity command in the robot's base frame, like ROS's geometry_msgs/Twist."""
+
+    linear_mps: float = 0.0  # forward
+    angular_radps: float = 0.0  # counter-clockwise (left) positive
+
+
+@dataclass(frozen=True, eq=False)
+class Scan:
+    """One LDS-01 sweep in the base_scan frame.
+
+    Beam ``i`` points at ``angle_min_rad + i * angle_increment_rad``
+    counter-clockwise from the robot's forward axis (index 0 forward, 90 left,
+    180 behind, 270 right for the 360-beam lidar). A beam with no return holds
+    ``math.inf``.
+    """
+
+    stamp_s: float
+    ranges_m: np.ndarray  # shape (n_beams,), float64, read-only
+    angle_min_rad: float = 0.0
+    angle_increment_rad: float = math.radians(1.0)
+    range_min_m: float = 0.12
+    range_max_m: float = 3.5
+
+    def angles_rad(self) -> np.ndarray:
+        return self.angle_min_rad + np.arange(len(self.ranges_m)) * self.angle_increment_rad
+
+
+@dataclass(frozen=True)
+class Odometry:
+    """Pose integrated from the wheel encoders, in the odometry frame (zero at power-on)."""
+
+    stamp_s: float
+    pose: Pose2D
+    linear_mps: float
+    angular_radps: float
+
+
+@dataclass(frozen=True)
+class RobotLimits:
+    """What the controller knows about its own body (from the robot's spec sheet)."""
+
+    model: str
+    wheel_radius_m: float
+    wheel_separation_m: float
+    max_linear_mps: float
+    max_angular_radps: float
+    footprint_radius_m: float  # circle around the base centre that contains the body
+    half_length_m: float  # base centre to front bumper
+    half_width_m: float  # base centre to the side of the body
+    lidar_offset_x_m: float  # base_scan position ahead (+) or behind (-) the base centre
+    lidar_offset_y_m: float = 0.0
+
+
+class RobotIO(Protocol):
+    """A robot as its controller sees it. The simulator implements it; so could a real robot."""
+
+    @property
+    def limits(self) -> RobotLimits: ...
+
+    @property
+    def control_period_s(self) -> float:
+        """Simulated time that one ``step`` advances."""
+        ...
+
+    def time_s(self) -> float:
+        """The robot's clock (simulated seconds since start)."""
+        ...
+
+    def scan(self) -> Scan:
+        """The most recent complete lidar sweep (the lidar runs at 5 Hz)."""
+        ...
+
+    def odometry(self) -> Odometry:
+        ...
+
+    def step(self, cmd: Twist) -> None:
+        """Hold ``cmd`` (clamped to the limits) for one control period and advance time."""
+        ...
+
+
+def wrap_angle(a_rad: float) -> float:
+    """Wrap to (-pi, pi]."""
+    w = math.fmod(a_rad + math.pi, 2.0 * math.pi)
+    if w <= 0.0:
+        w += 2.0 * math.pi
+    return w - math.pi

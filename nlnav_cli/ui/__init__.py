@@ -1,0 +1,1 @@
+"""UI: prompt-toolkit REPL, piped mode and rich rendering over the dialog core."""
