@@ -44,7 +44,8 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     known = set(parser._subparsers._group_actions[0].choices) if parser._subparsers else set()
     # A bare `nlnav` (or one with only chat options) is the chat.
-    if "chat" in known and (not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help"))):
+    bare = not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help"))
+    if "chat" in known and bare:
         argv = ["chat", *argv]
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):

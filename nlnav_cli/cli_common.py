@@ -27,16 +27,41 @@ def _obstacle(text: str) -> tuple[float, float]:
 
 def add_fault_arguments(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("faults")
-    g.add_argument("--lidar-noise", type=float, default=0.0, metavar="SIGMA",
-                   help="Gaussian lidar noise, metres (the official simulation uses 0.01)")
-    g.add_argument("--lidar-dropout", type=float, default=0.0, metavar="P",
-                   help="probability that a beam returns nothing")
-    g.add_argument("--odom-noise", type=float, default=0.0, metavar="F",
-                   help="wheel encoder error as a fraction of each step")
-    g.add_argument("--clutter", type=int, default=0, metavar="N",
-                   help="N static obstacles placed by the seed along the walls")
-    g.add_argument("--obstacle", type=_obstacle, default=None, metavar="X,Y",
-                   help="one cylinder at X,Y that blocks a hallway")
+    g.add_argument(
+        "--lidar-noise",
+        type=float,
+        default=0.0,
+        metavar="SIGMA",
+        help="Gaussian lidar noise, metres (the official simulation uses 0.01)",
+    )
+    g.add_argument(
+        "--lidar-dropout",
+        type=float,
+        default=0.0,
+        metavar="P",
+        help="probability that a beam returns nothing",
+    )
+    g.add_argument(
+        "--odom-noise",
+        type=float,
+        default=0.0,
+        metavar="F",
+        help="wheel encoder error as a fraction of each step",
+    )
+    g.add_argument(
+        "--clutter",
+        type=int,
+        default=0,
+        metavar="N",
+        help="N static obstacles placed by the seed along the walls",
+    )
+    g.add_argument(
+        "--obstacle",
+        type=_obstacle,
+        default=None,
+        metavar="X,Y",
+        help="one cylinder at X,Y that blocks a hallway",
+    )
 
 
 def faults_from_args(args: argparse.Namespace) -> Faults:

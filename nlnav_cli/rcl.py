@@ -82,7 +82,7 @@ def command_from_json(item: Any) -> Command:
     if isinstance(item, str):
         item = [item]
     if not isinstance(item, list) or not item or not isinstance(item[0], str):
-        raise RclError(f"each command is a JSON array like [\"turn_left\"], got {item!r}")
+        raise RclError(f'each command is a JSON array like ["turn_left"], got {item!r}')
     if len(item) > 2:
         raise RclError(f"a command has at most one argument, got {item!r}")
     name = item[0].lower()
@@ -99,11 +99,10 @@ def parse_queue(text: str) -> tuple[Command, ...]:
     except json.JSONDecodeError as exc:
         raise RclError(f"not JSON ({exc.msg} at column {exc.colno})") from None
     if not isinstance(data, list):
-        raise RclError("a queue is a JSON list of commands, e.g. [[\"count_left\", 2]]")
-    if data and (isinstance(data[0], str) and len(data) <= 2 and data[0] in SPEC):
-        # a single bare command such as ["count_left", 2]
-        if len(data) == 1 or not isinstance(data[1], list):
-            return (command_from_json(data),)
+        raise RclError('a queue is a JSON list of commands, e.g. [["count_left", 2]]')
+    bare = data and isinstance(data[0], str) and len(data) <= 2 and data[0] in SPEC
+    if bare and (len(data) == 1 or not isinstance(data[1], list)):
+        return (command_from_json(data),)  # a single bare command such as ["count_left", 2]
     return tuple(command_from_json(item) for item in data)
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from enum import Enum
+from enum import StrEnum
 from typing import Any, Protocol
 
 from nlnav_cli.messages import say
@@ -12,7 +12,7 @@ from nlnav_cli.rcl import Command
 from nlnav_cli.sim.interfaces import Odometry, Pose2D, RobotIO, Scan
 
 
-class RobotState(str, Enum):
+class RobotState(StrEnum):
     """The queue runner's states, thesis Table 3.1."""
 
     READY = "Ready"  # ready to receive commands

@@ -96,8 +96,7 @@ class RobotIO(Protocol):
         """The most recent complete lidar sweep (the lidar runs at 5 Hz)."""
         ...
 
-    def odometry(self) -> Odometry:
-        ...
+    def odometry(self) -> Odometry: ...
 
     def step(self, cmd: Twist) -> None:
         """Hold ``cmd`` (clamped to the limits) for one control period and advance time."""
