@@ -1,0 +1,141 @@
+"""``nlnav eval FILE.jsonl``: the thesis's user study as a command.
+
+Exit codes: 0 when the study ran (even with failed cases), 1 when ``--min-rate`` is
+given and a group is below it or a corpus line was unusable, 2 for unusable arguments.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from contextlib import nullcontext
+from pathlib import Path
+from typing import Any
+
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+from nlnav_cli.cli_common import add_fault_arguments, add_robot_arguments, faults_from_args
+from nlnav_cli.eval.corpus import load_corpus
+from nlnav_cli.eval.report import below, render, summarize, to_json
+from nlnav_cli.eval.runner import CaseResult, RunConfig, run_cases
+from nlnav_cli.messages import say
+
+
+def register(subparsers: Any) -> None:
+    p = subparsers.add_parser(
+        "eval",
+        help="run a corpus of directions on the simulated robot and report successes per group",
+        description="Each JSON line is a case {id, world, start, text, goal, path[, group]}: "
+        "the text is parsed, the robot drives, and the case succeeds when it ends in the goal "
+        "by the given path, in state Ready, without touching anything.",
+    )
+    p.add_argument("file", type=Path, help="a corpus file, one JSON case per line")
+    p.add_argument("--json", action="store_true", help="print one JSON object instead of tables")
+    p.add_argument(
+        "--jobs",
+        type=int,
+        default=os.cpu_count() or 1,
+        help="worker processes (default: the number of cores)",
+    )
+    add_robot_arguments(p, world=False)
+    add_fault_arguments(p)
+    p.add_argument("--plot", type=Path, metavar="FILE.png", help="bar chart of success per group")
+    p.add_argument(
+        "--min-rate",
+        type=float,
+        default=None,
+        metavar="R",
+        help="exit 1 when any group's success rate is below R (0..1), as CI does",
+    )
+    p.add_argument(
+        "--max-sim-s",
+        type=float,
+        default=900.0,
+        help="stop and fail a case still driving after this many simulated seconds",
+    )
+    p.set_defaults(func=run)
+
+
+def _bad(err: Console, why: str) -> int:
+    err.print(say("eval.bad_args", why=why), markup=False, highlight=False)
+    return 2
+
+
+def run(args: argparse.Namespace) -> int:
+    out = Console(highlight=False)
+    err = Console(stderr=True, highlight=False)
+    try:
+        faults = faults_from_args(args)
+    except ValueError as exc:
+        return _bad(err, str(exc))
+    if args.jobs < 1:
+        return _bad(err, "--jobs must be 1 or more")
+    if args.min_rate is not None and not 0.0 <= args.min_rate <= 1.0:
+        return _bad(err, "--min-rate is a rate between 0 and 1, e.g. 0.95")
+    if args.max_sim_s <= 0:
+        return _bad(err, "--max-sim-s must be above 0")
+    if args.plot is not None:
+        from nlnav_cli.eval.plot import plotting_available
+
+        if not plotting_available():
+            return _bad(err, say("eval.no_plot"))
+    path = str(args.file)
+    try:
+        cases, errors = load_corpus(args.file)
+    except (OSError, UnicodeDecodeError) as exc:
+        return _bad(err, say("eval.no_file", path=path, why=getattr(exc, "strerror", None) or exc))
+    for e in errors:
+        err.print(e.text(path), markup=False, highlight=False)
+    if not cases:
+        return _bad(err, say("eval.no_cases", path=path))
+
+    config = RunConfig(robot=args.robot, seed=args.seed, faults=faults, max_sim_s=args.max_sim_s)
+    show_bar = err.is_terminal and not args.json
+    bar = (
+        Progress(
+            TextColumn("eval"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("{task.fields[ok]} ok"),
+            TimeElapsedColumn(),
+            console=err,
+            transient=True,
+        )
+        if show_bar
+        else None
+    )
+    with bar if bar is not None else nullcontext():
+        task = bar.add_task("eval", total=len(cases), ok=0) if bar is not None else None
+        ok_count = 0
+
+        def on_result(res: CaseResult) -> None:
+            nonlocal ok_count
+            ok_count += int(res.ok)
+            if bar is not None and task is not None:
+                bar.update(task, advance=1, ok=ok_count)
+
+        try:
+            results = run_cases(cases, config, jobs=args.jobs, on_result=on_result)
+        except KeyboardInterrupt:
+            err.print("Interrupted.")
+            return 130
+
+    summary = summarize(results, errors)
+    if args.json:
+        sys.stdout.write(to_json(results, summary, path) + "\n")
+    else:
+        render(out, results, summary, path)
+    if args.plot is not None:
+        from nlnav_cli.eval.plot import plot_groups
+
+        plot_groups(summary, args.plot, title=Path(path).name)
+        err.print(say("eval.plot_saved", path=args.plot), markup=False, highlight=False)
+    if args.min_rate is not None:
+        low = below(summary, args.min_rate)
+        for group, rate in low:
+            err.print(say("eval.below_rate", group=group, rate=rate, min_rate=args.min_rate))
+        if low or errors:
+            return 1
+    return 0
