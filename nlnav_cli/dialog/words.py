@@ -1,0 +1,139 @@
+"""The chat's own small vocabulary (yes/no answers, stop words, limits), read from data/dialog.toml.
+
+Directions are the parser's job; these are the few words the dialog listens for
+itself, kept as data so they can grow without touching code.
+"""
+
+from __future__ import annotations
+
+import re
+import tomllib
+import unicodedata
+from dataclasses import dataclass
+from enum import StrEnum
+from functools import lru_cache
+from pathlib import Path
+
+from nlnav_cli.messages import say
+from nlnav_cli.paths import DATA_DIR
+
+# Control and format characters (zero-width spaces, bidi marks, escapes) are dropped.
+_INVISIBLE = {"Cc", "Cf", "Cs", "Co", "Cn"}
+_PUNCT = re.compile(r"[^\w\s']+")
+
+
+class Answer(StrEnum):
+    YES = "yes"
+    NO = "no"
+
+
+@dataclass(frozen=True)
+class DialogWords:
+    yes: frozenset[str]
+    no: frozenset[str]
+    filler: frozenset[str]
+    stop: frozenset[str]
+    no_article_prefixes: tuple[str, ...]
+    no_article_names: frozenset[str]
+    max_line_chars: int
+    max_quoted_words: int
+    max_quoted_chars: int
+    near_place_m: float
+    at_place_m: float
+
+
+def load_words(path: Path | None = None) -> DialogWords:
+    with open(path or DATA_DIR / "dialog.toml", "rb") as fh:
+        raw = tomllib.load(fh)
+    answers, places, limits = raw["answers"], raw["places"], raw["limits"]
+    return DialogWords(
+        yes=frozenset(answers["yes"]),
+        no=frozenset(answers["no"]),
+        filler=frozenset(answers["filler"]),
+        stop=frozenset(raw["stop"]["words"]),
+        no_article_prefixes=tuple(places["no_article_prefixes"]),
+        no_article_names=frozenset(places["no_article_names"]),
+        max_line_chars=int(limits["max_line_chars"]),
+        max_quoted_words=int(limits["max_quoted_words"]),
+        max_quoted_chars=int(limits["max_quoted_chars"]),
+        near_place_m=float(limits["near_place_m"]),
+        at_place_m=float(limits["at_place_m"]),
+    )
+
+
+@lru_cache(maxsize=1)
+def default_words() -> DialogWords:
+    return load_words()
+
+
+def clean_line(line: str) -> str:
+    """Drop control and zero-width characters, turn tabs and odd spaces into one space."""
+    out = []
+    for ch in line:
+        if ch in "\t\n\r\v\f" or unicodedata.category(ch) == "Zs":
+            out.append(" ")
+        elif unicodedata.category(ch) not in _INVISIBLE:
+            out.append(ch)
+    return " ".join("".join(out).split())
+
+
+def _key(text: str) -> str:
+    text = unicodedata.normalize("NFKC", text).lower().replace("\u2019", "'")
+    return " ".join(_PUNCT.sub(" ", text).split())
+
+
+def _covers(tokens: list[str], phrases: frozenset[str]) -> bool:
+    """True when the tokens are a run of phrases ("sure go ahead" = "sure" + "go ahead")."""
+    ok = [True] + [False] * len(tokens)
+    for end in range(1, len(tokens) + 1):
+        ok[end] = any(ok[s] and " ".join(tokens[s:end]) in phrases for s in range(end))
+    return ok[-1]
+
+
+def answer_of(line: str, words: DialogWords) -> Answer | None:
+    """yes/no when the whole line is an answer ("yes please", "sure, go ahead"), else None."""
+    tokens = [w for w in _key(line).split() if w not in words.filler][:12]
+    if not tokens:
+        tokens = _key(line).split()[:12]  # "ok then" -> filler only; fall back to all words
+    if not tokens:
+        return None
+    if _covers(tokens, words.yes):
+        return Answer.YES
+    if _covers(tokens, words.no):
+        return Answer.NO
+    return None
+
+
+def is_stop(line: str, words: DialogWords) -> bool:
+    """True when the whole line asks the robot to stop ("stop", "halt!", "please stop")."""
+    return _key(line) in words.stop
+
+
+def place_phrase(name: str, words: DialogWords) -> str:
+    """How a place is named in a sentence: 'the kitchen', but 'room 101' and 'my office'."""
+    name = " ".join(name.split())
+    low = name.lower()
+    if (
+        any(ch.isdigit() for ch in low)
+        or low in words.no_article_names
+        or low.startswith(("the ", "a ", "an "))
+        or low.startswith(words.no_article_prefixes)
+        or "'s " in low
+        or low.endswith("'s")
+    ):
+        return name
+    return f"the {name}"
+
+
+def quote_words(unknown: tuple[str, ...] | list[str], words: DialogWords) -> str:
+    """'moonwalk' or 'moonwalk', 'backflip': short, few, and safe to print."""
+    shown = []
+    for w in unknown[: words.max_quoted_words]:
+        w = clean_line(w)
+        if len(w) > words.max_quoted_chars:
+            w = w[: words.max_quoted_chars] + "..."
+        if w:
+            shown.append(f"'{w}'")
+    if len(unknown) > words.max_quoted_words:
+        shown.append("...")
+    return say("chat.words_join").join(shown)

@@ -1,0 +1,99 @@
+"""The chat's own small vocabulary: yes/no answers, stop words, cleaning lines, naming places."""
+
+from __future__ import annotations
+
+import pytest
+
+from nlnav_cli.dialog.describe import describe_command, describe_plan
+from nlnav_cli.dialog.words import (
+    Answer,
+    answer_of,
+    clean_line,
+    default_words,
+    is_stop,
+    place_phrase,
+    quote_words,
+)
+from nlnav_cli.rcl import Command
+
+W = default_words()
+
+
+@pytest.mark.parametrize(
+    "line", ["yes", "Yes!", "yeah", "ok", "OK robot", "sure, go ahead", "yes please", "Go ahead."]
+)
+def test_yes(line: str) -> None:
+    assert answer_of(line, W) is Answer.YES
+
+
+@pytest.mark.parametrize(
+    "line", ["no", "No.", "nope", "never mind", "cancel", "don't", "no thanks"]
+)
+def test_no(line: str) -> None:
+    assert answer_of(line, W) is Answer.NO
+
+
+@pytest.mark.parametrize(
+    "line", ["", "take the second left", "yes take the second left", "right", "go left", "nothing"]
+)
+def test_not_an_answer(line: str) -> None:
+    assert answer_of(line, W) is None
+
+
+def test_stop_words() -> None:
+    assert is_stop("Stop!", W) and is_stop("please stop", W) and is_stop("halt", W)
+    assert not is_stop("stop at the second door", W)
+
+
+def test_clean_line_drops_control_and_zero_width_characters() -> None:
+    assert clean_line("  take\tthe\u200b 2nd\x00 left\x1b[31m \n") == "take the 2nd left[31m"
+    assert clean_line("\u2028\u00a0") == ""
+    assert clean_line("go to the caf\u00e9 \U0001f600") == "go to the caf\u00e9 \U0001f600"
+
+
+def test_place_phrases() -> None:
+    assert place_phrase("kitchen", W) == "the kitchen"
+    assert place_phrase("room 101", W) == "room 101"
+    assert place_phrase("my office", W) == "my office"
+    assert place_phrase("Bob's office", W) == "Bob's office"
+    assert place_phrase("start", W) == "start"
+    assert place_phrase("the lab", W) == "the lab"
+
+
+def test_quoted_words_are_few_short_and_clean() -> None:
+    assert quote_words(["moonwalk"], W) == "'moonwalk'"
+    assert quote_words(["a", "b"], W) == "'a', 'b'"
+    many = quote_words([f"w{i}" for i in range(10)], W)
+    assert many == "'w0', 'w1', 'w2', 'w3', ..."
+    assert quote_words(["x" * 500], W) == "'" + "x" * 30 + "...'"
+
+
+@pytest.mark.parametrize(
+    "cmd, text",
+    [
+        (Command("move_forward"), "move forward"),
+        (Command("move_forward", 1.5), "move forward 1.5 m"),
+        (Command("stop"), "stop"),
+        (Command("turn_left"), "turn left"),
+        (Command("turn_around"), "turn around"),
+        (Command("count_left", 1), "take the first left"),
+        (Command("count_left", 2), "take the 2nd left"),
+        (Command("count_right", 3), "take the 3rd right"),
+        (Command("last_left", 1), "take the last left"),
+        (Command("last_right", 2), "take the 2nd to last right"),
+        (Command("go_down_hall"), "go down the hallway"),
+        (Command("down_hall_turn", "right"), "turn right at the end of the hallway"),
+        (Command("save_location", "kitchen"), "remember this place as the kitchen"),
+        (Command("save_location", "room 101"), "remember this place as room 101"),
+        (Command("go_to_location", "kitchen"), "go to the kitchen"),
+    ],
+)
+def test_describe_each_command(cmd: Command, text: str) -> None:
+    assert describe_command(cmd, W) == text
+
+
+def test_describe_a_study_path() -> None:
+    queue = (Command("turn_around"), Command("count_right", 2), Command("count_left", 1))
+    assert (
+        describe_plan(queue, W) == "turn around, then take the 2nd right, then take the first left"
+    )
