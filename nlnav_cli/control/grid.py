@@ -1,0 +1,205 @@
+"""The robot's own map: a 5 cm log-odds occupancy grid that grows as the robot explores.
+
+Every integrated scan marks the cells its beams passed through as more likely
+free and the cells they ended in as more likely occupied. Beams with no return
+clear nothing: with lidar dropout a missing beam says nothing about the wall
+behind it, and carving free space through walls would let the planner leave
+the house. The grid is in the map frame (the session's start pose).
+"""
+
+from __future__ import annotations
+
+import base64
+import math
+import zlib
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from nlnav_cli.sim.interfaces import Pose2D
+
+
+@dataclass(frozen=True)
+class GridParams:
+    resolution_m: float = 0.05
+    hit_logodds: float = 0.9  # added to a cell a beam ended in
+    miss_logodds: float = -0.4  # added to a cell a beam passed through
+    clamp_logodds: float = 6.0  # |log-odds| never exceeds this, so the map can change its mind
+    occupied_logodds: float = 0.6  # above: occupied
+    free_logodds: float = -0.6  # below: free; between: unknown
+    grow_margin_m: float = 2.0  # extra room added whenever the map has to grow
+    no_return_clear_m: float = 2.0  # a beam with no return, among others with none, clears this far
+
+
+class GridFormatError(ValueError):
+    """A stored map that cannot be read back; the message says what is wrong."""
+
+
+class OccupancyGrid:
+    """Log-odds cells, row = y, column = x; cell (0, 0) has its corner at ``origin``."""
+
+    def __init__(self, params: GridParams | None = None) -> None:
+        self.params = params or GridParams()
+        self.origin_x_m = -1.0
+        self.origin_y_m = -1.0
+        n = int(round(2.0 / self.params.resolution_m))
+        self.logodds = np.zeros((n, n), dtype=np.float32)
+
+    # -- geometry -----------------------------------------------------------
+    @property
+    def resolution_m(self) -> float:
+        return self.params.resolution_m
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self.logodds.shape  # type: ignore[return-value]
+
+    def extent(self) -> tuple[float, float, float, float]:
+        """(x0, y0, x1, y1) of the covered area in metres."""
+        ny, nx = self.shape
+        res = self.resolution_m
+        return (
+            self.origin_x_m,
+            self.origin_y_m,
+            self.origin_x_m + nx * res,
+            self.origin_y_m + ny * res,
+        )
+
+    def to_cell(self, x_m: np.ndarray, y_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(row, col) integer indices; may be outside the array."""
+        res = self.resolution_m
+        col = np.floor((np.asarray(x_m) - self.origin_x_m) / res).astype(np.int64)
+        row = np.floor((np.asarray(y_m) - self.origin_y_m) / res).astype(np.int64)
+        return row, col
+
+    def cell_centres(self) -> tuple[np.ndarray, np.ndarray]:
+        """x of every column and y of every row (cell centres)."""
+        ny, nx = self.shape
+        res = self.resolution_m
+        xs = self.origin_x_m + (np.arange(nx) + 0.5) * res
+        ys = self.origin_y_m + (np.arange(ny) + 0.5) * res
+        return xs, ys
+
+    def ensure(self, x0_m: float, y0_m: float, x1_m: float, y1_m: float) -> None:
+        """Grow the array (by at least the margin) so the box fits inside it."""
+        ex0, ey0, ex1, ey1 = self.extent()
+        if x0_m >= ex0 and y0_m >= ey0 and x1_m < ex1 and y1_m < ey1:
+            return
+        res = self.resolution_m
+        m = self.params.grow_margin_m
+        pad_l = math.ceil((ex0 - x0_m + m) / res) if x0_m < ex0 else 0
+        pad_b = math.ceil((ey0 - y0_m + m) / res) if y0_m < ey0 else 0
+        pad_r = math.ceil((x1_m - ex1 + m) / res) if x1_m >= ex1 else 0
+        pad_t = math.ceil((y1_m - ey1 + m) / res) if y1_m >= ey1 else 0
+        self.logodds = np.pad(self.logodds, ((pad_b, pad_t), (pad_l, pad_r)))
+        self.origin_x_m -= pad_l * res
+        self.origin_y_m -= pad_b * res
+
+    # -- states -------------------------------------------------------------
+    def occupied(self) -> np.ndarray:
+        return self.logodds > self.params.occupied_logodds
+
+    def free(self) -> np.ndarray:
+        return self.logodds < self.params.free_logodds
+
+    def unknown(self) -> np.ndarray:
+        return ~(self.occupied() | self.free())
+
+    # -- updates ------------------------------------------------------------
+    def integrate(
+        self,
+        sensor: Pose2D,
+        ranges_m: np.ndarray,
+        angles_rad: np.ndarray,
+        *,
+        range_min_m: float,
+        range_max_m: float,
+    ) -> None:
+        """Add one scan taken from ``sensor`` (the lidar's pose in the map frame)."""
+        r_all = np.asarray(ranges_m, dtype=np.float64)
+        a_all = np.asarray(angles_rad, dtype=np.float64) + sensor.yaw_rad
+        hit = np.isfinite(r_all) & (r_all >= range_min_m) & (r_all < range_max_m)
+        if not hit.any():
+            return
+        clear = _no_return_clearance(r_all, hit, self.params.no_return_clear_m)
+        ex = sensor.x_m + r_all[hit] * np.cos(a_all[hit])
+        ey = sensor.y_m + r_all[hit] * np.sin(a_all[hit])
+        reach = max(float(r_all[hit].max()), float(clear.max())) + 0.1
+        self.ensure(sensor.x_m - reach, sensor.y_m - reach, sensor.x_m + reach, sensor.y_m + reach)
+        res = self.resolution_m
+        ray = np.where(hit, r_all - 0.75 * res, clear)  # free length of every beam
+        use = ray > 0.0
+        ray, a = ray[use], a_all[use]
+        cos_a, sin_a = np.cos(a), np.sin(a)
+        step = 0.8 * res
+        t = np.arange(0.0, float(ray.max()), step)
+        inside = t[None, :] < ray[:, None]
+        fx = sensor.x_m + t[None, :] * cos_a[:, None]
+        fy = sensor.y_m + t[None, :] * sin_a[:, None]
+        frow, fcol = self.to_cell(fx[inside], fy[inside])
+        hrow, hcol = self.to_cell(ex, ey)
+        nx = self.shape[1]
+        size = self.logodds.size
+        miss = np.bincount(frow * nx + fcol, minlength=size) > 0
+        hits = np.bincount(hrow * nx + hcol, minlength=size) > 0
+        miss &= ~hits
+        flat = self.logodds.reshape(-1)
+        flat[miss] += self.params.miss_logodds
+        flat[hits] += self.params.hit_logodds
+        c = self.params.clamp_logodds
+        np.clip(flat, -c, c, out=flat)
+
+    # -- storage ------------------------------------------------------------
+    def to_json(self) -> dict[str, Any]:
+        """A JSON-able record: log-odds quantised to int8 (1/16 steps), zlib, base64."""
+        q = np.clip(np.round(self.logodds * 16.0), -127, 127).astype(np.int8)
+        blob = base64.b64encode(zlib.compress(q.tobytes(), 6)).decode("ascii")
+        return {
+            "format": "nlnav-grid-1",
+            "resolution_m": self.resolution_m,
+            "origin_m": [self.origin_x_m, self.origin_y_m],
+            "shape": list(self.shape),
+            "logodds_int8_div16": blob,
+        }
+
+    @classmethod
+    def from_json(cls, data: Any, params: GridParams | None = None) -> OccupancyGrid:
+        try:
+            if data["format"] != "nlnav-grid-1":
+                raise GridFormatError(f"unknown map format {data['format']!r}")
+            ny, nx = (int(v) for v in data["shape"])
+            raw = zlib.decompress(base64.b64decode(data["logodds_int8_div16"]))
+            q = np.frombuffer(raw, dtype=np.int8).reshape(ny, nx)
+            res = float(data["resolution_m"])
+            ox, oy = (float(v) for v in data["origin_m"])
+        except GridFormatError:
+            raise
+        except (KeyError, TypeError, ValueError, zlib.error) as exc:
+            raise GridFormatError(f"the stored map is damaged ({exc})") from None
+        base = params or GridParams()
+        if not math.isclose(res, base.resolution_m):
+            raise GridFormatError(f"the stored map has {res} m cells, expected {base.resolution_m}")
+        grid = cls(base)
+        grid.logodds = q.astype(np.float32) / 16.0
+        grid.origin_x_m, grid.origin_y_m = ox, oy
+        return grid
+
+
+def _no_return_clearance(
+    r: np.ndarray, hit: np.ndarray, cap_m: float, half_window: int = 3
+) -> np.ndarray:
+    """How far each no-return beam may clear: up to the nearest return among its neighbours.
+
+    A beam with no return means nothing within range, unless it was dropped; a
+    dropped beam beside a wall has neighbours that hit that wall, so it clears
+    no further than they reach. Runs of no return (open space) clear ``cap_m``.
+    """
+    near = np.where(hit, r, np.inf)
+    lim = near.copy()
+    for k in range(1, half_window + 1):
+        np.minimum(lim, np.roll(near, k), out=lim)
+        np.minimum(lim, np.roll(near, -k), out=lim)
+    no_return = np.isinf(r) & (r > 0)
+    out = np.where(no_return, np.minimum(lim - 0.1, cap_m), 0.0)
+    return np.where(np.isfinite(out), out, 0.0)
