@@ -1,0 +1,156 @@
+"""Scan-to-map matching: where must the robot be for this scan to fit the map built so far.
+
+A likelihood field (how close each cell is to an occupied cell, as a Gaussian)
+is built over a window around the predicted pose. A coarse correlative search
+over heading and position finds the basin, then Gauss-Newton on the
+bilinearly interpolated field (as in Hector SLAM) refines it below a cell. A
+weak prior towards the odometry prediction keeps the estimate where the scan
+says nothing, e.g. along a featureless corridor.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from nlnav_cli.control.grid import OccupancyGrid
+from nlnav_cli.sim.interfaces import Pose2D, wrap_angle
+
+
+@dataclass(frozen=True)
+class MatchParams:
+    sigma_m: float = 0.08  # width of the likelihood field around walls
+    field_radius_cells: int = 4
+    search_xy_m: float = 0.12  # coarse search half-width
+    search_xy_step_m: float = 0.04
+    search_yaw_rad: float = math.radians(6.0)
+    search_yaw_step_rad: float = math.radians(1.5)
+    prior_xy_m: float = 0.5  # how far the scan may move the pose before it costs as much as a miss
+    prior_yaw_rad: float = math.radians(20.0)
+    gauss_newton_iters: int = 10
+    min_points: int = 25
+    min_score: float = 0.45  # mean field value at the best pose; below it the match is refused
+    min_map_cells: int = 60  # occupied cells near the robot needed before matching
+
+
+@dataclass(frozen=True)
+class Field:
+    """A likelihood field over a window of the grid: values in [0, 1], one per cell."""
+
+    values: np.ndarray  # (rows, cols) float64
+    x0_m: float  # corner of cell (0, 0)
+    y0_m: float
+    resolution_m: float
+    occupied_cells: int
+
+
+@dataclass(frozen=True)
+class MatchResult:
+    pose: Pose2D
+    score: float  # mean field value at the scan points, 0..1
+    accepted: bool
+
+
+def likelihood_field(grid: OccupancyGrid, centre: Pose2D, half_m: float, p: MatchParams) -> Field:
+    """exp(-d^2 / 2 sigma^2) with d the distance to the nearest occupied cell, within a window."""
+    res = grid.resolution_m
+    row0, col0 = grid.to_cell(np.array(centre.x_m - half_m), np.array(centre.y_m - half_m))
+    n = int(math.ceil(2 * half_m / res))
+    ny, nx = grid.shape
+    r0, c0 = int(row0), int(col0)
+    occ = np.zeros((n, n), dtype=np.float64)
+    rs, re_ = max(r0, 0), min(r0 + n, ny)
+    cs, ce = max(c0, 0), min(c0 + n, nx)
+    if rs < re_ and cs < ce:
+        occ[rs - r0 : re_ - r0, cs - c0 : ce - c0] = grid.occupied()[rs:re_, cs:ce]
+    count = int(occ.sum())
+    k = np.arange(1, p.field_radius_cells + 1)
+    w = np.exp(-((k * res) ** 2) / (2 * p.sigma_m**2))
+    g = occ.copy()
+    for i, wi in zip(k, w, strict=True):  # separable weighted max along columns, then rows
+        np.maximum(g[:, i:], occ[:, :-i] * wi, out=g[:, i:])
+        np.maximum(g[:, :-i], occ[:, i:] * wi, out=g[:, :-i])
+    f = g.copy()
+    for i, wi in zip(k, w, strict=True):
+        np.maximum(f[i:, :], g[:-i, :] * wi, out=f[i:, :])
+        np.maximum(f[:-i, :], g[i:, :] * wi, out=f[:-i, :])
+    x0 = grid.origin_x_m + c0 * res
+    y0 = grid.origin_y_m + r0 * res
+    return Field(f, x0, y0, res, count)
+
+
+def _lookup(field: Field, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    n_r, n_c = field.values.shape
+    c = np.clip(((x - field.x0_m) / field.resolution_m).astype(np.int64), 0, n_c - 1)
+    r = np.clip(((y - field.y0_m) / field.resolution_m).astype(np.int64), 0, n_r - 1)
+    return field.values[r, c]
+
+
+def _bilinear(field: Field, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Value and gradient (per metre) of the field, interpolated between cell centres."""
+    res = field.resolution_m
+    n_r, n_c = field.values.shape
+    u = np.clip((x - field.x0_m) / res - 0.5, 0.0, n_c - 1.001)
+    v = np.clip((y - field.y0_m) / res - 0.5, 0.0, n_r - 1.001)
+    c, r = u.astype(np.int64), v.astype(np.int64)
+    fu, fv = u - c, v - r
+    m = field.values
+    m00, m01, m10, m11 = m[r, c], m[r, c + 1], m[r + 1, c], m[r + 1, c + 1]
+    val = (1 - fv) * ((1 - fu) * m00 + fu * m01) + fv * ((1 - fu) * m10 + fu * m11)
+    dx = ((1 - fv) * (m01 - m00) + fv * (m11 - m10)) / res
+    dy = ((1 - fu) * (m10 - m00) + fu * (m11 - m01)) / res
+    return val, dx, dy
+
+
+def match_scan(
+    field: Field, points_base: np.ndarray, predicted: Pose2D, p: MatchParams
+) -> MatchResult:
+    """Best pose of the base for ``points_base`` ((n, 2) scan points in the base frame)."""
+    n = len(points_base)
+    if n < p.min_points or field.occupied_cells < p.min_map_cells:
+        return MatchResult(predicted, 0.0, False)
+    sx, sy = points_base[:, 0], points_base[:, 1]
+    # coarse correlative search
+    yaws = np.arange(-p.search_yaw_rad, p.search_yaw_rad + 1e-9, p.search_yaw_step_rad)
+    offs = np.arange(-p.search_xy_m, p.search_xy_m + 1e-9, p.search_xy_step_m)
+    dx, dy = (a.reshape(-1) for a in np.meshgrid(offs, offs))
+    th = predicted.yaw_rad + yaws
+    ct, st = np.cos(th)[:, None], np.sin(th)[:, None]
+    rx = ct * sx - st * sy  # (n_yaw, n)
+    ry = st * sx + ct * sy
+    wx = predicted.x_m + dx[None, :, None] + rx[:, None, :]  # (n_yaw, n_xy, n)
+    wy = predicted.y_m + dy[None, :, None] + ry[:, None, :]
+    score = _lookup(field, wx, wy).mean(axis=2)
+    prior = 0.5 * (
+        (dx[None, :] ** 2 + dy[None, :] ** 2) / p.prior_xy_m**2
+        + (yaws[:, None] / p.prior_yaw_rad) ** 2
+    )
+    i_yaw, i_xy = np.unravel_index(np.argmax(score - 0.1 * prior), score.shape)
+    x = predicted.x_m + dx[i_xy]
+    y = predicted.y_m + dy[i_xy]
+    t = predicted.yaw_rad + yaws[i_yaw]
+    # Gauss-Newton refinement on the interpolated field, with the same prior
+    wp = np.array([1 / p.prior_xy_m**2, 1 / p.prior_xy_m**2, 1 / p.prior_yaw_rad**2]) * 0.1 * n
+    for _ in range(p.gauss_newton_iters):
+        c, s = math.cos(t), math.sin(t)
+        px = x + c * sx - s * sy
+        py = y + s * sx + c * sy
+        val, gx, gy = _bilinear(field, px, py)
+        dtheta = gx * (-s * sx - c * sy) + gy * (c * sx - s * sy)
+        jac = np.stack([gx, gy, dtheta], axis=1)  # d(field)/d(pose)
+        resid = 1.0 - val
+        dev = np.array([predicted.x_m - x, predicted.y_m - y, wrap_angle(predicted.yaw_rad - t)])
+        h = jac.T @ jac + np.diag(wp) + 1e-6 * np.eye(3)
+        b = jac.T @ resid + wp * dev
+        delta = np.linalg.solve(h, b)
+        x, y, t = x + delta[0], y + delta[1], t + delta[2]
+        if abs(delta[0]) + abs(delta[1]) < 1e-4 and abs(delta[2]) < 1e-4:
+            break
+    c, s = math.cos(t), math.sin(t)
+    final = _bilinear(field, x + c * sx - s * sy, y + s * sx + c * sy)[0].mean()
+    pose = Pose2D(float(x), float(y), wrap_angle(float(t)))
+    if final < p.min_score:
+        return MatchResult(predicted, float(final), False)
+    return MatchResult(pose, float(final), True)

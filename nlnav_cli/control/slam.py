@@ -1,0 +1,163 @@
+"""MappingTracker: odometry corrected by matching scans to the map it builds as it drives.
+
+The estimate is ``correction * odometry``: between keyframes the pose follows
+the wheel odometry; at a keyframe (the robot moved or turned enough since the
+last one) the new scan is matched to the map, the correction is updated, and
+the scan is added to the map at the corrected pose. Doing the expensive work
+only at keyframes keeps the whole simulation well above 30x real time.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from nlnav_cli.control.grid import GridParams, OccupancyGrid
+from nlnav_cli.control.scan_match import MatchParams, likelihood_field, match_scan
+from nlnav_cli.sim.interfaces import Odometry, Pose2D, RobotLimits, Scan, wrap_angle
+
+
+def compose(a: Pose2D, b: Pose2D) -> Pose2D:
+    """a * b: pose b given in frame a, expressed in a's parent frame."""
+    c, s = math.cos(a.yaw_rad), math.sin(a.yaw_rad)
+    x = a.x_m + c * b.x_m - s * b.y_m
+    y = a.y_m + s * b.x_m + c * b.y_m
+    return Pose2D(x, y, wrap_angle(a.yaw_rad + b.yaw_rad))
+
+
+def inverse(a: Pose2D) -> Pose2D:
+    c, s = math.cos(a.yaw_rad), math.sin(a.yaw_rad)
+    return Pose2D(-c * a.x_m - s * a.y_m, s * a.x_m - c * a.y_m, wrap_angle(-a.yaw_rad))
+
+
+@dataclass(frozen=True)
+class SlamParams:
+    keyframe_m: float = 0.10  # odometry travel that triggers a keyframe
+    keyframe_rad: float = math.radians(5.0)
+    keyframe_s: float = 3.0  # and at least this often while the robot stands still
+    max_match_points: int = 120  # beams used for matching (evenly subsampled)
+    trail_step_m: float = 0.05
+    match_window_m: float = 4.0  # half-width of the likelihood-field window
+    grid: GridParams = field(default_factory=GridParams)
+    match: MatchParams = field(default_factory=MatchParams)
+
+
+@dataclass(frozen=True)
+class SlamStats:
+    keyframes: int
+    matched: int  # keyframes whose scan match was accepted
+    last_score: float
+
+
+class MappingTracker:
+    """A Tracker (control contracts) that builds an OccupancyGrid and corrects odometry."""
+
+    def __init__(
+        self,
+        limits: RobotLimits,
+        *,
+        params: SlamParams | None = None,
+        grid: OccupancyGrid | None = None,
+    ) -> None:
+        self.params = params or SlamParams()
+        self.limits = limits
+        self.grid = grid if grid is not None else OccupancyGrid(self.params.grid)
+        self._lidar = Pose2D(limits.lidar_offset_x_m, limits.lidar_offset_y_m, 0.0)
+        self._correction = Pose2D(0.0, 0.0, 0.0)  # map <- odometry
+        self._odom = Pose2D(0.0, 0.0, 0.0)
+        self._history: deque[tuple[float, Pose2D]] = deque(maxlen=64)
+        self._last_scan_stamp = -math.inf
+        self._key_odom: Pose2D | None = None
+        self._key_stamp = -math.inf
+        self._keyframes = 0
+        self._matched = 0
+        self._last_score = 0.0
+        self.trail: list[tuple[float, float]] = [(0.0, 0.0)]
+
+    # -- Tracker protocol -------------------------------------------------------
+    @property
+    def pose(self) -> Pose2D:
+        return compose(self._correction, self._odom)
+
+    def observe(self, odom: Odometry, scan: Scan | None) -> None:
+        self._odom = odom.pose
+        self._history.append((odom.stamp_s, odom.pose))
+        if scan is not None and scan.stamp_s > self._last_scan_stamp:
+            self._last_scan_stamp = scan.stamp_s
+            self._on_scan(scan)
+        p = self.pose
+        tx, ty = self.trail[-1]
+        if math.hypot(p.x_m - tx, p.y_m - ty) >= self.params.trail_step_m:
+            self.trail.append((p.x_m, p.y_m))
+
+    @property
+    def stats(self) -> SlamStats:
+        return SlamStats(self._keyframes, self._matched, self._last_score)
+
+    # -- internals --------------------------------------------------------------
+    def _odom_at(self, stamp_s: float) -> Pose2D:
+        """Odometry pose at a past instant, interpolated from the recent history."""
+        hist = self._history
+        if not hist or stamp_s >= hist[-1][0]:
+            return self._odom
+        if stamp_s <= hist[0][0]:
+            return hist[0][1]
+        items = list(hist)
+        for (t0, p0), (t1, p1) in zip(items[-2::-1], items[:0:-1], strict=True):
+            if t0 <= stamp_s <= t1:
+                f = 0.0 if t1 <= t0 else (stamp_s - t0) / (t1 - t0)
+                dyaw = wrap_angle(p1.yaw_rad - p0.yaw_rad)
+                return Pose2D(
+                    p0.x_m + f * (p1.x_m - p0.x_m),
+                    p0.y_m + f * (p1.y_m - p0.y_m),
+                    wrap_angle(p0.yaw_rad + f * dyaw),
+                )
+        return self._odom
+
+    def _is_keyframe(self, odom: Pose2D, stamp_s: float) -> bool:
+        k = self._key_odom
+        if k is None:
+            return True
+        moved = math.hypot(odom.x_m - k.x_m, odom.y_m - k.y_m) >= self.params.keyframe_m
+        turned = abs(wrap_angle(odom.yaw_rad - k.yaw_rad)) >= self.params.keyframe_rad
+        return moved or turned or stamp_s - self._key_stamp >= self.params.keyframe_s
+
+    def _on_scan(self, scan: Scan) -> None:
+        odom = self._odom_at(scan.stamp_s)
+        if not self._is_keyframe(odom, scan.stamp_s):
+            return
+        ranges = np.asarray(scan.ranges_m, dtype=np.float64)
+        angles = scan.angles_rad()
+        predicted = compose(self._correction, odom)
+        if self._key_odom is not None:
+            pts = self._match_points(ranges, angles, scan)
+            half = self.params.match_window_m
+            fld = likelihood_field(self.grid, predicted, half, self.params.match)
+            result = match_scan(fld, pts, predicted, self.params.match)
+            self._last_score = result.score
+            if result.accepted:
+                self._matched += 1
+                self._correction = compose(result.pose, inverse(odom))
+                predicted = result.pose
+        sensor = compose(predicted, self._lidar)
+        self.grid.integrate(
+            sensor, ranges, angles, range_min_m=scan.range_min_m, range_max_m=scan.range_max_m
+        )
+        self._key_odom = odom
+        self._key_stamp = scan.stamp_s
+        self._keyframes += 1
+
+    def _match_points(self, ranges: np.ndarray, angles: np.ndarray, scan: Scan) -> np.ndarray:
+        """Scan returns as (n, 2) points in the base frame, at most max_match_points of them."""
+        ok = np.isfinite(ranges) & (ranges >= scan.range_min_m) & (ranges < scan.range_max_m)
+        idx = np.flatnonzero(ok)
+        m = self.params.max_match_points
+        if len(idx) > m:
+            idx = idx[np.linspace(0, len(idx) - 1, m).astype(np.int64)]
+        r, a = ranges[idx], angles[idx]
+        x = self._lidar.x_m + r * np.cos(a)
+        y = self._lidar.y_m + r * np.sin(a)
+        return np.stack([x, y], axis=1)
