@@ -1,0 +1,58 @@
+"""The LDS-01 laser scanner: 360 beams by batch ray casting, with optional noise and dropout."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+BEAMS = 360
+RANGE_MIN_M = 0.12
+RANGE_MAX_M = 3.5
+
+
+class Lidar:
+    """Casts one sweep at a time from the base_scan pose; rays start at the minimum range,
+    outside the robot's own body, and the robot is also masked out by collision group."""
+
+    def __init__(self, client: int, ray_mask: int) -> None:
+        self._client = client
+        self._mask = ray_mask
+        angles = np.radians(np.arange(BEAMS, dtype=np.float64))
+        self._cos = np.cos(angles)
+        self._sin = np.sin(angles)
+
+    def cast(self, x_m: float, y_m: float, z_m: float, yaw_rad: float) -> np.ndarray:
+        """True ranges (metres, math.inf for no return) for beams i = i degrees CCW from forward."""
+        import pybullet as p
+
+        c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+        dx = c * self._cos - s * self._sin
+        dy = s * self._cos + c * self._sin
+        origin = np.array([x_m, y_m, z_m])
+        dirs = np.stack([dx, dy, np.zeros(BEAMS)], axis=1)
+        starts = origin + RANGE_MIN_M * dirs
+        ends = origin + RANGE_MAX_M * dirs
+        hits = p.rayTestBatch(
+            starts.tolist(),
+            ends.tolist(),
+            collisionFilterMask=self._mask,
+            physicsClientId=self._client,
+        )
+        frac = np.array([h[2] if h[0] >= 0 else 2.0 for h in hits])
+        ranges = RANGE_MIN_M + frac * (RANGE_MAX_M - RANGE_MIN_M)
+        ranges[frac > 1.0] = math.inf
+        return ranges
+
+
+def corrupt(
+    ranges_m: np.ndarray, noise_m: float, dropout: float, rng: np.random.Generator
+) -> np.ndarray:
+    """Add Gaussian noise and drop beams; out-of-range readings become "no return" (inf)."""
+    out = ranges_m.copy()
+    if noise_m > 0.0:
+        out = out + rng.normal(0.0, noise_m, size=out.shape)
+    if dropout > 0.0:
+        out[rng.random(out.shape) < dropout] = math.inf
+    out[(out < RANGE_MIN_M) | (out > RANGE_MAX_M)] = math.inf
+    return out

@@ -1,0 +1,334 @@
+"""The simulated Turtlebot3 in a world: headless pybullet physics behind the RobotIO boundary.
+
+The controller sees only ``RobotIO`` (limits, clock, scan, odometry, step). The
+truth API below it (true pose, regions, collisions, trail) exists for the
+evaluation and the display and must never feed back into control.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pybullet as p
+
+from nlnav_cli.messages import say
+from nlnav_cli.sim.clutter import Obstacle, place_clutter
+from nlnav_cli.sim.faults import Faults
+from nlnav_cli.sim.interfaces import Odometry, Pose2D, RobotLimits, Scan, Twist
+from nlnav_cli.sim.lidar import RANGE_MAX_M, RANGE_MIN_M, Lidar, corrupt
+from nlnav_cli.sim.odometry import WheelOdometry
+from nlnav_cli.sim.robots import robot_spec
+from nlnav_cli.sim.world import WALL_HEIGHT_M, World, WorldError, load_world
+
+CONTROL_PERIOD_S = 0.05
+PHYSICS_HZ = 240  # measured: 120 Hz turns less precisely, 480 Hz costs twice as much for nothing
+SCAN_EVERY = 4  # control periods per lidar sweep: 0.2 s, the LDS-01's 5 Hz
+SETTLE_STEPS = 24  # physics steps (0.1 s) to let the robot settle on its wheels at start
+# Collision groups. A ray belongs to group 1 (pybullet's default) and masks for WORLD_GROUP,
+# so the lidar sees walls and obstacles, never the robot; statics never collide with each other.
+RAY_GROUP = 1
+ROBOT_GROUP = 2
+WORLD_GROUP = 4
+STATIC_MASK = ROBOT_GROUP | RAY_GROUP
+WHEEL_FRICTION = 1.2
+CASTER_FRICTION = 0.0
+GROUND_FRICTION = 1.0
+SOLVER_ITERATIONS = 10  # measured: turns and straight runs as precise as with 50, twice as fast
+CASTER_STIFFNESS = 3000.0  # N/m: soft casters share the load evenly, so the robot tracks straight
+CASTER_DAMPING = 80.0
+
+
+class Simulator:
+    """One pybullet DIRECT client holding a world, its obstacles and one robot."""
+
+    def __init__(
+        self,
+        world: World | str | Path,
+        start: str | Pose2D = "start",
+        robot: str = "waffle_pi",
+        seed: int = 0,
+        faults: Faults | None = None,
+    ) -> None:
+        self.world = world if isinstance(world, World) else load_world(world)
+        self._spec = robot_spec(robot)
+        self._limits = self._spec.limits()
+        self.faults = faults or Faults()
+        self._rng = np.random.default_rng(seed)
+        self._substeps = round(CONTROL_PERIOD_S * PHYSICS_HZ)
+        pose = self._resolve(start)  # check before connecting, so a bad name leaks nothing
+        self._client = p.connect(p.DIRECT)
+        try:
+            self._build()
+            self.obstacles: list[Obstacle] = self._place_obstacles()
+            self._lidar = Lidar(self._client, WORLD_GROUP)
+            self._odom = WheelOdometry(
+                self._spec.wheel_radius_m,
+                self._spec.wheel_separation_m,
+                self.faults.odom_noise,
+                self._rng,
+            )
+            self.reset(pose)
+        except BaseException:
+            p.disconnect(self._client)
+            raise
+
+    # ---- RobotIO -------------------------------------------------------------------------
+    @property
+    def limits(self) -> RobotLimits:
+        return self._limits
+
+    @property
+    def control_period_s(self) -> float:
+        return CONTROL_PERIOD_S
+
+    def time_s(self) -> float:
+        return self._steps * CONTROL_PERIOD_S
+
+    def scan(self) -> Scan:
+        return self._scan
+
+    def odometry(self) -> Odometry:
+        return self._odom.message
+
+    def step(self, cmd: Twist) -> None:
+        lim = self._limits
+        v = _clamp(cmd.linear_mps, lim.max_linear_mps)
+        w = _clamp(cmd.angular_radps, lim.max_angular_radps)
+        half_b = self._spec.wheel_separation_m / 2
+        r = self._spec.wheel_radius_m
+        torque = self._spec.wheel_max_torque_nm
+        p.setJointMotorControlArray(
+            self._robot,
+            self._wheels,
+            p.VELOCITY_CONTROL,
+            targetVelocities=[(v - w * half_b) / r, (v + w * half_b) / r],
+            forces=[torque, torque],
+            physicsClientId=self._client,
+        )
+        for _ in range(self._substeps):
+            p.stepSimulation(physicsClientId=self._client)
+        self._steps += 1
+        self._after_step()
+
+    # ---- truth API (display and evaluation only) -------------------------------------------
+    def true_pose(self) -> Pose2D:
+        return self._true
+
+    @property
+    def start_pose(self) -> Pose2D:
+        return self._start
+
+    def region(self) -> str | None:
+        return self.world.region_at(self._true.x_m, self._true.y_m)
+
+    def regions_visited(self) -> list[str]:
+        return list(self._regions)
+
+    @property
+    def collisions(self) -> int:
+        return self._collisions
+
+    @property
+    def true_trail(self) -> list[tuple[float, float]]:
+        return list(self._trail)
+
+    def reset(self, start: str | Pose2D = "start") -> None:
+        """A new episode in the same client: the robot placed at ``start``, odometry at zero."""
+        pose = self._resolve(start)
+        cid = self._client
+        quat = p.getQuaternionFromEuler([0.0, 0.0, pose.yaw_rad])
+        p.resetBasePositionAndOrientation(
+            self._robot, [pose.x_m, pose.y_m, 0.0], quat, physicsClientId=cid
+        )
+        p.resetBaseVelocity(self._robot, [0, 0, 0], [0, 0, 0], physicsClientId=cid)
+        for j in self._wheels:
+            p.resetJointState(self._robot, j, 0.0, 0.0, physicsClientId=cid)
+        p.setJointMotorControlArray(
+            self._robot,
+            self._wheels,
+            p.VELOCITY_CONTROL,
+            targetVelocities=[0.0, 0.0],
+            forces=[self._spec.wheel_max_torque_nm] * 2,
+            physicsClientId=cid,
+        )
+        for _ in range(SETTLE_STEPS):
+            p.stepSimulation(physicsClientId=cid)
+        self._steps = 0
+        self._collisions = 0
+        self._touching = False
+        self._true = self._read_pose()
+        self._start = self._true
+        self._trail: list[tuple[float, float]] = []
+        self._regions: list[str] = []
+        left, right = self._wheel_angles()
+        self._odom.reset(left, right, 0.0)
+        self._record()
+        self._scan = self._make_scan()
+
+    def close(self) -> None:
+        if self._client >= 0:
+            p.disconnect(self._client)
+            self._client = -1
+
+    def __enter__(self) -> Simulator:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # ---- internals -----------------------------------------------------------------------
+    def _resolve(self, start: str | Pose2D) -> Pose2D:
+        if isinstance(start, Pose2D):
+            return start
+        pose = self.world.poses.get(start)
+        if pose is None:
+            known = ", ".join(self.world.poses)
+            raise WorldError(
+                say("cli.pose_not_found", world=self.world.name, pose=start, known=known)
+            )
+        return pose
+
+    def _build(self) -> None:
+        cid = self._client
+        p.resetSimulation(physicsClientId=cid)
+        p.setGravity(0, 0, -9.81, physicsClientId=cid)
+        p.setPhysicsEngineParameter(
+            fixedTimeStep=1.0 / PHYSICS_HZ,
+            numSubSteps=0,
+            deterministicOverlappingPairs=1,
+            numSolverIterations=SOLVER_ITERATIONS,
+            physicsClientId=cid,
+        )
+        plane = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=cid)
+        self._plane = p.createMultiBody(0, plane, physicsClientId=cid)
+        p.changeDynamics(self._plane, -1, lateralFriction=GROUND_FRICTION, physicsClientId=cid)
+        # Static bodies collide only with the robot: no wall-on-floor contacts to compute.
+        p.setCollisionFilterGroupMask(
+            self._plane, -1, WORLD_GROUP, STATIC_MASK, physicsClientId=cid
+        )
+        self._statics: list[int] = [self._plane]
+        for x0, y0, x1, y1 in self.world.wall_boxes:
+            self._add_box((x0 + x1) / 2, (y0 + y1) / 2, x1 - x0, y1 - y0, WALL_HEIGHT_M)
+        self._robot = p.loadURDF(
+            str(self._spec.urdf_path),
+            [0, 0, 0],
+            flags=p.URDF_USE_INERTIA_FROM_FILE | p.URDF_USE_IMPLICIT_CYLINDER,
+            physicsClientId=cid,
+        )
+        names = {
+            p.getJointInfo(self._robot, j, physicsClientId=cid)[1].decode(): j
+            for j in range(p.getNumJoints(self._robot, physicsClientId=cid))
+        }
+        self._wheels = [names["wheel_left_joint"], names["wheel_right_joint"]]
+        casters = [j for n, j in names.items() if n.startswith("caster")]
+        for link in [-1, *names.values()]:
+            p.setCollisionFilterGroupMask(
+                self._robot, link, ROBOT_GROUP, WORLD_GROUP, physicsClientId=cid
+            )
+        for j in self._wheels:
+            p.changeDynamics(
+                self._robot,
+                j,
+                lateralFriction=WHEEL_FRICTION,
+                spinningFriction=0.0,
+                rollingFriction=0.0,
+                physicsClientId=cid,
+            )
+            p.setJointMotorControl2(
+                self._robot, j, p.VELOCITY_CONTROL, force=0, physicsClientId=cid
+            )
+        for j in casters:
+            p.changeDynamics(
+                self._robot,
+                j,
+                lateralFriction=CASTER_FRICTION,
+                spinningFriction=0.0,
+                rollingFriction=0.0,
+                contactStiffness=CASTER_STIFFNESS,
+                contactDamping=CASTER_DAMPING,
+                physicsClientId=cid,
+            )
+
+    def _add_box(self, x: float, y: float, sx: float, sy: float, h: float) -> int:
+        cid = self._client
+        shape = p.createCollisionShape(
+            p.GEOM_BOX, halfExtents=[sx / 2, sy / 2, h / 2], physicsClientId=cid
+        )
+        body = p.createMultiBody(0, shape, basePosition=[x, y, h / 2], physicsClientId=cid)
+        p.setCollisionFilterGroupMask(body, -1, WORLD_GROUP, STATIC_MASK, physicsClientId=cid)
+        self._statics.append(body)
+        return body
+
+    def _add_cylinder(self, x: float, y: float, d: float, h: float) -> int:
+        cid = self._client
+        shape = p.createCollisionShape(p.GEOM_CYLINDER, radius=d / 2, height=h, physicsClientId=cid)
+        body = p.createMultiBody(0, shape, basePosition=[x, y, h / 2], physicsClientId=cid)
+        p.setCollisionFilterGroupMask(body, -1, WORLD_GROUP, STATIC_MASK, physicsClientId=cid)
+        self._statics.append(body)
+        return body
+
+    def _place_obstacles(self) -> list[Obstacle]:
+        obstacles = [Obstacle(f.kind, f.x_m, f.y_m, f.size_m) for f in self.world.furniture]
+        if self.faults.clutter:
+            obstacles += place_clutter(self.world, self.faults.clutter, self._rng, obstacles)
+        if self.faults.obstacle_xy is not None:
+            x, y = self.faults.obstacle_xy
+            obstacles.append(Obstacle("cylinder", x, y, 0.4))
+        for ob in obstacles:
+            if ob.kind == "box":
+                self._add_box(ob.x, ob.y, ob.size, ob.size, 0.6)
+            else:
+                self._add_cylinder(ob.x, ob.y, ob.size, 1.7)
+        return obstacles
+
+    def _read_pose(self) -> Pose2D:
+        pos, q = p.getBasePositionAndOrientation(self._robot, physicsClientId=self._client)
+        x, y, z, w = q
+        yaw = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+        self._z = pos[2]
+        return Pose2D(pos[0], pos[1], yaw)
+
+    def _wheel_angles(self) -> tuple[float, float]:
+        states = p.getJointStates(self._robot, self._wheels, physicsClientId=self._client)
+        return states[0][0], states[1][0]
+
+    def _after_step(self) -> None:
+        self._true = self._read_pose()
+        left, right = self._wheel_angles()
+        self._odom.update(left, right, self.time_s(), CONTROL_PERIOD_S)
+        self._record()
+        contacts = p.getContactPoints(bodyA=self._robot, physicsClientId=self._client)
+        touching = any(c[2] != self._plane for c in contacts)
+        if touching and not self._touching:
+            self._collisions += 1
+        self._touching = touching
+        if self._steps % SCAN_EVERY == 0:
+            self._scan = self._make_scan()
+
+    def _record(self) -> None:
+        t = self._true
+        self._trail.append((t.x_m, t.y_m))
+        region = self.world.region_at(t.x_m, t.y_m)
+        if region is not None and (not self._regions or self._regions[-1] != region):
+            self._regions.append(region)
+
+    def _make_scan(self) -> Scan:
+        t = self._true
+        sx = self._spec.scan_x_m
+        c, s = math.cos(t.yaw_rad), math.sin(t.yaw_rad)
+        ranges = self._lidar.cast(
+            t.x_m + c * sx, t.y_m + s * sx, self._z + self._spec.scan_z_m, t.yaw_rad
+        )
+        f = self.faults
+        if f.lidar_noise_m > 0.0 or f.lidar_dropout > 0.0:
+            ranges = corrupt(ranges, f.lidar_noise_m, f.lidar_dropout, self._rng)
+        ranges.setflags(write=False)
+        return Scan(self.time_s(), ranges, range_min_m=RANGE_MIN_M, range_max_m=RANGE_MAX_M)
+
+
+def _clamp(value: float, limit: float) -> float:
+    if not math.isfinite(value):
+        return 0.0
+    return max(-limit, min(limit, value))
