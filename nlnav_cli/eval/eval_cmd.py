@@ -56,10 +56,13 @@ def register(subparsers: Any) -> None:
         help="stop and fail a case still driving after this many simulated seconds",
     )
     p.set_defaults(func=run)
+    from nlnav_cli.eval import faults_table
+
+    faults_table.register(subparsers)
 
 
-def _bad(err: Console, why: str) -> int:
-    err.print(say("eval.bad_args", why=why), markup=False, highlight=False)
+def _bad(why: str) -> int:
+    print(say("eval.bad_args", why=why), file=sys.stderr)
     return 2
 
 
@@ -69,27 +72,27 @@ def run(args: argparse.Namespace) -> int:
     try:
         faults = faults_from_args(args)
     except ValueError as exc:
-        return _bad(err, str(exc))
+        return _bad(str(exc))
     if args.jobs < 1:
-        return _bad(err, "--jobs must be 1 or more")
+        return _bad("--jobs must be 1 or more")
     if args.min_rate is not None and not 0.0 <= args.min_rate <= 1.0:
-        return _bad(err, "--min-rate is a rate between 0 and 1, e.g. 0.95")
+        return _bad("--min-rate is a rate between 0 and 1, e.g. 0.95")
     if args.max_sim_s <= 0:
-        return _bad(err, "--max-sim-s must be above 0")
+        return _bad("--max-sim-s must be above 0")
     if args.plot is not None:
         from nlnav_cli.eval.plot import plotting_available
 
         if not plotting_available():
-            return _bad(err, say("eval.no_plot"))
+            return _bad(say("eval.no_plot"))
     path = str(args.file)
     try:
         cases, errors = load_corpus(args.file)
     except (OSError, UnicodeDecodeError) as exc:
-        return _bad(err, say("eval.no_file", path=path, why=getattr(exc, "strerror", None) or exc))
+        return _bad(say("eval.no_file", path=path, why=getattr(exc, "strerror", None) or exc))
     for e in errors:
-        err.print(e.text(path), markup=False, highlight=False)
+        print(e.text(path), file=sys.stderr)
     if not cases:
-        return _bad(err, say("eval.no_cases", path=path))
+        return _bad(say("eval.no_cases", path=path))
 
     config = RunConfig(robot=args.robot, seed=args.seed, faults=faults, max_sim_s=args.max_sim_s)
     show_bar = err.is_terminal and not args.json
@@ -119,7 +122,7 @@ def run(args: argparse.Namespace) -> int:
         try:
             results = run_cases(cases, config, jobs=args.jobs, on_result=on_result)
         except KeyboardInterrupt:
-            err.print("Interrupted.")
+            print("Interrupted.", file=sys.stderr)
             return 130
 
     summary = summarize(results, errors)
@@ -131,11 +134,14 @@ def run(args: argparse.Namespace) -> int:
         from nlnav_cli.eval.plot import plot_groups
 
         plot_groups(summary, args.plot, title=Path(path).name)
-        err.print(say("eval.plot_saved", path=args.plot), markup=False, highlight=False)
+        print(say("eval.plot_saved", path=args.plot), file=sys.stderr)
     if args.min_rate is not None:
         low = below(summary, args.min_rate)
         for group, rate in low:
-            err.print(say("eval.below_rate", group=group, rate=rate, min_rate=args.min_rate))
+            print(
+                say("eval.below_rate", group=group, rate=rate, min_rate=args.min_rate),
+                file=sys.stderr,
+            )
         if low or errors:
             return 1
     return 0

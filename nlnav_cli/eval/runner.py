@@ -90,6 +90,7 @@ class CaseRunner:
     def __init__(self, config: RunConfig) -> None:
         self._config = config
         self._sims: dict[str, Any] = {}
+        self._worlds: dict[str, Any] = {}
 
     def warm_up(self) -> None:
         from nlnav_cli.language.nlp import warm_up
@@ -97,18 +98,27 @@ class CaseRunner:
         warm_up()
 
     def _simulator(self, world: str, start: str, seed: int) -> Any:
-        """A simulator at ``start`` with fresh odometry, seeded for this case."""
+        """A simulator at ``start`` with fresh odometry, seeded for this case.
+
+        Without faults a run draws no random numbers, so one simulator is reused through
+        ``reset``. With faults, the noise stream and the clutter layout come from the case's
+        own seed, so a case gets its own simulator (building one takes ~40 ms).
+        """
         from nlnav_cli.sim.simulator import Simulator
         from nlnav_cli.sim.world import load_world
 
         sim = self._sims.get(world)
+        if sim is not None and self._config.faults == Faults():
+            sim.reset(start)
+            return sim
         if sim is not None and "seed" in inspect.signature(sim.reset).parameters:
             sim.reset(start, seed=seed)
             return sim
-        if sim is not None:  # reset cannot reseed: a new episode needs a new simulator
-            sim.close()
+        self._discard(world)
+        if world not in self._worlds:
+            self._worlds[world] = load_world(world)
         sim = Simulator(
-            load_world(world),
+            self._worlds[world],
             start=start,
             robot=self._config.robot,
             seed=seed,

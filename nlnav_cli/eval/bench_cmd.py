@@ -1,0 +1,217 @@
+"""``nlnav bench``: the speed figures the README quotes, measured in one run on this machine.
+
+Speed lives here, never in timed tests. Each figure is measured the way a person meets
+it: model load in this process, parse time per sentence over every corpus text, time
+from launching ``nlnav`` to its first prompt under a pseudo-terminal, simulated-to-wall
+time of the three study paths, and eval throughput over a fixed slice of the corpus.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as dt
+import json
+import os
+import platform
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from rich.console import Console
+from rich.table import Table
+
+from nlnav_cli.eval.corpus import Case, load_corpus
+from nlnav_cli.eval.startup import time_to_prompt
+from nlnav_cli.paths import PACKAGE_DIR
+
+EVAL_SLICE_STRIDE = 8  # every 8th case of each corpus file: a fixed, mixed slice
+
+
+def register(subparsers: Any) -> None:
+    p = subparsers.add_parser(
+        "bench", help="measure load, parse, startup, simulation and eval speed"
+    )
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument(
+        "--corpus",
+        type=Path,
+        default=PACKAGE_DIR.parent / "eval",
+        help="folder of *.jsonl corpora for the parse and eval figures (default: eval/)",
+    )
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="eval worker processes")
+    p.add_argument("--skip-eval", action="store_true", help="leave out the eval throughput figure")
+    p.set_defaults(func=run)
+
+
+def cpu_model() -> str:
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as fh:
+            for line in fh:
+                if line.lower().startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def percentile(values: list[float], q: float) -> float:
+    """Linear-interpolated percentile (q in 0..100) of a non-empty list."""
+    xs = sorted(values)
+    pos = (len(xs) - 1) * q / 100.0
+    lo = int(pos)
+    hi = min(lo + 1, len(xs) - 1)
+    return xs[lo] + (xs[hi] - xs[lo]) * (pos - lo)
+
+
+def corpus_cases(folder: Path) -> list[Case]:
+    cases: list[Case] = []
+    for f in sorted(folder.glob("*.jsonl")):
+        got, _ = load_corpus(f)
+        cases.extend(got)
+    return cases
+
+
+def measure_language(texts: list[str]) -> dict[str, float]:
+    from nlnav_cli.language.nlp import get_nlp
+    from nlnav_cli.language.parser import parse
+
+    t0 = time.perf_counter()
+    get_nlp()
+    load_s = time.perf_counter() - t0
+    for t in texts[:5]:  # first calls build caches; steady state is what a chat sees
+        parse(t)
+    times_ms = []
+    for t in texts:
+        t1 = time.perf_counter()
+        parse(t)
+        times_ms.append(1000.0 * (time.perf_counter() - t1))
+    return {
+        "load_s": load_s,
+        "parse_ms_p50": percentile(times_ms, 50),
+        "parse_ms_p95": percentile(times_ms, 95),
+        "parse_sentences": float(len(texts)),
+    }
+
+
+def measure_sim(mapping: bool) -> float:
+    """Simulated seconds per wall second over the three study paths (one simulator)."""
+    from nlnav_cli.eval.study import run_path, study_paths
+    from nlnav_cli.sim.simulator import Simulator
+
+    paths = study_paths()
+    sim_s = wall_s = 0.0
+    sim = Simulator(paths[0].world, start=paths[0].start)
+    try:
+        for sp in paths:
+            tracker = None
+            if mapping:
+                from nlnav_cli.control.slam import MappingTracker
+
+                tracker = MappingTracker(sim.limits)
+            run = run_path(sim, sp, tracker=tracker)
+            sim_s += run.sim_time_s
+            wall_s += run.wall_time_s
+    finally:
+        sim.close()
+    return sim_s / wall_s if wall_s > 0 else 0.0
+
+
+def mapping_available() -> bool:
+    try:
+        from nlnav_cli.control.slam import MappingTracker  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def measure_eval(cases: list[Case], jobs: int) -> dict[str, float]:
+    from nlnav_cli.eval.runner import RunConfig, run_cases
+
+    chosen = cases[::EVAL_SLICE_STRIDE]
+    t0 = time.perf_counter()
+    results = run_cases(chosen, RunConfig(), jobs=jobs)
+    wall_s = time.perf_counter() - t0
+    return {
+        "eval_cases_per_s": len(chosen) / wall_s,
+        "eval_cases": float(len(chosen)),
+        "eval_ok": float(sum(r.ok for r in results)),
+        "eval_jobs": float(jobs),
+    }
+
+
+def run(args: argparse.Namespace) -> int:
+    err = Console(stderr=True, highlight=False)
+    if args.jobs < 1:
+        err.print("--jobs must be 1 or more")
+        return 2
+    cases = corpus_cases(args.corpus) if args.corpus.is_dir() else []
+    if not cases:
+        err.print(f"No corpus cases in {args.corpus}: give --corpus DIR with *.jsonl files.")
+        return 2
+
+    def step(what: str) -> None:
+        if not args.json and err.is_terminal:
+            err.print(f"[dim]measuring {what}...[/dim]")
+
+    fig: dict[str, Any] = {
+        "date": dt.datetime.now(dt.UTC).strftime("%Y-%m-%d %H:%M UTC"),
+        "machine": f"{cpu_model()}, {os.cpu_count()} cores, Python {platform.python_version()}",
+    }
+    step("model load and parse time")
+    fig.update(measure_language([c.text for c in cases]))
+    step("time to the first prompt")
+    fig["startup_s"] = time_to_prompt([sys.executable, "-m", "nlnav_cli"])
+    step("simulation speed")
+    fig["sim_rtf"] = measure_sim(mapping=False)
+    if mapping_available():
+        step("simulation speed with mapping")
+        fig["sim_rtf_mapping"] = measure_sim(mapping=True)
+    if not args.skip_eval:
+        step("eval throughput")
+        fig.update(measure_eval(cases, args.jobs))
+    if args.json:
+        sys.stdout.write(json.dumps(_rounded(fig)) + "\n")
+    else:
+        Console(highlight=False).print(_table(fig))
+    return 0
+
+
+def _rounded(fig: dict[str, Any]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for k, v in fig.items():
+        if isinstance(v, float) and (k.endswith(("_cases", "_ok", "_jobs", "_sentences"))):
+            out[k] = int(v)
+        elif isinstance(v, float):
+            out[k] = round(v, 3)
+        else:
+            out[k] = v
+    return out
+
+
+LABELS = {
+    "load_s": ("model load", "s"),
+    "parse_ms_p50": ("parse time, median", "ms"),
+    "parse_ms_p95": ("parse time, 95th percentile", "ms"),
+    "parse_sentences": ("sentences parsed", ""),
+    "startup_s": ("launch to first prompt", "s"),
+    "sim_rtf": ("simulated / wall time, 3 study paths", "x"),
+    "sim_rtf_mapping": ("same, with mapping", "x"),
+    "eval_cases_per_s": ("eval throughput", "cases/s"),
+    "eval_cases": ("eval slice", "cases"),
+    "eval_ok": ("eval slice successes", "cases"),
+    "eval_jobs": ("eval workers", ""),
+}
+
+
+def _table(fig: dict[str, Any]) -> Table:
+    table = Table(title=f"nlnav bench, {fig['date']}", caption=str(fig["machine"]))
+    table.add_column("figure")
+    table.add_column("value", justify="right")
+    table.add_column("unit")
+    for key, (label, unit) in LABELS.items():
+        if key in fig:
+            v = fig[key]
+            shown = "n/a" if v is None else (f"{v:.0f}" if unit in ("cases", "") else f"{v:.3g}")
+            table.add_row(label, shown, unit)
+    return table

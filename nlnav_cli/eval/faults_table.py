@@ -1,0 +1,143 @@
+"""The README's fault table: how often the study still succeeds under each simulated fault.
+
+For every fault level: the three RCL study paths over several seeds, and a fixed slice of
+the eval corpus (each case seeded from its index, so each sees its own noise and clutter).
+Prints a markdown table. Takes minutes, so it is a command (``nlnav faults``), not a test.
+"""
+
+from __future__ import annotations
+
+import argparse
+import multiprocessing as mp
+import os
+import sys
+import time
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+from nlnav_cli.eval.corpus import Case, load_corpus
+from nlnav_cli.eval.runner import RunConfig, run_cases
+from nlnav_cli.paths import PACKAGE_DIR
+from nlnav_cli.sim.faults import Faults
+
+
+@dataclass(frozen=True)
+class Level:
+    fault: str
+    level: str
+    faults: Faults
+
+
+LEVELS: tuple[Level, ...] = (
+    Level("none", "-", Faults()),
+    Level("lidar noise (m)", "0.01", Faults(lidar_noise_m=0.01)),
+    Level("lidar noise (m)", "0.02", Faults(lidar_noise_m=0.02)),
+    Level("lidar noise (m)", "0.05", Faults(lidar_noise_m=0.05)),
+    Level("lidar dropout", "0.05", Faults(lidar_dropout=0.05)),
+    Level("lidar dropout", "0.1", Faults(lidar_dropout=0.1)),
+    Level("odometry noise", "0.01", Faults(odom_noise=0.01)),
+    Level("odometry noise", "0.02", Faults(odom_noise=0.02)),
+    Level("clutter (obstacles)", "3", Faults(clutter=3)),
+    Level("clutter (obstacles)", "6", Faults(clutter=6)),
+)
+
+
+def _rcl_task(item: tuple[int, int]) -> tuple[int, int, int]:
+    """(level index, seed) -> (level index, successes, runs) over the three study paths."""
+    from nlnav_cli.eval.study import run_path, study_paths
+    from nlnav_cli.sim.simulator import Simulator
+
+    li, seed = item
+    paths = study_paths()
+    sim = Simulator(paths[0].world, start=paths[0].start, seed=seed, faults=LEVELS[li].faults)
+    try:
+        ok = sum(run_path(sim, sp).ok for sp in paths)
+    finally:
+        sim.close()
+    return li, ok, len(paths)
+
+
+def rcl_success(levels: range, seeds: int, jobs: int) -> dict[int, tuple[int, int]]:
+    tasks = [(li, s) for li in levels for s in range(seeds)]
+    out = {li: (0, 0) for li in levels}
+    ctx = mp.get_context("spawn")
+    with ctx.Pool(max(1, min(jobs, len(tasks)))) as pool:
+        for li, ok, n in pool.imap_unordered(_rcl_task, tasks):
+            a, b = out[li]
+            out[li] = (a + ok, b + n)
+    return out
+
+
+def corpus_slice(folder: Path, stride: int) -> list[Case]:
+    cases: list[Case] = []
+    for f in sorted(folder.glob("*.jsonl")):
+        got, _ = load_corpus(f)
+        cases.extend(got[::stride])
+    return [replace(c, index=i) for i, c in enumerate(cases)]
+
+
+def _cell(ok: int, n: int) -> str:
+    return f"{ok}/{n} ({100.0 * ok / n:.0f}%)" if n else "-"
+
+
+def markdown(rows: list[tuple[Level, tuple[int, int], tuple[int, int]]], note: str) -> str:
+    lines = [
+        "| fault | level | RCL study paths | eval corpus slice |",
+        "|---|---|---|---|",
+    ]
+    for lv, rcl, corp in rows:
+        lines.append(f"| {lv.fault} | {lv.level} | {_cell(*rcl)} | {_cell(*corp)} |")
+    return "\n".join(lines) + f"\n\n{note}\n"
+
+
+def register(subparsers: Any) -> None:
+    p = subparsers.add_parser(
+        "faults", help="success of the study paths and the eval corpus under each simulated fault"
+    )
+    add_arguments(p)
+    p.set_defaults(func=run)
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--seeds", type=int, default=5, help="seeds per fault level for the RCL paths")
+    p.add_argument("--stride", type=int, default=4, help="every Nth corpus case (1 = all)")
+    p.add_argument("--corpus", type=Path, default=PACKAGE_DIR.parent / "eval")
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    p.add_argument("--no-corpus", action="store_true", help="only the RCL study paths")
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.seeds < 1 or args.stride < 1 or args.jobs < 1:
+        print("--seeds, --stride and --jobs must be 1 or more", file=sys.stderr)
+        return 2
+    cases = [] if args.no_corpus else corpus_slice(args.corpus, args.stride)
+    t0 = time.perf_counter()
+    levels = range(len(LEVELS))
+    rcl = rcl_success(levels, args.seeds, args.jobs)
+    rows = []
+    for li in levels:
+        corp = (0, 0)
+        if cases:
+            res = run_cases(cases, RunConfig(faults=LEVELS[li].faults), jobs=args.jobs)
+            corp = (sum(r.ok for r in res), len(res))
+        rows.append((LEVELS[li], rcl[li], corp))
+        print(f"{LEVELS[li].fault} {LEVELS[li].level}: done", file=sys.stderr, flush=True)
+    note = (
+        f"RCL paths: the three study queues x {args.seeds} seeds. Corpus: every "
+        f"{args.stride}th case of {args.corpus.name}/*.jsonl ({len(cases)} cases), each seeded "
+        f"by its index. Measured in {time.perf_counter() - t0:.0f} s with {args.jobs} jobs; "
+        f"reproduce with `nlnav faults --seeds {args.seeds} --stride {args.stride}`."
+    )
+    sys.stdout.write(markdown(rows, note))
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m nlnav_cli.eval.faults_table")
+    add_arguments(p)
+    return run(p.parse_args(argv))
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
