@@ -1,0 +1,60 @@
+"""Wording the dialog's answers: not understood, partly understood, and how a run ended."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from nlnav_cli.control.contracts import RobotState, RunResult
+from nlnav_cli.dialog.kb import place_key
+from nlnav_cli.dialog.pending import AwaitingPlace
+from nlnav_cli.dialog.words import quote_words
+from nlnav_cli.messages import say
+from nlnav_cli.rcl import Command
+
+if TYPE_CHECKING:
+    from nlnav_cli.dialog.session import Session
+
+
+def not_understood(session: Session, parsed: Any) -> dict[str, Any]:
+    """'Sorry, I didn't understand 'moonwalk'. Could you say it another way?'"""
+    words = quote_words(tuple(parsed.unknown), session.words)
+    text = say("chat.not_understood", words=words) if words else say("chat.not_understood_plain")
+    question = text.split(". ", 1)[-1] if ". " in text else text
+    return {"reply": text, "question": question}
+
+
+def confirm(session: Session, parsed: Any, plan: str) -> dict[str, Any]:
+    """'I understood: take the 2nd left. I didn't understand 'ignore'. Shall I go ahead?'"""
+    parts = [say("chat.understood", plan=plan)]
+    words = quote_words(tuple(parsed.unknown), session.words)
+    if words:
+        parts.append(say("chat.partly", words=words))
+    question = say("chat.ask_go_ahead")
+    parts.append(question)
+    return {"reply": " ".join(parts), "question": question, "plan": plan}
+
+
+def after_run(
+    session: Session, queue: tuple[Command, ...], result: RunResult, place: str | None
+) -> dict[str, Any]:
+    """Word the outcome and settle the pending question."""
+    if result.cancelled:
+        session.pending = AwaitingPlace(place) if place else None
+        return {"reply": say("chat.stopped"), "question": None}
+    if result.status is not RobotState.READY or result.failure is not None:
+        session.pending = AwaitingPlace(place) if place else None
+        where = say("chat.where_next")
+        why = result.failure.text() if result.failure else say("chat.run_error", why="?")
+        return {"reply": f"{why} {where}", "question": where}
+    parts: list[str] = []
+    answered = place is not None and place_key(place) in {place_key(n) for n in result.saved}
+    for name in dict.fromkeys(result.saved):
+        phrase = session.place_phrase(name)
+        if place is not None and place_key(name) == place_key(place):
+            parts.append(say("chat.remembered_answer", place=phrase))
+        else:
+            parts.append(say("chat.remembered", place=phrase))
+    if queue and queue[-1].name == "go_to_location":
+        parts.append(say("chat.arrived", place=session.place_phrase(str(queue[-1].arg))))
+    session.pending = None if answered or place is None else AwaitingPlace(place)
+    return {"reply": " ".join(parts) or say("chat.done"), "question": None}

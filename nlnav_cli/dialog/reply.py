@@ -1,0 +1,52 @@
+"""What the dialog core hands to a front end for each input line: a frozen value, no printing."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import StrEnum
+from typing import Any
+
+from nlnav_cli.control.contracts import RunResult
+
+
+class Kind(StrEnum):
+    """What kind of line it was, so a renderer knows what to show."""
+
+    EMPTY = "empty"
+    DIRECTIONS = "directions"  # parsed (and run, unless a question was asked)
+    ANSWER = "answer"  # a yes/no answer to the pending question
+    META = "meta"  # a :command
+    BUSY = "busy"  # typed while the robot was running
+    INVALID = "invalid"  # too long, or an internal problem reported plainly
+
+
+@dataclass(frozen=True)
+class Reply:
+    input: str
+    kind: Kind
+    status: str  # the robot's state after the line: Ready, Run, Turn or Error
+    reply: str  # everything nlnav said, question included
+    question: str | None = None  # the clarification asked, if any
+    frames: tuple[dict[str, Any], ...] = ()
+    rcl: tuple[tuple[Any, ...], ...] = ()
+    plan: str = ""  # the queue in English ("take the 2nd left")
+    understood: bool | None = None  # None when the line was not parsed
+    unknown: tuple[str, ...] = ()
+    truth: dict[str, Any] = field(default_factory=dict)  # simulator truth, display/tests only
+    result: RunResult | None = None  # None when nothing ran
+    view: str | None = None  # an extra picture for the front end to draw ("map", "help")
+    quit: bool = False
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "input": self.input,
+            "frames": [dict(f) for f in self.frames],
+            "rcl": [list(c) for c in self.rcl],
+            "status": self.status,
+            "reply": self.reply,
+            "question": self.question,
+            "truth": dict(self.truth),
+            "kind": str(self.kind),
+            "understood": self.understood,
+            "unknown": list(self.unknown),
+        }

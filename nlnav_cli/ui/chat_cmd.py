@@ -1,0 +1,262 @@
+"""`nlnav` (the chat, the default subcommand) and `nlnav run FILE` (replay a transcript).
+
+Interactive when stdin is a terminal, piped otherwise. Start-up loads the
+simulator and the language model once; `--startup-check` stops at the first
+prompt and prints how long that took (for `nlnav bench`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import io
+import os
+import signal
+import sys
+import time
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any, TextIO
+
+from nlnav_cli.cli_common import add_fault_arguments, add_robot_arguments, faults_from_args
+
+STARTUP_ENV = "NLNAV_STARTUP_CHECK"  # set to 1: same as --startup-check
+
+
+class Terminated(Exception):
+    """SIGTERM arrived: save and leave with status 0."""
+
+
+def _chat_options(p: argparse.ArgumentParser) -> None:
+    add_robot_arguments(p)
+    p.add_argument("--kb", metavar="FILE", help="the places file (default: one per world)")
+    p.add_argument("--json", action="store_true", help="one JSON object per input line")
+    add_fault_arguments(p)
+
+
+def register(sub: Any) -> None:
+    chat = sub.add_parser("chat", help="talk to the robot in plain English (the default)")
+    _chat_options(chat)
+    chat.add_argument(
+        "--pace",
+        type=float,
+        default=4.0,
+        metavar="X",
+        help="interactive only: run the simulation at most X times real time (0: full speed)",
+    )
+    chat.add_argument(
+        "--startup-check",
+        action="store_true",
+        help="start up as usual, print the seconds to the first prompt, and leave",
+    )
+    chat.set_defaults(func=run_chat)
+    run = sub.add_parser("run", help="replay a transcript file through the chat")
+    run.add_argument("file", metavar="FILE", help="a transcript (> lines) or a file of lines")
+    _chat_options(run)
+    run.add_argument("--check", action="store_true", help="compare with the file; 1 if different")
+    run.add_argument("--update", action="store_true", help="rewrite the golden transcript")
+    run.set_defaults(func=run_file)
+
+
+def _err(text: str) -> None:
+    print(f"nlnav: {text}", file=sys.stderr)
+
+
+def open_session(args: argparse.Namespace, *, memory_only: bool = False) -> Any:
+    """A Session from the options, or None after saying what is wrong."""
+    from nlnav_cli.dialog.session import Session
+    from nlnav_cli.sim.world import WorldError
+
+    try:
+        faults = faults_from_args(args)
+        return Session(
+            args.world,
+            args.start,
+            args.robot,
+            args.seed,
+            faults,
+            args.kb,
+            memory_only=memory_only,
+        )
+    except WorldError as exc:
+        _err(str(exc))
+    except (ValueError, KeyError) as exc:
+        _err(exc.args[0] if isinstance(exc, KeyError) and exc.args else str(exc))
+    return None
+
+
+def map_extra(session: Any, reply: Any) -> list[str]:
+    """The map drawn as plain text for :map (engineer E's renderer), when it is there."""
+    if reply.view != "map":
+        return []
+    try:
+        from nlnav_cli.ui.map_view import map_text
+    except ImportError:
+        from nlnav_cli.messages import say
+
+        return [say("chat.map_unavailable")]
+    return map_text(session, width=80).splitlines()
+
+
+def _install_signals(session: Any, ended: list[bool]) -> Callable[[], None]:
+    """SIGTERM: stop the robot and end after this line. SIGINT while driving: stop the robot."""
+
+    def on_term(signum: int, frame: Any) -> None:
+        ended.append(True)
+        session.stop()
+        if not session.running:
+            raise Terminated
+
+    def on_int(signum: int, frame: Any) -> None:
+        if session.running:
+            session.stop()
+        else:
+            raise KeyboardInterrupt
+
+    old = signal.signal(signal.SIGTERM, on_term), signal.signal(signal.SIGINT, on_int)
+
+    def restore() -> None:
+        signal.signal(signal.SIGTERM, old[0])
+        signal.signal(signal.SIGINT, old[1])
+
+    return restore
+
+
+def _stdin_lines(stream: TextIO) -> Iterator[str]:
+    while True:
+        line = stream.readline()
+        if not line:
+            return
+        yield line
+
+
+def run_chat(args: argparse.Namespace) -> int:
+    started = time.perf_counter()
+    interactive = sys.stdin.isatty() and sys.stdout.isatty() and not args.json
+    session = open_session(args)
+    if session is None:
+        return 2
+    from nlnav_cli.language.nlp import warm_up
+
+    warm_up()
+    if args.startup_check or os.environ.get(STARTUP_ENV) == "1":
+        print(f"startup_s={time.perf_counter() - started:.3f}")
+        session.close()
+        return 0
+    if interactive:
+        from nlnav_cli.ui.repl import run_repl
+
+        return run_repl(session, pace=args.pace or None)
+    return _run_piped(session, _stdin_lines(sys.stdin), sys.stdout, json_mode=args.json)
+
+
+def _run_piped(session: Any, lines: Any, out: TextIO, *, json_mode: bool) -> int:
+    from nlnav_cli.ui.piped import run_lines
+
+    ended: list[bool] = []
+    restore = _install_signals(session, ended)
+    try:
+        if not json_mode:
+            for notice in session.startup_notices():
+                out.write(notice + "\n")
+        return run_lines(
+            session,
+            lines,
+            out,
+            json_mode=json_mode,
+            extra=map_extra,
+            should_end=lambda: bool(ended),
+        )
+    except Terminated:
+        return 0
+    except KeyboardInterrupt:
+        return 130
+    finally:
+        restore()
+        session.close()
+
+
+def replay(path: Path, args: argparse.Namespace | None = None) -> tuple[str, str] | str:
+    """(expected, actual) text of a transcript replayed in a fresh session; or an error text.
+
+    The file's '# nlnav ...' header gives the options; without one, ``args`` does.
+    """
+    from nlnav_cli.ui.piped import run_lines
+    from nlnav_cli.ui.transcript import NEW_SESSION, compose, read_transcript
+
+    try:
+        script = read_transcript(path)
+    except (OSError, UnicodeDecodeError) as exc:
+        return f"could not read {path}: {exc}"
+    if script.options or args is None:
+        parser = argparse.ArgumentParser(prog="nlnav", add_help=False)
+        _chat_options(parser)
+        try:
+            opts = parser.parse_args(list(script.options))
+        except SystemExit:
+            return f"{path}: the header '# nlnav {' '.join(script.options)}' has a bad option"
+    else:
+        opts = args
+    out = io.StringIO()
+    segments: list[list[str]] = [[]]
+    for item in script.inputs:
+        if item is None:
+            segments.append([])
+        else:
+            segments[-1].append(item)
+    for n, segment in enumerate(segments):
+        if n:
+            out.write(NEW_SESSION + "\n")
+        session = open_session(opts, memory_only=opts.kb is None)
+        if session is None:
+            return f"{path}: could not start a session"
+        try:
+            for notice in session.startup_notices():
+                out.write(notice + "\n")
+            run_lines(session, segment, out, extra=map_extra)
+        finally:
+            session.close()
+    return script.text, compose(script.preamble, []) + out.getvalue()
+
+
+def run_file(args: argparse.Namespace) -> int:
+    from nlnav_cli.ui.transcript import normalise
+
+    path = Path(args.file)
+    if args.json:
+        from nlnav_cli.ui.transcript import read_transcript
+
+        try:
+            script = read_transcript(path)
+        except (OSError, UnicodeDecodeError) as exc:
+            _err(f"could not read {path}: {exc}")
+            return 2
+        session = open_session(args)
+        if session is None:
+            return 2
+        lines = iter([i for i in script.inputs if i is not None])
+        return _run_piped(session, lines, sys.stdout, json_mode=True)
+    result = replay(path, args)
+    if isinstance(result, str):
+        _err(result)
+        return 2
+    expected, actual = result
+    if args.update:
+        from nlnav_cli.dialog.kb import atomic_write_text
+
+        atomic_write_text(path, actual)
+        print(f"rewrote {path}")
+        return 0
+    sys.stdout.write(actual)
+    if args.check and normalise(expected) != normalise(actual):
+        import difflib
+
+        diff = difflib.unified_diff(
+            normalise(expected).splitlines(),
+            normalise(actual).splitlines(),
+            "expected",
+            "actual",
+            lineterm="",
+        )
+        _err("the replay differs from the transcript:\n" + "\n".join(diff))
+        return 1
+    return 0
