@@ -1,0 +1,203 @@
+"""The simulated Turtlebot3: lidar against known geometry, wheels that drive, odometry, contacts.
+
+One Simulator per module, reset between tests, to keep the physics cheap.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from nlnav_cli.sim.faults import Faults
+from nlnav_cli.sim.interfaces import Pose2D, Twist, wrap_angle
+from nlnav_cli.sim.simulator import Simulator
+from nlnav_cli.sim.world import WorldError, load_world
+
+LIDAR_X_M = -0.064  # waffle_pi base_scan behind the axle
+
+
+@pytest.fixture(scope="module")
+def house():
+    sim = Simulator(load_world("house"), "start")
+    yield sim
+    sim.close()
+
+
+def _turn_by_odometry(sim: Simulator, angle_rad: float) -> None:
+    """Rotate in place until odometry says ``angle_rad``, slowing down for the last few degrees."""
+    o0 = sim.odometry().pose.yaw_rad
+    sign = math.copysign(1.0, angle_rad)
+    for _ in range(400):
+        left = abs(angle_rad) - abs(wrap_angle(sim.odometry().pose.yaw_rad - o0))
+        if left <= 0.002:
+            break
+        sim.step(Twist(0.0, sign * (1.5 if left > 0.2 else 0.15)))
+    for _ in range(4):
+        sim.step(Twist())
+
+
+def test_start_pose_and_truth_api(house: Simulator) -> None:
+    house.reset("start")
+    s = house.start_pose
+    np.testing.assert_allclose((s.x_m, s.y_m, s.yaw_rad), (0.6, 0.6, math.pi / 2), atol=2e-3)
+    assert house.region() == "entrance"
+    assert house.regions_visited() == ["entrance"]
+    assert house.time_s() == 0.0 and house.collisions == 0
+    odom = house.odometry()
+    assert (odom.pose.x_m, odom.pose.y_m, odom.pose.yaw_rad) == (0.0, 0.0, 0.0)
+    assert house.control_period_s == 0.05
+    assert house.limits.model == "waffle_pi" and house.limits.max_linear_mps == 0.26
+
+
+def test_lidar_at_house_start(house: Simulator) -> None:
+    """Heading north at (0.6, 0.6): walls 0.6 m left and right, the south wall 0.6 m behind
+    the axle minus the lidar's 0.064 m offset, the hall ahead longer than the range."""
+    house.reset("start")
+    scan = house.scan()
+    r = scan.ranges_m
+    assert r.shape == (360,) and r.dtype == np.float64 and not r.flags.writeable
+    behind = 0.6 + LIDAR_X_M
+    np.testing.assert_allclose(r[[90, 270, 180]], [0.6, 0.6, behind], atol=0.003)
+    assert math.isinf(r[0])
+    # back-left diagonal hits the south wall: behind / sin(45 deg)
+    np.testing.assert_allclose(r[135], behind / math.sin(math.radians(45)), atol=0.004)
+    # left beams 60..120 see the flat west wall: 0.6 / sin(angle)
+    ang = np.radians(np.arange(60, 121))
+    np.testing.assert_allclose(r[60:121], 0.6 / np.sin(ang), atol=0.004)
+
+
+def test_lidar_sees_through_a_door(house: Simulator) -> None:
+    """In C facing east at (9.2, 3.45): the beam behind passes C's door and ends on the
+    south leg's west wall (x 6.8); north and south walls of C at 2.05 and 1.45."""
+    house.reset("in_C")
+    r = house.scan().ranges_m
+    lx = 9.2 + LIDAR_X_M
+    np.testing.assert_allclose(r[[0, 90, 270, 180]], [11.5 - lx, 2.05, 1.45, lx - 6.8], atol=0.004)
+    assert house.region() == "C"
+
+
+def test_wheels_drive_the_base_and_odometry_follows(house: Simulator) -> None:
+    house.reset("start")
+    for _ in range(100):  # 5 s at 0.2 m/s
+        house.step(Twist(0.2, 0.0))
+    t = house.true_pose()
+    o = house.odometry()
+    assert house.time_s() == pytest.approx(5.0)
+    travelled = t.y_m - house.start_pose.y_m
+    assert travelled == pytest.approx(1.0, abs=0.03)  # v * t, less a little spin-up
+    assert abs(t.x_m - house.start_pose.x_m) < 0.01  # straight
+    assert abs(wrap_angle(t.yaw_rad - house.start_pose.yaw_rad)) < math.radians(0.5)
+    np.testing.assert_allclose(o.pose.x_m, travelled, atol=0.01)
+    np.testing.assert_allclose(o.linear_mps, 0.2, atol=0.005)
+    assert house.regions_visited() == ["entrance", "hall1"]
+    assert house.collisions == 0
+    assert len(house.true_trail) == 101
+
+
+def test_commanded_turns_match_truth(house: Simulator) -> None:
+    """A 90 degree turn by odometry is 90 degrees of true rotation within a degree."""
+    house.reset(Pose2D(0.6, 4.0, math.pi / 2))
+    for angle in (math.pi / 2, -math.pi / 2, math.pi, math.pi / 2):
+        y0 = house.true_pose().yaw_rad
+        o0 = house.odometry().pose.yaw_rad
+        _turn_by_odometry(house, angle)
+        true_turn = wrap_angle(house.true_pose().yaw_rad - y0)
+        odom_turn = wrap_angle(house.odometry().pose.yaw_rad - o0)
+        assert abs(wrap_angle(true_turn - odom_turn)) < math.radians(1.0)
+        assert abs(wrap_angle(true_turn - angle)) < math.radians(1.5)
+    np.testing.assert_allclose(
+        (house.true_pose().x_m, house.true_pose().y_m), (0.6, 4.0), atol=0.02
+    )
+
+
+def test_commands_are_clamped_to_the_limits(house: Simulator) -> None:
+    house.reset(Pose2D(0.6, 2.0, math.pi / 2))
+    for _ in range(40):
+        house.step(Twist(5.0, 0.0))
+    assert house.odometry().linear_mps == pytest.approx(0.26, abs=0.005)
+    for _ in range(20):
+        house.step(Twist(float("nan"), float("inf")))
+    assert abs(house.odometry().linear_mps) < 0.01
+    assert abs(house.odometry().angular_radps) < 0.02
+
+
+def test_driving_into_a_wall_counts_one_collision(house: Simulator) -> None:
+    house.reset(Pose2D(0.6, 4.0, math.pi))  # facing the west wall, 0.6 m away
+    for _ in range(80):
+        house.step(Twist(0.15, 0.0))
+    assert house.collisions == 1  # one contact event, however long it pushes
+    assert house.true_pose().x_m > 0.05  # the wall held
+    for _ in range(20):
+        house.step(Twist(-0.15, 0.0))
+    for _ in range(20):
+        house.step(Twist(0.26, 0.0))
+    assert house.collisions == 2
+
+
+def test_lidar_rate_and_obstacle(house: Simulator) -> None:
+    house.reset("start")
+    stamps = set()
+    for _ in range(12):
+        house.step(Twist())
+        stamps.add(house.scan().stamp_s)
+    assert sorted(stamps) == pytest.approx([0.0, 0.2, 0.4, 0.6])  # 5 Hz
+    sim = Simulator(load_world("house"), "start", faults=Faults(obstacle_xy=(0.6, 2.6)))
+    try:
+        front = sim.scan().ranges_m[0]
+        # cylinder of 0.4 m diameter: its near face 2.0 - 0.2 m from the axle, plus the offset
+        np.testing.assert_allclose(front, 2.0 - 0.2 - LIDAR_X_M, atol=0.01)
+        assert sim.obstacles[-1] == ("cylinder", 0.6, 2.6, 0.4)
+    finally:
+        sim.close()
+
+
+def test_bad_start_pose_names_the_poses() -> None:
+    with pytest.raises(WorldError, match=r"World 'house' has no pose 'kitchen'\. Poses: start"):
+        Simulator("house", "kitchen")
+    with pytest.raises(ValueError, match="unknown robot model"):
+        Simulator("house", robot="roomba")
+
+
+def _episode(seed: int, faults: Faults) -> tuple[np.ndarray, tuple[float, float, float]]:
+    with Simulator("house", "start", seed=seed, faults=faults) as sim:
+        for k in range(60):
+            sim.step(Twist(0.2, 0.6 if k > 30 else 0.0))
+        o = sim.odometry().pose
+        return sim.scan().ranges_m.copy(), (o.x_m, o.y_m, o.yaw_rad)
+
+
+def test_noise_is_deterministic_under_a_seed() -> None:
+    faults = Faults(lidar_noise_m=0.01, lidar_dropout=0.05, odom_noise=0.05)
+    scan_a, odom_a = _episode(7, faults)
+    scan_b, odom_b = _episode(7, faults)
+    scan_c, odom_c = _episode(8, faults)
+    np.testing.assert_array_equal(scan_a, scan_b)
+    assert odom_a == odom_b
+    assert not np.array_equal(scan_a, scan_c) and odom_a != odom_c
+    dropped = np.isinf(scan_a).sum()
+    assert dropped >= 5  # 5 % of 360 beams, plus the long hall ahead
+    clean, odom_clean = _episode(7, Faults())
+    finite = np.isfinite(scan_a) & np.isfinite(clean)
+    err = scan_a[finite] - clean[finite]
+    assert 0.006 < float(np.std(err)) < 0.014
+    # encoder noise: odometry drifts from the noiseless estimate
+    assert math.dist(odom_a[:2], odom_clean[:2]) > 0.002 or abs(odom_a[2] - odom_clean[2]) > 0.005
+
+
+def test_burger_model() -> None:
+    with Simulator("office", "start", robot="burger") as sim:
+        lim = sim.limits
+        assert (lim.wheel_separation_m, lim.max_linear_mps, lim.max_angular_radps) == (
+            0.160,
+            0.22,
+            2.84,
+        )
+        r = sim.scan().ranges_m
+        np.testing.assert_allclose(r[[90, 270]], [0.75, 0.75], atol=0.003)
+        np.testing.assert_allclose(r[180], 0.6 - 0.032, atol=0.003)
+        for _ in range(40):
+            sim.step(Twist(0.3, 0.0))
+        assert sim.odometry().linear_mps == pytest.approx(0.22, abs=0.005)
+        assert sim.true_pose().y_m - sim.start_pose.y_m == pytest.approx(0.43, abs=0.02)
