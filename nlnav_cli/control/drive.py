@@ -1,0 +1,89 @@
+"""Driving behaviours on top of the hall follower: go down the hall, move a distance, go to a spot.
+
+Every drive is bounded (``max_forward_m`` and the driver's command deadline)
+and guarded: it stops before the swept rectangle ahead touches anything.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from nlnav_cli.control.contracts import Failure
+from nlnav_cli.control.driver import CommandFailed, Driver, View
+from nlnav_cli.control.hall import HallFollower, obstacle_ahead
+
+ViewHook = Callable[[View], bool]  # return True to stop driving
+
+
+def follow(
+    drv: Driver,
+    *,
+    stop_gap_m: float,
+    max_m: float,
+    on_view: ViewHook | None = None,
+    speed_mps: float | None = None,
+) -> str:
+    """Follow the hallway until the hook says stop ('hook'), the front closes ('front'),
+    or ``max_m`` is driven ('distance'). Raises robot.blocked for an obstacle ahead."""
+    p = drv.params
+    v = min(speed_mps or p.cruise_mps, drv.limits.max_linear_mps)
+    fol = HallFollower(drv)
+    view = drv.sense()
+    fol.update(view)
+    if on_view is not None and on_view(view):
+        drv.halt()
+        return "hook"
+    s0, _ = drv.along()
+    while True:
+        if fol.gap_now() <= stop_gap_m + 0.005:
+            drv.halt()
+            view = drv.sense()
+            fol.update(view)
+            if fol.gap_now() > stop_gap_m + 0.05:
+                continue  # a passing glitch (dropout) cleared
+            if obstacle_ahead(view, fol.steer.gap_m, drv.limits.half_length_m):
+                raise CommandFailed(Failure("robot.blocked"))
+            return "front"
+        if abs(drv.along()[0] - s0) >= max_m:
+            drv.halt()
+            return "distance"
+        view = drv.step(fol.twist(v, stop_gap_m))
+        if view is not None:
+            fol.update(view)
+            if on_view is not None and on_view(view):
+                drv.halt()
+                return "hook"
+
+
+def go_down_hall(drv: Driver) -> None:
+    follow(drv, stop_gap_m=drv.params.end_gap_m, max_m=drv.params.max_forward_m)
+
+
+def move_forward(drv: Driver, metres: float | None) -> None:
+    p = drv.params
+    dist = min(float(metres) if metres else p.default_forward_m, p.max_forward_m)
+    follow(drv, stop_gap_m=p.stop_gap_m, max_m=dist)
+
+
+def drive_to_s(drv: Driver, s_goal: float, tol_m: float = 0.012) -> None:
+    """Creep forward or back along the axis to ``s_goal`` (centring on a door)."""
+    p = drv.params
+    for reverse in (False, True, False):
+        err = s_goal - drv.along()[0]
+        if abs(err) <= tol_m:
+            break
+        if (err < 0) != reverse:
+            continue
+        fol = HallFollower(drv, reverse=reverse)
+        fol.update(drv.sense())
+        while True:
+            err = s_goal - drv.along()[0]
+            if abs(err) <= tol_m or (err < 0) != reverse:
+                break
+            if fol.gap_now() <= p.stop_gap_m * 0.6:
+                break  # cannot get closer safely; turn from here
+            speed = max(0.03, min(p.cruise_mps * 0.7, 1.2 * abs(err)))
+            view = drv.step(fol.twist(speed, p.stop_gap_m * 0.6))
+            if view is not None:
+                fol.update(view)
+        drv.halt()

@@ -1,0 +1,169 @@
+"""The queue runner (thesis Table 3.1): one RCL command at a time, states Ready/Run/Turn/Error.
+
+An error stops the queue in state Error and keeps the reason (a ``Failure``)
+for the dialog to ask about; "stop" from the person (``should_stop``) halts
+the robot, drops the queue and returns to Ready.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+from collections.abc import Iterable
+
+from nlnav_cli.control.contracts import (
+    Failure,
+    Navigator,
+    PlaceBook,
+    Progress,
+    ProgressFn,
+    RobotState,
+    RunResult,
+    StopFn,
+    Tracker,
+)
+from nlnav_cli.control.counting import count_and_enter, down_hall_turn, last_and_enter
+from nlnav_cli.control.drive import go_down_hall, move_forward
+from nlnav_cli.control.driver import Cancelled, CommandFailed, Driver
+from nlnav_cli.control.odom_tracker import OdometryTracker
+from nlnav_cli.control.params import ControlParams
+from nlnav_cli.control.turning import turn_by
+from nlnav_cli.rcl import Command
+from nlnav_cli.sim.interfaces import RobotIO
+
+
+class Executor:
+    def __init__(
+        self,
+        io: RobotIO,
+        *,
+        params: ControlParams | None = None,
+        tracker: Tracker | None = None,
+        places: PlaceBook | None = None,
+        navigator: Navigator | None = None,
+    ) -> None:
+        self.io = io
+        self.params = params or ControlParams()
+        self.tracker: Tracker = tracker or OdometryTracker()
+        self.places = places
+        self.navigator = navigator
+        self.state = RobotState.READY
+        self.current: Command | None = None
+        self.failure: Failure | None = None
+        self._drv = Driver(io, self.tracker, self.params)
+        self.tracker.observe(self._drv.odom, io.scan())
+
+    def run(
+        self,
+        queue: Iterable[Command],
+        on_progress: ProgressFn | None = None,
+        should_stop: StopFn | None = None,
+    ) -> RunResult:
+        """Run ``queue``; returns when it is done, failed, or the person said stop."""
+        drv = self._drv
+        cmds = tuple(queue)
+        stop = should_stop or (lambda: False)
+        drv.should_stop = stop
+        start_m = drv.travelled_m
+        saved: list[str] = []
+        at = [0]  # index of the running command, read by report()
+
+        def report() -> None:
+            if on_progress is None or self.current is None:
+                return
+            on_progress(
+                Progress(
+                    index=at[0],
+                    command=self.current,
+                    state=self.state,
+                    counted=drv.counted,
+                    target=drv.target,
+                    distance_m=drv.travelled_m - start_m,
+                    sim_time_s=self.io.time_s(),
+                    pose=self.tracker.pose,
+                )
+            )
+
+        drv.on_view = report
+        self.failure = None
+        try:
+            for i, cmd in enumerate(cmds):
+                at[0] = i
+                self.current = cmd
+                self.state = RobotState.TURN if cmd.name.startswith("turn") else RobotState.RUN
+                drv.begin_command()
+                report()
+                if stop():
+                    raise Cancelled
+                failure = self._one(cmd, saved)
+                if failure is not None:
+                    raise CommandFailed(failure)
+        except Cancelled:
+            self._safe_halt()
+            self.state, self.current = RobotState.READY, None
+            return RunResult(RobotState.READY, at[0], cancelled=True, saved=tuple(saved))
+        except CommandFailed as exc:
+            self._safe_halt()
+            self.state, self.failure, self.current = RobotState.ERROR, exc.failure, None
+            return RunResult(RobotState.ERROR, at[0], exc.failure, at[0], saved=tuple(saved))
+        finally:
+            drv.should_stop = lambda: False
+            drv.on_view = lambda: None
+        self.state, self.current = RobotState.READY, None
+        return RunResult(RobotState.READY, len(cmds), saved=tuple(saved))
+
+    def _safe_halt(self) -> None:
+        drv = self._drv
+        drv.should_stop = lambda: False
+        drv.begin_command()  # a fresh time bound for the halt itself
+        with contextlib.suppress(CommandFailed):
+            drv.halt()
+
+    def _on_turn(self, turning: bool) -> None:
+        self.state = RobotState.TURN if turning else RobotState.RUN
+
+    def _one(self, cmd: Command, saved: list[str]) -> Failure | None:
+        drv, name, arg = self._drv, cmd.name, cmd.arg
+        if name == "stop":
+            drv.halt()
+        elif name == "move_forward":
+            move_forward(drv, float(arg) if arg is not None else None)
+        elif name == "turn_left":
+            turn_by(drv, math.pi / 2)
+        elif name == "turn_right":
+            turn_by(drv, -math.pi / 2)
+        elif name == "turn_around":
+            turn_by(drv, math.pi)
+        elif name in ("count_left", "count_right"):
+            count_and_enter(drv, name.split("_")[1], int(arg), self._on_turn)
+        elif name in ("last_left", "last_right"):
+            last_and_enter(drv, name.split("_")[1], int(arg), self._on_turn)
+        elif name == "go_down_hall":
+            go_down_hall(drv)
+        elif name == "down_hall_turn":
+            down_hall_turn(drv, str(arg), self._on_turn)
+        elif name == "save_location":
+            if self.places is None:
+                return Failure("robot.no_places")
+            self.places.save(str(arg), self.tracker.pose)
+            saved.append(str(arg))
+        elif name == "go_to_location":
+            return self._go_to(str(arg))
+        else:
+            return Failure("robot.unknown_command", {"name": name})
+        return None
+
+    def _go_to(self, name: str) -> Failure | None:
+        if self.navigator is None:
+            return Failure("nav.not_available")
+        goal = self.places.lookup(name) if self.places is not None else None
+        if goal is None:
+            return Failure("nav.unknown_place", {"name": name})
+        drv = self._drv
+        failure = self.navigator.go_to(self.io, self.tracker, goal, name, drv.should_stop)
+        # the navigator steps the robot itself: pick up where it left the odometry
+        drv.odom = self.io.odometry()
+        drv.view = None
+        if failure is None:
+            drv.axis_yaw_rad = drv.odom.pose.yaw_rad
+        return failure

@@ -1,0 +1,137 @@
+"""Pure scan geometry: what the lidar says about walls, openings and the way ahead.
+
+Everything here works on one ``Scan`` and numbers, so it is unit-tested on
+hand-built scans. Frames: the *base* frame has x forward and y left of the
+wheel axle; the *axis* frame is the base frame rotated so that x runs along
+the hallway's axis (``rel_yaw_rad`` = robot heading minus axis heading).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from nlnav_cli.sim.interfaces import RobotLimits, Scan
+
+FAR_M = 10.0  # stands in for "no return" in statistics
+
+
+def base_points(scan: Scan, limits: RobotLimits) -> tuple[np.ndarray, np.ndarray]:
+    """Hit points (x, y) in the base frame; beams with no return are left out."""
+    r = np.asarray(scan.ranges_m, dtype=float)
+    a = scan.angles_rad()
+    ok = np.isfinite(r) & (r >= scan.range_min_m)
+    x = limits.lidar_offset_x_m + r[ok] * np.cos(a[ok])
+    y = limits.lidar_offset_y_m + r[ok] * np.sin(a[ok])
+    return x, y
+
+
+def to_axis(x: np.ndarray, y: np.ndarray, rel_yaw_rad: float) -> tuple[np.ndarray, np.ndarray]:
+    """Rotate base-frame points into the axis frame."""
+    c, s = math.cos(rel_yaw_rad), math.sin(rel_yaw_rad)
+    return c * x - s * y, s * x + c * y
+
+
+def side_distance(scan: Scan, side: str, half_window_deg: float, rel_yaw_rad: float = 0.0) -> float:
+    """Median perpendicular distance to the side over beams within +-half_window of 90 degrees.
+
+    The median of many beams ignores a few dropped or stray returns; beams with
+    no return count as far. ``rel_yaw_rad`` turns the window so it looks square
+    to the hallway even when the robot is a little askew.
+    """
+    sign = 1.0 if side == "left" else -1.0
+    r = np.asarray(scan.ranges_m, dtype=float)
+    a = scan.angles_rad()
+    centre = sign * math.pi / 2 - rel_yaw_rad
+    d = np.angle(np.exp(1j * (a - centre)))
+    sel = np.abs(d) <= math.radians(half_window_deg) + 1e-9
+    if not np.any(sel):
+        return FAR_M
+    rs = np.where(np.isfinite(r[sel]) & (r[sel] >= scan.range_min_m), r[sel], FAR_M)
+    perp = rs * np.cos(d[sel])
+    return float(np.median(perp))
+
+
+def front_gap(x: np.ndarray, y: np.ndarray, limits: RobotLimits, margin_m: float) -> float:
+    """Free distance ahead of the bumper inside the swept rectangle (body width + margins)."""
+    half = limits.half_width_m + margin_m
+    sel = (x > limits.half_length_m - 0.02) & (np.abs(y) <= half)
+    if not np.any(sel):
+        return FAR_M
+    return float(np.min(x[sel]) - limits.half_length_m)
+
+
+def wall_direction(
+    ax: np.ndarray, ay: np.ndarray, side: str, near_m: float, span_m: float = 1.2
+) -> tuple[float, int] | None:
+    """Angle (rad, axis frame) of the side wall near the robot, by a trimmed line fit.
+
+    Uses points within ``span_m`` fore and aft whose lateral distance is within
+    0.25 m of the wall line ``near_m``; returns (angle, n points) or None.
+    """
+    sign = 1.0 if side == "left" else -1.0
+    sel = (np.abs(ax) <= span_m) & (np.abs(sign * ay - near_m) <= 0.25) & (sign * ay > 0.05)
+    if np.count_nonzero(sel) < 12:
+        return None
+    px, py = ax[sel], ay[sel]
+    for _ in range(2):  # fit, drop the worst quarter (box faces, jambs), refit
+        slope, icpt = np.polyfit(px, py, 1)
+        res = np.abs(py - (slope * px + icpt))
+        keep = res <= np.quantile(res, 0.75) + 0.01
+        if np.count_nonzero(keep) < 10:
+            break
+        px, py = px[keep], py[keep]
+    slope, _ = np.polyfit(px, py, 1)
+    if float(np.ptp(px)) < 0.6:
+        return None
+    return math.atan(float(slope)), int(px.size)
+
+
+def lateral_gap(
+    ax: np.ndarray, ay: np.ndarray, x0_m: float, x1_m: float, reach_m: float
+) -> tuple[float, float]:
+    """The free lateral interval (right, left) around the axis line through the robot.
+
+    Looks at points with x in [x0, x1] and |y| <= reach, and returns the edges of
+    the gap that contains y = 0 (reach when nothing is seen on a side).
+    """
+    sel = (ax >= x0_m) & (ax <= x1_m) & (np.abs(ay) <= reach_m)
+    ys = ay[sel]
+    left = ys[ys > 0.0]
+    right = ys[ys <= 0.0]
+    lo = float(np.max(right)) if right.size else -reach_m
+    hi = float(np.min(left)) if left.size else reach_m
+    return lo, hi
+
+
+def wall_band_extent(
+    ax: np.ndarray, ay: np.ndarray, side: str, wall_m: float, band_m: float, min_gap_m: float
+) -> list[tuple[float, float]]:
+    """Gaps (x0, x1) along the side wall line where no wall point lies, widest first order kept.
+
+    ``wall_m`` is the wall line's distance from the robot. A wall point is within
+    ``band_m`` of that line (or beyond it by up to the wall's thickness); a gap of
+    at least ``min_gap_m`` between consecutive wall points is a candidate opening.
+    """
+    sign = 1.0 if side == "left" else -1.0
+    lat = sign * ay
+    sel = (lat >= wall_m - band_m) & (lat <= wall_m + band_m + 0.1)
+    xs = np.sort(ax[sel])
+    if xs.size < 2:
+        return []
+    gaps = np.diff(xs)
+    idx = np.nonzero(gaps >= min_gap_m)[0]
+    return [(float(xs[i]), float(xs[i + 1])) for i in idx]
+
+
+def beyond_free(
+    ax: np.ndarray, ay: np.ndarray, side: str, wall_m: float, x0_m: float, x1_m: float
+) -> float:
+    """How far past the wall line the space between x0 and x1 is free (depth of an opening)."""
+    sign = 1.0 if side == "left" else -1.0
+    lat = sign * ay
+    sel = (ax > x0_m + 0.05) & (ax < x1_m - 0.05) & (lat > wall_m - 0.05)
+    if not np.any(sel):
+        return FAR_M
+    return float(np.min(lat[sel]) - wall_m)

@@ -1,0 +1,126 @@
+"""Hall following with passive alignment and the front guard.
+
+Each sweep updates the hallway axis from the side walls (a line fit on each
+side) and picks a lateral target: the middle of the free gap ahead when both
+sides are close (a corridor; a box standing by a wall moves the middle), else
+the current line kept clear of the nearer side. Between sweeps the robot
+holds the heading toward that target by odometry. The guard looks for points
+in the rectangle the body sweeps ahead and slows, then stops, before them.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from nlnav_cli.control.driver import Driver, View
+from nlnav_cli.control.geometry import FAR_M, front_gap, wall_direction
+from nlnav_cli.sim.interfaces import Twist, wrap_angle
+
+
+def free_gaps(ys: np.ndarray, reach_m: float) -> list[tuple[float, float]]:
+    """Free lateral intervals between occupied lateral positions, within +-reach."""
+    pts = np.sort(np.concatenate(([-reach_m], ys[np.abs(ys) < reach_m], [reach_m])))
+    d = np.diff(pts)
+    return [(float(pts[i]), float(pts[i + 1])) for i in range(d.size) if d[i] > 1e-6]
+
+
+@dataclass
+class Steer:
+    """The follower's latest decision: where to point and how much room there is ahead."""
+
+    want_yaw_rad: float
+    gap_m: float  # free distance ahead of the bumper at the sweep
+    s_at_view_m: float  # along-axis position at the sweep
+
+
+class HallFollower:
+    def __init__(self, drv: Driver, *, reverse: bool = False) -> None:
+        self.drv = drv
+        self.reverse = reverse
+        self.steer = Steer(drv.axis_yaw_rad + (math.pi if reverse else 0.0), FAR_M, drv.along()[0])
+        self.last_view: View | None = None
+
+    def update(self, view: View) -> Steer:
+        drv, p, lim = self.drv, self.drv.params, self.drv.limits
+        self.last_view = view
+        ax, ay = view.ax, view.ay
+        # passive alignment: the wall direction on each side nudges the axis
+        for side, sign in (("left", 1.0), ("right", -1.0)):
+            lat = sign * ay[(np.abs(ax) < 0.4) & (sign * ay > 0.05)]
+            if lat.size >= 5:
+                near = float(np.median(lat))
+                if near < 1.6:
+                    fit = wall_direction(ax, ay, side, near)
+                    if fit is not None:
+                        drv.nudge_axis(fit[0], p.axis_filter)
+        # lateral target from the free gap on the way ahead (behind when reversing)
+        need = lim.half_width_m + p.side_clearance_m
+        reach = p.corridor_max_m * 0.7
+        if self.reverse:
+            sel = (ax < 0.25) & (ax > -p.lookahead_m)
+        else:
+            sel = (ax > -0.25) & (ax < p.lookahead_m)
+        gaps = [g for g in free_gaps(ay[sel], reach) if g[1] - g[0] >= 2 * need]
+        target = 0.0
+        if gaps:
+            lo, hi = min(gaps, key=_distance_to_zero)
+            if hi - lo <= p.corridor_max_m:
+                target = 0.5 * (lo + hi)
+            else:
+                target = min(max(0.0, lo + need + 0.1), hi - need - 0.1)
+        steer = max(-p.max_steer_rad, min(p.max_steer_rad, p.lateral_gain * target))
+        want = drv.axis_yaw_rad - steer if self.reverse else drv.axis_yaw_rad + steer
+        if self.reverse:
+            back = replace(lim, half_length_m=lim.footprint_radius_m)
+            gap = front_gap(-view.bx, -view.by, back, p.guard_margin_m)
+        else:
+            gap = front_gap(view.bx, view.by, lim, p.guard_margin_m)
+        self.steer = Steer(wrap_angle(want), gap, drv.along(view.pose)[0])
+        return self.steer
+
+    def gap_now(self) -> float:
+        """Free distance ahead now: the last sweep's gap less the distance driven since."""
+        moved = abs(self.drv.along()[0] - self.steer.s_at_view_m)
+        return self.steer.gap_m - moved
+
+    def twist(self, speed_mps: float, stop_gap_m: float) -> Twist:
+        """Velocity toward the wanted heading, slowing as the free gap ahead closes."""
+        drv, p = self.drv, self.drv.params
+        err = wrap_angle(self.steer.want_yaw_rad - drv.odom.pose.yaw_rad)
+        w_cap = drv.limits.max_angular_radps * 0.5
+        w = max(-w_cap, min(w_cap, p.heading_gain * err))
+        room = self.gap_now() - stop_gap_m
+        ramp = max(p.slow_gap_m - stop_gap_m, 0.1)
+        v = max(0.0, min(speed_mps, 0.03 + room * speed_mps / ramp))
+        v *= max(0.2, 1.0 - abs(err) / math.radians(30.0))
+        if room <= 0.0:
+            v = 0.0
+        return Twist(-v if self.reverse else v, w)
+
+
+def _distance_to_zero(gap: tuple[float, float]) -> float:
+    lo, hi = gap
+    return 0.0 if lo <= 0.0 <= hi else min(abs(lo), abs(hi))
+
+
+def obstacle_ahead(view: View, gap_m: float, bumper_m: float) -> bool:
+    """True when what stops the robot is an obstacle, not the end of the hallway.
+
+    An end wall spans the hallway; an obstacle is narrow: the cluster of points
+    just behind its near face, in the axis frame, is less than 0.9 m across.
+    """
+    x_face = gap_m + bumper_m
+    sel = (view.ax > x_face - 0.06) & (view.ax < x_face + 0.3) & (np.abs(view.ay) < 1.6)
+    ys = np.sort(view.ay[sel])
+    if ys.size < 3:
+        return False
+    i0 = int(np.argmin(np.abs(ys)))
+    lo = hi = i0
+    while lo > 0 and ys[lo] - ys[lo - 1] < 0.15:
+        lo -= 1
+    while hi < ys.size - 1 and ys[hi + 1] - ys[hi] < 0.15:
+        hi += 1
+    return float(ys[hi] - ys[lo]) < 0.9

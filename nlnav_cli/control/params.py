@@ -1,0 +1,45 @@
+"""Tuning of the controller, kept in one frozen record so tests and eval can vary it explicitly."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class ControlParams:
+    # driving
+    cruise_mps: float = 0.26  # clamped to the model's max_linear_mps
+    approach_mps: float = 0.08  # speed for short precise moves (centring on a door)
+    default_forward_m: float = 1.0  # move_forward without a distance
+    max_forward_m: float = 30.0  # bound on any single drive
+    max_command_s: float = 240.0  # bound on any single command (simulated seconds)
+    # turning
+    turn_slow_rad: float = math.radians(25.0)  # start slowing this far from the target
+    turn_min_radps: float = 0.12
+    turn_tolerance_rad: float = math.radians(0.4)
+    turn_settle_s: float = 0.3
+    # front guard: the swept rectangle ahead of the bumper
+    guard_margin_m: float = 0.06  # added to the half width on both sides
+    stop_gap_m: float = 0.22  # stop when the nearest point ahead is this close to the bumper
+    end_gap_m: float = 0.35  # go_down_hall ends this far from the end wall
+    slow_gap_m: float = 0.8  # start slowing down when the gap is below this
+    # passive alignment
+    lookahead_m: float = 1.2
+    heading_gain: float = 2.5  # rad/s per rad of heading error
+    lateral_gain: float = 1.2  # rad of heading per metre of lateral error
+    max_steer_rad: float = math.radians(18.0)
+    side_clearance_m: float = 0.12  # keep at least this between body and a side obstacle
+    corridor_max_m: float = 2.4  # both sides closer than this: centre between them
+    axis_filter: float = 0.25  # weight of a new wall-direction estimate
+    # counting
+    side_half_window_deg: float = 10.0  # beams averaged each side of 90 degrees
+    far_side_m: float = 2.0  # side farther than this: no baseline yet, drive until a wall
+    opening_ratio: float = 1.5  # thesis: an opening is 1.5x the baseline
+    opening_depth_m: float = 0.5  # ...and at least this deeper than the wall
+    rearm_ratio: float = 1.2  # the wall is back when the side is within this of the baseline
+    confirm_scans: int = 2  # debounce: consecutive scans that must agree
+    min_opening_m: float = 0.55  # narrower gaps are not openings the robot can use
+    wall_band_m: float = 0.2  # points this close to the side wall line belong to the wall
+    baseline_window_m: float = 1.5  # travel over which the wall line is estimated
+    enter_extra_m: float = 0.75  # advance past the wall line by this much to be inside
