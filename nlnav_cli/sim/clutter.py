@@ -51,7 +51,9 @@ def place_clutter(
         gap = float(rng.uniform(*WALL_GAP_M))
         along = float(rng.random())
         cand = _candidate(rect, edge, size, gap, along, kind)
-        if cand is not None and _acceptable(cand, edge, gap, grid, world, others + placed):
+        if cand is None or _near_opening(cand, rect, grid):
+            continue
+        if _acceptable(cand, edge, gap, grid, world, others + placed):
             placed.append(cand)
     return placed
 
@@ -73,6 +75,26 @@ def _candidate(
         3: (x1 - off, t),
     }[edge]
     return Obstacle(kind, round(cx, 3), round(cy, 3), round(size, 3))
+
+
+def _near_opening(ob: Obstacle, rect: Rect, grid: FreeGrid) -> bool:
+    """Free floor just outside the space's edges (a door, a junction with the next space)
+    within DOOR_CLEARANCE_M of the obstacle."""
+    c = DOOR_CLEARANCE_M + ob.size / 2 + grid.res_m  # a cell more: cells are tested by centre
+    near = (ob.x - c, ob.y - c, ob.x + c, ob.y + c)
+    band = grid.res_m
+    x0, y0, x1, y1 = rect
+    strips = (
+        (x0, y0 - band, x1, y0),
+        (x0, y1, x1, y1 + band),
+        (x0 - band, y0, x0, y1),
+        (x1, y0, x1 + band, y1),
+    )
+    for sx0, sy0, sx1, sy1 in strips:
+        clip = (max(sx0, near[0]), max(sy0, near[1]), min(sx1, near[2]), min(sy1, near[3]))
+        if clip[0] < clip[2] and clip[1] < clip[3] and grid.window(grid.free, clip).any():
+            return True
+    return False
 
 
 def _acceptable(
