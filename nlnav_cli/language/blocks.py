@@ -1,0 +1,192 @@
+"""Tokens to symbols, and symbols to command blocks.
+
+A symbol is a token with the role the lexicon gives it (a verb kind, a side,
+an ordinal, an entrance noun, ...), decided with a little context: "turn"
+after "the"/"a"/an ordinal is an entrance noun ("the next turn"), not a verb;
+"first" or "next" opening a sentence before a verb is a sequence word
+("first, turn around"); "left" after "you have" is the verb leave. spaCy's
+lemma makes "turning", "took" and "doors" the same as "turn", "take", "door",
+and its tag of "left" as the verb *leave* confirms the last rule.
+
+Blocks are split at separators (punctuation, "and", "then"), at a new verb
+once the current block already says something (so run-on sentences like
+"turn around take the second right" split even where the parser joins them),
+and at a second side ("2nd left 1st right"). The model's own clause
+structure is not trusted to split: on "take the first right, then the first
+left and first left again" it makes "left" the ROOT.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from nlnav_cli.language.lexicon import Lexicon
+from nlnav_cli.language.nlp import Tok
+
+COUNT_CLASSES = frozenset({"ORD", "CARD", "INDEF", "NEXT", "LAST", "NUM", "BADNUM"})
+CONTENT_CLASSES = frozenset(
+    {"SIDE", "DIR", "ORD", "CARD", "INDEF", "NEXT", "LAST", "ENTR", "PATH", "END", "NUM", "BADNUM"}
+)
+_BEFORE_NOUN = frozenset({"the", "a", "an", "another", "this", "that", "next", "last", "sharp"})
+_LEAVE_BEFORE = frozenset({"have", "has", "had", "you", "we", "i", "once", "after", "just"})
+_LEAVE_AFTER = frozenset({"the", "this", "that", "it", "room", "here", "there"})
+_PRONOUNS = frozenset({"you", "we", "i", "please", ","})
+_ORDINAL_SUFFIX = ("st", "nd", "rd", "th")
+
+
+@dataclass(frozen=True)
+class Sym:
+    """A token with its role: ``cls`` is the word class, ``value`` its meaning."""
+
+    cls: str
+    value: object
+    text: str
+    index: int
+    plural: bool = False
+
+
+def number_sym(text: str, index: int) -> Sym | None:
+    """2, 2nd, 2.5, -1 as symbols; None when the token is not a number."""
+    body = text
+    is_ordinal = False
+    if body[-2:] in _ORDINAL_SUFFIX and body[:-2].lstrip("-").replace(".", "", 1).isdigit():
+        body, is_ordinal = body[:-2], True
+    if not body.lstrip("-").replace(".", "", 1).isdigit():
+        return None
+    if body.startswith("-"):
+        return Sym("BADNUM", text, text, index)
+    if "." in body:
+        value = float(body)
+        if is_ordinal or not value.is_integer():
+            return Sym("NUM", value, text, index)
+        return Sym("NUM", value, text, index)
+    n = int(body[:7]) if len(body) <= 7 else 10**7
+    return Sym("ORD" if is_ordinal else "CARD", n, text, index)
+
+
+def _word_sym(tok: Tok, lex: Lexicon, index: int) -> Sym:
+    w, lemma = tok.text, tok.base
+    plural = w != lemma or w in lex.plural_sides
+    if w in lex.directions:
+        d = lex.directions[w]
+        cls = "SIDE" if d in ("left", "right") else "DIR"
+        return Sym(cls, d, w, index, plural=w in lex.plural_sides)
+    if w in lex.ordinals:
+        return Sym("ORD", lex.ordinals[w], w, index)
+    if w in lex.cardinals:
+        return Sym("CARD", lex.cardinals[w], w, index)
+    if w in lex.indefinite:
+        return Sym("INDEF", 1, w, index)
+    if w in lex.next_words:
+        return Sym("NEXT", 1, w, index)
+    if w in lex.last_words:
+        return Sym("LAST", 1, w, index)
+    if w in lex.multipliers:
+        return Sym("MULT", lex.multipliers[w], w, index)
+    for word in (w, lemma):
+        if word in lex.entrance_nouns and word not in lex.verbs:
+            return Sym("ENTR", word, w, index, plural=w.endswith("s") and w != "access")
+        if word in lex.path_nouns:
+            return Sym("PATH", word, w, index, plural=plural)
+    if w in lex.end_words:
+        return Sym("END", w, w, index)
+    if w in lex.units:
+        return Sym("UNIT", lex.units[w], w, index)
+    if w == "past":
+        return Sym("PAST", w, w, index)
+    if w in lex.after_words:
+        return Sym("AFTER", w, w, index)
+    if w in lex.repeat_words:
+        return Sym("REPEAT", w, w, index)
+    if w in lex.start_names:
+        return Sym("START", w, w, index)
+    for word in (w, lemma):
+        if word in lex.verbs:
+            return Sym("VERB", lex.verbs[word], w, index)
+    if w in lex.separators:
+        return Sym("SEP", w, w, index)
+    if w in lex.context_words:
+        return Sym("CTX", w, w, index)
+    if w in lex.fillers:
+        return Sym("FILL", w, w, index)
+    return Sym("OTHER", tok.pos, w, index)
+
+
+def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
+    out: list[Sym] = []
+    for i, tok in enumerate(toks):
+        sym = number_sym(tok.text, i) or _word_sym(tok, lex, i)
+        prev = out[-1] if out else None
+        nxt = toks[i + 1].text if i + 1 < len(toks) else ""
+        w = tok.text
+        if w in ("turn", "turns", "exit", "exits") and prev is not None:
+            if prev.text in _BEFORE_NOUN or prev.cls in ("ORD", "CARD", "SIDE", "NEXT", "LAST"):
+                sym = Sym("ENTR", w, w, i, plural=w.endswith("s"))
+        elif w in ("turn", "exit"):
+            sym = Sym("VERB", lex.verbs[w], w, i)
+        if w == "left" and nxt in _LEAVE_AFTER:
+            said_leave = tok.lemma == "leave" and tok.pos == "VERB"
+            if (prev is not None and prev.text in _LEAVE_BEFORE) or said_leave and prev is not None:
+                sym = Sym("VERB", "exit", w, i)
+        if (
+            w == "one"
+            and prev is not None
+            and (
+                prev.cls in ("ORD", "NEXT", "LAST", "INDEF") or prev.text in ("the", "this", "that")
+            )
+        ):
+            sym = Sym("ENTR", "one", w, i)
+        sequence = w in ("first", "next") and _is_sequence_word(out, toks, i)
+        if sym.cls in ("ORD", "NEXT") and sequence:
+            sym = Sym("FILL", w, w, i)
+        out.append(sym)
+    return tuple(out)
+
+
+def _is_sequence_word(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
+    """'first' / 'next' that order the steps ("first, turn around") rather than count."""
+    at_start = not before or before[-1].cls == "SEP" or before[-1].text in ("okay", "so", "now")
+    if not at_start:
+        return False
+    nxt = toks[i + 1].text if i + 1 < len(toks) else ""
+    after = toks[i + 2].text if i + 2 < len(toks) else ""
+    if nxt == "turn" and after in ("left", "right", "on", "to"):
+        return False  # "first turn on the left" counts
+    return nxt in _PRONOUNS or nxt == "" or nxt in ("turn", "go", "take", "walk", "head", "move")
+
+
+def split_blocks(syms: tuple[Sym, ...]) -> list[list[Sym]]:
+    """Command blocks of separator-free symbols, in order (see ``joined_by``)."""
+    return [b for _, b in split_blocks_with_joins(syms)]
+
+
+def split_blocks_with_joins(syms: tuple[Sym, ...]) -> list[tuple[str, list[Sym]]]:
+    """Blocks with the separator before each ("and", ",", "then"; "" for none)."""
+    blocks: list[tuple[str, list[Sym]]] = [("", [])]
+    for s in syms:
+        join, cur = blocks[-1]
+        if s.cls == "SEP":
+            if cur:
+                blocks.append((s.text, []))
+            elif s.text == "then":
+                blocks[-1] = ("then", cur)
+            continue
+        if s.cls == "VERB" and _says_something(cur) and cur[-1].cls != "VERB":
+            blocks.append(("", [s]))
+            continue
+        if s.cls == "SIDE" and any(x.cls == "SIDE" for x in cur):
+            last_side = max(k for k, x in enumerate(cur) if x.cls == "SIDE")
+            tail = [x for x in cur[last_side + 1 :] if x.cls in COUNT_CLASSES or x.cls == "FILL"]
+            if tail and any(x.cls in COUNT_CLASSES for x in tail):
+                start = cur.index(tail[0])
+                blocks[-1] = (join, cur[:start])
+                blocks.append(("", cur[start:] + [s]))
+            else:
+                blocks.append(("", [s]))
+            continue
+        cur.append(s)
+    return [(j, b) for j, b in blocks if b]
+
+
+def _says_something(block: list[Sym]) -> bool:
+    return any(x.cls in CONTENT_CLASSES or x.cls == "VERB" for x in block)

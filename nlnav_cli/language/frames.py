@@ -1,0 +1,268 @@
+"""Command blocks to frames: (action, direction, count, destination), as thesis 3.4.
+
+A frame records what one block *says*; whether "turn left" is an in-place
+turn or the next opening depends on the rest of the route and is decided in
+``to_rcl``. Actions: stop, turn_around, turn (a side, no count), count (a
+side with a count or an opening noun), end_turn (a side at the end of the
+hall), last (Nth from the end), skip (openings passed and not taken),
+down_hall, move, enter, exit, save, goto, repeat, note. A frame whose parts
+cannot be completed (no side, a count of zero or minus one) is kept with
+``problem`` set, never dropped.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from typing import Any
+
+from nlnav_cli.language.blocks import Sym
+from nlnav_cli.language.lexicon import Lexicon, Phrase
+
+_LEAD_FILLERS = frozenset({"okay", "so", "now", "then", "finally", "please", "just", "and", "well"})
+
+
+@dataclass(frozen=True)
+class Frame:
+    """One command block's meaning. ``count`` is openings; ``relative`` means "the next one"."""
+
+    action: str
+    direction: str | None = None
+    count: int | None = None
+    destination: str | None = None
+    words: tuple[str, ...] = ()
+    relative: bool = False
+    loose: bool = False  # "a left"/"the left": no ordinal was said
+    bare: bool = False  # no verb: "2nd left", "left"
+    repeat: int = 1
+    distance_m: float | None = None
+    problem: str | None = None
+    used: frozenset[int] = field(default_factory=frozenset)
+
+    def to_json(self) -> dict[str, Any]:
+        out: dict[str, Any] = {
+            "action": self.action,
+            "direction": self.direction,
+            "count": self.count,
+            "destination": self.destination,
+            "words": list(self.words),
+        }
+        if self.distance_m is not None:
+            out["distance_m"] = self.distance_m
+        if self.problem:
+            out["problem"] = self.problem
+        return out
+
+
+def _strip(words: list[str], drop: frozenset[str]) -> list[str]:
+    while words and words[0] in drop:
+        words = words[1:]
+    while words and words[-1] in drop:
+        words = words[:-1]
+    return words
+
+
+def _match_prefix(words: list[str], prefixes: Iterable[Phrase]) -> tuple[Phrase, list[str]] | None:
+    for p in prefixes:
+        if tuple(words[: len(p)]) == p:
+            return p, words[len(p) :]
+    return None
+
+
+def place_name(rest: list[Sym], lex: Lexicon) -> str | None:
+    """The place named by ``rest`` ("the kitchen" -> "kitchen", "room 101"), or None."""
+    words = _strip([s.text for s in rest], lex.name_stopwords | _LEAD_FILLERS)
+    if not words or len(words) > 5:
+        return None
+    syms = [s for s in rest if s.text in words]
+    bad = {"SIDE", "ORD", "NEXT", "LAST", "END", "BADNUM", "VERB", "INDEF", "PAST", "UNIT", "DIR"}
+    if any(s.cls in bad for s in syms):
+        return None
+    if all(s.cls in ("ENTR", "PATH", "FILL", "CTX") for s in syms):
+        return None  # "the room", "the hallway": a description, not a name
+    if words[0] in lex.start_names or words == ["start"]:
+        return "start"
+    return " ".join(words)
+
+
+def named_frame(block: list[Sym], lex: Lexicon, known: frozenset[str]) -> Frame | None:
+    """Arrival ("this is the kitchen"), go-to ("take me to room 101") and purpose clauses."""
+    lead = 0
+    while lead < len(block) and block[lead].text in _LEAD_FILLERS:
+        lead += 1
+    body = [s for s in block[lead:] if s.text != "now"]
+    words = [s.text for s in body]
+    used = frozenset(s.index for s in block)
+    texts = tuple(s.text for s in block)
+    m = _match_prefix(words, lex.purpose_prefixes)
+    if m is not None:
+        name = place_name(body[len(m[0]) :], lex)
+        if name:
+            return Frame("note", destination=name, words=texts, used=used)
+    m = _match_prefix(words, lex.arrival_prefixes)
+    if m is not None:
+        name = place_name(body[len(m[0]) :], lex)
+        if name and name != "start":
+            return Frame("save", destination=name, words=texts, used=used)
+    m = _match_prefix(words, lex.goto_prefixes)
+    if m is not None:
+        name = place_name(body[len(m[0]) :], lex)
+        if name:
+            return Frame("goto", destination=name, words=texts, used=used)
+    return None
+
+
+def _after(block: list[Sym], k: int) -> bool:
+    """True when the number at k follows "after" ("the door after the first one")."""
+    j = k - 1
+    while j >= 0 and block[j].cls == "FILL":
+        j -= 1
+    return j >= 0 and block[j].cls == "AFTER"
+
+
+def _count_info(block: list[Sym]) -> dict[str, Any]:
+    """The count a block says, the distance it says, and whether it is relative."""
+    info: dict[str, Any] = {"count": None, "relative": False, "loose": False, "repeat": 1}
+    info.update({"distance": None, "bad": None, "last": None, "after": None})
+    for k, s in enumerate(block):
+        nxt = block[k + 1] if k + 1 < len(block) else None
+        if s.cls in ("CARD", "NUM") and nxt is not None and nxt.cls == "UNIT":
+            info["distance"] = float(s.value) * float(nxt.value)  # type: ignore[arg-type]
+            continue
+        if s.cls == "BADNUM" or s.cls == "NUM":
+            info["bad"] = s.text
+        elif s.cls == "AFTER":
+            after = [x for x in block[k + 1 :] if x.cls != "FILL"][:1]
+            if after and after[0].cls in ("ORD", "CARD"):
+                info["after"] = int(after[0].value)  # type: ignore[call-overload]
+        elif s.cls == "LAST":
+            prev = block[k - 1] if k else None
+            n = int(prev.value) if prev is not None and prev.cls in ("ORD", "CARD") else 1  # type: ignore[call-overload]
+            info["last"] = n
+        elif s.cls == "ORD" and info["count"] is None and not _after(block, k):
+            info["count"] = int(s.value)  # type: ignore[call-overload]
+        elif s.cls == "CARD" and not _after(block, k):
+            following = [x for x in block[k + 1 :] if x.cls in ("SIDE", "ENTR", "PATH")]
+            if following and following[0].plural:
+                info["repeat"] = int(s.value)  # type: ignore[call-overload]
+                info["plural_n"] = int(s.value)  # type: ignore[call-overload]
+            elif info["count"] is None:
+                info["count"] = int(s.value)  # type: ignore[call-overload]
+        elif s.cls == "NEXT":
+            info["relative"] = True
+        elif s.cls == "INDEF":
+            info["loose"] = True
+        elif s.cls == "MULT":
+            info["repeat"] = int(s.value)  # type: ignore[call-overload]
+    if info["after"] is not None:
+        info["count"] = info["after"] + 1
+    return info
+
+
+def _valid_count(n: int | None, lex: Lexicon) -> bool:
+    return n is None or 1 <= n <= lex.max_count
+
+
+def block_frames(
+    block: list[Sym], lex: Lexicon, known: frozenset[str], side_hint: str | None = None
+) -> list[Frame]:
+    """The frames of one block (usually one; "go back down the hall" gives two).
+
+    ``side_hint`` is the side of the sentence's previous frame: "pass the first
+    door on the left and take the second one" means the second on the left.
+    """
+    named = named_frame(block, lex, known)
+    if named is not None:
+        return [named]
+    texts = tuple(s.text for s in block)
+    classes = {s.cls for s in block}
+    verbs = [str(s.value) for s in block if s.cls == "VERB"]
+    verb = verbs[-1] if len(verbs) > 1 and verbs[0] == "go" else (verbs[0] if verbs else None)
+    sides = [str(s.value) for s in block if s.cls == "SIDE"]
+    side = sides[0] if sides else None
+    if side is None and side_hint and ({"ORD", "NEXT", "LAST"} & classes or "one" in texts):
+        side = side_hint
+    dirs = {str(s.value) for s in block if s.cls == "DIR"}
+    info = _count_info(block)
+    count, rel, loose, rep = info["count"], info["relative"], info["loose"], info["repeat"]
+    used = frozenset(s.index for s in block if s.cls not in ("OTHER",))
+    has_entr = "ENTR" in classes
+    has_path = "PATH" in classes
+    negated = bool({"not", "never", "dont"} & set(texts))  # "don't take the first left"
+    base = {"words": texts, "used": used, "bare": not verbs}
+
+    def bad(problem: str, action: str = "count") -> list[Frame]:
+        return [Frame(action, side, count, None, problem=problem, **base)]
+
+    if verb == "stop":
+        return [Frame("stop", **base)]
+    if info["bad"] is not None and info["distance"] is None:
+        return bad("bad_count")
+    for n in (count, info["last"], info.get("plural_n")):
+        if n is not None and not _valid_count(n, lex):
+            return bad("too_many" if n > lex.max_count else "bad_count")
+    back = "back" in dirs and verb in (None, "turn", "go", "face", "return")
+    if "around" in dirs or back or (verb in ("face", "return") and not side):
+        out = [Frame("turn_around", "around", **base)]
+        if has_path or "down" in dirs:
+            out.append(Frame("down_hall", "down", destination="hallway", **base))
+        elif side:
+            out.append(Frame("count", side, count or 1, relative=count is None, **base))
+        return out
+    skip = verb == "skip" or "PAST" in classes
+    if skip:
+        n = info.get("plural_n") or count or (1 if (loose or has_entr or side) else 0)
+        if texts and all(s.cls in ("VERB", "FILL", "ENTR") for s in block) and not has_entr:
+            n = 0  # "ignore it": the opening already mentioned
+        return [Frame("skip", side, n, **base)]
+    if info["last"] is not None:
+        if side is None:
+            return bad("missing_side", "last")
+        return [Frame("last", side, info["last"], **base)]
+    if "END" in classes:
+        if side:
+            return [Frame("end_turn", side, destination="end", **base)]
+        return [Frame("down_hall", "down", destination="end", **base)]
+    if side:
+        rep_n = rep if rep > 1 else 1
+        counted = count is not None or rel or loose or has_entr or has_path
+        if negated:
+            return [Frame("skip", side, count or 1, **base)]
+        if counted or verb in ("take", "enter") or info.get("plural_n"):
+            n = 1 if info.get("plural_n") else (count or 1)
+            explicit = count is not None and not info.get("plural_n")
+            return [
+                Frame(
+                    "count",
+                    side,
+                    n,
+                    relative=not explicit,
+                    loose=not explicit and not rel,
+                    repeat=rep_n,
+                    **base,
+                )
+            ]
+        return [Frame("turn", side, repeat=rep_n, **base)]
+    if info["distance"] is not None:
+        d = info["distance"]
+        if not (0 < d <= 50):
+            return bad("bad_distance", "move")
+        return [Frame("move", "forward", distance_m=round(d, 3), **base)]
+    hall = has_path or "down" in dirs or verb == "follow"
+    if hall and verb != "enter" and "through" not in dirs:
+        return [Frame("down_hall", "down", destination="hallway", **base)]
+    if verb == "enter" or (verb == "go" and {"into", "inside", "in"} & set(texts)):
+        return [Frame("enter", destination="room" if has_entr else None, **base)]
+    if verb == "exit":
+        return [Frame("exit", **base)]
+    if count is not None or has_entr and (rel or loose):
+        return bad("missing_side")
+    if verb in ("go", "find") or "forward" in dirs or "through" in dirs or has_path:
+        return [Frame("move", "forward", **base)]
+    if "REPEAT" in classes or (rep > 1 and not verbs):
+        return [Frame("repeat", count=max(1, rep - 1) if rep > 1 else 1, **base)]
+    if verb == "turn":
+        return bad("missing_side", "turn")
+    if verb == "take" and has_entr:
+        return bad("missing_side")
+    return []

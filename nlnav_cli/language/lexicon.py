@@ -1,0 +1,133 @@
+"""The lexicon as a frozen value, loaded once from ``data/lexicon.json``.
+
+Every word class the parser knows lives in that file, so growing the
+vocabulary never means touching code. Phrases are stored as token tuples so
+they can be matched against the token stream directly.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+from nlnav_cli.paths import DATA_DIR
+
+LEXICON_PATH = DATA_DIR / "lexicon.json"
+
+Phrase = tuple[str, ...]
+
+
+def _phrases(items: list[str]) -> tuple[Phrase, ...]:
+    """Longest first, so "go back to" wins over "go to"."""
+    return tuple(sorted((tuple(p.split()) for p in items), key=len, reverse=True))
+
+
+@dataclass(frozen=True)
+class Lexicon:
+    max_chars: int
+    max_count: int
+    max_commands: int
+    rewrites: tuple[tuple[Phrase, Phrase], ...]
+    contractions: dict[str, str]
+    abbreviations: dict[str, str]
+    verbs: dict[str, str]
+    directions: dict[str, str]
+    plural_sides: frozenset[str]
+    ordinals: dict[str, int]
+    cardinals: dict[str, int]
+    indefinite: frozenset[str]
+    next_words: frozenset[str]
+    last_words: frozenset[str]
+    multipliers: dict[str, int]
+    repeat_words: frozenset[str]
+    after_words: frozenset[str]
+    entrance_nouns: frozenset[str]
+    path_nouns: frozenset[str]
+    end_words: frozenset[str]
+    units: dict[str, float]
+    separators: frozenset[str]
+    context_words: frozenset[str]
+    fillers: frozenset[str]
+    arrival_prefixes: tuple[Phrase, ...]
+    goto_prefixes: tuple[Phrase, ...]
+    goto_open_prefixes: frozenset[Phrase]
+    purpose_prefixes: tuple[Phrase, ...]
+    narration_prefixes: tuple[Phrase, ...]
+    start_names: frozenset[str]
+    name_stopwords: frozenset[str]
+    typo_targets: tuple[str, ...]
+    typo_protected: frozenset[str]
+
+    def known_word(self, word: str) -> bool:
+        """True when the word already has a meaning here (never typo-correct it)."""
+        return (
+            word in self.verbs
+            or word in self.directions
+            or word in self.ordinals
+            or word in self.cardinals
+            or word in self.indefinite
+            or word in self.next_words
+            or word in self.last_words
+            or word in self.entrance_nouns
+            or word in self.path_nouns
+            or word in self.end_words
+            or word in self.units
+            or word in self.separators
+            or word in self.context_words
+            or word in self.fillers
+            or word in self.multipliers
+            or word in self.repeat_words
+            or word in self.start_names
+        )
+
+
+def load_lexicon_file(path: Path) -> Lexicon:
+    raw = json.loads(path.read_text(encoding="utf-8"))
+    rewrites = sorted(
+        ((tuple(k.split()), tuple(v.split())) for k, v in raw["rewrites"].items() if k[0] != "_"),
+        key=lambda kv: len(kv[0]),
+        reverse=True,
+    )
+    verbs = {k: v for k, v in raw["verbs"].items() if not k.startswith("_")}
+    return Lexicon(
+        max_chars=int(raw["max_chars"]),
+        max_count=int(raw["max_count"]),
+        max_commands=int(raw["max_commands"]),
+        rewrites=tuple(rewrites),
+        contractions=dict(raw["contractions"]),
+        abbreviations=dict(raw["abbreviations"]),
+        verbs=verbs,
+        directions=dict(raw["directions"]),
+        plural_sides=frozenset(raw["plural_sides"]),
+        ordinals={k: int(v) for k, v in raw["ordinals"].items()},
+        cardinals={k: int(v) for k, v in raw["cardinals"].items()},
+        indefinite=frozenset(raw["indefinite"]),
+        next_words=frozenset(raw["next_words"]),
+        last_words=frozenset(raw["last_words"]),
+        multipliers={k: int(v) for k, v in raw["multipliers"].items()},
+        repeat_words=frozenset(raw["repeat_words"]),
+        after_words=frozenset(raw["after_words"]),
+        entrance_nouns=frozenset(raw["entrance_nouns"]),
+        path_nouns=frozenset(raw["path_nouns"]),
+        end_words=frozenset(raw["end_words"]),
+        units={k: float(v) for k, v in raw["units"].items()},
+        separators=frozenset(raw["separators"]),
+        context_words=frozenset(raw["context_words"]),
+        fillers=frozenset(raw["fillers"]),
+        arrival_prefixes=_phrases(raw["arrival_prefixes"]),
+        goto_prefixes=_phrases(raw["goto_prefixes"]),
+        goto_open_prefixes=frozenset(tuple(p.split()) for p in raw["goto_open_prefixes"]),
+        purpose_prefixes=_phrases(raw["purpose_prefixes"]),
+        narration_prefixes=_phrases(raw["narration_prefixes"]),
+        start_names=frozenset(raw["start_names"]),
+        name_stopwords=frozenset(raw["name_stopwords"]),
+        typo_targets=tuple(dict.fromkeys(raw["typo_targets"])),
+        typo_protected=frozenset(raw["typo_protected"]),
+    )
+
+
+@lru_cache(maxsize=4)
+def load_lexicon(path: Path = LEXICON_PATH) -> Lexicon:
+    return load_lexicon_file(path)

@@ -1,0 +1,102 @@
+"""Text clean-up before any parsing: the same words however they were typed.
+
+Steps, in order: cap the length (the model's time grows with it), Unicode
+NFKC, drop control/format/zero-width characters and symbols such as emoji,
+lowercase, split into word/number/punctuation tokens, expand contractions,
+apply the lexicon's phrase rewrites, spell out texting abbreviations, correct
+typos against the lexicon, then rewrite again (abbreviations can complete a
+phrase). The result is a tuple of tokens; spaCy sees exactly these tokens.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from dataclasses import dataclass
+
+from nlnav_cli.language.lexicon import Lexicon, Phrase
+from nlnav_cli.language.typos import correct_word
+
+_TOKEN = re.compile(
+    r"(?<![\w.])-\d+(?:\.\d+)?(?:st|nd|rd|th)?"  # a negative number
+    r"|\d+(?:\.\d+)?(?:st|nd|rd|th)?(?![\w])"  # 2, 2.5, 2nd
+    r"|\d+(?:\.\d+)?"  # 2 in "2m"
+    r"|[^\W\d_][^\W_]*(?:'[^\W\d_]+)?"  # words in any script ("str8"), with an apostrophe
+    r"|->|=>|[^\w\s]",  # arrows and single punctuation marks
+)
+_DROP_CATEGORIES = ("C", "S")  # control, format, private, unassigned; symbols and emoji
+_KEEP_SYMBOLS = frozenset("&+>")
+
+
+@dataclass(frozen=True)
+class Normalized:
+    """The cleaned token stream; ``truncated`` says the input was cut at ``max_chars``."""
+
+    words: tuple[str, ...]
+    truncated: bool
+    corrections: tuple[tuple[str, str], ...]
+
+    @property
+    def text(self) -> str:
+        return " ".join(self.words)
+
+
+def clean_characters(text: str) -> str:
+    text = unicodedata.normalize("NFKC", text)
+    text = text.replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
+    out = []
+    for ch in text:
+        if ch in "\n\r\t":
+            out.append(" . " if ch != "\t" else " ")
+            continue
+        cat = unicodedata.category(ch)
+        if cat[0] in _DROP_CATEGORIES and ch not in _KEEP_SYMBOLS:
+            out.append(" ")
+        else:
+            out.append(ch)
+    return "".join(out).lower()
+
+
+def tokenize(text: str) -> list[str]:
+    return _TOKEN.findall(text)
+
+
+def apply_rewrites(words: list[str], rewrites: tuple[tuple[Phrase, Phrase], ...]) -> list[str]:
+    """Replace lexicon phrases left to right, longest first at each position."""
+    out: list[str] = []
+    i = 0
+    while i < len(words):
+        for src, dst in rewrites:
+            n = len(src)
+            if tuple(words[i : i + n]) == src:
+                out.extend(dst)
+                i += n
+                break
+        else:
+            out.append(words[i])
+            i += 1
+    return out
+
+
+def normalize(text: str, lex: Lexicon, stop_words: frozenset[str]) -> Normalized:
+    truncated = len(text) > lex.max_chars
+    text = clean_characters(text[: lex.max_chars])
+    words: list[str] = []
+    for w in tokenize(text):
+        w = w.strip("'")
+        if not w:
+            continue
+        words.extend(lex.contractions.get(w, w).split())
+    words = [w[:-2] if w.endswith("'s") and len(w) > 2 else w for w in words]
+    words = apply_rewrites(words, lex.rewrites)
+    corrections: list[tuple[str, str]] = []
+    fixed: list[str] = []
+    for w in words:
+        new = lex.abbreviations.get(w)
+        if new is None:
+            new = correct_word(w, lex, stop_words)
+            if new != w:
+                corrections.append((w, new))
+        fixed.extend(new.split())
+    words = apply_rewrites(fixed, lex.rewrites)
+    return Normalized(tuple(words), truncated, tuple(corrections))

@@ -1,0 +1,66 @@
+"""``nlnav parse [--json] TEXT``: show how a direction is understood, without a robot."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Any
+
+from nlnav_cli.messages import say
+
+
+def register(subparsers: Any) -> None:
+    p = subparsers.add_parser(
+        "parse",
+        help="show the frames and RCL queue that a typed direction becomes",
+        description="Parse English directions into frames and a Robot Control Language queue.",
+    )
+    p.add_argument("text", nargs="+", help="the directions, e.g. 'take the second left'")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument(
+        "--place",
+        action="append",
+        default=[],
+        metavar="NAME",
+        help="a place the robot already knows (repeatable)",
+    )
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from nlnav_cli.language.parser import parse
+
+    result = parse(" ".join(args.text), known_places=args.place)
+    if args.json:
+        json.dump(result.to_json(), sys.stdout, ensure_ascii=False)
+        sys.stdout.write("\n")
+        return 0
+    render(result)
+    return 0
+
+
+def render(result: Any) -> None:
+    from rich.console import Console
+    from rich.markup import escape
+    from rich.table import Table
+
+    from nlnav_cli.rcl import queue_to_json
+
+    console = Console(highlight=False)
+    table = Table(title=say("parse.frames_title"))
+    for col in ("#", "action", "direction", "count", "destination", "words"):
+        table.add_column(col)
+    for i, f in enumerate(result.frames, 1):
+        cells = [f.action, f.direction, f.count, f.destination]
+        shown = ("" if c is None else escape(str(c)) for c in cells)
+        table.add_row(str(i), *shown, escape(" ".join(f.words)))
+    console.print(table)
+    console.print(f"[bold]{say('parse.rcl_title')}:[/bold] ", end="")
+    console.print(json.dumps(queue_to_json(result.rcl)), markup=False)
+    state = say("parse.understood_yes") if result.understood else say("parse.understood_no")
+    console.print(state)
+    if result.unknown:
+        console.print(say("parse.unknown_words", words=", ".join(result.unknown)), markup=False)
+    for note in result.notes:
+        console.print(note, markup=False)

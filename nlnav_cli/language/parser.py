@@ -1,0 +1,146 @@
+"""English directions to frames and an RCL queue: the language layer's one entry point.
+
+Pipeline: normalise (``normalize``), tag with spaCy (``nlp``), give each token
+its lexicon role and split into command blocks (``blocks``), one or two
+frames per block (``frames``), and the route rules that turn frames into RCL
+(``to_rcl``). ``parse`` never raises: any text gives a ``ParseResult``, with
+``understood`` false and the words it could not use in ``unknown`` when it
+cannot act on them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import Any
+
+from nlnav_cli.language.blocks import Sym, split_blocks_with_joins, symbolize
+from nlnav_cli.language.frames import Frame, block_frames
+from nlnav_cli.language.lexicon import Lexicon, load_lexicon
+from nlnav_cli.language.nlp import Tok, analyse, stop_words
+from nlnav_cli.language.normalize import normalize
+from nlnav_cli.language.to_rcl import frames_to_rcl
+from nlnav_cli.messages import ordinal, say
+from nlnav_cli.rcl import SIDES, Command, queue_to_json
+
+# spaCy tags of words that carry meaning; anything else (determiners,
+# prepositions, pronouns, particles, punctuation) is never "not understood".
+CONTENT_POS = frozenset({"NOUN", "PROPN", "VERB", "ADJ", "ADV", "NUM", "X", "INTJ", ""})
+_PLACEABLE = frozenset({"VERB", "SIDE", "ENTR", "PATH", "ORD", "CARD", "END", "LAST", "NEXT"})
+
+
+@dataclass(frozen=True)
+class ParseResult:
+    """What a sentence meant: its frames, the queue, and what could not be used."""
+
+    text: str
+    normalized: str
+    frames: tuple[Frame, ...]
+    rcl: tuple[Command, ...]
+    understood: bool
+    unknown: tuple[str, ...]
+    notes: tuple[str, ...] = ()
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "text": self.text,
+            "normalized": self.normalized,
+            "frames": [f.to_json() for f in self.frames],
+            "rcl": queue_to_json(self.rcl),
+            "understood": self.understood,
+            "unknown": list(self.unknown),
+            "notes": list(self.notes),
+        }
+
+
+def parse(
+    text: str, *, known_places: Iterable[str] = (), lexicon: Lexicon | None = None
+) -> ParseResult:
+    """Parse one line of directions. Never raises; bounded by the lexicon's ``max_chars``."""
+    lex = lexicon or load_lexicon()
+    text = text if isinstance(text, str) else str(text)
+    norm = normalize(text, lex, stop_words())
+    toks = analyse(norm.words)
+    return parse_tokens(text, toks, lex, frozenset(p.lower() for p in known_places), norm.truncated)
+
+
+def parse_tokens(
+    text: str,
+    toks: tuple[Tok, ...],
+    lex: Lexicon,
+    known: frozenset[str] = frozenset(),
+    truncated: bool = False,
+) -> ParseResult:
+    """The part after the model, on plain tokens (tests build these by hand)."""
+    syms = symbolize(toks, lex)
+    frames: list[Frame] = []
+    unknown: list[str] = []
+    stops = stop_words()
+    for join, block in split_blocks_with_joins(syms):
+        side_hint = next((f.direction for f in reversed(frames) if f.direction in SIDES), None)
+        body = [_PASS, *block] if _continues_skip(join, block, frames) else block
+        got = block_frames(body, lex, known, side_hint=side_hint)
+        frames.extend(got)
+        if not got and not _narration(block, lex):
+            unknown.extend(_unplaced(block, toks, lex, stops))
+    rcl = frames_to_rcl(frames, lex.max_commands)
+    notes = [say("parse.truncated", n=lex.max_chars)] if truncated else []
+    for f in frames:
+        if f.problem:
+            notes.append(_problem_note(f))
+    problems = any(f.problem for f in frames)
+    understood = bool(rcl) and not problems
+    return ParseResult(
+        text=text,
+        normalized=" ".join(t.text for t in toks),
+        frames=tuple(frames),
+        rcl=rcl,
+        understood=understood,
+        unknown=tuple(dict.fromkeys(unknown)),
+        notes=tuple(notes),
+    )
+
+
+def _unplaced(
+    block: list[Sym], toks: tuple[Tok, ...], lex: Lexicon, stops: frozenset[str]
+) -> list[str]:
+    """Words of a block that gave no frame and that carry meaning (not fillers)."""
+    out = []
+    for s in block:
+        if s.text in stops or s.text in lex.fillers or not any(c.isalnum() for c in s.text):
+            continue
+        if s.cls in _PLACEABLE or (s.cls == "OTHER" and toks[s.index].pos in CONTENT_POS):
+            out.append(s.text)
+    return out
+
+
+def _narration(block: list[Sym], lex: Lexicon) -> bool:
+    """ "you will see a plant", "there is a lamp": a description, nothing to do or ask."""
+    words = tuple(s.text for s in block)
+    return any(words[: len(p)] == p for p in lex.narration_prefixes)
+
+
+_PASS = Sym("VERB", "skip", "pass", -1)
+
+
+def _continues_skip(join: str, block: list[Sym], frames: list[Frame]) -> bool:
+    """ "pass the first door on the left and the first on the right": both are passed."""
+    if join == "then" or not frames or frames[-1].action != "skip":
+        return False
+    classes = {s.cls for s in block}
+    if classes & {"VERB", "NEXT", "AFTER", "REPEAT", "LAST", "END"}:
+        return False
+    return bool(classes & {"SIDE", "ENTR"})
+
+
+def _problem_note(f: Frame) -> str:
+    words = " ".join(f.words)
+    if f.problem == "too_many":
+        return say("parse.too_many", words=words)
+    if f.problem == "missing_side":
+        n = f.count if f.count and f.count > 0 else None
+        which = f"the {ordinal(n)} one" if n else "it"
+        return say("parse.missing_side", words=words, which=which)
+    if f.problem == "bad_distance":
+        return say("parse.bad_distance", words=words)
+    return say("parse.bad_count", words=words)

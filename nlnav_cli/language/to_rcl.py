@@ -1,0 +1,172 @@
+"""Frames to an RCL queue: where the context of the whole route decides.
+
+Rules (what a person means, not what the words say one by one):
+
+* A drive without a distance ("go forward", "go straight", "leave the room",
+  "before you enter the room") is held back: when a count or a turn follows,
+  it is absorbed, because the count drives forward itself and a separate
+  move_forward would drive off and lose the count. Only a drive that ends the
+  route is emitted as [move_forward].
+* "go down the hallway" followed by a turn without an ordinal ("turn right",
+  "take a left") is one [down_hall_turn, side] (thesis Table 3.6); followed
+  by a count with an ordinal it is absorbed (Table 3.8). "the end" ("go to
+  the end", "at the end of the hall") followed by a first/any turn is
+  down_hall_turn as well.
+* A turn with a side and no count ("turn left", "go right", a bare "left")
+  is an in-place 90 degree turn only when nothing has driven yet and no
+  drive is pending (Table 3.2: "turn right" alone; "turn left and go down
+  the hall" at a junction). Once the route is moving it means the next
+  opening on that side: [count_left, 1] plus any openings passed.
+* Openings passed on a side ("ignore a left", "go past two doors on the
+  left") add to the next count on that side; a pass with no side adds to the
+  next count on either side. Passes on the other side do not change it. An
+  explicit ordinal larger than what was passed is counted from where the
+  robot stands ("pass the first door and take the second"); otherwise it is
+  counted after them ("skip one, take the first after it").
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from nlnav_cli.language.frames import Frame
+from nlnav_cli.rcl import Command
+
+_AFTER_ENTERING = frozenset({"count_left", "count_right", "last_left", "last_right"})
+_AFTER_ENTERING |= {"down_hall_turn"}
+
+
+class _Route:
+    """The queue being built and what the robot will have done so far."""
+
+    def __init__(self, solo: bool) -> None:
+        self.out: list[Command] = []
+        self.pending: str | None = None  # "move", "hall" or "end"
+        self.driven = False
+        self.skips: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
+        self.solo = solo
+        self.last: Frame | None = None
+
+    def emit(self, name: str, arg: int | float | str | None = None) -> None:
+        self.out.append(Command(name, arg))
+
+    def flush(self) -> None:
+        if self.pending == "move":
+            self.emit("move_forward")
+        elif self.pending in ("hall", "end"):
+            self.emit("go_down_hall")
+        if self.pending:
+            self.driven = True
+        self.pending = None
+
+    def reset_skips(self) -> None:
+        self.skips = {"left": 0, "right": 0, None: 0}
+
+    def resolve(self, side: str, n: int | None, relative: bool) -> int:
+        passed = self.skips[side] + self.skips[None]
+        if relative or n is None:
+            return passed + 1
+        return n if n > passed else passed + n
+
+    def count(self, side: str, n: int) -> None:
+        self.pending = None
+        self.emit(f"count_{side}", n)
+        self.driven = True
+        self.reset_skips()
+
+    def end_turn(self, side: str) -> None:
+        self.pending = None
+        self.emit("down_hall_turn", side)
+        self.driven = True
+        self.reset_skips()
+
+    def just_entered(self) -> bool:
+        return bool(self.out) and self.out[-1].name in _AFTER_ENTERING and self.pending is None
+
+
+def _apply(route: _Route, f: Frame) -> None:
+    a = f.action
+    if a == "stop":
+        route.flush()
+        route.emit("stop")
+    elif a == "turn_around":
+        route.flush()
+        route.emit("turn_around")
+        route.reset_skips()
+    elif a == "move":
+        if f.distance_m is not None:
+            route.flush()
+            route.emit("move_forward", f.distance_m)
+            route.driven = False  # a measured drive ends where a turn is made in place
+        elif route.pending is None:
+            route.pending = "move"
+    elif a == "exit":
+        if route.pending is None:
+            route.pending = "move"
+    elif a == "enter":
+        if not route.just_entered() and route.pending is None:
+            route.pending = "move"
+    elif a == "down_hall":
+        route.pending = "end" if f.destination == "end" else "hall"
+    elif a == "skip":
+        route.skips[f.direction] += f.count or 0
+        if route.pending is None:
+            route.pending = "move"
+    elif a == "count" and f.direction:
+        for _ in range(f.repeat):
+            _count(route, f)
+    elif a == "turn" and f.direction:
+        for _ in range(f.repeat):
+            _turn(route, f)
+    elif a == "end_turn" and f.direction:
+        route.end_turn(f.direction)
+    elif a == "last" and f.direction and f.count:
+        route.pending = None
+        route.emit(f"last_{f.direction}", f.count)
+        route.driven = True
+        route.reset_skips()
+    elif a == "save" and f.destination:
+        route.flush()
+        route.emit("save_location", f.destination)
+    elif a == "goto" and f.destination:
+        route.flush()
+        route.emit("go_to_location", f.destination)
+
+
+def _count(route: _Route, f: Frame) -> None:
+    side = str(f.direction)
+    at_end = route.pending == "end" and (f.loose or f.relative or f.count == 1)
+    down_hall = route.pending == "hall" and f.loose
+    if at_end or down_hall:
+        route.end_turn(side)
+    else:
+        route.count(side, route.resolve(side, f.count, f.relative))
+
+
+def _turn(route: _Route, f: Frame) -> None:
+    side = str(f.direction)
+    passed = route.skips[side] + route.skips[None]
+    if route.pending in ("hall", "end"):
+        route.end_turn(side)
+    elif route.driven or route.pending == "move" or passed or (f.bare and not route.solo):
+        route.count(side, route.resolve(side, None, True))
+    else:
+        route.emit(f"turn_{side}")
+        route.reset_skips()
+
+
+def frames_to_rcl(frames: Sequence[Frame], max_commands: int) -> tuple[Command, ...]:
+    """The queue for these frames; frames with a problem produce nothing."""
+    good = [f for f in frames if f.problem is None and f.action != "note"]
+    route = _Route(solo=len(good) == 1)
+    for f in good:
+        if f.action == "repeat":
+            if route.last is not None:
+                for _ in range(f.count or 1):
+                    _apply(route, route.last)
+            continue
+        _apply(route, f)
+        if f.action not in ("skip", "move", "exit", "enter", "down_hall"):
+            route.last = f
+    route.flush()
+    return tuple(route.out[:max_commands])

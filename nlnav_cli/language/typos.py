@@ -1,0 +1,59 @@
+"""Typo correction against the lexicon only.
+
+A word is corrected only when it is unknown, not protected (real English
+words that happen to be close to a direction word, and place names), long
+enough to judge, and within a small edit distance of exactly the lexicon's
+direction vocabulary. Anything else is left alone so that place names such
+as "lab" or "den" survive untouched.
+"""
+
+from __future__ import annotations
+
+from nlnav_cli.language.lexicon import Lexicon
+
+
+def osa_distance(a: str, b: str, limit: int) -> int:
+    """Optimal string alignment distance (Damerau with adjacent swaps), capped at limit + 1."""
+    if abs(len(a) - len(b)) > limit:
+        return limit + 1
+    prev2: list[int] = []
+    prev = list(range(len(b) + 1))
+    for i in range(1, len(a) + 1):
+        cur = [i] + [0] * len(b)
+        for j in range(1, len(b) + 1):
+            cost = 0 if a[i - 1] == b[j - 1] else 1
+            cur[j] = min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost)
+            if i > 1 and j > 1 and a[i - 1] == b[j - 2] and a[i - 2] == b[j - 1]:
+                cur[j] = min(cur[j], prev2[j - 2] + 1)
+        if min(cur) > limit:
+            return limit + 1
+        prev2, prev = prev, cur
+    return prev[len(b)]
+
+
+def allowed_distance(word: str) -> int:
+    """Short words tolerate one slip, long words two; three letters or fewer none."""
+    if len(word) <= 3:
+        return 0
+    return 1 if len(word) <= 5 else 2
+
+
+def correct_word(word: str, lex: Lexicon, stop_words: frozenset[str]) -> str:
+    """The lexicon word meant by ``word``, or ``word`` itself when unsure."""
+    if not word.isascii() or not word.isalpha():
+        return word
+    if word in lex.typo_protected or word in stop_words or lex.known_word(word):
+        return word
+    limit = allowed_distance(word)
+    if limit == 0:
+        return word
+    best, best_d, tie = word, limit + 1, False
+    for target in lex.typo_targets:
+        d = osa_distance(word, target, limit)
+        if d < best_d:
+            best, best_d, tie = target, d, False
+        elif d == best_d and target != best:
+            tie = True
+    if best_d > limit or tie:
+        return word
+    return best
