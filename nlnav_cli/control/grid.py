@@ -41,9 +41,13 @@ class OccupancyGrid:
 
     def __init__(self, params: GridParams | None = None) -> None:
         self.params = params or GridParams()
-        self.origin_x_m = -1.0
-        self.origin_y_m = -1.0
-        n = int(round(2.0 / self.params.resolution_m))
+        # Cell centres on whole multiples of the resolution: walls at "round" coordinates
+        # of the start frame then fall inside a cell, not on a boundary where the
+        # smallest noise would scatter their hits between two rows.
+        half = self.params.resolution_m / 2
+        self.origin_x_m = -1.0 - half
+        self.origin_y_m = -1.0 - half
+        n = int(round(2.0 / self.params.resolution_m)) + 1
         self.logodds = np.zeros((n, n), dtype=np.float32)
 
     # -- geometry -----------------------------------------------------------

@@ -2,8 +2,9 @@
 
 A likelihood field (how close each cell is to an occupied cell, as a Gaussian)
 is built over a window around the predicted pose. A coarse correlative search
-over heading and position finds the basin, then Gauss-Newton on the
-bilinearly interpolated field (as in Hector SLAM) refines it below a cell. A
+over heading and position (nearest-cell lookups) finds the basin, then two
+finer searches on the bilinearly interpolated field refine it below a cell
+(Gauss-Newton oscillates on the field's ridges, a small grid does not). A
 weak prior towards the odometry prediction keeps the estimate where the scan
 says nothing, e.g. along a featureless corridor.
 """
@@ -23,14 +24,17 @@ from nlnav_cli.sim.interfaces import Pose2D, wrap_angle
 class MatchParams:
     sigma_m: float = 0.08  # width of the likelihood field around walls
     field_radius_cells: int = 4
-    search_xy_m: float = 0.12  # coarse search half-width
+    search_xy_m: float = 0.08  # coarse search half-width
     search_xy_step_m: float = 0.04
-    search_yaw_rad: float = math.radians(6.0)
+    search_yaw_rad: float = math.radians(4.5)
     search_yaw_step_rad: float = math.radians(1.5)
-    prior_xy_m: float = 0.5  # how far the scan may move the pose before it costs as much as a miss
-    prior_yaw_rad: float = math.radians(20.0)
-    gauss_newton_iters: int = 10
+    prior_xy_m: float = 0.05  # how far the scan may move the pose before it costs as much as a miss
+    prior_yaw_rad: float = math.radians(2.0)
+    prior_weight: float = 0.1  # in units of mean field value
     min_points: int = 25
+    known_field: float = (
+        0.01  # a point takes part only if the field at its predicted spot exceeds this
+    )
     min_score: float = 0.45  # mean field value at the best pose; below it the match is refused
     min_map_cells: int = 60  # occupied cells near the robot needed before matching
 
@@ -104,50 +108,65 @@ def _bilinear(field: Field, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, .
     return val, dx, dy
 
 
+def _search(
+    field: Field,
+    sx: np.ndarray,
+    sy: np.ndarray,
+    centre: tuple[float, float, float],
+    predicted: Pose2D,
+    half_xy: float,
+    step_xy: float,
+    half_yaw: float,
+    step_yaw: float,
+    smooth: bool,
+    p: MatchParams,
+) -> tuple[float, float, float]:
+    """Best pose on a grid of candidates around ``centre`` (mean field minus the prior)."""
+    yaws = centre[2] + np.arange(-half_yaw, half_yaw + 1e-9, step_yaw)
+    offs = np.arange(-half_xy, half_xy + 1e-9, step_xy)
+    dx, dy = (a.reshape(-1) + c for a, c in zip(np.meshgrid(offs, offs), centre[:2], strict=True))
+    ct, st = np.cos(yaws)[:, None], np.sin(yaws)[:, None]
+    wx = dx[None, :, None] + (ct * sx - st * sy)[:, None, :]  # (n_yaw, n_xy, n)
+    wy = dy[None, :, None] + (st * sx + ct * sy)[:, None, :]
+    val = _bilinear(field, wx, wy)[0] if smooth else _lookup(field, wx, wy)
+    ex, ey = dx - predicted.x_m, dy - predicted.y_m
+    eyaw = np.array([wrap_angle(a - predicted.yaw_rad) for a in yaws])
+    prior = 0.5 * (
+        (ex**2 + ey**2)[None, :] / p.prior_xy_m**2 + (eyaw[:, None] / p.prior_yaw_rad) ** 2
+    )
+    i_yaw, i_xy = np.unravel_index(
+        np.argmax(val.mean(axis=2) - p.prior_weight * prior), prior.shape
+    )
+    return float(dx[i_xy]), float(dy[i_xy]), float(yaws[i_yaw])
+
+
 def match_scan(
     field: Field, points_base: np.ndarray, predicted: Pose2D, p: MatchParams
 ) -> MatchResult:
     """Best pose of the base for ``points_base`` ((n, 2) scan points in the base frame)."""
-    n = len(points_base)
-    if n < p.min_points or field.occupied_cells < p.min_map_cells:
+    if len(points_base) < p.min_points or field.occupied_cells < p.min_map_cells:
         return MatchResult(predicted, 0.0, False)
-    sx, sy = points_base[:, 0], points_base[:, 1]
-    # coarse correlative search
-    yaws = np.arange(-p.search_yaw_rad, p.search_yaw_rad + 1e-9, p.search_yaw_step_rad)
-    offs = np.arange(-p.search_xy_m, p.search_xy_m + 1e-9, p.search_xy_step_m)
-    dx, dy = (a.reshape(-1) for a in np.meshgrid(offs, offs))
-    th = predicted.yaw_rad + yaws
-    ct, st = np.cos(th)[:, None], np.sin(th)[:, None]
-    rx = ct * sx - st * sy  # (n_yaw, n)
-    ry = st * sx + ct * sy
-    wx = predicted.x_m + dx[None, :, None] + rx[:, None, :]  # (n_yaw, n_xy, n)
-    wy = predicted.y_m + dy[None, :, None] + ry[:, None, :]
-    score = _lookup(field, wx, wy).mean(axis=2)
-    prior = 0.5 * (
-        (dx[None, :] ** 2 + dy[None, :] ** 2) / p.prior_xy_m**2
-        + (yaws[:, None] / p.prior_yaw_rad) ** 2
-    )
-    i_yaw, i_xy = np.unravel_index(np.argmax(score - 0.1 * prior), score.shape)
-    x = predicted.x_m + dx[i_xy]
-    y = predicted.y_m + dy[i_xy]
-    t = predicted.yaw_rad + yaws[i_yaw]
-    # Gauss-Newton refinement on the interpolated field, with the same prior
-    wp = np.array([1 / p.prior_xy_m**2, 1 / p.prior_xy_m**2, 1 / p.prior_yaw_rad**2]) * 0.1 * n
-    for _ in range(p.gauss_newton_iters):
-        c, s = math.cos(t), math.sin(t)
-        px = x + c * sx - s * sy
-        py = y + s * sx + c * sy
-        val, gx, gy = _bilinear(field, px, py)
-        dtheta = gx * (-s * sx - c * sy) + gy * (c * sx - s * sy)
-        jac = np.stack([gx, gy, dtheta], axis=1)  # d(field)/d(pose)
-        resid = 1.0 - val
-        dev = np.array([predicted.x_m - x, predicted.y_m - y, wrap_angle(predicted.yaw_rad - t)])
-        h = jac.T @ jac + np.diag(wp) + 1e-6 * np.eye(3)
-        b = jac.T @ resid + wp * dev
-        delta = np.linalg.solve(h, b)
-        x, y, t = x + delta[0], y + delta[1], t + delta[2]
-        if abs(delta[0]) + abs(delta[1]) < 1e-4 and abs(delta[2]) < 1e-4:
-            break
+    # Only points that land near a mapped wall at the prediction take part: the ends of
+    # walls seen for the first time would otherwise pull the pose back onto the old map.
+    c0, s0 = math.cos(predicted.yaw_rad), math.sin(predicted.yaw_rad)
+    px0 = predicted.x_m + c0 * points_base[:, 0] - s0 * points_base[:, 1]
+    py0 = predicted.y_m + s0 * points_base[:, 0] + c0 * points_base[:, 1]
+    pts = points_base[_lookup(field, px0, py0) > p.known_field]
+    n = len(pts)
+    if n < p.min_points:
+        return MatchResult(predicted, 0.0, False)
+    sx, sy = pts[:, 0], pts[:, 1]
+    x, y, t = predicted.x_m, predicted.y_m, predicted.yaw_rad
+    levels = [  # (xy half-width, xy step, yaw half-width, yaw step, interpolate)
+        (p.search_xy_m, p.search_xy_step_m, p.search_yaw_rad, p.search_yaw_step_rad, False),
+        (p.search_xy_step_m / 2, p.search_xy_step_m / 4, p.search_yaw_step_rad / 2,
+         p.search_yaw_step_rad / 4, True),
+        (p.search_xy_step_m / 8, p.search_xy_step_m / 8, p.search_yaw_step_rad / 8,
+         p.search_yaw_step_rad / 8, True),
+    ]  # fmt: skip
+    for half_xy, step_xy, half_yaw, step_yaw, smooth in levels:
+        x, y, t = _search(field, sx, sy, (x, y, t), predicted, half_xy, step_xy, half_yaw,
+                          step_yaw, smooth, p)  # fmt: skip
     c, s = math.cos(t), math.sin(t)
     final = _bilinear(field, x + c * sx - s * sy, y + s * sx + c * sy)[0].mean()
     pose = Pose2D(float(x), float(y), wrap_angle(float(t)))

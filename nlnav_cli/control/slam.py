@@ -38,9 +38,9 @@ class SlamParams:
     keyframe_m: float = 0.10  # odometry travel that triggers a keyframe
     keyframe_rad: float = math.radians(5.0)
     keyframe_s: float = 3.0  # and at least this often while the robot stands still
-    max_match_points: int = 120  # beams used for matching (evenly subsampled)
+    max_match_points: int = 100  # beams used for matching (evenly subsampled)
     trail_step_m: float = 0.05
-    match_window_m: float = 4.0  # half-width of the likelihood-field window
+    match_window_m: float = 3.8  # half-width of the likelihood-field window
     grid: GridParams = field(default_factory=GridParams)
     match: MatchParams = field(default_factory=MatchParams)
 
