@@ -28,6 +28,7 @@ class RobotSpec:
     scan_x_m: float  # base_scan relative to base_footprint
     scan_z_m: float
     wheel_max_torque_nm: float  # Dynamixel stall torque at the wheel
+    wheel_accel_radps2: float  # wheel speed ramp of the motor controller
 
     def limits(self) -> RobotLimits:
         front = self.body_centre_x_m + self.body_length_m / 2
@@ -50,6 +51,9 @@ class RobotSpec:
         return DATA_DIR / "urdf" / f"{self.model}.urdf"
 
 
+# 2.5 m/s^2 at the rim (the Turtlebot3 navigation stack's acc_lim_x): full speed in ~0.1 s.
+ACCEL_RADPS2 = 2.5 / 0.033
+
 SPECS: dict[str, RobotSpec] = {
     "waffle_pi": RobotSpec(
         model="waffle_pi",
@@ -63,6 +67,7 @@ SPECS: dict[str, RobotSpec] = {
         scan_x_m=-0.064,
         scan_z_m=0.122,
         wheel_max_torque_nm=1.5,
+        wheel_accel_radps2=ACCEL_RADPS2,
     ),
     "burger": RobotSpec(
         model="burger",
@@ -76,6 +81,7 @@ SPECS: dict[str, RobotSpec] = {
         scan_x_m=-0.032,
         scan_z_m=0.172,
         wheel_max_torque_nm=1.0,
+        wheel_accel_radps2=ACCEL_RADPS2,
     ),
 }
 

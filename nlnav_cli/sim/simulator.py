@@ -35,7 +35,8 @@ STATIC_MASK = ROBOT_GROUP | RAY_GROUP
 WHEEL_FRICTION = 1.2
 CASTER_FRICTION = 0.0
 GROUND_FRICTION = 1.0
-SOLVER_ITERATIONS = 10  # measured: turns and straight runs as precise as with 50, twice as fast
+# measured: 10 iterations leave a yaw drift of 0.15 deg/m, 30 of 0.02; 50 cost 30 % more
+SOLVER_ITERATIONS = 30
 CASTER_STIFFNESS = 3000.0  # N/m: soft casters share the load evenly, so the robot tracks straight
 CASTER_DAMPING = 80.0
 
@@ -98,19 +99,32 @@ class Simulator:
         w = _clamp(cmd.angular_radps, lim.max_angular_radps)
         half_b = self._spec.wheel_separation_m / 2
         r = self._spec.wheel_radius_m
+        target = ((v - w * half_b) / r, (v + w * half_b) / r)
+        # The motor controller ramps the wheel speeds (an acceleration limit, as the
+        # Dynamixel profile does); a step change would make the wheels slip and the base yaw.
+        max_dw = self._spec.wheel_accel_radps2 / PHYSICS_HZ
+        cid = self._client
+        for _ in range(self._substeps):
+            if self._wheel_cmd != target:
+                self._wheel_cmd = tuple(
+                    c + max(-max_dw, min(max_dw, t - c))
+                    for c, t in zip(self._wheel_cmd, target, strict=True)
+                )
+                self._drive_wheels(self._wheel_cmd)
+            p.stepSimulation(physicsClientId=cid)
+        self._steps += 1
+        self._after_step()
+
+    def _drive_wheels(self, speeds_radps: tuple[float, ...]) -> None:
         torque = self._spec.wheel_max_torque_nm
         p.setJointMotorControlArray(
             self._robot,
             self._wheels,
             p.VELOCITY_CONTROL,
-            targetVelocities=[(v - w * half_b) / r, (v + w * half_b) / r],
+            targetVelocities=list(speeds_radps),
             forces=[torque, torque],
             physicsClientId=self._client,
         )
-        for _ in range(self._substeps):
-            p.stepSimulation(physicsClientId=self._client)
-        self._steps += 1
-        self._after_step()
 
     # ---- truth API (display and evaluation only) -------------------------------------------
     def true_pose(self) -> Pose2D:
@@ -145,14 +159,8 @@ class Simulator:
         p.resetBaseVelocity(self._robot, [0, 0, 0], [0, 0, 0], physicsClientId=cid)
         for j in self._wheels:
             p.resetJointState(self._robot, j, 0.0, 0.0, physicsClientId=cid)
-        p.setJointMotorControlArray(
-            self._robot,
-            self._wheels,
-            p.VELOCITY_CONTROL,
-            targetVelocities=[0.0, 0.0],
-            forces=[self._spec.wheel_max_torque_nm] * 2,
-            physicsClientId=cid,
-        )
+        self._wheel_cmd: tuple[float, ...] = (0.0, 0.0)
+        self._drive_wheels(self._wheel_cmd)
         for _ in range(SETTLE_STEPS):
             p.stepSimulation(physicsClientId=cid)
         self._steps = 0
@@ -202,7 +210,7 @@ class Simulator:
             physicsClientId=cid,
         )
         plane = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=cid)
-        self._plane = p.createMultiBody(0, plane, physicsClientId=cid)
+        self._plane = p.createMultiBody(0, plane, useMaximalCoordinates=True, physicsClientId=cid)
         p.changeDynamics(self._plane, -1, lateralFriction=GROUND_FRICTION, physicsClientId=cid)
         # Static bodies collide only with the robot: no wall-on-floor contacts to compute.
         p.setCollisionFilterGroupMask(
@@ -256,7 +264,10 @@ class Simulator:
         shape = p.createCollisionShape(
             p.GEOM_BOX, halfExtents=[sx / 2, sy / 2, h / 2], physicsClientId=cid
         )
-        body = p.createMultiBody(0, shape, basePosition=[x, y, h / 2], physicsClientId=cid)
+        # Static rigid bodies (maximal coordinates) step a third faster than fixed multibodies.
+        body = p.createMultiBody(
+            0, shape, basePosition=[x, y, h / 2], useMaximalCoordinates=True, physicsClientId=cid
+        )
         p.setCollisionFilterGroupMask(body, -1, WORLD_GROUP, STATIC_MASK, physicsClientId=cid)
         self._statics.append(body)
         return body
@@ -264,7 +275,10 @@ class Simulator:
     def _add_cylinder(self, x: float, y: float, d: float, h: float) -> int:
         cid = self._client
         shape = p.createCollisionShape(p.GEOM_CYLINDER, radius=d / 2, height=h, physicsClientId=cid)
-        body = p.createMultiBody(0, shape, basePosition=[x, y, h / 2], physicsClientId=cid)
+        # Static rigid bodies (maximal coordinates) step a third faster than fixed multibodies.
+        body = p.createMultiBody(
+            0, shape, basePosition=[x, y, h / 2], useMaximalCoordinates=True, physicsClientId=cid
+        )
         p.setCollisionFilterGroupMask(body, -1, WORLD_GROUP, STATIC_MASK, physicsClientId=cid)
         self._statics.append(body)
         return body
