@@ -21,7 +21,7 @@ from nlnav_cli.messages import ordinal
 
 
 def _feed(drv: Driver, counter: SideCounter, view: View) -> Opening | None:
-    s, l_robot = drv.along(view.pose)
+    s, l_robot = drv.along(view)
     window = drv.params.side_half_window_deg
     side_m = side_distance(view.scan, counter.side, window, view.rel_yaw_rad)
     return counter.update(s, l_robot, side_m, view.ax, view.ay)
@@ -90,8 +90,8 @@ def end_opening(drv: Driver, counter: SideCounter, side: str) -> Opening | None:
     """The opening on ``side`` beside the robot at the end of the hallway, from the scan."""
     p = drv.params
     view = drv.sense()
-    s, l_robot = drv.along(view.pose)
-    wall = counter.wall_distance(l_robot)
+    s, l_robot = drv.along(view)
+    wall = counter.wall_distance(s, l_robot)
     if wall is None:
         wall = min(side_distance(view.scan, side, p.side_half_window_deg, view.rel_yaw_rad), 1.0)
     thr = max(p.opening_ratio * wall, wall + p.opening_depth_m)

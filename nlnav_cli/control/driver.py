@@ -45,6 +45,8 @@ class View:
     by: np.ndarray
     ax: np.ndarray  # hits, axis frame
     ay: np.ndarray
+    s_m: float  # the robot's place along and across the axis at the sweep (see Driver.along)
+    l_m: float
     beam_th: np.ndarray  # every beam's direction in the axis frame
     beam_r: np.ndarray  # its range, FAR_M for no return
 
@@ -58,6 +60,8 @@ class Driver:
         self.odom: Odometry = io.odometry()
         self.axis_yaw_rad = self.odom.pose.yaw_rad  # the hallway direction, odometry frame
         self.travelled_m = 0.0
+        self._s_m = 0.0  # integrated along/across the axis, so re-estimating the axis never jumps
+        self._l_m = 0.0
         self.view: View | None = None
         self._stamp: float | None = None
         self._deadline_s = math.inf
@@ -84,7 +88,11 @@ class Driver:
         self.io.step(cmd)
         self.odom = self.io.odometry()
         p = self.odom.pose
-        self.travelled_m += math.hypot(p.x_m - before.x_m, p.y_m - before.y_m)
+        dx, dy = p.x_m - before.x_m, p.y_m - before.y_m
+        self.travelled_m += math.hypot(dx, dy)
+        c, s = math.cos(self.axis_yaw_rad), math.sin(self.axis_yaw_rad)
+        self._s_m += c * dx + s * dy
+        self._l_m += -s * dx + c * dy
         scan = self.io.scan()
         fresh = scan.stamp_s != self._stamp
         self.tracker.observe(self.odom, scan if fresh else None)
@@ -119,14 +127,18 @@ class Driver:
         r = np.asarray(scan.ranges_m, dtype=float)
         beam_r = np.where(np.isfinite(r) & (r >= scan.range_min_m), r, FAR_M)
         beam_th = scan.angles_rad() + rel
-        return View(scan, pose, rel, bx, by, ax, ay, beam_th, beam_r)
+        return View(scan, pose, rel, bx, by, ax, ay, self._s_m, self._l_m, beam_th, beam_r)
 
     # -- the axis frame ---------------------------------------------------------
-    def along(self, pose: Pose2D | None = None) -> tuple[float, float]:
-        """(s, l): position along and across the hallway axis, odometry frame."""
-        p = pose or self.odom.pose
-        c, s = math.cos(self.axis_yaw_rad), math.sin(self.axis_yaw_rad)
-        return c * p.x_m + s * p.y_m, -s * p.x_m + c * p.y_m
+    def along(self, view: View | None = None) -> tuple[float, float]:
+        """(s, l): distance driven along and across the hallway axis (now, or at a sweep).
+
+        Integrated step by step on the current axis, so local positions stay
+        consistent when the axis estimate is refined far from the origin.
+        """
+        if view is not None:
+            return view.s_m, view.l_m
+        return self._s_m, self._l_m
 
     def rel_yaw(self) -> float:
         return wrap_angle(self.odom.pose.yaw_rad - self.axis_yaw_rad)

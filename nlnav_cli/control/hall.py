@@ -78,7 +78,7 @@ class HallFollower:
             gap = front_gap(-view.bx, -view.by, back, p.guard_margin_m)
         else:
             gap = front_gap(view.bx, view.by, lim, p.guard_margin_m)
-        self.steer = Steer(wrap_angle(want), gap, drv.along(view.pose)[0])
+        self.steer = Steer(wrap_angle(want), gap, drv.along(view)[0])
         return self.steer
 
     def gap_now(self) -> float:

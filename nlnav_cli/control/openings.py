@@ -57,10 +57,11 @@ class SideCounter:
         self.side = side
         self.sign = 1.0 if side == "left" else -1.0
         self.p = params
-        self._walls: deque[tuple[float, float]] = deque()  # (s, wall line lateral * sign)
+        self._walls: deque[tuple[float, float, float]] = deque()  # (s, l, side distance)
         self.armed = False
         self._above = 0
         self._below = 0
+        self._closed = 0  # sweeps in a row that the side has not been open
         self.openings: list[Opening] = []
         self.pending_far = False  # the last opening's far jamb is not seen yet
         self.threshold_m = math.inf
@@ -69,18 +70,22 @@ class SideCounter:
     def has_baseline(self) -> bool:
         return bool(self._walls)
 
-    def wall_distance(self, l_robot: float) -> float | None:
-        """Distance from the robot to the side wall line (robust over the recent window)."""
+    def wall_distance(self, s: float, l_robot: float) -> float | None:
+        """Distance from the robot to the side wall line (robust over the recent window).
+
+        Samples are kept as (s, l, side distance) and re-expressed relative to the
+        robot now, so a slow change of the axis estimate cannot shift the line.
+        """
         if not self._walls:
             return None
-        line = float(np.quantile([w for _, w in self._walls], 0.75))
-        return max(0.05, line - self.sign * l_robot)
+        lines = [self.sign * (li - l_robot) + d for _, li, d in self._walls]
+        return max(0.05, float(np.quantile(lines, 0.75)))
 
     def _threshold(self, wall_m: float) -> float:
         return max(self.p.opening_ratio * wall_m, wall_m + self.p.opening_depth_m)
 
     def _add_wall(self, s: float, side_m: float, l_robot: float) -> None:
-        self._walls.append((s, self.sign * l_robot + side_m))
+        self._walls.append((s, l_robot, side_m))
         while self._walls and abs(s - self._walls[0][0]) > self.p.baseline_window_m:
             self._walls.popleft()
 
@@ -91,7 +96,7 @@ class SideCounter:
         p = self.p
         if self.pending_far:
             self._refine_far(s, ax, ay)
-        wall = self.wall_distance(l_robot)
+        wall = self.wall_distance(s, l_robot)
         if wall is None:
             if side_m < p.far_side_m:  # first wall seen: the baseline (thesis: initial_left)
                 self._add_wall(s, side_m, l_robot)
@@ -102,10 +107,11 @@ class SideCounter:
         if not self.armed:
             back = min(p.rearm_ratio * wall, wall + 0.25)
             self._below = self._below + 1 if side_m < back else 0
-            if self._below >= p.confirm_scans:
+            self._closed = self._closed + 1 if side_m <= thr else 0
+            if self._below >= p.confirm_scans or self._closed >= p.confirm_scans + 3:
                 self.armed = True
                 self._above = 0
-            if side_m < p.far_side_m and self._below:
+            if side_m < p.far_side_m and (self._below or self._closed > p.confirm_scans):
                 self._add_wall(s, side_m, l_robot)
             return None
         if side_m <= thr:
