@@ -6,6 +6,8 @@ import math
 
 import numpy as np
 
+from nlnav_cli.sim.bullet import p
+
 BEAMS = 360
 RANGE_MIN_M = 0.12
 RANGE_MAX_M = 3.5
@@ -24,7 +26,6 @@ class Lidar:
 
     def cast(self, x_m: float, y_m: float, z_m: float, yaw_rad: float) -> np.ndarray:
         """True ranges (metres, math.inf for no return) for beams i = i degrees CCW from forward."""
-        import pybullet as p
 
         c, s = math.cos(yaw_rad), math.sin(yaw_rad)
         dx = c * self._cos - s * self._sin

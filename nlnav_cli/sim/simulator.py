@@ -11,9 +11,9 @@ import math
 from pathlib import Path
 
 import numpy as np
-import pybullet as p
 
 from nlnav_cli.messages import say
+from nlnav_cli.sim.bullet import p
 from nlnav_cli.sim.clutter import Obstacle, place_clutter
 from nlnav_cli.sim.faults import Faults
 from nlnav_cli.sim.interfaces import Odometry, Pose2D, RobotLimits, Scan, Twist
