@@ -201,3 +201,17 @@ def test_burger_model() -> None:
             sim.step(Twist(0.3, 0.0))
         assert sim.odometry().linear_mps == pytest.approx(0.22, abs=0.005)
         assert sim.true_pose().y_m - sim.start_pose.y_m == pytest.approx(0.43, abs=0.02)
+
+
+def test_reset_with_a_seed_is_a_fresh_episode() -> None:
+    faults = Faults(lidar_noise_m=0.01, clutter=4)
+    with Simulator("house", "start", seed=5, faults=faults) as fresh:
+        want_obstacles = list(fresh.obstacles)
+        want_scan = fresh.scan().ranges_m.copy()
+    with Simulator("house", "in_B", seed=1, faults=faults) as sim:
+        first = list(sim.obstacles)
+        sim.step(Twist(0.1, 0.0))
+        sim.reset("start", seed=5)
+        assert sim.obstacles == want_obstacles != first
+        np.testing.assert_allclose(sim.scan().ranges_m, want_scan, atol=1e-6)
+        assert sim.time_s() == 0.0 and sim.regions_visited() == ["entrance"]

@@ -25,6 +25,9 @@ class WheelOdometry:
         self._rng = rng
         self.reset(0.0, 0.0, 0.0)
 
+    def reseed(self, rng: np.random.Generator) -> None:
+        self._rng = rng
+
     def reset(self, left_rad: float, right_rad: float, stamp_s: float) -> None:
         self._last = (left_rad, right_rad)
         self._x = self._y = self._yaw = 0.0

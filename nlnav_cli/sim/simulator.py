@@ -35,6 +35,7 @@ STATIC_MASK = ROBOT_GROUP | RAY_GROUP
 WHEEL_FRICTION = 1.2
 CASTER_FRICTION = 0.0
 GROUND_FRICTION = 1.0
+TOUCH_M = 0.001  # contact distance that counts as touching
 # measured: 10 iterations leave a yaw drift of 0.15 deg/m, 30 of 0.02; 50 cost 30 % more
 SOLVER_ITERATIONS = 30
 CASTER_STIFFNESS = 3000.0  # N/m: soft casters share the load evenly, so the robot tracks straight
@@ -62,6 +63,7 @@ class Simulator:
         self._client = p.connect(p.DIRECT)
         try:
             self._build()
+            self._obstacle_bodies: list[int] = []
             self.obstacles: list[Obstacle] = self._place_obstacles()
             self._lidar = Lidar(self._client, WORLD_GROUP)
             self._odom = WheelOdometry(
@@ -148,9 +150,22 @@ class Simulator:
     def true_trail(self) -> list[tuple[float, float]]:
         return list(self._trail)
 
-    def reset(self, start: str | Pose2D = "start") -> None:
-        """A new episode in the same client: the robot placed at ``start``, odometry at zero."""
+    def reset(self, start: str | Pose2D = "start", seed: int | None = None) -> None:
+        """A new episode in the same client: the robot placed at ``start``, odometry at zero.
+
+        With ``seed`` the episode is drawn afresh from that seed, as a new
+        ``Simulator(seed=seed)`` would be: the noise stream and the clutter layout.
+        """
         pose = self._resolve(start)
+        if seed is not None:
+            self._rng = np.random.default_rng(seed)
+            self._odom.reseed(self._rng)
+            if self.faults.clutter:
+                for body in self._obstacle_bodies:
+                    p.removeBody(body, physicsClientId=self._client)
+                    self._statics.remove(body)
+                self._obstacle_bodies = []
+                self.obstacles = self._place_obstacles()
         cid = self._client
         quat = p.getQuaternionFromEuler([0.0, 0.0, pose.yaw_rad])
         p.resetBasePositionAndOrientation(
@@ -292,9 +307,10 @@ class Simulator:
             obstacles.append(Obstacle("cylinder", x, y, 0.4))
         for ob in obstacles:
             if ob.kind == "box":
-                self._add_box(ob.x, ob.y, ob.size, ob.size, 0.6)
+                body = self._add_box(ob.x, ob.y, ob.size, ob.size, 0.6)
             else:
-                self._add_cylinder(ob.x, ob.y, ob.size, 1.7)
+                body = self._add_cylinder(ob.x, ob.y, ob.size, 1.7)
+            self._obstacle_bodies.append(body)
         return obstacles
 
     def _read_pose(self) -> Pose2D:
@@ -314,7 +330,9 @@ class Simulator:
         self._odom.update(left, right, self.time_s(), CONTROL_PERIOD_S)
         self._record()
         contacts = p.getContactPoints(bodyA=self._robot, physicsClientId=self._client)
-        touching = any(c[2] != self._plane for c in contacts)
+        # Bullet also reports points a little apart (within its contact threshold): only
+        # points touching or pressed in are contact.
+        touching = any(c[2] != self._plane and c[8] <= TOUCH_M for c in contacts)
         if touching and not self._touching:
             self._collisions += 1
         self._touching = touching
