@@ -35,12 +35,12 @@ class Lidar:
         starts = origin + RANGE_MIN_M * dirs
         ends = origin + RANGE_MAX_M * dirs
         hits = p.rayTestBatch(
-            starts.tolist(),
-            ends.tolist(),
+            starts,  # arrays convert faster than lists of lists
+            ends,
             collisionFilterMask=self._mask,
             physicsClientId=self._client,
         )
-        frac = np.array([h[2] if h[0] >= 0 else 2.0 for h in hits])
+        frac = np.fromiter((h[2] if h[0] >= 0 else 2.0 for h in hits), np.float64, BEAMS)
         ranges = RANGE_MIN_M + frac * (RANGE_MAX_M - RANGE_MIN_M)
         ranges[frac > 1.0] = math.inf
         return ranges
