@@ -5,7 +5,9 @@ turn or the next opening depends on the rest of the route and is decided in
 ``to_rcl``. Actions: stop, turn_around, turn (a side, no count), count (a
 side with a count or an opening noun), end_turn (a side at the end of the
 hall), last (Nth from the end), skip (openings passed and not taken),
-down_hall, move, enter, exit, save, goto, repeat, note. A frame whose parts
+down_hall, move, enter, exit, save, goto, repeat, note, and mention ("you
+will see a door on your left": an opening that a later "ignore it" passes
+or "take it" enters). A frame whose parts
 cannot be completed (no side, a count of zero or minus one) is kept with
 ``problem`` set, never dropped.
 """
@@ -19,6 +21,7 @@ from typing import Any
 from nlnav_cli.language.blocks import Sym
 from nlnav_cli.language.lexicon import Lexicon, Phrase
 
+_IT = frozenset({"it", "that", "them", "this", "those"})
 _LEAD_FILLERS = frozenset({"okay", "so", "now", "then", "finally", "please", "just", "and", "well"})
 
 
@@ -34,6 +37,7 @@ class Frame:
     relative: bool = False
     loose: bool = False  # "a left"/"the left": no ordinal was said
     bare: bool = False  # no verb: "2nd left", "left"
+    refers: bool = False  # "take it", "go in": the opening just mentioned
     repeat: int = 1
     distance_m: float | None = None
     problem: str | None = None
@@ -76,9 +80,10 @@ def place_name(rest: list[Sym], lex: Lexicon) -> str | None:
         return None
     syms = [s for s in rest if s.text in words]
     bad = {"SIDE", "ORD", "NEXT", "LAST", "END", "BADNUM", "VERB", "INDEF", "PAST", "UNIT", "DIR"}
+    bad |= {"AFTER", "MULT"}
     if any(s.cls in bad for s in syms):
         return None
-    if all(s.cls in ("ENTR", "PATH", "FILL", "CTX") for s in syms):
+    if any(w in _IT for w in words) or all(s.cls in ("ENTR", "PATH", "FILL", "CTX") for s in syms):
         return None  # "the room", "the hallway": a description, not a name
     if words[0] in lex.start_names or words == ["start"]:
         return "start"
@@ -112,6 +117,18 @@ def named_frame(block: list[Sym], lex: Lexicon, known: frozenset[str]) -> Frame 
     return None
 
 
+def _starts_with(block: list[Sym], prefixes: tuple[Phrase, ...]) -> bool:
+    words = [s.text for s in block]
+    while words and words[0] in _LEAD_FILLERS:
+        words = words[1:]
+    return _match_prefix(words, prefixes) is not None
+
+
+def _from_end(block: list[Sym]) -> bool:
+    words = [s.text for s in block if s.text != "the"]
+    return any(a == "from" and b in ("end", "last") for a, b in zip(words, words[1:], strict=False))
+
+
 def _after(block: list[Sym], k: int) -> bool:
     """True when the number at k follows "after" ("the door after the first one")."""
     j = k - 1
@@ -132,9 +149,11 @@ def _count_info(block: list[Sym]) -> dict[str, Any]:
         if s.cls == "BADNUM" or s.cls == "NUM":
             info["bad"] = s.text
         elif s.cls == "AFTER":
-            after = [x for x in block[k + 1 :] if x.cls != "FILL"][:1]
+            after = [x for x in block[k + 1 :] if x.cls != "FILL" or x.text in _IT][:1]
             if after and after[0].cls in ("ORD", "CARD"):
                 info["after"] = int(after[0].value)  # type: ignore[call-overload]
+            elif after and after[0].text in _IT:
+                info["relative"] = True  # "the door after it"
         elif s.cls == "LAST":
             prev = block[k - 1] if k else None
             n = int(prev.value) if prev is not None and prev.cls in ("ORD", "CARD") else 1  # type: ignore[call-overload]
@@ -196,6 +215,16 @@ def block_frames(
 
     if verb == "stop":
         return [Frame("stop", **base)]
+    if _starts_with(block, lex.mention_prefixes) and (side or has_entr):
+        n = info.get("plural_n") or count or 1
+        return [Frame("mention", side, n, **base)]
+    if negated and not side and verb in ("take", "enter", "go", "turn"):
+        return [Frame("skip", None, 0, relative=True, **base)]  # "don't go in": pass it
+    number_classes = {"ORD", "CARD", "NEXT", "LAST", "INDEF", "SIDE", "PATH", "END", "AFTER"}
+    refers = side_hint and not (classes & number_classes) and lex.reference_words & set(texts)
+    refers = refers and not (dirs - {"through"})
+    if refers and verb in ("take", "enter", "go", "turn") and not negated and "PAST" not in classes:
+        return [Frame("count", side_hint, None, relative=True, refers=True, **base)]
     if info["bad"] is not None and info["distance"] is None:
         return bad("bad_count")
     for n in (count, info["last"], info.get("plural_n")):
@@ -214,11 +243,16 @@ def block_frames(
         n = info.get("plural_n") or count or (1 if (loose or has_entr or side) else 0)
         if texts and all(s.cls in ("VERB", "FILL", "ENTR") for s in block) and not has_entr:
             n = 0  # "ignore it": the opening already mentioned
-        return [Frame("skip", side, n, **base)]
+        ordinal = count is not None and not info.get("plural_n") and "ORD" in classes
+        return [Frame("skip", side, n, relative=not ordinal, **base)]
     if info["last"] is not None:
         if side is None:
             return bad("missing_side", "last")
         return [Frame("last", side, info["last"], **base)]
+    if "END" in classes and count is not None and _from_end(block):
+        if side is None:
+            return bad("missing_side", "last")
+        return [Frame("last", side, count, **base)]  # "the third room from the end"
     if "END" in classes:
         if side:
             return [Frame("end_turn", side, destination="end", **base)]
@@ -227,7 +261,7 @@ def block_frames(
         rep_n = rep if rep > 1 else 1
         counted = count is not None or rel or loose or has_entr or has_path
         if negated:
-            return [Frame("skip", side, count or 1, **base)]
+            return [Frame("skip", side, count or 1, relative=count is None, **base)]
         if counted or verb in ("take", "enter") or info.get("plural_n"):
             n = 1 if info.get("plural_n") else (count or 1)
             explicit = count is not None and not info.get("plural_n")

@@ -55,6 +55,8 @@ class Lexicon:
     goto_open_prefixes: frozenset[Phrase]
     purpose_prefixes: tuple[Phrase, ...]
     narration_prefixes: tuple[Phrase, ...]
+    mention_prefixes: tuple[Phrase, ...]
+    reference_words: frozenset[str]
     start_names: frozenset[str]
     name_stopwords: frozenset[str]
     typo_targets: tuple[str, ...]
@@ -121,6 +123,8 @@ def load_lexicon_file(path: Path) -> Lexicon:
         goto_open_prefixes=frozenset(tuple(p.split()) for p in raw["goto_open_prefixes"]),
         purpose_prefixes=_phrases(raw["purpose_prefixes"]),
         narration_prefixes=_phrases(raw["narration_prefixes"]),
+        mention_prefixes=_phrases(raw["mention_prefixes"]),
+        reference_words=frozenset(raw["reference_words"]),
         start_names=frozenset(raw["start_names"]),
         name_stopwords=frozenset(raw["name_stopwords"]),
         typo_targets=tuple(dict.fromkeys(raw["typo_targets"])),

@@ -13,10 +13,13 @@ Rules (what a person means, not what the words say one by one):
   the end", "at the end of the hall") followed by a first/any turn is
   down_hall_turn as well.
 * A turn with a side and no count ("turn left", "go right", a bare "left")
-  is an in-place 90 degree turn only when nothing has driven yet and no
-  drive is pending (Table 3.2: "turn right" alone; "turn left and go down
-  the hall" at a junction). Once the route is moving it means the next
-  opening on that side: [count_left, 1] plus any openings passed.
+  is an in-place 90 degree turn only when it is the first thing to do and
+  no drive is pending (Table 3.2: "turn right" alone; "turn left and go
+  down the hall" at a junction), or right after a measured drive ("go
+  forward 2 meters and turn left"). Anywhere later in a route, including
+  right after "turn around" (facing a door, "turn around, go right" means
+  out and to the right), it means the next opening on that side:
+  [count_left, 1] plus any openings passed.
 * Openings passed on a side ("ignore a left", "go past two doors on the
   left") add to the next count on that side; a pass with no side adds to the
   next count on either side. Passes on the other side do not change it. An
@@ -44,6 +47,8 @@ class _Route:
         self.pending: str | None = None  # "move", "hall" or "end"
         self.driven = False
         self.skips: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
+        self.mentions: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
+        self.passed_upto: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
         self.solo = solo
         self.last: Frame | None = None
 
@@ -61,11 +66,23 @@ class _Route:
 
     def reset_skips(self) -> None:
         self.skips = {"left": 0, "right": 0, None: 0}
+        self.mentions = {"left": 0, "right": 0, None: 0}
+        self.passed_upto = {"left": 0, "right": 0, None: 0}
+
+    def passed(self, side: str) -> int:
+        """Openings passed: "the first and second doors" pass up to the 2nd; "two doors" add 2."""
+        upto = max(self.passed_upto[side], self.passed_upto[None])
+        return upto + self.skips[side] + self.skips[None]
+
+    def mentioned(self, side: str) -> int:
+        return self.mentions[side] + self.mentions[None]
 
     def resolve(self, side: str, n: int | None, relative: bool) -> int:
-        passed = self.skips[side] + self.skips[None]
+        """Openings to count: "next" is after everything passed or mentioned; an
+        ordinal counts from here unless it is within what was passed."""
+        passed = self.passed(side)
         if relative or n is None:
-            return passed + 1
+            return passed + self.mentioned(side) + 1
         return n if n > passed else passed + n
 
     def count(self, side: str, n: int) -> None:
@@ -109,9 +126,27 @@ def _apply(route: _Route, f: Frame) -> None:
     elif a == "down_hall":
         route.pending = "end" if f.destination == "end" else "hall"
     elif a == "skip":
-        route.skips[f.direction] += f.count or 0
+        if not f.count:  # "ignore it": what was mentioned is passed
+            for k, v in route.mentions.items():
+                route.skips[k] += v
+            route.mentions = {"left": 0, "right": 0, None: 0}
+        if f.relative:
+            route.skips[f.direction] += f.count or 0
+        else:
+            upto = route.passed_upto
+            upto[f.direction] = max(upto[f.direction], f.count or 0)
         if route.pending is None:
             route.pending = "move"
+    elif a == "mention":
+        route.mentions[f.direction] += f.count or 1
+        if route.pending is None:
+            route.pending = "move"
+    elif a == "count" and f.refers and f.direction:
+        side = f.direction
+        if route.mentioned(side):
+            route.count(side, route.passed(side) + route.mentioned(side))
+        elif not route.just_entered() and route.pending is None:
+            route.pending = "move"  # "go in" with nothing mentioned: drive in
     elif a == "count" and f.direction:
         for _ in range(f.repeat):
             _count(route, f)
@@ -145,14 +180,22 @@ def _count(route: _Route, f: Frame) -> None:
 
 def _turn(route: _Route, f: Frame) -> None:
     side = str(f.direction)
-    passed = route.skips[side] + route.skips[None]
+    passed = route.passed(side) + route.mentioned(side)
     if route.pending in ("hall", "end"):
         route.end_turn(side)
-    elif route.driven or route.pending == "move" or passed or (f.bare and not route.solo):
-        route.count(side, route.resolve(side, None, True))
-    else:
+    elif (
+        route.pending is None
+        and not passed
+        and not (f.bare and not route.solo)
+        and (
+            not route.out
+            or (route.out[-1].name == "move_forward" and route.out[-1].arg is not None)
+        )
+    ):
         route.emit(f"turn_{side}")
         route.reset_skips()
+    else:
+        route.count(side, route.resolve(side, None, True))
 
 
 def frames_to_rcl(frames: Sequence[Frame], max_commands: int) -> tuple[Command, ...]:
@@ -166,7 +209,7 @@ def frames_to_rcl(frames: Sequence[Frame], max_commands: int) -> tuple[Command, 
                     _apply(route, route.last)
             continue
         _apply(route, f)
-        if f.action not in ("skip", "move", "exit", "enter", "down_hall"):
+        if f.action not in ("skip", "mention", "move", "exit", "enter", "down_hall"):
             route.last = f
     route.flush()
     return tuple(route.out[:max_commands])

@@ -1,0 +1,109 @@
+"""Normalisation: characters, contractions, texting, numbers and typo correction."""
+
+from __future__ import annotations
+
+import pytest
+
+from nlnav_cli.language.blocks import number_sym
+from nlnav_cli.language.lexicon import load_lexicon
+from nlnav_cli.language.nlp import stop_words
+from nlnav_cli.language.normalize import normalize
+from nlnav_cli.language.typos import correct_word, osa_distance
+
+LEX = load_lexicon()
+
+
+def words(text: str) -> tuple[str, ...]:
+    return normalize(text, LEX, stop_words()).words
+
+
+@pytest.mark.parametrize(
+    ("typed", "meant"),
+    [
+        ("seccond", "second"),
+        ("rigth", "right"),
+        ("hallwya", "hallway"),
+        ("secnd", "second"),
+        ("lft", "left"),
+        ("frist", "first"),
+        ("thrid", "third"),
+        ("foward", "forward"),
+        ("corridoor", "corridor"),
+        ("arround", "around"),
+        ("trun", "turn"),
+        ("rihgt", "right"),
+    ],
+)
+def test_typos_are_corrected_against_the_lexicon(typed: str, meant: str) -> None:
+    assert words(typed) == (meant,)
+
+
+@pytest.mark.parametrize(
+    "word",
+    [
+        "lab",
+        "den",
+        "kitchen",
+        "wall",
+        "light",
+        "night",
+        "tight",
+        "lift",
+        "hall",
+        "floor",
+        "office",
+        "attic",
+        "garage",
+    ],
+)
+def test_real_words_and_place_names_are_left_alone(word: str) -> None:
+    assert correct_word(word, LEX, stop_words()) == word
+
+
+def test_osa_counts_a_swap_as_one() -> None:
+    assert osa_distance("rigth", "right", 2) == 1
+    assert osa_distance("left", "right", 1) == 2  # capped at limit + 1
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("str8, 2nd r", ("straight", ",", "2nd", "right")),
+        ("you'll pass", ("you", "will", "pass")),
+        ("do a u-turn", ("do", "a", "uturn")),
+        ("go fwd 2m", ("go", "forward", "2", "meters")),
+        ("Turn  RIGHT!", ("turn", "right", "!")),
+        ("zero\u200bwidth\x07bell", ("zero", "width", "bell")),
+        ("left 😀 now", ("left", "now")),
+        ("ｔａｋｅ the ２nd left", ("take", "the", "2nd", "left")),
+    ],
+)
+def test_normalised_tokens(text: str, want: tuple[str, ...]) -> None:
+    assert words(text) == want
+
+
+def test_long_text_is_cut_and_flagged() -> None:
+    norm = normalize("go " * 5000, LEX, stop_words())
+    assert norm.truncated
+    assert len(norm.words) <= LEX.max_chars // 2
+
+
+@pytest.mark.parametrize(
+    ("token", "cls", "value"),
+    [
+        ("2", "CARD", 2),
+        ("2nd", "ORD", 2),
+        ("21st", "ORD", 21),
+        ("-1", "BADNUM", "-1"),
+        ("0.5", "NUM", 0.5),
+        ("1000th", "ORD", 1000),
+    ],
+)
+def test_numbers(token: str, cls: str, value: object) -> None:
+    sym = number_sym(token, 0)
+    assert sym is not None
+    assert (sym.cls, sym.value) == (cls, value)
+
+
+def test_words_are_not_numbers() -> None:
+    assert number_sym("second", 0) is None
