@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from nlnav_cli.control.contracts import RobotState, RunResult
+from nlnav_cli.control.contracts import Failure, RobotState, RunResult
 from nlnav_cli.dialog.kb import place_key
 from nlnav_cli.dialog.pending import AwaitingPlace
 from nlnav_cli.dialog.words import quote_words
@@ -34,6 +34,16 @@ def confirm(session: Session, parsed: Any, plan: str) -> dict[str, Any]:
     return {"reply": " ".join(parts), "question": question, "plan": plan}
 
 
+def _failure_text(session: Session, failure: Failure | None) -> str:
+    """The failure in the catalogue's words, with place names said naturally ('the kitchen')."""
+    if failure is None:
+        return say("chat.run_error", why="?")
+    fields = dict(failure.fields)
+    if isinstance(fields.get("name"), str) and failure.key.startswith("nav."):
+        fields["name"] = session.place_phrase(fields["name"])
+    return say(failure.key, **fields)
+
+
 def after_run(
     session: Session, queue: tuple[Command, ...], result: RunResult, place: str | None
 ) -> dict[str, Any]:
@@ -44,7 +54,7 @@ def after_run(
     if result.status is not RobotState.READY or result.failure is not None:
         session.pending = AwaitingPlace(place) if place else None
         where = say("chat.where_next")
-        why = result.failure.text() if result.failure else say("chat.run_error", why="?")
+        why = _failure_text(session, result.failure)
         return {"reply": f"{why} {where}", "question": where}
     parts: list[str] = []
     answered = place is not None and place_key(place) in {place_key(n) for n in result.saved}

@@ -51,6 +51,7 @@ class Session:
         self.last_progress: Progress | None = None
         self._stop = threading.Event()
         self._busy = threading.Lock()
+        self._driving = False
         self._kb_explicit = kb_path is not None
         self._memory_only = memory_only
         self.rig = Rig(world, start, robot, seed, faults or Faults(), lambda: self.pace)
@@ -72,12 +73,13 @@ class Session:
 
     @property
     def running(self) -> bool:
+        """Handling a line (which may be driving the robot)."""
         return self._busy.locked()
 
     def pose(self) -> Pose2D:
         """The robot's own estimate (map frame), never the truth."""
-        if self.running and self.last_progress is not None:
-            return self.last_progress.pose
+        if self._driving and self.last_progress is not None:
+            return self.last_progress.pose  # read from another thread while the robot drives
         return self.executor.tracker.pose
 
     def truth(self) -> dict[str, Any]:
@@ -96,6 +98,12 @@ class Session:
 
     # -- the one entry point -----------------------------------------------------------
     def handle(self, line: str, *, on_progress: ProgressFn | None = None) -> Reply:
+        """One line in, one reply out. A stop() from now on stops what this line starts."""
+        with self._busy:
+            self._stop.clear()
+            return self._guarded(line, on_progress)
+
+    def _guarded(self, line: str, on_progress: ProgressFn | None) -> Reply:
         try:
             return self._handle(line, on_progress)
         except Exception as exc:  # a bug must not end the chat; it is recorded for the tests
@@ -192,10 +200,12 @@ class Session:
             if on_progress is not None:
                 on_progress(p)
 
-        with self._busy:
-            self._stop.clear()
-            self.last_progress = None
+        self.last_progress = None
+        self._driving = True
+        try:
             result = self.executor.run(queue, on_progress=progress, should_stop=self._stop.is_set)
+        finally:
+            self._driving = False
         said = outcome.after_run(self, queue, result, place)
         return self.reply(line, base.pop("kind", Kind.DIRECTIONS), result=result, **said, **base)
 

@@ -1,0 +1,136 @@
+"""The dialog core driven directly: questions, answers, meta-commands, places (little driving)."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from nlnav_cli.dialog.pending import AwaitingPlace
+from nlnav_cli.dialog.reply import Kind
+from nlnav_cli.dialog.session import Session
+from nlnav_cli.messages import say
+
+
+@pytest.fixture(scope="module")
+def session() -> Iterator[Session]:
+    s = Session("house", "start", seed=0, memory_only=True)
+    yield s
+    s.close()
+
+
+@pytest.fixture
+def fresh(session: Session) -> Session:
+    """The module's session, back at the start with no question pending and no places."""
+    session.reset()
+    session.kb._places.clear()
+    return session
+
+
+def test_an_empty_line_gets_a_hint(fresh: Session) -> None:
+    for line in ("", "   ", "\t\u200b\x00"):
+        r = fresh.handle(line)
+        assert r.kind is Kind.EMPTY and r.reply == say("chat.empty") and r.question is None
+        assert r.status == "Ready" and r.truth["region"] == "entrance"
+
+
+def test_not_understood_names_the_words(fresh: Session) -> None:
+    r = fresh.handle("moonwalk")
+    assert r.reply == "Sorry, I didn't understand 'moonwalk'. Could you say it another way?"
+    assert r.question == "Could you say it another way?"
+    assert r.rcl == () and r.result is None and r.truth["region"] == "entrance"
+
+
+def test_unknown_place_asks_and_no_drops_the_question(fresh: Session) -> None:
+    r = fresh.handle("go to the kitchen")
+    assert r.reply == "I don't know where the kitchen is. Can you tell me how to get there?"
+    assert r.question == "Can you tell me how to get there?"
+    assert r.rcl == (("go_to_location", "kitchen"),) and r.result is None
+    assert fresh.pending == AwaitingPlace("kitchen")
+    assert fresh.handle("").question == "Can you tell me how to get there?"
+    assert fresh.handle(":places").kind is Kind.META
+    assert fresh.pending == AwaitingPlace("kitchen")  # meta-commands keep the question
+    r = fresh.handle("never mind")
+    assert r.reply == "OK, I'll forget about the kitchen." and fresh.pending is None
+
+
+def test_a_too_long_line_is_refused_plainly(fresh: Session) -> None:
+    r = fresh.handle("go " * 5000)
+    assert r.kind is Kind.INVALID and "2000" in r.reply and r.question
+    assert fresh.internal_errors == []
+
+
+def test_help_lists_every_meta_command(fresh: Session) -> None:
+    r = fresh.handle(":help")
+    for name in ("help", "where", "places", "save", "load", "reset", "world", "quit", "map"):
+        assert f":{name}" in r.reply
+    assert fresh.handle(":HELP").reply == r.reply
+
+
+def test_unknown_meta_command_and_missing_argument(fresh: Session) -> None:
+    assert fresh.handle(":dance").reply == "There is no command ':dance'. Type :help for the list."
+    assert fresh.handle(":save").reply == "Usage: :save FILE"
+    assert fresh.handle(":").reply.startswith("There is no command")
+
+
+def test_where_at_the_start(fresh: Session) -> None:
+    r = fresh.handle(":where")
+    assert r.reply == (
+        "I think I'm at x=0.00 m, y=0.00 m, facing 0 degrees (from where I started). "
+        "That is at start."
+    )
+
+
+def test_places_save_and_load(fresh: Session, tmp_path: Path) -> None:
+    assert fresh.handle(":places").reply.startswith("Places I know (1):\n  start: x=0.00 m")
+    fresh.handle("this is the kitchen")
+    assert "kitchen" in fresh.kb
+    out = tmp_path / "places.json"
+    r = fresh.handle(f":save {out}")
+    assert r.reply == f"Saved 1 places to {out}."
+    assert set(json.loads(out.read_text())["places"]) == {"kitchen"}
+    fresh.kb._places.clear()
+    r = fresh.handle(f":load {out}")
+    assert r.reply == (
+        f"Loaded 1 places from {out}: kitchen. I assume this session started where that one did."
+    )
+    assert "kitchen" in fresh.kb
+    bad = tmp_path / "bad.json"
+    bad.write_text("{oops")
+    r = fresh.handle(f":load {bad}")
+    assert r.reply.startswith(f"I could not load {bad}: it is not valid JSON")
+
+
+def test_naming_a_place_with_a_number(fresh: Session) -> None:
+    r = fresh.handle("this is room 101")
+    assert r.rcl == (("save_location", "room 101"),)
+    assert r.reply == "I'll remember this place as room 101." and r.status == "Ready"
+    assert "room 101" in fresh.kb
+
+
+def test_world_switch_and_a_bad_world(fresh: Session) -> None:
+    r = fresh.handle(":world nowhere")
+    assert r.reply.startswith("I could not switch worlds:") and "nowhere" in r.reply
+    assert fresh.world.name == "house"
+
+
+def test_quit(fresh: Session) -> None:
+    r = fresh.handle(":quit")
+    assert r.quit and r.reply == "Bye."
+
+
+def test_a_bad_places_file_is_named_at_start_and_kept(tmp_path: Path) -> None:
+    path = tmp_path / "kb.json"
+    path.write_text("not json at all")
+    s = Session("house", "start", kb_path=path)
+    try:
+        (notice,) = s.startup_notices()
+        assert str(path) in notice and "not valid JSON" in notice
+        r = s.handle("this is the kitchen")
+        assert r.reply.startswith("I'll remember this place as the kitchen.")
+        assert str(path) in r.reply and ":save FILE" in r.reply
+        assert path.read_text() == "not json at all"
+    finally:
+        s.close()
