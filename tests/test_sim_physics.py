@@ -215,3 +215,52 @@ def test_reset_with_a_seed_is_a_fresh_episode() -> None:
         assert sim.obstacles == want_obstacles != first
         np.testing.assert_allclose(sim.scan().ranges_m, want_scan, atol=1e-6)
         assert sim.time_s() == 0.0 and sim.regions_visited() == ["entrance"]
+
+
+@pytest.mark.parametrize("name", ["house", "office"])
+def test_rays_pass_every_door_and_stop_at_walls(name: str) -> None:
+    """Physics-level check of the built walls: a ray across each door's middle flies
+    through, the same ray 0.6 m along the wall beside the door hits the wall."""
+    from nlnav_cli.sim.bullet import p
+    from nlnav_cli.sim.simulator import WORLD_GROUP
+
+    with Simulator(name, "start") as sim:
+        z = 0.13
+        starts, ends, expect = [], [], []
+        for x0, y0, x1, y1 in sim.world.doors:
+            cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+            vertical_wall = (x1 - x0) < (y1 - y0)  # a door in a wall running north-south
+            for offset, hit in ((0.0, False), (0.6 + max(x1 - x0, y1 - y0) / 2, True)):
+                if vertical_wall:
+                    starts.append((cx - 0.3, cy + offset, z))
+                    ends.append((cx + 0.3, cy + offset, z))
+                else:
+                    starts.append((cx + offset, cy - 0.3, z))
+                    ends.append((cx + offset, cy + 0.3, z))
+                expect.append(hit)
+        hits = p.rayTestBatch(
+            starts, ends, collisionFilterMask=WORLD_GROUP, physicsClientId=sim._client
+        )
+        assert [h[0] >= 0 for h in hits] == expect
+
+
+def test_an_obstacle_on_the_start_pose_is_refused() -> None:
+    with pytest.raises(WorldError, match=r"The obstacle at 0\.60,0\.80 stands where the robot"):
+        Simulator("house", "start", faults=Faults(obstacle_xy=(0.6, 0.8)))
+
+
+def test_encoder_noise_makes_odometry_drift_from_truth() -> None:
+    def odom_error(faults: Faults) -> float:
+        with Simulator("house", Pose2D(0.6, 2.0, math.pi / 2), seed=2, faults=faults) as sim:
+            for k in range(120):
+                sim.step(Twist(0.2, 0.0 if k < 60 else 0.4))
+            t, s, o = sim.true_pose(), sim.start_pose, sim.odometry().pose
+            # truth expressed in the odometry frame (zero at the start pose)
+            c, si = math.cos(s.yaw_rad), math.sin(s.yaw_rad)
+            dx, dy = t.x_m - s.x_m, t.y_m - s.y_m
+            return math.hypot(c * dx + si * dy - o.x_m, -si * dx + c * dy - o.y_m)
+
+    clean = odom_error(Faults())
+    noisy = odom_error(Faults(odom_noise=0.05))
+    assert clean < 0.005
+    assert noisy > 0.01 and noisy > 5 * clean

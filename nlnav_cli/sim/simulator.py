@@ -35,6 +35,7 @@ STATIC_MASK = ROBOT_GROUP | RAY_GROUP
 WHEEL_FRICTION = 1.2
 CASTER_FRICTION = 0.0
 GROUND_FRICTION = 1.0
+OBSTACLE_DIAMETER_M = 0.4  # the --obstacle cylinder
 TOUCH_M = 0.001  # contact distance that counts as touching
 # measured: 10 iterations leave a yaw drift of 0.15 deg/m, 30 of 0.02; 50 cost 30 % more
 SOLVER_ITERATIONS = 30
@@ -59,7 +60,7 @@ class Simulator:
         self.faults = faults or Faults()
         self._rng = np.random.default_rng(seed)
         self._substeps = round(CONTROL_PERIOD_S * PHYSICS_HZ)
-        pose = self._resolve(start)  # check before connecting, so a bad name leaks nothing
+        self._resolve(start)  # check before connecting, so a bad name leaks nothing
         self._client = p.connect(p.DIRECT)
         try:
             self._build()
@@ -72,7 +73,7 @@ class Simulator:
                 self.faults.odom_noise,
                 self._rng,
             )
-            self.reset(pose)
+            self.reset(start)
         except BaseException:
             p.disconnect(self._client)
             raise
@@ -157,6 +158,7 @@ class Simulator:
         ``Simulator(seed=seed)`` would be: the noise stream and the clutter layout.
         """
         pose = self._resolve(start)
+        self._check_clear(pose, start)
         if seed is not None:
             self._rng = np.random.default_rng(seed)
             self._odom.reseed(self._rng)
@@ -212,6 +214,16 @@ class Simulator:
                 say("cli.pose_not_found", world=self.world.name, pose=start, known=known)
             )
         return pose
+
+    def _check_clear(self, pose: Pose2D, start: str | Pose2D) -> None:
+        """The --obstacle cylinder must not stand on the robot (it would be born inside it)."""
+        if self.faults.obstacle_xy is None:
+            return
+        x, y = self.faults.obstacle_xy
+        clear_m = self._limits.footprint_radius_m + OBSTACLE_DIAMETER_M / 2 + 0.05
+        if math.hypot(x - pose.x_m, y - pose.y_m) < clear_m:
+            name = start if isinstance(start, str) else f"{pose.x_m:.2f},{pose.y_m:.2f}"
+            raise WorldError(say("world.obstacle_on_robot", x=x, y=y, pose=name, clear_m=clear_m))
 
     def _build(self) -> None:
         cid = self._client
@@ -304,7 +316,7 @@ class Simulator:
             obstacles += place_clutter(self.world, self.faults.clutter, self._rng, obstacles)
         if self.faults.obstacle_xy is not None:
             x, y = self.faults.obstacle_xy
-            obstacles.append(Obstacle("cylinder", x, y, 0.4))
+            obstacles.append(Obstacle("cylinder", x, y, OBSTACLE_DIAMETER_M))
         for ob in obstacles:
             if ob.kind == "box":
                 body = self._add_box(ob.x, ob.y, ob.size, ob.size, 0.6)

@@ -2,7 +2,9 @@
 <!-- Turtlebot3 Waffle Pi (about 1.8 kg; footprint 0.281 x 0.306 m), written for nlnav from the ROBOTIS spec sheet.
      Frames as in turtlebot3_description: base_footprint on the ground under the wheel axle,
      base_link 0.010 m above it, the body and the LDS-01 (base_scan) behind the axle.
-     The wheels (radius 0.033 m, width 0.018 m) turn about +y: a positive joint velocity drives forward. -->
+     The wheels (radius 0.033 m, width 0.018 m) turn about +y: a positive joint velocity drives forward.
+     A wheel touches the ground with a thin tread on its mid-plane (a full-width cylinder would
+     touch at one rim and shift the rolling line); its full width is a box on base_link. -->
 <robot name="turtlebot3_waffle_pi">
   <link name="base_footprint">
     <inertial>
@@ -30,6 +32,16 @@
       <origin xyz="-0.064 0 0.0470" rpy="0 0 0"/>
       <geometry><box size="0.281 0.266 0.094"/></geometry>
     </collision>
+    <collision>
+      <!-- the left wheel's full 18 mm width, clear of the ground: what touches a wall -->
+      <origin xyz="0 0.1435 0.029" rpy="0 0 0"/>
+      <geometry><box size="0.066 0.018 0.054"/></geometry>
+    </collision>
+    <collision>
+      <!-- the right wheel's full 18 mm width, clear of the ground: what touches a wall -->
+      <origin xyz="0 -0.1435 0.029" rpy="0 0 0"/>
+      <geometry><box size="0.066 0.018 0.054"/></geometry>
+    </collision>
   </link>
   <joint name="wheel_left_joint" type="continuous">
     <parent link="base_link"/>
@@ -47,7 +59,8 @@
       <geometry><cylinder radius="0.033" length="0.018"/></geometry>
     </visual>
     <collision>
-      <geometry><cylinder radius="0.033" length="0.018"/></geometry>
+      <!-- a thin tread: the ground contact stays on the wheel's mid-plane -->
+      <geometry><cylinder radius="0.033" length="0.004"/></geometry>
     </collision>
   </link>
   <joint name="wheel_right_joint" type="continuous">
@@ -66,7 +79,8 @@
       <geometry><cylinder radius="0.033" length="0.018"/></geometry>
     </visual>
     <collision>
-      <geometry><cylinder radius="0.033" length="0.018"/></geometry>
+      <!-- a thin tread: the ground contact stays on the wheel's mid-plane -->
+      <geometry><cylinder radius="0.033" length="0.004"/></geometry>
     </collision>
   </link>
   <joint name="caster_0_joint" type="fixed">
