@@ -7,6 +7,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from nlnav_cli.sim.world import WorldError, load_world, parse_world
 
@@ -161,3 +163,35 @@ def test_unknown_world_and_unreadable_files(tmp_path: Path) -> None:
     binary.write_bytes(b"\xff\xfe\x00garbage")
     with pytest.raises(WorldError, match="could not read the world file"):
         load_world(binary)
+
+
+def test_byte_order_mark_and_crlf_are_fine(tmp_path: Path) -> None:
+    path = tmp_path / "win.world"
+    path.write_bytes(b"\xef\xbb\xbf" + GOOD.replace("\n", "\r\n").encode())
+    assert load_world(path).regions == ("hall", "kitchen")
+
+
+def test_a_world_too_big_to_build_is_refused(tmp_path: Path) -> None:
+    text = "space a 0 0 1 1\nspace b 150 0 151 1\npose start 0.5 0.5 0\n"
+    with pytest.raises(WorldError, match=r"big\.world: the world is 151 x 1 m"):
+        parse_world(text, tmp_path / "big.world")
+
+
+_WORDS = st.sampled_from(
+    ["space", "door", "pose", "box", "cylinder", "name", "start", "hall", "#", "x", "-1", "1e9"]
+)
+_NUMBERS = st.one_of(st.floats(-5, 5), st.floats(allow_nan=True)).map(lambda v: f"{v:.2f}")
+_LINE = st.lists(st.one_of(_WORDS, _NUMBERS, st.text(max_size=6)), max_size=7).map(" ".join)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(_LINE, max_size=12))
+def test_any_text_loads_or_names_its_line(lines: list[str]) -> None:
+    """Hostile or random world files never crash the loader: a World or a WorldError."""
+    text = "\n".join(["space hall 0 0 1.2 4", "pose start 0.6 0.6 90", *lines])
+    try:
+        world = parse_world(text, "fuzz.world")
+    except WorldError as err:
+        assert str(err).startswith("fuzz.world")
+    else:
+        assert world.wall_boxes and "start" in world.poses

@@ -68,37 +68,39 @@ def rasterise(free_rects: list[Rect] | tuple[Rect, ...], thickness_m: float) -> 
         i0, j0, i1, j1 = grid._cells(rect)
         free[i0:i1, j0:j1] = True
     k = int(round(thickness_m / res))
-    dilated = free.copy()
-    # Square (Chebyshev) dilation: fills the outside corners of rooms too.
-    for di in range(-k, k + 1):
-        for dj in range(-k, k + 1):
-            dilated[max(di, 0) : nx + min(di, 0), max(dj, 0) : ny + min(dj, 0)] |= free[
-                max(-di, 0) : nx + min(-di, 0), max(-dj, 0) : ny + min(-dj, 0)
-            ]
+    # Square (Chebyshev) dilation, done as one pass along x then one along y: it fills
+    # the outside corners of rooms too.
+    along_x = free.copy()
+    for d in range(1, k + 1):
+        along_x[d:, :] |= free[:-d, :]
+        along_x[:-d, :] |= free[d:, :]
+    dilated = along_x.copy()
+    for d in range(1, k + 1):
+        dilated[:, d:] |= along_x[:, :-d]
+        dilated[:, :-d] |= along_x[:, d:]
     return FreeGrid(x0, y0, res, free, dilated & ~free)
 
 
 def merge_cells(grid: FreeGrid, mask: np.ndarray) -> list[Rect]:
-    """Cover the True cells of ``mask`` exactly with few rectangles."""
-    nx, ny = mask.shape
+    """Cover the True cells of ``mask`` exactly with few rectangles: runs along each column,
+    and identical runs in neighbouring columns merged into one rectangle."""
+    nx, _ = mask.shape
     open_runs: dict[tuple[int, int], int] = {}  # (j0, j1) run in column i -> start column
     out: list[Rect] = []
+    previous: np.ndarray | None = None
+    runs: set[tuple[int, int]] = set()
     for i in range(nx + 1):
-        runs: set[tuple[int, int]] = set()
         if i < nx:
             col = mask[i]
-            j = 0
-            while j < ny:
-                if col[j]:
-                    start = j
-                    while j < ny and col[j]:
-                        j += 1
-                    runs.add((start, j))
-                else:
-                    j += 1
-        for run in list(open_runs):
-            if run not in runs:
-                out.append(grid.cell_rect(open_runs.pop(run), run[0], i, run[1]))
+            if previous is not None and np.array_equal(col, previous):
+                continue  # same runs as the column before: the open rectangles grow
+            edges = np.flatnonzero(np.diff(np.concatenate(([0], col.view(np.int8), [0]))))
+            runs = set(zip(edges[0::2].tolist(), edges[1::2].tolist(), strict=True))
+            previous = col
+        else:
+            runs = set()
+        for run in [r for r in open_runs if r not in runs]:
+            out.append(grid.cell_rect(open_runs.pop(run), run[0], i, run[1]))
         for run in runs:
             open_runs.setdefault(run, i)
     return out

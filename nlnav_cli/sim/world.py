@@ -20,6 +20,7 @@ Rect = tuple[float, float, float, float]  # x0, y0, x1, y1 (metres)
 WALL_THICKNESS_M = 0.1
 WALL_HEIGHT_M = 0.5
 _EPS = 1e-9
+MAX_EXTENT_M = 100.0  # walls are rasterised on a fine grid; this keeps it a few MB
 
 
 class WorldError(ValueError):
@@ -75,7 +76,7 @@ def load_world(name_or_path: str | Path) -> World:
             raise WorldError(say("cli.world_not_found", name=text_name, known=known))
         path = shipped
     try:
-        text = path.read_text(encoding="utf-8")
+        text = path.read_text(encoding="utf-8-sig")  # a byte-order mark from a Windows editor
     except (OSError, UnicodeDecodeError) as exc:
         raise WorldError(say("world.unreadable", path=path, why=exc), path=str(path)) from None
     return parse_world(text, path)
@@ -167,6 +168,13 @@ def parse_world(text: str, path: str | Path = "<world>") -> World:
 
     if not spaces:
         raise fail(None, say("world.no_space"))
+    xs0 = [r[1] for r in spaces] + [d[0] for d in doors]
+    ys0 = [r[2] for r in spaces] + [d[1] for d in doors]
+    xs1 = [r[3] for r in spaces] + [d[2] for d in doors]
+    ys1 = [r[4] for r in spaces] + [d[3] for d in doors]
+    width, height = max(xs1) - min(xs0), max(ys1) - min(ys0)
+    if max(width, height) > MAX_EXTENT_M:
+        raise fail(None, say("world.too_big", width=width, height=height, limit=MAX_EXTENT_M))
     _check_overlaps(spaces, space_lines, fail)
     all_free: list[Rect] = [s[1:] for s in spaces] + doors
     for rect_, lineno in zip(doors, door_lines, strict=True):
