@@ -213,9 +213,11 @@ def block_frames(
     def bad(problem: str, action: str = "count") -> list[Frame]:
         return [Frame(action, side, count, None, problem=problem, **base)]
 
-    if verb == "stop":
-        return [Frame("stop", **base)]
+    if verb == "stop" and not (side and (count or has_entr or rel)):
+        return [Frame("stop", **base)]  # "stop at the second door on the right" is a count
     if _starts_with(block, lex.mention_prefixes) and (side or has_entr):
+        if side is None and dirs & {"forward", "through"}:
+            return [Frame("note", **base)]  # "you'll see a room in front of you"
         n = info.get("plural_n") or count or 1
         return [Frame("mention", side, n, **base)]
     if negated and not side and verb in ("take", "enter", "go", "turn"):

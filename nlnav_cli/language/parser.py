@@ -16,6 +16,7 @@ from typing import Any
 
 from nlnav_cli.language.blocks import Sym, split_blocks_with_joins, symbolize
 from nlnav_cli.language.frames import Frame, block_frames
+from nlnav_cli.language.joins import PASS, continues_skip, merge_blocks
 from nlnav_cli.language.lexicon import Lexicon, load_lexicon
 from nlnav_cli.language.nlp import Tok, analyse, stop_words
 from nlnav_cli.language.normalize import normalize
@@ -76,9 +77,9 @@ def parse_tokens(
     frames: list[Frame] = []
     unknown: list[str] = []
     stops = stop_words()
-    for join, block in merge_side_blocks(split_blocks_with_joins(syms)):
+    for join, block in merge_blocks(split_blocks_with_joins(syms)):
         side_hint = next((f.direction for f in reversed(frames) if f.direction in SIDES), None)
-        body = [_PASS, *block] if _continues_skip(join, block, frames) else block
+        body = [PASS, *block] if continues_skip(join, block, frames) else block
         got = block_frames(body, lex, known, side_hint=side_hint)
         frames.extend(got)
         if not got and not _narration(block, lex):
@@ -118,45 +119,6 @@ def _narration(block: list[Sym], lex: Lexicon) -> bool:
     """ "you will see a plant", "there is a lamp": a description, nothing to do or ask."""
     words = tuple(s.text for s in block)
     return any(words[: len(p)] == p for p in lex.narration_prefixes)
-
-
-def _side_only(block: list[Sym]) -> bool:
-    return any(s.cls == "SIDE" for s in block) and all(s.cls in _SIDE_ONLY for s in block)
-
-
-def _sideless_count(block: list[Sym]) -> bool:
-    classes = {s.cls for s in block}
-    return "SIDE" not in classes and "VERB" not in classes and bool(classes & _COUNTED)
-
-
-def merge_side_blocks(blocks: list[tuple[str, list[Sym]]]) -> list[tuple[str, list[Sym]]]:
-    """ "3rd door, right side" and "left, second door" are one block each."""
-    out: list[tuple[str, list[Sym]]] = []
-    for join, block in blocks:
-        if out and join != "then":
-            prev = out[-1][1]
-            if (_side_only(block) and _sideless_count(prev)) or (
-                _side_only(prev) and _sideless_count(block)
-            ):
-                out[-1] = (out[-1][0], [*prev, *block])
-                continue
-        out.append((join, block))
-    return out
-
-
-_SIDE_ONLY = frozenset({"SIDE", "FILL", "CTX"})
-_COUNTED = frozenset({"ORD", "ENTR", "NEXT", "LAST"})
-_PASS = Sym("VERB", "skip", "pass", -1)
-
-
-def _continues_skip(join: str, block: list[Sym], frames: list[Frame]) -> bool:
-    """ "pass the first door on the left and the first on the right": both are passed."""
-    if join == "then" or not frames or frames[-1].action != "skip":
-        return False
-    classes = {s.cls for s in block}
-    if classes & {"VERB", "NEXT", "AFTER", "REPEAT", "LAST", "END"}:
-        return False
-    return bool(classes & {"SIDE", "ENTR"})
 
 
 def _problem_note(f: Frame) -> str:

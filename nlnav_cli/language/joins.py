@@ -1,0 +1,120 @@
+"""Blocks read with their neighbours: merging and relabelling before frames are made.
+
+Some meanings span two blocks. "3rd door, right side" and "left, second
+door" are one opening. "at the second right, turn right" and "when you get
+to the first door on the left, go in" say where, then what: one count.
+"after the first door on the left, turn left" passes that door, but a
+block-initial "after" followed by another count is just "afterwards" ("take
+the first right, after the first of the left"). A list of passed openings
+("go past the first door on the left and the first door on the right")
+keeps passing until a new verb or "then".
+"""
+
+from __future__ import annotations
+
+from nlnav_cli.language.blocks import Sym
+from nlnav_cli.language.frames import Frame
+
+Blocks = list[tuple[str, list[Sym]]]
+
+PASS = Sym("VERB", "skip", "pass", -1)
+_SIDE_ONLY = frozenset({"SIDE", "FILL", "CTX", "ENTR", "OTHER"})
+_ORDINAL = frozenset({"ORD", "NEXT", "LAST"})
+_COUNTED = frozenset({"ORD", "ENTR", "NEXT", "LAST"})
+_NUMBERS = frozenset({"ORD", "NEXT", "LAST", "CARD", "INDEF"})
+_LOCATING = frozenset({"at", "when", "once", "as", "where", "if", "whenever"})
+_NEGATION = frozenset({"not", "never", "dont"})
+_LEAD = frozenset({"okay", "so", "now", "then", "and", "just", "please"})
+
+
+def _classes(block: list[Sym]) -> set[str]:
+    return {s.cls for s in block}
+
+
+def _sides(block: list[Sym]) -> set[str]:
+    return {str(s.value) for s in block if s.cls == "SIDE"}
+
+
+def _verbs(block: list[Sym]) -> set[str]:
+    return {str(s.value) for s in block if s.cls == "VERB"}
+
+
+def _first(block: list[Sym]) -> Sym | None:
+    return next((s for s in block if s.text not in _LEAD), None)
+
+
+def _side_only(block: list[Sym]) -> bool:
+    """A side with no number and no verb: "on the left", "the room is on your left"."""
+    return bool(_sides(block)) and all(s.cls in _SIDE_ONLY for s in block)
+
+
+def _sideless_count(block: list[Sym], strict: bool) -> bool:
+    """A number with no side: "second door"; ``strict`` asks for an ordinal, not just a noun."""
+    classes = _classes(block)
+    if "SIDE" in classes or "VERB" in classes:
+        return False
+    return bool(classes & (_ORDINAL if strict else _COUNTED))
+
+
+def _locating(block: list[Sym]) -> bool:
+    """ "at the second right", "when you reach the first door on the left": where, not what."""
+    first = _first(block)
+    if first is None or first.cls != "CTX" or first.text not in _LOCATING:
+        return False
+    classes = _classes(block)
+    return bool(classes & {"ORD", "NEXT", "ENTR", "SIDE"}) and not (_verbs(block) - {"go"})
+
+
+def _then_what(block: list[Sym], where: list[Sym]) -> bool:
+    """A turn or a "go in" with no count of its own, on the same side as ``where``."""
+    if _classes(block) & _NUMBERS or _classes(block) & {"PATH", "END"}:
+        return False
+    sides, here = _sides(block), _sides(where)
+    if sides and here and sides != here:
+        return False
+    verbs = _verbs(block)
+    return bool(sides or verbs & {"enter"} or {"in", "inside", "it"} & {s.text for s in block})
+
+
+def merge_blocks(blocks: Blocks) -> Blocks:
+    out: Blocks = []
+    for join, block in blocks:
+        if out and join != "then":
+            prev = out[-1][1]
+            side_pair = (_side_only(block) and _sideless_count(prev, strict=False)) or (
+                _side_only(prev) and _sideless_count(block, strict=True)
+            )
+            if side_pair or (_locating(prev) and _then_what(block, prev)):
+                out[-1] = (out[-1][0], [*prev, *block])
+                continue
+        out.append((join, block))
+    return _leading_after(out)
+
+
+def _leading_after(blocks: Blocks) -> Blocks:
+    """Block-initial "after X": passing X before a turn, else just "afterwards"."""
+    out: Blocks = []
+    for k, (join, block) in enumerate(blocks):
+        first = _first(block)
+        if first is not None and first.cls == "AFTER" and not _verbs(block):
+            rest = [s for s in block if s is not first]
+            nxt = blocks[k + 1][1] if k + 1 < len(blocks) else []
+            turns_next = bool(_verbs(nxt) & {"turn", "take", "go"}) and not (
+                _classes(nxt) & {"ORD", "NEXT", "LAST", "CARD", "END"}
+            )
+            block = [PASS, *rest] if turns_next else rest
+            join = join or "then"
+        out.append((join, block))
+    return out
+
+
+def continues_skip(join: str, block: list[Sym], frames: list[Frame]) -> bool:
+    """ "pass the first door on the left and the first on the right": both are passed."""
+    if join == "then" or not frames or frames[-1].action != "skip":
+        return False
+    if _NEGATION & set(frames[-1].words):
+        return False  # "the first door on the left is not the one, the second one is"
+    classes = _classes(block)
+    if classes & {"VERB", "NEXT", "AFTER", "REPEAT", "LAST", "END"}:
+        return False
+    return bool(classes & {"SIDE", "ENTR"})
