@@ -93,7 +93,8 @@ def end_opening(drv: Driver, counter: SideCounter, side: str) -> Opening | None:
     s, l_robot = drv.along(view)
     wall = counter.wall_distance(s, l_robot)
     if wall is None:
-        wall = min(side_distance(view.scan, side, p.side_half_window_deg, view.rel_yaw_rad), 1.0)
+        # no wall seen on the way (a room): the opening must be deeper than the side itself
+        wall = min(side_distance(view.scan, side, p.side_half_window_deg, view.rel_yaw_rad), 3.0)
     thr = max(p.opening_ratio * wall, wall + p.opening_depth_m)
     sign = 1.0 if side == "left" else -1.0
     lat = sign * view.ay
@@ -133,14 +134,15 @@ def last_and_enter(drv: Driver, side: str, n: int, on_turn=None) -> None:
         return False
 
     follow(drv, stop_gap_m=p.end_gap_m, max_m=p.max_forward_m, on_view=hook)
+    # "the last door" means a door along the hallway, not the crossing at its very end
+    # (that is down_hall_turn); the crossing counts only when nothing else would do.
+    end_s = drv.along()[0] + p.end_gap_m + drv.limits.half_length_m
+    doors = [o for o in counter.openings if o.far_s < end_s - 0.15]
     end = end_opening(drv, counter, side)
-    if end is not None and not any(o.far_s > end.near_s + 0.1 for o in counter.openings):
-        counter.openings.append(end)
-    if n > len(counter.openings):
-        raise CommandFailed(
-            Failure(
-                "robot.last_not_found",
-                {"ordinal": ordinal(n), "found": len(counter.openings), "side": side},
-            )
-        )
-    enter(drv, counter, side, on_turn, index=len(counter.openings) - n)
+    if n > len(doors) and end is not None:
+        doors = [o for o in doors if o.far_s <= end.near_s + 0.1] + [end]
+    if n > len(doors):
+        fields = {"ordinal": ordinal(n), "found": len(doors), "side": side}
+        raise CommandFailed(Failure("robot.last_not_found", fields))
+    counter.openings[:] = doors
+    enter(drv, counter, side, on_turn, index=len(doors) - n)
