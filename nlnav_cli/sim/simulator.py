@@ -37,6 +37,7 @@ CASTER_FRICTION = 0.0
 GROUND_FRICTION = 1.0
 OBSTACLE_DIAMETER_M = 0.4  # the --obstacle cylinder
 TOUCH_M = 0.001  # contact distance that counts as touching
+COMPOUND_MAX = 16  # pybullet's limit on shapes in one collision-shape array
 # measured: 10 iterations leave a yaw drift of 0.15 deg/m, 30 of 0.02; 50 cost 30 % more
 SOLVER_ITERATIONS = 30
 CASTER_STIFFNESS = 3000.0  # N/m: soft casters share the load evenly, so the robot tracks straight
@@ -244,8 +245,7 @@ class Simulator:
             self._plane, -1, WORLD_GROUP, STATIC_MASK, physicsClientId=cid
         )
         self._statics: list[int] = [self._plane]
-        for x0, y0, x1, y1 in self.world.wall_boxes:
-            self._add_box((x0 + x1) / 2, (y0 + y1) / 2, x1 - x0, y1 - y0, WALL_HEIGHT_M)
+        self._add_walls()
         self._robot = p.loadURDF(
             str(self._spec.urdf_path),
             [0, 0, 0],
@@ -285,6 +285,24 @@ class Simulator:
                 contactDamping=CASTER_DAMPING,
                 physicsClientId=cid,
             )
+
+    def _add_walls(self) -> None:
+        """The walls as a few static compound bodies (pybullet takes 16 boxes per compound):
+        the lidar's rays test a handful of bodies instead of one per wall."""
+        cid = self._client
+        boxes = self.world.wall_boxes
+        h = WALL_HEIGHT_M / 2
+        for k in range(0, len(boxes), COMPOUND_MAX):
+            chunk = boxes[k : k + COMPOUND_MAX]
+            shape = p.createCollisionShapeArray(
+                [p.GEOM_BOX] * len(chunk),
+                halfExtents=[[(b[2] - b[0]) / 2, (b[3] - b[1]) / 2, h] for b in chunk],
+                collisionFramePositions=[[(b[0] + b[2]) / 2, (b[1] + b[3]) / 2, h] for b in chunk],
+                physicsClientId=cid,
+            )
+            body = p.createMultiBody(0, shape, useMaximalCoordinates=True, physicsClientId=cid)
+            p.setCollisionFilterGroupMask(body, -1, WORLD_GROUP, STATIC_MASK, physicsClientId=cid)
+            self._statics.append(body)
 
     def _add_box(self, x: float, y: float, sx: float, sy: float, h: float) -> int:
         cid = self._client
