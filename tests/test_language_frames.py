@@ -57,13 +57,16 @@ def test_model_misparse_of_the_thesis_path_is_split_by_the_lexicon() -> None:
     assert queue_to_json(result.rcl) == [["count_right", 1], ["count_left", 1], ["count_left", 1]]
 
 
-def test_model_makes_go_the_root_of_the_long_path_sentence() -> None:
-    text = (
+def test_long_path_sentence_on_real_tags() -> None:
+    # With the dependency parser loaded, the model makes "go" the ROOT here and hangs
+    # "take" off it as a clause (issue 3); the parser pipe is not loaded because the
+    # frames never use the tree, only lemmas and tags.
+    words = (
         "take the first right , then the first left and first left again , then go down the hallway"
     )
-    tagged = analyse(tuple(text.split()))
-    assert [t.text for t in tagged if t.dep == "ROOT"] == ["go"]  # "take" hangs off it
-    assert queue_to_json(parse_tokens(text, tagged, LEX).rcl) == [
+    tagged = analyse(tuple(words.split()))
+    assert [t.pos for t in tagged if t.text == "left"] != ["NOUN", "NOUN"]  # not both nouns
+    assert queue_to_json(parse_tokens(words, tagged, LEX).rcl) == [
         ["count_right", 1],
         ["count_left", 1],
         ["count_left", 1],

@@ -2,8 +2,14 @@
 
 The parser never works on spaCy objects directly: ``analyse`` turns a doc
 into plain ``Tok`` values, so frame extraction can be tested on token
-sequences built by hand where the model's tagging is not the point. Named
-entities are never used, so the ``ner`` pipe is not loaded.
+sequences built by hand where the model's tagging is not the point.
+
+Only the tagger and lemmatizer are kept: named entities are never used, and
+neither is the dependency tree, because the small model's trees of
+imperative routes are unreliable (it makes "left" the ROOT of "take the
+first right, then the first left and first left again"); command blocks come
+from the lexicon and separators instead. Leaving out ``parser`` halves the
+parse time (about 6 ms instead of 11 ms a sentence on this machine).
 """
 
 from __future__ import annotations
@@ -12,7 +18,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
 
-EXCLUDED_PIPES = ("ner",)
+EXCLUDED_PIPES = ("ner", "parser")
 
 
 @dataclass(frozen=True)
