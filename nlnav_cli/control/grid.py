@@ -136,7 +136,7 @@ class OccupancyGrid:
         use = ray > 0.0
         ray, a = ray[use], a_all[use]
         cos_a, sin_a = np.cos(a), np.sin(a)
-        step = 0.8 * res
+        step = res
         t = np.arange(0.0, float(ray.max()), step)
         inside = t[None, :] < ray[:, None]
         fx = sensor.x_m + t[None, :] * cos_a[:, None]

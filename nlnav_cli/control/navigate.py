@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from nlnav_cli.control.contracts import Failure, StopFn, Tracker
+from nlnav_cli.control.driver import Cancelled
 from nlnav_cli.control.grid import OccupancyGrid
 from nlnav_cli.control.planner import PlanParams, plan_path
 from nlnav_cli.sim.interfaces import Pose2D, RobotIO, Scan, Twist, wrap_angle
@@ -61,7 +62,7 @@ class PlannerNavigator:
         if outcome == "arrived":
             return None
         if outcome == "stopped":
-            return Failure("robot.stopped")
+            raise Cancelled  # the executor's own way of dropping the queue and going Ready
         return Failure(f"nav.{outcome}", {"name": name})
 
 

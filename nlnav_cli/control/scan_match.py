@@ -157,13 +157,13 @@ def match_scan(
         return MatchResult(predicted, 0.0, False)
     sx, sy = pts[:, 0], pts[:, 1]
     x, y, t = predicted.x_m, predicted.y_m, predicted.yaw_rad
+    xy, yaw = p.search_xy_step_m, p.search_yaw_step_rad
     levels = [  # (xy half-width, xy step, yaw half-width, yaw step, interpolate)
-        (p.search_xy_m, p.search_xy_step_m, p.search_yaw_rad, p.search_yaw_step_rad, False),
-        (p.search_xy_step_m / 2, p.search_xy_step_m / 4, p.search_yaw_step_rad / 2,
-         p.search_yaw_step_rad / 4, True),
-        (p.search_xy_step_m / 8, p.search_xy_step_m / 8, p.search_yaw_step_rad / 8,
-         p.search_yaw_step_rad / 8, True),
-    ]  # fmt: skip
+        (p.search_xy_m, xy, p.search_yaw_rad, yaw, False),
+        (xy / 2, xy / 4, yaw / 2, yaw / 2, True),
+        (xy / 8, xy / 8, yaw / 4, yaw / 4, True),
+        (0.0, 1.0, yaw / 8, yaw / 8, True),
+    ]
     for half_xy, step_xy, half_yaw, step_yaw, smooth in levels:
         x, y, t = _search(field, sx, sy, (x, y, t), predicted, half_xy, step_xy, half_yaw,
                           step_yaw, smooth, p)  # fmt: skip

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from nlnav_cli.control.grid import GridParams, OccupancyGrid
-from nlnav_cli.control.scan_match import MatchParams, likelihood_field, match_scan
+from nlnav_cli.control.scan_match import Field, MatchParams, likelihood_field, match_scan
 from nlnav_cli.sim.interfaces import Odometry, Pose2D, RobotLimits, Scan, wrap_angle
 
 
@@ -40,7 +40,9 @@ class SlamParams:
     keyframe_s: float = 3.0  # and at least this often while the robot stands still
     max_match_points: int = 100  # beams used for matching (evenly subsampled)
     trail_step_m: float = 0.05
-    match_window_m: float = 3.8  # half-width of the likelihood-field window
+    match_window_m: float = 4.2  # half-width of the likelihood-field window
+    field_reuse_m: float = 0.4  # the field is rebuilt when the robot is this far from its centre
+    field_reuse_keyframes: int = 4  # ... or after this many keyframes
     grid: GridParams = field(default_factory=GridParams)
     match: MatchParams = field(default_factory=MatchParams)
 
@@ -75,6 +77,8 @@ class MappingTracker:
         self._keyframes = 0
         self._matched = 0
         self._last_score = 0.0
+        self._field: Field | None = None
+        self._field_age = 0
         self.trail: list[tuple[float, float]] = [(0.0, 0.0)]
 
     # -- Tracker protocol -------------------------------------------------------
@@ -134,9 +138,7 @@ class MappingTracker:
         predicted = compose(self._correction, odom)
         if self._key_odom is not None:
             pts = self._match_points(ranges, angles, scan)
-            half = self.params.match_window_m
-            fld = likelihood_field(self.grid, predicted, half, self.params.match)
-            result = match_scan(fld, pts, predicted, self.params.match)
+            result = match_scan(self._field_at(predicted), pts, predicted, self.params.match)
             self._last_score = result.score
             if result.accepted:
                 self._matched += 1
@@ -149,6 +151,21 @@ class MappingTracker:
         self._key_odom = odom
         self._key_stamp = scan.stamp_s
         self._keyframes += 1
+
+    def _field_at(self, pose: Pose2D) -> Field:
+        """The likelihood field around ``pose``, reused while the robot stays near its centre:
+        cells added since then are at the frontier, which matching leaves out anyway."""
+        p = self.params
+        f = self._field
+        if f is not None and self._field_age < p.field_reuse_keyframes:
+            half = p.match_window_m
+            cx, cy = f.x0_m + half, f.y0_m + half
+            if math.hypot(pose.x_m - cx, pose.y_m - cy) < p.field_reuse_m:
+                self._field_age += 1
+                return f
+        self._field = likelihood_field(self.grid, pose, p.match_window_m, p.match)
+        self._field_age = 0
+        return self._field
 
     def _match_points(self, ranges: np.ndarray, angles: np.ndarray, scan: Scan) -> np.ndarray:
         """Scan returns as (n, 2) points in the base frame, at most max_match_points of them."""
