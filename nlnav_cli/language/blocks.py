@@ -171,7 +171,8 @@ def split_blocks_with_joins(syms: tuple[Sym, ...]) -> list[tuple[str, list[Sym]]
             elif s.text == "then":
                 blocks[-1] = ("then", cur)
             continue
-        if s.cls == "VERB" and _says_something(cur) and cur[-1].cls != "VERB":
+        infinitive = bool(cur) and cur[-1].text == "to"  # "where you want to go"
+        if s.cls == "VERB" and _says_something(cur) and cur[-1].cls != "VERB" and not infinitive:
             blocks.append(("", [s]))
             continue
         if s.cls == "SIDE" and any(x.cls == "SIDE" for x in cur):

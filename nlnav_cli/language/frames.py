@@ -111,8 +111,9 @@ def named_frame(block: list[Sym], lex: Lexicon, known: frozenset[str]) -> Frame 
             return Frame("save", destination=name, words=texts, used=used)
     m = _match_prefix(words, lex.goto_prefixes)
     if m is not None:
-        name = place_name(body[len(m[0]) :], lex)
-        if name:
+        rest = body[len(m[0]) :]
+        name = place_name(rest, lex)
+        if name and not any(s.cls == "PATH" for s in rest):  # "the far side of the hall"
             return Frame("goto", destination=name, words=texts, used=used)
     return None
 
@@ -232,7 +233,8 @@ def block_frames(
     for n in (count, info["last"], info.get("plural_n")):
         if n is not None and not _valid_count(n, lex):
             return bad("too_many" if n > lex.max_count else "bad_count")
-    back = "back" in dirs and verb in (None, "turn", "go", "face", "return")
+    back_to = any(a == "back" and b == "to" for a, b in zip(texts, texts[1:], strict=False))
+    back = "back" in dirs and not back_to and verb in (None, "turn", "go", "face", "return")
     if "around" in dirs or back or (verb in ("face", "return") and not side):
         out = [Frame("turn_around", "around", **base)]
         if has_path or "down" in dirs:
@@ -262,6 +264,8 @@ def block_frames(
     if side:
         rep_n = rep if rep > 1 else 1
         counted = count is not None or rel or loose or has_entr or has_path
+        if negated and count is None and not rel and _IT & set(texts):
+            return [Frame("skip", side, 0, relative=True, **base)]  # "don't take that one"
         if negated:
             return [Frame("skip", side, count or 1, relative=count is None, **base)]
         if counted or verb in ("take", "enter") or info.get("plural_n"):
@@ -293,8 +297,10 @@ def block_frames(
         return [Frame("exit", **base)]
     if count is not None or has_entr and (rel or loose):
         return bad("missing_side")
-    if verb in ("go", "find") or "forward" in dirs or "through" in dirs or has_path:
+    if "forward" in dirs or "through" in dirs or has_path:
         return [Frame("move", "forward", **base)]
+    if verb in ("go", "find"):
+        return [Frame("move", None, **base)]  # a bare "go": nothing to do right after a turn in
     if "REPEAT" in classes or (rep > 1 and not verbs):
         return [Frame("repeat", count=max(1, rep - 1) if rep > 1 else 1, **base)]
     if verb == "turn":

@@ -117,4 +117,6 @@ def continues_skip(join: str, block: list[Sym], frames: list[Frame]) -> bool:
     classes = _classes(block)
     if classes & {"VERB", "NEXT", "AFTER", "REPEAT", "LAST", "END"}:
         return False
+    if {"is", "are", "want", "need"} & {s.text for s in block}:
+        return False  # "..., the third one is the room": the goal, not another pass
     return bool(classes & {"SIDE", "ENTR"})

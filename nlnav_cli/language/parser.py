@@ -118,6 +118,8 @@ def _unplaced(
 def _narration(block: list[Sym], lex: Lexicon) -> bool:
     """ "you will see a plant", "there is a lamp": a description, nothing to do or ask."""
     words = tuple(s.text for s in block)
+    if {"is", "are"} & set(words) and not any(s.cls == "VERB" for s in block):
+        return True  # "the room is right there"
     return any(words[: len(p)] == p for p in lex.narration_prefixes)
 
 

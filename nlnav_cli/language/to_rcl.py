@@ -115,7 +115,7 @@ def _apply(route: _Route, f: Frame) -> None:
             route.flush()
             route.emit("move_forward", f.distance_m)
             route.driven = False  # a measured drive ends where a turn is made in place
-        elif route.pending is None:
+        elif route.pending is None and not (f.direction is None and route.just_entered()):
             route.pending = "move"
     elif a == "exit":
         if route.pending is None:

@@ -46,7 +46,7 @@ def correct_word(word: str, lex: Lexicon, stop_words: frozenset[str]) -> str:
         return word
     limit = allowed_distance(word)
     if limit == 0:
-        return word
+        return _swapped(word, lex)
     best, best_d, tie = word, limit + 1, False
     for target in lex.typo_targets:
         d = osa_distance(word, target, limit)
@@ -57,3 +57,12 @@ def correct_word(word: str, lex: Lexicon, stop_words: frozenset[str]) -> str:
     if best_d > limit or tie:
         return word
     return best
+
+
+def _swapped(word: str, lex: Lexicon) -> str:
+    """Three letters: only two neighbours swapped ("ned" -> "end"), never a new letter."""
+    if len(word) != 3:
+        return word
+    hits = [t for t in lex.typo_targets if len(t) == 3 and sorted(t) == sorted(word)]
+    hits = [t for t in hits if osa_distance(word, t, 1) == 1]
+    return hits[0] if len(hits) == 1 else word
