@@ -6,6 +6,7 @@ short move), and after every line the robot is Ready or Error, not in contact.
 
 from __future__ import annotations
 
+import json
 from collections.abc import Iterator
 
 import pytest
@@ -14,6 +15,7 @@ from hypothesis import strategies as st
 
 from nlnav_cli.control.contracts import RobotState
 from nlnav_cli.dialog.session import Session
+from nlnav_cli.ui.render import json_line
 
 HOSTILE = [
     "",
@@ -60,6 +62,7 @@ def session() -> Iterator[Session]:
 def _check(session: Session, line: str) -> None:
     reply = session.handle(line)
     assert reply.reply.strip(), f"no reply to {line[:40]!r}"
+    assert json.loads(json_line(reply))["input"] == line  # --json can always print it
     assert reply.status in (str(RobotState.READY), str(RobotState.ERROR))
     assert session.internal_errors == []
     assert session.rig.sim.collisions == 0

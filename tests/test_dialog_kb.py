@@ -172,7 +172,7 @@ def test_export_and_import_between_sessions(tmp_path: Path) -> None:
     out = tmp_path / "export.json"
     assert first.export(out) == 2
     second = KnowledgeBase("house", "start", tmp_path / "second.json")
-    assert second.import_file(out) == ["kitchen", "room 101"]
+    assert list(second.import_file(out)["places"]) == ["kitchen", "room 101"]
     assert second.lookup("room 101") == Pose2D(9.0, 3.4, 0.0)
     assert set(json.loads((tmp_path / "second.json").read_text())["places"]) == {
         "kitchen",

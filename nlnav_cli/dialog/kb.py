@@ -15,6 +15,7 @@ import math
 import os
 import re
 import tempfile
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -133,6 +134,7 @@ class KnowledgeBase:
         self.path = path  # None: memory only
         self.writable = path is not None
         self.extra: dict[str, Any] = {}  # other layers' data saved with the places (e.g. a map)
+        self.extra_source: Callable[[], dict[str, Any]] | None = None  # fresh extra at each write
         self._places: dict[str, tuple[str, Pose2D]] = {}  # key -> (name as said, pose)
         self._builtin: dict[str, tuple[str, Pose2D]] = {}  # known every session, never written
         self.notices: list[KbNotice] = []
@@ -210,7 +212,7 @@ class KnowledgeBase:
             "places": {
                 n: {"x_m": p.x_m, "y_m": p.y_m, "yaw_rad": p.yaw_rad} for n, p in self.items()
             },
-            "extra": self.extra,
+            "extra": {**self.extra, **(self.extra_source() if self.extra_source else {})},
         }
 
     def flush(self) -> None:
@@ -238,11 +240,14 @@ class KnowledgeBase:
             raise KbError(exc.strerror or str(exc)) from None
         return len(self)
 
-    def import_file(self, path: Path) -> list[str]:
-        """``:load FILE``: add the file's places (same names are replaced); raises KbError."""
+    def import_file(self, path: Path) -> dict[str, Any]:
+        """``:load FILE``: add the file's places (same names are replaced); raises KbError.
+
+        Returns what the file held ({'places', 'extra', ...}) so the caller can use its map.
+        """
         data = read_places_file(path)
         if data["world"] and data["world"] != self.world:
             raise KbError(f"it is for world '{data['world']}', not '{self.world}'")
         self._adopt(data)
         self.flush()
-        return list(data["places"])
+        return data

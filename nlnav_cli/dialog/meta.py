@@ -30,6 +30,11 @@ class MetaCommand:
         return say(f"chat.meta_{self.name}")
 
 
+def _heading(yaw_rad: float) -> float:
+    """Degrees counter-clockwise from the start heading, to the nearest 5 (what a person needs)."""
+    return (5.0 * round(math.degrees(yaw_rad) / 5.0)) % 360.0
+
+
 def _say(session: Session, line: str, text: str, **fields: Any) -> Reply:
     return session.reply(line, Kind.META, text, **fields)
 
@@ -47,7 +52,7 @@ def _where(session: Session, line: str, arg: str) -> Reply:
             "chat.where",
             x_m=pose.x_m,
             y_m=pose.y_m,
-            heading_deg=math.degrees(pose.yaw_rad) % 360.0,
+            heading_deg=_heading(pose.yaw_rad),
         )
     ]
     near = [(math.hypot(p.x_m - pose.x_m, p.y_m - pose.y_m), n) for n, p in session.kb.all_items()]
@@ -68,7 +73,7 @@ def _places(session: Session, line: str, arg: str) -> Reply:
         return _say(session, line, say("chat.no_places"))
     rows = [say("chat.places_header", count=len(items))]
     for name, p in items:
-        heading = math.degrees(p.yaw_rad) % 360.0
+        heading = _heading(p.yaw_rad)
         rows.append(say("chat.place_line", name=name, x_m=p.x_m, y_m=p.y_m, heading_deg=heading))
     return _say(session, line, "\n".join(rows))
 
@@ -85,13 +90,15 @@ def _save(session: Session, line: str, arg: str) -> Reply:
 def _load(session: Session, line: str, arg: str) -> Reply:
     path = Path(arg).expanduser()
     try:
-        names = session.kb.import_file(path)
+        data = session.kb.import_file(path)
     except KbError as exc:
         return _say(session, line, say("chat.kb_load_failed", path=str(path), why=str(exc)))
+    names = list(data["places"])
     listed = say("chat.words_join").join(names) or "-"
-    return _say(
-        session, line, say("chat.loaded_file", count=len(names), path=str(path), names=listed)
-    )
+    text = say("chat.loaded_file", count=len(names), path=str(path), names=listed)
+    if "map" in data["extra"] and session.adopt_map(data["extra"]["map"]):
+        text = f"{text} {say('chat.loaded_map')}"
+    return _say(session, line, text)
 
 
 def _reset(session: Session, line: str, arg: str) -> Reply:

@@ -11,28 +11,18 @@ from typing import Any
 
 from nlnav_cli.control.contracts import PlaceBook
 from nlnav_cli.control.executor import Executor
+from nlnav_cli.control.grid import OccupancyGrid
+from nlnav_cli.control.navigate import PlannerNavigator
+from nlnav_cli.control.slam import MappingTracker
 from nlnav_cli.dialog.pacing import PacedIO
 from nlnav_cli.sim.faults import Faults
 from nlnav_cli.sim.simulator import Simulator
 from nlnav_cli.sim.world import World, load_world
 
 
-def _mapping_parts(io: Any) -> dict[str, Any]:
-    """The mapping layer's tracker and navigator (go_to_location), when it is installed."""
-    parts: dict[str, Any] = {}
-    try:
-        from nlnav_cli.control.slam import MappingTracker
-
-        parts["tracker"] = MappingTracker(io.limits)
-    except ModuleNotFoundError:
-        return parts
-    try:
-        from nlnav_cli.control.navigate import PlannerNavigator
-
-        parts["navigator"] = PlannerNavigator()
-    except ModuleNotFoundError:
-        pass
-    return parts
+def grid_from_json(data: Any) -> OccupancyGrid:
+    """A stored map; raises GridFormatError (a ValueError) when it is damaged."""
+    return OccupancyGrid.from_json(data)
 
 
 class Rig:
@@ -54,14 +44,23 @@ class Rig:
         self.io = PacedIO(self.sim, pace)
         self.executor: Executor | None = None
 
-    def new_executor(self, places: PlaceBook) -> Executor:
-        """A fresh executor and tracker: the map frame starts again at the current pose."""
-        self.executor = Executor(self.io, places=places, **_mapping_parts(self.io))
+    def new_executor(self, places: PlaceBook, grid: OccupancyGrid | None = None) -> Executor:
+        """A fresh executor and pose tracker at the map frame's origin (the start pose),
+        building on ``grid`` when the robot already knows the house."""
+        tracker = MappingTracker(self.io.limits, grid=grid)
+        self.executor = Executor(
+            self.io, places=places, tracker=tracker, navigator=PlannerNavigator()
+        )
         return self.executor
 
+    def grid(self) -> OccupancyGrid | None:
+        return getattr(self.executor.tracker, "grid", None) if self.executor else None
+
     def reset(self, places: PlaceBook) -> Executor:
+        """Back to the start pose: a new episode that keeps the map built so far."""
+        grid = self.grid()
         self.sim.reset(self.start)
-        return self.new_executor(places)
+        return self.new_executor(places, grid)
 
     def truth(self) -> dict[str, Any]:
         pose = self.sim.true_pose()

@@ -8,17 +8,17 @@ the outcome. It never prints.
 from __future__ import annotations
 
 import threading
-from dataclasses import asdict, is_dataclass
 from pathlib import Path
 from typing import Any
 
 from nlnav_cli.control.contracts import Progress, ProgressFn, RobotState
+from nlnav_cli.control.grid import OccupancyGrid
 from nlnav_cli.dialog import meta, outcome
 from nlnav_cli.dialog.describe import describe_plan
-from nlnav_cli.dialog.kb import KnowledgeBase, default_kb_path
+from nlnav_cli.dialog.kb import KbNotice, KnowledgeBase, default_kb_path
 from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, Pending, pending_place
 from nlnav_cli.dialog.reply import Kind, Reply
-from nlnav_cli.dialog.rig import Rig
+from nlnav_cli.dialog.rig import Rig, grid_from_json
 from nlnav_cli.dialog.words import Answer, DialogWords, answer_of, clean_line, default_words
 from nlnav_cli.dialog.words import place_phrase as _phrase
 from nlnav_cli.language.parser import parse
@@ -55,8 +55,9 @@ class Session:
         self._kb_explicit = kb_path is not None
         self._memory_only = memory_only
         self.rig = Rig(world, start, robot, seed, faults or Faults(), lambda: self.pace)
+        self.moved = False  # driven since the session (or :reset) began
         self.kb = self._open_kb(Path(kb_path) if kb_path is not None else None)
-        self.executor = self.rig.new_executor(self.kb)
+        self.executor = self.rig.new_executor(self.kb, self._stored_grid())
 
     # -- state a front end may read ----------------------------------------------------
     @property
@@ -157,7 +158,7 @@ class Session:
         parsed = parse(text, known_places=self.kb.names())
         queue = tuple(parsed.rcl)
         base = {
-            "frames": tuple(_frame_dict(f) for f in parsed.frames),
+            "frames": tuple(dict(f) for f in parsed.to_json()["frames"]),
             "rcl": tuple(tuple(c.to_json()) for c in queue),
             "understood": bool(parsed.understood),
             "unknown": tuple(parsed.unknown),
@@ -201,7 +202,7 @@ class Session:
                 on_progress(p)
 
         self.last_progress = None
-        self._driving = True
+        self._driving = self.moved = True
         try:
             result = self.executor.run(queue, on_progress=progress, should_stop=self._stop.is_set)
         finally:
@@ -228,11 +229,40 @@ class Session:
             path = default_kb_path(self.rig.world.name)
         kb = KnowledgeBase(self.rig.world.name, self.rig.start, path)
         kb.set_builtin(START_PLACE, Pose2D(0.0, 0.0, 0.0))  # map frame origin = start pose
+        kb.extra_source = self._map_record
         return kb
+
+    def _map_record(self) -> dict[str, Any]:
+        """The robot's map, saved with the places (mapping issue)."""
+        grid = self.rig.grid()
+        return {"map": grid.to_json()} if grid is not None else {}
+
+    def _stored_grid(self, record: Any = None) -> OccupancyGrid | None:
+        record = self.kb.extra.get("map") if record is None else record
+        if record is None:
+            return None
+        try:
+            return grid_from_json(record)
+        except ValueError as exc:
+            self.kb.extra.pop("map", None)
+            path = str(self.kb.path) if self.kb.path else "-"
+            self.kb.notices.append(KbNotice("chat.kb_map_damaged", {"path": path, "why": str(exc)}))
+            return None
+
+    def adopt_map(self, record: Any) -> bool:
+        """Use a map loaded with :load, if the robot has not moved yet (same map frame)."""
+        if self.moved:
+            return False
+        grid = self._stored_grid(record)
+        if grid is None:
+            return False
+        self.executor = self.rig.new_executor(self.kb, grid)
+        return True
 
     def reset(self) -> None:
         """A new episode: the robot back at its start, fresh odometry; places are kept."""
         self.pending = None
+        self.moved = False
         self.executor = self.rig.reset(self.kb)
 
     def switch_world(self, world: str) -> None:
@@ -244,16 +274,12 @@ class Session:
         path = None if self._kb_explicit else default_kb_path(new.world.name)
         if self._kb_explicit:
             self._memory_only = True  # the --kb file belongs to the first world
+        self.moved = False
         self.kb = self._open_kb(path)
-        self.executor = self.rig.new_executor(self.kb)
+        self.executor = self.rig.new_executor(self.kb, self._stored_grid())
 
     def close(self) -> None:
         """Save the places (already written after each change) and free the simulator."""
-        if len(self.kb):
+        if len(self.kb) or self.moved:
             self.kb.flush()
         self.rig.close()
-
-
-def _frame_dict(frame: Any) -> dict[str, Any]:
-    data = asdict(frame) if is_dataclass(frame) else dict(frame)
-    return {k: (list(v) if isinstance(v, tuple) else v) for k, v in data.items()}
