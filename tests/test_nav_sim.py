@@ -6,12 +6,14 @@ One session per world; each test drives a whole route, so there are few of them.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 
+import numpy as np
 import pytest
 from map_measure import map_coverage, pose_error
 
 from nlnav_cli.control.executor import Executor
-from nlnav_cli.control.navigate import PlannerNavigator
+from nlnav_cli.control.navigate import NavParams, PlannerNavigator
 from nlnav_cli.control.slam import MappingTracker
 from nlnav_cli.rcl import parse_queue
 from nlnav_cli.sim.faults import Faults
@@ -110,3 +112,52 @@ def test_three_study_paths_pose_and_map(seed: int) -> None:
         assert cov["free_outside"] == 0
     finally:
         sim.close()
+
+
+@pytest.fixture(scope="module")
+def house_sim() -> Iterator[Simulator]:
+    sim = Simulator(load_world("house"), start="start", seed=3, faults=Faults(odom_noise=0.02))
+    yield sim
+    sim.close()
+
+
+def _fresh(sim: Simulator, navigator: PlannerNavigator) -> tuple[Executor, Places]:
+    sim.reset("start")
+    places = Places()
+    tracker = MappingTracker(sim.limits)
+    return Executor(sim, tracker=tracker, places=places, navigator=navigator), places
+
+
+def test_a_place_beyond_the_known_map_has_no_way(house_sim: Simulator) -> None:
+    ex, places = _fresh(house_sim, PlannerNavigator())
+    places.save("garden", Pose2D(3.0, -6.0, 0.0))  # outside anything the lidar has seen
+    result = ex.run(parse_queue('[["go_to_location", "garden"]]'))
+    assert result.failure is not None and result.failure.key == "nav.no_way"
+    assert result.failure.text() == "I know where garden is but I don't know a way there from here."
+    assert house_sim.time_s() < 1.0  # it did not wander off looking
+
+
+def test_too_slow_is_unreachable_and_stop_is_a_cancel(house_sim: Simulator) -> None:
+    slow = PlannerNavigator(NavParams(base_timeout_s=1.0, time_per_m_s=0.0))
+    ex, places = _fresh(house_sim, slow)
+    places.save("door", Pose2D(1.5, 0.0, 0.0))  # 1.5 m up the hall, in view from the start
+    result = ex.run(parse_queue('[["go_to_location", "door"]]'))
+    assert result.failure is not None and result.failure.key == "nav.unreachable"
+    assert result.failure.text() == "I couldn't reach door."
+    ex, places = _fresh(house_sim, PlannerNavigator())
+    places.save("door", Pose2D(1.5, 0.0, 0.0))
+    calls = [0]
+
+    def stop_soon() -> bool:
+        calls[0] += 1
+        return calls[0] > 20
+
+    result = ex.run(parse_queue('[["go_to_location", "door"]]'), should_stop=stop_soon)
+    assert result.cancelled and result.failure is None
+    assert house_sim.collisions == 0
+    ex, places = _fresh(house_sim, PlannerNavigator())
+    places.save("door", Pose2D(1.5, 0.0, math.pi / 2))
+    assert ex.run(parse_queue('[["go_to_location", "door"]]')).failure is None
+    est = ex.tracker.pose
+    np.testing.assert_allclose([est.x_m, est.y_m], [1.5, 0.0], atol=0.07)
+    assert abs(math.degrees(est.yaw_rad) - 90.0) < 3.0

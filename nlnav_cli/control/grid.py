@@ -23,8 +23,8 @@ from nlnav_cli.sim.interfaces import Pose2D
 @dataclass(frozen=True)
 class GridParams:
     resolution_m: float = 0.05
-    hit_logodds: float = 0.9  # added to a cell a beam ended in
-    miss_logodds: float = -0.4  # added to a cell a beam passed through
+    hit_logodds: float = 1.5  # added to a cell a beam ended in
+    miss_logodds: float = -0.65  # added to a cell a beam passed through (once is enough for free)
     clamp_logodds: float = 6.0  # |log-odds| never exceeds this, so the map can change its mind
     occupied_logodds: float = 0.6  # above: occupied
     free_logodds: float = -0.6  # below: free; between: unknown
