@@ -136,11 +136,30 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             )
         ):
             sym = Sym("ENTR", "one", w, i)
+        if w == "right" and _is_discourse_right(out, toks, i, lex):
+            sym = Sym("FILL", w, w, i)
         sequence = w in ("first", "next") and _is_sequence_word(out, toks, i)
         if sym.cls in ("ORD", "NEXT") and sequence:
             sym = Sym("FILL", w, w, i)
         out.append(sym)
     return tuple(out)
+
+
+def _is_discourse_right(before: list[Sym], toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:
+    """ "Right, go forward and ...": agreement opening a sentence, not a side."""
+    if before and not (before[-1].cls == "SEP" or before[-1].text in ("okay", "so")):
+        return False
+    if i + 1 >= len(toks) or toks[i + 1].text not in (",", "so", "okay", "now", "then", "."):
+        return False
+    for tok in toks[i + 2 :]:
+        if tok.text in lex.fillers or tok.text in lex.separators:
+            if tok.text in lex.verbs:
+                return True
+            continue
+        if tok.text in lex.directions:
+            return False  # "right, then left": two sides
+        return tok.text in lex.verbs or tok.base in lex.verbs
+    return False
 
 
 def _is_sequence_word(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:

@@ -164,8 +164,10 @@ def _count_info(block: list[Sym]) -> dict[str, Any]:
         elif s.cls == "CARD" and not _after(block, k):
             following = [x for x in block[k + 1 :] if x.cls in ("SIDE", "ENTR", "PATH")]
             if following and following[0].plural:
-                info["repeat"] = int(s.value)  # type: ignore[call-overload]
                 info["plural_n"] = int(s.value)  # type: ignore[call-overload]
+                if following[0].cls == "SIDE":  # "take two rights": twice the first right
+                    info["repeat"] = int(s.value)  # type: ignore[call-overload]
+                    info["plural_side"] = True
             elif info["count"] is None:
                 info["count"] = int(s.value)  # type: ignore[call-overload]
         elif s.cls == "NEXT":
@@ -269,8 +271,11 @@ def block_frames(
         if negated:
             return [Frame("skip", side, count or 1, relative=count is None, **base)]
         if counted or verb in ("take", "enter") or info.get("plural_n"):
-            n = 1 if info.get("plural_n") else (count or 1)
-            explicit = count is not None and not info.get("plural_n")
+            plural_side = info.get("plural_side", False)
+            if info.get("plural_n") and not plural_side:
+                count = info["plural_n"]  # "two doors down on the left": the second
+            n = 1 if plural_side else (count or 1)
+            explicit = count is not None and not plural_side
             return [
                 Frame(
                     "count",

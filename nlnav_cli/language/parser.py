@@ -11,7 +11,7 @@ cannot act on them.
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from nlnav_cli.language.blocks import Sym, split_blocks_with_joins, symbolize
@@ -81,6 +81,8 @@ def parse_tokens(
         side_hint = next((f.direction for f in reversed(frames) if f.direction in SIDES), None)
         body = [PASS, *block] if continues_skip(join, block, frames) else block
         got = block_frames(body, lex, known, side_hint=side_hint)
+        if frames and got and _explains_goto(join, block, frames[-1], known, got):
+            frames[-1] = replace(frames[-1], action="note")  # the way to it follows
         frames.extend(got)
         if not got and not _narration(block, lex):
             unknown.extend(_unplaced(block, toks, lex, stops))
@@ -121,6 +123,26 @@ def _narration(block: list[Sym], lex: Lexicon) -> bool:
     if {"is", "are"} & set(words) and not any(s.cls == "VERB" for s in block):
         return True  # "the room is right there"
     return any(words[: len(p)] == p for p in lex.narration_prefixes)
+
+
+_ROUTE_ACTIONS = frozenset(
+    {"count", "turn", "end_turn", "last", "down_hall", "skip", "mention", "turn_around", "move"}
+)
+_DESCRIBING = frozenset({",", ":", ";", "-", "by", ""})
+
+
+def _explains_goto(
+    join: str, block: list[Sym], prev: Frame, known: frozenset[str], got: list[Frame]
+) -> bool:
+    """ "go to room B, it's the second door on the left": the route says how to get there.
+
+    Only for a place not known yet; "go to the kitchen and then take a left" keeps both.
+    """
+    if prev.action != "goto" or prev.destination in known or prev.destination == "start":
+        return False
+    if not any(f.action in _ROUTE_ACTIONS for f in got):
+        return False
+    return join in _DESCRIBING or (bool(block) and block[0].text in ("it", "which", "by"))
 
 
 def _problem_note(f: Frame) -> str:
