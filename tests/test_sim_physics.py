@@ -26,14 +26,19 @@ def house():
 
 
 def _turn_by_odometry(sim: Simulator, angle_rad: float) -> None:
-    """Rotate in place until odometry says ``angle_rad``, slowing down for the last few degrees."""
-    o0 = sim.odometry().pose.yaw_rad
+    """Rotate in place until odometry has turned ``angle_rad`` (summed, so 180 degrees works),
+    slowing down for the last few degrees."""
+    turned = 0.0
+    last = sim.odometry().pose.yaw_rad
     sign = math.copysign(1.0, angle_rad)
     for _ in range(400):
-        left = abs(angle_rad) - abs(wrap_angle(sim.odometry().pose.yaw_rad - o0))
+        left = abs(angle_rad) - abs(turned)
         if left <= 0.002:
             break
         sim.step(Twist(0.0, sign * (1.5 if left > 0.2 else 0.15)))
+        yaw = sim.odometry().pose.yaw_rad
+        turned += wrap_angle(yaw - last)
+        last = yaw
     for _ in range(4):
         sim.step(Twist())
 
