@@ -25,7 +25,7 @@ from nlnav_cli.sim.world import WALL_HEIGHT_M, World, WorldError, load_world
 CONTROL_PERIOD_S = 0.05
 PHYSICS_HZ = 120  # measured: turns match odometry within 0.1 deg at 120-240 Hz; 120 is 30 % faster
 SCAN_EVERY = 4  # control periods per lidar sweep: 0.2 s, the LDS-01's 5 Hz
-SETTLE_STEPS = 24  # physics steps (0.1 s) to let the robot settle on its wheels at start
+SETTLE_STEPS = 24  # physics steps (0.2 s) to let the robot settle on its wheels at start
 # Collision groups. A ray belongs to group 1 (pybullet's default) and masks for WORLD_GROUP,
 # so the lidar sees walls and obstacles, never the robot; statics never collide with each other.
 RAY_GROUP = 1
