@@ -94,13 +94,13 @@ def measure_language(texts: list[str]) -> dict[str, float]:
     }
 
 
-def measure_sim(mapping: bool) -> float:
-    """Simulated seconds per wall second over the three study paths (one simulator)."""
+def measure_sim(mapping: bool) -> tuple[float, float]:
+    """Simulated seconds per wall second and per CPU second over the three study paths."""
     from nlnav_cli.eval.study import run_path, study_paths
     from nlnav_cli.sim.simulator import Simulator
 
     paths = study_paths()
-    sim_s = wall_s = 0.0
+    sim_s = wall_s = cpu_s = 0.0
     sim = Simulator(paths[0].world, start=paths[0].start)
     try:
         for sp in paths:
@@ -112,9 +112,10 @@ def measure_sim(mapping: bool) -> float:
             run = run_path(sim, sp, tracker=tracker)
             sim_s += run.sim_time_s
             wall_s += run.wall_time_s
+            cpu_s += run.cpu_time_s
     finally:
         sim.close()
-    return sim_s / wall_s if wall_s > 0 else 0.0
+    return (sim_s / wall_s if wall_s > 0 else 0.0, sim_s / cpu_s if cpu_s > 0 else 0.0)
 
 
 def mapping_available() -> bool:
@@ -157,16 +158,17 @@ def run(args: argparse.Namespace) -> int:
     fig: dict[str, Any] = {
         "date": dt.datetime.now(dt.UTC).strftime("%Y-%m-%d %H:%M UTC"),
         "machine": f"{cpu_model()}, {os.cpu_count()} cores, Python {platform.python_version()}",
+        "load_avg_1m": os.getloadavg()[0],  # other work on the machine inflates wall times
     }
     step("model load and parse time")
     fig.update(measure_language([c.text for c in cases]))
     step("time to the first prompt")
     fig["startup_s"] = time_to_prompt([sys.executable, "-m", "nlnav_cli"])
     step("simulation speed")
-    fig["sim_rtf"] = measure_sim(mapping=False)
+    fig["sim_rtf"], fig["sim_rtf_cpu"] = measure_sim(mapping=False)
     if mapping_available():
         step("simulation speed with mapping")
-        fig["sim_rtf_mapping"] = measure_sim(mapping=True)
+        fig["sim_rtf_mapping"], fig["sim_rtf_mapping_cpu"] = measure_sim(mapping=True)
     if not args.skip_eval:
         step("eval throughput")
         fig.update(measure_eval(cases, args.jobs))
@@ -196,11 +198,14 @@ LABELS = {
     "parse_sentences": ("sentences parsed", ""),
     "startup_s": ("launch to first prompt", "s"),
     "sim_rtf": ("simulated / wall time, 3 study paths", "x"),
-    "sim_rtf_mapping": ("same, with mapping", "x"),
+    "sim_rtf_cpu": ("simulated / CPU time, 3 study paths", "x"),
+    "sim_rtf_mapping": ("simulated / wall time, with mapping", "x"),
+    "sim_rtf_mapping_cpu": ("simulated / CPU time, with mapping", "x"),
     "eval_cases_per_s": ("eval throughput", "cases/s"),
     "eval_cases": ("eval slice", "cases"),
     "eval_ok": ("eval slice successes", "cases"),
     "eval_jobs": ("eval workers", ""),
+    "load_avg_1m": ("machine load average at start", ""),
 }
 
 
@@ -212,6 +217,6 @@ def _table(fig: dict[str, Any]) -> Table:
     for key, (label, unit) in LABELS.items():
         if key in fig:
             v = fig[key]
-            shown = "n/a" if v is None else (f"{v:.0f}" if unit in ("cases", "") else f"{v:.3g}")
+            shown = "n/a" if v is None else (f"{v:.0f}" if unit == "cases" else f"{v:.3g}")
             table.add_row(label, shown, unit)
     return table

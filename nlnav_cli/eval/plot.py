@@ -27,15 +27,15 @@ def plot_groups(summary: Summary, path: Path, *, title: str = "") -> None:
     fail_pct = [100.0 - p for p in ok_pct]
     fig, ax = plt.subplots(figsize=(max(4.0, 1.4 * len(names) + 2.0), 4.0))
     try:
-        ax.bar(names, ok_pct, color="#4c9a2a", label="success")
-        ax.bar(names, fail_pct, bottom=ok_pct, color="#c8553d", label="fail")
+        ax.bar(names, ok_pct, width=0.6, color="#4c9a2a", label="success")
+        ax.bar(names, fail_pct, width=0.6, bottom=ok_pct, color="#c8553d", label="fail")
         for i, g in enumerate(names):
             t = summary.groups[g]
             ax.text(i, ok_pct[i] / 2, f"{t.ok}/{t.n}", ha="center", va="center", color="white")
         ax.set_ylim(0, 100)
         ax.set_ylabel("% of cases")
         ax.set_title(title or "Successes vs fails per group")
-        ax.legend(loc="lower right")
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, frameon=False)
         fig.tight_layout()
         fig.savefig(path, dpi=120)
     finally:

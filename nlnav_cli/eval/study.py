@@ -32,6 +32,7 @@ class PathRun:
     reason: str | None  # None when the robot reached the goal by the path, Ready, untouched
     sim_time_s: float
     wall_time_s: float
+    cpu_time_s: float  # this process's CPU time: unlike wall time, not inflated by other load
 
     @property
     def ok(self) -> bool:
@@ -63,9 +64,11 @@ def run_path(
     sim.reset(study.start)
     t0 = sim.time_s()
     wall0 = time.perf_counter()
+    cpu0 = time.process_time()
     executor = Executor(sim, tracker=tracker) if tracker is not None else Executor(sim)
     result = executor.run(study.rcl, should_stop=lambda: sim.time_s() - t0 > max_sim_s)
     wall_s = time.perf_counter() - wall0
+    cpu_s = time.process_time() - cpu0
     reason = verdict(
         goal=study.goal,
         path=study.path,
@@ -75,4 +78,4 @@ def run_path(
         failure_message=result.failure.text() if result.failure else "stopped: too long",
         collisions=int(sim.collisions),
     )
-    return PathRun(study.name, reason, sim.time_s() - t0, wall_s)
+    return PathRun(study.name, reason, sim.time_s() - t0, wall_s, cpu_s)
