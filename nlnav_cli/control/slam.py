@@ -136,7 +136,7 @@ class MappingTracker:
         ranges = np.asarray(scan.ranges_m, dtype=np.float64)
         angles = scan.angles_rad()
         predicted = compose(self._correction, odom)
-        if self._key_odom is not None:
+        if self._key_odom is not None or self.grid.occupied().any():  # a stored map: match too
             pts = self._match_points(ranges, angles, scan)
             result = match_scan(self._field_at(predicted), pts, predicted, self.params.match)
             self._last_score = result.score
