@@ -144,5 +144,6 @@ def test_a_bad_world_or_pose_is_a_message_not_a_traceback(
 def test_startup_check_prints_the_time_to_the_first_prompt(tmp_path: Path) -> None:
     out = _nlnav("--startup-check", env_home=tmp_path)
     assert out.returncode == 0, out.stderr
-    assert out.stdout.startswith("startup_s=")
-    assert float(out.stdout.strip().split("=")[1]) > 0
+    fields = dict(item.split("=") for item in out.stdout.split())
+    assert set(fields) == {"startup_s", "model_ready_s"}
+    assert 0 < float(fields["startup_s"]) <= float(fields["model_ready_s"])

@@ -12,6 +12,7 @@ import io
 import os
 import signal
 import sys
+import threading
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -129,23 +130,49 @@ def _stdin_lines(stream: TextIO) -> Iterator[str]:
         yield line
 
 
+class Warmup:
+    """Loads the language model in a thread while the simulator is built and the prompt shown;
+    the first line that needs the parser waits for it (``wait``)."""
+
+    def __init__(self) -> None:
+        self._thread = threading.Thread(target=self._load, name="nlnav-warmup", daemon=True)
+        self.error: BaseException | None = None
+
+    def _load(self) -> None:
+        try:
+            from nlnav_cli.language.nlp import warm_up
+
+            warm_up()
+        except BaseException as exc:  # reported when the parser is first needed
+            self.error = exc
+
+    def start(self) -> Warmup:
+        self._thread.start()
+        return self
+
+    def wait(self) -> None:
+        self._thread.join()
+
+
 def run_chat(args: argparse.Namespace) -> int:
     started = time.perf_counter()
     interactive = sys.stdin.isatty() and sys.stdout.isatty() and not args.json
+    warm = Warmup().start()
     session = open_session(args)
     if session is None:
         return 2
-    from nlnav_cli.language.nlp import warm_up
-
-    warm_up()
     if args.startup_check or os.environ.get(STARTUP_ENV) == "1":
-        print(f"startup_s={time.perf_counter() - started:.3f}")
+        prompt_s = time.perf_counter() - started
+        warm.wait()
+        ready_s = time.perf_counter() - started
+        print(f"startup_s={prompt_s:.3f} model_ready_s={ready_s:.3f}")
         session.close()
         return 0
     if interactive:
         from nlnav_cli.ui.repl import run_repl
 
-        return run_repl(session, pace=args.pace or None)
+        return run_repl(session, pace=args.pace or None, before_first=warm.wait)
+    warm.wait()
     return _run_piped(session, _stdin_lines(sys.stdin), sys.stdout, json_mode=args.json)
 
 

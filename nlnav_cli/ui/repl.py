@@ -97,9 +97,11 @@ class Repl:
         pace: float | None = 4.0,
         color: bool = True,
         width: int | None = None,
+        before_first: Callable[[], None] | None = None,
         **prompt_kwargs: Any,
     ) -> None:
         self.session = session
+        self.before_first = before_first  # e.g. wait for the language model, in the worker
         self.pace = pace
         self.color = color
         self.width = width
@@ -179,9 +181,14 @@ class Repl:
             reply = self.session.handle(line)
             self.show_reply(reply)
             return not reply.quit
-        self._worker = self._pool.submit(self.session.handle, line)
+        self._worker = self._pool.submit(self._handle, line)
         self._worker.add_done_callback(self._finished)
         return True
+
+    def _handle(self, line: str) -> Reply:
+        if self.before_first is not None:
+            self.before_first()
+        return self.session.handle(line)
 
     async def run_async(self) -> int:
         self.session.pace = self.pace
@@ -218,7 +225,9 @@ class Repl:
             app.exit(exception=EOFError())
 
 
-def run_repl(session: Session, *, pace: float | None = 4.0) -> int:
+def run_repl(
+    session: Session, *, pace: float | None = 4.0, before_first: Callable[[], None] | None = None
+) -> int:
     """The interactive chat on the real terminal; history kept in the XDG data dir."""
     hist_path = user_data_dir() / "history"
     history: History
@@ -227,7 +236,7 @@ def run_repl(session: Session, *, pace: float | None = 4.0) -> int:
         history = FileHistory(str(hist_path))
     except OSError:
         history = InMemoryHistory()
-    repl = Repl(session, history=history, pace=pace)
+    repl = Repl(session, history=history, pace=pace, before_first=before_first)
 
     async def main() -> int:
         loop = asyncio.get_running_loop()
