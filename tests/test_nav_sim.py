@@ -161,3 +161,29 @@ def test_too_slow_is_unreachable_and_stop_is_a_cancel(house_sim: Simulator) -> N
     est = ex.tracker.pose
     np.testing.assert_allclose([est.x_m, est.y_m], [1.5, 0.0], atol=0.07)
     assert abs(math.degrees(est.yaw_rad) - 90.0) < 3.0
+
+
+@pytest.mark.parametrize(("obstacle_x", "arrives"), [(0.25, True), (0.6, False)])
+def test_an_obstacle_missing_from_the_stored_map(
+    house_sim: Simulator, obstacle_x: float, arrives: bool
+) -> None:
+    """Yesterday's map, today a cylinder in hall1: beside the wall the robot plans around
+    it; in the middle it blocks the hall, and the robot says so and stops short of it."""
+    ex, places = _fresh(house_sim, PlannerNavigator())
+    _run(ex, PATH_1)
+    _run(ex, '[["save_location", "kitchen"]]')
+    saved = house_sim.true_pose()
+    grid = ex.tracker.grid  # type: ignore[attr-defined]
+    faults = Faults(odom_noise=0.02, obstacle_xy=(obstacle_x, 4.0))
+    with Simulator(load_world("house"), start="start", seed=4, faults=faults) as sim:
+        tracker = MappingTracker(sim.limits, grid=grid)
+        ex2 = Executor(sim, tracker=tracker, places=places, navigator=PlannerNavigator())
+        result = ex2.run(parse_queue('[["go_to_location", "kitchen"]]'))
+        now = sim.true_pose()
+        assert sim.collisions == 0
+        if arrives:
+            assert result.failure is None and sim.region() == "B"
+            assert math.hypot(now.x_m - saved.x_m, now.y_m - saved.y_m) < 0.3
+        else:
+            assert result.failure is not None and result.failure.key == "nav.unreachable"
+            assert now.y_m < 4.0 - 0.2 - sim.limits.half_length_m
