@@ -148,10 +148,22 @@ def test_burger_runs_the_study_paths() -> None:
             assert_reached(run(sim, start, queue), goal, path)
 
 
-def test_last_door_on_the_left_goes_back_to_it() -> None:
+def test_last_doors_are_counted_from_the_end() -> None:
     with Simulator("office", "start", seed=0) as sim:
-        assert_reached(run(sim, "start", [["last_right", 1]]), "R5")
-        assert_reached(run(sim, "start", [["last_right", 2]]), "R4")
+        assert_reached(run(sim, "start", [["last_left", 1]]), "L5", ["corridor", "L5"])
+        assert_reached(run(sim, "start", [["last_right", 2]]), "R4", ["corridor", "R4"])
+        out = run(sim, "start", [["last_left", 7]])
+        assert out.result.failure is not None and out.result.failure.key == "robot.last_not_found"
+        assert out.collisions == 0
+
+
+def test_a_doorway_across_the_hallway_is_its_end(noisy_house: Simulator) -> None:
+    # heading west along hall2, B's door is straight ahead: "the end, then left" is hall1
+    queue = [["turn_around"], ["count_right", 1], ["count_left", 1], ["down_hall_turn", "left"]]
+    assert_reached(run(noisy_house, "in_C", queue), "hall1", ["C", "hall2", "hall1"])
+    out = run(noisy_house, "in_C", [*queue[:3], ["go_down_hall"]])
+    assert_reached(out, "hall1", ["C", "hall2", "hall1"])
+    assert 0.2 < out.pose.x_m < 0.7  # stopped in hall1, short of B's door (x = 0)
 
 
 def test_executor_keeps_the_robot_still_when_the_queue_is_empty(noisy_house: Simulator) -> None:

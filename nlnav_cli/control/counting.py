@@ -14,7 +14,7 @@ import numpy as np
 from nlnav_cli.control.contracts import Failure
 from nlnav_cli.control.drive import drive_to_s, follow
 from nlnav_cli.control.driver import CommandFailed, Driver, View
-from nlnav_cli.control.geometry import side_distance
+from nlnav_cli.control.geometry import front_gap, side_distance
 from nlnav_cli.control.openings import Opening, SideCounter
 from nlnav_cli.control.turning import turn_by
 from nlnav_cli.messages import ordinal
@@ -55,7 +55,14 @@ def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int
             _feed(drv, counter, view)
             return not counter.pending_far or drv.along()[0] > op.near_s + 1.6
 
-        follow(drv, stop_gap_m=p.stop_gap_m, max_m=1.6, on_view=seen, speed_mps=p.cruise_mps * 0.5)
+        follow(
+            drv,
+            stop_gap_m=p.stop_gap_m,
+            max_m=1.6,
+            on_view=seen,
+            speed_mps=p.cruise_mps * 0.5,
+            doorway_ends=False,
+        )
         op = counter.openings[index]
     width = op.far_s - op.near_s if math.isfinite(op.far_s) else 1.0
     centre = op.near_s + min(width / 2.0, 0.9)
@@ -66,7 +73,7 @@ def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int
     if on_turn is not None:
         on_turn(False)
     depth = float(np.clip(op.wall_m + p.enter_extra_m, 0.9, 1.6))
-    follow(drv, stop_gap_m=p.stop_gap_m, max_m=depth)
+    follow(drv, stop_gap_m=p.stop_gap_m, max_m=depth, doorway_ends=False)
 
 
 def down_hall_turn(drv: Driver, side: str, on_turn=None) -> None:
@@ -86,10 +93,16 @@ def down_hall_turn(drv: Driver, side: str, on_turn=None) -> None:
     enter(drv, counter, side, on_turn)
 
 
-def end_opening(drv: Driver, counter: SideCounter, side: str) -> Opening | None:
-    """The opening on ``side`` beside the robot at the end of the hallway, from the scan."""
+def side_gaps(
+    drv: Driver, counter: SideCounter, side: str, view: View, x_to: float
+) -> list[Opening]:
+    """Openings on ``side`` in one sweep, from 2 m behind to ``x_to`` ahead (axis frame).
+
+    Gaps between points nearer than the opening threshold, wide enough for the
+    robot, that beams really pass through (not merely unseen), in order along
+    the axis (odometry s).
+    """
     p = drv.params
-    view = drv.sense()
     s, l_robot = drv.along(view)
     wall = counter.wall_distance(s, l_robot)
     if wall is None:
@@ -99,16 +112,24 @@ def end_opening(drv: Driver, counter: SideCounter, side: str) -> Opening | None:
     sign = 1.0 if side == "left" else -1.0
     lat = sign * view.ay
     xs = np.sort(view.ax[(lat > 0.05) & (lat < thr) & (view.ax > -2.0)])
-    front = p.end_gap_m + drv.limits.half_length_m + 0.3
-    pts = np.concatenate(([-2.0], xs[xs < front], [front]))
-    best: tuple[float, float] | None = None
+    pts = np.concatenate(([-2.0], xs[xs < x_to], [x_to]))
+    found = []
     for a, b in zip(pts[:-1], pts[1:], strict=True):
-        near_robot = b > -0.4 and a < 0.4
-        if b - a >= p.min_opening_m and near_robot and _beams_through(view, sign, thr, a, b):
-            best = (float(a), float(b))  # the last qualifying gap is nearest the end
-    if best is None:
-        return None
-    return Opening(s + best[0], s + best[1], wall, thr)
+        if b - a >= p.min_opening_m and _beams_through(view, sign, thr, a, b):
+            found.append(Opening(s + float(a), s + float(b), wall, thr))
+    return found
+
+
+def end_opening(drv: Driver, counter: SideCounter, side: str) -> Opening | None:
+    """The opening on ``side`` beside the robot at the end of the hallway, from the scan."""
+    p = drv.params
+    view = drv.sense()
+    s = drv.along(view)[0]
+    front = p.end_gap_m + drv.limits.half_length_m + 0.3
+    gaps = side_gaps(drv, counter, side, view, front)
+    # the last opening, up to a metre before the end
+    near = [o for o in gaps if o.far_s - s > -1.0 and o.near_s - s < 0.4]
+    return near[-1] if near else None
 
 
 def _beams_through(view: View, sign: float, thr: float, x0: float, x1: float) -> bool:
@@ -133,16 +154,30 @@ def last_and_enter(drv: Driver, side: str, n: int, on_turn=None) -> None:
             drv.counted = len(counter.openings)
         return False
 
-    follow(drv, stop_gap_m=p.end_gap_m, max_m=p.max_forward_m, on_view=hook)
+    # Stop while the end is still a little way off (so the robot does not drive out
+    # into a crossing it will not use) and read the rest of the side from the scan.
+    follow(drv, stop_gap_m=p.last_look_m, max_m=p.max_forward_m, on_view=hook)
+    view = drv.sense()
+    ahead = front_gap(view.bx, view.by, drv.limits, p.guard_margin_m)
+    end_x = min(ahead, p.last_look_m + 0.3) + drv.limits.half_length_m
+    s = drv.along(view)[0]
+    seen_to = max((o.far_s for o in counter.openings if math.isfinite(o.far_s)), default=-math.inf)
+    gaps = side_gaps(drv, counter, side, view, end_x)
+    later = [o for o in gaps if o.near_s > seen_to - 0.1 and o.far_s > s - 0.3]
+    counted = [o for o in counter.openings if not any(_overlap(o, g) for g in later)]
+    every = counted + later
     # "the last door" means a door along the hallway, not the crossing at its very end
     # (that is down_hall_turn); the crossing counts only when nothing else would do.
-    end_s = drv.along()[0] + p.end_gap_m + drv.limits.half_length_m
-    doors = [o for o in counter.openings if o.far_s < end_s - 0.15]
-    end = end_opening(drv, counter, side)
-    if n > len(doors) and end is not None:
-        doors = [o for o in doors if o.far_s <= end.near_s + 0.1] + [end]
+    doors = [o for o in every if o.far_s < s + end_x - 0.1]
+    if n > len(doors):
+        doors = every
     if n > len(doors):
         fields = {"ordinal": ordinal(n), "found": len(doors), "side": side}
         raise CommandFailed(Failure("robot.last_not_found", fields))
     counter.openings[:] = doors
     enter(drv, counter, side, on_turn, index=len(doors) - n)
+
+
+def _overlap(a: Opening, b: Opening) -> bool:
+    a1 = a.far_s if math.isfinite(a.far_s) else a.near_s + 0.5
+    return a.near_s < b.far_s and b.near_s < a1

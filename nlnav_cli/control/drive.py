@@ -10,7 +10,7 @@ from collections.abc import Callable
 
 from nlnav_cli.control.contracts import Failure
 from nlnav_cli.control.driver import CommandFailed, Driver, View
-from nlnav_cli.control.hall import HallFollower, obstacle_ahead
+from nlnav_cli.control.hall import HallFollower, doorway_ahead, obstacle_ahead
 
 ViewHook = Callable[[View], bool]  # return True to stop driving
 
@@ -22,14 +22,29 @@ def follow(
     max_m: float,
     on_view: ViewHook | None = None,
     speed_mps: float | None = None,
+    doorway_ends: bool = True,
 ) -> str:
     """Follow the hallway until the hook says stop ('hook'), the front closes ('front'),
-    or ``max_m`` is driven ('distance'). Raises robot.blocked for an obstacle ahead."""
+    or ``max_m`` is driven ('distance'). Raises robot.blocked for an obstacle ahead.
+
+    With ``doorway_ends`` a doorway straight across the hallway counts as its end
+    (the front closes ``stop_gap_m`` before the door's plane)."""
     p = drv.params
     v = min(speed_mps or p.cruise_mps, drv.limits.max_linear_mps)
     fol = HallFollower(drv)
+    at_door = [False]  # the gap ahead ends at a doorway, not at an obstacle or wall
+
+    def update(view: View) -> None:
+        fol.update(view)
+        at_door[0] = False
+        if doorway_ends:
+            door_x = doorway_ahead(view, drv.limits.half_width_m, p.corridor_max_m)
+            if door_x is not None and door_x - drv.limits.half_length_m < fol.steer.gap_m:
+                fol.steer.gap_m = door_x - drv.limits.half_length_m
+                at_door[0] = True
+
     view = drv.sense()
-    fol.update(view)
+    update(view)
     if on_view is not None and on_view(view):
         drv.halt()
         return "hook"
@@ -38,10 +53,10 @@ def follow(
         if fol.gap_now() <= stop_gap_m + 0.005:
             drv.halt()
             view = drv.sense()
-            fol.update(view)
+            update(view)
             if fol.gap_now() > stop_gap_m + 0.05:
                 continue  # a passing glitch (dropout) cleared
-            if obstacle_ahead(view, fol.steer.gap_m, drv.limits.half_length_m):
+            if not at_door[0] and obstacle_ahead(view, fol.steer.gap_m, drv.limits.half_length_m):
                 raise CommandFailed(Failure("robot.blocked"))
             return "front"
         if abs(drv.along()[0] - s0) >= max_m:
@@ -49,7 +64,7 @@ def follow(
             return "distance"
         view = drv.step(fol.twist(v, stop_gap_m))
         if view is not None:
-            fol.update(view)
+            update(view)
             if on_view is not None and on_view(view):
                 drv.halt()
                 return "hook"
@@ -62,7 +77,7 @@ def go_down_hall(drv: Driver) -> None:
 def move_forward(drv: Driver, metres: float | None) -> None:
     p = drv.params
     dist = min(float(metres) if metres else p.default_forward_m, p.max_forward_m)
-    follow(drv, stop_gap_m=p.stop_gap_m, max_m=dist)
+    follow(drv, stop_gap_m=p.stop_gap_m, max_m=dist, doorway_ends=False)
 
 
 def drive_to_s(drv: Driver, s_goal: float, tol_m: float = 0.012) -> None:

@@ -44,7 +44,7 @@ def side_distance(scan: Scan, side: str, half_window_deg: float, rel_yaw_rad: fl
     r = np.asarray(scan.ranges_m, dtype=float)
     a = scan.angles_rad()
     centre = sign * math.pi / 2 - rel_yaw_rad
-    d = np.angle(np.exp(1j * (a - centre)))
+    d = np.mod(a - centre + math.pi, 2.0 * math.pi) - math.pi
     sel = np.abs(d) <= math.radians(half_window_deg) + 1e-9
     if not np.any(sel):
         return FAR_M
@@ -76,16 +76,26 @@ def wall_direction(
         return None
     px, py = ax[sel], ay[sel]
     for _ in range(2):  # fit, drop the worst quarter (box faces, jambs), refit
-        slope, icpt = np.polyfit(px, py, 1)
+        slope, icpt = _line_fit(px, py)
         res = np.abs(py - (slope * px + icpt))
-        keep = res <= np.quantile(res, 0.75) + 0.01
+        k = int(0.75 * (res.size - 1))
+        keep = res <= np.partition(res, k)[k] + 0.01
         if np.count_nonzero(keep) < 10:
             break
         px, py = px[keep], py[keep]
-    slope, _ = np.polyfit(px, py, 1)
-    if float(np.ptp(px)) < 0.6:
+    if float(px.max() - px.min()) < 0.6:
         return None
-    return math.atan(float(slope)), int(px.size)
+    slope, _ = _line_fit(px, py)
+    return math.atan(slope), int(px.size)
+
+
+def _line_fit(px: np.ndarray, py: np.ndarray) -> tuple[float, float]:
+    """Least-squares y = slope * x + icpt (closed form: this runs on every sweep)."""
+    mx, my = float(px.mean()), float(py.mean())
+    dx = px - mx
+    den = float(np.dot(dx, dx))
+    slope = float(np.dot(dx, py - my)) / den if den > 1e-12 else 0.0
+    return slope, my - slope * mx
 
 
 def lateral_gap(

@@ -124,3 +124,40 @@ def obstacle_ahead(view: View, gap_m: float, bumper_m: float) -> bool:
     while hi < ys.size - 1 and ys[hi + 1] - ys[hi] < 0.15:
         hi += 1
     return float(ys[hi] - ys[lo]) < 0.9
+
+
+def doorway_ahead(view: View, half_width_m: float, corridor_max_m: float) -> float | None:
+    """Distance ahead (axis frame x) of a doorway across the hallway, or None.
+
+    A hallway that runs into a wall with a door-sized hole in it ends there:
+    a slice of the way ahead is narrowed from *both* sides to between the
+    robot's width and 1.05 m. A box by one wall narrows only one side, so it
+    is not a doorway. Only checked while the robot is in a hallway (both
+    walls within ``corridor_max_m``).
+    """
+    ax, ay = view.ax, view.ay
+    here = (ax > -0.3) & (ax < 0.25) & (np.abs(ay) < 1.6)
+    ys = ay[here]
+    lo0 = float(np.max(ys[ys < 0.0])) if np.any(ys < 0.0) else -1.6
+    hi0 = float(np.min(ys[ys > 0.0])) if np.any(ys > 0.0) else 1.6
+    if hi0 - lo0 > corridor_max_m:
+        return None
+    bin_m = 0.1
+    sel = (ax > 0.3) & (ax < 2.5) & (ay > lo0 - 0.05) & (ay < hi0 + 0.05)
+    if not np.any(sel):
+        return None
+    bins = ((ax[sel] - 0.3) / bin_m).astype(int)
+    y = ay[sel]
+    n = int(bins.max()) + 1
+    right = np.full(n, -np.inf)
+    left = np.full(n, np.inf)
+    neg = y < 0.0
+    np.maximum.at(right, bins[neg], y[neg])
+    np.minimum.at(left, bins[~neg], y[~neg])
+    width = left - right
+    inward = (right > lo0 + 0.08) & (left < hi0 - 0.08)
+    door = inward & (width >= 2.0 * half_width_m + 0.1) & (width <= 1.05)
+    idx = np.nonzero(door)[0]
+    if idx.size == 0:
+        return None
+    return 0.3 + float(idx[0]) * bin_m

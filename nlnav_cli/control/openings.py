@@ -78,8 +78,8 @@ class SideCounter:
         """
         if not self._walls:
             return None
-        lines = [self.sign * (li - l_robot) + d for _, li, d in self._walls]
-        return max(0.05, float(np.quantile(lines, 0.75)))
+        lines = sorted(self.sign * (li - l_robot) + d for _, li, d in self._walls)
+        return max(0.05, float(lines[int(0.75 * (len(lines) - 1))]))
 
     def _threshold(self, wall_m: float) -> float:
         return max(self.p.opening_ratio * wall_m, wall_m + self.p.opening_depth_m)

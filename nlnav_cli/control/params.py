@@ -23,6 +23,7 @@ class ControlParams:
     guard_margin_m: float = 0.06  # added to the half width on both sides
     stop_gap_m: float = 0.22  # stop when the nearest point ahead is this close to the bumper
     end_gap_m: float = 0.35  # go_down_hall ends this far from the end wall
+    last_look_m: float = 1.6  # last_left/right stop this far from the end and read the rest
     slow_gap_m: float = 0.8  # start slowing down when the gap is below this
     # passive alignment
     lookahead_m: float = 1.2
