@@ -35,8 +35,8 @@ def inverse(a: Pose2D) -> Pose2D:
 
 @dataclass(frozen=True)
 class SlamParams:
-    keyframe_m: float = 0.10  # odometry travel that triggers a keyframe
-    keyframe_rad: float = math.radians(5.0)
+    keyframe_m: float = 0.20  # odometry travel that triggers a keyframe
+    keyframe_rad: float = math.radians(10.0)
     keyframe_s: float = 3.0  # and at least this often while the robot stands still
     max_match_points: int = 100  # beams used for matching (evenly subsampled)
     trail_step_m: float = 0.05
