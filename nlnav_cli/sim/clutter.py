@@ -22,6 +22,8 @@ PASSAGE_M = 0.65  # free width left beside an obstacle
 POSE_CLEARANCE_M = 0.6  # from a named pose to the obstacle's edge
 SPACING_M = 0.7  # edge to edge between two obstacles
 TRIES_PER_OBSTACLE = 400
+HALL_WIDTH_M = 2.0  # a space narrower than this is a hallway
+HALL_WEIGHT = 3.0
 
 
 class Obstacle(NamedTuple):
@@ -39,8 +41,12 @@ def place_clutter(
     placed: list[Obstacle] = []
     others = list(existing or [])
     spaces = [s[1:] for s in world.spaces]
-    perimeters = np.array([2 * (r[2] - r[0] + r[3] - r[1]) for r in spaces])
-    weights = perimeters / perimeters.sum()
+    # Spaces are picked by wall length, hallways (narrow spaces) HALL_WEIGHT times as often:
+    # clutter matters most where the robot follows walls and counts doors.
+    weights = np.array(
+        [2 * (r[2] - r[0] + r[3] - r[1]) * (HALL_WEIGHT if _is_hall(r) else 1.0) for r in spaces]
+    )
+    weights = weights / weights.sum()
     for _ in range(n * TRIES_PER_OBSTACLE):
         if len(placed) == n:
             break
@@ -56,6 +62,10 @@ def place_clutter(
         if _acceptable(cand, edge, gap, grid, world, others + placed):
             placed.append(cand)
     return placed
+
+
+def _is_hall(rect: Rect) -> bool:
+    return min(rect[2] - rect[0], rect[3] - rect[1]) < HALL_WIDTH_M
 
 
 def _candidate(
