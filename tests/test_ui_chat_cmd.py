@@ -6,6 +6,7 @@ import contextlib
 import json
 import os
 import queue
+import select
 import signal
 import subprocess
 import sys
@@ -147,3 +148,53 @@ def test_startup_check_prints_the_time_to_the_first_prompt(tmp_path: Path) -> No
     fields = dict(item.split("=") for item in out.stdout.split())
     assert set(fields) == {"startup_s", "model_ready_s"}
     assert 0 < float(fields["startup_s"]) <= float(fields["model_ready_s"])
+
+
+def test_interactive_on_a_terminal_then_sigterm_saves_and_exits_0(tmp_path: Path) -> None:
+    """The real chat on a pseudo-terminal: prompt, a reply, then SIGTERM ends it cleanly."""
+    kb = tmp_path / "kb.json"
+    master, slave = os.openpty()
+    env = dict(os.environ, XDG_DATA_HOME=str(tmp_path), TERM="xterm-256color", COLUMNS="100")
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "nlnav_cli", "--kb", str(kb)],
+        stdin=slave,
+        stdout=slave,
+        stderr=slave,
+        env=env,
+        cwd=ROOT,
+        close_fds=True,
+    )
+    os.close(slave)
+    seen = b""
+
+    def pump(until: bytes, timeout_s: float = 120) -> bool:
+        nonlocal seen
+        deadline = time.monotonic() + timeout_s
+        while until not in seen and time.monotonic() < deadline:
+            ready, _, _ = select.select([master], [], [], 0.1)
+            if ready:
+                try:
+                    chunk = os.read(master, 65536)
+                except OSError:
+                    return until in seen
+                seen += chunk
+                if b"\x1b[6n" in chunk:
+                    os.write(master, b"\x1b[1;1R")  # answer the cursor query as a terminal does
+        return until in seen
+
+    try:
+        assert pump(b"Ctrl-D leaves")
+        os.write(master, b"this is the lab\r")
+        assert pump(b"I'll remember this place as the lab.")
+        proc.send_signal(signal.SIGTERM)
+        code = proc.wait(timeout=60)
+        pump(b"\x00", timeout_s=0.5)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+        os.close(master)
+    assert code == 0
+    assert b"Traceback" not in seen
+    assert "lab" in json.loads(kb.read_text())["places"]
+    assert "this is the lab" in (tmp_path / "nlnav" / "history").read_text()

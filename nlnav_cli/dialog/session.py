@@ -15,7 +15,7 @@ from nlnav_cli.control.contracts import Progress, ProgressFn, RobotState
 from nlnav_cli.control.grid import OccupancyGrid
 from nlnav_cli.dialog import meta, outcome
 from nlnav_cli.dialog.describe import describe_plan
-from nlnav_cli.dialog.kb import KbNotice, KnowledgeBase, default_kb_path
+from nlnav_cli.dialog.kb import KbNotice, KnowledgeBase, default_kb_path, place_key
 from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, Pending, pending_place
 from nlnav_cli.dialog.reply import Kind, Reply
 from nlnav_cli.dialog.rig import Rig, grid_from_json
@@ -175,8 +175,8 @@ class Session:
             msg = f"{say('chat.unknown_place', place=place)} {q}"
             return self.reply(line, Kind.DIRECTIONS, msg, question=q, **base)
         place = pending_place(self.pending)
-        saves = {c.arg for c in queue if c.name == "save_location"}
-        if place is not None and place not in saves:
+        saves = {place_key(str(c.arg)) for c in queue if c.name == "save_location"}
+        if place is not None and place_key(place) not in saves:
             queue = (*queue, Command("save_location", place))
         plan = describe_plan(queue, self.words)
         if parsed.unknown or not parsed.understood:

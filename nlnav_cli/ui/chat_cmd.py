@@ -202,6 +202,20 @@ def _run_piped(session: Any, lines: Any, out: TextIO, *, json_mode: bool) -> int
         session.close()
 
 
+def _options(script: Any, args: argparse.Namespace | None) -> argparse.Namespace | str:
+    """The session options: the transcript's '# nlnav ...' header, else the command line's."""
+    if script.options or args is None:
+        parser = argparse.ArgumentParser(prog="nlnav", add_help=False, exit_on_error=False)
+        _chat_options(parser)
+        try:
+            return parser.parse_args(list(script.options))
+        except (SystemExit, argparse.ArgumentError):
+            return (
+                f"{script.path}: the header '# nlnav {' '.join(script.options)}' has a bad option"
+            )
+    return args
+
+
 def replay(path: Path, args: argparse.Namespace | None = None) -> tuple[str, str] | str:
     """(expected, actual) text of a transcript replayed in a fresh session; or an error text.
 
@@ -214,15 +228,9 @@ def replay(path: Path, args: argparse.Namespace | None = None) -> tuple[str, str
         script = read_transcript(path)
     except (OSError, UnicodeDecodeError) as exc:
         return f"could not read {path}: {exc}"
-    if script.options or args is None:
-        parser = argparse.ArgumentParser(prog="nlnav", add_help=False)
-        _chat_options(parser)
-        try:
-            opts = parser.parse_args(list(script.options))
-        except SystemExit:
-            return f"{path}: the header '# nlnav {' '.join(script.options)}' has a bad option"
-    else:
-        opts = args
+    opts = _options(script, args)
+    if isinstance(opts, str):
+        return opts
     out = io.StringIO()
     segments: list[list[str]] = [[]]
     for item in script.inputs:
@@ -257,7 +265,11 @@ def run_file(args: argparse.Namespace) -> int:
         except (OSError, UnicodeDecodeError) as exc:
             _err(f"could not read {path}: {exc}")
             return 2
-        session = open_session(args)
+        opts = _options(script, args)
+        if isinstance(opts, str):
+            _err(opts)
+            return 2
+        session = open_session(opts, memory_only=opts.kb is None)
         if session is None:
             return 2
         lines = iter([i for i in script.inputs if i is not None])
