@@ -269,3 +269,17 @@ def test_encoder_noise_makes_odometry_drift_from_truth() -> None:
     noisy = odom_error(Faults(odom_noise=0.05))
     assert clean < 0.005
     assert noisy > 0.01 and noisy > 5 * clean
+
+
+def test_a_wall_nearer_than_the_minimum_range_is_no_return(tmp_path) -> None:
+    """The burger's lidar sits 0.07 m behind its front: nose to a wall, the wall is closer than
+    0.12 m. That is "no return", never a reading of the room behind the wall."""
+    path = tmp_path / "two.world"
+    path.write_text("space a 0 0 2 2\nspace b 2.1 0 3 2\npose start 1 1 0\n")
+    with Simulator(path, Pose2D(1.92, 1.0, 0.0), robot="burger") as sim:
+        r = sim.scan().ranges_m
+        assert math.isinf(r[0]) and math.isinf(r[5]) and math.isinf(r[355])
+        # further round the wall is more than 0.12 m away and is seen
+        np.testing.assert_allclose(
+            r[60], (2.0 - (1.92 - 0.032)) / math.cos(math.radians(60)), atol=0.01
+        )

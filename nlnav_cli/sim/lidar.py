@@ -14,8 +14,9 @@ RANGE_MAX_M = 3.5
 
 
 class Lidar:
-    """Casts one sweep at a time from the base_scan pose; rays start at the minimum range,
-    outside the robot's own body, and the robot is also masked out by collision group."""
+    """Casts one sweep at a time from the base_scan pose. The robot's own body is masked out
+    by collision group, so rays start at the scanner itself: something nearer than the
+    minimum range is "no return", as on the real sensor, never a reading from beyond it."""
 
     def __init__(self, client: int, ray_mask: int) -> None:
         self._client = client
@@ -26,13 +27,12 @@ class Lidar:
 
     def cast(self, x_m: float, y_m: float, z_m: float, yaw_rad: float) -> np.ndarray:
         """True ranges (metres, math.inf for no return) for beams i = i degrees CCW from forward."""
-
         c, s = math.cos(yaw_rad), math.sin(yaw_rad)
         dx = c * self._cos - s * self._sin
         dy = s * self._cos + c * self._sin
         origin = np.array([x_m, y_m, z_m])
         dirs = np.stack([dx, dy, np.zeros(BEAMS)], axis=1)
-        starts = origin + RANGE_MIN_M * dirs
+        starts = np.broadcast_to(origin, dirs.shape)
         ends = origin + RANGE_MAX_M * dirs
         hits = p.rayTestBatch(
             starts,  # arrays convert faster than lists of lists
@@ -41,8 +41,8 @@ class Lidar:
             physicsClientId=self._client,
         )
         frac = np.fromiter((h[2] if h[0] >= 0 else 2.0 for h in hits), np.float64, BEAMS)
-        ranges = RANGE_MIN_M + frac * (RANGE_MAX_M - RANGE_MIN_M)
-        ranges[frac > 1.0] = math.inf
+        ranges = frac * RANGE_MAX_M
+        ranges[(frac > 1.0) | (ranges < RANGE_MIN_M)] = math.inf
         return ranges
 
 
