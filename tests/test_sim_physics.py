@@ -9,6 +9,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from nlnav_cli.sim.faults import Faults
 from nlnav_cli.sim.interfaces import Pose2D, Twist, wrap_angle
@@ -283,3 +285,32 @@ def test_a_wall_nearer_than_the_minimum_range_is_no_return(tmp_path) -> None:
         np.testing.assert_allclose(
             r[60], (2.0 - (1.92 - 0.032)) / math.cos(math.radians(60)), atol=0.01
         )
+
+
+@settings(max_examples=12, deadline=None)
+@given(
+    st.lists(
+        st.tuples(
+            st.one_of(st.floats(-1.0, 1.0), st.sampled_from([math.nan, math.inf, -9.0])),
+            st.one_of(st.floats(-4.0, 4.0), st.sampled_from([math.nan, -math.inf, 9.0])),
+            st.integers(1, 30),
+        ),
+        min_size=1,
+        max_size=6,
+    )
+)
+def test_any_commands_keep_the_robot_out_of_the_walls(house, commands) -> None:
+    """Hostile velocity commands, walls rammed at full speed: the pose and odometry stay
+    finite and clamped, and the robot never passes into a wall."""
+    house.reset(Pose2D(0.6, 4.0, math.pi / 2))
+    for v, w, n in commands:
+        for _ in range(n):
+            house.step(Twist(v, w))
+            t = house.true_pose()
+            assert math.isfinite(t.x_m) and math.isfinite(t.y_m) and math.isfinite(t.yaw_rad)
+            assert not any(
+                x0 < t.x_m < x1 and y0 < t.y_m < y1 for x0, y0, x1, y1 in house.world.wall_boxes
+            )
+    o = house.odometry()
+    assert math.isfinite(o.pose.x_m) and abs(o.linear_mps) <= 0.27
+    assert house.region() in ("hall1", "entrance", "A", "B", "hall2", None)
