@@ -111,7 +111,7 @@ class Simulator:
         for _ in range(self._substeps):
             if self._wheel_cmd != target:
                 self._wheel_cmd = tuple(
-                    c + max(-max_dw, min(max_dw, t - c))
+                    t if abs(t - c) <= max_dw else c + math.copysign(max_dw, t - c)
                     for c, t in zip(self._wheel_cmd, target, strict=True)
                 )
                 self._drive_wheels(self._wheel_cmd)
