@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from nlnav_cli.eval.corpus import Case, load_corpus
-from nlnav_cli.eval.runner import RunConfig, run_cases
+from nlnav_cli.eval.runner import CaseRunner, RunConfig
 from nlnav_cli.paths import PACKAGE_DIR
 from nlnav_cli.sim.faults import Faults
 
@@ -43,29 +43,53 @@ LEVELS: tuple[Level, ...] = (
 )
 
 
-def _rcl_task(item: tuple[int, int]) -> tuple[int, int, int]:
-    """(level index, seed) -> (level index, successes, runs) over the three study paths."""
+def _rcl_runs(li: int, seed: int) -> tuple[int, int]:
+    """(successes, runs) of the three study paths at fault level ``li`` with one seed."""
     from nlnav_cli.eval.study import run_path, study_paths
     from nlnav_cli.sim.simulator import Simulator
 
-    li, seed = item
     paths = study_paths()
     sim = Simulator(paths[0].world, start=paths[0].start, seed=seed, faults=LEVELS[li].faults)
     try:
-        ok = sum(run_path(sim, sp).ok for sp in paths)
+        return sum(run_path(sim, sp).ok for sp in paths), len(paths)
     finally:
         sim.close()
-    return li, ok, len(paths)
 
 
-def rcl_success(levels: range, seeds: int, jobs: int) -> dict[int, tuple[int, int]]:
-    tasks = [(li, s) for li in levels for s in range(seeds)]
-    out = {li: (0, 0) for li in levels}
+# Per worker process: one case runner per fault level (built on first use).
+_runners: dict[int, CaseRunner] = {}
+
+
+def _init_worker() -> None:
+    from nlnav_cli.language.nlp import warm_up
+
+    warm_up()
+
+
+def _task(item: tuple[str, int, Any]) -> tuple[str, int, int, int]:
+    """("rcl", level, seed) or ("case", level, Case) -> (kind, level, successes, runs)."""
+    kind, li, payload = item
+    if kind == "rcl":
+        return (kind, li, *_rcl_runs(li, payload))
+    if li not in _runners:
+        _runners[li] = CaseRunner(RunConfig(faults=LEVELS[li].faults))
+    return kind, li, int(_runners[li].run(payload).ok), 1
+
+
+def measure(cases: list[Case], seeds: int, jobs: int) -> dict[tuple[str, int], tuple[int, int]]:
+    """Successes and runs per (kind, level), all levels through one pool of workers."""
+    tasks: list[tuple[str, int, Any]] = [
+        ("rcl", li, s) for li in range(len(LEVELS)) for s in range(seeds)
+    ]
+    tasks += [("case", li, c) for li in range(len(LEVELS)) for c in cases]
+    out: dict[tuple[str, int], tuple[int, int]] = {}
     ctx = mp.get_context("spawn")
-    with ctx.Pool(max(1, min(jobs, len(tasks)))) as pool:
-        for li, ok, n in pool.imap_unordered(_rcl_task, tasks):
-            a, b = out[li]
-            out[li] = (a + ok, b + n)
+    with ctx.Pool(max(1, min(jobs, len(tasks))), initializer=_init_worker) as pool:
+        for done, (kind, li, ok, n) in enumerate(pool.imap_unordered(_task, tasks), 1):
+            a, b = out.get((kind, li), (0, 0))
+            out[(kind, li)] = (a + ok, b + n)
+            if done % 25 == 0:
+                print(f"{done}/{len(tasks)} runs", file=sys.stderr, flush=True)
     return out
 
 
@@ -101,7 +125,7 @@ def register(subparsers: Any) -> None:
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seeds", type=int, default=5, help="seeds per fault level for the RCL paths")
-    p.add_argument("--stride", type=int, default=4, help="every Nth corpus case (1 = all)")
+    p.add_argument("--stride", type=int, default=8, help="every Nth corpus case (1 = all)")
     p.add_argument("--corpus", type=Path, default=PACKAGE_DIR.parent / "eval")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     p.add_argument("--no-corpus", action="store_true", help="only the RCL study paths")
@@ -113,16 +137,11 @@ def run(args: argparse.Namespace) -> int:
         return 2
     cases = [] if args.no_corpus else corpus_slice(args.corpus, args.stride)
     t0 = time.perf_counter()
-    levels = range(len(LEVELS))
-    rcl = rcl_success(levels, args.seeds, args.jobs)
-    rows = []
-    for li in levels:
-        corp = (0, 0)
-        if cases:
-            res = run_cases(cases, RunConfig(faults=LEVELS[li].faults), jobs=args.jobs)
-            corp = (sum(r.ok for r in res), len(res))
-        rows.append((LEVELS[li], rcl[li], corp))
-        print(f"{LEVELS[li].fault} {LEVELS[li].level}: done", file=sys.stderr, flush=True)
+    got = measure(cases, args.seeds, args.jobs)
+    rows = [
+        (lv, got.get(("rcl", li), (0, 0)), got.get(("case", li), (0, 0)))
+        for li, lv in enumerate(LEVELS)
+    ]
     note = (
         f"RCL paths: the three study queues x {args.seeds} seeds. Corpus: every "
         f"{args.stride}th case of {args.corpus.name}/*.jsonl ({len(cases)} cases), each seeded "
