@@ -43,6 +43,14 @@ def test_not_understood_names_the_words(fresh: Session) -> None:
     assert r.rcl == () and r.result is None and r.truth["region"] == "entrance"
 
 
+def test_a_missing_part_is_asked_about_not_guessed(fresh: Session) -> None:
+    for line in ("turn", "take the door", "take the 0th left"):
+        r = fresh.handle(line)
+        assert r.rcl == () and r.result is None and r.question, line
+        assert f"'{line}'" in r.reply  # the parser's note names the words
+        assert r.truth["region"] == "entrance"
+
+
 def test_unknown_place_asks_and_no_drops_the_question(fresh: Session) -> None:
     r = fresh.handle("go to the kitchen")
     assert r.reply == "I don't know where the kitchen is. Can you tell me how to get there?"
@@ -114,6 +122,14 @@ def test_world_switch_and_a_bad_world(fresh: Session) -> None:
     r = fresh.handle(":world nowhere")
     assert r.reply.startswith("I could not switch worlds:") and "nowhere" in r.reply
     assert fresh.world.name == "house"
+
+
+def test_world_switch_to_office_and_back(fresh: Session) -> None:
+    r = fresh.handle(":world office")
+    assert r.reply == "Now in world office, at start. I know 0 places here."
+    assert fresh.world.name == "office" and r.truth["region"] == "corridor"
+    r = fresh.handle(":world house")
+    assert fresh.world.name == "house" and r.truth["region"] == "entrance"
 
 
 def test_quit(fresh: Session) -> None:

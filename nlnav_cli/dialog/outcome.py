@@ -15,12 +15,21 @@ if TYPE_CHECKING:
     from nlnav_cli.dialog.session import Session
 
 
+def _notes(parsed: Any) -> list[str]:
+    """The parser's own explanations ("In 'turn' I don't know which side...")."""
+    return [str(n) for n in getattr(parsed, "notes", ()) if str(n).strip()][:3]
+
+
 def not_understood(session: Session, parsed: Any) -> dict[str, Any]:
     """'Sorry, I didn't understand 'moonwalk'. Could you say it another way?'"""
     words = quote_words(tuple(parsed.unknown), session.words)
-    text = say("chat.not_understood", words=words) if words else say("chat.not_understood_plain")
-    question = text.split(". ", 1)[-1] if ". " in text else text
-    return {"reply": text, "question": question}
+    parts = [say("chat.sorry_words", words=words)] if words else []
+    parts += _notes(parsed)
+    question = say("chat.another_way")
+    return {
+        "reply": " ".join([*(parts or [say("chat.sorry_plain")]), question]),
+        "question": question,
+    }
 
 
 def confirm(session: Session, parsed: Any, plan: str) -> dict[str, Any]:
@@ -29,6 +38,7 @@ def confirm(session: Session, parsed: Any, plan: str) -> dict[str, Any]:
     words = quote_words(tuple(parsed.unknown), session.words)
     if words:
         parts.append(say("chat.partly", words=words))
+    parts += _notes(parsed)
     question = say("chat.ask_go_ahead")
     parts.append(question)
     return {"reply": " ".join(parts), "question": question, "plan": plan}

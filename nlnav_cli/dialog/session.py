@@ -268,14 +268,15 @@ class Session:
     def switch_world(self, world: str) -> None:
         """Raises (WorldError, ValueError, KeyError) when the world cannot be opened."""
         new = Rig(world, "start", self.rig.robot, self.rig.seed, self.rig.faults, lambda: self.pace)
+        if len(self.kb) or self.moved:
+            self.kb.flush()  # the old world's places and map, before its robot goes
         self.rig.close()
         self.rig = new
         self.pending = None
-        path = None if self._kb_explicit else default_kb_path(new.world.name)
         if self._kb_explicit:
             self._memory_only = True  # the --kb file belongs to the first world
         self.moved = False
-        self.kb = self._open_kb(path)
+        self.kb = self._open_kb(None)
         self.executor = self.rig.new_executor(self.kb, self._stored_grid())
 
     def close(self) -> None:
