@@ -92,8 +92,9 @@ def test_questions_the_chat_would_ask() -> None:
     partly = question_for(True, ("ignore",), [["count_left", 2]]) or ""
     assert "count_left 2" in partly and "ignore" in partly
     assert "kitchen" in (question_for(True, (), [["go_to_location", "kitchen"]]) or "")
-    saved_first = [["save_location", "Kitchen"], ["go_to_location", "kitchen"]]
-    assert question_for(True, (), saved_first) is None
+    assert question_for(True, (), [["go_to_location", "Kitchen"]], ["kitchen"]) is None
+    understood_some = question_for(False, (), [["count_left", 1]]) or ""
+    assert "count_left 1" in understood_some and "Shall I go ahead?" in understood_some
 
 
 def test_collapse_skips_outside_and_repeats() -> None:

@@ -23,16 +23,16 @@ def question_for(
     nobody has taught it all stop a one-sentence study case, as in the thesis.
     """
     words = " ".join(unknown)
-    if not understood or not rcl:
+    if not rcl:
         return say("eval.not_understood", words=words) if words else say("eval.nothing_understood")
-    if unknown:
-        return say("eval.partly", understood=describe_rcl(rcl), words=words)
     places = {p.lower() for p in known_places}
-    for cmd in rcl:
-        if cmd[0] == "save_location" and len(cmd) > 1:
-            places.add(str(cmd[1]).lower())
-        elif cmd[0] == "go_to_location" and len(cmd) > 1 and str(cmd[1]).lower() not in places:
+    for cmd in rcl:  # the chat asks about an unknown place first, as nlnav's dialog does
+        if cmd[0] == "go_to_location" and len(cmd) > 1 and str(cmd[1]).lower() not in places:
             return say("eval.unknown_place", name=cmd[1])
+    if unknown or not understood:
+        if not words:
+            return say("eval.partly_no_words", understood=describe_rcl(rcl))
+        return say("eval.partly", understood=describe_rcl(rcl), words=words)
     return None
 
 
