@@ -229,7 +229,7 @@ def test_rays_pass_every_door_and_stop_at_walls(name: str) -> None:
     """Physics-level check of the built walls: a ray across each door's middle flies
     through, the same ray 0.6 m along the wall beside the door hits the wall."""
     from nlnav_cli.sim.bullet import p
-    from nlnav_cli.sim.simulator import WORLD_GROUP
+    from nlnav_cli.sim.scene import WORLD_GROUP
 
     with Simulator(name, "start") as sim:
         z = 0.13

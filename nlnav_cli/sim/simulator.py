@@ -20,28 +20,15 @@ from nlnav_cli.sim.interfaces import Odometry, Pose2D, RobotLimits, Scan, Twist
 from nlnav_cli.sim.lidar import RANGE_MAX_M, RANGE_MIN_M, Lidar, corrupt
 from nlnav_cli.sim.odometry import WheelOdometry
 from nlnav_cli.sim.robots import robot_spec
-from nlnav_cli.sim.world import WALL_HEIGHT_M, World, WorldError, load_world
+from nlnav_cli.sim.scene import WORLD_GROUP, Scene
+from nlnav_cli.sim.world import World, WorldError, load_world
 
 CONTROL_PERIOD_S = 0.05
 PHYSICS_HZ = 120  # measured: turns match odometry within 0.1 deg at 120-240 Hz; 120 is 30 % faster
 SCAN_EVERY = 4  # control periods per lidar sweep: 0.2 s, the LDS-01's 5 Hz
 SETTLE_STEPS = 24  # physics steps (0.2 s) to let the robot settle on its wheels at start
-# Collision groups. A ray belongs to group 1 (pybullet's default) and masks for WORLD_GROUP,
-# so the lidar sees walls and obstacles, never the robot; statics never collide with each other.
-RAY_GROUP = 1
-ROBOT_GROUP = 2
-WORLD_GROUP = 4
-STATIC_MASK = ROBOT_GROUP | RAY_GROUP
-WHEEL_FRICTION = 1.2
-CASTER_FRICTION = 0.0
-GROUND_FRICTION = 1.0
 OBSTACLE_DIAMETER_M = 0.4  # the --obstacle cylinder
 TOUCH_M = 0.001  # contact distance that counts as touching
-COMPOUND_MAX = 16  # pybullet's limit on shapes in one collision-shape array
-# measured: 10 iterations leave a yaw drift of 0.15 deg/m, 30 of 0.02; 50 cost 30 % more
-SOLVER_ITERATIONS = 30
-CASTER_STIFFNESS = 3000.0  # N/m: soft casters share the load evenly, so the robot tracks straight
-CASTER_DAMPING = 80.0
 
 
 class Simulator:
@@ -62,9 +49,11 @@ class Simulator:
         self._rng = np.random.default_rng(seed)
         self._substeps = round(CONTROL_PERIOD_S * PHYSICS_HZ)
         self._resolve(start)  # check before connecting, so a bad name leaks nothing
-        self._client = p.connect(p.DIRECT)
+        self._scene = Scene(self.world, self._spec, PHYSICS_HZ)
+        self._client = self._scene.client
+        self._robot = self._scene.robot
+        self._wheels = self._scene.wheels
         try:
-            self._build()
             self._obstacle_bodies: list[int] = []
             self.obstacles: list[Obstacle] = self._place_obstacles()
             self._lidar = Lidar(self._client, WORLD_GROUP)
@@ -76,7 +65,7 @@ class Simulator:
             )
             self.reset(start)
         except BaseException:
-            p.disconnect(self._client)
+            self._scene.close()
             raise
 
     # ---- RobotIO -------------------------------------------------------------------------
@@ -165,8 +154,7 @@ class Simulator:
             self._odom.reseed(self._rng)
             if self.faults.clutter:
                 for body in self._obstacle_bodies:
-                    p.removeBody(body, physicsClientId=self._client)
-                    self._statics.remove(body)
+                    self._scene.remove(body)
                 self._obstacle_bodies = []
                 self.obstacles = self._place_obstacles()
         cid = self._client
@@ -194,9 +182,7 @@ class Simulator:
         self._scan = self._make_scan()
 
     def close(self) -> None:
-        if self._client >= 0:
-            p.disconnect(self._client)
-            self._client = -1
+        self._scene.close()
 
     def __enter__(self) -> Simulator:
         return self
@@ -226,108 +212,6 @@ class Simulator:
             name = start if isinstance(start, str) else f"{pose.x_m:.2f},{pose.y_m:.2f}"
             raise WorldError(say("world.obstacle_on_robot", x=x, y=y, pose=name, clear_m=clear_m))
 
-    def _build(self) -> None:
-        cid = self._client
-        p.resetSimulation(physicsClientId=cid)
-        p.setGravity(0, 0, -9.81, physicsClientId=cid)
-        p.setPhysicsEngineParameter(
-            fixedTimeStep=1.0 / PHYSICS_HZ,
-            numSubSteps=0,
-            deterministicOverlappingPairs=1,
-            numSolverIterations=SOLVER_ITERATIONS,
-            physicsClientId=cid,
-        )
-        plane = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=cid)
-        self._plane = p.createMultiBody(0, plane, useMaximalCoordinates=True, physicsClientId=cid)
-        p.changeDynamics(self._plane, -1, lateralFriction=GROUND_FRICTION, physicsClientId=cid)
-        # Static bodies collide only with the robot: no wall-on-floor contacts to compute.
-        p.setCollisionFilterGroupMask(
-            self._plane, -1, WORLD_GROUP, STATIC_MASK, physicsClientId=cid
-        )
-        self._statics: list[int] = [self._plane]
-        self._add_walls()
-        self._robot = p.loadURDF(
-            str(self._spec.urdf_path),
-            [0, 0, 0],
-            flags=p.URDF_USE_INERTIA_FROM_FILE | p.URDF_USE_IMPLICIT_CYLINDER,
-            physicsClientId=cid,
-        )
-        names = {
-            p.getJointInfo(self._robot, j, physicsClientId=cid)[1].decode(): j
-            for j in range(p.getNumJoints(self._robot, physicsClientId=cid))
-        }
-        self._wheels = [names["wheel_left_joint"], names["wheel_right_joint"]]
-        casters = [j for n, j in names.items() if n.startswith("caster")]
-        for link in [-1, *names.values()]:
-            p.setCollisionFilterGroupMask(
-                self._robot, link, ROBOT_GROUP, WORLD_GROUP, physicsClientId=cid
-            )
-        for j in self._wheels:
-            p.changeDynamics(
-                self._robot,
-                j,
-                lateralFriction=WHEEL_FRICTION,
-                spinningFriction=0.0,
-                rollingFriction=0.0,
-                physicsClientId=cid,
-            )
-            p.setJointMotorControl2(
-                self._robot, j, p.VELOCITY_CONTROL, force=0, physicsClientId=cid
-            )
-        for j in casters:
-            p.changeDynamics(
-                self._robot,
-                j,
-                lateralFriction=CASTER_FRICTION,
-                spinningFriction=0.0,
-                rollingFriction=0.0,
-                contactStiffness=CASTER_STIFFNESS,
-                contactDamping=CASTER_DAMPING,
-                physicsClientId=cid,
-            )
-
-    def _add_walls(self) -> None:
-        """The walls as a few static compound bodies (pybullet takes 16 boxes per compound):
-        the lidar's rays test a handful of bodies instead of one per wall."""
-        cid = self._client
-        boxes = self.world.wall_boxes
-        h = WALL_HEIGHT_M / 2
-        for k in range(0, len(boxes), COMPOUND_MAX):
-            chunk = boxes[k : k + COMPOUND_MAX]
-            shape = p.createCollisionShapeArray(
-                [p.GEOM_BOX] * len(chunk),
-                halfExtents=[[(b[2] - b[0]) / 2, (b[3] - b[1]) / 2, h] for b in chunk],
-                collisionFramePositions=[[(b[0] + b[2]) / 2, (b[1] + b[3]) / 2, h] for b in chunk],
-                physicsClientId=cid,
-            )
-            body = p.createMultiBody(0, shape, useMaximalCoordinates=True, physicsClientId=cid)
-            p.setCollisionFilterGroupMask(body, -1, WORLD_GROUP, STATIC_MASK, physicsClientId=cid)
-            self._statics.append(body)
-
-    def _add_box(self, x: float, y: float, sx: float, sy: float, h: float) -> int:
-        cid = self._client
-        shape = p.createCollisionShape(
-            p.GEOM_BOX, halfExtents=[sx / 2, sy / 2, h / 2], physicsClientId=cid
-        )
-        # Static rigid bodies (maximal coordinates) step a third faster than fixed multibodies.
-        body = p.createMultiBody(
-            0, shape, basePosition=[x, y, h / 2], useMaximalCoordinates=True, physicsClientId=cid
-        )
-        p.setCollisionFilterGroupMask(body, -1, WORLD_GROUP, STATIC_MASK, physicsClientId=cid)
-        self._statics.append(body)
-        return body
-
-    def _add_cylinder(self, x: float, y: float, d: float, h: float) -> int:
-        cid = self._client
-        shape = p.createCollisionShape(p.GEOM_CYLINDER, radius=d / 2, height=h, physicsClientId=cid)
-        # Static rigid bodies (maximal coordinates) step a third faster than fixed multibodies.
-        body = p.createMultiBody(
-            0, shape, basePosition=[x, y, h / 2], useMaximalCoordinates=True, physicsClientId=cid
-        )
-        p.setCollisionFilterGroupMask(body, -1, WORLD_GROUP, STATIC_MASK, physicsClientId=cid)
-        self._statics.append(body)
-        return body
-
     def _place_obstacles(self) -> list[Obstacle]:
         obstacles = [Obstacle(f.kind, f.x_m, f.y_m, f.size_m) for f in self.world.furniture]
         if self.faults.clutter:
@@ -335,12 +219,7 @@ class Simulator:
         if self.faults.obstacle_xy is not None:
             x, y = self.faults.obstacle_xy
             obstacles.append(Obstacle("cylinder", x, y, OBSTACLE_DIAMETER_M))
-        for ob in obstacles:
-            if ob.kind == "box":
-                body = self._add_box(ob.x, ob.y, ob.size, ob.size, 0.6)
-            else:
-                body = self._add_cylinder(ob.x, ob.y, ob.size, 1.7)
-            self._obstacle_bodies.append(body)
+        self._obstacle_bodies = [self._scene.add_obstacle(ob) for ob in obstacles]
         return obstacles
 
     def _read_pose(self) -> Pose2D:
@@ -362,7 +241,7 @@ class Simulator:
         contacts = p.getContactPoints(bodyA=self._robot, physicsClientId=self._client)
         # Bullet also reports points a little apart (within its contact threshold): only
         # points touching or pressed in are contact.
-        touching = any(c[2] != self._plane and c[8] <= TOUCH_M for c in contacts)
+        touching = any(c[2] != self._scene.plane and c[8] <= TOUCH_M for c in contacts)
         if touching and not self._touching:
             self._collisions += 1
         self._touching = touching
