@@ -132,8 +132,20 @@ def test_drive_before_a_count_is_absorbed() -> None:
 
 
 def test_drive_at_the_end_is_emitted() -> None:
-    assert rcl_of([F("count", "left", 2), F("move", "forward")]) == [
-        ["count_left", 2],
+    assert rcl_of([F("move", "forward")]) == [["move_forward"]]
+    assert rcl_of([F("turn_around", "around"), F("move", "forward")]) == [
+        ["turn_around"],
+        ["move_forward"],
+    ]
+
+
+def test_drive_after_turning_into_a_hall_follows_it() -> None:
+    assert rcl_of([F("count", "left", 1), F("move", "forward")]) == [
+        ["count_left", 1],
+        ["go_down_hall"],
+    ]
+    assert rcl_of([F("count", "left", 1), F("move", "forward", loose=True)]) == [
+        ["count_left", 1],
         ["move_forward"],
     ]
 

@@ -125,6 +125,20 @@ def _starts_with(block: list[Sym], prefixes: tuple[Phrase, ...]) -> bool:
     return _match_prefix(words, prefixes) is not None
 
 
+_SHORT = frozenset({"bit", "little", "slightly", "step", "steps", "few", "meter", "moment"})
+_UNTIL_TARGETS = frozenset({"ENTR", "OTHER", "START", "PATH", "END"})
+
+
+def _drives_until(block: list[Sym], texts: tuple[str, ...]) -> bool:
+    """ "go straight until you reach the entrance", "head straight to the entrance": to the end."""
+    for k, s in enumerate(block):
+        if s.text in ("until", "till") or (s.text == "to" and k > 0):
+            rest = [x for x in block[k + 1 :] if x.cls != "FILL" or x.text in ("reach", "get")]
+            if rest and (rest[0].cls in _UNTIL_TARGETS or rest[0].text in ("reach", "get")):
+                return True
+    return False
+
+
 def _from_end(block: list[Sym]) -> bool:
     words = [s.text for s in block if s.text != "the"]
     return any(a == "from" and b in ("end", "last") for a, b in zip(words, words[1:], strict=False))
@@ -302,8 +316,11 @@ def block_frames(
         return [Frame("exit", **base)]
     if count is not None or has_entr and (rel or loose):
         return bad("missing_side")
+    if _drives_until(block, texts):
+        return [Frame("down_hall", "forward", destination="end", **base)]
     if "forward" in dirs or "through" in dirs or has_path:
-        return [Frame("move", "forward", **base)]
+        short = bool(_SHORT & set(texts))  # "go forward a bit"
+        return [Frame("move", "forward", loose=short, **base)]
     if verb in ("go", "find"):
         return [Frame("move", None, **base)]  # a bare "go": nothing to do right after a turn in
     if "REPEAT" in classes or (rep > 1 and not verbs):

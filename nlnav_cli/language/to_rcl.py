@@ -7,6 +7,9 @@ Rules (what a person means, not what the words say one by one):
   it is absorbed, because the count drives forward itself and a separate
   move_forward would drive off and lose the count. Only a drive that ends the
   route is emitted as [move_forward].
+* A drive that ends a route after it has turned into an opening ("take the
+  first left and go straight") follows that hallway: [go_down_hall], not a
+  one-metre [move_forward]; "go forward a bit" stays a short drive.
 * "go down the hallway" followed by a turn without an ordinal ("turn right",
   "take a left") is one [down_hall_turn, side] (thesis Table 3.6); followed
   by a count with an ordinal it is absorbed (Table 3.8). "the end" ("go to
@@ -50,6 +53,7 @@ class _Route:
         self.mentions: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
         self.passed_upto: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
         self.solo = solo
+        self.short = False  # the pending drive is "a bit", not "on down the hall"
         self.last: Frame | None = None
 
     def emit(self, name: str, arg: int | float | str | None = None) -> None:
@@ -117,6 +121,7 @@ def _apply(route: _Route, f: Frame) -> None:
             route.driven = False  # a measured drive ends where a turn is made in place
         elif route.pending is None and not (f.direction is None and route.just_entered()):
             route.pending = "move"
+            route.short = f.loose
     elif a == "exit":
         if route.pending is None:
             route.pending = "move"
@@ -211,5 +216,8 @@ def frames_to_rcl(frames: Sequence[Frame], max_commands: int) -> tuple[Command, 
         _apply(route, f)
         if f.action not in ("skip", "mention", "move", "exit", "enter", "down_hall"):
             route.last = f
+    in_a_hall = any(c.name in _AFTER_ENTERING for c in route.out)
+    if route.pending == "move" and in_a_hall and not route.short:
+        route.pending = "hall"  # "..., take the first left and go straight": on down that hall
     route.flush()
     return tuple(route.out[:max_commands])
