@@ -314,3 +314,10 @@ def test_any_commands_keep_the_robot_out_of_the_walls(house, commands) -> None:
     o = house.odometry()
     assert math.isfinite(o.pose.x_m) and abs(o.linear_mps) <= 0.27
     assert house.region() in ("hall1", "entrance", "A", "B", "hall2", None)
+
+
+def test_a_start_inside_a_wall_is_refused(house: Simulator) -> None:
+    with pytest.raises(WorldError, match=r"Starting at 0\.05,4\.00 in house would put the robot"):
+        house.reset(Pose2D(0.05, 4.0, 0.0))
+    house.reset("start")  # and the simulator is still usable
+    assert house.region() == "entrance"

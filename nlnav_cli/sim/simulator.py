@@ -167,6 +167,7 @@ class Simulator:
             p.resetJointState(self._robot, j, 0.0, 0.0, physicsClientId=cid)
         self._wheel_cmd: tuple[float, ...] = (0.0, 0.0)
         self._drive_wheels(self._wheel_cmd)
+        self._check_free(start)
         for _ in range(SETTLE_STEPS):
             p.stepSimulation(physicsClientId=cid)
         self._steps = 0
@@ -201,6 +202,16 @@ class Simulator:
                 say("cli.pose_not_found", world=self.world.name, pose=start, known=known)
             )
         return pose
+
+    def _check_free(self, start: str | Pose2D) -> None:
+        """A start pose that puts the robot's body into a wall or an obstacle is refused."""
+        cid = self._client
+        p.performCollisionDetection(physicsClientId=cid)
+        contacts = p.getContactPoints(bodyA=self._robot, physicsClientId=cid)
+        if any(c[2] != self._scene.plane and c[8] < -TOUCH_M for c in contacts):
+            pose = self._resolve(start)
+            name = start if isinstance(start, str) else f"{pose.x_m:.2f},{pose.y_m:.2f}"
+            raise WorldError(say("world.pose_in_wall", pose=name, world=self.world.name))
 
     def _check_clear(self, pose: Pose2D, start: str | Pose2D) -> None:
         """The --obstacle cylinder must not stand on the robot (it would be born inside it)."""
