@@ -30,12 +30,15 @@ def _run(session: Session, feed: list[str], **kw: object) -> tuple[int, str]:
     with create_pipe_input() as pipe:
         repl = Repl(session, input=pipe, output=DummyOutput(), write=out.append, color=False, **kw)
 
+        SENT[0] = 0
+
         def feeder() -> None:
             for item in feed:
                 if callable(item):
                     item(repl)
                 else:
                     pipe.send_text(item)
+                    SENT[0] += item.count("\n")
                     time.sleep(0.05)
             pipe.close()
 
@@ -46,6 +49,9 @@ def _run(session: Session, feed: list[str], **kw: object) -> tuple[int, str]:
     return code, "".join(out)
 
 
+SENT = [0]  # lines the feeder has sent in the current run
+
+
 def _until_running(repl: Repl) -> None:
     deadline = time.monotonic() + 20
     while not repl.running and time.monotonic() < deadline:
@@ -54,8 +60,9 @@ def _until_running(repl: Repl) -> None:
 
 
 def _until_idle(repl: Repl) -> None:
+    """Wait until the prompt has read every line sent so far and the robot is idle."""
     deadline = time.monotonic() + 60
-    while repl.running and time.monotonic() < deadline:
+    while (repl.running or repl.submitted < SENT[0]) and time.monotonic() < deadline:
         time.sleep(0.02)
 
 
@@ -100,6 +107,13 @@ def test_eof_in_the_middle_of_a_question(session: Session) -> None:
     session.reset()
     code, text = _run(session, ["go to the kitchen\n", lambda r: _until_idle(r)])
     assert code == 0 and "Can you tell me how to get there?" in text
+
+
+def test_map_is_drawn_after_a_drive(session: Session) -> None:
+    session.reset()
+    code, text = _run(session, ["turn left\n", _until_idle, ":map\n"], width=80)
+    assert code == 0
+    assert "\u2588" in text  # walls seen by the lidar, drawn as blocks
 
 
 def test_completion_words_come_from_the_lexicon() -> None:

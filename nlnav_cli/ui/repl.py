@@ -10,8 +10,8 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import json
+import os
 import signal
-import threading
 from collections.abc import Callable, Iterable
 from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
@@ -108,7 +108,7 @@ class Repl:
         self._write = write
         self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="nlnav-robot")
         self._worker: Future[Reply] | None = None
-        self._done = threading.Event()
+        self.submitted = 0  # lines read from the prompt so far
         self.prompt = PromptSession(
             history=history or InMemoryHistory(),
             auto_suggest=AutoSuggestFromHistory(),
@@ -142,12 +142,22 @@ class Repl:
 
     def show_reply(self, reply: Reply) -> None:
         width = self.width or self.prompt.output.get_size().columns or 100
-        text = render_ansi(rich_reply(reply), width=max(40, width), color=self.color)
+        width = max(40, width)
+        text = render_ansi(rich_reply(reply), width=width, color=self.color)
         if reply.view == "map":
-            from nlnav_cli.ui.chat_cmd import map_extra
-
-            text += "\n".join(map_extra(self.session, reply)) + "\n"
+            text += self._map(width)
         self.show(text)
+
+    def _map(self, width: int) -> str:
+        """The robot's map in colour (engineer E's renderer), fitted to the terminal."""
+        try:
+            from nlnav_cli.ui.map_view import render, scene_of
+        except ImportError:
+            return say("chat.map_unavailable") + "\n"
+        scene = scene_of(self.session)
+        if scene is None:
+            return say("chat.map_unavailable") + "\n"
+        return render_ansi(render(scene, width - 2), width=width, color=self.color)
 
     def say_plain(self, key: str) -> None:
         self.show(say(key) + "\n")
@@ -167,6 +177,7 @@ class Repl:
 
     def submit(self, line: str) -> bool:
         """Handle one typed line; False when the person wants to leave."""
+        self.submitted += 1
         if self.running:
             stripped = line.strip().lower()
             if is_stop(line, self.session.words):
@@ -236,7 +247,8 @@ def run_repl(
         history = FileHistory(str(hist_path))
     except OSError:
         history = InMemoryHistory()
-    repl = Repl(session, history=history, pace=pace, before_first=before_first)
+    color = not os.environ.get("NO_COLOR")
+    repl = Repl(session, history=history, pace=pace, before_first=before_first, color=color)
 
     async def main() -> int:
         loop = asyncio.get_running_loop()
