@@ -195,3 +195,10 @@ def test_any_text_loads_or_names_its_line(lines: list[str]) -> None:
         assert str(err).startswith("fuzz.world")
     else:
         assert world.wall_boxes and "start" in world.poses
+
+
+def test_odd_world_names() -> None:
+    assert load_world("house.world").name == "house"
+    for bad in ("", "   ", "a\x00b", "x" * 5000, "../house"):
+        with pytest.raises(WorldError, match="There is no world called"):
+            load_world(bad)

@@ -67,10 +67,11 @@ def load_world(name_or_path: str | Path) -> World:
     """A shipped world by name (``house``) or any world file by path."""
     text_name = str(name_or_path)
     path = Path(text_name)
-    if not path.is_file():
-        shipped = worlds_dir() / f"{text_name}.world"
-        if "/" in text_name or text_name.endswith(".world") or not shipped.is_file():
-            if path.exists() and not path.is_file():
+    if not _is_file(path):
+        stem = text_name.removesuffix(".world")
+        shipped = worlds_dir() / f"{stem}.world"
+        if "/" in text_name or "\\" in text_name or not stem.strip() or not _is_file(shipped):
+            if text_name.strip() and _is_dir(path):
                 raise WorldError(say("world.not_a_file", path=path), path=str(path))
             known = ", ".join(shipped_worlds()) or "none"
             raise WorldError(say("cli.world_not_found", name=text_name, known=known))
@@ -80,6 +81,20 @@ def load_world(name_or_path: str | Path) -> World:
     except (OSError, UnicodeDecodeError) as exc:
         raise WorldError(say("world.unreadable", path=path, why=exc), path=str(path)) from None
     return parse_world(text, path)
+
+
+def _is_file(path: Path) -> bool:
+    try:
+        return path.is_file()
+    except (OSError, ValueError):  # a name too long, or with a NUL in it
+        return False
+
+
+def _is_dir(path: Path) -> bool:
+    try:
+        return path.is_dir()
+    except (OSError, ValueError):
+        return False
 
 
 def shipped_worlds() -> list[str]:
