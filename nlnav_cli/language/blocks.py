@@ -116,6 +116,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
     out: list[Sym] = []
     for i, tok in enumerate(toks):
         sym = number_sym(tok.text, i) or _word_sym(tok, lex, i)
+        if sym.cls == "CARD" and _list_marker(out, toks, i):
+            sym = Sym("FILL", tok.text, tok.text, i)  # "1. turn around 2. take the ..."
         prev = out[-1] if out else None
         nxt = toks[i + 1].text if i + 1 < len(toks) else ""
         w = tok.text
@@ -143,6 +145,15 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("FILL", w, w, i)
         out.append(sym)
     return tuple(out)
+
+
+def _list_marker(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
+    """A step number: "2." or "2)" before the next instruction."""
+    nxt = toks[i + 1].text if i + 1 < len(toks) else ""
+    if nxt not in (".", ")", ":"):
+        return False
+    after = toks[i + 2].text if i + 2 < len(toks) else ""
+    return after not in ("", ".", ",") and not after.isdigit()
 
 
 def _is_discourse_right(before: list[Sym], toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:

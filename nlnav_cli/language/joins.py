@@ -57,12 +57,16 @@ def _sideless_count(block: list[Sym], strict: bool) -> bool:
 
 
 def _locating(block: list[Sym]) -> bool:
-    """ "at the second right", "when you reach the first door on the left": where, not what."""
+    """ "at the second right", "when you reach the first door on the left", "go to the
+    second right": where, not what (the block after says what to do there)."""
     first = _first(block)
-    if first is None or first.cls != "CTX" or first.text not in _LOCATING:
-        return False
     classes = _classes(block)
-    return bool(classes & {"ORD", "NEXT", "ENTR", "SIDE"}) and not (_verbs(block) - {"go"})
+    if not classes & {"ORD", "NEXT", "ENTR", "SIDE"} or _verbs(block) - {"go"}:
+        return False
+    if first is not None and first.cls == "CTX" and first.text in _LOCATING:
+        return True
+    words = [s.text for s in block]
+    return first is not None and first.cls == "VERB" and "to" in words[:3]
 
 
 def _then_what(block: list[Sym], where: list[Sym]) -> bool:
@@ -73,16 +77,19 @@ def _then_what(block: list[Sym], where: list[Sym]) -> bool:
     if sides and here and sides != here:
         return False
     verbs = _verbs(block)
+    if not sides and verbs == {"turn"} and _classes(block) <= {"VERB", "FILL"}:
+        return True  # "at the second door on the left you turn"
     return bool(sides or verbs & {"enter"} or {"in", "inside", "it"} & {s.text for s in block})
 
 
 def merge_blocks(blocks: Blocks) -> Blocks:
     out: Blocks = []
     for join, block in blocks:
-        if out and join != "then":
+        if out:
             prev = out[-1][1]
-            side_pair = (_side_only(block) and _sideless_count(prev, strict=False)) or (
-                _side_only(prev) and _sideless_count(block, strict=True)
+            side_pair = join != "then" and (
+                (_side_only(block) and _sideless_count(prev, strict=False))
+                or (_side_only(prev) and _sideless_count(block, strict=True))
             )
             if side_pair or (_locating(prev) and _then_what(block, prev)):
                 out[-1] = (out[-1][0], [*prev, *block])
