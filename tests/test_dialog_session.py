@@ -43,6 +43,13 @@ def test_not_understood_names_the_words(fresh: Session) -> None:
     assert r.rcl == () and r.result is None and r.truth["region"] == "entrance"
 
 
+def test_a_yes_or_no_out_of_the_blue(fresh: Session) -> None:
+    for line in ("yes", "ok", "nope"):
+        assert fresh.handle(line).reply == say("chat.no_question")
+    r = fresh.handle("stop")  # an answer word that is also a command stays a command
+    assert r.rcl == (("stop",),) and r.status == "Ready"
+
+
 def test_a_missing_part_is_asked_about_not_guessed(fresh: Session) -> None:
     for line in ("turn", "take the door", "take the 0th left"):
         r = fresh.handle(line)

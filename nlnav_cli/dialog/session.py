@@ -163,6 +163,8 @@ class Session:
             "understood": bool(parsed.understood),
             "unknown": tuple(parsed.unknown),
         }
+        if not queue and self.pending is None and answer_of(text, self.words) is not None:
+            return self.reply(line, Kind.ANSWER, say("chat.no_question"), **base)
         if not queue:
             return self.reply(line, Kind.DIRECTIONS, **outcome.not_understood(self, parsed), **base)
         missing = [
