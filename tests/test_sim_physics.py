@@ -317,7 +317,17 @@ def test_any_commands_keep_the_robot_out_of_the_walls(house, commands) -> None:
 
 
 def test_a_start_inside_a_wall_is_refused(house: Simulator) -> None:
+    house.reset("start")
+    for _ in range(20):
+        house.step(Twist(0.2, 0.0))
+    before, odom = house.true_pose(), house.odometry().pose
     with pytest.raises(WorldError, match=r"Starting at 0\.05,4\.00 in house would put the robot"):
         house.reset(Pose2D(0.05, 4.0, 0.0))
-    house.reset("start")  # and the simulator is still usable
+    # the running episode goes on where it was, odometry untouched
+    for _ in range(10):
+        house.step(Twist())
+    after = house.true_pose()
+    assert math.dist((after.x_m, after.y_m), (before.x_m, before.y_m)) < 0.01
+    assert math.dist((house.odometry().pose.x_m, 0), (odom.x_m, 0)) < 0.01
+    house.reset("start")
     assert house.region() == "entrance"

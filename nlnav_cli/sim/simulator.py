@@ -158,16 +158,14 @@ class Simulator:
                 self._obstacle_bodies = []
                 self.obstacles = self._place_obstacles()
         cid = self._client
-        quat = p.getQuaternionFromEuler([0.0, 0.0, pose.yaw_rad])
-        p.resetBasePositionAndOrientation(
-            self._robot, [pose.x_m, pose.y_m, 0.0], quat, physicsClientId=cid
-        )
-        p.resetBaseVelocity(self._robot, [0, 0, 0], [0, 0, 0], physicsClientId=cid)
-        for j in self._wheels:
-            p.resetJointState(self._robot, j, 0.0, 0.0, physicsClientId=cid)
-        self._wheel_cmd: tuple[float, ...] = (0.0, 0.0)
-        self._drive_wheels(self._wheel_cmd)
-        self._check_free(start)
+        before = (self._true, self._wheel_angles()) if hasattr(self, "_true") else None
+        self._place(pose, (0.0, 0.0))
+        try:
+            self._check_free(start)
+        except WorldError:
+            if before is not None:  # leave the running episode as it was
+                self._place(*before)
+            raise
         for _ in range(SETTLE_STEPS):
             p.stepSimulation(physicsClientId=cid)
         self._steps = 0
@@ -184,6 +182,19 @@ class Simulator:
 
     def close(self) -> None:
         self._scene.close()
+
+    def _place(self, pose: Pose2D, wheel_angles_rad: tuple[float, float]) -> None:
+        """Put the robot down at rest: only ever at the start of an episode."""
+        cid = self._client
+        quat = p.getQuaternionFromEuler([0.0, 0.0, pose.yaw_rad])
+        p.resetBasePositionAndOrientation(
+            self._robot, [pose.x_m, pose.y_m, 0.0], quat, physicsClientId=cid
+        )
+        p.resetBaseVelocity(self._robot, [0, 0, 0], [0, 0, 0], physicsClientId=cid)
+        for j, angle in zip(self._wheels, wheel_angles_rad, strict=True):
+            p.resetJointState(self._robot, j, angle, 0.0, physicsClientId=cid)
+        self._wheel_cmd: tuple[float, ...] = (0.0, 0.0)
+        self._drive_wheels(self._wheel_cmd)
 
     def __enter__(self) -> Simulator:
         return self
