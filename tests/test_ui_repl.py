@@ -9,12 +9,15 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from prompt_toolkit.completion import CompleteEvent
+from prompt_toolkit.document import Document
 from prompt_toolkit.history import FileHistory
 from prompt_toolkit.input import create_pipe_input
 from prompt_toolkit.output import DummyOutput
 
 from nlnav_cli.dialog.session import Session
-from nlnav_cli.ui.repl import Repl, lexicon_words
+from nlnav_cli.sim.interfaces import Pose2D
+from nlnav_cli.ui.repl import ChatCompleter, Repl, lexicon_words
 
 
 @pytest.fixture(scope="module")
@@ -119,3 +122,18 @@ def test_map_is_drawn_after_a_drive(session: Session) -> None:
 def test_completion_words_come_from_the_lexicon() -> None:
     words = lexicon_words()
     assert "hallway" in words and "left" in words
+
+
+def test_completion_of_meta_commands_places_and_words(session: Session) -> None:
+    session.kb.save("kitchen", Pose2D(1.0, 2.0, 0.0))
+    completer = ChatCompleter(session, ["hallway", "left"])
+
+    def complete(text: str) -> list[str]:
+        doc = Document(text, len(text))
+        return [c.text for c in completer.get_completions(doc, CompleteEvent())]
+
+    assert complete(":he") == [":help"]
+    assert set(complete(":")) >= {":help", ":where", ":quit", ":map"}
+    assert complete("go to the kit") == ["kitchen"]
+    assert complete("go down the hall") == ["hallway"]
+    assert complete("") == []
