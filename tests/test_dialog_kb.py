@@ -110,9 +110,12 @@ def test_a_file_for_another_world_is_refused(tmp_path: Path) -> None:
 
 def test_a_file_from_another_start_pose_is_loaded_with_a_warning(tmp_path: Path) -> None:
     path = tmp_path / "kb.json"
-    KnowledgeBase("house", "in_B", path).save("kitchen", Pose2D(0, 0, 0))
+    first = KnowledgeBase("house", "in_B", path)
+    first.extra["map"] = {"format": "nlnav-grid-1"}
+    first.save("kitchen", Pose2D(0, 0, 0))
+    assert KnowledgeBase("house", "in_B", path).extra["map"] == {"format": "nlnav-grid-1"}
     kb = KnowledgeBase("house", "start", path)
-    assert "kitchen" in kb
+    assert "kitchen" in kb and "map" not in kb.extra
     (notice,) = [n.text() for n in kb.take_notices()]
     assert "'in_B'" in notice and "'start'" in notice
 

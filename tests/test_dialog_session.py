@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from nlnav_cli.control.grid import OccupancyGrid
 from nlnav_cli.dialog.pending import AwaitingPlace
 from nlnav_cli.dialog.reply import Kind
 from nlnav_cli.dialog.session import Session
@@ -157,3 +158,32 @@ def test_a_bad_places_file_is_named_at_start_and_kept(tmp_path: Path) -> None:
         assert path.read_text() == "not json at all"
     finally:
         s.close()
+
+
+def test_the_map_is_saved_with_the_places_and_used_next_time(tmp_path: Path) -> None:
+    path = tmp_path / "kb.json"
+    first = Session("house", "start", kb_path=path)
+    try:
+        fresh_cells = int(first.rig.grid().occupied().sum())  # one scan at power-on
+        first.handle("turn around")
+    finally:
+        first.close()
+    record = json.loads(path.read_text())["extra"]["map"]
+    saved_cells = int(OccupancyGrid.from_json(record).occupied().sum())
+    assert saved_cells > fresh_cells  # it saw the walls behind it too
+    second = Session("house", "start", kb_path=path)
+    try:
+        assert int(second.rig.grid().occupied().sum()) >= saved_cells
+        assert second.startup_notices() == []
+    finally:
+        second.close()
+    data = json.loads(path.read_text())
+    data["extra"]["map"]["logodds_int8_div16"] = "not base64!"
+    path.write_text(json.dumps(data))
+    third = Session("house", "start", kb_path=path)
+    try:
+        (notice,) = third.startup_notices()
+        assert notice.startswith(f"The map saved in {path} is damaged")
+        assert int(third.rig.grid().occupied().sum()) < saved_cells  # a new map
+    finally:
+        third.close()

@@ -197,11 +197,13 @@ class KnowledgeBase:
     def _adopt(self, data: dict[str, Any]) -> None:
         for name, pose in data["places"].items():
             self._places[place_key(name)] = (" ".join(name.split()), pose)
-        self.extra.update(data["extra"])
+        extra = dict(data["extra"])
         if data["start"] and data["start"] != self.start:
+            extra.pop("map", None)  # a map in another start's frame would mislead the tracker
             self.notices.append(
                 KbNotice("chat.kb_other_start", {"other": data["start"], "start": self.start})
             )
+        self.extra.update(extra)
 
     def to_json(self) -> dict[str, Any]:
         return {
