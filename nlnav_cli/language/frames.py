@@ -21,6 +21,7 @@ from typing import Any
 from nlnav_cli.language.blocks import Sym
 from nlnav_cli.language.lexicon import Lexicon, Phrase
 
+_NOT_NAMES = frozenset({"ADJ", "ADV", "VERB", "AUX", "PRON", "INTJ", "CCONJ", "SCONJ", "PART"})
 _IT = frozenset({"it", "that", "them", "this", "those"})
 _LEAD_FILLERS = frozenset({"okay", "so", "now", "then", "finally", "please", "just", "and", "well"})
 
@@ -85,6 +86,9 @@ def place_name(rest: list[Sym], lex: Lexicon) -> str | None:
         return None
     if any(w in _IT for w in words) or all(s.cls in ("ENTR", "PATH", "FILL", "CTX") for s in syms):
         return None  # "the room", "the hallway": a description, not a name
+    others = [s for s in syms if s.cls == "OTHER"]
+    if others and all(str(s.value) in _NOT_NAMES for s in others) and len(syms) == len(others):
+        return None  # "this is weird": an adjective, not a place
     if words[0] in lex.start_names or words == ["start"]:
         return "start"
     return " ".join(words)
