@@ -82,6 +82,7 @@ def test_ctrl_c_at_the_prompt_keeps_the_chat(session: Session) -> None:
     session.reset()
     code, text = _run(session, ["\x03", ":where\n", ":quit\n"])
     assert code == 0 and "I think I'm at" in text
+    assert "(Ctrl-D or :quit leaves" in text
 
 
 def test_stop_while_driving_stops_the_robot_and_keeps_the_session(session: Session) -> None:

@@ -109,6 +109,9 @@ class Session:
             return self._handle(line, on_progress)
         except Exception as exc:  # a bug must not end the chat; it is recorded for the tests
             self.internal_errors.append(f"{type(exc).__name__}: {exc}")
+            if self.executor.state not in (RobotState.READY, RobotState.ERROR):
+                self.executor.state = RobotState.ERROR  # needs new directions, like a failure
+                self.executor.current = None
             text = say("chat.run_error", why=f"{type(exc).__name__}: {exc}")
             text = f"{text} {say('chat.where_next')}"
             return self.reply(line, Kind.INVALID, text, question=say("chat.where_next"))

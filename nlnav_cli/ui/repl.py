@@ -212,6 +212,8 @@ class Repl:
             except KeyboardInterrupt:
                 if self.running:
                     self.session.stop()
+                else:
+                    self.say_plain("chat.ctrl_c")
                 continue
             except EOFError:
                 break
