@@ -202,7 +202,9 @@ def split_blocks_with_joins(syms: tuple[Sym, ...]) -> list[tuple[str, list[Sym]]
                 blocks[-1] = ("then", cur)
             continue
         infinitive = bool(cur) and cur[-1].text == "to"  # "where you want to go"
-        if s.cls == "VERB" and _says_something(cur) and cur[-1].cls != "VERB" and not infinitive:
+        landmark = _in_landmark(cur)  # "before you get to the room": one clause
+        split = _says_something(cur) and cur[-1].cls != "VERB" and not infinitive
+        if s.cls == "VERB" and split and not landmark:
             blocks.append(("", [s]))
             continue
         if s.cls == "SIDE" and any(x.cls == "SIDE" for x in cur):
@@ -217,6 +219,16 @@ def split_blocks_with_joins(syms: tuple[Sym, ...]) -> list[tuple[str, list[Sym]]
             continue
         cur.append(s)
     return [(j, b) for j, b in blocks if b]
+
+
+def _in_landmark(block: list[Sym]) -> bool:
+    """After "before" and before its clause's verb."""
+    for k in range(len(block) - 1, -1, -1):
+        if block[k].cls == "VERB":
+            return False
+        if block[k].text == "before":
+            return True
+    return False
 
 
 def _says_something(block: list[Sym]) -> bool:

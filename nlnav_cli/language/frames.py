@@ -15,7 +15,7 @@ cannot be completed (no side, a count of zero or minus one) is kept with
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from nlnav_cli.language.blocks import Sym
@@ -199,6 +199,23 @@ def _count_info(block: list[Sym]) -> dict[str, Any]:
     return info
 
 
+def _before(
+    block: list[Sym], cut: int, lex: Lexicon, known: frozenset[str], side_hint: str | None
+) -> list[Frame]:
+    """ "before you enter the room, turn left": what comes after "before" is a landmark
+    ahead, so the robot drives on and the turn is the next opening before it."""
+    used = frozenset(s.index for s in block)
+    head = [s for s in block[:cut] if s.text not in _LEAD_FILLERS]
+    if not head:
+        return [Frame("move", "forward", words=tuple(s.text for s in block), used=used)]
+    out = []
+    for f in block_frames(block[:cut], lex, known, side_hint):
+        if f.action == "turn":
+            f = replace(f, action="count", count=None, relative=True)
+        out.append(replace(f, words=tuple(s.text for s in block), used=used))
+    return out
+
+
 def _valid_count(n: int | None, lex: Lexicon) -> bool:
     return n is None or 1 <= n <= lex.max_count
 
@@ -214,6 +231,9 @@ def block_frames(
     named = named_frame(block, lex, known)
     if named is not None:
         return [named]
+    cut = next((k for k, s in enumerate(block) if s.text == "before"), None)
+    if cut is not None:
+        return _before(block, cut, lex, known, side_hint)
     texts = tuple(s.text for s in block)
     classes = {s.cls for s in block}
     verbs = [str(s.value) for s in block if s.cls == "VERB"]
