@@ -14,189 +14,15 @@ cannot be completed (no side, a count of zero or minus one) is kept with
 
 from __future__ import annotations
 
-from collections.abc import Iterable
-from dataclasses import dataclass, field, replace
-from typing import Any
+from dataclasses import replace
 
 from nlnav_cli.language.blocks import Sym
-from nlnav_cli.language.lexicon import Lexicon, Phrase
+from nlnav_cli.language.counts import SHORT, count_info, drives_until, from_end, starts_with
+from nlnav_cli.language.frame import Frame
+from nlnav_cli.language.lexicon import Lexicon
+from nlnav_cli.language.names import IT, LEAD_FILLERS, named_frame
 
-_NOT_NAMES = frozenset({"ADJ", "ADV", "VERB", "AUX", "PRON", "INTJ", "CCONJ", "SCONJ", "PART"})
-_IT = frozenset({"it", "that", "them", "this", "those"})
-_LEAD_FILLERS = frozenset({"okay", "so", "now", "then", "finally", "please", "just", "and", "well"})
-
-
-@dataclass(frozen=True)
-class Frame:
-    """One command block's meaning. ``count`` is openings; ``relative`` means "the next one"."""
-
-    action: str
-    direction: str | None = None
-    count: int | None = None
-    destination: str | None = None
-    words: tuple[str, ...] = ()
-    relative: bool = False
-    loose: bool = False  # "a left"/"the left": no ordinal was said
-    bare: bool = False  # no verb: "2nd left", "left"
-    refers: bool = False  # "take it", "go in": the opening just mentioned
-    repeat: int = 1
-    distance_m: float | None = None
-    problem: str | None = None
-    used: frozenset[int] = field(default_factory=frozenset)
-
-    def to_json(self) -> dict[str, Any]:
-        out: dict[str, Any] = {
-            "action": self.action,
-            "direction": self.direction,
-            "count": self.count,
-            "destination": self.destination,
-            "words": list(self.words),
-        }
-        if self.distance_m is not None:
-            out["distance_m"] = self.distance_m
-        if self.problem:
-            out["problem"] = self.problem
-        return out
-
-
-def _strip(words: list[str], drop: frozenset[str]) -> list[str]:
-    while words and words[0] in drop:
-        words = words[1:]
-    while words and words[-1] in drop:
-        words = words[:-1]
-    return words
-
-
-def _match_prefix(words: list[str], prefixes: Iterable[Phrase]) -> tuple[Phrase, list[str]] | None:
-    for p in prefixes:
-        if tuple(words[: len(p)]) == p:
-            return p, words[len(p) :]
-    return None
-
-
-def place_name(rest: list[Sym], lex: Lexicon) -> str | None:
-    """The place named by ``rest`` ("the kitchen" -> "kitchen", "room 101"), or None."""
-    words = _strip([s.text for s in rest], lex.name_stopwords | _LEAD_FILLERS)
-    if not words or len(words) > 5:
-        return None
-    syms = [s for s in rest if s.text in words]
-    bad = {"SIDE", "ORD", "NEXT", "LAST", "END", "BADNUM", "VERB", "INDEF", "PAST", "UNIT", "DIR"}
-    bad |= {"AFTER", "MULT"}
-    if any(s.cls in bad for s in syms):
-        return None
-    if any(w in _IT for w in words) or all(s.cls in ("ENTR", "PATH", "FILL", "CTX") for s in syms):
-        return None  # "the room", "the hallway": a description, not a name
-    others = [s for s in syms if s.cls == "OTHER"]
-    if others and all(str(s.value) in _NOT_NAMES for s in others) and len(syms) == len(others):
-        return None  # "this is weird": an adjective, not a place
-    if words[0] in lex.start_names or words == ["start"]:
-        return "start"
-    return " ".join(words)
-
-
-def named_frame(block: list[Sym], lex: Lexicon, known: frozenset[str]) -> Frame | None:
-    """Arrival ("this is the kitchen"), go-to ("take me to room 101") and purpose clauses."""
-    lead = 0
-    while lead < len(block) and block[lead].text in _LEAD_FILLERS:
-        lead += 1
-    body = [s for s in block[lead:] if s.text != "now"]
-    words = [s.text for s in body]
-    used = frozenset(s.index for s in block)
-    texts = tuple(s.text for s in block)
-    m = _match_prefix(words, lex.purpose_prefixes)
-    if m is not None:
-        name = place_name(body[len(m[0]) :], lex)
-        if name:
-            return Frame("note", destination=name, words=texts, used=used)
-    m = _match_prefix(words, lex.arrival_prefixes)
-    if m is not None:
-        name = place_name(body[len(m[0]) :], lex)
-        if name and name != "start":
-            return Frame("save", destination=name, words=texts, used=used)
-    m = _match_prefix(words, lex.goto_prefixes)
-    if m is not None:
-        rest = body[len(m[0]) :]
-        name = place_name(rest, lex)
-        if name and not any(s.cls == "PATH" for s in rest):  # "the far side of the hall"
-            return Frame("goto", destination=name, words=texts, used=used)
-    return None
-
-
-def _starts_with(block: list[Sym], prefixes: tuple[Phrase, ...]) -> bool:
-    words = [s.text for s in block]
-    while words and words[0] in _LEAD_FILLERS:
-        words = words[1:]
-    return _match_prefix(words, prefixes) is not None
-
-
-_SHORT = frozenset({"bit", "little", "slightly", "step", "steps", "few", "meter", "moment"})
-_UNTIL_TARGETS = frozenset({"ENTR", "OTHER", "START", "PATH", "END"})
-
-
-def _drives_until(block: list[Sym], texts: tuple[str, ...]) -> bool:
-    """ "go straight until you reach the entrance", "head straight to the entrance": to the end."""
-    for k, s in enumerate(block):
-        if s.text in ("until", "till") or (s.text == "to" and k > 0):
-            rest = [x for x in block[k + 1 :] if x.cls != "FILL" or x.text in ("reach", "get")]
-            if rest and (rest[0].cls in _UNTIL_TARGETS or rest[0].text in ("reach", "get")):
-                return True
-    return False
-
-
-def _from_end(block: list[Sym]) -> bool:
-    words = [s.text for s in block if s.text != "the"]
-    return any(a == "from" and b in ("end", "last") for a, b in zip(words, words[1:], strict=False))
-
-
-def _after(block: list[Sym], k: int) -> bool:
-    """True when the number at k follows "after" ("the door after the first one")."""
-    j = k - 1
-    while j >= 0 and block[j].cls == "FILL":
-        j -= 1
-    return j >= 0 and block[j].cls == "AFTER"
-
-
-def _count_info(block: list[Sym]) -> dict[str, Any]:
-    """The count a block says, the distance it says, and whether it is relative."""
-    info: dict[str, Any] = {"count": None, "relative": False, "loose": False, "repeat": 1}
-    info.update({"distance": None, "bad": None, "last": None, "after": None})
-    for k, s in enumerate(block):
-        nxt = block[k + 1] if k + 1 < len(block) else None
-        if s.cls in ("CARD", "NUM") and nxt is not None and nxt.cls == "UNIT":
-            info["distance"] = float(s.value) * float(nxt.value)  # type: ignore[arg-type]
-            continue
-        if s.cls == "BADNUM" or s.cls == "NUM":
-            info["bad"] = s.text
-        elif s.cls == "AFTER":
-            after = [x for x in block[k + 1 :] if x.cls != "FILL" or x.text in _IT][:1]
-            if after and after[0].cls in ("ORD", "CARD"):
-                info["after"] = int(after[0].value)  # type: ignore[call-overload]
-            elif after and after[0].text in _IT:
-                info["relative"] = True  # "the door after it"
-        elif s.cls == "LAST":
-            prev = block[k - 1] if k else None
-            n = int(prev.value) if prev is not None and prev.cls in ("ORD", "CARD") else 1  # type: ignore[call-overload]
-            info["last"] = n
-        elif s.cls == "ORD" and info["count"] is None and not _after(block, k):
-            info["count"] = int(s.value)  # type: ignore[call-overload]
-        elif s.cls == "CARD" and not _after(block, k):
-            following = [x for x in block[k + 1 :] if x.cls in ("SIDE", "ENTR", "PATH")]
-            if following and following[0].plural:
-                info["plural_n"] = int(s.value)  # type: ignore[call-overload]
-                if following[0].cls == "SIDE":  # "take two rights": twice the first right
-                    info["repeat"] = int(s.value)  # type: ignore[call-overload]
-                    info["plural_side"] = True
-            elif info["count"] is None:
-                info["count"] = int(s.value)  # type: ignore[call-overload]
-        elif s.cls == "NEXT":
-            info["relative"] = True
-        elif s.cls == "INDEF":
-            info["loose"] = True
-        elif s.cls == "MULT":
-            info["repeat"] = int(s.value)  # type: ignore[call-overload]
-    if info["after"] is not None:
-        info["count"] = info["after"] + 1
-    return info
+__all__ = ["Frame", "block_frames"]
 
 
 def _before(
@@ -205,7 +31,7 @@ def _before(
     """ "before you enter the room, turn left": what comes after "before" is a landmark
     ahead, so the robot drives on and the turn is the next opening before it."""
     used = frozenset(s.index for s in block)
-    head = [s for s in block[:cut] if s.text not in _LEAD_FILLERS]
+    head = [s for s in block[:cut] if s.text not in LEAD_FILLERS]
     if not head:
         return [Frame("move", "forward", words=tuple(s.text for s in block), used=used)]
     out = []
@@ -243,7 +69,7 @@ def block_frames(
     if side is None and side_hint and ({"ORD", "NEXT", "LAST"} & classes or "one" in texts):
         side = side_hint
     dirs = {str(s.value) for s in block if s.cls == "DIR"}
-    info = _count_info(block)
+    info = count_info(block)
     count, rel, loose, rep = info["count"], info["relative"], info["loose"], info["repeat"]
     used = frozenset(s.index for s in block if s.cls not in ("OTHER",))
     has_entr = "ENTR" in classes
@@ -256,7 +82,7 @@ def block_frames(
 
     if verb == "stop" and not (side and (count or has_entr or rel)):
         return [Frame("stop", **base)]  # "stop at the second door on the right" is a count
-    if _starts_with(block, lex.mention_prefixes) and (side or has_entr):
+    if starts_with(block, lex.mention_prefixes) and (side or has_entr):
         if side is None and dirs & {"forward", "through"}:
             return [Frame("note", **base)]  # "you'll see a room in front of you"
         n = info.get("plural_n") or count or 1
@@ -293,7 +119,7 @@ def block_frames(
         if side is None:
             return bad("missing_side", "last")
         return [Frame("last", side, info["last"], **base)]
-    if "END" in classes and count is not None and _from_end(block):
+    if "END" in classes and count is not None and from_end(block):
         if side is None:
             return bad("missing_side", "last")
         return [Frame("last", side, count, **base)]  # "the third room from the end"
@@ -304,7 +130,7 @@ def block_frames(
     if side:
         rep_n = rep if rep > 1 else 1
         counted = count is not None or rel or loose or has_entr or has_path
-        if negated and count is None and not rel and _IT & set(texts):
+        if negated and count is None and not rel and IT & set(texts):
             return [Frame("skip", side, 0, relative=True, **base)]  # "don't take that one"
         if negated:
             return [Frame("skip", side, count or 1, relative=count is None, **base)]
@@ -340,10 +166,10 @@ def block_frames(
         return [Frame("exit", **base)]
     if count is not None or has_entr and (rel or loose):
         return bad("missing_side")
-    if _drives_until(block, texts):
+    if drives_until(block, texts):
         return [Frame("down_hall", "forward", destination="end", **base)]
     if "forward" in dirs or "through" in dirs or has_path:
-        short = bool(_SHORT & set(texts))  # "go forward a bit"
+        short = bool(SHORT & set(texts))  # "go forward a bit"
         return [Frame("move", "forward", loose=short, **base)]
     if verb in ("go", "find"):
         return [Frame("move", None, **base)]  # a bare "go": nothing to do right after a turn in

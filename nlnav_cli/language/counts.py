@@ -1,0 +1,88 @@
+"""What a block says about numbers: the count, "next", "a", "the last", "after the
+first one", a distance in metres, a bad number; and the small clause tests that go
+with them ("from the end", "until you reach ...")."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from nlnav_cli.language.blocks import Sym
+from nlnav_cli.language.lexicon import Phrase
+from nlnav_cli.language.names import IT, LEAD_FILLERS, match_prefix
+
+
+def starts_with(block: list[Sym], prefixes: tuple[Phrase, ...]) -> bool:
+    words = [s.text for s in block]
+    while words and words[0] in LEAD_FILLERS:
+        words = words[1:]
+    return match_prefix(words, prefixes) is not None
+
+
+SHORT = frozenset({"bit", "little", "slightly", "step", "steps", "few", "meter", "moment"})
+_UNTIL_TARGETS = frozenset({"ENTR", "OTHER", "START", "PATH", "END"})
+
+
+def drives_until(block: list[Sym], texts: tuple[str, ...]) -> bool:
+    """ "go straight until you reach the entrance", "head straight to the entrance": to the end."""
+    for k, s in enumerate(block):
+        if s.text in ("until", "till") or (s.text == "to" and k > 0):
+            rest = [x for x in block[k + 1 :] if x.cls != "FILL" or x.text in ("reach", "get")]
+            if rest and (rest[0].cls in _UNTIL_TARGETS or rest[0].text in ("reach", "get")):
+                return True
+    return False
+
+
+def from_end(block: list[Sym]) -> bool:
+    words = [s.text for s in block if s.text != "the"]
+    return any(a == "from" and b in ("end", "last") for a, b in zip(words, words[1:], strict=False))
+
+
+def _after(block: list[Sym], k: int) -> bool:
+    """True when the number at k follows "after" ("the door after the first one")."""
+    j = k - 1
+    while j >= 0 and block[j].cls == "FILL":
+        j -= 1
+    return j >= 0 and block[j].cls == "AFTER"
+
+
+def count_info(block: list[Sym]) -> dict[str, Any]:
+    """The count a block says, the distance it says, and whether it is relative."""
+    info: dict[str, Any] = {"count": None, "relative": False, "loose": False, "repeat": 1}
+    info.update({"distance": None, "bad": None, "last": None, "after": None})
+    for k, s in enumerate(block):
+        nxt = block[k + 1] if k + 1 < len(block) else None
+        if s.cls in ("CARD", "NUM") and nxt is not None and nxt.cls == "UNIT":
+            info["distance"] = float(s.value) * float(nxt.value)  # type: ignore[arg-type]
+            continue
+        if s.cls == "BADNUM" or s.cls == "NUM":
+            info["bad"] = s.text
+        elif s.cls == "AFTER":
+            after = [x for x in block[k + 1 :] if x.cls != "FILL" or x.text in IT][:1]
+            if after and after[0].cls in ("ORD", "CARD"):
+                info["after"] = int(after[0].value)  # type: ignore[call-overload]
+            elif after and after[0].text in IT:
+                info["relative"] = True  # "the door after it"
+        elif s.cls == "LAST":
+            prev = block[k - 1] if k else None
+            n = int(prev.value) if prev is not None and prev.cls in ("ORD", "CARD") else 1  # type: ignore[call-overload]
+            info["last"] = n
+        elif s.cls == "ORD" and info["count"] is None and not _after(block, k):
+            info["count"] = int(s.value)  # type: ignore[call-overload]
+        elif s.cls == "CARD" and not _after(block, k):
+            following = [x for x in block[k + 1 :] if x.cls in ("SIDE", "ENTR", "PATH")]
+            if following and following[0].plural:
+                info["plural_n"] = int(s.value)  # type: ignore[call-overload]
+                if following[0].cls == "SIDE":  # "take two rights": twice the first right
+                    info["repeat"] = int(s.value)  # type: ignore[call-overload]
+                    info["plural_side"] = True
+            elif info["count"] is None:
+                info["count"] = int(s.value)  # type: ignore[call-overload]
+        elif s.cls == "NEXT":
+            info["relative"] = True
+        elif s.cls == "INDEF":
+            info["loose"] = True
+        elif s.cls == "MULT":
+            info["repeat"] = int(s.value)  # type: ignore[call-overload]
+    if info["after"] is not None:
+        info["count"] = info["after"] + 1
+    return info

@@ -1,0 +1,78 @@
+"""Place names in arrival ("this is the kitchen"), go-to ("take me to room 101") and
+purpose ("to get to room B, ...") clauses: the lexicon's prefixes, then the name with
+articles and fillers stripped, numbers and letters kept ("room 101", "room b")."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from nlnav_cli.language.blocks import Sym
+from nlnav_cli.language.frame import Frame
+from nlnav_cli.language.lexicon import Lexicon, Phrase
+
+_NOT_NAMES = frozenset({"ADJ", "ADV", "VERB", "AUX", "PRON", "INTJ", "CCONJ", "SCONJ", "PART"})
+IT = frozenset({"it", "that", "them", "this", "those"})
+LEAD_FILLERS = frozenset({"okay", "so", "now", "then", "finally", "please", "just", "and", "well"})
+
+
+def _strip(words: list[str], drop: frozenset[str]) -> list[str]:
+    while words and words[0] in drop:
+        words = words[1:]
+    while words and words[-1] in drop:
+        words = words[:-1]
+    return words
+
+
+def match_prefix(words: list[str], prefixes: Iterable[Phrase]) -> tuple[Phrase, list[str]] | None:
+    for p in prefixes:
+        if tuple(words[: len(p)]) == p:
+            return p, words[len(p) :]
+    return None
+
+
+def place_name(rest: list[Sym], lex: Lexicon) -> str | None:
+    """The place named by ``rest`` ("the kitchen" -> "kitchen", "room 101"), or None."""
+    words = _strip([s.text for s in rest], lex.name_stopwords | LEAD_FILLERS)
+    if not words or len(words) > 5:
+        return None
+    syms = [s for s in rest if s.text in words]
+    bad = {"SIDE", "ORD", "NEXT", "LAST", "END", "BADNUM", "VERB", "INDEF", "PAST", "UNIT", "DIR"}
+    bad |= {"AFTER", "MULT"}
+    if any(s.cls in bad for s in syms):
+        return None
+    if any(w in IT for w in words) or all(s.cls in ("ENTR", "PATH", "FILL", "CTX") for s in syms):
+        return None  # "the room", "the hallway": a description, not a name
+    others = [s for s in syms if s.cls == "OTHER"]
+    if others and all(str(s.value) in _NOT_NAMES for s in others) and len(syms) == len(others):
+        return None  # "this is weird": an adjective, not a place
+    if words[0] in lex.start_names or words == ["start"]:
+        return "start"
+    return " ".join(words)
+
+
+def named_frame(block: list[Sym], lex: Lexicon, known: frozenset[str]) -> Frame | None:
+    """Arrival ("this is the kitchen"), go-to ("take me to room 101") and purpose clauses."""
+    lead = 0
+    while lead < len(block) and block[lead].text in LEAD_FILLERS:
+        lead += 1
+    body = [s for s in block[lead:] if s.text != "now"]
+    words = [s.text for s in body]
+    used = frozenset(s.index for s in block)
+    texts = tuple(s.text for s in block)
+    m = match_prefix(words, lex.purpose_prefixes)
+    if m is not None:
+        name = place_name(body[len(m[0]) :], lex)
+        if name:
+            return Frame("note", destination=name, words=texts, used=used)
+    m = match_prefix(words, lex.arrival_prefixes)
+    if m is not None:
+        name = place_name(body[len(m[0]) :], lex)
+        if name and name != "start":
+            return Frame("save", destination=name, words=texts, used=used)
+    m = match_prefix(words, lex.goto_prefixes)
+    if m is not None:
+        rest = body[len(m[0]) :]
+        name = place_name(rest, lex)
+        if name and not any(s.cls == "PATH" for s in rest):  # "the far side of the hall"
+            return Frame("goto", destination=name, words=texts, used=used)
+    return None
