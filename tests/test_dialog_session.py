@@ -94,13 +94,13 @@ def test_unknown_meta_command_and_missing_argument(fresh: Session) -> None:
 def test_where_at_the_start(fresh: Session) -> None:
     r = fresh.handle(":where")
     assert r.reply == (
-        "I think I'm at x=0.0 m, y=0.0 m, facing about 0 degrees (from where I started). "
+        "I think I'm at about x=0.0 m, y=0.0 m, facing about 0 degrees (from where I started). "
         "That is at start."
     )
 
 
 def test_places_save_and_load(fresh: Session, tmp_path: Path) -> None:
-    assert fresh.handle(":places").reply.startswith("Places I know (1):\n  start: x=0.0 m")
+    assert fresh.handle(":places").reply.startswith("Places I know (1):\n  start: about x=0.0 m")
     fresh.handle("this is the kitchen")
     assert "kitchen" in fresh.kb
     out = tmp_path / "places.json"

@@ -107,7 +107,7 @@ def test_a_bad_places_file_is_named_and_left_alone(tmp_path: Path) -> None:
     first = out.stdout.splitlines()[0]
     assert first.startswith(f"I could not read the places file {kb}: it is not valid JSON")
     assert "will not overwrite it" in first
-    assert "lab: x=0.0 m" in out.stdout  # kept in memory
+    assert "lab: about x=0.0 m" in out.stdout  # kept in memory
     assert kb.read_bytes() == before
 
 

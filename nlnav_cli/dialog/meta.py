@@ -30,6 +30,11 @@ class MetaCommand:
         return say(f"chat.meta_{self.name}")
 
 
+def _about(value_m: float) -> float:
+    """Metres to the nearest half metre: what a person needs, and stable in transcripts."""
+    return 0.5 * round(value_m / 0.5) + 0.0  # + 0.0 turns -0.0 into 0.0
+
+
 def _heading(yaw_rad: float) -> float:
     """Degrees counter-clockwise from the start heading, to the nearest 5 (what a person needs)."""
     return (5.0 * round(math.degrees(yaw_rad) / 5.0)) % 360.0
@@ -50,8 +55,8 @@ def _where(session: Session, line: str, arg: str) -> Reply:
     parts = [
         say(
             "chat.where",
-            x_m=pose.x_m,
-            y_m=pose.y_m,
+            x_m=_about(pose.x_m),
+            y_m=_about(pose.y_m),
             heading_deg=_heading(pose.yaw_rad),
         )
     ]
@@ -74,7 +79,15 @@ def _places(session: Session, line: str, arg: str) -> Reply:
     rows = [say("chat.places_header", count=len(items))]
     for name, p in items:
         heading = _heading(p.yaw_rad)
-        rows.append(say("chat.place_line", name=name, x_m=p.x_m, y_m=p.y_m, heading_deg=heading))
+        rows.append(
+            say(
+                "chat.place_line",
+                name=name,
+                x_m=_about(p.x_m),
+                y_m=_about(p.y_m),
+                heading_deg=heading,
+            )
+        )
     return _say(session, line, "\n".join(rows))
 
 
