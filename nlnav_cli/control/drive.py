@@ -6,6 +6,7 @@ and guarded: it stops before the swept rectangle ahead touches anything.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 from nlnav_cli.control.contracts import Failure
@@ -33,15 +34,21 @@ def follow(
     v = min(speed_mps or p.cruise_mps, drv.limits.max_linear_mps)
     fol = HallFollower(drv)
     at_door = [False]  # the gap ahead ends at a doorway, not at an obstacle or wall
+    door_s = [math.inf]  # where a doorway across the way was seen (kept once seen)
 
     def update(view: View) -> None:
         fol.update(view)
         at_door[0] = False
-        if doorway_ends:
-            door_x = doorway_ahead(view, drv.limits.half_width_m, p.corridor_max_m)
-            if door_x is not None and door_x - drv.limits.half_length_m < fol.steer.gap_m:
-                fol.steer.gap_m = door_x - drv.limits.half_length_m
-                at_door[0] = True
+        if not doorway_ends:
+            return
+        door_x = doorway_ahead(view, drv.limits.half_width_m, p.doorway_hall_max_m)
+        s_view = drv.along(view)[0]
+        if door_x is not None:
+            door_s[0] = min(door_s[0], s_view + door_x)
+        to_door = door_s[0] - s_view - drv.limits.half_length_m
+        if to_door < fol.steer.gap_m:
+            fol.steer.gap_m = to_door
+            at_door[0] = True
 
     view = drv.sense()
     update(view)
@@ -89,7 +96,7 @@ def drive_to_s(drv: Driver, s_goal: float, tol_m: float = 0.012) -> None:
             break
         if (err < 0) != reverse:
             continue
-        fol = HallFollower(drv, reverse=reverse)
+        fol = HallFollower(drv, reverse=reverse, lateral=False)  # short: just hold the axis
         fol.update(drv.sense())
         while True:
             err = s_goal - drv.along()[0]

@@ -59,6 +59,7 @@ class Driver:
         self.params = params
         self.odom: Odometry = io.odometry()
         self.axis_yaw_rad = self.odom.pose.yaw_rad  # the hallway direction, odometry frame
+        self.anchor_yaw_rad = self.axis_yaw_rad  # the axis as the last turn left it
         self.travelled_m = 0.0
         self._s_m = 0.0  # integrated along/across the axis, so re-estimating the axis never jumps
         self._l_m = 0.0
@@ -146,4 +147,11 @@ class Driver:
     def nudge_axis(self, wall_angle_rad: float, weight: float) -> None:
         """Move the axis toward a measured wall direction (angle in the axis frame)."""
         if abs(wall_angle_rad) < math.radians(8.0):
-            self.axis_yaw_rad = wrap_angle(self.axis_yaw_rad + weight * wall_angle_rad)
+            axis = wrap_angle(self.axis_yaw_rad + weight * wall_angle_rad)
+            off = wrap_angle(axis - self.anchor_yaw_rad)
+            leash = self.params.axis_leash_rad
+            self.axis_yaw_rad = wrap_angle(self.anchor_yaw_rad + max(-leash, min(leash, off)))
+
+    def set_axis(self, yaw_rad: float) -> None:
+        """A new hallway direction (after a turn): the axis and its anchor."""
+        self.axis_yaw_rad = self.anchor_yaw_rad = wrap_angle(yaw_rad)

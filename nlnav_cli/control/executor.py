@@ -165,5 +165,5 @@ class Executor:
         drv.odom = self.io.odometry()
         drv.view = None
         if failure is None:
-            drv.axis_yaw_rad = drv.odom.pose.yaw_rad
+            drv.set_axis(drv.odom.pose.yaw_rad)
         return failure

@@ -85,7 +85,10 @@ def wall_direction(
         px, py = px[keep], py[keep]
     if float(px.max() - px.min()) < 0.6:
         return None
-    slope, _ = _line_fit(px, py)
+    slope, icpt = _line_fit(px, py)
+    rms = float(np.sqrt(np.mean((py - (slope * px + icpt)) ** 2)))
+    if rms > 0.03:  # not a straight wall (an arc of a cylinder, a jamb and a box)
+        return None
     return math.atan(slope), int(px.size)
 
 

@@ -37,9 +37,10 @@ class Steer:
 
 
 class HallFollower:
-    def __init__(self, drv: Driver, *, reverse: bool = False) -> None:
+    def __init__(self, drv: Driver, *, reverse: bool = False, lateral: bool = True) -> None:
         self.drv = drv
         self.reverse = reverse
+        self.lateral = lateral  # steer toward the middle of the way, or only hold the axis
         self.steer = Steer(drv.axis_yaw_rad + (math.pi if reverse else 0.0), FAR_M, drv.along()[0])
         self.last_view: View | None = None
 
@@ -52,7 +53,7 @@ class HallFollower:
             lat = sign * ay[(np.abs(ax) < 0.4) & (sign * ay > 0.05)]
             if lat.size >= 5:
                 near = float(np.median(lat))
-                if near < 1.6:
+                if near < p.align_max_m:
                     fit = wall_direction(ax, ay, side, near)
                     if fit is not None:
                         drv.nudge_axis(fit[0], p.axis_filter)
@@ -63,10 +64,13 @@ class HallFollower:
             sel = (ax < 0.25) & (ax > -p.lookahead_m)
         else:
             sel = (ax > -0.25) & (ax < p.lookahead_m)
-        gaps = [g for g in free_gaps(ay[sel], reach) if g[1] - g[0] >= 2 * need]
+        # only the gap the robot is in counts: one beyond a wall only looks free
+        gaps = [
+            g for g in free_gaps(ay[sel], reach) if g[1] - g[0] >= 2 * need and g[0] <= 0 <= g[1]
+        ]
         target = 0.0
-        if gaps:
-            lo, hi = min(gaps, key=_distance_to_zero)
+        if gaps and self.lateral:
+            lo, hi = gaps[0]
             if hi - lo <= p.corridor_max_m:
                 target = 0.5 * (lo + hi)
             else:
@@ -99,11 +103,6 @@ class HallFollower:
         if room <= 0.0:
             v = 0.0
         return Twist(-v if self.reverse else v, w)
-
-
-def _distance_to_zero(gap: tuple[float, float]) -> float:
-    lo, hi = gap
-    return 0.0 if lo <= 0.0 <= hi else min(abs(lo), abs(hi))
 
 
 def obstacle_ahead(view: View, gap_m: float, bumper_m: float) -> bool:

@@ -33,6 +33,9 @@ class ControlParams:
     side_clearance_m: float = 0.12  # keep at least this between body and a side obstacle
     corridor_max_m: float = 2.4  # both sides closer than this: centre between them
     axis_filter: float = 0.25  # weight of a new wall-direction estimate
+    align_max_m: float = 1.3  # only walls this close steer the axis (hallway walls, not clutter)
+    axis_leash_rad: float = math.radians(6.0)  # the axis stays this close to the last turn's
+    doorway_hall_max_m: float = 1.8  # a doorway ends the way only in a hallway this narrow
     # counting
     side_half_window_deg: float = 10.0  # beams averaged each side of 90 degrees
     far_side_m: float = 2.0  # side farther than this: no baseline yet, drive until a wall

@@ -21,7 +21,7 @@ def turn_by(drv: Driver, delta_rad: float) -> None:
     yaw0 = drv.odom.pose.yaw_rad
     base = drv.axis_yaw_rad if abs(wrap_angle(yaw0 - drv.axis_yaw_rad)) < math.radians(20) else yaw0
     target = wrap_angle(base + delta_rad)
-    drv.axis_yaw_rad = target
+    drv.set_axis(target)
     w_max = lim.max_angular_radps
     t_end = drv.io.time_s() + 4.0 + abs(delta_rad) / w_max * 3.0
     settled_s = 0.0
