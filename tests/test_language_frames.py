@@ -7,9 +7,9 @@ import pytest
 
 from nlnav_cli.language.blocks import split_blocks, symbolize
 from nlnav_cli.language.frames import Frame
-from nlnav_cli.language.lexicon import load_lexicon
+from nlnav_cli.language.lexicon import RouteRules, load_lexicon
 from nlnav_cli.language.nlp import Tok, analyse
-from nlnav_cli.language.parser import parse_tokens
+from nlnav_cli.language.parser import parse, parse_tokens
 from nlnav_cli.language.to_rcl import frames_to_rcl
 from nlnav_cli.rcl import queue_to_json
 
@@ -197,3 +197,27 @@ def test_passed_openings_change_the_count_on_their_side(frames: list[Frame], wan
 
 def test_frames_with_a_problem_give_no_command() -> None:
     assert rcl_of([F("count", None, 2, problem="missing_side")]) == []
+
+
+def test_route_rules_are_data() -> None:
+    assert LEX.route_rules == RouteRules()  # lexicon.json states the defaults explicitly
+    strict = RouteRules(in_place_turn_first=False, final_drive_in_hall="move_forward")
+    got = frames_to_rcl([F("turn", "left")], LEX.max_commands, strict)
+    assert queue_to_json(got) == [["count_left", 1]]
+    got = frames_to_rcl([F("count", "left", 1), F("move", "forward")], LEX.max_commands, strict)
+    assert queue_to_json(got) == [["count_left", 1], ["move_forward"]]
+
+
+def test_before_a_landmark_the_turn_is_the_next_opening() -> None:
+    for text in ("before you enter the room turn left", "turn left before you get to the end"):
+        assert queue_to_json(parse(text).rcl) == [["count_left", 1]], text
+
+
+def test_located_block_and_what_to_do_there_are_one_count() -> None:
+    for text in (
+        "at the second right turn right",
+        "Go to the second right. Turn right.",
+        "when you get to the second door on the right, go in",
+        "at the second door on the right you turn",
+    ):
+        assert queue_to_json(parse(text).rcl) == [["count_right", 2]], text

@@ -25,6 +25,16 @@ def _phrases(items: list[str]) -> tuple[Phrase, ...]:
 
 
 @dataclass(frozen=True)
+class RouteRules:
+    """The route-level choices of ``to_rcl``, kept as data (see lexicon.json)."""
+
+    in_place_turn_first: bool = True
+    in_place_turn_after_measured_drive: bool = True
+    final_drive_in_hall: str = "go_down_hall"  # or "move_forward"
+    hall_then_loose_turn: str = "down_hall_turn"  # or "count"
+
+
+@dataclass(frozen=True)
 class Lexicon:
     max_chars: int
     max_count: int
@@ -61,6 +71,7 @@ class Lexicon:
     name_stopwords: frozenset[str]
     typo_targets: tuple[str, ...]
     typo_protected: frozenset[str]
+    route_rules: RouteRules
 
     def known_word(self, word: str) -> bool:
         """True when the word already has a meaning here (never typo-correct it)."""
@@ -129,6 +140,9 @@ def load_lexicon_file(path: Path) -> Lexicon:
         name_stopwords=frozenset(raw["name_stopwords"]),
         typo_targets=tuple(dict.fromkeys(raw["typo_targets"])),
         typo_protected=frozenset(raw["typo_protected"]),
+        route_rules=RouteRules(
+            **{k: v for k, v in raw.get("route_rules", {}).items() if not k.startswith("_")}
+        ),
     )
 
 

@@ -86,7 +86,7 @@ def parse_tokens(
         frames.extend(got)
         if not got and not _narration(block, lex):
             unknown.extend(_unplaced(block, toks, lex, stops))
-    rcl = frames_to_rcl(frames, lex.max_commands)
+    rcl = frames_to_rcl(frames, lex.max_commands, lex.route_rules)
     notes = [say("parse.truncated", n=lex.max_chars)] if truncated else []
     for f in frames:
         if f.problem:

@@ -36,6 +36,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from nlnav_cli.language.frames import Frame
+from nlnav_cli.language.lexicon import RouteRules
 from nlnav_cli.rcl import Command
 
 _AFTER_ENTERING = frozenset({"count_left", "count_right", "last_left", "last_right"})
@@ -45,7 +46,8 @@ _AFTER_ENTERING |= {"down_hall_turn"}
 class _Route:
     """The queue being built and what the robot will have done so far."""
 
-    def __init__(self, solo: bool) -> None:
+    def __init__(self, solo: bool, rules: RouteRules) -> None:
+        self.rules = rules
         self.out: list[Command] = []
         self.pending: str | None = None  # "move", "hall" or "end"
         self.driven = False
@@ -177,6 +179,7 @@ def _count(route: _Route, f: Frame) -> None:
     side = str(f.direction)
     at_end = route.pending == "end" and (f.loose or f.relative or f.count == 1)
     down_hall = route.pending == "hall" and f.loose
+    down_hall = down_hall and route.rules.hall_then_loose_turn == "down_hall_turn"
     if at_end or down_hall:
         route.end_turn(side)
     else:
@@ -192,10 +195,7 @@ def _turn(route: _Route, f: Frame) -> None:
         route.pending is None
         and not passed
         and not (f.bare and not route.solo)
-        and (
-            not route.out
-            or (route.out[-1].name == "move_forward" and route.out[-1].arg is not None)
-        )
+        and _may_turn_in_place(route)
     ):
         route.emit(f"turn_{side}")
         route.reset_skips()
@@ -203,10 +203,20 @@ def _turn(route: _Route, f: Frame) -> None:
         route.count(side, route.resolve(side, None, True))
 
 
-def frames_to_rcl(frames: Sequence[Frame], max_commands: int) -> tuple[Command, ...]:
+def _may_turn_in_place(route: _Route) -> bool:
+    if not route.out:
+        return route.rules.in_place_turn_first
+    last = route.out[-1]
+    measured = last.name == "move_forward" and last.arg is not None
+    return measured and route.rules.in_place_turn_after_measured_drive
+
+
+def frames_to_rcl(
+    frames: Sequence[Frame], max_commands: int, rules: RouteRules | None = None
+) -> tuple[Command, ...]:
     """The queue for these frames; frames with a problem produce nothing."""
     good = [f for f in frames if f.problem is None and f.action != "note"]
-    route = _Route(solo=len(good) == 1)
+    route = _Route(solo=len(good) == 1, rules=rules or RouteRules())
     for f in good:
         if f.action == "repeat":
             if route.last is not None:
@@ -217,7 +227,8 @@ def frames_to_rcl(frames: Sequence[Frame], max_commands: int) -> tuple[Command, 
         if f.action not in ("skip", "mention", "move", "exit", "enter", "down_hall"):
             route.last = f
     in_a_hall = any(c.name in _AFTER_ENTERING for c in route.out)
-    if route.pending == "move" and in_a_hall and not route.short:
+    follow = route.rules.final_drive_in_hall == "go_down_hall"
+    if route.pending == "move" and in_a_hall and not route.short and follow:
         route.pending = "hall"  # "..., take the first left and go straight": on down that hall
     route.flush()
     return tuple(route.out[:max_commands])
