@@ -9,6 +9,7 @@ import pytest
 
 from nlnav_cli.sim.clutter import (
     DOOR_CLEARANCE_M,
+    LANE_REACH_M,
     PASSAGE_M,
     POSE_CLEARANCE_M,
     SPACING_M,
@@ -100,3 +101,29 @@ def test_a_crowded_world_gets_fewer_rather_than_bad_ones() -> None:
     for i, ob in enumerate(obs):
         for other in obs[:i]:
             assert _gap(_footprint(ob), _footprint(other)) >= SPACING_M - 1e-6
+
+
+def test_two_obstacles_never_pinch_a_hallway() -> None:
+    """A box already stands on hall1's east wall: nothing placed on the west wall within
+    LANE_REACH_M along the hall may leave less than PASSAGE_M between the two."""
+    world = load_world("house")
+    box = Obstacle("box", 1.0, 4.6, 0.4)  # x 0.8..1.2: hall1 is 0..1.2 wide
+    for seed in range(40):
+        for ob in place_clutter(world, 8, np.random.default_rng(seed), [box]):
+            f = _footprint(ob)
+            if world.region_at(ob.x, ob.y) != "hall1" or f[0] > 0.05:
+                continue  # only obstacles against hall1's west wall
+            along_gap = max(f[1] - 4.8, 4.4 - f[3])
+            if along_gap < LANE_REACH_M:
+                assert 0.8 - f[2] >= PASSAGE_M - 1e-6, ob
+    # and the rule really bites: without the box, that stretch of west wall gets obstacles
+    free_spots = [
+        ob
+        for seed in range(40)
+        for ob in place_clutter(world, 8, np.random.default_rng(seed))
+        if world.region_at(ob.x, ob.y) == "hall1"
+        and _footprint(ob)[0] <= 0.05
+        and 3.4 < ob.y < 5.8
+        and 0.8 - _footprint(ob)[2] < PASSAGE_M
+    ]
+    assert free_spots, "no obstacle ever stood there, so the test above proved nothing"

@@ -21,7 +21,10 @@ DOOR_CLEARANCE_M = 0.6  # from any door or junction opening
 PASSAGE_M = 0.65  # free width left beside an obstacle
 POSE_CLEARANCE_M = 0.6  # from a named pose to the obstacle's edge
 SPACING_M = 0.7  # edge to edge between two obstacles
+LANE_REACH_M = 1.0  # along the wall, either side: no other obstacle in an obstacle's free lane
 TRIES_PER_OBSTACLE = 400
+TURN_DEPTH_MAX_M = 1.5  # how far into a space an opening's turning zone reaches
+ZONE_MARGIN_M = 0.1
 HALL_WIDTH_M = 2.0  # a space narrower than this is a hallway
 HALL_WEIGHT = 3.0
 
@@ -39,6 +42,7 @@ def place_clutter(
     """Up to ``n`` obstacles (fewer only if the world has no room left for them)."""
     grid = rasterise(world.free_rects(), WALL_THICKNESS_M)
     placed: list[Obstacle] = []
+    lanes: list[Rect] = []
     others = list(existing or [])
     spaces = [s[1:] for s in world.spaces]
     # Spaces are picked by wall length, hallways (narrow spaces) HALL_WEIGHT times as often:
@@ -47,6 +51,7 @@ def place_clutter(
         [2 * (r[2] - r[0] + r[3] - r[1]) * (HALL_WEIGHT if _is_hall(r) else 1.0) for r in spaces]
     )
     weights = weights / weights.sum()
+    zones = {rect: _turn_zones(rect, grid) for rect in spaces}
     for _ in range(n * TRIES_PER_OBSTACLE):
         if len(placed) == n:
             break
@@ -57,10 +62,20 @@ def place_clutter(
         gap = float(rng.uniform(*WALL_GAP_M))
         along = float(rng.random())
         cand = _candidate(rect, edge, size, gap, along, kind)
-        if cand is None or _near_opening(cand, rect, grid):
+        if cand is None or _near_opening(cand, rect, grid) or _in_zone(cand, zones[rect]):
             continue
-        if _acceptable(cand, edge, gap, grid, world, others + placed):
-            placed.append(cand)
+        lane = _acceptable(cand, edge, gap, grid, world, others + placed)
+        if lane is None:
+            continue
+        # Two obstacles never narrow the same stretch from both sides: each one's free lane,
+        # carried LANE_REACH_M along the wall either way, stays clear of the others.
+        foot = _foot(cand)
+        if any(_overlap(lane, _foot(o)) for o in others + placed) or any(
+            _overlap(foot, other_lane) for other_lane in lanes
+        ):
+            continue
+        placed.append(cand)
+        lanes.append(lane)
     return placed
 
 
@@ -107,15 +122,53 @@ def _near_opening(ob: Obstacle, rect: Rect, grid: FreeGrid) -> bool:
     return False
 
 
+def _turn_zones(rect: Rect, grid: FreeGrid) -> list[Rect]:
+    """Where the robot turns through each opening of a space: the opening's span carried
+    into the space as deep as it is wide (an L-bend's corner square, the floor inside a door)."""
+    x0, y0, x1, y1 = rect
+    band = grid.res_m
+    zones: list[Rect] = []
+    for edge, strip in enumerate(
+        (
+            (x0, y0 - band, x1, y0),
+            (x0, y1, x1, y1 + band),
+            (x0 - band, y0, x0, y1),
+            (x1, y0, x1 + band, y1),
+        )
+    ):
+        free = grid.window(grid.free, strip).ravel()
+        lo = x0 if edge < 2 else y0
+        edges = np.flatnonzero(np.diff(np.concatenate(([0], free.view(np.int8), [0]))))
+        for i0, i1 in zip(edges[0::2], edges[1::2], strict=True):
+            a, b = lo + i0 * grid.res_m, lo + i1 * grid.res_m
+            d = min(b - a, TURN_DEPTH_MAX_M)
+            zones.append(
+                {
+                    0: (a, y0, b, y0 + d),
+                    1: (a, y1 - d, b, y1),
+                    2: (x0, a, x0 + d, b),
+                    3: (x1 - d, a, x1, b),
+                }[edge]
+            )
+    return zones
+
+
+def _in_zone(ob: Obstacle, zones: list[Rect]) -> bool:
+    h = ob.size / 2
+    foot = (ob.x - h, ob.y - h, ob.x + h, ob.y + h)
+    return any(_rect_distance(foot, z) < ZONE_MARGIN_M for z in zones)
+
+
 def _acceptable(
     ob: Obstacle, edge: int, gap: float, grid: FreeGrid, world: World, others: list[Obstacle]
-) -> bool:
+) -> Rect | None:
+    """None if the obstacle breaks a rule, else the free lane beside it, carried along."""
     h = ob.size / 2
     foot = (ob.x - h, ob.y - h, ob.x + h, ob.y + h)
     if not grid.window(grid.free, foot).all():
-        return False
+        return None
     if any(_rect_distance(foot, d) < DOOR_CLEARANCE_M for d in world.doors):
-        return False
+        return None
     c = DOOR_CLEARANCE_M
     strip_d = 0.05
     # Behind the obstacle and DOOR_CLEARANCE_M either side of it: solid, no opening.
@@ -138,19 +191,31 @@ def _acceptable(
         ),
     }[edge]
     if grid.window(grid.free, behind).any():
-        return False
+        return None
     if not grid.window(grid.free, beside).all():
-        return False
+        return None
     for pose in world.poses.values():
         pt = (pose.x_m, pose.y_m, pose.x_m, pose.y_m)
         if _rect_distance(foot, pt) < POSE_CLEARANCE_M:
-            return False
+            return None
     for other in others:
         oh = other.size / 2
         ofoot = (other.x - oh, other.y - oh, other.x + oh, other.y + oh)
         if _rect_distance(foot, ofoot) < SPACING_M:
-            return False
-    return True
+            return None
+    r = LANE_REACH_M
+    if edge < 2:
+        return (beside[0] - r, beside[1], beside[2] + r, beside[3])
+    return (beside[0], beside[1] - r, beside[2], beside[3] + r)
+
+
+def _foot(ob: Obstacle) -> Rect:
+    h = ob.size / 2
+    return (ob.x - h, ob.y - h, ob.x + h, ob.y + h)
+
+
+def _overlap(a: Rect, b: Rect) -> bool:
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
 
 
 def _rect_distance(a: Rect, b: Rect) -> float:
