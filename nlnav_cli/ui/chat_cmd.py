@@ -243,7 +243,7 @@ def replay(path: Path, args: argparse.Namespace | None = None) -> tuple[str, str
             out.write(NEW_SESSION + "\n")
         session = open_session(opts, memory_only=opts.kb is None)
         if session is None:
-            return f"{path}: could not start a session"
+            return ""  # open_session has said why
         try:
             for notice in session.startup_notices():
                 out.write(notice + "\n")
@@ -276,7 +276,8 @@ def run_file(args: argparse.Namespace) -> int:
         return _run_piped(session, lines, sys.stdout, json_mode=True)
     result = replay(path, args)
     if isinstance(result, str):
-        _err(result)
+        if result:
+            _err(result)
         return 2
     expected, actual = result
     if args.update:
