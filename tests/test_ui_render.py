@@ -17,6 +17,7 @@ from nlnav_cli.ui.render import (
     frame_summary,
     json_line,
     live_line,
+    live_pose_line,
     plain_lines,
     rich_reply,
     toolbar_line,
@@ -101,6 +102,8 @@ def test_live_and_toolbar_lines() -> None:
     assert live_line(p) == 'Run ["count_left", 2] | openings 1 of 2 | 3.2 m | 12.5 s'
     line = toolbar_line("Ready", None, 0.5, 1.25, math.pi / 2)
     assert line == "Ready | - | odom x=0.50 y=1.25 yaw=90 deg"
+    assert toolbar_line("Error", None, -0.001, 0.0, -0.001).endswith("x=0.00 y=0.00 yaw=0 deg")
+    assert live_pose_line(p) == f"{live_line(p)} | odom x=0.00 y=3.00"
 
 
 def test_transcripts_read_header_inputs_and_new_sessions(tmp_path: Path) -> None:

@@ -121,12 +121,22 @@ def live_line(p: Progress) -> str:
     )
 
 
+def _cm(value_m: float) -> float:
+    """Rounded to the centimetre, without a '-0.00'."""
+    return round(value_m, 2) + 0.0
+
+
 def toolbar_line(state: str, command: Any, x_m: float, y_m: float, yaw_rad: float) -> str:
     return say(
         "chat.toolbar",
         state=state,
         command=str(command) if command is not None else say("chat.toolbar_idle"),
-        x_m=x_m,
-        y_m=y_m,
-        heading_deg=math.degrees(yaw_rad),
+        x_m=_cm(x_m),
+        y_m=_cm(y_m),
+        heading_deg=round(math.degrees(yaw_rad)) + 0.0,
     )
+
+
+def live_pose_line(p: Progress) -> str:
+    """The live line with the odometry pose, for the toolbar while the robot drives."""
+    return say("chat.live_pose", live=live_line(p), x_m=_cm(p.pose.x_m), y_m=_cm(p.pose.y_m))

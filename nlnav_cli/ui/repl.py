@@ -32,7 +32,7 @@ from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import is_stop
 from nlnav_cli.messages import say
 from nlnav_cli.paths import DATA_DIR, user_data_dir
-from nlnav_cli.ui.render import live_line, render_ansi, rich_reply, toolbar_line
+from nlnav_cli.ui.render import live_pose_line, render_ansi, rich_reply, toolbar_line
 
 WriteFn = Callable[[str], None]
 
@@ -126,9 +126,9 @@ class Repl:
 
     def toolbar(self) -> str:
         s = self.session
-        if self.running and s.last_progress is not None:
-            return live_line(s.last_progress)
         pose = s.pose()
+        if self.running and s.last_progress is not None:
+            return live_pose_line(s.last_progress)
         return toolbar_line(str(s.state), s.current, pose.x_m, pose.y_m, pose.yaw_rad)
 
     def message(self) -> str:
