@@ -67,6 +67,7 @@ class Lexicon:
     narration_prefixes: tuple[Phrase, ...]
     mention_prefixes: tuple[Phrase, ...]
     reference_words: frozenset[str]
+    correction_prefixes: tuple[Phrase, ...]
     start_names: frozenset[str]
     name_stopwords: frozenset[str]
     typo_targets: tuple[str, ...]
@@ -136,6 +137,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         narration_prefixes=_phrases(raw["narration_prefixes"]),
         mention_prefixes=_phrases(raw["mention_prefixes"]),
         reference_words=frozenset(raw["reference_words"]),
+        correction_prefixes=_phrases(raw["correction_prefixes"]),
         start_names=frozenset(raw["start_names"]),
         name_stopwords=frozenset(raw["name_stopwords"]),
         typo_targets=tuple(dict.fromkeys(raw["typo_targets"])),

@@ -77,14 +77,24 @@ def parse_tokens(
     frames: list[Frame] = []
     unknown: list[str] = []
     stops = stop_words()
-    for join, block in merge_blocks(split_blocks_with_joins(syms)):
+    blocks = merge_blocks(split_blocks_with_joins(syms))
+    starts: list[int] = []  # where each block's frames began, for corrections
+    correcting = False
+    for k, (join, block) in enumerate(blocks):
         side_hint = next((f.direction for f in reversed(frames) if f.direction in SIDES), None)
         body = [PASS, *block] if continues_skip(join, block, frames) else block
         got = block_frames(body, lex, known, side_hint=side_hint)
         if frames and got and _explains_goto(join, block, frames[-1], known, got):
             frames[-1] = replace(frames[-1], action="note")  # the way to it follows
+        correcting = correcting or _corrects(block, lex)
+        if got and correcting and starts:
+            frames = frames[: starts.pop()]  # "back out, I mean turn around": the new one counts
+        if got:
+            correcting = False
+            starts.append(len(frames))
         frames.extend(got)
-        if not got and not _narration(block, lex):
+        labels_next = k + 1 < len(blocks) and blocks[k + 1][0] in (":", "-")
+        if not got and not labels_next and not _narration(block, lex):
             unknown.extend(_unplaced(block, toks, lex, stops))
     rcl = frames_to_rcl(frames, lex.max_commands, lex.route_rules)
     notes = [say("parse.truncated", n=lex.max_chars)] if truncated else []
@@ -115,6 +125,12 @@ def _unplaced(
         if s.cls in _PLACEABLE or (s.cls == "OTHER" and toks[s.index].pos in CONTENT_POS):
             out.append(s.text)
     return out
+
+
+def _corrects(block: list[Sym], lex: Lexicon) -> bool:
+    """ "I mean ...", "sorry, ...": this block replaces the one before."""
+    words = tuple(s.text for s in block)
+    return any(words[: len(p)] == p for p in lex.correction_prefixes)
 
 
 def _narration(block: list[Sym], lex: Lexicon) -> bool:

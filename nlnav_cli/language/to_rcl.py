@@ -56,6 +56,7 @@ class _Route:
         self.passed_upto: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
         self.solo = solo
         self.short = False  # the pending drive is "a bit", not "on down the hall"
+        self.only_passing = False  # the pending drive was only implied by a pass
         self.last: Frame | None = None
 
     def emit(self, name: str, arg: int | float | str | None = None) -> None:
@@ -124,12 +125,15 @@ def _apply(route: _Route, f: Frame) -> None:
         elif route.pending is None and not (f.direction is None and route.just_entered()):
             route.pending = "move"
             route.short = f.loose
+        route.only_passing = False
     elif a == "exit":
         if route.pending is None:
             route.pending = "move"
+        route.only_passing = False
     elif a == "enter":
         if not route.just_entered() and route.pending is None:
             route.pending = "move"
+        route.only_passing = False
     elif a == "down_hall":
         route.pending = "end" if f.destination == "end" else "hall"
     elif a == "skip":
@@ -144,10 +148,12 @@ def _apply(route: _Route, f: Frame) -> None:
             upto[f.direction] = max(upto[f.direction], f.count or 0)
         if route.pending is None:
             route.pending = "move"
+            route.only_passing = True
     elif a == "mention":
         route.mentions[f.direction] += f.count or 1
         if route.pending is None:
             route.pending = "move"
+            route.only_passing = True
     elif a == "count" and f.refers and f.direction:
         side = f.direction
         if route.mentioned(side):
@@ -226,6 +232,8 @@ def frames_to_rcl(
         _apply(route, f)
         if f.action not in ("skip", "mention", "move", "exit", "enter", "down_hall"):
             route.last = f
+    if route.pending == "move" and route.only_passing:
+        route.pending = None  # "take the second left, not the first": nothing more to drive
     in_a_hall = any(c.name in _AFTER_ENTERING for c in route.out)
     follow = route.rules.final_drive_in_hall == "go_down_hall"
     if route.pending == "move" and in_a_hall and not route.short and follow:
