@@ -143,6 +143,14 @@ def test_world_switch_to_office_and_back(fresh: Session) -> None:
 def test_quit(fresh: Session) -> None:
     r = fresh.handle(":quit")
     assert r.quit and r.reply == "Bye."
+    assert fresh.handle("bye").quit
+
+
+def test_meta_commands_said_in_words_keep_the_question(fresh: Session) -> None:
+    fresh.handle("go to the kitchen")
+    r = fresh.handle("where are you?")
+    assert r.kind is Kind.META and r.reply.startswith("I think I'm at about x=0.0 m")
+    assert fresh.pending == AwaitingPlace("kitchen")
 
 
 def test_a_bad_places_file_is_named_at_start_and_kept(tmp_path: Path) -> None:

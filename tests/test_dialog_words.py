@@ -11,6 +11,7 @@ from nlnav_cli.dialog.words import (
     clean_line,
     default_words,
     is_stop,
+    meta_of,
     place_phrase,
     quote_words,
 )
@@ -38,6 +39,13 @@ def test_no(line: str) -> None:
 )
 def test_not_an_answer(line: str) -> None:
     assert answer_of(line, W) is None
+
+
+def test_meta_commands_said_in_words() -> None:
+    assert meta_of("Where are you?", W) == "where"
+    assert meta_of("help", W) == "help" and meta_of("bye!", W) == "quit"
+    assert meta_of("what places do you know", W) == "places"
+    assert meta_of("exit the room", W) is None and meta_of("go to the help desk", W) is None
 
 
 def test_stop_words() -> None:

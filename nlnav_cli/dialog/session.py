@@ -19,7 +19,14 @@ from nlnav_cli.dialog.kb import KbNotice, KnowledgeBase, default_kb_path, place_
 from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, Pending, pending_place
 from nlnav_cli.dialog.reply import Kind, Reply
 from nlnav_cli.dialog.rig import Rig, grid_from_json
-from nlnav_cli.dialog.words import Answer, DialogWords, answer_of, clean_line, default_words
+from nlnav_cli.dialog.words import (
+    Answer,
+    DialogWords,
+    answer_of,
+    clean_line,
+    default_words,
+    meta_of,
+)
 from nlnav_cli.dialog.words import place_phrase as _phrase
 from nlnav_cli.language.parser import parse
 from nlnav_cli.messages import say
@@ -125,6 +132,9 @@ class Session:
             return self.reply(line, Kind.INVALID, msg, question=msg)
         if text.startswith(":"):
             return meta.run_meta(self, line, text[1:])
+        said_meta = meta_of(text, self.words)
+        if said_meta is not None:
+            return meta.run_meta(self, line, said_meta)
         pending = self.pending
         answer = answer_of(text, self.words)
         if isinstance(pending, AwaitingConfirm) and answer is not None:

@@ -40,6 +40,7 @@ class DialogWords:
     max_quoted_chars: int
     near_place_m: float
     at_place_m: float
+    meta_phrases: dict[str, str]  # whole line -> meta-command name ("where am i" -> "where")
 
 
 def load_words(path: Path | None = None) -> DialogWords:
@@ -58,6 +59,9 @@ def load_words(path: Path | None = None) -> DialogWords:
         max_quoted_chars=int(limits["max_quoted_chars"]),
         near_place_m=float(limits["near_place_m"]),
         at_place_m=float(limits["at_place_m"]),
+        meta_phrases={
+            phrase: name for name, phrases in raw["meta_phrases"].items() for phrase in phrases
+        },
     )
 
 
@@ -102,6 +106,14 @@ def answer_of(line: str, words: DialogWords) -> Answer | None:
     if _covers(tokens, words.no):
         return Answer.NO
     return None
+
+
+def meta_of(line: str, words: DialogWords) -> str | None:
+    """The meta-command a whole line means ("where are you?" -> "where"), else None."""
+    key = _key(line)
+    return words.meta_phrases.get(key) or words.meta_phrases.get(
+        " ".join(w for w in key.split() if w not in words.filler)
+    )
 
 
 def is_stop(line: str, words: DialogWords) -> bool:
