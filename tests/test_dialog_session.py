@@ -48,7 +48,7 @@ def test_a_yes_or_no_out_of_the_blue(fresh: Session) -> None:
     for line in ("yes", "ok", "nope"):
         assert fresh.handle(line).reply == say("chat.no_question")
     r = fresh.handle("stop")  # an answer word that is also a command stays a command
-    assert r.rcl == (("stop",),) and r.status == "Ready"
+    assert r.rcl == (("stop",),) and r.status == "Ready" and r.reply == "Stopped."
 
 
 def test_a_missing_part_is_asked_about_not_guessed(fresh: Session) -> None:

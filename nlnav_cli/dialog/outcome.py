@@ -77,4 +77,6 @@ def after_run(
     if queue and queue[-1].name == "go_to_location":
         parts.append(say("chat.arrived", place=session.place_phrase(str(queue[-1].arg))))
     session.pending = None if answered or place is None else AwaitingPlace(place)
+    if not parts and queue and queue[-1].name == "stop":
+        parts.append(say("robot.stopped"))
     return {"reply": " ".join(parts) or say("chat.done"), "question": None}
