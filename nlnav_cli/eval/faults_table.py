@@ -66,14 +66,16 @@ def _init_worker() -> None:
     warm_up()
 
 
-def _task(item: tuple[str, int, Any]) -> tuple[str, int, int, int]:
-    """("rcl", level, seed) or ("case", level, Case) -> (kind, level, successes, runs)."""
+def _task(item: tuple[str, int, Any]) -> tuple[str, int, int, int, str]:
+    """("rcl", level, seed) or ("case", level, Case) -> (kind, level, successes, runs, why)."""
     kind, li, payload = item
     if kind == "rcl":
-        return (kind, li, *_rcl_runs(li, payload))
+        ok, n = _rcl_runs(li, payload)
+        return kind, li, ok, n, "" if ok == n else f"seed {payload}: {n - ok} path(s) failed"
     if li not in _runners:
         _runners[li] = CaseRunner(RunConfig(faults=LEVELS[li].faults))
-    return kind, li, int(_runners[li].run(payload).ok), 1
+    res = _runners[li].run(payload)
+    return kind, li, int(res.ok), 1, "" if res.ok else f"{res.id}: {res.reason}"
 
 
 def measure(cases: list[Case], seeds: int, jobs: int) -> dict[tuple[str, int], tuple[int, int]]:
@@ -85,9 +87,12 @@ def measure(cases: list[Case], seeds: int, jobs: int) -> dict[tuple[str, int], t
     out: dict[tuple[str, int], tuple[int, int]] = {}
     ctx = mp.get_context("spawn")
     with ctx.Pool(max(1, min(jobs, len(tasks))), initializer=_init_worker) as pool:
-        for done, (kind, li, ok, n) in enumerate(pool.imap_unordered(_task, tasks), 1):
+        for done, (kind, li, ok, n, why) in enumerate(pool.imap_unordered(_task, tasks), 1):
             a, b = out.get((kind, li), (0, 0))
             out[(kind, li)] = (a + ok, b + n)
+            if why:  # failures go to stderr, so the table on stdout stays clean
+                lv = LEVELS[li]
+                print(f"failed [{lv.fault} {lv.level}] {why}", file=sys.stderr, flush=True)
             if done % 25 == 0:
                 print(f"{done}/{len(tasks)} runs", file=sys.stderr, flush=True)
     return out
