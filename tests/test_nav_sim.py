@@ -43,8 +43,10 @@ class Places:
         self.poses[name] = pose
 
 
-def _session(world: str, seed: int) -> tuple[Simulator, Executor, MappingTracker]:
-    sim = Simulator(load_world(world), start="start", seed=seed, faults=Faults(odom_noise=0.02))
+def _session(
+    world: str, seed: int, start: str | Pose2D = "start"
+) -> tuple[Simulator, Executor, MappingTracker]:
+    sim = Simulator(load_world(world), start=start, seed=seed, faults=Faults(odom_noise=0.02))
     tracker = MappingTracker(sim.limits)
     ex = Executor(sim, tracker=tracker, places=Places(), navigator=PlannerNavigator())
     return sim, ex, tracker
@@ -94,9 +96,12 @@ def test_office_back_to_a_room_after_driving_elsewhere() -> None:
         sim.close()
 
 
-@pytest.mark.parametrize("seed", [1, 2])
-def test_three_study_paths_pose_and_map(seed: int) -> None:
-    sim, ex, tracker = _session("house", seed=seed)
+TILTED = Pose2D(0.57, 0.63, math.radians(88.0))  # walls not along the grid's cells
+
+
+@pytest.mark.parametrize(("seed", "start"), [(1, "start"), (2, "start"), (1, TILTED)])
+def test_three_study_paths_pose_and_map(seed: int, start: str | Pose2D) -> None:
+    sim, ex, tracker = _session("house", seed=seed, start=start)
     try:
         for queue, goal in [(PATH_1, "B"), (PATH_2, "C"), (PATH_3, "entrance")]:
             _run(ex, queue)

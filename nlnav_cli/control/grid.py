@@ -29,6 +29,7 @@ class GridParams:
     occupied_logodds: float = 0.6  # above: occupied
     free_logodds: float = -0.6  # below: free; between: unknown
     grow_margin_m: float = 2.0  # extra room added whenever the map has to grow
+    free_step_cells: float = 1.0  # spacing of the samples along a beam that clear cells
     no_return_clear_m: float = 2.0  # a beam with no return, among others with none, clears this far
 
 
@@ -136,23 +137,29 @@ class OccupancyGrid:
         use = ray > 0.0
         ray, a = ray[use], a_all[use]
         cos_a, sin_a = np.cos(a), np.sin(a)
-        step = res
-        t = np.arange(0.0, float(ray.max()), step)
+        t = np.arange(0.0, float(ray.max()), res * self.params.free_step_cells)
         inside = t[None, :] < ray[:, None]
         fx = sensor.x_m + t[None, :] * cos_a[:, None]
         fy = sensor.y_m + t[None, :] * sin_a[:, None]
         frow, fcol = self.to_cell(fx[inside], fy[inside])
         hrow, hcol = self.to_cell(ex, ey)
-        nx = self.shape[1]
-        size = self.logodds.size
-        miss = np.bincount(frow * nx + fcol, minlength=size) > 0
-        hits = np.bincount(hrow * nx + hcol, minlength=size) > 0
+        # work on the block the scan touched, not the whole (growing) map
+        r0 = min(int(frow.min(initial=hrow.min())), int(hrow.min()))
+        c0 = min(int(fcol.min(initial=hcol.min())), int(hcol.min()))
+        r1 = max(int(frow.max(initial=hrow.max())), int(hrow.max())) + 1
+        c1 = max(int(fcol.max(initial=hcol.max())), int(hcol.max())) + 1
+        w = c1 - c0
+        size = (r1 - r0) * w
+        miss = np.bincount((frow - r0) * w + (fcol - c0), minlength=size) > 0
+        hits = np.bincount((hrow - r0) * w + (hcol - c0), minlength=size) > 0
         miss &= ~hits
-        flat = self.logodds.reshape(-1)
+        block = self.logodds[r0:r1, c0:c1]
+        flat = block.reshape(-1)  # a copy unless the block spans whole rows; written back below
         flat[miss] += self.params.miss_logodds
         flat[hits] += self.params.hit_logodds
         c = self.params.clamp_logodds
         np.clip(flat, -c, c, out=flat)
+        self.logodds[r0:r1, c0:c1] = flat.reshape(r1 - r0, w)
 
     # -- storage ------------------------------------------------------------
     def to_json(self) -> dict[str, Any]:

@@ -29,7 +29,7 @@ class MatchParams:
     search_yaw_rad: float = math.radians(4.5)
     search_yaw_step_rad: float = math.radians(1.5)
     prior_xy_m: float = 0.05  # how far the scan may move the pose before it costs as much as a miss
-    prior_yaw_rad: float = math.radians(2.0)
+    prior_yaw_rad: float = math.radians(5.0)
     prior_weight: float = 0.1  # in units of mean field value
     min_points: int = 25
     known_field: float = (
@@ -64,14 +64,15 @@ def likelihood_field(grid: OccupancyGrid, centre: Pose2D, half_m: float, p: Matc
     n = int(math.ceil(2 * half_m / res))
     ny, nx = grid.shape
     r0, c0 = int(row0), int(col0)
-    occ = np.zeros((n, n), dtype=np.float64)
+    occ = np.zeros((n, n), dtype=np.float32)
     rs, re_ = max(r0, 0), min(r0 + n, ny)
     cs, ce = max(c0, 0), min(c0 + n, nx)
     if rs < re_ and cs < ce:
-        occ[rs - r0 : re_ - r0, cs - c0 : ce - c0] = grid.occupied()[rs:re_, cs:ce]
+        window = grid.logodds[rs:re_, cs:ce] > grid.params.occupied_logodds
+        occ[rs - r0 : re_ - r0, cs - c0 : ce - c0] = window
     count = int(occ.sum())
     k = np.arange(1, p.field_radius_cells + 1)
-    w = np.exp(-((k * res) ** 2) / (2 * p.sigma_m**2))
+    w = np.exp(-((k * res) ** 2) / (2 * p.sigma_m**2)).astype(np.float32)
     g = occ.copy()
     for i, wi in zip(k, w, strict=True):  # separable weighted max along columns, then rows
         np.maximum(g[:, i:], occ[:, :-i] * wi, out=g[:, i:])

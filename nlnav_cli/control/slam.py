@@ -44,7 +44,12 @@ class SlamParams:
     field_reuse_m: float = 0.4  # the field is rebuilt when the robot is this far from its centre
     field_reuse_keyframes: int = 4  # ... or after this many keyframes
     grid: GridParams = field(default_factory=GridParams)
-    match: MatchParams = field(default_factory=MatchParams)
+    # Matching uses its own finer grid: against 5 cm cells the matcher's heading picks up
+    # a bias whenever the walls are not aligned with the cells, and the map bends.
+    match_grid: GridParams = field(
+        default_factory=lambda: GridParams(resolution_m=0.025, free_step_cells=2.0)
+    )
+    match: MatchParams = field(default_factory=lambda: MatchParams(field_radius_cells=6))
 
 
 @dataclass(frozen=True)
@@ -67,6 +72,7 @@ class MappingTracker:
         self.params = params or SlamParams()
         self.limits = limits
         self.grid = grid if grid is not None else OccupancyGrid(self.params.grid)
+        self._match_grid = _finer(self.grid, self.params.match_grid)
         self._lidar = Pose2D(limits.lidar_offset_x_m, limits.lidar_offset_y_m, 0.0)
         self._correction = Pose2D(0.0, 0.0, 0.0)  # map <- odometry
         self._odom = Pose2D(0.0, 0.0, 0.0)
@@ -136,7 +142,7 @@ class MappingTracker:
         ranges = np.asarray(scan.ranges_m, dtype=np.float64)
         angles = scan.angles_rad()
         predicted = compose(self._correction, odom)
-        if self._key_odom is not None or self.grid.occupied().any():  # a stored map: match too
+        if self._key_odom is not None or self._match_grid.occupied().any():  # a stored map too
             pts = self._match_points(ranges, angles, scan)
             result = match_scan(self._field_at(predicted), pts, predicted, self.params.match)
             self._last_score = result.score
@@ -145,9 +151,10 @@ class MappingTracker:
                 self._correction = compose(result.pose, inverse(odom))
                 predicted = result.pose
         sensor = compose(predicted, self._lidar)
-        self.grid.integrate(
-            sensor, ranges, angles, range_min_m=scan.range_min_m, range_max_m=scan.range_max_m
-        )
+        for g in (self.grid, self._match_grid):
+            g.integrate(
+                sensor, ranges, angles, range_min_m=scan.range_min_m, range_max_m=scan.range_max_m
+            )
         self._key_odom = odom
         self._key_stamp = scan.stamp_s
         self._keyframes += 1
@@ -163,7 +170,7 @@ class MappingTracker:
             if math.hypot(pose.x_m - cx, pose.y_m - cy) < p.field_reuse_m:
                 self._field_age += 1
                 return f
-        self._field = likelihood_field(self.grid, pose, p.match_window_m, p.match)
+        self._field = likelihood_field(self._match_grid, pose, p.match_window_m, p.match)
         self._field_age = 0
         return self._field
 
@@ -178,3 +185,15 @@ class MappingTracker:
         x = self._lidar.x_m + r * np.cos(a)
         y = self._lidar.y_m + r * np.sin(a)
         return np.stack([x, y], axis=1)
+
+
+def _finer(grid: OccupancyGrid, params: GridParams) -> OccupancyGrid:
+    """A matching grid at ``params``' resolution holding what ``grid`` knows already."""
+    fine = OccupancyGrid(params)
+    k = grid.resolution_m / params.resolution_m
+    if not grid.occupied().any() or abs(k - round(k)) > 1e-9:
+        return fine
+    n = int(round(k))
+    fine.logodds = np.repeat(np.repeat(grid.logodds, n, axis=0), n, axis=1)
+    fine.origin_x_m, fine.origin_y_m = grid.origin_x_m, grid.origin_y_m
+    return fine
