@@ -192,7 +192,8 @@ class Session:
         place = pending_place(self.pending)
         saves = {place_key(str(c.arg)) for c in queue if c.name == "save_location"}
         if place is not None and place_key(place) not in saves:
-            queue = (*queue, Command("save_location", place))
+            queue = (*queue, Command("save_location", place))  # the answer to the question
+            base["rcl"] = tuple(tuple(c.to_json()) for c in queue)
         plan = describe_plan(queue, self.words)
         if parsed.unknown or not parsed.understood:
             self.pending = AwaitingConfirm(queue, place)
