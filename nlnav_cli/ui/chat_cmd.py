@@ -131,11 +131,13 @@ def _stdin_lines(stream: TextIO) -> Iterator[str]:
 
 
 class Warmup:
-    """Loads the language model in a thread while the simulator is built and the prompt shown;
-    the first line that needs the parser waits for it (``wait``)."""
+    """Loads the language model in a thread. The interactive chat starts it just after the
+    first prompt is drawn (so the prompt comes up fast); the first line that needs the
+    parser waits for it (``wait``)."""
 
     def __init__(self) -> None:
         self._thread = threading.Thread(target=self._load, name="nlnav-warmup", daemon=True)
+        self._lock = threading.Lock()
         self.error: BaseException | None = None
 
     def _load(self) -> None:
@@ -143,25 +145,30 @@ class Warmup:
             from nlnav_cli.language.nlp import warm_up
 
             warm_up()
-        except BaseException as exc:  # reported when the parser is first needed
+        except BaseException as exc:  # the parser raises it again when first used
             self.error = exc
 
     def start(self) -> Warmup:
-        self._thread.start()
+        with self._lock:
+            if not self._thread.is_alive() and self._thread.ident is None:
+                self._thread.start()
         return self
 
     def wait(self) -> None:
+        self.start()
         self._thread.join()
 
 
 def run_chat(args: argparse.Namespace) -> int:
     started = time.perf_counter()
     interactive = sys.stdin.isatty() and sys.stdout.isatty() and not args.json
-    warm = Warmup().start()
+    warm = Warmup()
     session = open_session(args)
     if session is None:
         return 2
     if args.startup_check or os.environ.get(STARTUP_ENV) == "1":
+        import nlnav_cli.ui.repl  # noqa: F401  (what the prompt needs besides the session)
+
         prompt_s = time.perf_counter() - started
         warm.wait()
         ready_s = time.perf_counter() - started
@@ -171,7 +178,7 @@ def run_chat(args: argparse.Namespace) -> int:
     if interactive:
         from nlnav_cli.ui.repl import run_repl
 
-        return run_repl(session, pace=args.pace or None, before_first=warm.wait)
+        return run_repl(session, pace=args.pace or None, warmup=warm)
     warm.wait()
     return _run_piped(session, _stdin_lines(sys.stdin), sys.stdout, json_mode=args.json)
 

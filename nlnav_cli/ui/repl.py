@@ -97,11 +97,11 @@ class Repl:
         pace: float | None = 4.0,
         color: bool = True,
         width: int | None = None,
-        before_first: Callable[[], None] | None = None,
+        warmup: Any = None,
         **prompt_kwargs: Any,
     ) -> None:
         self.session = session
-        self.before_first = before_first  # e.g. wait for the language model, in the worker
+        self.warmup = warmup  # has start() and wait(): the language model, loaded in a thread
         self.pace = pace
         self.color = color
         self.width = width
@@ -197,8 +197,8 @@ class Repl:
         return True
 
     def _handle(self, line: str) -> Reply:
-        if self.before_first is not None:
-            self.before_first()
+        if self.warmup is not None:
+            self.warmup.wait()
         return self.session.handle(line)
 
     async def run_async(self) -> int:
@@ -206,6 +206,8 @@ class Repl:
         for notice in self.session.startup_notices():
             self.show(notice + "\n")
         self.say_plain("chat.welcome")
+        if self.warmup is not None:  # load the model once the first prompt is on the screen
+            asyncio.get_running_loop().call_later(0.1, self.warmup.start)
         while True:
             try:
                 line = await self.prompt.prompt_async(self.message)
@@ -238,9 +240,7 @@ class Repl:
             app.exit(exception=EOFError())
 
 
-def run_repl(
-    session: Session, *, pace: float | None = 4.0, before_first: Callable[[], None] | None = None
-) -> int:
+def run_repl(session: Session, *, pace: float | None = 4.0, warmup: Any = None) -> int:
     """The interactive chat on the real terminal; history kept in the XDG data dir."""
     hist_path = user_data_dir() / "history"
     history: History
@@ -250,7 +250,7 @@ def run_repl(
     except OSError:
         history = InMemoryHistory()
     color = not os.environ.get("NO_COLOR")
-    repl = Repl(session, history=history, pace=pace, before_first=before_first, color=color)
+    repl = Repl(session, history=history, pace=pace, warmup=warmup, color=color)
 
     async def main() -> int:
         loop = asyncio.get_running_loop()
