@@ -73,7 +73,13 @@ def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int
     if on_turn is not None:
         on_turn(False)
     depth = float(np.clip(op.wall_m + p.enter_extra_m, 0.9, 1.6))
-    follow(drv, stop_gap_m=p.stop_gap_m, max_m=depth, doorway_ends=False)
+    s0 = drv.along()[0]
+    try:
+        follow(drv, stop_gap_m=p.stop_gap_m, max_m=depth, doorway_ends=False)
+    except CommandFailed as exc:
+        # something just inside (a box in the room): fine once the body is past the frame
+        if exc.failure.key != "robot.blocked" or drv.along()[0] - s0 < op.wall_m + 0.3:
+            raise
 
 
 def down_hall_turn(drv: Driver, side: str, on_turn=None) -> None:

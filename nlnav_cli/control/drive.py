@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from dataclasses import replace
 
 from nlnav_cli.control.contracts import Failure
 from nlnav_cli.control.driver import CommandFailed, Driver, View
@@ -47,7 +48,7 @@ def follow(
             door_s[0] = min(door_s[0], s_view + door_x)
         to_door = door_s[0] - s_view - drv.limits.half_length_m
         if to_door < fol.steer.gap_m:
-            fol.steer.gap_m = to_door
+            fol.steer = replace(fol.steer, gap_m=to_door)
             at_door[0] = True
 
     view = drv.sense()

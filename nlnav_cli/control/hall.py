@@ -27,7 +27,7 @@ def free_gaps(ys: np.ndarray, reach_m: float) -> list[tuple[float, float]]:
     return [(float(pts[i]), float(pts[i + 1])) for i in range(d.size) if d[i] > 1e-6]
 
 
-@dataclass
+@dataclass(frozen=True)
 class Steer:
     """The follower's latest decision: where to point and how much room there is ahead."""
 
