@@ -24,7 +24,7 @@ from nlnav_cli.sim.interfaces import Pose2D, RobotIO, Scan, Twist, wrap_angle
 @dataclass(frozen=True)
 class NavParams:
     lookahead_m: float = 0.30
-    goal_tolerance_m: float = 0.06
+    goal_tolerance_m: float = 0.04
     yaw_tolerance_rad: float = math.radians(2.0)
     speed_fraction: float = 0.85  # of the model's top speed
     turn_fraction: float = 0.6  # of the model's top turn rate
