@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
+from nlnav_cli.control.driver import View
 from nlnav_cli.control.geometry import (
     FAR_M,
     base_points,
@@ -20,10 +21,10 @@ from nlnav_cli.control.geometry import (
     to_axis,
     wall_direction,
 )
-from nlnav_cli.control.hall import free_gaps
+from nlnav_cli.control.hall import doorway_ahead, free_gaps, obstacle_ahead
 from nlnav_cli.control.openings import SideCounter, opening_span
 from nlnav_cli.control.params import ControlParams
-from nlnav_cli.sim.interfaces import RobotLimits, Scan
+from nlnav_cli.sim.interfaces import Pose2D, RobotLimits, Scan
 
 LIMITS = RobotLimits(
     model="test",
@@ -207,3 +208,30 @@ def test_counter_under_noise_and_dropout(seed: int) -> None:
             found.append(op)
     assert len(found) == 2
     assert_allclose([found[0].near_s, found[1].near_s], [2.0, 5.0], atol=0.1)
+
+
+def view_of(scan: Scan) -> View:
+    x, y = base_points(scan, LIMITS)
+    r = np.where(np.isfinite(scan.ranges_m), scan.ranges_m, FAR_M)
+    return View(scan, Pose2D(0.0, 0.0, 0.0), 0.0, x, y, x, y, 0.0, 0.0, scan.angles_rad(), r)
+
+
+def test_an_end_wall_is_not_an_obstacle_but_a_post_is() -> None:
+    assert not obstacle_ahead(view_of(cast(corridor(end_x=0.5))), LIMITS.half_length_m, 0.21)
+    post: list[Seg] = [(0.5, -0.2, 0.5, 0.2), (0.5, -0.2, 0.9, -0.2), (0.5, 0.2, 0.9, 0.2)]
+    assert obstacle_ahead(view_of(cast(corridor() + post)), LIMITS.half_length_m, 0.21)
+
+
+def test_a_wall_met_at_a_slant_is_not_an_obstacle() -> None:
+    scan = cast([(0.6, -3.0, 0.6, 3.0)], yaw_rad=math.radians(40.0))
+    assert not obstacle_ahead(view_of(scan), LIMITS.half_length_m, 0.21)
+
+
+def test_a_doorway_across_the_hallway_is_found() -> None:
+    # the hallway (walls at +-0.6) runs into a wall at x = 1.5 with a 0.9 m door in it
+    segs: list[Seg] = [(-2.0, -0.6, 1.5, -0.6), (-2.0, 0.6, 1.5, 0.6)]
+    segs += [(1.5, -0.6, 1.5, -0.45), (1.5, 0.45, 1.5, 0.6), (1.5, -3.0, 1.5, -0.6)]
+    door = doorway_ahead(view_of(cast(segs)), LIMITS.half_width_m, 1.8)
+    assert door is not None
+    assert_allclose(door, 1.5, atol=0.1)
+    assert doorway_ahead(view_of(cast(corridor())), LIMITS.half_width_m, 1.8) is None

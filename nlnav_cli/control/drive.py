@@ -64,7 +64,8 @@ def follow(
             update(view)
             if fol.gap_now() > stop_gap_m + 0.05:
                 continue  # a passing glitch (dropout) cleared
-            if not at_door[0] and obstacle_ahead(view, fol.steer.gap_m, drv.limits.half_length_m):
+            lane_m = drv.limits.half_width_m + p.guard_margin_m
+            if not at_door[0] and obstacle_ahead(view, drv.limits.half_length_m, lane_m):
                 raise CommandFailed(Failure("robot.blocked"))
             return "front"
         if abs(drv.along()[0] - s0) >= max_m:

@@ -105,24 +105,36 @@ class HallFollower:
         return Twist(-v if self.reverse else v, w)
 
 
-def obstacle_ahead(view: View, gap_m: float, bumper_m: float) -> bool:
+def obstacle_ahead(view: View, bumper_m: float, half_lane_m: float) -> bool:
     """True when what stops the robot is an obstacle, not the end of the hallway.
 
-    An end wall spans the hallway; an obstacle is narrow: the cluster of points
-    just behind its near face, in the axis frame, is less than 0.9 m across.
+    The hits are chained in scan order (neighbours closer than 0.15 m belong to
+    one surface). An end wall, even seen at a slant, is a long chain joined to
+    the side walls; an obstacle is a short one: under 0.9 m across.
     """
-    x_face = gap_m + bumper_m
-    sel = (view.ax > x_face - 0.06) & (view.ax < x_face + 0.3) & (np.abs(view.ay) < 1.6)
-    ys = np.sort(view.ay[sel])
-    if ys.size < 3:
+    x, y = view.bx, view.by
+    if x.size < 3:
         return False
-    i0 = int(np.argmin(np.abs(ys)))
-    lo = hi = i0
-    while lo > 0 and ys[lo] - ys[lo - 1] < 0.15:
-        lo -= 1
-    while hi < ys.size - 1 and ys[hi + 1] - ys[hi] < 0.15:
-        hi += 1
-    return float(ys[hi] - ys[lo]) < 0.9
+    lane = (x > bumper_m - 0.02) & (np.abs(y) <= half_lane_m)
+    if not np.any(lane):
+        return False
+    idx = np.nonzero(lane)[0]
+    k = int(idx[np.argmin(x[idx])])  # the nearest point in the swept lane
+    step = np.hypot(np.diff(x, append=x[:1]), np.diff(y, append=y[:1]))  # i -> i+1 (wraps)
+    n = x.size
+    lo = hi = k
+    for _ in range(n):  # walk back while joined
+        prev = (lo - 1) % n
+        if step[prev] >= 0.15 or prev == hi:
+            break
+        lo = prev
+    for _ in range(n):  # walk forward while joined
+        if step[hi] >= 0.15 or (hi + 1) % n == lo:
+            break
+        hi = (hi + 1) % n
+    members = np.arange(lo, lo + ((hi - lo) % n) + 1) % n
+    span = float(np.hypot(np.ptp(x[members]), np.ptp(y[members])))
+    return span < 0.9
 
 
 def doorway_ahead(view: View, half_width_m: float, corridor_max_m: float) -> float | None:
