@@ -192,3 +192,16 @@ def test_an_obstacle_missing_from_the_stored_map(
         else:
             assert result.failure is not None and result.failure.key == "nav.unreachable"
             assert now.y_m < 4.0 - 0.2 - sim.limits.half_length_m
+
+
+def test_a_place_tight_against_a_wall(house_sim: Simulator) -> None:
+    """Saved 12 cm from the entrance's back wall, facing it: the robot stops as near as its
+    bumper allows, without touching, and counts that as arrived."""
+    ex, places = _fresh(house_sim, PlannerNavigator())
+    places.save("corner", Pose2D(-0.48, 0.0, math.pi))  # map frame: behind the start
+    result = ex.run(parse_queue('[["go_to_location", "corner"]]'))
+    assert result.failure is None, result.message
+    now = house_sim.true_pose()
+    assert house_sim.collisions == 0
+    assert 0.0 < now.y_m - house_sim.limits.half_length_m < 0.12  # bumper near the wall at y 0
+    assert abs(now.x_m - 0.6) < 0.08

@@ -36,6 +36,7 @@ class NavParams:
     off_path_m: float = 0.30  # replan when this far from the path
     replan_every_s: float = 4.0
     max_blocked: int = 6  # blocked replans before giving up
+    close_enough_m: float = 0.25  # blocked this near the goal: stop there instead
     time_per_m_s: float = 8.0  # timeout: base + this per metre of the first path
     base_timeout_s: float = 40.0
     final_turn_timeout_s: float = 10.0
@@ -134,6 +135,8 @@ class _Run:
                     return "unreachable"
             v, w = self._pursuit(pose, to_goal)
             if v > 0 and self._obstructed(pose, self.io.scan()):
+                if to_goal < p.close_enough_m:
+                    break  # the place itself is tight against something: this is as near as is safe
                 blocked += 1
                 if blocked > p.max_blocked:
                     return "unreachable"
@@ -186,6 +189,12 @@ class _Run:
         if np.count_nonzero(bumper) >= 2:
             return True
         ahead = np.asarray(self.path[self.index : self.index + 16])
+        if len(ahead):  # the ends may lie closer to walls than the radius (snapped start, goal)
+            ends = np.asarray([self.path[0], self.path[-1]])
+            d_end = np.hypot(
+                ahead[:, None, 0] - ends[None, :, 0], ahead[:, None, 1] - ends[None, :, 1]
+            )
+            ahead = ahead[d_end.min(axis=1) > self.p.plan.snap_m]
         if len(ahead) == 0 or len(pts) == 0:
             return False
         near = pts[np.hypot(pts[:, 0], pts[:, 1]) < 1.2]
