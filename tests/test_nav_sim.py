@@ -160,9 +160,14 @@ def test_too_slow_is_unreachable_and_stop_is_a_cancel(house_sim: Simulator) -> N
     result = ex.run(parse_queue('[["go_to_location", "door"]]'), should_stop=stop_soon)
     assert result.cancelled and result.failure is None
     assert house_sim.collisions == 0
-    ex, places = _fresh(house_sim, PlannerNavigator())
+    nav = PlannerNavigator()
+    steps = [0]
+    nav.on_step = lambda: steps.__setitem__(0, steps[0] + 1)
+    ex, places = _fresh(house_sim, nav)
     places.save("door", Pose2D(1.5, 0.0, math.pi / 2))
+    t0 = house_sim.time_s()
     assert ex.run(parse_queue('[["go_to_location", "door"]]')).failure is None
+    assert steps[0] == round((house_sim.time_s() - t0) / house_sim.control_period_s)
     est = ex.tracker.pose
     np.testing.assert_allclose([est.x_m, est.y_m], [1.5, 0.0], atol=0.07)
     assert abs(math.degrees(est.yaw_rad) - 90.0) < 3.0

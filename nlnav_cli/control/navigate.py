@@ -10,6 +10,7 @@ pose estimate keep improving while the robot drives.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -49,6 +50,9 @@ class PlannerNavigator:
     def __init__(self, params: NavParams | None = None) -> None:
         self.params = params or NavParams()
         self.last_path: list[tuple[float, float]] = []
+        # Called after every control step while driving (the executor may set it to report
+        # progress for the live line); None: nothing to call.
+        self.on_step: Callable[[], None] | None = None
 
     def go_to(
         self, io: RobotIO, tracker: Tracker, goal: Pose2D, name: str, should_stop: StopFn
@@ -56,7 +60,7 @@ class PlannerNavigator:
         grid: OccupancyGrid | None = getattr(tracker, "grid", None)
         if grid is None:
             return Failure("nav.not_available")
-        run = _Run(io, tracker, grid, goal, self.params)
+        run = _Run(io, tracker, grid, goal, self.params, self.on_step)
         outcome = run.drive(should_stop)
         self.last_path = run.path
         _halt(io, tracker, run)
@@ -76,9 +80,16 @@ class _Run:
     """One go_to: the path, the clock, and the step loop."""
 
     def __init__(
-        self, io: RobotIO, tracker: Tracker, grid: OccupancyGrid, goal: Pose2D, p: NavParams
+        self,
+        io: RobotIO,
+        tracker: Tracker,
+        grid: OccupancyGrid,
+        goal: Pose2D,
+        p: NavParams,
+        on_step: Callable[[], None] | None = None,
     ) -> None:
         self.io, self.tracker, self.grid, self.goal, self.p = io, tracker, grid, goal, p
+        self.on_step = on_step
         lim = io.limits
         self.radius_m = lim.footprint_radius_m
         self.v_max = lim.max_linear_mps * p.speed_fraction
@@ -94,6 +105,8 @@ class _Run:
         fresh = scan.stamp_s > self.last_stamp
         self.last_stamp = max(self.last_stamp, scan.stamp_s)
         self.tracker.observe(self.io.odometry(), scan if fresh else None)
+        if self.on_step is not None:
+            self.on_step()
 
     def plan(self) -> bool:
         pose = self.tracker.pose
