@@ -6,10 +6,12 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from map_synth import make_scan, room_with_features
 
 from nlnav_cli.control.slam import MappingTracker, compose, inverse
-from nlnav_cli.sim.interfaces import Odometry, Pose2D, RobotLimits, wrap_angle
+from nlnav_cli.sim.interfaces import Odometry, Pose2D, RobotLimits, Scan, wrap_angle
 
 LIMITS = RobotLimits("waffle_pi", 0.033, 0.287, 0.26, 1.82, 0.255, 0.0765, 0.153, -0.064)
 DT = 0.05
@@ -78,3 +80,35 @@ def test_compose_and_inverse() -> None:
     back = compose(inverse(a), compose(a, b))
     np.testing.assert_allclose([back.x_m, back.y_m, back.yaw_rad], [b.x_m, b.y_m, b.yaw_rad],
                                atol=1e-12)  # fmt: skip
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    st.lists(
+        st.tuples(
+            st.lists(
+                st.one_of(
+                    st.floats(-1.0, 10.0), st.just(math.inf), st.just(math.nan), st.just(0.0)
+                ),
+                min_size=360,
+                max_size=360,
+            ),
+            st.floats(-0.3, 0.3),
+            st.floats(-0.5, 0.5),
+        ),
+        min_size=1,
+        max_size=6,
+    )
+)
+def test_any_scans_keep_the_estimate_finite(steps: list[tuple[list[float], float, float]]) -> None:
+    """Garbage ranges (negative, NaN, beyond range, none) never break the tracker or the map."""
+    tracker = MappingTracker(LIMITS)
+    odom = Pose2D(0.0, 0.0, 0.0)
+    for i, (ranges, ds, dth) in enumerate(steps):
+        odom = compose(odom, Pose2D(ds, 0.0, dth))
+        r = np.array(ranges)
+        r.setflags(write=False)
+        tracker.observe(Odometry(0.2 * (i + 1), odom, 0.0, 0.0), Scan(0.2 * (i + 1), r))
+        p = tracker.pose
+        assert all(math.isfinite(v) for v in (p.x_m, p.y_m, p.yaw_rad))
+    assert np.isfinite(tracker.grid.logodds).all()
