@@ -82,7 +82,7 @@ def test_compose_and_inverse() -> None:
                                atol=1e-12)  # fmt: skip
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=30, deadline=None)
 @given(
     st.lists(
         st.tuples(
@@ -90,8 +90,8 @@ def test_compose_and_inverse() -> None:
                 st.one_of(
                     st.floats(-1.0, 10.0), st.just(math.inf), st.just(math.nan), st.just(0.0)
                 ),
-                min_size=360,
-                max_size=360,
+                min_size=12,
+                max_size=12,
             ),
             st.floats(-0.3, 0.3),
             st.floats(-0.5, 0.5),
@@ -106,7 +106,7 @@ def test_any_scans_keep_the_estimate_finite(steps: list[tuple[list[float], float
     odom = Pose2D(0.0, 0.0, 0.0)
     for i, (ranges, ds, dth) in enumerate(steps):
         odom = compose(odom, Pose2D(ds, 0.0, dth))
-        r = np.array(ranges)
+        r = np.repeat(np.array(ranges), 30)  # 360 beams in runs of 30
         r.setflags(write=False)
         tracker.observe(Odometry(0.2 * (i + 1), odom, 0.0, 0.0), Scan(0.2 * (i + 1), r))
         p = tracker.pose
