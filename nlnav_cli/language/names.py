@@ -74,5 +74,6 @@ def named_frame(block: list[Sym], lex: Lexicon, known: frozenset[str]) -> Frame 
         rest = body[len(m[0]) :]
         name = place_name(rest, lex)
         if name and not any(s.cls == "PATH" for s in rest):  # "the far side of the hall"
-            return Frame("goto", destination=name, words=texts, used=used)
+            opening = m[0] in lex.goto_open_prefixes  # "enter room C", "go into the kitchen"
+            return Frame("goto", destination=name, words=texts, used=used, loose=opening)
     return None

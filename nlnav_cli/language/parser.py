@@ -96,6 +96,7 @@ def parse_tokens(
         labels_next = k + 1 < len(blocks) and blocks[k + 1][0] in (":", "-")
         if not got and not labels_next and not _narration(block, lex):
             unknown.extend(_unplaced(block, toks, lex, stops))
+    frames = _enter_named_rooms(frames, known)
     rcl = frames_to_rcl(frames, lex.max_commands, lex.route_rules)
     notes = [say("parse.truncated", n=lex.max_chars)] if truncated else []
     for f in frames:
@@ -159,6 +160,18 @@ def _explains_goto(
     if not any(f.action in _ROUTE_ACTIONS for f in got):
         return False
     return join in _DESCRIBING or (bool(block) and block[0].text in ("it", "which", "by"))
+
+
+def _enter_named_rooms(frames: list[Frame], known: frozenset[str]) -> list[Frame]:
+    """ "take the second right and go into room C": after a route, going into a room not
+    known yet is entering the one reached, not a trip to a saved place."""
+    out: list[Frame] = []
+    for f in frames:
+        routed = any(g.action in _ROUTE_ACTIONS for g in out)
+        if f.action == "goto" and f.loose and routed and f.destination not in known:
+            f = replace(f, action="enter")
+        out.append(f)
+    return out
 
 
 def _problem_note(f: Frame) -> str:
