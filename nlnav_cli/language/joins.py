@@ -51,8 +51,8 @@ def _side_only(block: list[Sym]) -> bool:
 def _sideless_count(block: list[Sym], strict: bool) -> bool:
     """A number with no side: "second door"; ``strict`` asks for an ordinal, not just a noun."""
     classes = _classes(block)
-    if "SIDE" in classes or "VERB" in classes:
-        return False
+    if "SIDE" in classes or ("VERB" in classes and (strict or "ORD" not in classes)):
+        return False  # "take the 2nd. left" still pairs: an ordinal waiting for its side
     return bool(classes & (_ORDINAL if strict else _COUNTED))
 
 
