@@ -154,6 +154,7 @@ def test_last_doors_are_counted_from_the_end() -> None:
         assert_reached(run(sim, "start", [["last_right", 2]]), "R4", ["corridor", "R4"])
         out = run(sim, "start", [["last_left", 7]])
         assert out.result.failure is not None and out.result.failure.key == "robot.last_not_found"
+        assert out.result.message.startswith("There is no 7th opening from the end on the left")
         assert out.collisions == 0
 
 
