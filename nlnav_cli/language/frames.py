@@ -101,7 +101,7 @@ def block_frames(
             return bad("too_many" if n > lex.max_count else "bad_count")
     back_to = any(a == "back" and b == "to" for a, b in zip(texts, texts[1:], strict=False))
     back = "back" in dirs and not back_to and verb in (None, "turn", "go", "face", "return")
-    if "around" in dirs or back or (verb in ("face", "return") and not side):
+    if "around" in dirs or back or (verb == "return" and not side):
         out = [Frame("turn_around", "around", **base)]
         if has_path or "down" in dirs:
             out.append(Frame("down_hall", "down", destination="hallway", **base))
