@@ -6,6 +6,7 @@ cases), so the whole file stays well under a minute on two cores.
 
 from __future__ import annotations
 
+import json
 import math
 
 import pytest
@@ -48,8 +49,6 @@ HOUSE_PATHS = {
 
 
 def run(sim: Simulator, start: str, queue: list) -> QueueOutcome:
-    import json
-
     return run_queue(parse_queue(json.dumps(queue)), sim, start=start)
 
 
@@ -172,3 +171,26 @@ def test_executor_keeps_the_robot_still_when_the_queue_is_empty(noisy_house: Sim
     ex = Executor(noisy_house)
     result = ex.run(())
     assert result.status == "Ready" and result.completed == 0
+
+
+def test_the_three_paths_in_one_session() -> None:
+    """One executor for the whole session, as the chat uses it: each path starts where
+    the last one ended (a little inside the room, not at the named pose)."""
+    with Simulator("house", "start", seed=2, faults=NOISY) as sim:
+        ex = Executor(sim)
+        for name, goal in (("path1", "B"), ("path2", "C"), ("path3", "entrance")):
+            _, queue, _, _ = HOUSE_PATHS[name]
+            result = ex.run(parse_queue(json.dumps(queue)))
+            assert (name, str(result.status), sim.region()) == (name, "Ready", goal)
+        assert sim.regions_visited() == [
+            "entrance",
+            "hall1",
+            "B",
+            "hall1",
+            "hall2",
+            "C",
+            "hall2",
+            "hall1",
+            "entrance",
+        ]
+        assert sim.collisions == 0
