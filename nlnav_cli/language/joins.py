@@ -56,6 +56,13 @@ def _sideless_count(block: list[Sym], strict: bool) -> bool:
     return bool(classes & (_ORDINAL if strict else _COUNTED))
 
 
+def _doors_down(block: list[Sym]) -> bool:
+    """ "go two doors down": to the second door, the next block says which side and what."""
+    plural = any(s.cls == "ENTR" and s.plural for s in block)
+    counted = plural and "CARD" in _classes(block)
+    return counted and not _sides(block) and "skip" not in _verbs(block)
+
+
 def _locating(block: list[Sym]) -> bool:
     """ "at the second right", "when you reach the first door on the left", "go to the
     second right": where, not what (the block after says what to do there)."""
@@ -84,18 +91,38 @@ def _then_what(block: list[Sym], where: list[Sym]) -> bool:
 
 def merge_blocks(blocks: Blocks) -> Blocks:
     out: Blocks = []
-    for join, block in blocks:
+    for join, block in _pass_first(blocks):
         if out:
             prev = out[-1][1]
             side_pair = join != "then" and (
                 (_side_only(block) and _sideless_count(prev, strict=False))
                 or (_side_only(prev) and _sideless_count(block, strict=True))
             )
-            if side_pair or (_locating(prev) and _then_what(block, prev)):
+            located = _locating(prev) or _doors_down(prev)
+            if side_pair or (located and _then_what(block, prev)):
                 out[-1] = (out[-1][0], [*prev, *block])
                 continue
         out.append((join, block))
     return _leading_after(out)
+
+
+def _pass_first(blocks: Blocks) -> Blocks:
+    """ "turn left after passing one door", "turn left when you reach the end": the
+    condition after "after"/"when" happens first, so its block moves in front."""
+    out = list(blocks)
+    for k in range(len(out) - 1):
+        block, nxt = out[k][1], out[k + 1][1]
+        cut = len(block)
+        while cut and block[cut - 1].cls == "FILL":
+            cut -= 1
+        hinge = block[cut - 1] if cut else None
+        if hinge is None or hinge.cls not in ("AFTER", "CTX") or hinge.text == "at":
+            continue
+        condition = "skip" in _verbs(nxt) or bool(_classes(nxt) & {"END", "ORD", "ENTR"})
+        if condition and _sides(block) and not _sides(nxt) - _sides(block):
+            out[k] = (out[k][0], [*block[cut - 1 :], *nxt])
+            out[k + 1] = (out[k + 1][0], block[: cut - 1])
+    return out
 
 
 def _leading_after(blocks: Blocks) -> Blocks:
