@@ -1,9 +1,9 @@
 """Time from launching the chat to its first prompt, measured under a pseudo-terminal.
 
 The chat only shows its interactive prompt when stdin is a terminal, so it is started
-on a pty. The prompt counts as shown when prompt-toolkit's renderer asks the terminal
-for the cursor position (it does so as it draws the first prompt) or when the prompt
-text itself appears; the child is then closed with Ctrl-D, or ended if it lingers.
+on a pty. prompt-toolkit asks the terminal for the cursor position just before it draws
+the first prompt; the answer is sent as a terminal would, and the prompt counts as shown
+when the prompt text then appears. The child is closed with Ctrl-D, or ended if it lingers.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ import time
 from collections.abc import Sequence
 
 CPR_REQUEST = b"\x1b[6n"
-PROMPT_MARKERS: tuple[bytes, ...] = ()
+PROMPT_MARKERS: tuple[bytes, ...] = (b">",)  # the chat's prompt is "> "
 
 
 def time_to_prompt(
@@ -35,7 +35,8 @@ def time_to_prompt(
             list(argv), stdin=slave, stdout=slave, stderr=slave, env=env, close_fds=True
         )
         os.close(slave)
-        seen = b""
+        seen = b""  # output after the cursor-position request
+        asked = False
         shown: float | None = None
         try:
             while time.perf_counter() - t0 < timeout_s and proc.poll() is None:
@@ -46,12 +47,15 @@ def time_to_prompt(
                     chunk = os.read(master, 65536)
                 except OSError:  # the child closed the terminal
                     break
-                seen += chunk
-                if CPR_REQUEST in chunk:
+                if not asked and CPR_REQUEST in chunk:
                     os.write(master, b"\x1b[1;1R")  # answer as a real terminal would
-                if CPR_REQUEST in seen or any(m in seen for m in markers):
-                    shown = time.perf_counter() - t0
-                    break
+                    asked = True
+                    chunk = chunk.split(CPR_REQUEST, 1)[1]
+                if asked:
+                    seen += chunk
+                    if not markers or any(m in seen for m in markers):
+                        shown = time.perf_counter() - t0
+                        break
         finally:
             _close(proc, master)
         return shown
