@@ -194,3 +194,31 @@ def test_the_three_paths_in_one_session() -> None:
             "entrance",
         ]
         assert sim.collisions == 0
+
+
+NARROW_WORLD = """\
+# a 1.2 m hallway with 0.8 m doors, one of them close to a corner
+name narrow
+space hall 0 0 1.2 9
+space W1 -3.1 1.5 -0.1 4.5
+space W2 -3.1 5.0 -0.1 8.9
+space E1 1.3 2.5 4.3 5.5
+door -0.1 2.6 0 3.4
+door -0.1 7.9 0 8.7
+door 1.2 4.0 1.3 4.8
+pose start 0.6 0.5 90
+"""
+
+
+@pytest.mark.parametrize("robot", ["waffle_pi", "burger"])
+def test_through_0_8_m_doors_without_touching(tmp_path, robot: str) -> None:
+    world = tmp_path / "narrow.world"
+    world.write_text(NARROW_WORLD)
+    with Simulator(world, "start", robot=robot, seed=1, faults=NOISY) as sim:
+        for queue, goal in (
+            ([["count_left", 1]], "W1"),
+            ([["count_left", 2]], "W2"),
+            ([["count_right", 1]], "E1"),
+            ([["last_left", 1]], "W2"),
+        ):
+            assert_reached(run(sim, "start", queue), goal, ["hall", goal])

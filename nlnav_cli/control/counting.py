@@ -121,7 +121,7 @@ def side_gaps(
     pts = np.concatenate(([-2.0], xs[xs < x_to], [x_to]))
     found = []
     for a, b in zip(pts[:-1], pts[1:], strict=True):
-        if b - a >= p.min_opening_m and _beams_through(view, sign, thr, a, b):
+        if b - a >= p.min_opening_m and _beams_through(view, sign, wall, a, b):
             found.append(Opening(s + float(a), s + float(b), wall, thr))
     return found
 
@@ -138,14 +138,20 @@ def end_opening(drv: Driver, counter: SideCounter, side: str) -> Opening | None:
     return near[-1] if near else None
 
 
-def _beams_through(view: View, sign: float, thr: float, x0: float, x1: float) -> bool:
-    """At least three beams really pass the threshold line between x0 and x1 (not just unseen)."""
+def _beams_through(view: View, sign: float, wall: float, x0: float, x1: float) -> bool:
+    """At least three beams cross the wall line between x0 and x1 and go on past it.
+
+    So the gap is really open (deeper than the wall by opening_depth_m), not merely
+    unseen; crossing at the wall line works for a door seen at a slant ahead too.
+    """
     th = view.beam_th
     sin_t = np.sin(th) * sign
     ok = sin_t > 0.2
-    r_cross = thr / np.where(ok, sin_t, 1.0)
+    line = wall + 0.15
+    r_cross = line / np.where(ok, sin_t, 1.0)
     x_cross = r_cross * np.cos(th)
-    passing = ok & (view.beam_r > r_cross) & (x_cross > x0 + 0.05) & (x_cross < x1 - 0.05)
+    deep = view.beam_r * np.where(ok, sin_t, 0.0) > wall + 0.5
+    passing = ok & deep & (x_cross > x0 + 0.05) & (x_cross < x1 - 0.05)
     return int(np.count_nonzero(passing)) >= 3
 
 
