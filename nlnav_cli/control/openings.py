@@ -66,10 +66,6 @@ class SideCounter:
         self.pending_far = False  # the last opening's far jamb is not seen yet
         self.threshold_m = math.inf
 
-    @property
-    def has_baseline(self) -> bool:
-        return bool(self._walls)
-
     def wall_distance(self, s: float, l_robot: float) -> float | None:
         """Distance from the robot to the side wall line (robust over the recent window).
 
