@@ -178,3 +178,9 @@ def test_thesis_failed_sentences_are_in_the_corpus() -> None:
     )
     assert by_text.get(p1) == "house-p1"
     assert by_text.get(p3) == "house-p3"
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "eval").glob("*.jsonl")), ids=lambda p: p.name)
+def test_every_corpus_file_loads_without_errors(path: Path) -> None:
+    cases, errors = load_corpus(path)
+    assert cases and [e.text(path.name) for e in errors] == []
