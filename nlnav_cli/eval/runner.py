@@ -100,9 +100,9 @@ class CaseRunner:
     def _simulator(self, world: str, start: str, seed: int) -> Any:
         """A simulator at ``start`` with fresh odometry, seeded for this case.
 
-        Without faults a run draws no random numbers, so one simulator is reused through
-        ``reset``. With faults, the noise stream and the clutter layout come from the case's
-        own seed, so a case gets its own simulator (building one takes ~40 ms).
+        One simulator per world is reused through ``reset``. Without faults a run draws no
+        random numbers; with faults, ``reset(seed=...)`` redraws the noise stream and the
+        clutter layout from the case's own seed (a simulator that cannot reseed is rebuilt).
         """
         from nlnav_cli.sim.simulator import Simulator
         from nlnav_cli.sim.world import load_world
