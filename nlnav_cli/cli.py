@@ -19,6 +19,7 @@ SUBCOMMANDS: tuple[str, ...] = (
     "nlnav_cli.eval.eval_cmd",  # nlnav eval
     "nlnav_cli.eval.bench_cmd",  # nlnav bench
     "nlnav_cli.ui.map_cmd",  # nlnav map
+    "nlnav_cli.ui.world_cmd",  # nlnav world
 )
 
 
