@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 from map_measure import map_coverage, pose_error
 
+from nlnav_cli.control.contracts import Progress
 from nlnav_cli.control.executor import Executor
 from nlnav_cli.control.navigate import NavParams, PlannerNavigator
 from nlnav_cli.control.slam import MappingTracker
@@ -166,8 +167,13 @@ def test_too_slow_is_unreachable_and_stop_is_a_cancel(house_sim: Simulator) -> N
     ex, places = _fresh(house_sim, nav)
     places.save("door", Pose2D(1.5, 0.0, math.pi / 2))
     t0 = house_sim.time_s()
-    assert ex.run(parse_queue('[["go_to_location", "door"]]')).failure is None
+    progress: list[Progress] = []
+    result = ex.run(parse_queue('[["go_to_location", "door"]]'), on_progress=progress.append)
+    assert result.failure is None
     assert steps[0] == round((house_sim.time_s() - t0) / house_sim.control_period_s)
+    # the executor's live line keeps moving while the navigator drives
+    assert len(progress) > steps[0] // 2
+    assert progress[-1].sim_time_s > progress[0].sim_time_s + 2.0
     est = ex.tracker.pose
     np.testing.assert_allclose([est.x_m, est.y_m], [1.5, 0.0], atol=0.07)
     assert abs(math.degrees(est.yaw_rad) - 90.0) < 3.0

@@ -89,5 +89,13 @@ class Navigator(Protocol):
     """Drives to a saved pose (go_to_location); the mapping layer implements it."""
 
     def go_to(
-        self, io: RobotIO, tracker: Tracker, goal: Pose2D, name: str, should_stop: StopFn
-    ) -> Failure | None: ...
+        self,
+        io: RobotIO,
+        tracker: Tracker,
+        goal: Pose2D,
+        name: str,
+        should_stop: StopFn,
+        on_step: Callable[[], None] | None = None,
+    ) -> Failure | None:
+        """``on_step`` is called after every control step, so the live line keeps moving."""
+        ...

@@ -160,7 +160,9 @@ class Executor:
         if goal is None:
             return Failure("nav.unknown_place", {"name": name})
         drv = self._drv
-        failure = self.navigator.go_to(self.io, self.tracker, goal, name, drv.should_stop)
+        failure = self.navigator.go_to(
+            self.io, self.tracker, goal, name, drv.should_stop, on_step=drv.on_view
+        )
         # the navigator steps the robot itself: pick up where it left the odometry
         drv.odom = self.io.odometry()
         drv.view = None

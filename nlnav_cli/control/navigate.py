@@ -55,12 +55,24 @@ class PlannerNavigator:
         self.on_step: Callable[[], None] | None = None
 
     def go_to(
-        self, io: RobotIO, tracker: Tracker, goal: Pose2D, name: str, should_stop: StopFn
+        self,
+        io: RobotIO,
+        tracker: Tracker,
+        goal: Pose2D,
+        name: str,
+        should_stop: StopFn,
+        on_step: Callable[[], None] | None = None,
     ) -> Failure | None:
         grid: OccupancyGrid | None = getattr(tracker, "grid", None)
         if grid is None:
             return Failure("nav.not_available")
-        run = _Run(io, tracker, grid, goal, self.params, self.on_step)
+        hooks = [h for h in (on_step, self.on_step) if h is not None]
+
+        def after_step() -> None:
+            for hook in hooks:
+                hook()
+
+        run = _Run(io, tracker, grid, goal, self.params, after_step if hooks else None)
         outcome = run.drive(should_stop)
         self.last_path = run.path
         _halt(io, tracker, run)
