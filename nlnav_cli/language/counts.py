@@ -66,13 +66,15 @@ def count_info(block: list[Sym]) -> dict[str, Any]:
             prev = block[k - 1] if k else None
             n = int(prev.value) if prev is not None and prev.cls in ("ORD", "CARD") else 1  # type: ignore[call-overload]
             info["last"] = n
-        elif s.cls == "ORD" and info["count"] is None and not _after(block, k):
+        elif s.cls == "ORD" and not info.get("ordinal") and not _after(block, k):
             info["count"] = int(s.value)  # type: ignore[call-overload]
+            info["ordinal"] = True  # beats a bare number ("go 2 the 3rd door": texting "to")
         elif s.cls == "CARD" and not _after(block, k):
             following = [x for x in block[k + 1 :] if x.cls in ("SIDE", "ENTR", "PATH")]
             if following and following[0].plural:
                 info["plural_n"] = int(s.value)  # type: ignore[call-overload]
-                if following[0].cls == "SIDE":  # "take two rights": twice the first right
+                each_next = info["relative"] and following[0].cls == "ENTR"  # "the next two doors"
+                if following[0].cls == "SIDE" or each_next:  # "take two rights": twice
                     info["repeat"] = int(s.value)  # type: ignore[call-overload]
                     info["plural_side"] = True
             elif info["count"] is None:

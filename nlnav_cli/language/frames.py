@@ -66,7 +66,8 @@ def block_frames(
     verb = verbs[-1] if len(verbs) > 1 and verbs[0] == "go" else (verbs[0] if verbs else None)
     sides = [str(s.value) for s in block if s.cls == "SIDE"]
     side = sides[0] if sides else None
-    if side is None and side_hint and ({"ORD", "NEXT", "LAST"} & classes or "one" in texts):
+    hintable = bool({"ORD", "NEXT", "LAST"} & classes or "one" in texts) and "END" not in classes
+    if side is None and side_hint and hintable:
         side = side_hint
     dirs = {str(s.value) for s in block if s.cls == "DIR"}
     info = count_info(block)
@@ -87,7 +88,7 @@ def block_frames(
             return [Frame("note", **base)]  # "you'll see a room in front of you"
         n = info.get("plural_n") or count or 1
         return [Frame("mention", side, n, **base)]
-    if negated and not side and verb in ("take", "enter", "go", "turn"):
+    if negated and not sides and verb in ("take", "enter", "go", "turn"):
         return [Frame("skip", None, 0, relative=True, **base)]  # "don't go in": pass it
     number_classes = {"ORD", "CARD", "NEXT", "LAST", "INDEF", "SIDE", "PATH", "END", "AFTER"}
     refers = side_hint and not (classes & number_classes) and lex.reference_words & set(texts)
@@ -99,6 +100,8 @@ def block_frames(
     for n in (count, info["last"], info.get("plural_n")):
         if n is not None and not _valid_count(n, lex):
             return bad("too_many" if n > lex.max_count else "bad_count")
+    if verb == "face" and not side and not dirs & {"around", "back"}:
+        return [Frame("note", **base)]  # "so you face the door": a description
     back_to = any(a == "back" and b == "to" for a, b in zip(texts, texts[1:], strict=False))
     back = "back" in dirs and not back_to and verb in (None, "turn", "go", "face", "return")
     if "around" in dirs or back or (verb == "return" and not side):

@@ -63,6 +63,11 @@ def _doors_down(block: list[Sym]) -> bool:
     return counted and not _sides(block) and "skip" not in _verbs(block)
 
 
+def _sideless_end(block: list[Sym]) -> bool:
+    classes = _classes(block)
+    return "END" in classes and "SIDE" not in classes and "VERB" not in classes
+
+
 def _locating(block: list[Sym]) -> bool:
     """ "at the second right", "when you reach the first door on the left", "go to the
     second right": where, not what (the block after says what to do there)."""
@@ -97,6 +102,7 @@ def merge_blocks(blocks: Blocks) -> Blocks:
             side_pair = join != "then" and (
                 (_side_only(block) and _sideless_count(prev, strict=False))
                 or (_side_only(prev) and _sideless_count(block, strict=True))
+                or (_side_only(prev) and _sideless_end(block))  # "on the left, at the far end"
             )
             located = _locating(prev) or _doors_down(prev)
             if side_pair or (located and _then_what(block, prev)):
