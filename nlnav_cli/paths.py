@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-from importlib import resources
 from pathlib import Path
 
 PACKAGE_DIR = Path(__file__).resolve().parent
@@ -11,14 +10,13 @@ DATA_DIR = PACKAGE_DIR / "data"
 
 
 def worlds_dir() -> Path:
-    """The folder of shipped worlds: the package copy when installed, else the checkout's."""
-    try:
-        installed = Path(str(resources.files("nlnav_cli.worlds")))
-        if installed.is_dir():
-            return installed
-    except (ModuleNotFoundError, TypeError):
-        pass
-    return PACKAGE_DIR.parent / "worlds"
+    """The folder of shipped worlds: the package copy when installed, else the checkout's.
+
+    pyproject maps the top-level ``worlds/`` into the wheel as ``nlnav_cli/worlds``;
+    in a checkout (or an editable install) it sits beside the package.
+    """
+    installed = PACKAGE_DIR / "worlds"
+    return installed if installed.is_dir() else PACKAGE_DIR.parent / "worlds"
 
 
 def user_data_dir() -> Path:

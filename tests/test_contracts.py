@@ -104,3 +104,10 @@ def test_every_subpackage_is_listed_in_pyproject() -> None:
         if "__pycache__" not in p.parts
     }
     assert dirs_with_code - listed == set(), "a folder of modules without __init__.py or listing"
+
+
+def test_shipped_worlds_are_found_where_nlnav_is_installed() -> None:
+    from nlnav_cli.paths import worlds_dir
+
+    assert (worlds_dir() / "house.world").is_file()
+    assert (worlds_dir() / "office.world").is_file()
