@@ -25,6 +25,9 @@ SPEC: dict[str, str | None] = {
     "count_right": "count",
     "last_left": "count",  # drive to the end remembering openings, enter the Nth from the end
     "last_right": "count",
+    "pass_left": "count",  # drive past N openings on that side without turning, stop just past
+    "pass_right": "count",  # the Nth: "go past the first door on the right, then the next left"
+    "exit_room": None,  # face the room's doorway (seen by the lidar), drive up into the door frame
     "go_down_hall": None,  # follow the hallway until the front is close
     "down_hall_turn": "side",  # go to the end, then turn to that side if it is open
     "save_location": "name",
