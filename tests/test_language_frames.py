@@ -84,7 +84,7 @@ def test_left_after_you_have_is_leaving_the_room() -> None:
     seq = toks("once you have left the room , turn right", left=("leave", "VERB"))
     syms = symbolize(seq, LEX)
     assert [s.cls for s in syms if s.text == "left"] == ["VERB"]
-    assert queue_to_json(parse_tokens("", seq, LEX).rcl) == [["count_right", 1]]
+    assert queue_to_json(parse_tokens("", seq, LEX).rcl) == [["exit_room"], ["count_right", 1]]
 
 
 def test_lemmas_make_inflections_the_same() -> None:
@@ -176,7 +176,6 @@ def test_down_hall_then_turn_is_one_command() -> None:
     ("frames", "want"),
     [
         ([F("skip", "left", 1, relative=True), F("count", "left", None, relative=True)], 2),
-        ([F("skip", "right", 1), F("count", "left", None, relative=True)], 1),
         ([F("skip", None, 2, relative=True), F("count", "left", 3)], 3),
         ([F("skip", "left", 1), F("count", "left", 1)], 2),
         ([F("skip", "left", 1), F("skip", "left", 2), F("count", "left", 3)], 3),

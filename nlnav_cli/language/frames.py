@@ -42,6 +42,33 @@ def _before(
     return out
 
 
+_OUT_OF = frozenset({"out", "of"})
+
+
+def _leaving_part(block: list[Sym], verb: str | None) -> list[Sym] | None:
+    """ "exit the room to the right", "take a right out of the room", "go straight out
+    the door": the block leaves a room; the symbols left once the leaving words are
+    taken out (what is done on the way out), or None when it does not leave."""
+    texts = [s.text for s in block]
+    if verb == "exit":
+        drop = {k for k, s in enumerate(block) if s.cls == "VERB" and s.value == "exit"}
+    elif "out" in texts:
+        k = texts.index("out")
+        after = block[k + 1 : k + 4]
+        if not any(s.cls == "ENTR" for s in after):
+            return None
+        drop = {k}
+    else:
+        return None
+    out_at = texts.index("out") if "out" in texts else len(texts)
+    for k, s in enumerate(block):
+        if k > min(drop | {out_at}) and (s.cls == "ENTR" or s.text in _OUT_OF):
+            drop.add(k)
+        if k > min(drop) and s.cls == "OTHER" and k > 0 and block[k - 1].cls == "ENTR":
+            drop.add(k)  # "out of room B"
+    return [s for k, s in enumerate(block) if k not in drop]
+
+
 def _valid_count(n: int | None, lex: Lexicon) -> bool:
     return n is None or 1 <= n <= lex.max_count
 
@@ -81,6 +108,14 @@ def block_frames(
     def bad(problem: str, action: str = "count") -> list[Frame]:
         return [Frame(action, side, count, None, problem=problem, **base)]
 
+    leaving = _leaving_part(block, verb)
+    if leaving is not None and negated and not side:
+        return [Frame("note", **base)]  # "don't leave the room": nothing to do
+    if leaving is not None and not negated and not dirs & {"around", "back"}:
+        if side is None:
+            return [Frame("exit", **base)]  # "go straight out of the room"
+        rest = block_frames(leaving, lex, known, side_hint)  # "exit the room to the right"
+        return [Frame("exit", **base), *(replace(f, words=texts, used=used) for f in rest)]
     if verb == "stop" and not (side and (count or has_entr or rel)):
         return [Frame("stop", **base)]  # "stop at the second door on the right" is a count
     if starts_with(block, lex.mention_prefixes) and (side or has_entr):

@@ -32,6 +32,8 @@ class RouteRules:
     in_place_turn_after_measured_drive: bool = True
     final_drive_in_hall: str = "go_down_hall"  # or "move_forward"
     hall_then_loose_turn: str = "down_hall_turn"  # or "count"
+    exit_room: str = "first"  # or "never"
+    pass_other_side: bool = True
 
 
 @dataclass(frozen=True)
@@ -69,6 +71,8 @@ class Lexicon:
     reference_words: frozenset[str]
     correction_prefixes: tuple[Phrase, ...]
     start_names: frozenset[str]
+    place_nouns: frozenset[str]
+    goto_place_nouns: frozenset[str]
     name_stopwords: frozenset[str]
     typo_targets: tuple[str, ...]
     typo_protected: frozenset[str]
@@ -139,6 +143,8 @@ def load_lexicon_file(path: Path) -> Lexicon:
         reference_words=frozenset(raw["reference_words"]),
         correction_prefixes=_phrases(raw["correction_prefixes"]),
         start_names=frozenset(raw["start_names"]),
+        place_nouns=frozenset(raw.get("place_nouns", ())),
+        goto_place_nouns=frozenset(raw.get("goto_place_nouns", ())),
         name_stopwords=frozenset(raw["name_stopwords"]),
         typo_targets=tuple(dict.fromkeys(raw["typo_targets"])),
         typo_protected=frozenset(raw["typo_protected"]),

@@ -30,11 +30,17 @@ def match_prefix(words: list[str], prefixes: Iterable[Phrase]) -> tuple[Phrase, 
     return None
 
 
-def place_name(rest: list[Sym], lex: Lexicon) -> str | None:
-    """The place named by ``rest`` ("the kitchen" -> "kitchen", "room 101"), or None."""
+def place_name(
+    rest: list[Sym], lex: Lexicon, place_nouns: frozenset[str] = frozenset()
+) -> str | None:
+    """The place named by ``rest`` ("the kitchen" -> "kitchen", "room 101"), or None.
+
+    A lone noun in ``place_nouns`` ("the entrance", "the hall") is a name too."""
     words = _strip([s.text for s in rest], lex.name_stopwords | LEAD_FILLERS)
     if not words or len(words) > 5:
         return None
+    if len(words) == 1 and words[0] in place_nouns:
+        return words[0]
     syms = [s for s in rest if s.text in words]
     bad = {"SIDE", "ORD", "NEXT", "LAST", "END", "BADNUM", "VERB", "INDEF", "PAST", "UNIT", "DIR"}
     bad |= {"AFTER", "MULT"}
@@ -66,13 +72,13 @@ def named_frame(block: list[Sym], lex: Lexicon, known: frozenset[str]) -> Frame 
             return Frame("note", destination=name, words=texts, used=used)
     m = match_prefix(words, lex.arrival_prefixes)
     if m is not None:
-        name = place_name(body[len(m[0]) :], lex)
+        name = place_name(body[len(m[0]) :], lex, lex.place_nouns)
         if name and name != "start":
             return Frame("save", destination=name, words=texts, used=used)
     m = match_prefix(words, lex.goto_prefixes)
     if m is not None:
         rest = body[len(m[0]) :]
-        name = place_name(rest, lex)
+        name = place_name(rest, lex, lex.goto_place_nouns)
         if name and not any(s.cls == "PATH" for s in rest):  # "the far side of the hall"
             opening = m[0] in lex.goto_open_prefixes  # "enter room C", "go into the kitchen"
             return Frame("goto", destination=name, words=texts, used=used, loose=opening)

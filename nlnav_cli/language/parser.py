@@ -89,6 +89,8 @@ def parse_tokens(
         correcting = correcting or _corrects(block, lex)
         if got and correcting and starts:
             frames = frames[: starts.pop()]  # "back out, I mean turn around": the new one counts
+        if got and frames and _same_turn(join, block, frames[-1], got[0]):
+            frames.pop()  # "turn right at the second right": one command
         if got:
             correcting = False
             starts.append(len(frames))
@@ -172,6 +174,14 @@ def _enter_named_rooms(frames: list[Frame], known: frozenset[str]) -> list[Frame
             f = replace(f, action="enter")
         out.append(f)
     return out
+
+
+def _same_turn(join: str, block: list[Sym], prev: Frame, f: Frame) -> bool:
+    """A turn and, in the same clause without a verb of its own, the counted opening
+    on that side where it is made ("turn right at the second right turn")."""
+    if join != "" or any(s.cls == "VERB" for s in block) or prev.action != "turn":
+        return False
+    return f.action == "count" and f.direction == prev.direction and not f.relative
 
 
 def _problem_note(f: Frame) -> str:

@@ -29,6 +29,15 @@ Rules (what a person means, not what the words say one by one):
   explicit ordinal larger than what was passed is counted from where the
   robot stands ("pass the first door and take the second"); otherwise it is
   counted after them ("skip one, take the first after it").
+* When the only openings passed before a "next"/"first" count are on the
+  other side ("go past the first door on the right, then the next left"),
+  they are driven past with [pass_right, N] and the count starts there
+  (rule ``pass_other_side``). A same-side pass still adds to the count.
+* Leaving the room ("leave the room", "go out the door") before anything has
+  driven (or right after a go_to_location) is [exit_room]: the robot stands
+  in a room and first drives up into its doorway; what follows counts from
+  there, so a bare "turn right" after it is [count_right, 1] (rule
+  ``exit_room``). Later in a route it is a drive the next count absorbs.
 """
 
 from __future__ import annotations
@@ -41,6 +50,9 @@ from nlnav_cli.rcl import Command
 
 _AFTER_ENTERING = frozenset({"count_left", "count_right", "last_left", "last_right"})
 _AFTER_ENTERING |= {"down_hall_turn"}
+_DRIVES = _AFTER_ENTERING | {"go_down_hall", "move_forward", "pass_left", "pass_right"}
+_DRIVES |= {"exit_room"}
+_OTHER = {"left": "right", "right": "left"}
 
 
 class _Route:
@@ -104,6 +116,30 @@ class _Route:
         self.driven = True
         self.reset_skips()
 
+    def in_room(self) -> bool:
+        """Nothing has driven yet, or the last drive went to a saved place."""
+        if self.pending not in (None, "move") or (self.pending and self.only_passing):
+            return False
+        for c in reversed(self.out):
+            if c.name == "go_to_location":
+                return True
+            if c.name in _DRIVES:
+                return False
+        return True
+
+    def pass_other(self, side: str, n: int | None, relative: bool) -> None:
+        """ "go past the first door on the right, then the next left": drive past them."""
+        other = _OTHER[side]
+        if not self.rules.pass_other_side or not (relative or n == 1 or n is None):
+            return
+        if self.passed(side) or self.mentioned(side) or self.skips[None] or self.passed_upto[None]:
+            return
+        k = self.skips[other] + self.passed_upto[other]
+        if k > 0:
+            self.pending = None
+            self.emit(f"pass_{other}", k)
+            self.reset_skips()
+
     def just_entered(self) -> bool:
         return bool(self.out) and self.out[-1].name in _AFTER_ENTERING and self.pending is None
 
@@ -127,7 +163,11 @@ def _apply(route: _Route, f: Frame) -> None:
             route.short = f.loose
         route.only_passing = False
     elif a == "exit":
-        if route.pending is None:
+        if route.rules.exit_room == "first" and route.in_room():
+            route.pending = None  # "go straight out of the room": the drive is the leaving
+            route.emit("exit_room")
+            route.reset_skips()
+        elif route.pending is None:
             route.pending = "move"
         route.only_passing = False
     elif a == "enter":
@@ -189,6 +229,7 @@ def _count(route: _Route, f: Frame) -> None:
     if at_end or down_hall:
         route.end_turn(side)
     else:
+        route.pass_other(side, f.count, f.relative)
         route.count(side, route.resolve(side, f.count, f.relative))
 
 
@@ -206,6 +247,7 @@ def _turn(route: _Route, f: Frame) -> None:
         route.emit(f"turn_{side}")
         route.reset_skips()
     else:
+        route.pass_other(side, None, True)
         route.count(side, route.resolve(side, None, True))
 
 

@@ -1,0 +1,114 @@
+"""Leaving a room ([exit_room]), passing openings on the other side ([pass_X, N]),
+places named by an entrance noun, and a turn made at a counted opening: exact RCL."""
+
+from __future__ import annotations
+
+import pytest
+
+from nlnav_cli.language.parser import parse
+from nlnav_cli.rcl import queue_to_json
+
+
+def rcl(text: str) -> list:
+    return queue_to_json(parse(text).rcl)
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("leave the room", [["exit_room"]]),
+        ("go out of the room", [["exit_room"]]),
+        ("exit the room", [["exit_room"]]),
+        ("get out of room B", [["exit_room"]]),
+        ("walk out the door", [["exit_room"]]),
+        ("go out the door", [["exit_room"]]),
+        ("Go straight out of the room.", [["exit_room"]]),
+        ("leave the room and turn right", [["exit_room"], ["count_right", 1]]),
+        ("exit the room to the right", [["exit_room"], ["count_right", 1]]),
+        ("exit to your left", [["exit_room"], ["count_left", 1]]),
+        ("take a right out of the room", [["exit_room"], ["count_right", 1]]),
+        ("once you have left the room, turn right", [["exit_room"], ["count_right", 1]]),
+        (
+            "turn around, leave the room and take the second right, then the first left",
+            [["turn_around"], ["exit_room"], ["count_right", 2], ["count_left", 1]],
+        ),
+        (
+            "go to the kitchen, then leave the room and turn left",
+            [["go_to_location", "kitchen"], ["exit_room"], ["count_left", 1]],
+        ),
+    ],
+)
+def test_leaving_the_room_is_exit_room(text: str, want: list) -> None:
+    assert rcl(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("the room on the left", [["count_left", 1]]),
+        ("before you enter the room, turn left", [["count_left", 1]]),
+        ("take the second left and go out the door", [["count_left", 2], ["go_down_hall"]]),
+        ("don't leave the room", []),
+    ],
+)
+def test_describing_a_room_or_leaving_later_is_not_exit_room(text: str, want: list) -> None:
+    assert rcl(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        (
+            "go past the first door on the right, then enter the next door on the left",
+            [["pass_right", 1], ["count_left", 1]],
+        ),
+        (
+            "walk past two doors on your right and take the next left",
+            [["pass_right", 2], ["count_left", 1]],
+        ),
+        ("go past the door on the left and turn right", [["pass_left", 1], ["count_right", 1]]),
+        (
+            "you'll pass a door on your right, ignore it and take the next left",
+            [["pass_right", 1], ["count_left", 1]],
+        ),
+        ("ignore a left and then enter the next room on the left", [["count_left", 2]]),
+        (
+            "go past the first door on the left and the first door on the right, "
+            "then take the next left",
+            [["count_left", 2]],
+        ),
+        ("walk past two doors on your right and take the second left", [["count_left", 2]]),
+    ],
+)
+def test_passing_the_other_side_first_is_pass(text: str, want: list) -> None:
+    assert rcl(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("go to the entrance", [["go_to_location", "entrance"]]),
+        ("go back to the entrance", [["go_to_location", "entrance"]]),
+        ("return to the entrance", [["go_to_location", "entrance"]]),
+        ("go to the second entrance on the left", [["count_left", 2]]),
+        ("go to the end of the hall", [["go_down_hall"]]),
+        ("this is the hall", [["save_location", "hall"]]),
+        ("this is the kitchen", [["save_location", "kitchen"]]),
+    ],
+)
+def test_entrance_and_hall_as_places(text: str, want: list) -> None:
+    assert rcl(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("turn right at the second right turn", [["count_right", 2]]),
+        ("go forward and turn right on the second right", [["count_right", 2]]),
+        ("turn left at the third left", [["count_left", 3]]),
+        ("take the first right, no, the second right", [["count_right", 2]]),
+        ("turn right, then take the second right", [["turn_right"], ["count_right", 2]]),
+    ],
+)
+def test_a_turn_at_a_counted_opening_is_one_command(text: str, want: list) -> None:
+    assert rcl(text) == want
