@@ -1,6 +1,6 @@
-"""The counting behaviours: count_left/right N, down_hall_turn, last_left/right N.
+"""Counting behaviours: count_left/right N, down_hall_turn, last_left/right N, pass_left/right N.
 
-All three find openings with ``SideCounter`` while following the hallway, then
+They find openings with ``SideCounter`` while following the hallway, then
 share one way in: centre on the opening (its extent measured from the scan),
 turn 90 degrees toward it, advance past the door frame.
 """
@@ -193,3 +193,35 @@ def last_and_enter(drv: Driver, side: str, n: int, on_turn=None) -> None:
 def _overlap(a: Opening, b: Opening) -> bool:
     a1 = a.far_s if math.isfinite(a.far_s) else a.near_s + 0.5
     return a.near_s < b.far_s and b.near_s < a1
+
+
+def pass_openings(drv: Driver, side: str, n: int) -> None:
+    """Drive on past N openings on ``side`` without turning; stop just past the Nth's far jamb.
+
+    Counted exactly like count_left/right; the stop is far enough past the jamb
+    that a count started here does not see that opening again.
+    """
+    p = drv.params
+    counter = SideCounter(side, p)
+    drv.counted, drv.target = 0, n
+
+    def goal() -> float | None:
+        if len(counter.openings) < n or not math.isfinite(counter.openings[n - 1].far_s):
+            return None
+        return counter.openings[n - 1].far_s + p.pass_beyond_m
+
+    def hook(view: View) -> bool:
+        if _feed(drv, counter, view) is not None:
+            drv.counted = len(counter.openings)
+        g = goal()
+        return g is not None and drv.along(view)[0] >= g - 0.1
+
+    how = follow(drv, stop_gap_m=p.stop_gap_m, max_m=p.max_forward_m, on_view=hook)
+    g = goal()
+    if how != "hook" or g is None:
+        s = drv.along()[0]
+        passed = sum(1 for o in counter.openings if o.far_s < s)
+        fields = {"counted": passed, "wanted": n, "noun": "opening", "side": side}
+        raise CommandFailed(Failure("robot.pass_not_found", fields))
+    if drv.along()[0] < g:
+        drive_to_s(drv, g)

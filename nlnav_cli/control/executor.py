@@ -22,7 +22,13 @@ from nlnav_cli.control.contracts import (
     StopFn,
     Tracker,
 )
-from nlnav_cli.control.counting import count_and_enter, down_hall_turn, last_and_enter
+from nlnav_cli.control.counting import (
+    count_and_enter,
+    down_hall_turn,
+    last_and_enter,
+    pass_openings,
+)
+from nlnav_cli.control.doorway import exit_room
 from nlnav_cli.control.drive import go_down_hall, move_forward
 from nlnav_cli.control.driver import Cancelled, CommandFailed, Driver
 from nlnav_cli.control.odom_tracker import OdometryTracker
@@ -138,6 +144,10 @@ class Executor:
             count_and_enter(drv, name.split("_")[1], int(arg), self._on_turn)
         elif name in ("last_left", "last_right"):
             last_and_enter(drv, name.split("_")[1], int(arg), self._on_turn)
+        elif name in ("pass_left", "pass_right"):
+            pass_openings(drv, name.split("_")[1], int(arg))
+        elif name == "exit_room":
+            exit_room(drv, self._on_turn)
         elif name == "go_down_hall":
             go_down_hall(drv)
         elif name == "down_hall_turn":

@@ -47,3 +47,10 @@ class ControlParams:
     wall_band_m: float = 0.2  # points this close to the side wall line belong to the wall
     baseline_window_m: float = 1.5  # travel over which the wall line is estimated
     enter_extra_m: float = 0.75  # advance past the wall line by this much to be inside
+    # leaving a room (exit_room) and passing openings (pass_left/right)
+    door_min_m: float = 0.6  # a doorway's jambs are this far apart at least...
+    door_max_m: float = 1.6  # ...and at most
+    jamb_jump_m: float = 0.3  # a jamb: the next beam reaches this much further
+    door_depth_m: float = 0.4  # beams through a doorway go on this far past its line
+    exit_stage_m: float = 0.45  # line up square to the door this far inside it first
+    pass_beyond_m: float = 0.15  # pass_left/right stop this far past the opening's far jamb

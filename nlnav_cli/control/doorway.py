@@ -1,0 +1,189 @@
+"""exit_room: find the doorway in one lidar sweep, line up square to it, drive into its frame.
+
+A doorway is a gap in the surrounding wall: two jamb points (beams next to
+which the range jumps far out) 0.6-1.6 m apart, the wall going on in line with
+them on both sides, and the beams between them passing the jamb line and
+going well past it. Edges at the lidar's range limit are not jambs, so the far
+end of a long hallway is never a doorway; and in a hallway (walls close on
+both sides) there is no room to leave at all. The robot stops with its centre
+in the door frame, facing out, so counting afterwards starts from the doorway
+exactly as after a plain turn toward it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from nlnav_cli.control.contracts import Failure
+from nlnav_cli.control.drive import drive_to_s
+from nlnav_cli.control.driver import CommandFailed, Driver
+from nlnav_cli.control.geometry import FAR_M, side_distance
+from nlnav_cli.control.params import ControlParams
+from nlnav_cli.control.turning import turn_by
+from nlnav_cli.sim.interfaces import Pose2D, RobotLimits, Scan, wrap_angle
+
+WALL_HALF_M = 0.05  # the frame's middle lies this far past the jamb line (walls are ~0.1 m)
+
+
+@dataclass(frozen=True)
+class Doorway:
+    """A doorway in the base frame: its jamb points, centre and outward unit normal."""
+
+    ax_m: float
+    ay_m: float
+    bx_m: float
+    by_m: float
+
+    @property
+    def centre(self) -> tuple[float, float]:
+        return 0.5 * (self.ax_m + self.bx_m), 0.5 * (self.ay_m + self.by_m)
+
+    @property
+    def width_m(self) -> float:
+        return math.hypot(self.bx_m - self.ax_m, self.by_m - self.ay_m)
+
+    @property
+    def normal(self) -> tuple[float, float]:
+        """Unit normal of the jamb line pointing away from the robot (out of the room)."""
+        tx, ty = (self.bx_m - self.ax_m) / self.width_m, (self.by_m - self.ay_m) / self.width_m
+        nx, ny = ty, -tx
+        cx, cy = self.centre
+        return (nx, ny) if nx * cx + ny * cy >= 0.0 else (-nx, -ny)
+
+
+def in_hallway(scan: Scan, rel_yaw_rad: float, params: ControlParams) -> bool:
+    """Walls close on both sides, square to the axis: across or along (a hallway, not a room)."""
+    w = params.side_half_window_deg
+    across = side_distance(scan, "left", w, rel_yaw_rad) + side_distance(
+        scan, "right", w, rel_yaw_rad
+    )
+    # front and back: the side windows turned by a quarter
+    along = side_distance(scan, "left", w, rel_yaw_rad + math.pi / 2) + side_distance(
+        scan, "right", w, rel_yaw_rad + math.pi / 2
+    )
+    return min(across, along) < params.corridor_max_m
+
+
+def find_doorway(scan: Scan, limits: RobotLimits, params: ControlParams) -> Doorway | None:
+    """The nearest doorway in the sweep (base frame), or None."""
+    p = params
+    r = np.asarray(scan.ranges_m, dtype=float)
+    n = r.size
+    ok = np.isfinite(r) & (r >= scan.range_min_m)
+    rr = np.where(ok, r, FAR_M)
+    th = scan.angles_rad()
+    ox, oy = limits.lidar_offset_x_m, limits.lidar_offset_y_m
+    x, y = ox + rr * np.cos(th), oy + rr * np.sin(th)
+    jamb_ok = ok & (rr < scan.range_max_m - 0.3)
+    nxt, prv = np.roll(rr, -1), np.roll(rr, 1)
+    rising = np.nonzero(jamb_ok & (nxt - rr > p.jamb_jump_m))[0]  # opening counter-clockwise
+    falling = np.nonzero(jamb_ok & (prv - rr > p.jamb_jump_m))[0]  # opening clockwise
+    best: tuple[float, Doorway] | None = None
+    for a in rising:
+        for b in falling:
+            k = int((b - a) % n)
+            if k < 4 or k > n // 3:
+                continue
+            door = Doorway(float(x[a]), float(y[a]), float(x[b]), float(y[b]))
+            if not p.door_min_m <= door.width_m <= p.door_max_m:
+                continue
+            between = (a + 1 + np.arange(k - 1)) % n
+            if not _passes(door, rr[between], th[between], ox, oy, p.door_depth_m):
+                continue
+            walls = ((a - 1 - np.arange(8)) % n, (b + 1 + np.arange(8)) % n)
+            if not all(_in_line(door, x[w], y[w], ok[w]) for w in walls):
+                continue
+            dist = math.hypot(*door.centre)
+            if best is None or dist < best[0]:
+                best = (dist, door)
+    return None if best is None else best[1]
+
+
+def _passes(
+    door: Doorway, r: np.ndarray, th: np.ndarray, ox: float, oy: float, depth_m: float
+) -> bool:
+    """Most beams between the jambs cross the jamb line and go on ``depth_m`` past it."""
+    ex, ey = door.bx_m - door.ax_m, door.by_m - door.ay_m
+    ux, uy = np.cos(th), np.sin(th)
+    den = ux * ey - uy * ex
+    num = (door.ax_m - ox) * ey - (door.ay_m - oy) * ex
+    t_hit = np.where(np.abs(den) > 1e-9, num / np.where(np.abs(den) > 1e-9, den, 1.0), np.inf)
+    through = (t_hit > 0) & (r > t_hit + depth_m)
+    return r.size >= 3 and np.count_nonzero(through) >= 0.75 * r.size
+
+
+def _in_line(door: Doorway, px: np.ndarray, py: np.ndarray, ok: np.ndarray) -> bool:
+    """The wall goes on beside the jamb: at least two nearby hits lie on the jamb line."""
+    ex, ey = (door.bx_m - door.ax_m) / door.width_m, (door.by_m - door.ay_m) / door.width_m
+    off = np.abs((px - door.ax_m) * ey - (py - door.ay_m) * ex)
+    near = np.minimum(
+        np.hypot(px - door.ax_m, py - door.ay_m), np.hypot(px - door.bx_m, py - door.by_m)
+    )
+    return int(np.count_nonzero(ok & (near < 0.7) & (off < 0.15))) >= 2
+
+
+def _face(drv: Driver, yaw_rad: float, on_turn=None) -> None:
+    """Turn in place to an odometry heading; the axis becomes that heading."""
+    drv.set_axis(drv.odom.pose.yaw_rad)
+    delta = wrap_angle(yaw_rad - drv.odom.pose.yaw_rad)
+    if abs(delta) < math.radians(1.0):
+        drv.set_axis(yaw_rad)
+        return
+    if on_turn is not None:
+        on_turn(True)
+    turn_by(drv, delta)
+    if on_turn is not None:
+        on_turn(False)
+
+
+def exit_room(drv: Driver, on_turn=None) -> None:
+    """Face the room's doorway, drive up square to it and stop in its frame, facing out."""
+    p = drv.params
+    view = drv.sense()
+    door = None
+    if not in_hallway(view.scan, view.rel_yaw_rad, p):
+        door = find_doorway(view.scan, drv.limits, p)
+    if door is None:
+        raise CommandFailed(Failure("robot.no_exit"))
+    cx, cy, nx, ny = _in_odom(view.pose, door)
+
+    def offsets() -> tuple[float, float]:
+        """(distance to the jamb line ahead along the normal, offset across it)."""
+        q = drv.odom.pose
+        dx, dy = cx - q.x_m, cy - q.y_m
+        return dx * nx + dy * ny, -(dx * ny - dy * nx)
+
+    to_line, across = offsets()
+    if to_line > p.exit_stage_m + 0.15 and abs(across) > 0.06:
+        # first to a spot on the door's normal just inside, so the last stretch is square
+        gx, gy = cx - p.exit_stage_m * nx, cy - p.exit_stage_m * ny
+        q = drv.odom.pose
+        _face(drv, math.atan2(gy - q.y_m, gx - q.x_m), on_turn)
+        drive_to_s(drv, drv.along()[0] + math.hypot(gx - q.x_m, gy - q.y_m))
+    _face(drv, math.atan2(ny, nx), on_turn)
+    # a second look, nearer and square on: keep it if it is the same doorway
+    view = drv.sense()
+    again = find_doorway(view.scan, drv.limits, p)
+    if again is not None:
+        cx2, cy2, _, _ = _in_odom(view.pose, again)
+        if math.hypot(cx2 - cx, cy2 - cy) < 0.3:
+            cx, cy = cx2, cy2
+    to_line, _ = offsets()
+    if to_line + WALL_HALF_M > 0.02:
+        drive_to_s(drv, drv.along()[0] + to_line + WALL_HALF_M)
+
+
+def _in_odom(pose: Pose2D, door: Doorway) -> tuple[float, float, float, float]:
+    """The doorway's centre and outward normal in the odometry frame (seen from ``pose``)."""
+    c, s = math.cos(pose.yaw_rad), math.sin(pose.yaw_rad)
+    bcx, bcy = door.centre
+    bnx, bny = door.normal
+    return (
+        pose.x_m + c * bcx - s * bcy,
+        pose.y_m + s * bcx + c * bcy,
+        c * bnx - s * bny,
+        s * bnx + c * bny,
+    )
