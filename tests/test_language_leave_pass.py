@@ -112,3 +112,25 @@ def test_entrance_and_hall_as_places(text: str, want: list) -> None:
 )
 def test_a_turn_at_a_counted_opening_is_one_command(text: str, want: list) -> None:
     assert rcl(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        (
+            "go down the hallway until you get to the entrance",
+            [["go_down_hall"]],
+        ),
+        (
+            "take the first left and go down the hallway until you get to the entrance",
+            [["count_left", 1], ["go_down_hall"]],
+        ),
+    ],
+)
+def test_an_entrance_after_a_route_is_where_the_hall_ends(text: str, want: list) -> None:
+    assert rcl(text) == want
+
+
+def test_a_saved_entrance_after_a_route_is_a_trip_there() -> None:
+    got = parse("take the first left and go to the entrance", known_places=["entrance"])
+    assert queue_to_json(got.rcl) == [["count_left", 1], ["go_to_location", "entrance"]]

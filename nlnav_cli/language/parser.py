@@ -99,6 +99,7 @@ def parse_tokens(
         if not got and not labels_next and not _narration(block, lex):
             unknown.extend(_unplaced(block, toks, lex, stops))
     frames = _enter_named_rooms(frames, known)
+    frames = _landmark_places(frames, known, lex)
     rcl = frames_to_rcl(frames, lex.max_commands, lex.route_rules)
     notes = [say("parse.truncated", n=lex.max_chars)] if truncated else []
     for f in frames:
@@ -182,6 +183,19 @@ def _same_turn(join: str, block: list[Sym], prev: Frame, f: Frame) -> bool:
     if join != "" or any(s.cls == "VERB" for s in block) or prev.action != "turn":
         return False
     return f.action == "count" and f.direction == prev.direction and not f.relative
+
+
+def _landmark_places(frames: list[Frame], known: frozenset[str], lex: Lexicon) -> list[Frame]:
+    """ "go down the hall until you get to the entrance": after a route, an entrance
+    noun not saved as a place is where the hallway ends, not a trip to a place."""
+    out: list[Frame] = []
+    for f in frames:
+        routed = any(g.action in _ROUTE_ACTIONS for g in out)
+        place = f.destination in lex.goto_place_nouns and f.destination not in known
+        if f.action == "goto" and place and routed:
+            f = replace(f, action="down_hall", direction="forward", destination="end")
+        out.append(f)
+    return out
 
 
 def _problem_note(f: Frame) -> str:
