@@ -42,6 +42,18 @@ class Doorway:
         return 0.5 * (self.ax_m + self.bx_m), 0.5 * (self.ay_m + self.by_m)
 
     @property
+    def inner_centre(self) -> tuple[float, float]:
+        """The centre moved onto the jamb nearer the robot along the normal.
+
+        The far jamb is often seen on its side face, up to a wall's thickness out.
+        """
+        cx, cy = self.centre
+        nx, ny = self.normal
+        shift = min(self.ax_m * nx + self.ay_m * ny, self.bx_m * nx + self.by_m * ny)
+        shift -= cx * nx + cy * ny
+        return cx + shift * nx, cy + shift * ny
+
+    @property
     def width_m(self) -> float:
         return math.hypot(self.bx_m - self.ax_m, self.by_m - self.ay_m)
 
@@ -78,9 +90,11 @@ def find_doorway(scan: Scan, limits: RobotLimits, params: ControlParams) -> Door
     ox, oy = limits.lidar_offset_x_m, limits.lidar_offset_y_m
     x, y = ox + rr * np.cos(th), oy + rr * np.sin(th)
     jamb_ok = ok & (rr < scan.range_max_m - 0.3)
-    nxt, prv = np.roll(rr, -1), np.roll(rr, 1)
-    rising = np.nonzero(jamb_ok & (nxt - rr > p.jamb_jump_m))[0]  # opening counter-clockwise
-    falling = np.nonzero(jamb_ok & (prv - rr > p.jamb_jump_m))[0]  # opening clockwise
+    # a jamb: the next two beams reach far past it (one dropped beam in a wall is no jamb)
+    jump = p.jamb_jump_m
+    rising = jamb_ok & (np.roll(rr, -1) - rr > jump) & (np.roll(rr, -2) - rr > jump)
+    falling = jamb_ok & (np.roll(rr, 1) - rr > jump) & (np.roll(rr, 2) - rr > jump)
+    rising, falling = np.nonzero(rising)[0], np.nonzero(falling)[0]  # opening CCW / CW of it
     best: tuple[float, Doorway] | None = None
     for a in rising:
         for b in falling:
@@ -93,7 +107,7 @@ def find_doorway(scan: Scan, limits: RobotLimits, params: ControlParams) -> Door
             between = (a + 1 + np.arange(k - 1)) % n
             if not _passes(door, rr[between], th[between], ox, oy, p.door_depth_m):
                 continue
-            walls = ((a - 1 - np.arange(8)) % n, (b + 1 + np.arange(8)) % n)
+            walls = ((a - 1 - np.arange(20)) % n, (b + 1 + np.arange(20)) % n)
             if not all(_in_line(door, x[w], y[w], ok[w]) for w in walls):
                 continue
             dist = math.hypot(*door.centre)
@@ -116,13 +130,17 @@ def _passes(
 
 
 def _in_line(door: Doorway, px: np.ndarray, py: np.ndarray, ok: np.ndarray) -> bool:
-    """The wall goes on beside the jamb: at least two nearby hits lie on the jamb line."""
+    """The wall goes on beside the jamb: hits 0.2-0.6 m from it lie on the jamb line.
+
+    So a chord across a room's corner (its walls leave the line at once) is not a door.
+    """
     ex, ey = (door.bx_m - door.ax_m) / door.width_m, (door.by_m - door.ay_m) / door.width_m
     off = np.abs((px - door.ax_m) * ey - (py - door.ay_m) * ex)
     near = np.minimum(
         np.hypot(px - door.ax_m, py - door.ay_m), np.hypot(px - door.bx_m, py - door.by_m)
     )
-    return int(np.count_nonzero(ok & (near < 0.7) & (off < 0.15))) >= 2
+    beside = ok & (near > 0.2) & (near < 0.6)
+    return int(np.count_nonzero(beside & (off < 0.15))) >= 3
 
 
 def _face(drv: Driver, yaw_rad: float, on_turn=None) -> None:
@@ -179,7 +197,7 @@ def exit_room(drv: Driver, on_turn=None) -> None:
 def _in_odom(pose: Pose2D, door: Doorway) -> tuple[float, float, float, float]:
     """The doorway's centre and outward normal in the odometry frame (seen from ``pose``)."""
     c, s = math.cos(pose.yaw_rad), math.sin(pose.yaw_rad)
-    bcx, bcy = door.centre
+    bcx, bcy = door.inner_centre
     bnx, bny = door.normal
     return (
         pose.x_m + c * bcx - s * bcy,
