@@ -17,6 +17,7 @@ from test_control_geometry import LIMITS, cast, corridor
 from nlnav_cli.control.contracts import Progress, RobotState
 from nlnav_cli.control.doorway import find_doorway, in_hallway
 from nlnav_cli.control.executor import Executor
+from nlnav_cli.control.geometry import base_points
 from nlnav_cli.control.params import ControlParams
 from nlnav_cli.control.rcl_cmd import QueueOutcome, run_queue
 from nlnav_cli.messages import say
@@ -51,7 +52,7 @@ def test_a_doorway_behind_the_robot_is_found_with_its_jambs_and_normal() -> None
     assert_allclose(door.centre, (-1.5, -0.65), atol=0.03)
     assert_allclose(door.width_m, 0.9, atol=0.05)
     assert_allclose(door.normal, (-1.0, 0.0), atol=0.02)
-    assert not in_hallway(scan, 0.0, P)
+    assert not in_hallway(*base_points(scan, LIMITS), P)
 
 
 def test_the_nearest_of_two_doorways_is_preferred() -> None:
@@ -72,9 +73,26 @@ def test_a_closed_room_has_no_doorway() -> None:
 
 def test_a_hallway_is_not_a_room_and_its_far_ends_are_not_doorways() -> None:
     scan = cast(corridor())
-    assert in_hallway(scan, 0.0, P)
-    assert in_hallway(cast(corridor(), yaw_rad=math.pi / 2), 0.0, P)  # facing its wall
+    assert in_hallway(*base_points(scan, LIMITS), P)
+    askew = cast(corridor(), yaw_rad=math.radians(100.0))  # facing its wall, a little askew
+    assert in_hallway(*base_points(askew, LIMITS), P)
+    beside_door = cast(corridor(door_left=(-0.45, 0.45)))
+    assert in_hallway(*base_points(beside_door, LIMITS), P)
     assert find_doorway(scan, LIMITS, P) is None
+
+
+def test_a_room_seen_from_its_corner_is_not_a_hallway() -> None:
+    scan = cast(room([("e", 0.2, 1.1)]), x0=0.8, y0=1.0, yaw_rad=math.radians(145.0))
+    assert not in_hallway(*base_points(scan, LIMITS), P)
+    door = find_doorway(scan, LIMITS, P)
+    assert door is not None
+    yaw = math.radians(145.0)
+    c, s = math.cos(yaw), math.sin(yaw)
+    wx, wy = (
+        0.8 + c * door.centre[0] - s * door.centre[1],
+        1.0 + s * door.centre[0] + c * door.centre[1],
+    )
+    assert_allclose((wx, wy), (1.5, 0.65), atol=0.03)
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])

@@ -20,7 +20,7 @@ import numpy as np
 from nlnav_cli.control.contracts import Failure
 from nlnav_cli.control.drive import drive_to_s
 from nlnav_cli.control.driver import CommandFailed, Driver
-from nlnav_cli.control.geometry import FAR_M, side_distance
+from nlnav_cli.control.geometry import FAR_M, base_points, to_axis, wall_direction
 from nlnav_cli.control.params import ControlParams
 from nlnav_cli.control.turning import turn_by
 from nlnav_cli.sim.interfaces import Pose2D, RobotLimits, Scan, wrap_angle
@@ -66,17 +66,27 @@ class Doorway:
         return (nx, ny) if nx * cx + ny * cy >= 0.0 else (-nx, -ny)
 
 
-def in_hallway(scan: Scan, rel_yaw_rad: float, params: ControlParams) -> bool:
-    """Walls close on both sides, square to the axis: across or along (a hallway, not a room)."""
-    w = params.side_half_window_deg
-    across = side_distance(scan, "left", w, rel_yaw_rad) + side_distance(
-        scan, "right", w, rel_yaw_rad
-    )
-    # front and back: the side windows turned by a quarter
-    along = side_distance(scan, "left", w, rel_yaw_rad + math.pi / 2) + side_distance(
-        scan, "right", w, rel_yaw_rad + math.pi / 2
-    )
-    return min(across, along) < params.corridor_max_m
+def in_hallway(bx: np.ndarray, by: np.ndarray, params: ControlParams) -> bool:
+    """Two straight, parallel walls close on both sides, in some direction: a hallway, not a room.
+
+    Tried every 5 degrees (the robot may stand askew); the walls must fit lines along
+    that direction, so the two walls of a room's corner seen across it do not count.
+    """
+    for deg in range(0, 180, 5):
+        ax, ay = to_axis(bx, by, math.radians(deg))
+        near = []
+        for sign in (1.0, -1.0):
+            lat = sign * ay[(np.abs(ax) < 1.2) & (sign * ay > 0.05)]
+            if lat.size < 12:
+                break
+            near.append(float(np.percentile(lat, 25)))
+        if len(near) < 2 or sum(near) >= params.corridor_max_m:
+            continue
+        sides = zip(("left", "right"), near, strict=True)
+        fits = [wall_direction(ax, ay, side, d) for side, d in sides]
+        if all(f is not None and abs(f[0]) < math.radians(10.0) for f in fits):
+            return True
+    return False
 
 
 def find_doorway(scan: Scan, limits: RobotLimits, params: ControlParams) -> Doorway | None:
@@ -89,7 +99,7 @@ def find_doorway(scan: Scan, limits: RobotLimits, params: ControlParams) -> Door
     th = scan.angles_rad()
     ox, oy = limits.lidar_offset_x_m, limits.lidar_offset_y_m
     x, y = ox + rr * np.cos(th), oy + rr * np.sin(th)
-    jamb_ok = ok & (rr < scan.range_max_m - 0.3)
+    jamb_ok = ok & (rr < scan.range_max_m - 0.15)
     # a jamb: the next two beams reach far past it (one dropped beam in a wall is no jamb)
     jump = p.jamb_jump_m
     rising = jamb_ok & (np.roll(rr, -1) - rr > jump) & (np.roll(rr, -2) - rr > jump)
@@ -107,7 +117,7 @@ def find_doorway(scan: Scan, limits: RobotLimits, params: ControlParams) -> Door
             between = (a + 1 + np.arange(k - 1)) % n
             if not _passes(door, rr[between], th[between], ox, oy, p.door_depth_m):
                 continue
-            walls = ((a - 1 - np.arange(20)) % n, (b + 1 + np.arange(20)) % n)
+            walls = ((a - 1 - np.arange(90)) % n, (b + 1 + np.arange(90)) % n)
             if not all(_in_line(door, x[w], y[w], ok[w]) for w in walls):
                 continue
             dist = math.hypot(*door.centre)
@@ -143,6 +153,15 @@ def _in_line(door: Doorway, px: np.ndarray, py: np.ndarray, ok: np.ndarray) -> b
     return int(np.count_nonzero(beside & (off < 0.15))) >= 3
 
 
+def _middle(scan: Scan, limits: RobotLimits) -> tuple[float, float]:
+    """The mean of every beam's end (no return: at the lidar's reach), base frame: the open room."""
+    r = np.asarray(scan.ranges_m, dtype=float)
+    r = np.where(np.isfinite(r) & (r >= scan.range_min_m), r, scan.range_max_m)
+    th = scan.angles_rad()
+    x = limits.lidar_offset_x_m + float(np.mean(r * np.cos(th)))
+    return x, limits.lidar_offset_y_m + float(np.mean(r * np.sin(th)))
+
+
 def _face(drv: Driver, yaw_rad: float, on_turn=None) -> None:
     """Turn in place to an odometry heading; the axis becomes that heading."""
     drv.set_axis(drv.odom.pose.yaw_rad)
@@ -161,8 +180,17 @@ def exit_room(drv: Driver, on_turn=None) -> None:
     """Face the room's doorway, drive up square to it and stop in its frame, facing out."""
     p = drv.params
     view = drv.sense()
-    door = None
-    if not in_hallway(view.scan, view.rel_yaw_rad, p):
+    if in_hallway(*base_points(view.scan, drv.limits), p):
+        raise CommandFailed(Failure("robot.no_exit"))
+    door = find_doorway(view.scan, drv.limits, p)
+    if door is None:
+        # a far corner of a room bigger than the lidar's reach: one step toward the middle
+        mx, my = _middle(view.scan, drv.limits)
+        q = drv.odom.pose
+        c, s = math.cos(q.yaw_rad), math.sin(q.yaw_rad)
+        _face(drv, math.atan2(s * mx + c * my, c * mx - s * my), on_turn)
+        drive_to_s(drv, drv.along()[0] + min(math.hypot(mx, my), 1.0))
+        view = drv.sense()
         door = find_doorway(view.scan, drv.limits, p)
     if door is None:
         raise CommandFailed(Failure("robot.no_exit"))
@@ -175,7 +203,7 @@ def exit_room(drv: Driver, on_turn=None) -> None:
         return dx * nx + dy * ny, -(dx * ny - dy * nx)
 
     to_line, across = offsets()
-    if to_line > p.exit_stage_m + 0.15 and abs(across) > 0.06:
+    if abs(across) > 0.06 or to_line > 2.0:
         # first to a spot on the door's normal just inside, so the last stretch is square
         gx, gy = cx - p.exit_stage_m * nx, cy - p.exit_stage_m * ny
         q = drv.odom.pose
