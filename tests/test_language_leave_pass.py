@@ -134,3 +134,20 @@ def test_an_entrance_after_a_route_is_where_the_hall_ends(text: str, want: list)
 def test_a_saved_entrance_after_a_route_is_a_trip_there() -> None:
     got = parse("take the first left and go to the entrance", known_places=["entrance"])
     assert queue_to_json(got.rcl) == [["count_left", 1], ["go_to_location", "entrance"]]
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("go past the first door on the right", [["pass_right", 1]]),
+        ("go past two doors on the left and stop", [["pass_left", 2], ["stop"]]),
+        (
+            "walk past the first door on the right, then turn around",
+            [["pass_right", 1], ["turn_around"]],
+        ),
+        ("take the second left, not the first", [["count_left", 2]]),
+        ("go past the first door on the right and then go down the hall", [["go_down_hall"]]),
+    ],
+)
+def test_a_pass_no_count_follows_is_driven_as_pass(text: str, want: list) -> None:
+    assert rcl(text) == want

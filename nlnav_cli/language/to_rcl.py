@@ -53,6 +53,7 @@ _AFTER_ENTERING |= {"down_hall_turn"}
 _DRIVES = _AFTER_ENTERING | {"go_down_hall", "move_forward", "pass_left", "pass_right"}
 _DRIVES |= {"exit_room"}
 _OTHER = {"left": "right", "right": "left"}
+_NEGATIONS = frozenset({"not", "never", "dont"})  # "take the second left, not the first"
 
 
 class _Route:
@@ -66,6 +67,7 @@ class _Route:
         self.skips: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
         self.mentions: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
         self.passed_upto: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
+        self.pass_said = False  # a pass was said outright ("go past"), not "not the first"
         self.solo = solo
         self.short = False  # the pending drive is "a bit", not "on down the hall"
         self.only_passing = False  # the pending drive was only implied by a pass
@@ -75,6 +77,8 @@ class _Route:
         self.out.append(Command(name, arg))
 
     def flush(self) -> None:
+        if self.pending == "move" and self.only_passing and self.trailing_pass():
+            return
         if self.pending == "move":
             self.emit("move_forward")
         elif self.pending in ("hall", "end"):
@@ -87,6 +91,20 @@ class _Route:
         self.skips = {"left": 0, "right": 0, None: 0}
         self.mentions = {"left": 0, "right": 0, None: 0}
         self.passed_upto = {"left": 0, "right": 0, None: 0}
+        self.pass_said = False
+
+    def trailing_pass(self) -> bool:
+        """ "go past the first door on the right and stop": a pass on one side that no
+        count follows is driven as [pass_right, N]."""
+        sides = [k for k in ("left", "right") if self.skips[k] or self.passed_upto[k]]
+        others = self.skips[None] or self.passed_upto[None] or any(self.mentions.values())
+        if not self.pass_said or len(sides) != 1 or others:
+            return False
+        side = sides[0]
+        self.pending = None
+        self.emit(f"pass_{side}", self.skips[side] + self.passed_upto[side])
+        self.reset_skips()
+        return True
 
     def passed(self, side: str) -> int:
         """Openings passed: "the first and second doors" pass up to the 2nd; "two doors" add 2."""
@@ -186,6 +204,8 @@ def _apply(route: _Route, f: Frame) -> None:
         else:
             upto = route.passed_upto
             upto[f.direction] = max(upto[f.direction], f.count or 0)
+        if f.direction and f.count and not _NEGATIONS & set(f.words):
+            route.pass_said = True
         if route.pending is None:
             route.pending = "move"
             route.only_passing = True
@@ -274,7 +294,7 @@ def frames_to_rcl(
         _apply(route, f)
         if f.action not in ("skip", "mention", "move", "exit", "enter", "down_hall"):
             route.last = f
-    if route.pending == "move" and route.only_passing:
+    if route.pending == "move" and route.only_passing and not route.trailing_pass():
         route.pending = None  # "take the second left, not the first": nothing more to drive
     in_a_hall = any(c.name in _AFTER_ENTERING for c in route.out)
     follow = route.rules.final_drive_in_hall == "go_down_hall"
