@@ -23,7 +23,7 @@ from nlnav_cli.control.rcl_cmd import QueueOutcome, run_queue
 from nlnav_cli.messages import say
 from nlnav_cli.rcl import parse_queue
 from nlnav_cli.sim.faults import Faults
-from nlnav_cli.sim.interfaces import Scan
+from nlnav_cli.sim.interfaces import Pose2D, Scan
 from nlnav_cli.sim.simulator import Simulator
 
 P = ControlParams()
@@ -109,7 +109,7 @@ def test_doorway_found_under_noise_and_dropout(seed: int) -> None:
 # -- on the simulator ---------------------------------------------------------------------
 
 
-def run(sim: Simulator, start: str, queue: list) -> QueueOutcome:
+def run(sim: Simulator, start: str | Pose2D, queue: list) -> QueueOutcome:
     return run_queue(parse_queue(json.dumps(queue)), sim, start=start)
 
 
@@ -282,3 +282,22 @@ def test_nlnav_rcl_runs_them(capsys) -> None:
     out = json.loads(capsys.readouterr().out)
     assert code == 0
     assert out["final_region"] == "L2"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("x_m", "y_m", "yaw_deg", "door_y_m"),
+    [
+        (2.18, 12.25, -12.0, 11.5),  # R3, beside its door, nearly facing away: line up first
+        (3.79, 5.39, 145.0, 4.5),  # R1, in the far corner, askew to the walls
+    ],
+)
+def test_exit_room_from_askew_poses_in_office_rooms(
+    office: Simulator, x_m: float, y_m: float, yaw_deg: float, door_y_m: float
+) -> None:
+    out = run(office, Pose2D(x_m, y_m, math.radians(yaw_deg)), [["exit_room"]])
+    assert out.result.status == "Ready" and out.collisions == 0
+    # the east wall's door frame is x 1.5-1.6, 0.9 m wide
+    assert_allclose(out.pose.x_m, 1.55, atol=0.12)
+    assert_allclose(out.pose.y_m, door_y_m, atol=0.15)
+    assert_heading(out, 180.0, 5.0)

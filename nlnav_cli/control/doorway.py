@@ -79,7 +79,7 @@ def in_hallway(bx: np.ndarray, by: np.ndarray, params: ControlParams) -> bool:
             lat = sign * ay[(np.abs(ax) < 1.2) & (sign * ay > 0.05)]
             if lat.size < 12:
                 break
-            near.append(float(np.percentile(lat, 25)))
+            near.append(_wall_line(lat))
         if len(near) < 2 or sum(near) >= params.corridor_max_m:
             continue
         sides = zip(("left", "right"), near, strict=True)
@@ -87,6 +87,17 @@ def in_hallway(bx: np.ndarray, by: np.ndarray, params: ControlParams) -> bool:
         if all(f is not None and abs(f[0]) < math.radians(10.0) for f in fits):
             return True
     return False
+
+
+def _wall_line(lat_m: np.ndarray) -> float:
+    """The lateral distance most hits share (5 cm bins): a wall along the direction.
+
+    An end wall across the way spreads its hits over every distance, so it does not win.
+    """
+    bins = np.round(lat_m / 0.05)
+    vals, counts = np.unique(bins, return_counts=True)
+    peak = float(vals[int(np.argmax(counts))]) * 0.05
+    return float(np.median(lat_m[np.abs(lat_m - peak) < 0.08]))
 
 
 def find_doorway(scan: Scan, limits: RobotLimits, params: ControlParams) -> Doorway | None:
