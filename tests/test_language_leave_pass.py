@@ -94,6 +94,7 @@ def test_passing_the_other_side_first_is_pass(text: str, want: list) -> None:
         ("go to the end of the hall", [["go_down_hall"]]),
         ("this is the hall", [["save_location", "hall"]]),
         ("this is the kitchen", [["save_location", "kitchen"]]),
+        ("this is the entrance hall", [["save_location", "entrance hall"]]),
     ],
 )
 def test_entrance_and_hall_as_places(text: str, want: list) -> None:
@@ -106,6 +107,10 @@ def test_entrance_and_hall_as_places(text: str, want: list) -> None:
         ("turn right at the second right turn", [["count_right", 2]]),
         ("go forward and turn right on the second right", [["count_right", 2]]),
         ("turn left at the third left", [["count_left", 3]]),
+        ("make a right at the third right", [["count_right", 3]]),
+        ("hang a left at the 2nd door on the left", [["count_left", 2]]),
+        ("turn left into the second left", [["count_left", 2]]),
+        ("turn right 2nd right", [["turn_right"], ["count_right", 2]]),
         ("take the first right, no, the second right", [["count_right", 2]]),
         ("turn right, then take the second right", [["turn_right"], ["count_right", 2]]),
     ],

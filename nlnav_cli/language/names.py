@@ -35,12 +35,12 @@ def place_name(
 ) -> str | None:
     """The place named by ``rest`` ("the kitchen" -> "kitchen", "room 101"), or None.
 
-    A lone noun in ``place_nouns`` ("the entrance", "the hall") is a name too."""
+    Nouns in ``place_nouns`` ("the entrance", "the hall") are a name too."""
     words = _strip([s.text for s in rest], lex.name_stopwords | LEAD_FILLERS)
     if not words or len(words) > 5:
         return None
-    if len(words) == 1 and words[0] in place_nouns:
-        return words[0]
+    if len(words) <= 2 and all(w in place_nouns for w in words):
+        return " ".join(words)  # "the entrance hall"
     syms = [s for s in rest if s.text in words]
     bad = {"SIDE", "ORD", "NEXT", "LAST", "END", "BADNUM", "VERB", "INDEF", "PAST", "UNIT", "DIR"}
     bad |= {"AFTER", "MULT"}

@@ -177,10 +177,17 @@ def _enter_named_rooms(frames: list[Frame], known: frozenset[str]) -> list[Frame
     return out
 
 
+_AT = frozenset({"at", "on", "into", "onto", "in"})
+
+
 def _same_turn(join: str, block: list[Sym], prev: Frame, f: Frame) -> bool:
-    """A turn and, in the same clause without a verb of its own, the counted opening
-    on that side where it is made ("turn right at the second right turn")."""
-    if join != "" or any(s.cls == "VERB" for s in block) or prev.action != "turn":
+    """A turn ("turn right", "make a right") and then, in the same clause and without a
+    verb of its own, the counted opening where it is made: "turn right at the second
+    right turn" is one command. Without "at"/"on" ("turn right 2nd right") they are two."""
+    if join != "" or any(s.cls == "VERB" for s in block) or not prev.words:
+        return False
+    turn = prev.action == "turn" or (prev.action == "count" and prev.loose and prev.count == 1)
+    if not turn or not (prev.words[-1] in _AT or block[0].text in _AT):
         return False
     return f.action == "count" and f.direction == prev.direction and not f.relative
 
