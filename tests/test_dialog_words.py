@@ -15,7 +15,7 @@ from nlnav_cli.dialog.words import (
     place_phrase,
     quote_words,
 )
-from nlnav_cli.rcl import Command
+from nlnav_cli.rcl import SPEC, Command
 
 W = default_words()
 
@@ -94,10 +94,23 @@ def test_quoted_words_are_few_short_and_clean() -> None:
         (Command("save_location", "kitchen"), "remember this place as the kitchen"),
         (Command("save_location", "room 101"), "remember this place as room 101"),
         (Command("go_to_location", "kitchen"), "go to the kitchen"),
+        (Command("pass_right", 1), "go past the first opening on the right"),
+        (Command("pass_left", 2), "go past the 2nd opening on the left"),
+        (Command("exit_room"), "leave the room"),
     ],
 )
 def test_describe_each_command(cmd: Command, text: str) -> None:
     assert describe_command(cmd, W) == text
+
+
+SAMPLE_ARG = {None: None, "count": 2, "side": "left", "name": "kitchen", "distance": 1.0}
+
+
+@pytest.mark.parametrize("name", sorted(SPEC))
+def test_every_rcl_command_can_be_described(name: str) -> None:
+    """A command the parser may emit must never crash the chat's 'I understood: ...'."""
+    text = describe_command(Command(name, SAMPLE_ARG[SPEC[name]]), W)
+    assert text and "_" not in text
 
 
 def test_describe_a_study_path() -> None:

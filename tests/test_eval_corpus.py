@@ -90,11 +90,13 @@ def test_questions_the_chat_would_ask() -> None:
     assert "moonwalk" in (question_for(False, ("moonwalk",), []) or "")
     assert question_for(False, (), []) is not None
     partly = question_for(True, ("ignore",), [["count_left", 2]]) or ""
-    assert "count_left 2" in partly and "ignore" in partly
+    assert partly == (
+        "I understood: take the 2nd left. I didn't understand 'ignore'. Shall I go ahead?"
+    )
     assert "kitchen" in (question_for(True, (), [["go_to_location", "kitchen"]]) or "")
     assert question_for(True, (), [["go_to_location", "Kitchen"]], ["kitchen"]) is None
     understood_some = question_for(False, (), [["count_left", 1]]) or ""
-    assert "count_left 1" in understood_some and "Shall I go ahead?" in understood_some
+    assert understood_some == "I understood: take the first left. Shall I go ahead?"
 
 
 def test_collapse_skips_outside_and_repeats() -> None:

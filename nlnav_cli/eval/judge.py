@@ -8,7 +8,10 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from typing import Any
 
+from nlnav_cli.dialog.describe import describe_plan
+from nlnav_cli.dialog.words import default_words
 from nlnav_cli.messages import say
+from nlnav_cli.rcl import command_from_json
 
 
 def question_for(
@@ -37,8 +40,9 @@ def question_for(
 
 
 def describe_rcl(rcl: Sequence[Sequence[Any]]) -> str:
-    """A compact one-line rendering of a queue for reasons and tables."""
-    return ", ".join(f"{c[0]} {c[1]}" if len(c) > 1 else str(c[0]) for c in rcl)
+    """The queue in the chat's own words ("take the 2nd left"), so reasons read as its questions."""
+    queue = [command_from_json(list(c)) for c in rcl]
+    return describe_plan(queue, default_words())
 
 
 def collapse(regions: Iterable[str | None]) -> tuple[str, ...]:
