@@ -23,6 +23,10 @@ def rcl(text: str) -> list:
         ("walk out the door", [["exit_room"]]),
         ("go out the door", [["exit_room"]]),
         ("Go straight out of the room.", [["exit_room"]]),
+        (
+            "turn around, out, 2nd r, 1st l",
+            [["turn_around"], ["exit_room"], ["count_right", 2], ["count_left", 1]],
+        ),
         ("leave the room and turn right", [["exit_room"], ["count_right", 1]]),
         ("exit the room to the right", [["exit_room"], ["count_right", 1]]),
         ("exit to your left", [["exit_room"], ["count_left", 1]]),

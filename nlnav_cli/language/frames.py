@@ -43,6 +43,7 @@ def _before(
 
 
 _OUT_OF = frozenset({"out", "of"})
+_OUT_ALONE = frozenset({("out",), ("out", "of", "here"), ("out", "of", "there")})
 
 
 def _leaving_part(block: list[Sym], verb: str | None) -> list[Sym] | None:
@@ -109,6 +110,8 @@ def block_frames(
         return [Frame(action, side, count, None, problem=problem, **base)]
 
     leaving = _leaving_part(block, verb)
+    if tuple(t for t in texts if t not in LEAD_FILLERS) in _OUT_ALONE:
+        return [Frame("exit", **base)]  # "turn around, out, 2nd r"
     if leaving is not None and negated and not side:
         return [Frame("note", **base)]  # "don't leave the room": nothing to do
     if leaving is not None and not negated and not dirs & {"around", "back"}:
