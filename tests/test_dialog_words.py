@@ -12,6 +12,7 @@ from nlnav_cli.dialog.words import (
     default_words,
     is_stop,
     meta_of,
+    opening_noun,
     place_phrase,
     quote_words,
 )
@@ -118,3 +119,18 @@ def test_describe_a_study_path() -> None:
     assert (
         describe_plan(queue, W) == "turn around, then take the 2nd right, then take the first left"
     )
+
+
+@pytest.mark.parametrize(
+    "text, noun",
+    [
+        ("enter the 4th door on the left", "door"),
+        ("go down the hallway and enter the 9th door", "door"),
+        ("go into the third room on the right", "room"),
+        ("skip two doors and take the next one", "door"),
+        ("take the 3rd corridor on the left", "corridor"),
+        ("turn left at the 9th", "opening"),
+    ],
+)
+def test_a_failed_count_names_the_opening_as_the_person_did(text: str, noun: str) -> None:
+    assert opening_noun(text, W) == noun

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, Any
 from nlnav_cli.control.contracts import Failure, RobotState, RunResult
 from nlnav_cli.dialog.kb import place_key
 from nlnav_cli.dialog.pending import AwaitingPlace
-from nlnav_cli.dialog.words import quote_words
+from nlnav_cli.dialog.words import opening_noun, quote_words
 from nlnav_cli.messages import say
 from nlnav_cli.rcl import Command
 
@@ -44,27 +44,34 @@ def confirm(session: Session, parsed: Any, plan: str) -> dict[str, Any]:
     return {"reply": " ".join(parts), "question": question, "plan": plan}
 
 
-def _failure_text(session: Session, failure: Failure | None) -> str:
-    """The failure in the catalogue's words, with place names said naturally ('the kitchen')."""
+def _failure_text(session: Session, failure: Failure | None, text: str) -> str:
+    """The failure in the catalogue's words, with place names said naturally ('the kitchen')
+    and openings named as the person named them ('a 4th door')."""
     if failure is None:
         return say("chat.run_error", why="?")
     fields = dict(failure.fields)
     if isinstance(fields.get("name"), str) and failure.key.startswith("nav."):
         fields["name"] = session.place_phrase(fields["name"])
+    if "noun" in fields:
+        fields["noun"] = opening_noun(text, session.words, default=str(fields["noun"]))
     return say(failure.key, **fields)
 
 
 def after_run(
-    session: Session, queue: tuple[Command, ...], result: RunResult, place: str | None
+    session: Session,
+    queue: tuple[Command, ...],
+    result: RunResult,
+    place: str | None,
+    text: str = "",
 ) -> dict[str, Any]:
-    """Word the outcome and settle the pending question."""
+    """Word the outcome and settle the pending question; ``text`` is what the person typed."""
     if result.cancelled:
         session.pending = AwaitingPlace(place) if place else None
         return {"reply": say("chat.stopped"), "question": None}
     if result.status is not RobotState.READY or result.failure is not None:
         session.pending = AwaitingPlace(place) if place else None
         where = say("chat.where_next")
-        why = _failure_text(session, result.failure)
+        why = _failure_text(session, result.failure, text)
         return {"reply": f"{why} {where}", "question": where}
     parts: list[str] = []
     answered = place is not None and place_key(place) in {place_key(n) for n in result.saved}

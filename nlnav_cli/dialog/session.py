@@ -223,7 +223,7 @@ class Session:
             result = self.executor.run(queue, on_progress=progress, should_stop=self._stop.is_set)
         finally:
             self._driving = False
-        said = outcome.after_run(self, queue, result, place)
+        said = outcome.after_run(self, queue, result, place, text=line)
         return self.reply(line, base.pop("kind", Kind.DIRECTIONS), result=result, **said, **base)
 
     def reply(self, line: str, kind: Kind, reply: str, **fields: Any) -> Reply:

@@ -41,6 +41,7 @@ class DialogWords:
     near_place_m: float
     at_place_m: float
     meta_phrases: dict[str, str]  # whole line -> meta-command name ("where am i" -> "where")
+    opening_nouns: tuple[str, ...] = ()  # "door", "room": how the person named an opening
 
 
 def load_words(path: Path | None = None) -> DialogWords:
@@ -62,7 +63,15 @@ def load_words(path: Path | None = None) -> DialogWords:
         meta_phrases={
             phrase: name for name, phrases in raw["meta_phrases"].items() for phrase in phrases
         },
+        opening_nouns=tuple(raw["failures"]["opening_nouns"]),
     )
+
+
+def opening_noun(text: str, words: DialogWords, default: str = "opening") -> str:
+    """The word the person used for an opening ("door" in 'enter the 4th door'), else default."""
+    said = set(_PUNCT.sub(" ", text.lower()).split())
+    said |= {w[:-1] for w in said if w.endswith("s")}  # "doors", "rooms"
+    return next((noun for noun in words.opening_nouns if noun in said), default)
 
 
 @lru_cache(maxsize=1)
