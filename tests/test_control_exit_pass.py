@@ -15,7 +15,7 @@ from numpy.testing import assert_allclose
 from test_control_geometry import LIMITS, cast, corridor
 
 from nlnav_cli.control.contracts import Progress, RobotState
-from nlnav_cli.control.doorway import find_doorway, in_hallway
+from nlnav_cli.control.doorway import find_doorway, in_door_frame, in_hallway
 from nlnav_cli.control.executor import Executor
 from nlnav_cli.control.geometry import base_points
 from nlnav_cli.control.params import ControlParams
@@ -79,6 +79,16 @@ def test_a_hallway_is_not_a_room_and_its_far_ends_are_not_doorways() -> None:
     beside_door = cast(corridor(door_left=(-0.45, 0.45)))
     assert in_hallway(*base_points(beside_door, LIMITS), P)
     assert find_doorway(scan, LIMITS, P) is None
+
+
+def test_standing_in_a_door_frame_is_told_from_a_hallway() -> None:
+    # in the east door of the room (x 1.5-1.6), facing out: the wall is only a jamb beside
+    frame = cast(
+        room([("e", 0.2, 1.1)]) + [(1.6, 0.2, 1.6, -1.5), (1.6, 1.1, 1.6, 1.5)], x0=1.55, y0=0.65
+    )
+    assert in_door_frame(*base_points(frame, LIMITS))
+    assert not in_door_frame(*base_points(cast(corridor()), LIMITS))
+    assert not in_door_frame(*base_points(cast(room([("e", 0.2, 1.1)])), LIMITS))
 
 
 def test_a_room_seen_from_its_corner_is_not_a_hallway() -> None:
@@ -151,6 +161,11 @@ EXIT_ROUTES = {
         "in_C",
         [["exit_room"], ["count_right", 1], ["count_left", 1], ["count_left", 1], ["go_down_hall"]],
         "entrance",
+    ),
+    "B_said_twice": (
+        "in_B",
+        [["exit_room"], ["exit_room"], ["count_right", 2], ["count_left", 1]],
+        "C",
     ),
     "B_facing_door": (
         "in_B",

@@ -89,6 +89,22 @@ def in_hallway(bx: np.ndarray, by: np.ndarray, params: ControlParams) -> bool:
     return False
 
 
+def in_door_frame(bx: np.ndarray, by: np.ndarray) -> bool:
+    """Jambs right beside the robot on both sides, and on one side no wall along the way.
+
+    A hallway's walls run on fore and aft; a door frame's are only a wall thick.
+    """
+    beside = np.abs(bx) < 0.12
+    sides = []
+    for sign in (1.0, -1.0):
+        lat = sign * by
+        jamb = bool(np.any(beside & (lat > 0.05) & (lat < 0.8)))
+        along = (np.abs(bx) > 0.25) & (np.abs(bx) < 0.8) & (lat > 0.05) & (lat < 1.0)
+        sides.append((jamb, bool(np.any(along & (bx > 0))), bool(np.any(along & (bx < 0)))))
+    both_jambs = all(j for j, _, _ in sides)
+    return both_jambs and any(not ahead and not behind for _, ahead, behind in sides)
+
+
 def _wall_line(lat_m: np.ndarray) -> float:
     """The lateral distance most hits share (5 cm bins): a wall along the direction.
 
@@ -191,7 +207,11 @@ def exit_room(drv: Driver, on_turn=None) -> None:
     """Face the room's doorway, drive up square to it and stop in its frame, facing out."""
     p = drv.params
     view = drv.sense()
-    if in_hallway(*base_points(view.scan, drv.limits), p):
+    bx, by = base_points(view.scan, drv.limits)
+    if in_door_frame(bx, by):
+        drv.set_axis(drv.odom.pose.yaw_rad)
+        return  # already standing in a doorway (said twice): nothing to do
+    if in_hallway(bx, by, p):
         raise CommandFailed(Failure("robot.no_exit"))
     door = find_doorway(view.scan, drv.limits, p)
     if door is None:
