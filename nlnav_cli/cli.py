@@ -1,8 +1,8 @@
 """The ``nlnav`` command: a thin dispatcher over subcommands that live with their layers.
 
 Each subcommand module exposes ``register(subparsers)``, which adds its parser
-and sets ``func`` to a ``run(args) -> int``. A subcommand whose module is not
-there yet is left out rather than breaking the others.
+and sets ``func`` to a ``run(args) -> int``. The modules are imported only for the
+command line, so the heavy parts (spaCy, pybullet) load when a command needs them.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import argparse
 import importlib
 import sys
 
-# (module, attribute) pairs; each module's register() adds one or more subcommands.
+# Each module's register() adds one or more subcommands.
 SUBCOMMANDS: tuple[str, ...] = (
     "nlnav_cli.ui.chat_cmd",  # nlnav (chat, default), nlnav run FILE
     "nlnav_cli.control.rcl_cmd",  # nlnav rcl
@@ -30,13 +30,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for modname in SUBCOMMANDS:
-        try:
-            module = importlib.import_module(modname)
-        except ModuleNotFoundError as exc:
-            if exc.name and modname.startswith(exc.name):
-                continue  # not built yet
-            raise
-        module.register(sub)
+        importlib.import_module(modname).register(sub)
     return parser
 
 

@@ -24,6 +24,16 @@ def test_every_subcommand_has_help() -> None:
     parser = build_parser()
     sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
     helps = {a.dest: a.help for a in sub._choices_actions}
-    assert {"chat", "run"} <= set(sub.choices)
+    assert set(sub.choices) == {
+        "chat",
+        "run",
+        "rcl",
+        "parse",
+        "eval",
+        "faults",
+        "bench",
+        "map",
+        "world",
+    }
     for name in sub.choices:
         assert helps.get(name), f"nlnav {name} has no help line"
