@@ -3,26 +3,13 @@
 from __future__ import annotations
 
 import pytest
+from memory_places import MemoryPlaces
 from numpy.testing import assert_allclose
 
 from nlnav_cli.control.contracts import Progress, RobotState
 from nlnav_cli.control.executor import Executor
 from nlnav_cli.rcl import Command
-from nlnav_cli.sim.interfaces import Pose2D
 from nlnav_cli.sim.simulator import Simulator
-
-
-class DictPlaces:
-    """The smallest PlaceBook: names to poses in memory."""
-
-    def __init__(self) -> None:
-        self.poses: dict[str, Pose2D] = {}
-
-    def lookup(self, name: str) -> Pose2D | None:
-        return self.poses.get(name)
-
-    def save(self, name: str, pose: Pose2D) -> None:
-        self.poses[name] = pose
 
 
 @pytest.fixture(scope="module")
@@ -69,7 +56,7 @@ def test_stop_drops_the_queue_and_halts(sim: Simulator) -> None:
 
 def test_save_location_stores_the_tracker_pose(sim: Simulator) -> None:
     sim.reset("start")
-    places = DictPlaces()
+    places = MemoryPlaces()
     ex = Executor(sim, places=places)
     result = ex.run([Command("move_forward", 1.0), Command("save_location", "kitchen")])
     assert result.status == RobotState.READY and result.saved == ("kitchen",)
@@ -86,7 +73,7 @@ def test_move_forward_goes_the_distance_asked(sim: Simulator) -> None:
 
 def test_go_to_without_a_navigator_says_it_is_not_available(sim: Simulator) -> None:
     sim.reset("start")
-    ex = Executor(sim, places=DictPlaces())
+    ex = Executor(sim, places=MemoryPlaces())
     result = ex.run([Command("turn_left"), Command("go_to_location", "kitchen"), Command("stop")])
     assert result.status == RobotState.ERROR
     assert result.failed_index == 1 and result.completed == 1
@@ -97,7 +84,7 @@ def test_go_to_without_a_navigator_says_it_is_not_available(sim: Simulator) -> N
 def test_go_to_an_unknown_place_names_it(sim: Simulator) -> None:
     navigate = pytest.importorskip("nlnav_cli.control.navigate")
     sim.reset("start")
-    ex = Executor(sim, places=DictPlaces(), navigator=navigate.PlannerNavigator())
+    ex = Executor(sim, places=MemoryPlaces(), navigator=navigate.PlannerNavigator())
     result = ex.run([Command("go_to_location", "kitchen")])
     assert result.status == RobotState.ERROR
     assert result.message == "I don't know where kitchen is."

@@ -11,6 +11,7 @@ from collections.abc import Iterator
 import numpy as np
 import pytest
 from map_measure import map_coverage, pose_error
+from memory_places import MemoryPlaces
 
 from nlnav_cli.control.contracts import Progress
 from nlnav_cli.control.executor import Executor
@@ -31,25 +32,12 @@ PATH_3 = (
 )
 
 
-class Places:
-    """A PlaceBook in memory."""
-
-    def __init__(self) -> None:
-        self.poses: dict[str, Pose2D] = {}
-
-    def lookup(self, name: str) -> Pose2D | None:
-        return self.poses.get(name)
-
-    def save(self, name: str, pose: Pose2D) -> None:
-        self.poses[name] = pose
-
-
 def _session(
     world: str, seed: int, start: str | Pose2D = "start"
 ) -> tuple[Simulator, Executor, MappingTracker]:
     sim = Simulator(load_world(world), start=start, seed=seed, faults=Faults(odom_noise=0.02))
     tracker = MappingTracker(sim.limits)
-    ex = Executor(sim, tracker=tracker, places=Places(), navigator=PlannerNavigator())
+    ex = Executor(sim, tracker=tracker, places=MemoryPlaces(), navigator=PlannerNavigator())
     return sim, ex, tracker
 
 
@@ -127,9 +115,9 @@ def house_sim() -> Iterator[Simulator]:
     sim.close()
 
 
-def _fresh(sim: Simulator, navigator: PlannerNavigator) -> tuple[Executor, Places]:
+def _fresh(sim: Simulator, navigator: PlannerNavigator) -> tuple[Executor, MemoryPlaces]:
     sim.reset("start")
-    places = Places()
+    places = MemoryPlaces()
     tracker = MappingTracker(sim.limits)
     return Executor(sim, tracker=tracker, places=places, navigator=navigator), places
 
