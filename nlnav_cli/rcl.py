@@ -25,10 +25,15 @@ SPEC: dict[str, str | None] = {
     "count_right": "count",
     "last_left": "count",  # drive to the end remembering openings, enter the Nth from the end
     "last_right": "count",
+    "count_doors_left": "count",  # as count_*, but only doorways into rooms count, not side halls
+    "count_doors_right": "count",  # ("the third door on the right" with a corridor between doors)
+    "count_halls_left": "count",  # only hallways branching off count: "the second corridor on the
+    "count_halls_right": "count",  # left", "at the intersection turn right" (count_halls_right 1)
+    "cross_junction": None,  # straight on across the next junction or hall, into the way opposite
     "pass_left": "count",  # drive past N openings on that side without turning, stop just past
     "pass_right": "count",  # the Nth: "go past the first door on the right, then the next left"
     "exit_room": None,  # face the room's doorway (seen by the lidar), drive up into the door frame
-    "go_down_hall": None,  # follow the hallway until the front is close
+    "go_down_hall": None,  # follow the hallway, round its bends, to a junction or a dead end
     "down_hall_turn": "side",  # go to the end, then turn to that side if it is open
     "save_location": "name",
     "go_to_location": "name",

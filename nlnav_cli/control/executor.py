@@ -142,6 +142,11 @@ class Executor:
             turn_by(drv, math.pi)
         elif name in ("count_left", "count_right"):
             count_and_enter(drv, name.split("_")[1], int(arg), self._on_turn)
+        elif name.startswith(("count_doors_", "count_halls_")):
+            # Until openings are told apart by kind, every opening counts (the thesis's count).
+            count_and_enter(drv, name.rsplit("_", 1)[1], int(arg), self._on_turn)
+        elif name == "cross_junction":
+            return Failure("robot.unknown_command", {"name": name})
         elif name in ("last_left", "last_right"):
             last_and_enter(drv, name.split("_")[1], int(arg), self._on_turn)
         elif name in ("pass_left", "pass_right"):
