@@ -11,6 +11,7 @@ import contextlib
 import math
 from collections.abc import Iterable
 
+from nlnav_cli.control.bend import round_bend
 from nlnav_cli.control.contracts import (
     Failure,
     Navigator,
@@ -155,6 +156,8 @@ class Executor:
             exit_room(drv, self._on_turn)
         elif name == "go_down_hall":
             go_down_hall(drv)
+        elif name == "round_bend":
+            round_bend(drv, self._on_turn)
         elif name == "down_hall_turn":
             down_hall_turn(drv, str(arg), self._on_turn)
         elif name == "save_location":
