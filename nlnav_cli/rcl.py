@@ -34,8 +34,8 @@ SPEC: dict[str, str | None] = {
     "pass_right": "count",  # the Nth: "go past the first door on the right, then the next left"
     "exit_room": None,  # face the room's doorway (seen by the lidar), drive up into the door frame
     "go_down_hall": None,  # follow the hallway, round its bends, to a junction or a dead end
-    "down_hall_turn": "side",
-    "round_bend": None,  # to where the hall bends, then turn the one way it goes on  # go to the end, then turn to that side if it is open
+    "down_hall_turn": "side",  # go to the end, then turn to that side if it is open
+    "round_bend": None,  # to where the hall bends, then turn the one way it goes on
     "save_location": "name",
     "go_to_location": "name",
 }

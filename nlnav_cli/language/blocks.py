@@ -83,6 +83,12 @@ def _word_sym(tok: Tok, lex: Lexicon, index: int) -> Sym:
         return Sym("LAST", 1, w, index)
     if w in lex.multipliers:
         return Sym("MULT", lex.multipliers[w], w, index)
+    if w in lex.bend_nouns or (lemma in lex.bend_nouns and tok.pos != "VERB"):
+        return Sym("BEND", None, w, index, plural=w != lemma)
+    if w in lex.junction_nouns or lemma in lex.junction_nouns:
+        return Sym("JUNC", w, w, index, plural=w != lemma)
+    if lemma in lex.bend_verbs and tok.pos in ("VERB", ""):
+        return Sym("BEND", "verb", w, index)  # "it bends to the left"
     for word in (w, lemma):
         if word in lex.entrance_nouns and word not in lex.verbs:
             return Sym("ENTR", word, w, index, plural=w.endswith("s") and w != "access")
@@ -138,13 +144,49 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             )
         ):
             sym = Sym("ENTR", "one", w, i)
-        if w == "right" and _is_discourse_right(out, toks, i, lex):
+        discourse = w == "right" and _is_discourse_right(out, toks, i, lex)
+        if discourse or (w == "right" and _is_intensifier(out, toks, i)):
             sym = Sym("FILL", w, w, i)
+        if w in ("turns", "turn") and prev is not None and prev.text in _BEND_SUBJECTS:
+            sym = Sym("BEND", "verb", w, i)  # "the hall turns left", "where it turns"
+        if w == "step" and _list_marker(out, toks, i + 1):
+            sym = Sym("FILL", w, w, i)  # "step 2: take the ..."
         sequence = w in ("first", "next") and _is_sequence_word(out, toks, i)
         if sym.cls in ("ORD", "NEXT") and sequence:
             sym = Sym("FILL", w, w, i)
         out.append(sym)
     return tuple(out)
+
+
+_BEND_SUBJECTS = frozenset({"it", "hall", "hallway", "corridor", "passage", "which", "that"})
+# After "right", these make it "all the way" / "just": "right at the end", "right there".
+_INTENSIFIED = frozenset(
+    {"there", "here", "near", "at", "by", "before", "after", "next", "across", "opposite"}
+    | {"beside", "behind", "ahead", "away", "outside", "inside", "past", "now", "in", "up"}
+    | {"round", "around", "through", "where", "beyond", "close", "infront", "then"}
+)
+_ONLY_PLACES = frozenset({"in", "there", "here", "near", "next", "beside", "by", "opposite"})
+_SIDE_BEFORE = frozenset({"a", "the", "your", "ur", "to", "on", "hand", "hard", "sharp", "of"})
+_SIDE_BEFORE |= {"first", "second", "third", "next", "last", "another", "turn", "go", "take"}
+_SIDE_BEFORE |= {"make", "hang", "hook", "bear", "veer", "head", "its", "his", "her", "my"}
+
+
+def _is_intensifier(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
+    """ "it's right at the end", "the door right there", "go right up to the top": "right"
+    means "just" / "all the way" when a place word follows and nothing before it asks
+    for a side. "turn right at the end" keeps its side."""
+    nxt = toks[i + 1].text if i + 1 < len(toks) else ""
+    after = toks[i + 2].text if i + 2 < len(toks) else ""
+    if nxt not in _INTENSIFIED and not (nxt == "to" and after in ("the", "end")):
+        return False
+    prev = before[-1] if before else None
+    if prev is None or prev.cls == "SEP":
+        return nxt in _ONLY_PLACES  # "..., right in the middle"; "right at the end" is a side
+    if nxt == "then":
+        return False  # "turn right then left"
+    if prev.text in _SIDE_BEFORE or prev.cls in ("VERB", "ORD", "NEXT", "INDEF", "CARD"):
+        return prev.text == "go" and nxt in ("up", "to")  # "go right up the hall"
+    return True
 
 
 def _list_marker(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:

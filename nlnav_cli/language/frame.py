@@ -22,6 +22,7 @@ class Frame:
     repeat: int = 1
     distance_m: float | None = None
     problem: str | None = None
+    kind: str | None = None  # of the counted opening: "door", "hall", or None for any
     used: frozenset[int] = field(default_factory=frozenset)
 
     def to_json(self) -> dict[str, Any]:
@@ -36,4 +37,6 @@ class Frame:
             out["distance_m"] = self.distance_m
         if self.problem:
             out["problem"] = self.problem
+        if self.kind:
+            out["kind"] = self.kind
         return out

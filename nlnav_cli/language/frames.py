@@ -70,6 +70,64 @@ def _leaving_part(block: list[Sym], verb: str | None) -> list[Sym] | None:
     return [s for k, s in enumerate(block) if k not in drop]
 
 
+def _kind(block: list[Sym], lex: Lexicon) -> str | None:
+    """What kind of opening a count names: a door ("the second room"), a hallway ("the
+    second corridor", "at the junction"), or any ("the second left", "the next opening")."""
+    nouns = [s for s in block if s.cls in ("ENTR", "PATH", "JUNC")]
+    if not nouns:
+        return None
+    noun = nouns[-1]
+    if noun.cls in ("PATH", "JUNC"):
+        return "hall"
+    door = noun.text in lex.door_nouns or noun.text.rstrip("s") in lex.door_nouns
+    return "door" if door else None
+
+
+_ROUND = frozenset({"around", "round"})
+
+
+def _bend_frames(block, classes, side, verb, dirs, base, lex, known) -> list[Frame] | None:
+    """The hallway bending: "follow it round the corner to the left", "at the corner go
+    right", "where the corridor turns left", "it bends right". Here "round" is not
+    turning around. A bend named as the place of a counted door ("the door at the
+    corner") is only where that door is."""
+    texts = [s.text for s in block]
+    said_round = bool(_ROUND & set(texts))
+    bendy_round = said_round and (verb == "follow" or "PATH" in classes or "it" in texts)
+    bendy_round = bendy_round and verb not in ("turn", "face", "return")
+    if "BEND" not in classes and not bendy_round:
+        return None
+    if classes & {"ORD", "ENTR", "LAST", "NEXT"}:
+        k = next(i for i, s in enumerate(block) if s.cls == "BEND") if "BEND" in classes else 0
+        after = {"after", "past", "round", "around", "beyond"} & set(texts[:k])
+        if not after:
+            return None  # "the door at the corner": the count says it all
+        rest = [s for s in block if s.cls != "BEND" and s.text not in after]
+        counted = block_frames(rest, lex, known)
+        return [Frame("bend", None, **base), *counted]  # "the first door after the corner"
+    if verb in ("stop",):
+        return None
+    return [Frame("bend", side, **base)]
+
+
+def _junction_frames(block, classes, side, verb, dirs, info, base) -> list[Frame] | None:
+    """Where hallways meet: "at the intersection turn right" takes a hallway there;
+    "cross the hall", "go straight across into the corridor opposite" crosses it."""
+    texts = set(s.text for s in block)
+    across = "across" in texts or "opposite" in texts or verb == "cross"
+    across = across or ("through" in dirs and "JUNC" in classes)
+    if across and not side and (classes & {"PATH", "JUNC"} or verb == "cross" or "into" in texts):
+        return [Frame("cross", "forward", **base)]
+    if "JUNC" not in classes:
+        return None
+    if side and not classes & {"ENTR", "LAST"}:
+        n = info["count"] or 1
+        return [Frame("count", side, n, relative=info["count"] is None, kind="hall", **base)]
+    if not side and dirs & {"forward", "through"}:
+        return [Frame("cross", "forward", **base)]
+    return None
+
+
 def _valid_count(n: int | None, lex: Lexicon) -> bool:
     return n is None or 1 <= n <= lex.max_count
 
@@ -138,6 +196,12 @@ def block_frames(
     for n in (count, info["last"], info.get("plural_n")):
         if n is not None and not _valid_count(n, lex):
             return bad("too_many" if n > lex.max_count else "bad_count")
+    bend = _bend_frames(block, classes, side, verb, dirs, base, lex, known)
+    if bend is not None:
+        return bend
+    junction = _junction_frames(block, classes, side, verb, dirs, info, base)
+    if junction is not None:
+        return junction
     if verb == "face" and not side and not dirs & {"around", "back"}:
         return [Frame("note", **base)]  # "so you face the door": a description
     back_to = any(a == "back" and b == "to" for a, b in zip(texts, texts[1:], strict=False))
@@ -173,6 +237,8 @@ def block_frames(
         counted = count is not None or rel or loose or has_entr or has_path
         if negated and count is None and not rel and IT & set(texts):
             return [Frame("skip", side, 0, relative=True, **base)]  # "don't take that one"
+        if negated and count is None and not has_entr and not has_path and not rel:
+            return [Frame("note", side, **base)]  # "don't go left (it's a dead end)": no step
         if negated:
             return [Frame("skip", side, count or 1, relative=count is None, **base)]
         if counted or verb in ("take", "enter") or info.get("plural_n"):
@@ -189,6 +255,7 @@ def block_frames(
                     relative=not explicit,
                     loose=not explicit and not rel,
                     repeat=rep_n,
+                    kind=_kind(block, lex),
                     **base,
                 )
             ]

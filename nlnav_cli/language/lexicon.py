@@ -34,6 +34,8 @@ class RouteRules:
     hall_then_loose_turn: str = "down_hall_turn"  # or "count"
     exit_room: str = "first"  # or "never"
     pass_other_side: bool = True
+    cross_junction: str = "absorb"  # or "emit"
+    count_kinds: bool = False
 
 
 @dataclass(frozen=True)
@@ -77,6 +79,16 @@ class Lexicon:
     typo_targets: tuple[str, ...]
     typo_protected: frozenset[str]
     route_rules: RouteRules
+    condition_openers: tuple[Phrase, ...] = ()
+    guard_phrases: tuple[Phrase, ...] = ()
+    recovery_phrases: tuple[Phrase, ...] = ()
+    restatement_openers: tuple[Phrase, ...] = ()
+    bend_nouns: frozenset[str] = frozenset()
+    bend_verbs: frozenset[str] = frozenset()
+    junction_nouns: frozenset[str] = frozenset()
+    door_nouns: frozenset[str] = frozenset()
+    errand_verbs: frozenset[str] = frozenset()
+    person_words: frozenset[str] = frozenset()
 
     def known_word(self, word: str) -> bool:
         """True when the word already has a meaning here (never typo-correct it)."""
@@ -98,6 +110,8 @@ class Lexicon:
             or word in self.multipliers
             or word in self.repeat_words
             or word in self.start_names
+            or word in self.bend_nouns
+            or word in self.junction_nouns
         )
 
 
@@ -148,6 +162,16 @@ def load_lexicon_file(path: Path) -> Lexicon:
         name_stopwords=frozenset(raw["name_stopwords"]),
         typo_targets=tuple(dict.fromkeys(raw["typo_targets"])),
         typo_protected=frozenset(raw["typo_protected"]),
+        condition_openers=_phrases(raw.get("condition_openers", [])),
+        guard_phrases=_phrases(raw.get("guard_phrases", [])),
+        recovery_phrases=_phrases(raw.get("recovery_phrases", [])),
+        restatement_openers=_phrases(raw.get("restatement_openers", [])),
+        bend_nouns=frozenset(raw.get("bend_nouns", ())),
+        bend_verbs=frozenset(raw.get("bend_verbs", ())),
+        junction_nouns=frozenset(raw.get("junction_nouns", ())),
+        door_nouns=frozenset(raw.get("door_nouns", ())),
+        errand_verbs=frozenset(raw.get("errand_verbs", ())),
+        person_words=frozenset(raw.get("person_words", ())),
         route_rules=RouteRules(
             **{k: v for k, v in raw.get("route_rules", {}).items() if not k.startswith("_")}
         ),

@@ -18,8 +18,10 @@ from nlnav_cli.language.blocks import Sym, split_blocks_with_joins, symbolize
 from nlnav_cli.language.frames import Frame, block_frames
 from nlnav_cli.language.joins import PASS, continues_skip, merge_blocks
 from nlnav_cli.language.lexicon import Lexicon, load_lexicon
+from nlnav_cli.language.names import LEAD_FILLERS
 from nlnav_cli.language.nlp import Tok, analyse, stop_words
 from nlnav_cli.language.normalize import normalize
+from nlnav_cli.language.roles import DECISIONS, drop_guards, is_courtesy, opens_restatement
 from nlnav_cli.language.to_rcl import frames_to_rcl
 from nlnav_cli.messages import ordinal, say
 from nlnav_cli.rcl import SIDES, Command, queue_to_json
@@ -73,17 +75,31 @@ def parse_tokens(
     truncated: bool = False,
 ) -> ParseResult:
     """The part after the model, on plain tokens (tests build these by hand)."""
-    syms = symbolize(toks, lex)
+    all_syms = symbolize(toks, lex)
+    syms = drop_guards(all_syms, lex)
     frames: list[Frame] = []
     unknown: list[str] = []
     stops = stop_words()
     blocks = merge_blocks(split_blocks_with_joins(syms))
     starts: list[int] = []  # where each block's frames began, for corrections
     correcting = False
+    sentence_start = 0  # index in ``frames`` where the current sentence began
     for k, (join, block) in enumerate(blocks):
+        if join in SENTENCE_JOINS:
+            sentence_start = len(frames)
         side_hint = next((f.direction for f in reversed(frames) if f.direction in SIDES), None)
         body = [PASS, *block] if continues_skip(join, block, frames) else block
         got = block_frames(body, lex, known, side_hint=side_hint)
+        decided = [f for f in frames[sentence_start:] if f.action in DECISIONS]
+        if got and decided and _restates(block, got, decided[-1], lex):
+            got = [replace(f, action="note") for f in got]  # "..., which is the last one"
+        elif got and _describes(block, got):
+            got = [replace(f, action="note") for f in got]  # "it's a dead end", "it's long"
+        steps = [f for f in frames if f.action not in ("note", "mention")]
+        if got and got[0].action == "bend" and steps and steps[-1].action == "bend":
+            got = got[1:] or [replace(got[0], action="note")]  # "after the bend": the same one
+        if got and steps and steps[-1].action == "bend" and _turns_with_it(got):
+            got = [replace(f, action="note", problem=None) for f in got]  # "turn with it"
         if frames and got and _explains_goto(join, block, frames[-1], known, got):
             frames[-1] = replace(frames[-1], action="note")  # the way to it follows
         correcting = correcting or _corrects(block, lex)
@@ -96,11 +112,16 @@ def parse_tokens(
             starts.append(len(frames))
         frames.extend(got)
         labels_next = k + 1 < len(blocks) and blocks[k + 1][0] in (":", "-")
-        if not got and not labels_next and not _narration(block, lex):
+        asks = not is_courtesy(block) or _unknown_verb(join, block, toks, lex)
+        if not got and asks and not labels_next and not _narration(block, lex):
             unknown.extend(_unplaced(block, toks, lex, stops))
     frames = _enter_named_rooms(frames, known)
     frames = _landmark_places(frames, known, lex)
     rcl = frames_to_rcl(frames, lex.max_commands, lex.route_rules)
+    if not rcl and not unknown:  # nothing understood at all: say which words, whatever they were
+        unknown = [
+            w for b in split_blocks_with_joins(all_syms) for w in _unplaced(b[1], toks, lex, stops)
+        ]
     notes = [say("parse.truncated", n=lex.max_chars)] if truncated else []
     for f in frames:
         if f.problem:
@@ -116,6 +137,64 @@ def parse_tokens(
         unknown=tuple(dict.fromkeys(unknown)),
         notes=tuple(notes),
     )
+
+
+SENTENCE_JOINS = frozenset({".", "!", "?", ";"})
+_POSITION_ONLY = frozenset({"END", "FILL", "CTX", "SIDE", "PATH", "OTHER", "ENTR"})
+
+
+def _restates(block: list[Sym], got: list[Frame], decision: Frame, lex: Lexicon) -> bool:
+    """A verbless block after a decision in the same sentence that only describes it:
+    "take the second right, which is the one at the end", "the second door, near the end".
+
+    It restates when it opens with a restating marker, or says no more than where
+    the opening is (the end, the middle); a new side or count is a new step instead."""
+    if any(s.cls == "VERB" for s in block):
+        return False
+    sides = {f.direction for f in got if f.direction in SIDES}
+    if sides - {decision.direction}:
+        return False
+    if opens_restatement(block, lex):
+        return True
+    classes = {s.cls for s in block}
+    return "END" in classes and classes <= _POSITION_ONLY
+
+
+_OBJECTS = frozenset({"you", "me", "us", "him", "her", "them", "it", "yourself"})
+
+
+def _unknown_verb(join: str, block: list[Sym], toks: tuple[Tok, ...], lex: Lexicon) -> bool:
+    """An unknown word where a step's verb goes ("go forward and moonwalk", "then sprint")
+    may be a way to move: worth a question. The small model tags such words anyhow, so
+    the slot decides: first in a block joined by "and"/"then". "bless you", "excuse me"
+    take a person as their object and are courtesy."""
+    if join not in ("and", "then"):
+        return False
+    words = [s for s in block if s.text not in lex.fillers and s.text not in LEAD_FILLERS]
+    if not words or words[0].cls != "OTHER" or toks[words[0].index].pos not in CONTENT_POS:
+        return False
+    nxt = words[0].index + 1
+    return not (nxt < len(toks) and toks[nxt].text in _OBJECTS)
+
+
+_COPULA_SUBJECTS = frozenset({"it", "that", "this", "which", "there"})
+_COPULAS = frozenset({"is", "was", "will", "be"})
+_DECIDING = frozenset({"SIDE", "ORD", "NEXT", "LAST", "CARD", "VERB"})
+
+
+def _describes(block: list[Sym], got: list[Frame]) -> bool:
+    """ "it's a dead end", "that is a long hallway": a copula clause that says what a place
+    is like, with no side or count of its own, describes; it is not a step."""
+    words = [s.text for s in block if s.text not in ("okay", "so", "and", "but", "now")]
+    if len(words) < 2 or words[0] not in _COPULA_SUBJECTS or words[1] not in _COPULAS:
+        return False
+    if any(f.action in ("save", "goto") for f in got):
+        return False
+    return not any(s.cls in _DECIDING for s in block[2:])
+
+
+def _turns_with_it(got: list[Frame]) -> bool:
+    return all(f.problem == "missing_side" or f.action in ("move", "down_hall") for f in got)
 
 
 def _unplaced(

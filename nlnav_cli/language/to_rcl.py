@@ -62,7 +62,7 @@ class _Route:
     def __init__(self, solo: bool, rules: RouteRules) -> None:
         self.rules = rules
         self.out: list[Command] = []
-        self.pending: str | None = None  # "move", "hall" or "end"
+        self.pending: str | None = None  # "move", "hall", "end" or "bend"
         self.driven = False
         self.skips: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
         self.mentions: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
@@ -78,6 +78,11 @@ class _Route:
 
     def flush(self) -> None:
         if self.pending == "move" and self.only_passing and self.trailing_pass():
+            return
+        if self.pending == "bend":
+            self.emit("round_bend")
+            self.pending = None
+            self.driven = True
             return
         if self.pending == "move":
             self.emit("move_forward")
@@ -122,9 +127,10 @@ class _Route:
             return passed + self.mentioned(side) + 1
         return n if n > passed else passed + n
 
-    def count(self, side: str, n: int) -> None:
+    def count(self, side: str, n: int, kind: str | None = None) -> None:
         self.pending = None
-        self.emit(f"count_{side}", n)
+        typed = self.rules.count_kinds and kind in ("door", "hall")
+        self.emit(f"count_{kind}s_{side}" if typed else f"count_{side}", n)
         self.driven = True
         self.reset_skips()
 
@@ -228,6 +234,19 @@ def _apply(route: _Route, f: Frame) -> None:
             _turn(route, f)
     elif a == "end_turn" and f.direction:
         route.end_turn(f.direction)
+    elif a == "bend":
+        if f.direction:
+            route.end_turn(f.direction)  # "round the corner to the left": turn at its end
+        else:
+            route.pending = "bend"  # a turn said next is the bend's side, else round_bend
+    elif a == "cross":
+        if route.rules.cross_junction == "emit":
+            route.pending = None
+            route.emit("cross_junction")
+            route.driven = True
+            route.reset_skips()
+        elif route.pending is None:
+            route.pending = "move"
     elif a == "last" and f.direction and f.count:
         route.pending = None
         route.emit(f"last_{f.direction}", f.count)
@@ -243,6 +262,11 @@ def _apply(route: _Route, f: Frame) -> None:
 
 def _count(route: _Route, f: Frame) -> None:
     side = str(f.direction)
+    if route.pending == "bend" and f.loose and f.kind is None:
+        route.end_turn(side)  # "at the corner, take a left"; "round it, a door on the left" counts
+        return
+    if route.pending == "bend":
+        route.flush()  # "round the bend, then the first door on the left"
     at_end = route.pending == "end" and (f.loose or f.relative or f.count == 1)
     down_hall = route.pending == "hall" and f.loose
     down_hall = down_hall and route.rules.hall_then_loose_turn == "down_hall_turn"
@@ -250,13 +274,13 @@ def _count(route: _Route, f: Frame) -> None:
         route.end_turn(side)
     else:
         route.pass_other(side, f.count, f.relative)
-        route.count(side, route.resolve(side, f.count, f.relative))
+        route.count(side, route.resolve(side, f.count, f.relative), f.kind)
 
 
 def _turn(route: _Route, f: Frame) -> None:
     side = str(f.direction)
     passed = route.passed(side) + route.mentioned(side)
-    if route.pending in ("hall", "end"):
+    if route.pending in ("hall", "end", "bend"):
         route.end_turn(side)
     elif (
         route.pending is None

@@ -1,0 +1,108 @@
+"""Clause roles: what each sentence of a set of directions *does*, before its words are read.
+
+People do more than instruct. They frame ("here's how you get there:"), are polite
+("cheers, much appreciated"), describe ("there are three doors on the right"),
+restate ("take the second right, which is the one at the end"), warn ("if you get to
+the stairs you've gone too far") and name places ("this is the front door"). Only
+instructions, and descriptions that decide something, become RCL; the rest must
+neither move the robot nor start a question. The roles are read from word classes
+(the lexicon's) and the sentence's shape, never from whole memorised sentences:
+
+* ``guard``: a condition whose consequence is a warning or a recovery ("if you reach
+  the stairs you have gone too far", "if you hit a dead end, come back"). A careful
+  person does not act on it; dropped whole.
+* ``courtesy``: a block with nothing about the route in it (greetings, thanks,
+  framing, sign-offs). It gives no frame and is never asked about.
+* ``restatement``: a block that opens with a restating marker ("which is", "the one",
+  "that is") right after a decision in the same sentence. It describes that decision;
+  it adds no second count (see ``restates``).
+"""
+
+from __future__ import annotations
+
+from nlnav_cli.language.blocks import Sym
+from nlnav_cli.language.lexicon import Lexicon, Phrase
+from nlnav_cli.language.names import LEAD_FILLERS
+
+SENTENCE_ENDS = frozenset({".", "!", "?", ";"})
+# Word classes that say something about the route: a sentence without any is courtesy.
+ROUTE_CLASSES = frozenset(
+    {"SIDE", "DIR", "ORD", "ENTR", "PATH", "END", "NEXT", "LAST", "VERB", "UNIT", "NUM"}
+    | {"BADNUM", "START", "PAST", "REPEAT", "MULT", "BEND", "JUNC"}
+)
+DECISIONS = frozenset({"count", "end_turn", "last", "turn"})
+
+
+def sentences(syms: tuple[Sym, ...]) -> list[list[Sym]]:
+    """The symbol stream cut after each sentence end, the end mark kept with its sentence."""
+    out: list[list[Sym]] = [[]]
+    for s in syms:
+        out[-1].append(s)
+        if s.cls == "SEP" and s.text in SENTENCE_ENDS:
+            out.append([])
+    return [s for s in out if s]
+
+
+def _contains(words: list[str], phrases: tuple[Phrase, ...]) -> bool:
+    for p in phrases:
+        n = len(p)
+        if any(tuple(words[k : k + n]) == p for k in range(len(words) - n + 1)):
+            return True
+    return False
+
+
+def _lead(words: list[str]) -> list[str]:
+    k = 0
+    while k < len(words) and (words[k] in LEAD_FILLERS or not words[k].isalnum()):
+        k += 1
+    return words[k:]
+
+
+def _clauses(sentence: list[Sym]) -> list[list[Sym]]:
+    """A sentence cut at its commas (the comma kept with the clause before it)."""
+    out: list[list[Sym]] = [[]]
+    for s in sentence:
+        out[-1].append(s)
+        if s.cls == "SEP" and s.text == ",":
+            out.append([])
+    return [c for c in out if c]
+
+
+def is_conditional(sentence: list[Sym], lex: Lexicon) -> bool:
+    lead = _lead([s.text for s in sentence])
+    return any(tuple(lead[: len(p)]) == p for p in lex.condition_openers)
+
+
+def is_guard(sentence: list[Sym], lex: Lexicon) -> bool:
+    """A condition whose consequence is a warning or a recovery, not a step of the route."""
+    words = [s.text for s in sentence]
+    warns = _contains(words, lex.guard_phrases) or _contains(words, lex.recovery_phrases)
+    return warns and is_conditional(sentence, lex)
+
+
+def is_courtesy(block: list[Sym]) -> bool:
+    """Nothing about the route (greetings, thanks, framing, sign-offs): never asked about."""
+    return not any(s.cls in ROUTE_CLASSES for s in block)
+
+
+def drop_guards(syms: tuple[Sym, ...], lex: Lexicon) -> tuple[Sym, ...]:
+    """The symbols without the guards.
+
+    A conditional warning is dropped whole; outside a condition only the clause that
+    warns ("don't go too far, take the first left") goes."""
+    kept: list[Sym] = []
+    for sentence in sentences(syms):
+        if is_guard(sentence, lex):
+            kept.extend(s for s in sentence[-1:] if s.cls == "SEP")  # keep the sentence break
+            continue
+        for clause in _clauses(sentence):
+            if _contains([s.text for s in clause], lex.guard_phrases):
+                kept.extend(s for s in clause[-1:] if s.cls == "SEP")
+            else:
+                kept.extend(clause)
+    return tuple(kept)
+
+
+def opens_restatement(block: list[Sym], lex: Lexicon) -> bool:
+    words = _lead([s.text for s in block])
+    return any(tuple(words[: len(p)]) == p for p in lex.restatement_openers)
