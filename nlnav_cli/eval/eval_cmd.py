@@ -55,6 +55,22 @@ def register(subparsers: Any) -> None:
         default=900.0,
         help="stop and fail a case still driving after this many simulated seconds",
     )
+    p.add_argument(
+        "--parse-only",
+        action="store_true",
+        help="no physics: judge each parsed queue on the route graph of the world file (fast)",
+    )
+    p.add_argument(
+        "--compare-physics",
+        type=Path,
+        metavar="PHYSICS.json",
+        help="with --parse-only: agreement with a saved physics run (nlnav eval FILE --json)",
+    )
+    p.add_argument(
+        "--physics",
+        action="store_true",
+        help="for a dialog corpus: drive the simulated robot too (slow); default: the graph",
+    )
     p.set_defaults(func=run)
     from nlnav_cli.eval import faults_table
 
@@ -85,6 +101,12 @@ def run(args: argparse.Namespace) -> int:
         if not plotting_available():
             return _bad(say("eval.no_plot"))
     path = str(args.file)
+    from nlnav_cli.eval.dialogs import is_dialog_file
+
+    if is_dialog_file(args.file):
+        from nlnav_cli.eval.dialog_cmd import run_dialogs
+
+        return run_dialogs(args, out)
     try:
         cases, errors = load_corpus(args.file)
     except (OSError, UnicodeDecodeError) as exc:
@@ -93,6 +115,11 @@ def run(args: argparse.Namespace) -> int:
         print(e.text(path), file=sys.stderr)
     if not cases:
         return _bad(say("eval.no_cases", path=path))
+
+    if args.parse_only or args.compare_physics is not None:
+        from nlnav_cli.eval.parse_only_cmd import run_parse_only_cmd
+
+        return run_parse_only_cmd(args, out, cases, errors)
 
     config = RunConfig(robot=args.robot, seed=args.seed, faults=faults, max_sim_s=args.max_sim_s)
     show_bar = err.is_terminal and not args.json

@@ -65,6 +65,34 @@ def parse(
     return parse_tokens(text, toks, lex, frozenset(p.lower() for p in known_places), norm.truncated)
 
 
+def parse_many(
+    texts: Iterable[str],
+    *,
+    known_places: Iterable[str] = (),
+    lexicon: Lexicon | None = None,
+    batch_size: int = 256,
+) -> list[ParseResult]:
+    """``parse`` for many lines at once: one batched spaCy pass (``nlp.pipe``), then the
+    same per-sentence code. Same results as calling ``parse`` on each, several times faster."""
+    from spacy.tokens import Doc
+
+    from nlnav_cli.language.nlp import get_nlp
+
+    lex = lexicon or load_lexicon()
+    known = frozenset(p.lower() for p in known_places)
+    raw = [t if isinstance(t, str) else str(t) for t in texts]
+    norms = [normalize(t, lex, stop_words()) for t in raw]
+    nlp = get_nlp()
+    docs = (Doc(nlp.vocab, words=list(n.words)) for n in norms if n.words)
+    tagged = iter(nlp.pipe(docs, batch_size=batch_size))
+    out = []
+    for text, norm in zip(raw, norms, strict=True):
+        doc = next(tagged) if norm.words else ()
+        toks = tuple(Tok(t.text, t.lemma_.lower(), t.pos_, t.dep_, t.head.i) for t in doc)
+        out.append(parse_tokens(text, toks, lex, known, norm.truncated))
+    return out
+
+
 def parse_tokens(
     text: str,
     toks: tuple[Tok, ...],

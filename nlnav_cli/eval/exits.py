@@ -1,0 +1,107 @@
+"""Ways out of a room, and whether a spot is a hallway, for exit_room on the route graph.
+
+A way out is a door rectangle that touches one of the room's spaces, or a
+stretch of boundary the room shares, with no wall, with a space of another
+region (a doorless opening; "wide" above ``door_max_m``). exit_room stops in
+the middle of the frame facing out, as the controller does (``doorway.py``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from nlnav_cli.eval.floor import RES_M
+
+if TYPE_CHECKING:
+    from nlnav_cli.eval.route_graph import RouteGraph
+
+
+@dataclass(frozen=True)
+class Exit:
+    kind: str  # "door" | "wide"
+    width_m: float
+    x_m: float  # middle of the frame
+    y_m: float
+    h: int  # heading out (0 E, 1 N, 2 W, 3 S)
+    to_region: str | None
+
+
+def room_exits(graph: RouteGraph, region: str) -> list[Exit]:
+    world = graph.world
+    mine = [s[1:] for s in world.spaces if s[0] == region]
+    out: list[Exit] = []
+    door_max = graph.params.door_max_m + 0.05
+    for d in world.doors:
+        if not any(_touch(d, s) for s in mine):
+            continue
+        x0, y0, x1, y1 = d
+        cx, cy = 0.5 * (x0 + x1), 0.5 * (y0 + y1)
+        if x1 - x0 <= y1 - y0:  # a door in a wall running north-south
+            width, sides = y1 - y0, ((x1 + 0.15, cy, 0), (x0 - 0.15, cy, 2))
+        else:
+            width, sides = x1 - x0, ((cx, y1 + 0.15, 1), (cx, y0 - 0.15, 3))
+        for px, py, h in sides:
+            beyond = graph.floor.region_at(px, py)
+            if beyond is not None and beyond != region:
+                kind = "door" if width <= door_max else "wide"
+                out.append(Exit(kind, width, cx, cy, h, beyond))
+                break
+    for s in mine:
+        for other in world.spaces:
+            if other[0] == region:
+                continue
+            got = _shared(s, other[1:])
+            if got is None or got[0] < graph.params.min_opening_m:
+                continue
+            width, cx, cy, h = got
+            out.append(Exit("door" if width <= door_max else "wide", width, cx, cy, h, other[0]))
+    return out
+
+
+def in_hallway(graph: RouteGraph, x_m: float, y_m: float) -> bool:
+    """Straight walls close on both sides along some axis, as ``doorway.in_hallway`` asks."""
+    for h in (0, 1):
+        view = graph.floor.view(h)
+        u, v = view.to_view(x_m, y_m)
+        _, dl, dr = view.depths(u - 1.2, u + 1.2, v, 3.5)
+        if dl.size < 10:
+            continue
+        ml, mr = float(np.median(dl)), float(np.median(dr))
+        if ml + mr >= graph.params.corridor_max_m:
+            continue
+        if np.mean(np.abs(dl - ml) < 0.08) >= 0.4 and np.mean(np.abs(dr - mr) < 0.08) >= 0.4:
+            return True
+    return False
+
+
+def nearest_exit(graph: RouteGraph, region: str, x_m: float, y_m: float) -> Exit | None:
+    exits = room_exits(graph, region)
+    if not exits:
+        return None
+    return min(exits, key=lambda e: math.hypot(e.x_m - x_m, e.y_m - y_m))
+
+
+def _touch(a: tuple[float, ...], b: tuple[float, ...]) -> bool:
+    w = min(a[2], b[2]) - max(a[0], b[0])
+    h = min(a[3], b[3]) - max(a[1], b[1])
+    return (w > 1e-9 and h > -1e-9) or (h > 1e-9 and w > -1e-9)
+
+
+def _shared(a: tuple[float, ...], b: tuple[float, ...]) -> tuple[float, float, float, int] | None:
+    """(length, middle x, y, heading from a into b) of the edge two spaces share, if any."""
+    ax0, ay0, ax1, ay1 = a[1:] if len(a) == 5 else a
+    bx0, by0, bx1, by1 = b
+    w = min(ax1, bx1) - max(ax0, bx0)
+    h = min(ay1, by1) - max(ay0, by0)
+    eps = RES_M / 10
+    if abs(h) < eps and w > 0:  # a horizontal edge
+        cx = 0.5 * (max(ax0, bx0) + min(ax1, bx1))
+        return (w, cx, ay1, 1) if abs(ay1 - by0) < eps else (w, cx, ay0, 3)
+    if abs(w) < eps and h > 0:
+        cy = 0.5 * (max(ay0, by0) + min(ay1, by1))
+        return (h, ax1, cy, 0) if abs(ax1 - bx0) < eps else (h, ax0, cy, 2)
+    return None

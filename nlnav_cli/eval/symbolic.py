@@ -1,0 +1,360 @@
+"""Running an RCL queue on the route graph: the physics executor's outcome, without physics.
+
+Each command does what its behaviour in ``nlnav_cli/control`` does, on the
+legs of ``route_graph``: counts start where the robot stands, an opening is
+entered at near jamb + min(width/2, 0.9 m) with a 90 degree turn and an
+advance of wall + 0.75 m (0.9-1.6 m), ``down_hall_turn`` takes the last
+opening on that side within a metre of the end, ``last_*`` leaves out the
+opening whose far side is the end wall unless nothing else would do,
+``pass_*`` stops 0.15 m past the far jamb, ``exit_room`` stops in the frame
+of the nearest way out facing out. Beyond today's controller (issue 10), as
+the RCL contract says: ``count_doors_*``/``count_halls_*`` count one kind of
+opening, ``go_down_hall`` follows bends up to a junction or dead end,
+``cross_junction`` goes straight over the next junction into the way
+opposite, and a wide doorless opening is a way out of a room.
+
+``expected_outcome(world, start, queue)`` is the oracle for generated worlds.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from nlnav_cli.control.contracts import Failure, PlaceBook, RobotState, RunResult
+from nlnav_cli.eval.exits import in_hallway, nearest_exit
+from nlnav_cli.eval.floor import heading_index, heading_yaw
+from nlnav_cli.eval.goto import path_between
+from nlnav_cli.eval.route_graph import Leg, Opening, RouteGraph, graph_for
+from nlnav_cli.messages import ordinal
+from nlnav_cli.rcl import Command, command_from_json
+from nlnav_cli.sim.interfaces import Pose2D
+from nlnav_cli.sim.world import World
+
+MAX_BENDS = 12
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """How a queue ends on the graph: as ``RunResult`` plus the truth the judge reads."""
+
+    status: RobotState
+    completed: int
+    failure: Failure | None
+    failed_index: int | None
+    regions: tuple[str, ...]  # repeats collapsed
+    final_region: str | None
+    pose: Pose2D  # world frame
+    saved: tuple[str, ...] = ()
+
+    @property
+    def ok(self) -> bool:
+        return self.status is RobotState.READY
+
+    def run_result(self) -> RunResult:
+        return RunResult(
+            self.status, self.completed, self.failure, self.failed_index, False, self.saved
+        )
+
+
+class _Fail(Exception):
+    def __init__(self, key: str, **fields: object) -> None:
+        super().__init__(key)
+        self.failure = Failure(key, dict(fields))
+
+
+@dataclass
+class GraphRobot:
+    """A robot on the graph: position, heading (quarter turns) and the trail it drove."""
+
+    graph: RouteGraph
+    x_m: float
+    y_m: float
+    h: int
+    trail: list[tuple[float, float]] = field(default_factory=list)
+    start: Pose2D = field(default_factory=lambda: Pose2D(0.0, 0.0, 0.0))
+
+    @classmethod
+    def at(cls, graph: RouteGraph, pose: Pose2D) -> GraphRobot:
+        r = cls(graph, pose.x_m, pose.y_m, heading_index(pose.yaw_rad), start=pose)
+        r.trail.append((pose.x_m, pose.y_m))
+        return r
+
+    @property
+    def pose(self) -> Pose2D:
+        return Pose2D(float(self.x_m), float(self.y_m), heading_yaw(self.h))
+
+    def map_pose(self) -> Pose2D:
+        """The pose in the map frame (the start pose is its origin), as the tracker keeps it."""
+        s = self.start
+        dx, dy = self.x_m - s.x_m, self.y_m - s.y_m
+        c, sn = math.cos(s.yaw_rad), math.sin(s.yaw_rad)
+        yaw = math.atan2(
+            math.sin(heading_yaw(self.h) - s.yaw_rad), math.cos(heading_yaw(self.h) - s.yaw_rad)
+        )
+        return Pose2D(c * dx + sn * dy, -sn * dx + c * dy, yaw)
+
+    def world_pose(self, m: Pose2D) -> Pose2D:
+        s = self.start
+        c, sn = math.cos(s.yaw_rad), math.sin(s.yaw_rad)
+        return Pose2D(
+            s.x_m + c * m.x_m - sn * m.y_m, s.y_m + sn * m.x_m + c * m.y_m, s.yaw_rad + m.yaw_rad
+        )
+
+    def go(self, x_m: float, y_m: float) -> None:
+        """Drive straight to (x, y); the trail keeps the corners, the judge samples it."""
+        self.x_m, self.y_m = float(x_m), float(y_m)
+        self.trail.append((self.x_m, self.y_m))
+
+    def regions(self) -> tuple[str, ...]:
+        """Regions the trail passes through, sampled every 5 cm, repeats collapsed."""
+        pts = np.asarray(self.trail, dtype=float)
+        if len(pts) > 1:
+            seg = np.diff(pts, axis=0)
+            n = np.maximum(np.ceil(np.hypot(seg[:, 0], seg[:, 1]) / 0.05), 1).astype(int)
+            k = np.repeat(np.arange(len(seg)), n)
+            t = (np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n) + 1) / np.repeat(n, n)
+            pts = np.vstack([pts[:1], pts[k] + seg[k] * t[:, None]])
+        return self.graph.floor.region_path(pts)
+
+    # -- on a leg ----------------------------------------------------------------------
+    def leg(self) -> Leg:
+        return self.graph.leg(self.x_m, self.y_m, self.h)
+
+    def along(self, leg: Leg, u_m: float) -> None:
+        x, y = self.graph.floor.view(leg.h).to_world(u_m, leg.line_m)
+        self.go(x, y)
+
+    def stop_at(self, leg: Leg, gap_m: float, doorway_ends: bool = True) -> float:
+        end = leg.end_m if doorway_ends else leg.lane_end_m
+        return max(end - self.graph.limits.half_length_m - gap_m, leg.start_m)
+
+    def step_out(self) -> None:
+        """Turning in a door frame turns in the hallway beside it: first out to its middle.
+
+        (Today's controller turns in the frame and stops askew, issue 10 class 7.)"""
+        view = self.graph.floor.view(self.h)
+        u, v = view.to_view(self.x_m, self.y_m)
+        ahead = self.graph.lane_end(self.h, u, v, self.graph.limits.half_width_m) - u
+        if ahead <= self.graph.params.corridor_max_m:
+            self.go(*view.to_world(u + ahead / 2.0, v))
+
+    def enter(self, leg: Leg, op: Opening) -> None:
+        p = self.graph.params
+        self.along(leg, op.near_m + min(op.width_m / 2.0, 0.9))
+        self.h = (self.h + (1 if op.side == "left" else -1)) % 4
+        depth = min(max(op.wall_m + p.enter_extra_m, 0.9), 1.6)
+        view = self.graph.floor.view(self.h)
+        u, v = view.to_view(self.x_m, self.y_m)
+        room = self.graph.lane_end(self.h, u, v, self.graph.limits.half_width_m + p.guard_margin_m)
+        ahead = min(depth, room - u - self.graph.limits.half_length_m - p.stop_gap_m)
+        self.go(*view.to_world(u + max(ahead, 0.0), v))
+
+
+class SymbolicExecutor:
+    """Runs queues on the graph; the place book maps names to map-frame poses."""
+
+    def __init__(self, robot: GraphRobot, places: PlaceBook | None = None) -> None:
+        self.robot = robot
+        self.places = places
+        self.state = RobotState.READY
+        self.current: Command | None = None
+
+    def run(self, queue: Iterable[Command]) -> Outcome:
+        saved: list[str] = []
+        cmds = tuple(queue)
+        for i, cmd in enumerate(cmds):
+            try:
+                self._one(cmd, saved)
+            except _Fail as exc:
+                self.state = RobotState.ERROR
+                return self._outcome(RobotState.ERROR, i, exc.failure, i, saved)
+        self.state = RobotState.READY
+        return self._outcome(RobotState.READY, len(cmds), None, None, saved)
+
+    def _outcome(self, status, completed, failure, failed, saved) -> Outcome:  # type: ignore[no-untyped-def]
+        r = self.robot
+        final = r.graph.floor.region_at(r.x_m, r.y_m)
+        return Outcome(status, completed, failure, failed, r.regions(), final, r.pose, tuple(saved))
+
+    def _one(self, cmd: Command, saved: list[str]) -> None:
+        r, name, arg = self.robot, cmd.name, cmd.arg
+        p = r.graph.params
+        if name == "stop":
+            return
+        if name in ("turn_left", "turn_right", "turn_around"):
+            if name != "turn_around" and r.graph.floor.in_door(r.x_m, r.y_m):
+                r.step_out()
+            r.h = (r.h + {"turn_left": 1, "turn_right": -1, "turn_around": 2}[name]) % 4
+        elif name == "move_forward":
+            leg = r.leg()
+            dist = min(float(arg) if arg else p.default_forward_m, p.max_forward_m)
+            r.along(leg, min(leg.start_m + dist, r.stop_at(leg, p.stop_gap_m, doorway_ends=False)))
+        elif name.startswith("count_"):
+            kind = {"doors": ("door", "wide"), "halls": ("hall",)}.get(name.split("_")[1])
+            self._count(str(name.rsplit("_", 1)[1]), int(arg), kind)  # type: ignore[arg-type]
+        elif name in ("last_left", "last_right"):
+            self._last(name.split("_")[1], int(arg))  # type: ignore[arg-type]
+        elif name in ("pass_left", "pass_right"):
+            self._pass(name.split("_")[1], int(arg))  # type: ignore[arg-type]
+        elif name == "down_hall_turn":
+            leg = r.leg()
+            self._end_turn(leg, str(arg))
+        elif name == "go_down_hall":
+            self._down_hall()
+        elif name == "cross_junction":
+            self._cross()
+        elif name == "exit_room":
+            self._exit()
+        elif name == "save_location":
+            if self.places is None:
+                raise _Fail("robot.no_places")
+            self.places.save(str(arg), r.map_pose())
+            saved.append(str(arg))
+        elif name == "go_to_location":
+            self._go_to(str(arg))
+        else:
+            raise _Fail("robot.unknown_command", name=name)
+
+    def _count(self, side: str, n: int, kinds: tuple[str, ...] | None) -> None:
+        r, p = self.robot, self.robot.graph.params
+        leg = r.leg()
+        stop = r.stop_at(leg, p.stop_gap_m)
+        seen = [o for o in leg.side(side) if o.confirm_m <= stop + 1e-6]
+        if kinds is not None:
+            seen = [o for o in seen if o.kind in kinds]
+        if len(seen) < n:
+            r.along(leg, stop)
+            raise _Fail("robot.count_not_found", ordinal=ordinal(n), noun="opening", side=side)
+        r.along(leg, seen[n - 1].confirm_m)
+        r.enter(leg, seen[n - 1])
+
+    def _last(self, side: str, n: int) -> None:
+        r, p = self.robot, self.robot.graph.params
+        leg = r.leg()
+        r.along(leg, r.stop_at(leg, p.last_look_m))
+        every = leg.side(side)
+        doors = [o for o in every if o.far_m < leg.end_m - 0.1]
+        if n > len(doors):
+            doors = every
+        if n > len(doors):
+            raise _Fail("robot.last_not_found", ordinal=ordinal(n), found=len(doors), side=side)
+        r.enter(leg, doors[len(doors) - n])
+
+    def _pass(self, side: str, n: int) -> None:
+        r, p = self.robot, self.robot.graph.params
+        leg = r.leg()
+        stop = r.stop_at(leg, p.stop_gap_m)
+        seen = [o for o in leg.side(side) if o.confirm_m <= stop + 1e-6]
+        goal = seen[n - 1].far_m + p.pass_beyond_m if len(seen) >= n else math.inf
+        if goal - 0.1 > stop:
+            r.along(leg, stop)
+            passed = sum(1 for o in seen if o.far_m < stop)
+            raise _Fail("robot.pass_not_found", counted=passed, wanted=n, noun="opening", side=side)
+        r.along(leg, min(goal, r.stop_at(leg, 0.6 * p.stop_gap_m, doorway_ends=False)))
+
+    def _end_turn(self, leg: Leg, side: str) -> None:
+        r, p = self.robot, self.robot.graph.params
+        s = r.stop_at(leg, p.end_gap_m)
+        r.along(leg, s)
+        near = [o for o in leg.side(side) if o.far_m - s > -1.0 and o.near_m - s < 0.4]
+        if not near:
+            raise _Fail("robot.no_turn_at_end", side=side)
+        r.enter(leg, near[-1])
+
+    def _down_hall(self) -> None:
+        """To the end of the hallway, and on round its bends (one way on, to one side)."""
+        r = self.robot
+        seen: set[tuple[int, int, int]] = set()
+        for _ in range(MAX_BENDS):
+            leg = r.leg()
+            key = (leg.h, int(round(leg.line_m / 0.1)), int(round(leg.end_m / 0.1)))
+            if key in seen:  # round a ring back to where it began
+                raise _Fail("robot.too_long")
+            seen.add(key)
+            if not leg.end.startswith("bend_") or not r.graph.is_hall(self._here()):
+                r.along(leg, r.stop_at(leg, r.graph.params.end_gap_m))
+                return
+            self._end_turn(leg, leg.end.removeprefix("bend_"))
+        raise _Fail("robot.too_long")
+
+    def _cross(self) -> None:
+        r, p = self.robot, self.robot.graph.params
+        leg = r.leg()
+        halls = [o for o in leg.openings if o.kind == "hall" and o.far_m > leg.start_m + 0.3]
+        if not halls:
+            raise _Fail("robot.no_junction")
+        first = halls[0]
+        group = [o for o in halls if o.near_m < first.far_m]
+        far = max(o.far_m for o in group)
+        limit = leg.lane_end_m - r.graph.limits.half_length_m - p.stop_gap_m
+        if limit < far + 0.3:
+            r.along(leg, r.stop_at(leg, p.stop_gap_m))
+            raise _Fail("robot.no_junction")
+        r.along(leg, min(far + 1.0, limit))
+
+    def _exit(self) -> None:
+        r = self.robot
+        g = r.graph
+        if g.floor.in_door(r.x_m, r.y_m):
+            return  # already standing in the frame
+        if in_hallway(g, r.x_m, r.y_m):
+            raise _Fail("robot.no_exit")
+        region = self._here()
+        way = nearest_exit(g, region, r.x_m, r.y_m) if region is not None else None
+        if way is None:
+            raise _Fail("robot.no_exit")
+        dx, dy = ((1, 0), (0, 1), (-1, 0), (0, -1))[way.h]
+        stage = g.params.exit_stage_m
+        r.go(way.x_m - stage * dx, way.y_m - stage * dy)
+        r.go(way.x_m, way.y_m)
+        r.h = way.h
+
+    def _go_to(self, name: str) -> None:
+        r = self.robot
+        goal = self.places.lookup(name) if self.places is not None else None
+        if goal is None:
+            raise _Fail("nav.unknown_place", name=name)
+        w = r.world_pose(goal)
+        path = path_between(r.graph, (r.x_m, r.y_m), (w.x_m, w.y_m))
+        if path is None:
+            raise _Fail("nav.no_way", name=name)
+        for x, y in path[1:]:
+            r.go(x, y)
+        r.go(w.x_m, w.y_m)
+        r.h = heading_index(w.yaw_rad)
+
+    def _here(self) -> str | None:
+        return self.robot.graph.floor.region_at(self.robot.x_m, self.robot.y_m)
+
+
+class DictPlaces:
+    """A PlaceBook in memory (names compared without case)."""
+
+    def __init__(self) -> None:
+        self._p: dict[str, Pose2D] = {}
+
+    def lookup(self, name: str) -> Pose2D | None:
+        return self._p.get(name.lower())
+
+    def save(self, name: str, pose: Pose2D) -> None:
+        self._p[name.lower()] = pose
+
+
+def expected_outcome(
+    world: str | World,
+    start: str | Pose2D,
+    queue: Sequence[Command] | Sequence[Sequence[object]],
+    *,
+    robot: str = "waffle_pi",
+    places: PlaceBook | None = None,
+) -> Outcome:
+    """What the queue should do from the named pose (or a world-frame pose): the oracle."""
+    graph = graph_for(world, robot)
+    pose = graph.world.poses[start] if isinstance(start, str) else start
+    cmds = tuple(c if isinstance(c, Command) else command_from_json(list(c)) for c in queue)
+    ex = SymbolicExecutor(GraphRobot.at(graph, pose), places or DictPlaces())
+    return ex.run(cmds)
