@@ -50,7 +50,9 @@ class Session:
         *,
         words: DialogWords | None = None,
         memory_only: bool = False,
+        rig: Any = None,
     ) -> None:
+        """``rig`` replaces the physics robot (eval's route-graph rig runs dialogs fast)."""
         self.words = words or default_words()
         self.pace: float | None = None  # sim seconds per wall second; None = full speed
         self.pending: Pending = None
@@ -61,7 +63,7 @@ class Session:
         self._driving = False
         self._kb_explicit = kb_path is not None
         self._memory_only = memory_only
-        self.rig = Rig(world, start, robot, seed, faults or Faults(), lambda: self.pace)
+        self.rig = rig or Rig(world, start, robot, seed, faults or Faults(), lambda: self.pace)
         self.moved = False  # driven since the session (or :reset) began
         self.kb = self._open_kb(Path(kb_path) if kb_path is not None else None)
         self.executor = self.rig.new_executor(self.kb, self._stored_grid())

@@ -104,9 +104,9 @@ def run(args: argparse.Namespace) -> int:
     from nlnav_cli.eval.dialogs import is_dialog_file
 
     if is_dialog_file(args.file):
-        from nlnav_cli.eval.dialog_cmd import run_dialogs
+        from nlnav_cli.eval.dialog_cmd import run_dialogs_cmd
 
-        return run_dialogs(args, out)
+        return run_dialogs_cmd(args, out)
     try:
         cases, errors = load_corpus(args.file)
     except (OSError, UnicodeDecodeError) as exc:
