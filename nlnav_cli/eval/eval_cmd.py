@@ -67,6 +67,11 @@ def register(subparsers: Any) -> None:
         help="with --parse-only: agreement with a saved physics run (nlnav eval FILE --json)",
     )
     p.add_argument(
+        "--today",
+        action="store_true",
+        help="with --parse-only: judge as today's controller behaves, not the full RCL contract",
+    )
+    p.add_argument(
         "--physics",
         action="store_true",
         help="for a dialog corpus: drive the simulated robot too (slow); default: the graph",

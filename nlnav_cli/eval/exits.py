@@ -78,8 +78,11 @@ def in_hallway(graph: RouteGraph, x_m: float, y_m: float) -> bool:
     return False
 
 
-def nearest_exit(graph: RouteGraph, region: str, x_m: float, y_m: float) -> Exit | None:
-    exits = room_exits(graph, region)
+def nearest_exit(
+    graph: RouteGraph, region: str, x_m: float, y_m: float, *, wide: bool = True
+) -> Exit | None:
+    """The way out nearest the robot (wide doorless openings too, unless ``wide`` is off)."""
+    exits = [e for e in room_exits(graph, region) if wide or e.kind == "door"]
     if not exits:
         return None
     return min(exits, key=lambda e: math.hypot(e.x_m - x_m, e.y_m - y_m))

@@ -42,7 +42,9 @@ class Throughput:
         }
 
 
-def judge_on_graph(case: Case, parsed_json: dict, robot: str = "waffle_pi") -> CaseResult:
+def judge_on_graph(
+    case: Case, parsed_json: dict, robot: str = "waffle_pi", today: bool = False
+) -> CaseResult:
     """One case judged on the graph from its parse (``ParseResult.to_json()``)."""
     t0 = time.perf_counter()
     rcl = tuple(tuple(c) for c in parsed_json["rcl"])
@@ -55,7 +57,7 @@ def judge_on_graph(case: Case, parsed_json: dict, robot: str = "waffle_pi") -> C
             collisions=0, sim_time_s=0.0, wall_time_s=time.perf_counter() - t0,
         )  # fmt: skip
     try:
-        out = expected_outcome(case.world, case.start, rcl, robot=robot)
+        out = expected_outcome(case.world, case.start, rcl, robot=robot, today=today)
     except Exception as exc:  # a graph bug must not end the study; it shows as a crash
         why = say("eval.crashed", error=f"{type(exc).__name__}: {exc}")
         return CaseResult(
@@ -78,13 +80,13 @@ def judge_on_graph(case: Case, parsed_json: dict, robot: str = "waffle_pi") -> C
     )  # fmt: skip
 
 
-def _chunk(cases: Sequence[Case], robot: str) -> tuple[list[CaseResult], float, float]:
+def _chunk(cases: Sequence[Case], robot: str, today: bool) -> tuple[list[CaseResult], float, float]:
     from nlnav_cli.language.parser import parse_many
 
     t0 = time.perf_counter()
     parsed = [p.to_json() for p in parse_many([c.text for c in cases])]
     t1 = time.perf_counter()
-    results = [judge_on_graph(c, p, robot) for c, p in zip(cases, parsed, strict=True)]
+    results = [judge_on_graph(c, p, robot, today) for c, p in zip(cases, parsed, strict=True)]
     return results, t1 - t0, time.perf_counter() - t1
 
 
@@ -103,22 +105,22 @@ def _ping(_: int) -> None:
     time.sleep(0.3)  # long enough that each worker takes one: all are warm after the map
 
 
-def _work(item: tuple[list[Case], str]) -> tuple[list[CaseResult], float, float]:
+def _work(item: tuple[list[Case], str, bool]) -> tuple[list[CaseResult], float, float]:
     return _chunk(*item)
 
 
 def run_parse_only(
-    cases: Sequence[Case], *, robot: str = "waffle_pi", jobs: int = 1
+    cases: Sequence[Case], *, robot: str = "waffle_pi", jobs: int = 1, today: bool = False
 ) -> tuple[list[CaseResult], Throughput]:
     """Results in input order, and how fast they came (after the workers' start-up)."""
     jobs = max(1, min(jobs, len(cases) // 200 + 1))
     if jobs == 1:
         _warm(robot)
         t0 = time.perf_counter()
-        results, parse_s, judge_s = _chunk(cases, robot)
+        results, parse_s, judge_s = _chunk(cases, robot, today)
         return results, Throughput(len(cases), time.perf_counter() - t0, parse_s, judge_s)
     size = (len(cases) + jobs - 1) // jobs
-    parts = [(list(cases[i : i + size]), robot) for i in range(0, len(cases), size)]
+    parts = [(list(cases[i : i + size]), robot, today) for i in range(0, len(cases), size)]
     ctx = mp.get_context("spawn")
     with ctx.Pool(jobs, initializer=_warm, initargs=(robot,)) as pool:
         pool.map(_ping, range(jobs), chunksize=1)

@@ -29,7 +29,7 @@ def run_parse_only_cmd(
                   file=sys.stderr)  # fmt: skip
             return 2
     try:
-        results, speed = run_parse_only(cases, robot=args.robot, jobs=args.jobs)
+        results, speed = run_parse_only(cases, robot=args.robot, jobs=args.jobs, today=args.today)
     except KeyboardInterrupt:
         print("Interrupted.", file=sys.stderr)
         return 130
@@ -38,7 +38,7 @@ def run_parse_only_cmd(
     path = str(args.file)
     if args.json:
         obj = json.loads(to_json(results, summary, path))
-        obj["mode"] = "parse-only"
+        obj["mode"] = "parse-only" + (" (controller today)" if args.today else "")
         obj["throughput"] = speed.to_json()
         if agreement is not None:
             obj["agreement"] = agreement.to_json()

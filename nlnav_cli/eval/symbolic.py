@@ -136,11 +136,15 @@ class GraphRobot:
         """Turning in a door frame turns in the hallway beside it: first out to its middle.
 
         (Today's controller turns in the frame and stops askew, issue 10 class 7.)"""
-        view = self.graph.floor.view(self.h)
-        u, v = view.to_view(self.x_m, self.y_m)
-        ahead = self.graph.lane_end(self.h, u, v, self.graph.limits.half_width_m) - u
-        if ahead <= self.graph.params.corridor_max_m:
-            self.go(*view.to_world(u + ahead / 2.0, v))
+        dx, dy = ((1, 0), (0, 1), (-1, 0), (0, -1))[self.h]
+        px, py = self.x_m + 0.15 * dx, self.y_m + 0.15 * dy
+        for _, x0, y0, x1, y1 in self.graph.world.spaces:
+            if x0 <= px <= x1 and y0 <= py <= y1:
+                lo, hi = (x0, x1) if dx else (y0, y1)
+                if hi - lo <= self.graph.params.corridor_max_m:
+                    mid = 0.5 * (lo + hi)
+                    self.go(mid if dx else self.x_m, self.y_m if dx else mid)
+                return
 
     def enter(self, leg: Leg, op: Opening) -> None:
         p = self.graph.params
@@ -157,9 +161,12 @@ class GraphRobot:
 class SymbolicExecutor:
     """Runs queues on the graph; the place book maps names to map-frame poses."""
 
-    def __init__(self, robot: GraphRobot, places: PlaceBook | None = None) -> None:
+    def __init__(
+        self, robot: GraphRobot, places: PlaceBook | None = None, *, today: bool = False
+    ) -> None:
         self.robot = robot
         self.places = places
+        self.today = today  # as today's controller does it, without the contract's additions
         self.state = RobotState.READY
         self.current: Command | None = None
 
@@ -186,7 +193,7 @@ class SymbolicExecutor:
         if name == "stop":
             return
         if name in ("turn_left", "turn_right", "turn_around"):
-            if name != "turn_around" and r.graph.floor.in_door(r.x_m, r.y_m):
+            if name != "turn_around" and not self.today and r.graph.floor.in_door(r.x_m, r.y_m):
                 r.step_out()
             r.h = (r.h + {"turn_left": 1, "turn_right": -1, "turn_around": 2}[name]) % 4
         elif name == "move_forward":
@@ -195,6 +202,7 @@ class SymbolicExecutor:
             r.along(leg, min(leg.start_m + dist, r.stop_at(leg, p.stop_gap_m, doorway_ends=False)))
         elif name.startswith("count_"):
             kind = {"doors": ("door", "wide"), "halls": ("hall",)}.get(name.split("_")[1])
+            kind = None if self.today else kind
             self._count(str(name.rsplit("_", 1)[1]), int(arg), kind)  # type: ignore[arg-type]
         elif name in ("last_left", "last_right"):
             self._last(name.split("_")[1], int(arg))  # type: ignore[arg-type]
@@ -206,6 +214,8 @@ class SymbolicExecutor:
         elif name == "go_down_hall":
             self._down_hall()
         elif name == "cross_junction":
+            if self.today:
+                raise _Fail("robot.unknown_command", name=name)
             self._cross()
         elif name == "exit_room":
             self._exit()
@@ -275,7 +285,8 @@ class SymbolicExecutor:
             if key in seen:  # round a ring back to where it began
                 raise _Fail("robot.too_long")
             seen.add(key)
-            if not leg.end.startswith("bend_") or not r.graph.is_hall(self._here()):
+            bend = leg.end.startswith("bend_") and r.graph.is_hall(self._here())
+            if not bend or self.today:
                 r.along(leg, r.stop_at(leg, r.graph.params.end_gap_m))
                 return
             self._end_turn(leg, leg.end.removeprefix("bend_"))
@@ -304,7 +315,7 @@ class SymbolicExecutor:
         if in_hallway(g, r.x_m, r.y_m):
             raise _Fail("robot.no_exit")
         region = self._here()
-        way = nearest_exit(g, region, r.x_m, r.y_m) if region is not None else None
+        way = nearest_exit(g, region, r.x_m, r.y_m, wide=not self.today) if region else None
         if way is None:
             raise _Fail("robot.no_exit")
         dx, dy = ((1, 0), (0, 1), (-1, 0), (0, -1))[way.h]
@@ -351,10 +362,14 @@ def expected_outcome(
     *,
     robot: str = "waffle_pi",
     places: PlaceBook | None = None,
+    today: bool = False,
 ) -> Outcome:
-    """What the queue should do from the named pose (or a world-frame pose): the oracle."""
+    """What the queue should do from the named pose (or a world-frame pose): the oracle.
+
+    ``today`` runs it as today's controller does (every opening counts for count_doors/halls,
+    no cross_junction, go_down_hall stops at a bend, no way out through a wide opening)."""
     graph = graph_for(world, robot)
     pose = graph.world.poses[start] if isinstance(start, str) else start
     cmds = tuple(c if isinstance(c, Command) else command_from_json(list(c)) for c in queue)
-    ex = SymbolicExecutor(GraphRobot.at(graph, pose), places or DictPlaces())
+    ex = SymbolicExecutor(GraphRobot.at(graph, pose), places or DictPlaces(), today=today)
     return ex.run(cmds)

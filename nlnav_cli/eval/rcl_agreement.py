@@ -1,0 +1,149 @@
+"""Generated RCL cases run both ways: physics and the route graph, and how often they agree.
+
+    python -m nlnav_cli.eval.rcl_agreement --jobs 2 --save /tmp/rcl_physics.json
+    python -m nlnav_cli.eval.rcl_agreement --load /tmp/rcl_physics.json   # graph side only
+
+Every named pose of each world gets the same queues: each command with small
+counts on both sides, after the moves that get a robot out of where it stands
+(from a room: turn around, or leave and turn either way). A case agrees when
+the graph ends in the same state (Ready or Error), in the same region, by the
+same path as physics. Figures are given for the graph as today's controller
+behaves (``today``) and for the full RCL contract.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing as mp
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from nlnav_cli.eval.judge import collapse
+
+BODIES: tuple[tuple[list[Any], ...], ...] = (
+    (["count_left", 1],), (["count_left", 2],), (["count_right", 1],), (["count_right", 2],),
+    (["count_doors_left", 1],), (["count_doors_right", 1],),
+    (["count_halls_left", 1],), (["count_halls_right", 1],),
+    (["last_left", 1],), (["last_right", 1],),
+    (["pass_left", 1], ["count_left", 1]), (["pass_right", 1], ["count_right", 1]),
+    (["down_hall_turn", "left"],), (["down_hall_turn", "right"],),
+    (["go_down_hall"],), (["move_forward", 2],), (["cross_junction"],),
+)  # fmt: skip
+FROM_ROOM = ([["turn_around"]], [["exit_room"], ["turn_left"]], [["exit_room"], ["turn_right"]])
+
+
+def generated_cases(world: str) -> list[dict[str, Any]]:
+    from nlnav_cli.eval.route_graph import graph_for
+
+    g = graph_for(world)
+    out = []
+    for pose_name, pose in g.world.poses.items():
+        region = g.floor.region_at(pose.x_m, pose.y_m)
+        prefixes = FROM_ROOM if not g.is_hall(region) else ([],)
+        for k, pre in enumerate(prefixes):
+            for j, body in enumerate(BODIES):
+                queue = [*pre, *body]
+                out.append({"id": f"{world}-{pose_name}-{k}-{j}", "world": world,
+                            "start": pose_name, "queue": queue})  # fmt: skip
+    return out
+
+
+_sims: dict[str, Any] = {}
+
+
+def _physics(case: dict[str, Any]) -> dict[str, Any]:
+    from nlnav_cli.control.rcl_cmd import run_queue
+    from nlnav_cli.rcl import command_from_json
+    from nlnav_cli.sim.simulator import Simulator
+
+    sim = _sims.get(case["world"])
+    if sim is None:
+        sim = _sims[case["world"]] = Simulator(case["world"], start=case["start"])
+    queue = tuple(command_from_json(c) for c in case["queue"])
+    got = run_queue(queue, sim, start=case["start"])
+    return {**case, "status": str(got.result.status), "final_region": got.final_region,
+            "regions": list(collapse(got.regions)), "collisions": got.collisions,
+            "message": got.result.message}  # fmt: skip
+
+
+def run_physics(cases: Sequence[dict[str, Any]], jobs: int) -> list[dict[str, Any]]:
+    if jobs <= 1:
+        return [_physics(c) for c in cases]
+    with mp.get_context("spawn").Pool(jobs) as pool:
+        return pool.map(_physics, cases, chunksize=4)
+
+
+def graph_side(case: dict[str, Any], today: bool) -> dict[str, Any]:
+    from nlnav_cli.eval.symbolic import expected_outcome
+
+    o = expected_outcome(case["world"], case["start"], case["queue"], today=today)
+    return {"status": str(o.status), "final_region": o.final_region, "regions": list(o.regions),
+            "message": o.failure.text() if o.failure else "Done."}  # fmt: skip
+
+
+def agreement(physics: Sequence[dict[str, Any]], today: bool) -> dict[str, Any]:
+    ready = same_ready = same = 0
+    diffs = []
+    for ph in physics:
+        g = graph_side(ph, today)
+        match = all(ph[k] == g[k] for k in ("status", "final_region", "regions"))
+        same += match
+        if ph["status"] == "Ready" and not ph.get("collisions"):
+            ready += 1
+            same_ready += match
+        if not match:
+            keys = ("status", "final_region", "regions", "message")
+            diffs.append(
+                {
+                    "id": ph["id"],
+                    "queue": ph["queue"],
+                    "physics": [ph[k] for k in keys],
+                    "graph": [g[k] for k in keys],
+                }
+            )
+    return {
+        "cases": len(physics),
+        "same": same,
+        "physics_ready": ready,
+        "same_on_physics_ready": same_ready,
+        "disagreements": diffs,
+    }
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--world", action="append", help="worlds (default: house, office)")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--save", type=Path, help="write the physics outcomes here")
+    ap.add_argument("--load", type=Path, help="read physics outcomes saved before (no physics)")
+    ap.add_argument("--json", action="store_true")
+    args = ap.parse_args(argv)
+    if args.load is not None:
+        physics = json.loads(args.load.read_text(encoding="utf-8"))
+    else:
+        cases = [c for w in (args.world or ["house", "office"]) for c in generated_cases(w)]
+        physics = run_physics(cases, args.jobs)
+        if args.save is not None:
+            args.save.write_text(json.dumps(physics), encoding="utf-8")
+    result = {mode: agreement(physics, mode == "today") for mode in ("today", "contract")}
+    if args.json:
+        print(json.dumps(result))
+        return 0
+    for mode, a in result.items():
+        r = a["same_on_physics_ready"] / a["physics_ready"] if a["physics_ready"] else 1.0
+        n_ok, n_ready = a["same_on_physics_ready"], a["physics_ready"]
+        print(
+            f"{mode}: same outcome on {n_ok}/{n_ready} cases physics ends Ready "
+            f"({100 * r:.1f}%), on {a['same']}/{a['cases']} in all"
+        )
+        for d in a["disagreements"]:
+            print(f"  {d['id']} {json.dumps(d['queue'])}\n    physics {d['physics']}\n"
+                  f"    graph   {d['graph']}")  # fmt: skip
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
