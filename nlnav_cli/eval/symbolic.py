@@ -213,6 +213,12 @@ class SymbolicExecutor:
             self._end_turn(leg, str(arg))
         elif name == "go_down_hall":
             self._down_hall()
+        elif name == "round_bend":
+            leg = r.leg()
+            if not leg.end.startswith("bend_"):
+                both = leg.end in ("T", "junction")
+                raise _Fail("robot.bend_both_ways" if both else "robot.no_bend")
+            self._end_turn(leg, leg.end.removeprefix("bend_"))
         elif name == "cross_junction":
             if self.today:
                 raise _Fail("robot.unknown_command", name=name)

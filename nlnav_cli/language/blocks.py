@@ -151,7 +151,7 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("BEND", "verb", w, i)  # "the hall turns left", "where it turns"
         if w == "step" and _list_marker(out, toks, i + 1):
             sym = Sym("FILL", w, w, i)  # "step 2: take the ..."
-        sequence = w in ("first", "next") and _is_sequence_word(out, toks, i)
+        sequence = w in ("first", "next") and _is_sequence_word(out, toks, i, lex)
         if sym.cls in ("ORD", "NEXT") and sequence:
             sym = Sym("FILL", w, w, i)
         out.append(sym)
@@ -198,8 +198,14 @@ def _list_marker(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
     return after not in ("", ".", ",") and not after.isdigit()
 
 
+_AFFIRM = frozenset({"yeah", "yes", "yep", "yup", "ok", "okay", "exactly", "is", "that"})
+
+
 def _is_discourse_right(before: list[Sym], toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:
-    """ "Right, go forward and ...": agreement opening a sentence, not a side."""
+    """ "Right, go forward and ...", "yeah right.": agreement, not a side."""
+    ends = i + 1 >= len(toks) or toks[i + 1].text in (".", "!", ",", "?")
+    if before and before[-1].text in _AFFIRM and ends:
+        return True
     if before and not (before[-1].cls == "SEP" or before[-1].text in ("okay", "so")):
         return False
     if i + 1 >= len(toks) or toks[i + 1].text not in (",", "so", "okay", "now", "then", "."):
@@ -215,7 +221,7 @@ def _is_discourse_right(before: list[Sym], toks: tuple[Tok, ...], i: int, lex: L
     return False
 
 
-def _is_sequence_word(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
+def _is_sequence_word(before: list[Sym], toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:
     """'first' / 'next' that order the steps ("first, turn around") rather than count."""
     at_start = not before or before[-1].cls == "SEP" or before[-1].text in ("okay", "so", "now")
     if not at_start:
@@ -224,7 +230,9 @@ def _is_sequence_word(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
     after = toks[i + 2].text if i + 2 < len(toks) else ""
     if nxt == "turn" and after in ("left", "right", "on", "to"):
         return False  # "first turn on the left" counts
-    return nxt in _PRONOUNS or nxt == "" or nxt in ("turn", "go", "take", "walk", "head", "move")
+    base = toks[i + 1].base if i + 1 < len(toks) else ""
+    verb = nxt in lex.verbs or (nxt not in lex.directions and base in lex.verbs)
+    return nxt in _PRONOUNS or nxt == "" or verb
 
 
 def split_blocks(syms: tuple[Sym, ...]) -> list[list[Sym]]:

@@ -231,7 +231,8 @@ def block_frames(
     if "END" in classes:
         if side:
             return [Frame("end_turn", side, destination="end", **base)]
-        return [Frame("down_hall", "down", destination="end", **base)]
+        course = "follow" if verb == "follow" else None
+        return [Frame("down_hall", "down", destination="end", kind=course, **base)]
     if side:
         rep_n = rep if rep > 1 else 1
         counted = count is not None or rel or loose or has_entr or has_path
@@ -267,7 +268,8 @@ def block_frames(
         return [Frame("move", "forward", distance_m=round(d, 3), **base)]
     hall = has_path or "down" in dirs or verb == "follow"
     if hall and verb != "enter" and "through" not in dirs:
-        return [Frame("down_hall", "down", destination="hallway", **base)]
+        course = "follow" if verb == "follow" else None  # along its bends, see to_rcl
+        return [Frame("down_hall", "down", destination="hallway", kind=course, **base)]
     if verb == "enter" or (verb == "go" and {"into", "inside", "in"} & set(texts)):
         return [Frame("enter", destination="room" if has_entr else None, **base)]
     if verb == "exit":

@@ -150,7 +150,7 @@ def _leading_after(blocks: Blocks) -> Blocks:
 
 def continues_skip(join: str, block: list[Sym], frames: list[Frame]) -> bool:
     """ "pass the first door on the left and the first on the right": both are passed."""
-    if join == "then" or not frames or frames[-1].action != "skip":
+    if join in ("then", ".", "!", "?", ";") or not frames or frames[-1].action != "skip":
         return False
     if _NEGATION & set(frames[-1].words):
         return False  # "the first door on the left is not the one, the second one is"

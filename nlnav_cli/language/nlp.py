@@ -63,6 +63,12 @@ def analyse(words: tuple[str, ...]) -> tuple[Tok, ...]:
 
 
 @lru_cache(maxsize=1)
+def real_words() -> frozenset[str]:
+    """Lowercase words in the model's vocabulary: English words, not typos, as a rule."""
+    return frozenset(w for w in get_nlp().vocab.strings if w.isalpha() and w.islower())
+
+
+@lru_cache(maxsize=1)
 def stop_words() -> frozenset[str]:
     """spaCy's English function words: never reported as not understood."""
     from spacy.lang.en.stop_words import STOP_WORDS

@@ -78,7 +78,9 @@ def apply_rewrites(words: list[str], rewrites: tuple[tuple[Phrase, Phrase], ...]
     return out
 
 
-def normalize(text: str, lex: Lexicon, stop_words: frozenset[str]) -> Normalized:
+def normalize(
+    text: str, lex: Lexicon, stop_words: frozenset[str], real_words: frozenset[str] = frozenset()
+) -> Normalized:
     truncated = len(text) > lex.max_chars
     text = clean_characters(text[: lex.max_chars])
     words: list[str] = []
@@ -94,7 +96,7 @@ def normalize(text: str, lex: Lexicon, stop_words: frozenset[str]) -> Normalized
     for w in words:
         new = lex.abbreviations.get(w)
         if new is None:
-            new = correct_word(w, lex, stop_words)
+            new = correct_word(w, lex, stop_words, real_words)
             if new != w:
                 corrections.append((w, new))
         fixed.extend(new.split())

@@ -19,9 +19,16 @@ from nlnav_cli.language.frames import Frame, block_frames
 from nlnav_cli.language.joins import PASS, continues_skip, merge_blocks
 from nlnav_cli.language.lexicon import Lexicon, load_lexicon
 from nlnav_cli.language.names import LEAD_FILLERS
-from nlnav_cli.language.nlp import Tok, analyse, stop_words
+from nlnav_cli.language.nlp import Tok, analyse, real_words, stop_words
 from nlnav_cli.language.normalize import normalize
-from nlnav_cli.language.roles import DECISIONS, drop_guards, is_courtesy, opens_restatement
+from nlnav_cli.language.roles import (
+    DECISIONS,
+    corrected_side,
+    drop_guards,
+    is_courtesy,
+    opens_restatement,
+    tidy_route,
+)
 from nlnav_cli.language.to_rcl import frames_to_rcl
 from nlnav_cli.messages import ordinal, say
 from nlnav_cli.rcl import SIDES, Command, queue_to_json
@@ -62,7 +69,7 @@ def parse(
     """Parse one line of directions. Never raises; bounded by the lexicon's ``max_chars``."""
     lex = lexicon or load_lexicon()
     text = text if isinstance(text, str) else str(text)
-    norm = normalize(text, lex, stop_words())
+    norm = normalize(text, lex, stop_words(), real_words())
     toks = analyse(norm.words)
     return parse_tokens(text, toks, lex, frozenset(p.lower() for p in known_places), norm.truncated)
 
@@ -83,7 +90,7 @@ def parse_many(
     lex = lexicon or load_lexicon()
     known = frozenset(p.lower() for p in known_places)
     raw = [t if isinstance(t, str) else str(t) for t in texts]
-    norms = [normalize(t, lex, stop_words()) for t in raw]
+    norms = [normalize(t, lex, stop_words(), real_words()) for t in raw]
     nlp = get_nlp()
     docs = (Doc(nlp.vocab, words=list(n.words)) for n in norms if n.words)
     tagged = iter(nlp.pipe(docs, batch_size=batch_size))
@@ -112,15 +119,30 @@ def parse_tokens(
     starts: list[int] = []  # where each block's frames began, for corrections
     correcting = False
     sentence_start = 0  # index in ``frames`` where the current sentence began
+    sentence = 0
+    where: list[tuple[int, str]] = []  # per frame: its sentence and the join before its block
+    negated_before = False
     for k, (join, block) in enumerate(blocks):
         if join in SENTENCE_JOINS:
             sentence_start = len(frames)
+            sentence += 1
         side_hint = next((f.direction for f in reversed(frames) if f.direction in SIDES), None)
         body = [PASS, *block] if continues_skip(join, block, frames) else block
+        negated = bool(_NOT & {s.text for s in block})
+        if negated_before and join in ("and", "or") and not negated and not _INSTEAD & {
+            s.text for s in block
+        }:
+            body, negated = [*body, _NOT_SYM], True  # "don't go to the end and turn left"
+        negated_before = negated
         got = block_frames(body, lex, known, side_hint=side_hint)
         decided = [f for f in frames[sentence_start:] if f.action in DECISIONS]
+        earlier = [f for f in frames if f.action in DECISIONS]
         if got and decided and _restates(block, got, decided[-1], lex):
             got = [replace(f, action="note") for f in got]  # "..., which is the last one"
+        elif got and earlier and _restates(block, got, earlier[-1], lex, opener_only=True):
+            got = [replace(f, action="note") for f in got]  # ". That's the one before the last."
+        elif got and earlier and _contrasts(block, got):
+            got = [replace(f, action="note") for f in got]  # "the fourth door, not the last one"
         elif got and _describes(block, got):
             got = [replace(f, action="note") for f in got]  # "it's a dead end", "it's long"
         steps = [f for f in frames if f.action not in ("note", "mention")]
@@ -132,17 +154,23 @@ def parse_tokens(
             frames[-1] = replace(frames[-1], action="note")  # the way to it follows
         correcting = correcting or _corrects(block, lex)
         if got and correcting and starts:
-            frames = frames[: starts.pop()]  # "back out, I mean turn around": the new one counts
+            start = starts.pop()
+            got = _corrected(frames[start:], got)
+            frames, where = frames[:start], where[:start]  # "back out, I mean turn around"
         if got and frames and _same_turn(join, block, frames[-1], got[0]):
             frames.pop()  # "turn right at the second right": one command
+            where.pop()
         if got:
             correcting = False
             starts.append(len(frames))
         frames.extend(got)
+        where.extend((sentence, join) for _ in got)
         labels_next = k + 1 < len(blocks) and blocks[k + 1][0] in (":", "-")
         asks = not is_courtesy(block) or _unknown_verb(join, block, toks, lex)
+        asks = asks and not (negated and any(f.action in DECISIONS for f in frames))
         if not got and asks and not labels_next and not _narration(block, lex):
             unknown.extend(_unplaced(block, toks, lex, stops))
+    frames = tidy_route(frames, where)
     frames = _enter_named_rooms(frames, known)
     frames = _landmark_places(frames, known, lex)
     rcl = frames_to_rcl(frames, lex.max_commands, lex.route_rules)
@@ -171,7 +199,9 @@ SENTENCE_JOINS = frozenset({".", "!", "?", ";"})
 _POSITION_ONLY = frozenset({"END", "FILL", "CTX", "SIDE", "PATH", "OTHER", "ENTR"})
 
 
-def _restates(block: list[Sym], got: list[Frame], decision: Frame, lex: Lexicon) -> bool:
+def _restates(
+    block: list[Sym], got: list[Frame], decision: Frame, lex: Lexicon, opener_only: bool = False
+) -> bool:
     """A verbless block after a decision in the same sentence that only describes it:
     "take the second right, which is the one at the end", "the second door, near the end".
 
@@ -184,8 +214,37 @@ def _restates(block: list[Sym], got: list[Frame], decision: Frame, lex: Lexicon)
         return False
     if opens_restatement(block, lex):
         return True
+    if opener_only:
+        return False
+    one = any(s.cls == "ENTR" and s.text in ("one", "ones") for s in block)
+    classes = {s.cls for s in block}
+    if one and classes & {"ORD", "LAST"} and not classes & {"NEXT", "REPEAT", "AFTER"}:
+        return True  # "the last door on the left, the fifth one"; "the next one" is another
     classes = {s.cls for s in block}
     return "END" in classes and classes <= _POSITION_ONLY
+
+
+_NOT = frozenset({"not", "never", "dont"})
+_NOT_SYM = Sym("OTHER", "PART", "not", -1)
+_INSTEAD = frozenset({"instead", "rather", "but"})
+
+
+def _corrected(replaced: list[Frame], got: list[Frame]) -> list[Frame]:
+    """ "the third door on the left, I mean right": a correction that gives only a side
+    keeps the count it corrects."""
+    fixed = corrected_side(replaced, got)
+    return fixed if fixed is not None else got
+
+
+def _contrasts(block: list[Sym], got: list[Frame]) -> bool:
+    """After a decision, a negated mention of another opening ("not the last one", "don't
+    go to the last one on the left") says which one is *not* meant: no step of its own.
+    Before any decision the same words pass openings ("don't take the first left, take
+    the second")."""
+    texts = {s.text for s in block}
+    if not texts & _NOT:
+        return False
+    return all(f.action in ("skip", "last", "count", "note", "end_turn") for f in got)
 
 
 _OBJECTS = frozenset({"you", "me", "us", "him", "her", "them", "it", "yourself"})

@@ -20,7 +20,10 @@ neither move the robot nor start a question. The roles are read from word classe
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from nlnav_cli.language.blocks import Sym
+from nlnav_cli.language.frame import Frame
 from nlnav_cli.language.lexicon import Lexicon, Phrase
 from nlnav_cli.language.names import LEAD_FILLERS
 
@@ -106,3 +109,63 @@ def drop_guards(syms: tuple[Sym, ...], lex: Lexicon) -> tuple[Sym, ...]:
 def opens_restatement(block: list[Sym], lex: Lexicon) -> bool:
     words = _lead([s.text for s in block])
     return any(tuple(words[: len(p)]) == p for p in lex.restatement_openers)
+
+
+_STEPS = DECISIONS | {"skip", "mention", "bend", "cross", "down_hall", "move", "exit", "enter"}
+_STEPS |= {"turn_around", "stop", "save", "goto"}
+
+
+def corrected_side(replaced: list[Frame], got: list[Frame]) -> list[Frame] | None:
+    """ "the third door on the left, I mean right": only a side, so the count it corrects
+    stays and the side changes. None when the correction says more than a side."""
+    if len(got) != 1 or got[0].action != "turn" or not got[0].bare:
+        return None
+    counted = [f for f in replaced if f.action in ("count", "last") and f.direction]
+    if not counted:
+        return None
+    return [replace(counted[-1], direction=got[0].direction, words=got[0].words)]
+
+
+def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]:
+    """The route as one decision per opening: what is said again is said once.
+
+    * A count with no side ("the closest one") whose sentence names the side elsewhere
+      ("..., on the left-hand side") is not a question: the sided count carries it.
+    * The same decision said again in a later block, not as a next step ("third door on
+      the right. Yes, the third door on the right"), is one decision.
+    * Passing or mentioning openings after the last decision, when nothing follows
+      ("the first door on the right; you'll pass one on the left first, ignore it"),
+      describes the way to it: no step of its own.
+    """
+    out = list(frames)
+    sided = {where[k][0] for k, f in enumerate(out) if f.action == "count" and f.direction}
+    for k, f in enumerate(out):
+        if f.problem == "missing_side" and where[k][0] in sided:
+            out[k] = replace(f, action="note", problem=None)
+    last: tuple[int, Frame] | None = None
+    for k, f in enumerate(out):
+        if f.problem or f.action not in _STEPS:
+            continue
+        if f.action in ("count", "last") and last is not None and _same(last[1], f):
+            again = where[k][1] in ("then", "and") or "again" in f.words or f.repeat > 1
+            if not again and ((f.count or 1) > 1 or f.action == "last"):
+                out[k] = replace(f, action="note")  # said again, not a next step
+                continue
+        affirms = f.action == "turn" and f.bare and last is not None and where[k][1] != "then"
+        if affirms and last[1].action in ("count", "last") and last[1].direction == f.direction:
+            out[k] = replace(f, action="note")  # "first door on the right. Right side."
+            continue
+        last = (k, f) if f.action in DECISIONS else None
+    decisions = [k for k, f in enumerate(out) if f.action in DECISIONS and not f.problem]
+    if decisions:
+        for k in range(decisions[-1] + 1, len(out)):
+            if out[k].action in ("skip", "mention"):
+                out[k] = replace(out[k], action="note")
+    return out
+
+
+def _same(a: Frame, b: Frame) -> bool:
+    """The same opening named twice; a bare "next one" after it is the one after."""
+    if (a.action, a.direction, a.count or 1) != (b.action, b.direction, b.count or 1):
+        return False
+    return not b.relative or b.loose

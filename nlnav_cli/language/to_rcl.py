@@ -86,7 +86,7 @@ class _Route:
             return
         if self.pending == "move":
             self.emit("move_forward")
-        elif self.pending in ("hall", "end"):
+        elif self.pending in ("hall", "end", "follow"):
             self.emit("go_down_hall")
         if self.pending:
             self.driven = True
@@ -200,6 +200,8 @@ def _apply(route: _Route, f: Frame) -> None:
         route.only_passing = False
     elif a == "down_hall":
         route.pending = "end" if f.destination == "end" else "hall"
+        if f.kind == "follow":
+            route.pending = "follow"
     elif a == "skip":
         if not f.count:  # "ignore it": what was mentioned is passed
             for k, v in route.mentions.items():
@@ -233,6 +235,8 @@ def _apply(route: _Route, f: Frame) -> None:
         for _ in range(f.repeat):
             _turn(route, f)
     elif a == "end_turn" and f.direction:
+        if route.pending in ("bend", "follow"):
+            route.flush()  # "round the bend ... at the end turn left": the bend, then the end
         route.end_turn(f.direction)
     elif a == "bend":
         if f.direction:
@@ -260,8 +264,22 @@ def _apply(route: _Route, f: Frame) -> None:
         route.emit("go_to_location", f.destination)
 
 
+def _after_following(route: _Route, f: Frame) -> bool:
+    """ "follow the hallway (to the end), then turn left": following a hallway keeps to
+    its course round bends up to where it ends [go_down_hall]; a turn said without a
+    door or a count is made there. A counted door along it ("follow it, the second door
+    on the left") is counted on the way, as in Table 3.8."""
+    if route.pending != "follow" or (f.action == "count" and (not f.loose or f.kind)):
+        return False
+    route.flush()
+    route.end_turn(str(f.direction))
+    return True
+
+
 def _count(route: _Route, f: Frame) -> None:
     side = str(f.direction)
+    if _after_following(route, f):
+        return
     if route.pending == "bend" and f.loose and f.kind is None:
         route.end_turn(side)  # "at the corner, take a left"; "round it, a door on the left" counts
         return
@@ -279,6 +297,8 @@ def _count(route: _Route, f: Frame) -> None:
 
 def _turn(route: _Route, f: Frame) -> None:
     side = str(f.direction)
+    if _after_following(route, f):
+        return
     passed = route.passed(side) + route.mentioned(side)
     if route.pending in ("hall", "end", "bend"):
         route.end_turn(side)
@@ -325,4 +345,27 @@ def frames_to_rcl(
     if route.pending == "move" and in_a_hall and not route.short and follow:
         route.pending = "hall"  # "..., take the first left and go straight": on down that hall
     route.flush()
-    return tuple(route.out[:max_commands])
+    return tuple(_measured(route.out)[:max_commands])
+
+
+def _measured(queue: list[Command]) -> list[Command]:
+    """Distances said as well as steps: "proceed about 3 m (10 ft). Door on the left."
+
+    A distance said twice (in other units) is one drive, and a bare drive before a
+    measured one is the same drive. A measured drive right before a counted opening says
+    where that opening is: the count finds it itself, and a drive first would carry
+    the robot past it."""
+    out: list[Command] = []
+    for c in queue:
+        prev = out[-1] if out else None
+        if c.name == "move_forward" and prev is not None and prev.name == "move_forward":
+            if prev.arg is None:
+                out[-1] = c
+                continue
+            if c.arg is not None and abs(float(c.arg) - float(prev.arg)) <= 0.15 * float(prev.arg):
+                continue
+        counted = c.name.startswith(("count_", "last_")) and prev is not None
+        if counted and prev.name == "move_forward" and prev.arg is not None:
+            out.pop()
+        out.append(c)
+    return out

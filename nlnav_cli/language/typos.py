@@ -38,13 +38,20 @@ def allowed_distance(word: str) -> int:
     return 1 if len(word) <= 5 else 2
 
 
-def correct_word(word: str, lex: Lexicon, stop_words: frozenset[str]) -> str:
-    """The lexicon word meant by ``word``, or ``word`` itself when unsure."""
+def correct_word(
+    word: str, lex: Lexicon, stop_words: frozenset[str], real_words: frozenset[str] = frozenset()
+) -> str:
+    """The lexicon word meant by ``word``, or ``word`` itself when unsure.
+
+    A word the English model has seen (``real_words``: "length", "cable") is a word in
+    its own right: it is corrected only for a single slip, never two."""
     if not word.isascii() or not word.isalpha():
         return word
     if word in lex.typo_protected or word in stop_words or lex.known_word(word):
         return word
     limit = allowed_distance(word)
+    if word in real_words:
+        limit = min(limit, 1)
     if limit == 0:
         return _swapped(word, lex)
     best, best_d, tie = word, limit + 1, False
