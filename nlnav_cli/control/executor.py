@@ -24,6 +24,7 @@ from nlnav_cli.control.contracts import (
 )
 from nlnav_cli.control.counting import (
     count_and_enter,
+    count_kind_and_enter,
     down_hall_turn,
     last_and_enter,
     pass_openings,
@@ -32,6 +33,7 @@ from nlnav_cli.control.doorway import exit_room
 from nlnav_cli.control.drive import go_down_hall, move_forward
 from nlnav_cli.control.driver import Cancelled, CommandFailed, Driver
 from nlnav_cli.control.odom_tracker import OdometryTracker
+from nlnav_cli.control.openings import DOOR, HALL
 from nlnav_cli.control.params import ControlParams
 from nlnav_cli.control.turning import turn_by
 from nlnav_cli.rcl import Command
@@ -143,8 +145,8 @@ class Executor:
         elif name in ("count_left", "count_right"):
             count_and_enter(drv, name.split("_")[1], int(arg), self._on_turn)
         elif name.startswith(("count_doors_", "count_halls_")):
-            # Until openings are told apart by kind, every opening counts (the thesis's count).
-            count_and_enter(drv, name.rsplit("_", 1)[1], int(arg), self._on_turn)
+            kind = DOOR if name.startswith("count_doors_") else HALL
+            count_kind_and_enter(drv, name.rsplit("_", 1)[1], int(arg), kind, self._on_turn)
         elif name == "cross_junction":
             return Failure("robot.unknown_command", {"name": name})
         elif name in ("last_left", "last_right"):

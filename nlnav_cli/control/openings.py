@@ -63,6 +63,7 @@ class SideCounter:
         self._below = 0
         self._closed = 0  # sweeps in a row that the side has not been open
         self.openings: list[Opening] = []
+        self.evidence: list[KindEvidence] = []  # per opening, what was seen through it
         self.pending_far = False  # the last opening's far jamb is not seen yet
         self.threshold_m = math.inf
 
@@ -92,6 +93,7 @@ class SideCounter:
         p = self.p
         if self.pending_far:
             self._refine_far(s, ax, ay)
+        self._look_through(s, l_robot, ax, ay)
         wall = self.wall_distance(s, l_robot)
         if wall is None:
             if side_m < p.far_side_m:  # first wall seen: the baseline (thesis: initial_left)
@@ -129,7 +131,35 @@ class SideCounter:
         op = Opening(s + near_x, s + far_x, wall, thr)
         self.openings.append(op)
         self.pending_far = not math.isfinite(far_x)
+        self._look_through(s, l_robot, ax, ay, first=len(self.openings) - 1)
         return op
+
+    def _look_through(
+        self, s: float, l_robot: float, ax: np.ndarray, ay: np.ndarray, first: int = 0
+    ) -> None:
+        """Add this sweep's hits through each opening near the robot to its evidence."""
+        while len(self.evidence) < len(self.openings):
+            self.evidence.append(KindEvidence())
+        wall_now = self.wall_distance(s, l_robot)
+        for i, op in enumerate(self.openings):
+            if i < first or op.near_s - s > 3.0 or op.far_s - s < -3.0:
+                continue
+            wall = wall_now if wall_now is not None else op.wall_m
+            room, hall = kind_hits(ax, ay, self.side, wall, op.near_s - s, op.far_s - s)
+            ev = self.evidence[i]
+            self.evidence[i] = KindEvidence(ev.room + room, ev.hall + hall)
+
+    def kind(self, i: int, s: float) -> str | None:
+        """The kind of opening ``i``: known from what was seen, or by width once passed."""
+        op = self.openings[i]
+        ev = self.evidence[i] if i < len(self.evidence) else KindEvidence()
+        width = op.far_s - op.near_s if math.isfinite(op.far_s) else math.inf
+        seen = ev.kind(width)
+        if seen is not None:
+            return seen
+        if math.isfinite(op.far_s) and s > op.far_s + 0.3:
+            return ev.final_kind(width)
+        return None
 
     def _refine_far(self, s: float, ax: np.ndarray, ay: np.ndarray) -> None:
         last = self.openings[-1]
@@ -137,3 +167,57 @@ class SideCounter:
         if math.isfinite(far_x):
             self.openings[-1] = Opening(last.near_s, s + far_x, last.wall_m, last.threshold_m)
             self.pending_far = False
+
+
+# -- what kind of opening: a door into a room, or a hallway going on --------------------------
+DOOR, HALL = "door", "hall"
+
+
+@dataclass(frozen=True)
+class KindEvidence:
+    """Hits seen through one opening, summed over sweeps.
+
+    ``room`` are hits behind the wall line beside the gap (past a jamb along the
+    hallway): a room is wider than its door. ``hall`` are hits on the lines that
+    continue the two jambs outward: a side hallway's walls run on from them.
+    """
+
+    room: int = 0
+    hall: int = 0
+
+    def kind(self, width_m: float) -> str | None:
+        """DOOR, HALL, or None while the hits do not tell yet."""
+        if self.room >= 6 and self.room * 3 >= self.hall:
+            return DOOR
+        if self.hall >= 16 and self.room <= 3:
+            return HALL
+        return None
+
+    def final_kind(self, width_m: float) -> str:
+        """The kind once the robot is past: the hits if they tell, else by width."""
+        return self.kind(width_m) or (DOOR if width_m <= 1.3 else HALL)
+
+
+def kind_hits(
+    ax: np.ndarray,
+    ay: np.ndarray,
+    side: str,
+    wall_m: float,
+    near_x: float,
+    far_x: float,
+) -> tuple[int, int]:
+    """(room, hall) hits in one sweep through the gap ``near_x``..``far_x`` (axis frame x).
+
+    Only hits whose ray from the robot crosses the wall line inside the gap count,
+    so what shows through the next door or at the hallway's end is left out.
+    """
+    sign = 1.0 if side == "left" else -1.0
+    lat = sign * ay
+    behind = (lat > wall_m + 0.3) & (lat < wall_m + 2.5)
+    x_cross = ax * wall_m / np.where(lat > 0.0, lat, 1.0)
+    through = behind & (x_cross > near_x + 0.02) & (x_cross < far_x - 0.02)
+    x = ax[through]
+    outside = (x < near_x - 0.3) | (x > far_x + 0.3)
+    deep = lat[through] > wall_m + 0.4
+    on_jamb_line = (np.abs(x - near_x) < 0.12) | (np.abs(x - far_x) < 0.12)
+    return int(np.count_nonzero(outside)), int(np.count_nonzero(on_jamb_line & deep))

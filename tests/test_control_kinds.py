@@ -1,0 +1,77 @@
+"""Opening kinds (issue 10, class 2): a door into a room told from a hallway going on, by the scan.
+
+Hand-built scans from the ray caster of tests/test_control_geometry.py: the
+robot drives along a 1.2 m corridor (walls at y = +-0.6) past one opening on
+the left, and the counter sums what it sees through it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from test_control_geometry import LIMITS, Seg, cast
+
+from nlnav_cli.control.geometry import base_points, side_distance
+from nlnav_cli.control.openings import DOOR, HALL, SideCounter
+from nlnav_cli.control.params import ControlParams
+
+
+def with_left(opening: list[Seg], a: float, b: float) -> list[Seg]:
+    return [(-2.0, -0.6, 9.0, -0.6), (-2.0, 0.6, a, 0.6), (b, 0.6, 9.0, 0.6)] + opening
+
+
+def room_behind(a: float, b: float, lo: float, hi: float) -> list[Seg]:
+    """A room x lo..hi, y 0.7..3.7, entered through a door a..b in the 0.1 m wall."""
+    return [
+        (a, 0.6, a, 0.7), (b, 0.6, b, 0.7),
+        (lo, 0.7, a, 0.7), (b, 0.7, hi, 0.7),
+        (lo, 0.7, lo, 3.7), (hi, 0.7, hi, 3.7), (lo, 3.7, hi, 3.7),
+    ]  # fmt: skip
+
+
+def hall_off(a: float, b: float) -> list[Seg]:
+    """A side hallway a..b wide going on north past the lidar's reach."""
+    return [(a, 0.6, a, 8.0), (b, 0.6, b, 8.0)]
+
+
+def kinds_seen(segs: list[Seg], xs: np.ndarray, noise_m: float = 0.0, seed: int = 0) -> list:
+    rng = np.random.default_rng(seed)
+    counter = SideCounter("left", ControlParams())
+    for x in xs:
+        scan = cast(segs, x0=float(x))
+        if noise_m:
+            r = scan.ranges_m + rng.normal(0.0, noise_m, scan.ranges_m.size)
+            scan = type(scan)(0.0, r)
+        bx, by = base_points(scan, LIMITS)
+        counter.update(float(x), 0.0, side_distance(scan, "left", 10.0), bx, by)
+    return [counter.kind(i, float(xs[-1])) for i in range(len(counter.openings))]
+
+
+ALONG = np.arange(0.0, 6.0, 0.05)
+
+
+@pytest.mark.parametrize(
+    ("opening", "far_jamb", "kind"),
+    [
+        (room_behind(3.0, 3.9, 1.5, 5.5), 3.9, DOOR),  # a plain door, room on both sides
+        (room_behind(3.0, 3.9, 2.75, 6.0), 3.9, DOOR),  # 0.15 m from the room's corner
+        (room_behind(3.0, 5.0, 1.8, 6.5), 5.0, DOOR),  # a 2 m doorless opening into a room
+        (hall_off(3.0, 3.9), 3.9, HALL),  # a 0.9 m side corridor
+        (hall_off(3.0, 4.2), 4.2, HALL),
+        (hall_off(3.0, 5.5), 5.5, HALL),  # 2.5 m wide
+    ],
+)
+@pytest.mark.parametrize("noise_m", [0.0, 0.01])
+def test_the_kind_of_an_opening_is_read_from_what_shows_through_it(
+    opening: list[Seg], far_jamb: float, kind: str, noise_m: float
+) -> None:
+    segs = with_left(opening, 3.0, far_jamb)
+    assert kinds_seen(segs, ALONG, noise_m) == [kind]
+
+
+def test_the_kind_is_known_by_the_time_the_robot_is_beside_the_opening() -> None:
+    # so count_doors/halls can stop at the right one without driving past it
+    door = with_left(room_behind(3.0, 3.9, 1.5, 5.5), 3.0, 3.9)
+    assert kinds_seen(door, np.arange(0.0, 3.2, 0.05)) == [DOOR]
+    hall = with_left(hall_off(3.0, 4.2), 3.0, 4.2)
+    assert kinds_seen(hall, np.arange(0.0, 3.4, 0.05)) == [HALL]
