@@ -51,3 +51,14 @@ pose start 0.6 0.5 90
 
 def world(text: str) -> World:
     return parse_world(text, f"<{text.split()[1]}>")
+
+# A room off a 1.0 m hall, with a 1.0 m corridor going on east opposite its door.
+NARROW = """
+name narrow
+space hall 0 -3.0 1.0 6.0
+space R -3.1 0 -0.1 3.0
+space corr 1.0 1.0 5.0 2.0
+door -0.1 1.0 0 1.9
+pose start -1.5 1.45 0
+pose facing_away -1.5 2.2 180
+"""

@@ -44,10 +44,10 @@ def violations(path: Path) -> list[str]:
     return bad
 
 
-CONTROL_FILES = sorted(p for p in CONTROL.glob("*.py") if p.name not in EXEMPT)
+CONTROL_FILES = sorted(p for p in CONTROL.rglob("*.py") if p.name not in EXEMPT)
 
 
-@pytest.mark.parametrize("path", CONTROL_FILES, ids=lambda p: p.name)
+@pytest.mark.parametrize("path", CONTROL_FILES, ids=lambda p: str(p.relative_to(CONTROL)))
 def test_control_module_sees_only_the_sensor_interfaces(path: Path) -> None:
     assert violations(path) == []
 

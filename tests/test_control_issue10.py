@@ -8,7 +8,7 @@ from __future__ import annotations
 import json
 
 import pytest
-from control_worlds import CROSSING, DOORS_AND_HALLS, world
+from control_worlds import CROSSING, DOORS_AND_HALLS, L_BEND, NARROW, world
 
 from nlnav_cli.control.rcl_cmd import QueueOutcome, run_queue
 from nlnav_cli.rcl import parse_queue
@@ -68,3 +68,68 @@ def test_no_hallway_of_that_kind_fails_with_its_noun(doors_and_halls: Simulator)
 @pytest.mark.parametrize(("side", "goal"), [("right", "east"), ("left", "west")])
 def test_turning_at_a_crossing(crossing: Simulator, side: str, goal: str) -> None:
     assert_reached(run(crossing, [[f"count_halls_{side}", 1]]), ["south", "junction", goal])
+
+
+# -- class 5: bends; class 6: junctions --------------------------------------------------
+@pytest.fixture(scope="module")
+def l_bend() -> Simulator:
+    sim = Simulator(world(L_BEND), "start", seed=0, faults=NOISY)
+    yield sim
+    sim.close()
+
+
+def test_go_down_hall_follows_an_l_bend_to_the_dead_end(l_bend: Simulator) -> None:
+    out = run(l_bend, [["go_down_hall"]])
+    assert_reached(out, ["hall"])
+    assert out.pose.x_m > 7.2 and 4.8 < out.pose.y_m < 6.0  # at the east leg's end (x 8)
+
+
+def test_cross_junction_where_the_way_only_turns_fails(l_bend: Simulator) -> None:
+    out = run(l_bend, [["cross_junction"]])
+    assert out.result.failure is not None and out.result.failure.key == "robot.no_way_across"
+    assert out.collisions == 0
+
+
+def test_cross_junction_goes_straight_over_a_crossing(crossing: Simulator) -> None:
+    out = run(crossing, [["cross_junction"]])
+    assert_reached(out, ["south", "junction", "north"])
+    assert out.pose.y_m < 6.2  # stopped just beyond the crossing, not at the hall's end
+
+
+def test_cross_junction_passes_doors_and_crosses_the_side_corridor(
+    doors_and_halls: Simulator,
+) -> None:
+    out = run(doors_and_halls, [["cross_junction"]])
+    assert_reached(out, ["hall"])
+    assert 6.2 < out.pose.y_m < 7.2  # the side corridor is y 5.0-6.2; R2's door begins at 7.4
+
+
+def test_house_bends_a_door_at_the_end_is_no_bend() -> None:
+    with Simulator("house", "start", seed=0, faults=NOISY) as sim:
+        out = run(sim, [["go_down_hall"]])  # hall1's end has B's door and hall2: stop there
+        assert_reached(out, ["entrance", "hall1"])
+        assert out.pose.y_m > 6.9
+        # along hall2 east its end is an L-bend: round it and down the south leg to its end
+        out = run(sim, [["turn_around"], ["pass_right", 1], ["go_down_hall"]], start="in_B")
+        assert_reached(out, ["B", "hall1", "hall2"])
+        assert out.pose.y_m < 3.0 and out.pose.x_m > 6.8
+
+
+# -- class 7: a narrow hall outside the room ------------------------------------------------
+@pytest.fixture(scope="module")
+def narrow() -> Simulator:
+    sim = Simulator(world(NARROW), "start", seed=0, faults=NOISY)
+    yield sim
+    sim.close()
+
+
+@pytest.mark.parametrize(("turn", "y_sign"), [("turn_left", 1.0), ("turn_right", -1.0)])
+def test_leaving_into_a_narrow_hall_then_turning(narrow: Simulator, turn: str, y_sign: float):
+    out = run(narrow, [["exit_room"], [turn], ["go_down_hall"]])
+    assert_reached(out, ["R", "hall"])
+    assert y_sign * (out.pose.y_m - 1.45) > 3.5  # went all the way down the 1.0 m hall
+
+
+def test_out_of_the_room_and_across_into_the_corridor_opposite(narrow: Simulator) -> None:
+    out = run(narrow, [["exit_room"], ["cross_junction"]], start="facing_away")
+    assert_reached(out, ["R", "hall", "corr"])

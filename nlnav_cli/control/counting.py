@@ -20,7 +20,8 @@ from nlnav_cli.control.turning import turn_by
 from nlnav_cli.messages import ordinal
 
 
-def _feed(drv: Driver, counter: SideCounter, view: View) -> Opening | None:
+def feed(drv: Driver, counter: SideCounter, view: View) -> Opening | None:
+    """Give the counter this sweep: the side distance and the robot's place on the axis."""
     s, l_robot = drv.along(view)
     window = drv.params.side_half_window_deg
     side_m = side_distance(view.scan, counter.side, window, view.rel_yaw_rad)
@@ -33,7 +34,7 @@ def count_and_enter(drv: Driver, side: str, n: int, on_turn=None) -> None:
     drv.counted, drv.target = 0, n
 
     def hook(view: View) -> bool:
-        if _feed(drv, counter, view) is not None:
+        if feed(drv, counter, view) is not None:
             drv.counted = len(counter.openings)
         return len(counter.openings) >= n
 
@@ -60,7 +61,7 @@ def count_kind_and_enter(drv: Driver, side: str, n: int, kind: str, on_turn=None
     chosen: list[int] = []
 
     def hook(view: View) -> bool:
-        _feed(drv, counter, view)
+        feed(drv, counter, view)
         s = drv.along(view)[0]
         kinds = [counter.kind(i, s) for i in range(len(counter.openings))]
         matching = [i for i, k in enumerate(kinds) if k == kind]
@@ -101,7 +102,7 @@ def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int
     if index == -1 and not math.isfinite(op.far_s):
         # creep on until the far jamb shows (it usually does, at an angle, well before)
         def seen(view: View) -> bool:
-            _feed(drv, counter, view)
+            feed(drv, counter, view)
             return not counter.pending_far or drv.along()[0] > op.near_s + 1.6
 
         follow(
@@ -137,7 +138,7 @@ def down_hall_turn(drv: Driver, side: str, on_turn=None) -> None:
     counter = SideCounter(side, p)
 
     def hook(view: View) -> bool:
-        _feed(drv, counter, view)
+        feed(drv, counter, view)
         return False
 
     follow(drv, stop_gap_m=p.end_gap_m, max_m=p.max_forward_m, on_view=hook)
@@ -211,7 +212,7 @@ def last_and_enter(drv: Driver, side: str, n: int, on_turn=None) -> None:
     drv.counted, drv.target = 0, None
 
     def hook(view: View) -> bool:
-        if _feed(drv, counter, view) is not None:
+        if feed(drv, counter, view) is not None:
             drv.counted = len(counter.openings)
         return False
 
@@ -260,7 +261,7 @@ def pass_openings(drv: Driver, side: str, n: int) -> None:
         return counter.openings[n - 1].far_s + p.pass_beyond_m
 
     def hook(view: View) -> bool:
-        if _feed(drv, counter, view) is not None:
+        if feed(drv, counter, view) is not None:
             drv.counted = len(counter.openings)
         g = goal()
         return g is not None and drv.along(view)[0] >= g - 0.1

@@ -26,6 +26,7 @@ from nlnav_cli.control.turning import turn_by
 from nlnav_cli.sim.interfaces import Pose2D, RobotLimits, Scan, wrap_angle
 
 WALL_HALF_M = 0.05  # the frame's middle lies this far past the jamb line (walls are ~0.1 m)
+HALL_MAX_M = 2.6  # a wall nearer than this straight out of a door is a hallway's far wall
 
 
 @dataclass(frozen=True)
@@ -265,3 +266,22 @@ def _in_odom(pose: Pose2D, door: Doorway) -> tuple[float, float, float, float]:
         c * bnx - s * bny,
         s * bnx + c * bny,
     )
+
+
+def step_out_of_frame(drv: Driver) -> None:
+    """From the door frame (where exit_room stops, facing out) forward to the hallway's middle.
+
+    So a turn after leaving a room is made in the hallway, clear of the jambs: in a
+    narrow hall a turn in the frame would face a jamb. The middle is half way between
+    the frame's outer face and the wall ahead (a hallway's width when none is near).
+    """
+    view = drv.sense()
+    bx, by = base_points(view.scan, drv.limits)
+    ahead = bx[(np.abs(by) < 0.1) & (bx > 0.0)]
+    far = float(np.min(ahead)) if ahead.size else FAR_M
+    if far > HALL_MAX_M:
+        far = 1.2  # no wall across: a corridor goes on ahead; step as into a plain hallway
+    step = 0.5 * (WALL_HALF_M + far)
+    if step > 0.05:
+        drv.set_axis(drv.odom.pose.yaw_rad)
+        drive_to_s(drv, drv.along()[0] + step)

@@ -11,6 +11,8 @@ import contextlib
 import math
 from collections.abc import Iterable
 
+from nlnav_cli.control.behaviours.bends import go_down_hall
+from nlnav_cli.control.behaviours.junction import cross_junction
 from nlnav_cli.control.contracts import (
     Failure,
     Navigator,
@@ -29,8 +31,8 @@ from nlnav_cli.control.counting import (
     last_and_enter,
     pass_openings,
 )
-from nlnav_cli.control.doorway import exit_room
-from nlnav_cli.control.drive import go_down_hall, move_forward
+from nlnav_cli.control.doorway import exit_room, step_out_of_frame
+from nlnav_cli.control.drive import move_forward
 from nlnav_cli.control.driver import Cancelled, CommandFailed, Driver
 from nlnav_cli.control.odom_tracker import OdometryTracker
 from nlnav_cli.control.openings import DOOR, HALL
@@ -59,6 +61,7 @@ class Executor:
         self.current: Command | None = None
         self.failure: Failure | None = None
         self._drv = Driver(io, self.tracker, self.params)
+        self._in_frame = False  # exit_room left the robot in a door frame, facing out
         self.tracker.observe(self._drv.odom, io.scan())
 
     def run(
@@ -131,6 +134,16 @@ class Executor:
         self.state = RobotState.TURN if turning else RobotState.RUN
 
     def _one(self, cmd: Command, saved: list[str]) -> Failure | None:
+        in_frame, self._in_frame = self._in_frame, False
+        if cmd.name in ("turn_left", "turn_right") and in_frame:
+            step_out_of_frame(self._drv)  # turn in the hallway, not in the frame
+        failure = self._dispatch(cmd, saved)
+        self._in_frame = failure is None and (
+            cmd.name == "exit_room" or in_frame and cmd.name in ("save_location", "stop")
+        )
+        return failure
+
+    def _dispatch(self, cmd: Command, saved: list[str]) -> Failure | None:
         drv, name, arg = self._drv, cmd.name, cmd.arg
         if name == "stop":
             drv.halt()
@@ -148,7 +161,7 @@ class Executor:
             kind = DOOR if name.startswith("count_doors_") else HALL
             count_kind_and_enter(drv, name.rsplit("_", 1)[1], int(arg), kind, self._on_turn)
         elif name == "cross_junction":
-            return Failure("robot.unknown_command", {"name": name})
+            cross_junction(drv)
         elif name in ("last_left", "last_right"):
             last_and_enter(drv, name.split("_")[1], int(arg), self._on_turn)
         elif name in ("pass_left", "pass_right"):
@@ -156,7 +169,7 @@ class Executor:
         elif name == "exit_room":
             exit_room(drv, self._on_turn)
         elif name == "go_down_hall":
-            go_down_hall(drv)
+            go_down_hall(drv, self._on_turn)
         elif name == "down_hall_turn":
             down_hall_turn(drv, str(arg), self._on_turn)
         elif name == "save_location":

@@ -1,0 +1,88 @@
+"""go_down_hall round the bends: follow the hallway to its end, and on at an L-bend.
+
+At the end of a straight the robot looks at both sides (the same end-of-hall
+reading as down_hall_turn). An L-bend is exactly one way on, to one side, that
+is a hallway (its walls run on from the corner), with the other side closed; a
+door there, a second way, or none at all is a junction or a dead end, and the
+robot stops. A doorway straight across the way also ends it.
+"""
+
+from __future__ import annotations
+
+import math
+
+from nlnav_cli.control.counting import end_opening, feed
+from nlnav_cli.control.drive import drive_to_s, follow
+from nlnav_cli.control.driver import Driver, View
+from nlnav_cli.control.geometry import front_gap
+from nlnav_cli.control.openings import HALL, KindEvidence, Opening, SideCounter, kind_hits
+from nlnav_cli.control.turning import turn_by
+
+MAX_BENDS = 8  # a hallway that keeps bending (a ring) ends after this many
+
+
+def go_down_hall(drv: Driver, on_turn=None) -> int:
+    """Follow the hallway round its bends to a junction or a dead end; returns the bends taken."""
+    p = drv.params
+    for bends in range(MAX_BENDS + 1):
+        counters = {side: SideCounter(side, p) for side in ("left", "right")}
+
+        how = follow(
+            drv, stop_gap_m=p.end_gap_m, max_m=p.max_forward_m, on_view=_feeder(drv, counters)
+        )
+        if how != "front" or bends == MAX_BENDS:
+            return bends
+        side = bend_side(drv, counters)
+        if side is None:
+            return bends
+        op = counters[side].openings[-1]
+        width = op.far_s - op.near_s if math.isfinite(op.far_s) else 1.0
+        drive_to_s(drv, op.near_s + min(width / 2.0, 0.9))
+        if on_turn is not None:
+            on_turn(True)
+        turn_by(drv, math.pi / 2 if side == "left" else -math.pi / 2)
+        if on_turn is not None:
+            on_turn(False)
+    return MAX_BENDS
+
+
+def _feeder(drv: Driver, counters: dict[str, SideCounter]):  # noqa: ANN202
+    def hook(view: View) -> bool:
+        for counter in counters.values():
+            feed(drv, counter, view)
+        return False
+
+    return hook
+
+
+def bend_side(drv: Driver, counters: dict[str, SideCounter]) -> str | None:
+    """The side of the L-bend the robot stands at, or None (a junction, a door, a dead end)."""
+    p = drv.params
+    view = drv.sense()
+    if front_gap(view.bx, view.by, drv.limits, p.guard_margin_m) > p.end_gap_m + 0.25:
+        return None  # stopped at a doorway across the way, not at an end wall
+    ends = {side: end_opening(drv, c, side) for side, c in counters.items()}
+    open_sides = [side for side, op in ends.items() if op is not None]
+    if len(open_sides) != 1:
+        return None
+    side = open_sides[0]
+    op = ends[side]
+    assert op is not None
+    if _kind_here(drv, counters[side], side, op, view) != HALL:
+        return None
+    counters[side].openings.append(op)
+    return side
+
+
+def _kind_here(drv: Driver, counter: SideCounter, side: str, op: Opening, view: View) -> str:
+    """The end opening's kind: what the counter saw through it on the way, and this sweep."""
+    s = drv.along(view)[0]
+    seen = KindEvidence()
+    for i, known in enumerate(counter.openings):
+        if known.near_s < op.far_s and op.near_s < known.far_s and i < len(counter.evidence):
+            seen = counter.evidence[i]
+    wall = counter.wall_distance(s, drv.along(view)[1]) or op.wall_m
+    room, hall = kind_hits(view.ax, view.ay, side, wall, op.near_s - s, op.far_s - s)
+    seen = KindEvidence(seen.room + room, seen.hall + hall)
+    width = op.far_s - op.near_s if math.isfinite(op.far_s) else math.inf
+    return seen.final_kind(width)
