@@ -78,6 +78,12 @@ def l_bend() -> Simulator:
     sim.close()
 
 
+@pytest.mark.parametrize("first", [["count_right", 1], ["down_hall_turn", "right"]])
+def test_a_door_beside_the_robot_after_a_turn_is_the_first(l_bend: Simulator, first: list) -> None:
+    # class 1: round the bend the robot stands beside N's door: "then the first left" is N
+    assert_reached(run(l_bend, [first, ["count_left", 1]]), ["hall", "N"])
+
+
 def test_go_down_hall_follows_an_l_bend_to_the_dead_end(l_bend: Simulator) -> None:
     out = run(l_bend, [["go_down_hall"]])
     assert_reached(out, ["hall"])

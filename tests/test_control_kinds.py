@@ -75,3 +75,22 @@ def test_the_kind_is_known_by_the_time_the_robot_is_beside_the_opening() -> None
     assert kinds_seen(door, np.arange(0.0, 3.2, 0.05)) == [DOOR]
     hall = with_left(hall_off(3.0, 4.2), 3.0, 4.2)
     assert kinds_seen(hall, np.arange(0.0, 3.4, 0.05)) == [HALL]
+
+
+# -- class 1: an opening beside the robot when a count starts -------------------------------
+def test_a_straight_side_wall_is_found_beside_a_door_but_not_in_a_door_frame() -> None:
+    from test_control_exit_pass import room
+    from test_control_geometry import corridor
+
+    from nlnav_cli.control.openings import straight_wall
+
+    def wall(segs: list[Seg], **pose: float) -> float | None:
+        x, y = base_points(cast(segs, **pose), LIMITS)
+        return straight_wall(x, y, "left", 2.0)
+
+    assert wall(corridor(door_left=(-0.45, 0.45))) == pytest.approx(0.6, abs=0.02)
+    assert wall(corridor(door_left=(-0.3, 0.6))) == pytest.approx(0.6, abs=0.02)
+    assert wall(room([("e", 0.2, 1.1)])) == pytest.approx(1.5, abs=0.02)  # a room's wall is one
+    # in the east door frame of the room, facing out across a hallway
+    frame = room([("e", 0.2, 1.1)]) + [(1.6, 0.2, 1.6, -1.5), (1.6, 1.1, 1.6, 1.5)]
+    assert wall(frame, x0=1.55, y0=0.65) is None

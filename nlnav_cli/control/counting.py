@@ -12,10 +12,11 @@ import math
 import numpy as np
 
 from nlnav_cli.control.contracts import Failure
+from nlnav_cli.control.doorway import in_door_frame
 from nlnav_cli.control.drive import drive_to_s, follow
 from nlnav_cli.control.driver import CommandFailed, Driver, View
 from nlnav_cli.control.geometry import front_gap, side_distance
-from nlnav_cli.control.openings import DOOR, HALL, Opening, SideCounter
+from nlnav_cli.control.openings import DOOR, HALL, Opening, SideCounter, straight_wall
 from nlnav_cli.control.turning import turn_by
 from nlnav_cli.messages import ordinal
 
@@ -28,9 +29,36 @@ def feed(drv: Driver, counter: SideCounter, view: View) -> Opening | None:
     return counter.update(s, l_robot, side_m, view.ax, view.ay)
 
 
+def new_counter(drv: Driver, side: str) -> SideCounter:
+    """A counter for ``side`` that already holds an opening the robot starts beside.
+
+    After a turn into a hallway the robot stands up to 1.6 m into it; a door beside
+    it there is one a person counts, but the counter would find no wall before it
+    and drive past. So the start sweep is read at once: if a straight wall runs
+    along that side (behind and ahead), an opening in it abreast of the robot counts.
+    """
+    counter = SideCounter(side, drv.params)
+    view = drv.sense()
+    if in_door_frame(view.bx, view.by):
+        return counter  # the jambs beside are the door the robot stands in, not one to count
+    wall = straight_wall(view.ax, view.ay, side, drv.params.far_side_m)
+    if wall is None:
+        return counter
+    s, l_robot = drv.along(view)
+    front = min(front_gap(view.bx, view.by, drv.limits, drv.params.guard_margin_m), 1.0)
+    beside = [
+        op
+        for op in side_gaps(drv, counter, side, view, front + drv.limits.half_length_m, wall)
+        if op.near_s <= s + 0.05 and op.far_s >= s - 0.1
+    ]
+    if beside:
+        counter.seed(beside[-1], s, l_robot)
+    return counter
+
+
 def count_and_enter(drv: Driver, side: str, n: int, on_turn=None) -> None:
     """Drive counting openings on ``side``; enter the Nth, or fail at the end of the hallway."""
-    counter = SideCounter(side, drv.params)
+    counter = new_counter(drv, side)
     drv.counted, drv.target = 0, n
 
     def hook(view: View) -> bool:
@@ -56,7 +84,7 @@ def count_kind_and_enter(drv: Driver, side: str, n: int, kind: str, on_turn=None
     scan shows through it (``SideCounter.kind``), usually before the robot is abreast
     of it. The robot stops at the Nth of the kind and enters it (back up if it went on).
     """
-    counter = SideCounter(side, drv.params)
+    counter = new_counter(drv, side)
     drv.counted, drv.target = 0, n
     chosen: list[int] = []
 
@@ -150,7 +178,12 @@ def down_hall_turn(drv: Driver, side: str, on_turn=None) -> None:
 
 
 def side_gaps(
-    drv: Driver, counter: SideCounter, side: str, view: View, x_to: float
+    drv: Driver,
+    counter: SideCounter,
+    side: str,
+    view: View,
+    x_to: float,
+    wall_m: float | None = None,
 ) -> list[Opening]:
     """Openings on ``side`` in one sweep, from 2 m behind to ``x_to`` ahead (axis frame).
 
@@ -160,7 +193,7 @@ def side_gaps(
     """
     p = drv.params
     s, l_robot = drv.along(view)
-    wall = counter.wall_distance(s, l_robot)
+    wall = wall_m if wall_m is not None else counter.wall_distance(s, l_robot)
     if wall is None:
         # no wall seen on the way (a room): the opening must be deeper than the side itself
         wall = min(side_distance(view.scan, side, p.side_half_window_deg, view.rel_yaw_rad), 3.0)
@@ -208,7 +241,7 @@ def _beams_through(view: View, sign: float, wall: float, x0: float, x1: float) -
 def last_and_enter(drv: Driver, side: str, n: int, on_turn=None) -> None:
     """Drive to the end remembering openings on ``side``, go back to the Nth from the end, enter."""
     p = drv.params
-    counter = SideCounter(side, p)
+    counter = new_counter(drv, side)
     drv.counted, drv.target = 0, None
 
     def hook(view: View) -> bool:
@@ -252,7 +285,7 @@ def pass_openings(drv: Driver, side: str, n: int) -> None:
     that a count started here does not see that opening again.
     """
     p = drv.params
-    counter = SideCounter(side, p)
+    counter = new_counter(drv, side)
     drv.counted, drv.target = 0, n
 
     def goal() -> float | None:

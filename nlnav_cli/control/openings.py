@@ -134,6 +134,15 @@ class SideCounter:
         self._look_through(s, l_robot, ax, ay, first=len(self.openings) - 1)
         return op
 
+    def seed(self, op: Opening, s: float, l_robot: float) -> None:
+        """Start with ``op`` counted (the robot is beside it); its wall is the baseline."""
+        self._add_wall(s, op.wall_m, l_robot)
+        self.openings.append(op)
+        self.evidence.append(KindEvidence())
+        self.threshold_m = op.threshold_m
+        self.armed = False
+        self._below = 0
+
     def _look_through(
         self, s: float, l_robot: float, ax: np.ndarray, ay: np.ndarray, first: int = 0
     ) -> None:
@@ -221,3 +230,33 @@ def kind_hits(
     deep = lat[through] > wall_m + 0.4
     on_jamb_line = (np.abs(x - near_x) < 0.12) | (np.abs(x - far_x) < 0.12)
     return int(np.count_nonzero(outside)), int(np.count_nonzero(on_jamb_line & deep))
+
+
+def straight_wall(ax: np.ndarray, ay: np.ndarray, side: str, far_m: float) -> float | None:
+    """Distance to a straight wall along the axis on ``side``, seen 2 m fore and aft, or None.
+
+    The lateral distance most hits share (5 cm bins), if those hits lie on a line along
+    the axis over at least 1.2 m: a hallway's side wall, not the walls of a room or of a
+    door frame (those run across the axis, and share no distance along it).
+    """
+    sign = 1.0 if side == "left" else -1.0
+    lat = sign * ay
+    sel = (np.abs(ax) < 2.0) & (lat > 0.05) & (lat < far_m)
+    if np.count_nonzero(sel) < 12:
+        return None
+    bins = np.round(lat[sel] / 0.05)
+    vals, counts = np.unique(bins, return_counts=True)
+    peak = float(vals[int(np.argmax(counts))]) * 0.05
+    on = sel & (np.abs(lat - peak) < 0.08)
+    xs = np.sort(ax[on])
+    if xs.size < 12:
+        return None
+    # along the axis: a stretch of the line at least 0.3 m long behind and ahead of the
+    # robot (a wall across the axis meets the line in a point), no hole wider than 3 m
+    behind, ahead = xs[xs < 0.0], xs[xs > 0.0]
+    for part in (behind, ahead):
+        if part.size < 4 or float(np.ptp(part)) < 0.3:
+            return None
+    if float(np.max(np.diff(xs))) > 3.1:
+        return None
+    return float(np.median(lat[on]))
