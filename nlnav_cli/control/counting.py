@@ -12,28 +12,57 @@ import math
 import numpy as np
 
 from nlnav_cli.control.contracts import Failure
+from nlnav_cli.control.doorway import in_door_frame
 from nlnav_cli.control.drive import drive_to_s, follow
 from nlnav_cli.control.driver import CommandFailed, Driver, View
 from nlnav_cli.control.geometry import front_gap, side_distance
-from nlnav_cli.control.openings import Opening, SideCounter
+from nlnav_cli.control.openings import DOOR, HALL, Opening, SideCounter, straight_wall
 from nlnav_cli.control.turning import turn_by
 from nlnav_cli.messages import ordinal
 
 
-def _feed(drv: Driver, counter: SideCounter, view: View) -> Opening | None:
+def feed(drv: Driver, counter: SideCounter, view: View) -> Opening | None:
+    """Give the counter this sweep: the side distance and the robot's place on the axis."""
     s, l_robot = drv.along(view)
     window = drv.params.side_half_window_deg
     side_m = side_distance(view.scan, counter.side, window, view.rel_yaw_rad)
     return counter.update(s, l_robot, side_m, view.ax, view.ay)
 
 
+def new_counter(drv: Driver, side: str) -> SideCounter:
+    """A counter for ``side`` that already holds an opening the robot starts beside.
+
+    After a turn into a hallway the robot stands up to 1.6 m into it; a door beside
+    it there is one a person counts, but the counter would find no wall before it
+    and drive past. So the start sweep is read at once: if a straight wall runs
+    along that side (behind and ahead), an opening in it abreast of the robot counts.
+    """
+    counter = SideCounter(side, drv.params)
+    view = drv.sense()
+    if in_door_frame(view.bx, view.by):
+        return counter  # the jambs beside are the door the robot stands in, not one to count
+    wall = straight_wall(view.ax, view.ay, side, drv.params.far_side_m)
+    if wall is None:
+        return counter
+    s, l_robot = drv.along(view)
+    front = min(front_gap(view.bx, view.by, drv.limits, drv.params.guard_margin_m), 1.0)
+    beside = [
+        op
+        for op in side_gaps(drv, counter, side, view, front + drv.limits.half_length_m, wall)
+        if op.near_s <= s + 0.05 and op.far_s >= s - 0.1
+    ]
+    if beside:
+        counter.seed(beside[-1], s, l_robot)
+    return counter
+
+
 def count_and_enter(drv: Driver, side: str, n: int, on_turn=None) -> None:
     """Drive counting openings on ``side``; enter the Nth, or fail at the end of the hallway."""
-    counter = SideCounter(side, drv.params)
+    counter = new_counter(drv, side)
     drv.counted, drv.target = 0, n
 
     def hook(view: View) -> bool:
-        if _feed(drv, counter, view) is not None:
+        if feed(drv, counter, view) is not None:
             drv.counted = len(counter.openings)
         return len(counter.openings) >= n
 
@@ -45,6 +74,55 @@ def count_and_enter(drv: Driver, side: str, n: int, on_turn=None) -> None:
     enter(drv, counter, side, on_turn)
 
 
+NOUNS = {DOOR: "door", HALL: "hallway"}
+
+
+def count_kind_and_enter(drv: Driver, side: str, n: int, kind: str, on_turn=None) -> None:
+    """As count_and_enter, but only openings of ``kind`` (DOOR or HALL) count.
+
+    Every opening is still found as by the plain count; its kind comes from what the
+    scan shows through it (``SideCounter.kind``), usually before the robot is abreast
+    of it. The robot stops at the Nth of the kind and enters it (back up if it went on).
+    """
+    counter = new_counter(drv, side)
+    drv.counted, drv.target = 0, n
+    chosen: list[int] = []
+
+    def hook(view: View) -> bool:
+        feed(drv, counter, view)
+        s = drv.along(view)[0]
+        kinds = [counter.kind(i, s) for i in range(len(counter.openings))]
+        matching = [i for i, k in enumerate(kinds) if k == kind]
+        undecided = [i for i, k in enumerate(kinds) if k is None]
+        drv.counted = len(matching)
+        if len(matching) >= n and not any(i < matching[n - 1] for i in undecided):
+            chosen.append(matching[n - 1])
+            return True
+        return False
+
+    p = drv.params
+    how = follow(drv, stop_gap_m=p.stop_gap_m, max_m=p.max_forward_m, on_view=hook)
+    if how != "hook":
+        # at the end: an opening still undecided is judged by what was seen of it
+        s = drv.along()[0]
+        final = [
+            i for i in range(len(counter.openings))
+            if (counter.kind(i, s) or _final_kind(counter, i)) == kind
+        ]  # fmt: skip
+        if len(final) < n:
+            fields = {"ordinal": ordinal(n), "noun": NOUNS[kind], "side": side}
+            raise CommandFailed(Failure("robot.count_not_found", fields))
+        chosen.append(final[n - 1])
+    last = chosen[0] == len(counter.openings) - 1
+    enter(drv, counter, side, on_turn, index=-1 if last else chosen[0])
+
+
+def _final_kind(counter: SideCounter, i: int) -> str:
+    op = counter.openings[i]
+    width = op.far_s - op.near_s if math.isfinite(op.far_s) else math.inf
+    return counter.evidence[i].final_kind(width) if i < len(counter.evidence) else DOOR
+
+
 def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int = -1) -> None:
     """Centre on the counter's opening ``index``, turn toward it and advance inside."""
     p = drv.params
@@ -52,7 +130,7 @@ def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int
     if index == -1 and not math.isfinite(op.far_s):
         # creep on until the far jamb shows (it usually does, at an angle, well before)
         def seen(view: View) -> bool:
-            _feed(drv, counter, view)
+            feed(drv, counter, view)
             return not counter.pending_far or drv.along()[0] > op.near_s + 1.6
 
         follow(
@@ -88,7 +166,7 @@ def down_hall_turn(drv: Driver, side: str, on_turn=None) -> None:
     counter = SideCounter(side, p)
 
     def hook(view: View) -> bool:
-        _feed(drv, counter, view)
+        feed(drv, counter, view)
         return False
 
     follow(drv, stop_gap_m=p.end_gap_m, max_m=p.max_forward_m, on_view=hook)
@@ -100,7 +178,12 @@ def down_hall_turn(drv: Driver, side: str, on_turn=None) -> None:
 
 
 def side_gaps(
-    drv: Driver, counter: SideCounter, side: str, view: View, x_to: float
+    drv: Driver,
+    counter: SideCounter,
+    side: str,
+    view: View,
+    x_to: float,
+    wall_m: float | None = None,
 ) -> list[Opening]:
     """Openings on ``side`` in one sweep, from 2 m behind to ``x_to`` ahead (axis frame).
 
@@ -110,7 +193,7 @@ def side_gaps(
     """
     p = drv.params
     s, l_robot = drv.along(view)
-    wall = counter.wall_distance(s, l_robot)
+    wall = wall_m if wall_m is not None else counter.wall_distance(s, l_robot)
     if wall is None:
         # no wall seen on the way (a room): the opening must be deeper than the side itself
         wall = min(side_distance(view.scan, side, p.side_half_window_deg, view.rel_yaw_rad), 3.0)
@@ -158,11 +241,11 @@ def _beams_through(view: View, sign: float, wall: float, x0: float, x1: float) -
 def last_and_enter(drv: Driver, side: str, n: int, on_turn=None) -> None:
     """Drive to the end remembering openings on ``side``, go back to the Nth from the end, enter."""
     p = drv.params
-    counter = SideCounter(side, p)
+    counter = new_counter(drv, side)
     drv.counted, drv.target = 0, None
 
     def hook(view: View) -> bool:
-        if _feed(drv, counter, view) is not None:
+        if feed(drv, counter, view) is not None:
             drv.counted = len(counter.openings)
         return False
 
@@ -202,7 +285,7 @@ def pass_openings(drv: Driver, side: str, n: int) -> None:
     that a count started here does not see that opening again.
     """
     p = drv.params
-    counter = SideCounter(side, p)
+    counter = new_counter(drv, side)
     drv.counted, drv.target = 0, n
 
     def goal() -> float | None:
@@ -211,7 +294,7 @@ def pass_openings(drv: Driver, side: str, n: int) -> None:
         return counter.openings[n - 1].far_s + p.pass_beyond_m
 
     def hook(view: View) -> bool:
-        if _feed(drv, counter, view) is not None:
+        if feed(drv, counter, view) is not None:
             drv.counted = len(counter.openings)
         g = goal()
         return g is not None and drv.along(view)[0] >= g - 0.1

@@ -11,7 +11,9 @@ import contextlib
 import math
 from collections.abc import Iterable
 
-from nlnav_cli.control.bend import round_bend
+from nlnav_cli.control.behaviours.bends import go_down_hall
+from nlnav_cli.control.behaviours.junction import cross_junction
+from nlnav_cli.control.behaviours.round_bend import round_bend
 from nlnav_cli.control.contracts import (
     Failure,
     Navigator,
@@ -25,14 +27,16 @@ from nlnav_cli.control.contracts import (
 )
 from nlnav_cli.control.counting import (
     count_and_enter,
+    count_kind_and_enter,
     down_hall_turn,
     last_and_enter,
     pass_openings,
 )
-from nlnav_cli.control.doorway import exit_room
-from nlnav_cli.control.drive import go_down_hall, move_forward
+from nlnav_cli.control.doorway import exit_room, step_out_of_frame
+from nlnav_cli.control.drive import move_forward
 from nlnav_cli.control.driver import Cancelled, CommandFailed, Driver
 from nlnav_cli.control.odom_tracker import OdometryTracker
+from nlnav_cli.control.openings import DOOR, HALL
 from nlnav_cli.control.params import ControlParams
 from nlnav_cli.control.turning import turn_by
 from nlnav_cli.rcl import Command
@@ -58,6 +62,7 @@ class Executor:
         self.current: Command | None = None
         self.failure: Failure | None = None
         self._drv = Driver(io, self.tracker, self.params)
+        self._in_frame = False  # exit_room left the robot in a door frame, facing out
         self.tracker.observe(self._drv.odom, io.scan())
 
     def run(
@@ -130,6 +135,16 @@ class Executor:
         self.state = RobotState.TURN if turning else RobotState.RUN
 
     def _one(self, cmd: Command, saved: list[str]) -> Failure | None:
+        in_frame, self._in_frame = self._in_frame, False
+        if cmd.name in ("turn_left", "turn_right") and in_frame:
+            step_out_of_frame(self._drv)  # turn in the hallway, not in the frame
+        failure = self._dispatch(cmd, saved)
+        self._in_frame = failure is None and (
+            cmd.name == "exit_room" or in_frame and cmd.name in ("save_location", "stop")
+        )
+        return failure
+
+    def _dispatch(self, cmd: Command, saved: list[str]) -> Failure | None:
         drv, name, arg = self._drv, cmd.name, cmd.arg
         if name == "stop":
             drv.halt()
@@ -144,10 +159,10 @@ class Executor:
         elif name in ("count_left", "count_right"):
             count_and_enter(drv, name.split("_")[1], int(arg), self._on_turn)
         elif name.startswith(("count_doors_", "count_halls_")):
-            # Until openings are told apart by kind, every opening counts (the thesis's count).
-            count_and_enter(drv, name.rsplit("_", 1)[1], int(arg), self._on_turn)
+            kind = DOOR if name.startswith("count_doors_") else HALL
+            count_kind_and_enter(drv, name.rsplit("_", 1)[1], int(arg), kind, self._on_turn)
         elif name == "cross_junction":
-            return Failure("robot.unknown_command", {"name": name})
+            cross_junction(drv)
         elif name in ("last_left", "last_right"):
             last_and_enter(drv, name.split("_")[1], int(arg), self._on_turn)
         elif name in ("pass_left", "pass_right"):
@@ -155,7 +170,7 @@ class Executor:
         elif name == "exit_room":
             exit_room(drv, self._on_turn)
         elif name == "go_down_hall":
-            go_down_hall(drv)
+            go_down_hall(drv, self._on_turn)
         elif name == "round_bend":
             round_bend(drv, self._on_turn)
         elif name == "down_hall_turn":

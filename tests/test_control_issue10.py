@@ -1,0 +1,141 @@
+"""The controller on small worlds of its own (issue 10's failure classes), on real pybullet.
+
+One Simulator per world, ``reset`` between cases; each case is one short queue.
+"""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from control_worlds import CROSSING, DOORS_AND_HALLS, L_BEND, NARROW, world
+
+from nlnav_cli.control.rcl_cmd import QueueOutcome, run_queue
+from nlnav_cli.rcl import parse_queue
+from nlnav_cli.sim.faults import Faults
+from nlnav_cli.sim.simulator import Simulator
+
+pytestmark = pytest.mark.slow
+
+NOISY = Faults(lidar_noise_m=0.01, odom_noise=0.02)
+
+
+def run(sim: Simulator, queue: list, start: str = "start") -> QueueOutcome:
+    return run_queue(parse_queue(json.dumps(queue)), sim, start=start)
+
+
+def assert_reached(out: QueueOutcome, path: list[str]) -> None:
+    assert out.result.status == "Ready", out.result.message
+    assert (out.final_region, list(out.regions)) == (path[-1], path)
+    assert out.collisions == 0
+
+
+@pytest.fixture(scope="module")
+def doors_and_halls() -> Simulator:
+    sim = Simulator(world(DOORS_AND_HALLS), "start", seed=0, faults=NOISY)
+    yield sim
+    sim.close()
+
+
+@pytest.fixture(scope="module")
+def crossing() -> Simulator:
+    sim = Simulator(world(CROSSING), "start", seed=0)
+    yield sim
+    sim.close()
+
+
+@pytest.mark.parametrize(
+    ("queue", "goal"),
+    [
+        ([["count_doors_right", 3]], "R3"),  # the side corridor between R1 and R2 is no door
+        ([["count_right", 3]], "R2"),  # the thesis's plain count: every opening
+        ([["count_halls_right", 1]], "side"),
+    ],
+)
+def test_doors_and_hallways_are_counted_apart(
+    doors_and_halls: Simulator, queue: list, goal: str
+) -> None:
+    assert_reached(run(doors_and_halls, queue), ["hall", goal])
+
+
+def test_no_hallway_of_that_kind_fails_with_its_noun(doors_and_halls: Simulator) -> None:
+    out = run(doors_and_halls, [["count_halls_left", 1]])
+    assert out.result.failure is not None and out.result.failure.key == "robot.count_not_found"
+    assert out.result.message == "I could not find a 1st hallway on the left."
+    assert out.collisions == 0
+
+
+@pytest.mark.parametrize(("side", "goal"), [("right", "east"), ("left", "west")])
+def test_turning_at_a_crossing(crossing: Simulator, side: str, goal: str) -> None:
+    assert_reached(run(crossing, [[f"count_halls_{side}", 1]]), ["south", "junction", goal])
+
+
+# -- class 5: bends; class 6: junctions --------------------------------------------------
+@pytest.fixture(scope="module")
+def l_bend() -> Simulator:
+    sim = Simulator(world(L_BEND), "start", seed=0, faults=NOISY)
+    yield sim
+    sim.close()
+
+
+@pytest.mark.parametrize("first", [["count_right", 1], ["down_hall_turn", "right"]])
+def test_a_door_beside_the_robot_after_a_turn_is_the_first(l_bend: Simulator, first: list) -> None:
+    # class 1: round the bend the robot stands beside N's door: "then the first left" is N
+    assert_reached(run(l_bend, [first, ["count_left", 1]]), ["hall", "N"])
+
+
+def test_go_down_hall_follows_an_l_bend_to_the_dead_end(l_bend: Simulator) -> None:
+    out = run(l_bend, [["go_down_hall"]])
+    assert_reached(out, ["hall"])
+    assert out.pose.x_m > 7.2 and 4.8 < out.pose.y_m < 6.0  # at the east leg's end (x 8)
+
+
+def test_cross_junction_where_the_way_only_turns_fails(l_bend: Simulator) -> None:
+    out = run(l_bend, [["cross_junction"]])
+    assert out.result.failure is not None and out.result.failure.key == "robot.no_way_across"
+    assert out.collisions == 0
+
+
+def test_cross_junction_goes_straight_over_a_crossing(crossing: Simulator) -> None:
+    out = run(crossing, [["cross_junction"]])
+    assert_reached(out, ["south", "junction", "north"])
+    assert out.pose.y_m < 6.2  # stopped just beyond the crossing, not at the hall's end
+
+
+def test_cross_junction_passes_doors_and_crosses_the_side_corridor(
+    doors_and_halls: Simulator,
+) -> None:
+    out = run(doors_and_halls, [["cross_junction"]])
+    assert_reached(out, ["hall"])
+    assert 6.2 < out.pose.y_m < 7.2  # the side corridor is y 5.0-6.2; R2's door begins at 7.4
+
+
+def test_house_bends_a_door_at_the_end_is_no_bend() -> None:
+    with Simulator("house", "start", seed=0, faults=NOISY) as sim:
+        out = run(sim, [["go_down_hall"]])  # hall1's end has B's door and hall2: stop there
+        assert_reached(out, ["entrance", "hall1"])
+        assert out.pose.y_m > 6.9
+        # along hall2 east its end is an L-bend: round it and down the south leg to its end
+        out = run(sim, [["turn_around"], ["pass_right", 1], ["go_down_hall"]], start="in_B")
+        assert_reached(out, ["B", "hall1", "hall2"])
+        assert out.pose.y_m < 3.0 and out.pose.x_m > 6.8
+
+
+# -- class 7: a narrow hall outside the room ------------------------------------------------
+@pytest.fixture(scope="module")
+def narrow() -> Simulator:
+    sim = Simulator(world(NARROW), "start", seed=0, faults=NOISY)
+    yield sim
+    sim.close()
+
+
+@pytest.mark.parametrize(("turn", "y_sign"), [("turn_left", 1.0), ("turn_right", -1.0)])
+def test_leaving_into_a_narrow_hall_then_turning(narrow: Simulator, turn: str, y_sign: float):
+    out = run(narrow, [["exit_room"], [turn], ["go_down_hall"]])
+    assert_reached(out, ["R", "hall"])
+    assert y_sign * (out.pose.y_m - 1.45) > 3.5  # went all the way down the 1.0 m hall
+
+
+def test_out_of_the_room_and_across_into_the_corridor_opposite(narrow: Simulator) -> None:
+    out = run(narrow, [["exit_room"], ["cross_junction"]], start="facing_away")
+    assert_reached(out, ["R", "hall", "corr"])
