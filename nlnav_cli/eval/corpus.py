@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from nlnav_cli.files import MAX_CORPUS_BYTES, read_text
 from nlnav_cli.messages import say
 
 REQUIRED = ("id", "world", "start", "text", "goal", "path")
@@ -127,6 +128,9 @@ def parse_corpus(lines: Iterable[str], facts: WorldLookup) -> tuple[list[Case], 
         except json.JSONDecodeError as exc:
             errors.append(CorpusError(lineno, f"not JSON ({exc.msg} at column {exc.colno})"))
             continue
+        except RecursionError:
+            errors.append(CorpusError(lineno, "not JSON (nested too deeply)"))
+            continue
         why = _check(obj, facts)
         if why is None and obj["id"] in seen:
             why = f"id '{obj['id']}' was already used on line {seen[obj['id']]}"
@@ -154,5 +158,5 @@ def load_corpus(
     path: Path, facts: WorldLookup | None = None
 ) -> tuple[list[Case], list[CorpusError]]:
     """Raises OSError / UnicodeDecodeError when the file itself cannot be read."""
-    text = Path(path).read_text(encoding="utf-8")
+    text = read_text(path, max_bytes=MAX_CORPUS_BYTES)
     return parse_corpus(text.splitlines(), facts or world_lookup_from_sim())

@@ -13,6 +13,11 @@ from rich.text import Text
 
 from nlnav_cli.eval.corpus import CorpusError
 from nlnav_cli.eval.runner import CaseResult
+from nlnav_cli.safe_text import clean
+
+# The table shows a case, not a file: a 100 KB direction is cut, with its length said.
+TEXT_MAX_CHARS = 300
+FIELD_MAX_CHARS = 60
 
 
 @dataclass(frozen=True)
@@ -75,7 +80,7 @@ def group_table(summary: Summary) -> Table:
     table.add_column("cases", justify="right")
     table.add_column("success", justify="right")
     for g, t in summary.groups.items():
-        table.add_row(g, str(t.ok), str(t.n), _pct(t))
+        table.add_row(clean(g, limit=FIELD_MAX_CHARS), str(t.ok), str(t.n), _pct(t))
     table.add_section()
     table.add_row("total", str(summary.total.ok), str(summary.total.n), _pct(summary.total))
     return table
@@ -91,16 +96,17 @@ def _frames_text(frames: Sequence[dict[str, Any]]) -> str:
 
 def failure_text(r: CaseResult) -> Text:
     out = Text()
-    out.append(f"{r.id}", style="bold red")
-    out.append(f"  {r.text}\n")
+    out.append(clean(r.id, limit=FIELD_MAX_CHARS), style="bold red")
+    out.append(f"  {clean(r.text, limit=TEXT_MAX_CHARS)}\n")
     out.append("  frames: ", style="dim")
-    out.append(_frames_text(r.frames) + "\n")
+    out.append(clean(_frames_text(r.frames), limit=TEXT_MAX_CHARS) + "\n")
     out.append("  rcl:    ", style="dim")
     out.append((json.dumps([list(c) for c in r.rcl]) if r.rcl else "-") + "\n")
     out.append("  ended:  ", style="dim")
-    out.append(f"{r.final_region or '-'} ({r.status}); path: {' > '.join(r.regions) or '-'}\n")
+    ended = f"{r.final_region or '-'} ({r.status}); path: {' > '.join(r.regions) or '-'}"
+    out.append(clean(ended, limit=TEXT_MAX_CHARS) + "\n")
     out.append("  reason: ", style="dim")
-    out.append(r.reason or "-")
+    out.append(clean(r.reason or "-", limit=TEXT_MAX_CHARS))
     return out
 
 
@@ -113,7 +119,7 @@ def render(
     """Plain/rich report: the per-group table, the corpus errors, then each failure."""
     console.print(group_table(summary))
     for e in summary.errors:
-        console.print(Text(e.text(corpus_path), style="yellow"))
+        console.print(Text(clean(e.text(corpus_path), limit=TEXT_MAX_CHARS), style="yellow"))
     failures = [r for r in results if not r.ok]
     if failures:
         console.print(Text(f"\nFailures ({len(failures)}):", style="bold"))

@@ -12,6 +12,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
+from nlnav_cli.files import MAX_WORLD_BYTES, read_text
 from nlnav_cli.messages import say
 from nlnav_cli.paths import worlds_dir
 from nlnav_cli.sim.interfaces import Pose2D
@@ -67,7 +68,8 @@ def load_world(name_or_path: str | Path) -> World:
     """A shipped world by name (``house``) or any world file by path."""
     text_name = str(name_or_path)
     path = Path(text_name)
-    if not _is_file(path):
+    special = not _is_file(path) and not _is_dir(path) and _exists(path)  # read_text refuses it
+    if not _is_file(path) and not special:
         stem = text_name.removesuffix(".world")
         shipped = worlds_dir() / f"{stem}.world"
         if "/" in text_name or "\\" in text_name or not stem.strip() or not _is_file(shipped):
@@ -77,7 +79,8 @@ def load_world(name_or_path: str | Path) -> World:
             raise WorldError(say("cli.world_not_found", name=text_name, known=known))
         path = shipped
     try:
-        text = path.read_text(encoding="utf-8-sig")  # a byte-order mark from a Windows editor
+        # utf-8-sig: a byte-order mark from a Windows editor
+        text = read_text(path, max_bytes=MAX_WORLD_BYTES, encoding="utf-8-sig")
     except (OSError, UnicodeDecodeError) as exc:
         raise WorldError(say("world.unreadable", path=path, why=exc), path=str(path)) from None
     return parse_world(text, path)
@@ -87,6 +90,13 @@ def _is_file(path: Path) -> bool:
     try:
         return path.is_file()
     except (OSError, ValueError):  # a name too long, or with a NUL in it
+        return False
+
+
+def _exists(path: Path) -> bool:
+    try:
+        return path.exists()
+    except (OSError, ValueError):
         return False
 
 

@@ -14,6 +14,7 @@ from typing import Any
 
 from nlnav_cli.cli_common import add_fault_arguments, add_robot_arguments
 from nlnav_cli.messages import say
+from nlnav_cli.safe_text import clean
 
 
 def _add_options(p: argparse.ArgumentParser) -> None:
@@ -57,7 +58,8 @@ def run(args: argparse.Namespace) -> int:
     try:
         script = read_transcript(path)
     except (OSError, UnicodeDecodeError) as exc:
-        print(say("nav.map_no_transcript", path=path, why=exc.__class__.__name__), file=sys.stderr)
+        why = getattr(exc, "strerror", None) or exc.__class__.__name__
+        print(clean(say("nav.map_no_transcript", path=path, why=why)), file=sys.stderr)
         return 2
     opts = _with_header(args, script.options)
     if isinstance(opts, str):

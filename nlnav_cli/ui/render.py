@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import json
 import math
-import unicodedata
 from typing import Any
 
 from rich.console import Console, Group
@@ -15,6 +14,7 @@ from rich.text import Text
 from nlnav_cli.control.contracts import Progress
 from nlnav_cli.dialog.reply import Kind, Reply
 from nlnav_cli.messages import say
+from nlnav_cli.safe_text import clean
 
 ECHO_MAX_CHARS = 200
 _STYLE = {"Ready": "green", "Run": "cyan", "Turn": "cyan", "Error": "red"}
@@ -22,16 +22,7 @@ _STYLE = {"Ready": "green", "Run": "cyan", "Turn": "cyan", "Error": "red"}
 
 def visible(text: str, limit: int = ECHO_MAX_CHARS) -> str:
     """What was typed, safe to print: control characters shown as escapes, long lines cut."""
-    out = []
-    for ch in text.rstrip("\r\n"):
-        if unicodedata.category(ch) in ("Cc", "Cf") and ch != " ":
-            out.append(ch.encode("unicode_escape").decode("ascii"))
-        else:
-            out.append(ch)
-    shown = "".join(out)
-    if len(shown) > limit:
-        shown = f"{shown[:limit]}... ({len(text)} characters)"
-    return shown
+    return clean(text.rstrip("\r\n"), limit=limit)
 
 
 def frame_summary(frame: dict[str, Any]) -> str:
@@ -52,7 +43,7 @@ def plain_lines(reply: Reply, extra: list[str] | None = None) -> list[str]:
     lines.extend(extra or [])
     if reply.result is not None:
         lines.append(f"[{reply.status}; truth: {reply.truth.get('region') or 'between regions'}]")
-    return lines
+    return [clean(line) for line in lines]  # names from a world or places file, the person's words
 
 
 def json_line(reply: Reply) -> str:
@@ -68,7 +59,8 @@ def frames_table(reply: Reply) -> Table:
         if isinstance(words, list | tuple):
             words = " ".join(str(w) for w in words)
         cells = [f.get(k) for k in ("action", "direction", "count", "destination")]
-        table.add_row(str(i), *("" if c is None else str(c) for c in cells), str(words))
+        row = [str(i), *("" if c is None else str(c) for c in cells), str(words)]
+        table.add_row(*(clean(c) for c in row))
     return table
 
 
@@ -85,7 +77,7 @@ def rich_reply(reply: Reply) -> Group:
     if reply.question:
         style = "yellow"
     if reply.reply:
-        parts.append(Text(reply.reply, style=style))
+        parts.append(Text(clean(reply.reply, newlines=True), style=style))
     return Group(*parts)
 
 

@@ -11,6 +11,8 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
+from nlnav_cli.files import MAX_TRANSCRIPT_BYTES, read_text
+
 HEADER = "# nlnav"
 NEW_SESSION = "# new session"  # between inputs: the rest runs in a fresh session, same options
 # What legitimately varies between runs and machines: wall-clock timings.
@@ -31,7 +33,7 @@ def is_input(line: str) -> bool:
 
 
 def read_transcript(path: Path) -> Transcript:
-    text = path.read_text(encoding="utf-8")
+    text = read_text(path, max_bytes=MAX_TRANSCRIPT_BYTES)
     lines = text.splitlines()
     golden = any(is_input(ln) for ln in lines)
     preamble: list[str] = []

@@ -6,6 +6,7 @@ import argparse
 import sys
 from typing import Any
 
+from nlnav_cli.safe_text import clean
 from nlnav_cli.sim.world import WorldError, load_world
 
 
@@ -28,9 +29,9 @@ def run(args: argparse.Namespace) -> int:
     try:
         world = load_world(args.world)
     except WorldError as exc:
-        print(f"nlnav: {exc}", file=sys.stderr)
+        print(f"nlnav: {clean(exc)}", file=sys.stderr)
         return 2
-    print("\n".join(summary(world)))
+    print("\n".join(clean(line) for line in summary(world)))  # names come from the file
     if args.png:
         try:
             save_world_png(world, args.png)
@@ -38,7 +39,7 @@ def run(args: argparse.Namespace) -> int:
             print("nlnav: drawing needs matplotlib: pip install 'nlnav[plot]'", file=sys.stderr)
             return 2
         except OSError as exc:
-            print(f"nlnav: cannot write {args.png}: {exc.strerror}", file=sys.stderr)
+            print(f"nlnav: cannot write {clean(args.png)}: {exc.strerror}", file=sys.stderr)
             return 2
-        print(f"wrote {args.png}")
+        print(f"wrote {clean(args.png)}")
     return 0
