@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import stat
 import subprocess
 import sys
 import threading
@@ -82,11 +83,15 @@ def test_commands_refuse_dev_zero_without_a_traceback(tmp_path: Path) -> None:
         ["map", "/dev/zero"],
         ["eval", "/dev/zero"],
         ["world", "/dev/zero"],
-        ["--kb", "/dev/zero"],
-    ):
-        out = _nlnav(*args, stdin=":places\n", env_home=tmp_path)
+    ):  # commands that only read their file (a --kb device is checked by check_existing)
+        out = _nlnav(*args, env_home=tmp_path)
         assert "Traceback" not in out.stderr, args
         assert "a device" in out.stdout + out.stderr, (args, out.stdout, out.stderr)
+    fifo = tmp_path / "kb.json"
+    os.mkfifo(fifo)
+    out = _nlnav("--kb", str(fifo), stdin="this is the lab\n", env_home=tmp_path)
+    assert "Traceback" not in out.stderr and "named pipe" in out.stdout
+    assert stat.S_ISFIFO(os.stat(fifo).st_mode)
 
 
 def test_deeply_nested_json_is_a_bad_line_not_a_crash(tmp_path: Path) -> None:
