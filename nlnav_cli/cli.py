@@ -8,7 +8,9 @@ command line, so the heavy parts (spaCy, pybullet) load when a command needs the
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
+import os
 import sys
 
 # Each module's register() adds one or more subcommands.
@@ -46,4 +48,20 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "func", None):
         parser.print_help()
         return 0
-    return int(args.func(args) or 0)
+    try:
+        return int(args.func(args) or 0)
+    except BrokenPipeError:
+        return reader_went_away()
+
+
+def reader_went_away() -> int:
+    """Output went to a closed pipe (``nlnav ... | head -1``): leave quietly, as ``cat`` does.
+
+    stdout is pointed at /dev/null so the interpreter's last flush cannot raise again;
+    the status is the shell's for a process ended by SIGPIPE (128 + 13).
+    """
+    with contextlib.suppress(OSError, ValueError):
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    return 141

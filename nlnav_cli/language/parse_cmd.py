@@ -46,6 +46,7 @@ def render(result: Any) -> None:
     from rich.table import Table
 
     from nlnav_cli.rcl import queue_to_json
+    from nlnav_cli.safe_text import clean
 
     console = Console(highlight=False)
     table = Table(title=say("parse.frames_title"))
@@ -53,14 +54,15 @@ def render(result: Any) -> None:
         table.add_column(col)
     for i, f in enumerate(result.frames, 1):
         cells = [f.action, f.direction, f.count, f.destination]
-        shown = ("" if c is None else escape(str(c)) for c in cells)
-        table.add_row(str(i), *shown, escape(" ".join(f.words)))
+        shown = ("" if c is None else escape(clean(c)) for c in cells)
+        table.add_row(str(i), *shown, escape(clean(" ".join(f.words))))
     console.print(table)
     console.print(f"[bold]{say('parse.rcl_title')}:[/bold] ", end="")
     console.print(json.dumps(queue_to_json(result.rcl)), markup=False)
     state = say("parse.understood_yes") if result.understood else say("parse.understood_no")
     console.print(state)
     if result.unknown:
-        console.print(say("parse.unknown_words", words=", ".join(result.unknown)), markup=False)
+        words = ", ".join(result.unknown)
+        console.print(clean(say("parse.unknown_words", words=words)), markup=False)
     for note in result.notes:
-        console.print(note, markup=False)
+        console.print(clean(note), markup=False)

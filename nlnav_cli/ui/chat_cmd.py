@@ -8,13 +8,14 @@ prompt and prints how long that took (for `nlnav bench`).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import io
 import os
 import signal
 import sys
 import threading
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -24,7 +25,12 @@ STARTUP_ENV = "NLNAV_STARTUP_CHECK"  # set to 1: same as --startup-check
 
 
 class Terminated(Exception):
-    """SIGTERM arrived: save and leave with status 0."""
+    """SIGTERM, SIGHUP or SIGQUIT arrived: save and leave with status 0."""
+
+
+# Signals that end the session the way SIGTERM does: stop the robot, save, say so, leave.
+# SIGHUP is the terminal going away; SIGQUIT (Ctrl-\\) would otherwise dump core silently.
+ENDING_SIGNALS = (signal.SIGTERM, signal.SIGHUP, signal.SIGQUIT)
 
 
 def _chat_options(p: argparse.ArgumentParser) -> None:
@@ -59,7 +65,9 @@ def register(sub: Any) -> None:
 
 
 def _err(text: str) -> None:
-    print(f"nlnav: {text}", file=sys.stderr)
+    from nlnav_cli.safe_text import clean
+
+    print(f"nlnav: {clean(text, newlines=True)}", file=sys.stderr)
 
 
 def open_session(args: argparse.Namespace, *, memory_only: bool = False) -> Any:
@@ -99,9 +107,14 @@ def map_extra(session: Any, reply: Any) -> list[str]:
 
 
 def _install_signals(session: Any, ended: list[bool]) -> Callable[[], None]:
-    """SIGTERM: stop the robot and end after this line. SIGINT while driving: stop the robot."""
+    """SIGTERM, SIGHUP, SIGQUIT: stop the robot and end after this line (places are saved
+    as they are made, and again on close). SIGINT while driving: stop the robot."""
 
     def on_term(signum: int, frame: Any) -> None:
+        if not ended:
+            with contextlib.suppress(OSError, ValueError, RuntimeError):
+                name = signal.Signals(signum).name
+                print(f"nlnav: {name}: stopping; the places are saved.", file=sys.stderr)
         ended.append(True)
         session.stop()
         if not session.running:
@@ -113,21 +126,14 @@ def _install_signals(session: Any, ended: list[bool]) -> Callable[[], None]:
         else:
             raise KeyboardInterrupt
 
-    old = signal.signal(signal.SIGTERM, on_term), signal.signal(signal.SIGINT, on_int)
+    old = {sig: signal.signal(sig, on_term) for sig in ENDING_SIGNALS}
+    old[signal.SIGINT] = signal.signal(signal.SIGINT, on_int)
 
     def restore() -> None:
-        signal.signal(signal.SIGTERM, old[0])
-        signal.signal(signal.SIGINT, old[1])
+        for sig, handler in old.items():
+            signal.signal(sig, handler)
 
     return restore
-
-
-def _stdin_lines(stream: TextIO) -> Iterator[str]:
-    while True:
-        line = stream.readline()
-        if not line:
-            return
-        yield line
 
 
 class Warmup:
@@ -180,7 +186,9 @@ def run_chat(args: argparse.Namespace) -> int:
 
         return run_repl(session, pace=args.pace or None, warmup=warm)
     warm.wait()
-    return _run_piped(session, _stdin_lines(sys.stdin), sys.stdout, json_mode=args.json)
+    from nlnav_cli.ui.piped import byte_lines
+
+    return _run_piped(session, byte_lines(sys.stdin.buffer), sys.stdout, json_mode=args.json)
 
 
 def _run_piped(session: Any, lines: Any, out: TextIO, *, json_mode: bool) -> int:

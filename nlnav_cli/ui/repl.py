@@ -254,7 +254,8 @@ def run_repl(session: Session, *, pace: float | None = 4.0, warmup: Any = None) 
 
     async def main() -> int:
         loop = asyncio.get_running_loop()
-        loop.add_signal_handler(signal.SIGTERM, repl.terminate)
+        for sig in (signal.SIGTERM, signal.SIGHUP, signal.SIGQUIT):  # leave as Ctrl-D does
+            loop.add_signal_handler(sig, repl.terminate)
         return await repl.run_async()
 
     try:
