@@ -106,6 +106,8 @@ def parse_queue(text: str) -> tuple[Command, ...]:
         data = json.loads(text)
     except json.JSONDecodeError as exc:
         raise RclError(f"not JSON ({exc.msg} at column {exc.colno})") from None
+    except RecursionError:
+        raise RclError("not a queue (lists nested too deeply)") from None
     if not isinstance(data, list):
         raise RclError('a queue is a JSON list of commands, e.g. [["count_left", 2]]')
     bare = data and isinstance(data[0], str) and len(data) <= 2 and data[0] in SPEC
