@@ -83,10 +83,30 @@ def go_down_hall(drv: Driver) -> None:
     follow(drv, stop_gap_m=drv.params.end_gap_m, max_m=drv.params.max_forward_m)
 
 
+SHORT_TOLERANCE_M = 0.05  # stopping this much short of the distance asked still counts as there
+
+
 def move_forward(drv: Driver, metres: float | None) -> None:
+    """Drive the distance asked, or fail saying how far it got and why (a wall, the cap).
+
+    Without a distance it drives ``default_forward_m`` or up to what is ahead; only
+    not moving at all is a failure then.
+    """
     p = drv.params
-    dist = min(float(metres) if metres else p.default_forward_m, p.max_forward_m)
-    follow(drv, stop_gap_m=p.stop_gap_m, max_m=dist, doorway_ends=False)
+    asked = float(metres) if metres else None
+    dist = min(asked if asked is not None else p.default_forward_m, p.max_forward_m)
+    s0 = drv.along()[0]
+    ended = follow(drv, stop_gap_m=p.stop_gap_m, max_m=dist, doorway_ends=False)
+    driven = abs(drv.along()[0] - s0)
+    short_of = dist - SHORT_TOLERANCE_M if asked is not None else SHORT_TOLERANCE_M
+    if ended == "front" and driven < short_of:
+        if driven < SHORT_TOLERANCE_M:
+            raise CommandFailed(Failure("robot.no_room_ahead"))
+        raise CommandFailed(Failure("robot.stopped_short", {"driven_m": driven}))
+    if asked is not None and asked > p.max_forward_m + SHORT_TOLERANCE_M:
+        raise CommandFailed(
+            Failure("robot.stopped_at_cap", {"driven_m": driven, "max_m": p.max_forward_m})
+        )
 
 
 def drive_to_s(drv: Driver, s_goal: float, tol_m: float = 0.012) -> None:

@@ -14,6 +14,7 @@ cannot be completed (no side, a count of zero or minus one) is kept with
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 
 from nlnav_cli.language.blocks import Sym
@@ -193,11 +194,13 @@ def block_frames(
                 )
             ]
         return [Frame("turn", side, repeat=rep_n, **base)]
-    if info["distance"] is not None:
-        d = info["distance"]
+    if info["distance"] is not None or "UNIT" in classes and "INDEF" not in classes:
+        # A unit with no number read before it ("nan metres") is a distance I cannot drive;
+        # the check is on the rounded value, so the RCL made from it is always valid.
+        d = round(info["distance"], 3) if info["distance"] is not None else math.nan
         if not (0 < d <= 50):
             return bad("bad_distance", "move")
-        return [Frame("move", "forward", distance_m=round(d, 3), **base)]
+        return [Frame("move", "forward", distance_m=d, **base)]
     hall = has_path or "down" in dirs or verb == "follow"
     if hall and verb != "enter" and "through" not in dirs:
         return [Frame("down_hall", "down", destination="hallway", **base)]
