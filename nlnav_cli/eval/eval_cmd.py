@@ -1,7 +1,8 @@
 """``nlnav eval FILE.jsonl``: the thesis's user study as a command.
 
-Exit codes: 0 when the study ran (even with failed cases), 1 when ``--min-rate`` is
-given and a group is below it or a corpus line was unusable, 2 for unusable arguments.
+Exit codes: 0 when the study ran (even with failed cases), 1 when a corpus line was
+unusable (the good cases still run and are reported) or ``--min-rate`` is given and a
+group is below it, 2 for unusable arguments.
 """
 
 from __future__ import annotations
@@ -18,9 +19,10 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 
 from nlnav_cli.cli_common import add_fault_arguments, add_robot_arguments, faults_from_args
 from nlnav_cli.eval.corpus import load_corpus
-from nlnav_cli.eval.report import below, render, summarize, to_json
+from nlnav_cli.eval.report import TEXT_MAX_CHARS, below, render, summarize, to_json
 from nlnav_cli.eval.runner import CaseResult, RunConfig, run_cases
 from nlnav_cli.messages import say
+from nlnav_cli.safe_text import clean
 
 
 def register(subparsers: Any) -> None:
@@ -62,7 +64,7 @@ def register(subparsers: Any) -> None:
 
 
 def _bad(why: str) -> int:
-    print(say("eval.bad_args", why=why), file=sys.stderr)
+    print(clean(say("eval.bad_args", why=why), limit=TEXT_MAX_CHARS), file=sys.stderr)
     return 2
 
 
@@ -90,7 +92,7 @@ def run(args: argparse.Namespace) -> int:
     except (OSError, UnicodeDecodeError) as exc:
         return _bad(say("eval.no_file", path=path, why=getattr(exc, "strerror", None) or exc))
     for e in errors:
-        print(e.text(path), file=sys.stderr)
+        print(clean(e.text(path), limit=TEXT_MAX_CHARS), file=sys.stderr)
     if not cases:
         return _bad(say("eval.no_cases", path=path))
 
@@ -139,9 +141,12 @@ def run(args: argparse.Namespace) -> int:
         low = below(summary, args.min_rate)
         for group, rate in low:
             print(
-                say("eval.below_rate", group=group, rate=rate, min_rate=args.min_rate),
+                clean(say("eval.below_rate", group=group, rate=rate, min_rate=args.min_rate)),
                 file=sys.stderr,
             )
-        if low or errors:
+        if low:
             return 1
+    if errors:  # the lines were reported above; a corpus with unusable lines is not a pass
+        print(clean(say("files.eval_bad_lines", count=len(errors), path=path)), file=sys.stderr)
+        return 1
     return 0
