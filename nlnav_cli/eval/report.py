@@ -65,7 +65,7 @@ def to_json(results: Sequence[CaseResult], summary: Summary, corpus_path: str) -
             "total": summary.total.to_json(),
             "errors": [{"line": e.line, "message": e.message} for e in summary.errors],
         },
-        ensure_ascii=False,
+        ensure_ascii=True,  # ids and texts from the corpus: no raw controls reach a terminal
     )
 
 

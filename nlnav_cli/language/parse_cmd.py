@@ -33,7 +33,7 @@ def run(args: argparse.Namespace) -> int:
 
     result = parse(" ".join(args.text), known_places=args.place)
     if args.json:
-        json.dump(result.to_json(), sys.stdout, ensure_ascii=False)
+        json.dump(result.to_json(), sys.stdout, ensure_ascii=True)  # no raw controls to a tty
         sys.stdout.write("\n")
         return 0
     render(result)
