@@ -40,6 +40,7 @@ class SlamParams:
     keyframe_s: float = 3.0  # and at least this often while the robot stands still
     max_match_points: int = 100  # beams used for matching (evenly subsampled)
     trail_step_m: float = 0.05
+    max_trail_points: int = 20_000  # bounds memory over a long session (1 km at 5 cm)
     match_window_m: float = 4.2  # half-width of the likelihood-field window
     field_reuse_m: float = 0.4  # the field is rebuilt when the robot is this far from its centre
     field_reuse_keyframes: int = 4  # ... or after this many keyframes
@@ -102,6 +103,8 @@ class MappingTracker:
         tx, ty = self.trail[-1]
         if math.hypot(p.x_m - tx, p.y_m - ty) >= self.params.trail_step_m:
             self.trail.append((p.x_m, p.y_m))
+            if len(self.trail) > self.params.max_trail_points:  # thin it; the shape stays
+                del self.trail[1::2]
 
     @property
     def stats(self) -> SlamStats:

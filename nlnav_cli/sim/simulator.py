@@ -26,6 +26,7 @@ from nlnav_cli.sim.world import World, WorldError, load_world
 CONTROL_PERIOD_S = 0.05
 PHYSICS_HZ = 120  # measured: turns match odometry within 0.1 deg at 120-240 Hz; 120 is 30 % faster
 SCAN_EVERY = 4  # control periods per lidar sweep: 0.2 s, the LDS-01's 5 Hz
+MAX_TRAIL_POINTS = 20_000  # true trail for the display: ~2 MB at most, however long the session
 SETTLE_STEPS = 24  # physics steps (0.2 s) to let the robot settle on its wheels at start
 OBSTACLE_DIAMETER_M = 0.4  # the --obstacle cylinder
 TOUCH_M = 0.001  # contact distance that counts as touching
@@ -273,6 +274,8 @@ class Simulator:
     def _record(self) -> None:
         t = self._true
         self._trail.append((t.x_m, t.y_m))
+        if len(self._trail) > MAX_TRAIL_POINTS:  # a long session: thin the trail, keep its shape
+            del self._trail[1::2]
         region = self.world.region_at(t.x_m, t.y_m)
         if region is not None and (not self._regions or self._regions[-1] != region):
             self._regions.append(region)
