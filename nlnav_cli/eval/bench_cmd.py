@@ -41,6 +41,14 @@ def register(subparsers: Any) -> None:
     )
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="eval worker processes")
     p.add_argument("--skip-eval", action="store_true", help="leave out the eval throughput figure")
+    p.add_argument(
+        "--memory",
+        action="store_true",
+        help="measure memory instead: peak of a chat and of eval --jobs 2, growth per drive",
+    )
+    p.add_argument(
+        "--drives", type=int, default=1000, help="drives in one session for the growth figure"
+    )
     p.set_defaults(func=run)
 
 
@@ -160,6 +168,10 @@ def run(args: argparse.Namespace) -> int:
         "machine": f"{cpu_model()}, {os.cpu_count()} cores, Python {platform.python_version()}",
         "load_avg_1m": os.getloadavg()[0],  # other work on the machine inflates wall times
     }
+    if args.memory:
+        step("memory")
+        fig.update(measure_memory(cases, args.drives))
+        return _print(fig, args.json)
     step("model load and parse time")
     fig.update(measure_language([c.text for c in cases]))
     step("time to the first prompt")
@@ -172,17 +184,45 @@ def run(args: argparse.Namespace) -> int:
     if not args.skip_eval:
         step("eval throughput")
         fig.update(measure_eval(cases, args.jobs))
-    if args.json:
+    return _print(fig, args.json)
+
+
+def _print(fig: dict[str, Any], as_json: bool) -> int:
+    if as_json:
         sys.stdout.write(json.dumps(_rounded(fig)) + "\n")
     else:
         Console(highlight=False).print(_table(fig))
     return 0
 
 
+def measure_memory(cases: list[Case], drives: int) -> dict[str, float]:
+    """Peak resident memory (whole process tree) of a chat replaying the study-paths
+    transcript and of eval --jobs 2 over the eval slice; growth over ``drives`` drives."""
+    import tempfile
+
+    from nlnav_cli.eval import memory
+
+    transcript = PACKAGE_DIR.parent / "transcripts" / "study_paths.txt"
+    fig = {"mem_chat_peak_mb": memory.chat_peak_mb(sys.executable, transcript)}
+    chosen = cases[::EVAL_SLICE_STRIDE]
+    with tempfile.TemporaryDirectory(prefix="nlnav-mem-") as tmp:
+        corpus = Path(tmp) / "slice.jsonl"
+        rows = [
+            {"id": c.id, "world": c.world, "start": c.start, "text": c.text, "goal": c.goal,
+             "path": list(c.path), "group": c.group}
+            for c in chosen
+        ]  # fmt: skip
+        corpus.write_text("".join(json.dumps(r) + "\n" for r in rows), encoding="utf-8")
+        fig["mem_eval_peak_mb"] = memory.eval_peak_mb(sys.executable, corpus, jobs=2)
+    fig["mem_eval_cases"] = float(len(chosen))
+    fig.update(memory.growth_per_drive(drives))
+    return fig
+
+
 def _rounded(fig: dict[str, Any]) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for k, v in fig.items():
-        if isinstance(v, float) and (k.endswith(("_cases", "_ok", "_jobs", "_sentences"))):
+        if isinstance(v, float) and k.endswith(("_cases", "_ok", "_jobs", "_sentences", "_drives")):
             out[k] = int(v)
         elif isinstance(v, float):
             out[k] = round(v, 3)
@@ -206,6 +246,14 @@ LABELS = {
     "eval_ok": ("eval slice successes", "cases"),
     "eval_jobs": ("eval workers", ""),
     "load_avg_1m": ("machine load average at start", ""),
+    "mem_chat_peak_mb": ("peak memory, one chat (study paths)", "MB"),
+    "mem_eval_peak_mb": ("peak memory, eval --jobs 2, all processes", "MB"),
+    "mem_eval_cases": ("eval slice for the peak", "cases"),
+    "mem_drives": ("drives in one session", "cases"),
+    "mem_growth_mb": ("memory growth over those drives", "MB"),
+    "mem_growth_kb_per_drive": ("memory growth per drive", "KB"),
+    "mem_session_rss_mb": ("session memory after the drives", "MB"),
+    "mem_drive_wall_s": ("wall time per drive", "s"),
 }
 
 
