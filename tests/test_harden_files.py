@@ -131,3 +131,18 @@ def test_escape_sequences_in_a_world_reach_no_terminal(tmp_path: Path) -> None:
 
 
 
+
+
+def test_escape_sequences_in_names_are_escaped_in_the_chat_and_rcl(tmp_path: Path) -> None:
+    evil = "\x1b]0;pwned\x07"
+    house = (ROOT / "worlds" / "house.world").read_text(encoding="utf-8")
+    text = house.replace("name house", f"name h{evil}").replace("space entrance", f"space e{evil}")
+    world = tmp_path / "evil.world"
+    world.write_text(text, encoding="utf-8")
+    out = _nlnav("--world", str(world), stdin=f":world {world}\nturn left\n", env_home=tmp_path)
+    shown = out.stdout + out.stderr
+    assert "Traceback" not in out.stderr and "\x1b" not in shown and "\x07" not in shown
+    assert "Now in world h\\x1b]0;pwned\\x07," in out.stdout
+    assert "[Ready; truth: e\\x1b]0;pwned\\x07]" in out.stdout
+    rcl = _nlnav("rcl", "--world", str(world), '[["turn_left"]]', env_home=tmp_path)
+    assert "\x1b" not in rcl.stdout + rcl.stderr and "ended in e\\x1b]0;pwned" in rcl.stdout
