@@ -146,3 +146,13 @@ def test_the_most_recent_save_of_a_name_wins(tmp_path: Path) -> None:
     data = json.loads(path.read_text())["places"]
     assert data["kitchen"]["x_m"] == 2.0 and data["hall"]["x_m"] == 3.0
     assert first.lookup("kitchen") == Pose2D(2.0, 0.0, 0.0)  # first now knows it too
+
+
+def test_a_save_waits_for_the_lock_but_not_forever(tmp_path: Path) -> None:
+    from nlnav_cli.dialog.kb import folder_lock
+
+    busy = pytest.raises(KbError, match="another nlnav session")
+    with folder_lock(tmp_path), busy, folder_lock(tmp_path, wait_s=0.2):  # another is saving
+        pass
+    with folder_lock(tmp_path, wait_s=0.2):  # released: free again
+        pass

@@ -25,6 +25,7 @@ import os
 import re
 import stat
 import tempfile
+import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,6 +38,7 @@ from nlnav_cli.safe_text import clean
 from nlnav_cli.sim.interfaces import Pose2D
 
 FORMAT = "nlnav-places"
+LOCK_WAIT_S = 10.0  # how long a save waits for another session's save to finish
 VERSION = 1
 
 
@@ -107,7 +109,7 @@ def atomic_write_text(
 
 
 @contextlib.contextmanager
-def folder_lock(folder: Path) -> Iterator[None]:
+def folder_lock(folder: Path, wait_s: float = LOCK_WAIT_S) -> Iterator[None]:
     """An exclusive lock shared by every nlnav process saving into ``folder``.
 
     The folder, not the file, is locked: the file is replaced by a rename, so a lock
@@ -115,7 +117,15 @@ def folder_lock(folder: Path) -> Iterator[None]:
     """
     fd = os.open(folder, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
     try:
-        fcntl.flock(fd, fcntl.LOCK_EX)
+        deadline = time.monotonic() + wait_s
+        while True:  # saves hold it for milliseconds; a stopped process must not hang us
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                break
+            except BlockingIOError:
+                if time.monotonic() > deadline:
+                    raise KbError(say("files.lock_busy", seconds=wait_s)) from None
+                time.sleep(0.01)
         yield
     finally:
         os.close(fd)  # closing releases the lock

@@ -298,7 +298,7 @@ def run_file(args: argparse.Namespace) -> int:
     if args.update:
         from nlnav_cli.dialog.kb import atomic_write_text
 
-        atomic_write_text(path, actual)
+        atomic_write_text(path, actual, like=os.stat(path))  # keep the transcript's mode
         print(f"rewrote {path}")
         return 0
     sys.stdout.write(actual)
