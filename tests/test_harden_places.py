@@ -56,6 +56,8 @@ def test_save_creates_no_folders(tmp_path: Path) -> None:
         kb.export(tmp_path / "no" / "such" / "x.json")
     assert not (tmp_path / "no").exists()
     assert kb.export(tmp_path / "x.json") == 1  # a new file in an existing folder is fine
+    with pytest.raises(KbError, match="NUL"):
+        kb.export(tmp_path / "a\0b")
 
 
 def test_save_writes_through_a_symlink_and_keeps_mode(tmp_path: Path) -> None:

@@ -349,7 +349,10 @@ class KnowledgeBase:
         ``mine`` (None: all of them) replace the file's, since this is the most recent
         save of them. Raises KbError when the file must not be replaced.
         """
-        target = save_target(path)
+        try:
+            target = save_target(path)
+        except ValueError:  # a NUL in the name
+            raise KbError(say("files.bad_name")) from None
         folder = target.parent
         if not folder.is_dir():
             if not _is_inside(target, user_data_dir()):
