@@ -1,4 +1,8 @@
-"""``nlnav world NAME [--png FILE]``: check a world file and see what it contains."""
+"""``nlnav world NAME [--png FILE]``: check a world file and see what it contains.
+
+``nlnav world --random SEED`` prints a generated world file instead (stdout holds only the
+file, so it can be redirected into one), and ``--png`` draws it.
+"""
 
 from __future__ import annotations
 
@@ -6,7 +10,7 @@ import argparse
 import sys
 from typing import Any
 
-from nlnav_cli.sim.world import WorldError, load_world
+from nlnav_cli.sim.world import WorldError, load_world, parse_world
 
 
 def register(sub: Any) -> None:
@@ -14,10 +18,17 @@ def register(sub: Any) -> None:
         "world",
         help="check a world file and summarise it (or draw it with --png)",
         description="Load a world by name or path, report errors by file and line, "
-        "and print its regions and poses; --png draws it.",
+        "and print its regions and poses; --png draws it. --random SEED prints a generated "
+        "world file instead.",
     )
     p.add_argument("world", nargs="?", default="house", help="a world name or a world file")
     p.add_argument("--png", metavar="FILE", help="write a picture of the world")
+    p.add_argument(
+        "--random",
+        type=int,
+        metavar="SEED",
+        help="print a world generated from SEED (the same seed, the same file)",
+    )
     p.set_defaults(func=run)
 
 
@@ -25,12 +36,21 @@ def run(args: argparse.Namespace) -> int:
     from nlnav_cli.ui.map_view import PlotUnavailable
     from nlnav_cli.ui.world_view import save_world_png, summary
 
+    info = sys.stdout
     try:
-        world = load_world(args.world)
+        if args.random is not None:
+            from nlnav_cli.sim.worldgen import generate
+
+            text = generate(args.random)
+            world = parse_world(text, f"random_{args.random}.world")
+            sys.stdout.write(text)
+            info = sys.stderr  # stdout is the world file
+        else:
+            world = load_world(args.world)
+            print("\n".join(summary(world)))
     except WorldError as exc:
         print(f"nlnav: {exc}", file=sys.stderr)
         return 2
-    print("\n".join(summary(world)))
     if args.png:
         try:
             save_world_png(world, args.png)
@@ -40,5 +60,5 @@ def run(args: argparse.Namespace) -> int:
         except OSError as exc:
             print(f"nlnav: cannot write {args.png}: {exc.strerror}", file=sys.stderr)
             return 2
-        print(f"wrote {args.png}")
+        print(f"wrote {args.png}", file=info)
     return 0
