@@ -49,6 +49,20 @@ def add_fault_arguments(p: argparse.ArgumentParser) -> None:
         help="wheel encoder error as a fraction of each step",
     )
     g.add_argument(
+        "--odom-bias",
+        type=float,
+        default=0.0,
+        metavar="F",
+        help="per-run wheel radius and separation error, up to this fraction (a real robot: 0.02)",
+    )
+    g.add_argument(
+        "--wheel-slip",
+        type=float,
+        default=0.0,
+        metavar="F",
+        help="extra rotation the encoders count on turns, up to this fraction (real: 0.02)",
+    )
+    g.add_argument(
         "--clutter",
         type=int,
         default=0,
@@ -70,6 +84,8 @@ def faults_from_args(args: argparse.Namespace) -> Faults:
         lidar_noise_m=args.lidar_noise,
         lidar_dropout=args.lidar_dropout,
         odom_noise=args.odom_noise,
+        odom_bias=args.odom_bias,
+        wheel_slip=args.wheel_slip,
         clutter=args.clutter,
         obstacle_xy=args.obstacle,
     )

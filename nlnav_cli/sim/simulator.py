@@ -62,6 +62,8 @@ class Simulator:
                 self._spec.wheel_separation_m,
                 self.faults.odom_noise,
                 self._rng,
+                bias=self.faults.odom_bias,
+                slip=self.faults.wheel_slip,
             )
             self.reset(start)
         except BaseException:
@@ -90,9 +92,9 @@ class Simulator:
         lim = self._limits
         v = _clamp(cmd.linear_mps, lim.max_linear_mps)
         w = _clamp(cmd.angular_radps, lim.max_angular_radps)
-        half_b = self._spec.wheel_separation_m / 2
-        r = self._spec.wheel_radius_m
-        target = ((v - w * half_b) / r, (v + w * half_b) / r)
+        # The firmware drives the wheels with its own calibration (off under --odom-bias).
+        r_l, r_r, sep = self._odom.calibration
+        target = ((v - w * sep / 2) / r_l, (v + w * sep / 2) / r_r)
         # The motor controller ramps the wheel speeds (an acceleration limit, as the
         # Dynamixel profile does); a step change would make the wheels slip and the base yaw.
         max_dw = self._spec.wheel_accel_radps2 / PHYSICS_HZ
