@@ -14,7 +14,7 @@ import sys
 # Each module's register() adds one or more subcommands.
 SUBCOMMANDS: tuple[str, ...] = (
     "nlnav_cli.ui.chat_cmd",  # nlnav (chat, default), nlnav run FILE
-    "nlnav_cli.control.rcl_cmd",  # nlnav rcl
+    "nlnav_cli.ui.rcl_cmd",  # nlnav rcl
     "nlnav_cli.language.parse_cmd",  # nlnav parse
     "nlnav_cli.eval.eval_cmd",  # nlnav eval
     "nlnav_cli.eval.bench_cmd",  # nlnav bench

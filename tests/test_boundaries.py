@@ -9,7 +9,7 @@ import pytest
 
 CONTROL = Path(__file__).resolve().parent.parent / "nlnav_cli" / "control"
 FORBIDDEN_LAYERS = ("nlnav_cli.dialog", "nlnav_cli.ui", "nlnav_cli.eval", "nlnav_cli.language")
-EXEMPT = {"rcl_cmd.py"}  # the top-level `nlnav rcl` command wires the simulator to the controller
+EXEMPT: set[str] = set()  # no exceptions: `nlnav rcl` (the wiring) lives in nlnav_cli/ui/
 
 
 def imported_modules(path: Path) -> list[str]:
@@ -72,3 +72,109 @@ def test_checker_catches_a_forbidden_import(tmp_path: Path) -> None:
 def test_there_are_control_modules_to_check() -> None:
     names = {p.name for p in CONTROL_FILES}
     assert {"executor.py", "counting.py", "turning.py"} <= names
+
+
+def test_no_command_line_front_end_lives_in_control() -> None:
+    """Front ends (argparse, printing) wire the simulator to the controller: they live in ui."""
+    for path in sorted(CONTROL.glob("*.py")):
+        names = imported_modules(path)
+        assert "argparse" not in names, path.name
+        assert not path.name.endswith("_cmd.py"), path.name
+
+
+RUNTIME = {"limits", "control_period_s", "time_s", "scan", "odometry", "step"}
+
+
+def test_the_robot_port_exposes_only_the_runtime_interface() -> None:
+    from nlnav_cli.control.executor import Executor
+    from nlnav_cli.sim.interfaces import RobotPort
+    from nlnav_cli.sim.simulator import Simulator
+
+    with Simulator("house", "start") as sim:
+        ex = Executor(sim)
+        port = ex.io
+        assert isinstance(port, RobotPort)
+        assert {n for n in dir(port) if not n.startswith("_")} == RUNTIME | {"of"}
+        for truth in ("true_pose", "region", "world", "regions_visited", "collisions", "reset"):
+            with pytest.raises(AttributeError):
+                getattr(port, truth)
+        with pytest.raises(AttributeError):
+            port.world = sim.world  # type: ignore[attr-defined]  # no __dict__ to smuggle in
+        assert not hasattr(port, "__dict__") and not hasattr(RobotPort, "__getattr__")
+
+
+def test_pacing_forwards_nothing_beyond_the_interface() -> None:
+    from nlnav_cli.dialog.pacing import PacedIO
+
+    assert not hasattr(PacedIO, "__getattr__")
+    public = {n for n in vars(PacedIO) if not n.startswith("_")}
+    assert public <= RUNTIME | {"pace"}
+
+
+class StrictIO:
+    """A test proxy that forwards the six runtime members and logs every call; any other
+    attribute is an AttributeError, so a controller that reached past the boundary fails."""
+
+    __slots__ = ("_io", "calls")
+
+    def __init__(self, io: object) -> None:
+        self._io = io
+        self.calls: dict[str, int] = {}
+
+    def _log(self, name: str) -> None:
+        self.calls[name] = self.calls.get(name, 0) + 1
+
+    @property
+    def limits(self):  # type: ignore[no-untyped-def]
+        self._log("limits")
+        return self._io.limits  # type: ignore[attr-defined]
+
+    @property
+    def control_period_s(self) -> float:
+        self._log("control_period_s")
+        return self._io.control_period_s  # type: ignore[attr-defined]
+
+    def time_s(self) -> float:
+        self._log("time_s")
+        return self._io.time_s()  # type: ignore[attr-defined]
+
+    def scan(self):  # type: ignore[no-untyped-def]
+        self._log("scan")
+        return self._io.scan()  # type: ignore[attr-defined]
+
+    def odometry(self):  # type: ignore[no-untyped-def]
+        self._log("odometry")
+        return self._io.odometry()  # type: ignore[attr-defined]
+
+    def step(self, cmd) -> None:  # type: ignore[no-untyped-def]
+        self._log("step")
+        self._io.step(cmd)  # type: ignore[attr-defined]
+
+
+@pytest.mark.slow
+def test_study_paths_through_a_strict_proxy_give_identical_results() -> None:
+    """The three study paths, once on the simulator and once through StrictIO, with the new
+    odometry errors on: the same trail, bit for bit, and the proxy saw only the interface."""
+    from nlnav_cli.control.executor import Executor
+    from nlnav_cli.eval.study import study_paths
+    from nlnav_cli.sim.faults import Faults
+    from nlnav_cli.sim.simulator import Simulator
+
+    faults = Faults(lidar_noise_m=0.01, odom_noise=0.02, odom_bias=0.02, wheel_slip=0.02)
+    trails = []
+    proxies = []
+    for strict in (False, True):
+        with Simulator("house", "start", seed=3, faults=faults) as sim:
+            got = []
+            for sp in study_paths():
+                sim.reset(sp.start)
+                io = StrictIO(sim) if strict else sim
+                result = Executor(io).run(sp.rcl)
+                got.append((str(result.status), sim.region(), sim.true_trail, sim.odometry()))
+                if strict:
+                    proxies.append(io)
+            trails.append(got)
+    assert trails[0] == trails[1]
+    assert [t[1] for t in trails[0]] == [sp.goal for sp in study_paths()]
+    for proxy in proxies:
+        assert set(proxy.calls) <= RUNTIME and proxy.calls["step"] > 100

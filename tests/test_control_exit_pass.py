@@ -19,12 +19,12 @@ from nlnav_cli.control.doorway import find_doorway, in_door_frame, in_hallway
 from nlnav_cli.control.executor import Executor
 from nlnav_cli.control.geometry import base_points
 from nlnav_cli.control.params import ControlParams
-from nlnav_cli.control.rcl_cmd import QueueOutcome, run_queue
 from nlnav_cli.messages import say
 from nlnav_cli.rcl import parse_queue
 from nlnav_cli.sim.faults import Faults
 from nlnav_cli.sim.interfaces import Pose2D, Scan
 from nlnav_cli.sim.simulator import Simulator
+from nlnav_cli.ui.rcl_cmd import QueueOutcome, run_queue
 
 P = ControlParams()
 NOISY = Faults(lidar_noise_m=0.01, odom_noise=0.02)

@@ -13,11 +13,11 @@ import pytest
 from numpy.testing import assert_allclose
 
 from nlnav_cli.control.executor import Executor
-from nlnav_cli.control.rcl_cmd import QueueOutcome, run_queue
 from nlnav_cli.rcl import parse_queue
 from nlnav_cli.sim.faults import Faults
 from nlnav_cli.sim.interfaces import wrap_angle
 from nlnav_cli.sim.simulator import Simulator
+from nlnav_cli.ui.rcl_cmd import QueueOutcome, run_queue
 
 pytestmark = pytest.mark.slow
 

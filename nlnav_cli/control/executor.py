@@ -35,7 +35,7 @@ from nlnav_cli.control.odom_tracker import OdometryTracker
 from nlnav_cli.control.params import ControlParams
 from nlnav_cli.control.turning import turn_by
 from nlnav_cli.rcl import Command
-from nlnav_cli.sim.interfaces import RobotIO
+from nlnav_cli.sim.interfaces import RobotIO, RobotPort
 
 
 class Executor:
@@ -48,7 +48,7 @@ class Executor:
         places: PlaceBook | None = None,
         navigator: Navigator | None = None,
     ) -> None:
-        self.io = io
+        self.io = RobotPort.of(io)  # scan, odometry, step, clock, limits: nothing else
         self.params = params or ControlParams()
         self.tracker: Tracker = tracker or OdometryTracker()
         self.places = places
@@ -56,8 +56,8 @@ class Executor:
         self.state = RobotState.READY
         self.current: Command | None = None
         self.failure: Failure | None = None
-        self._drv = Driver(io, self.tracker, self.params)
-        self.tracker.observe(self._drv.odom, io.scan())
+        self._drv = Driver(self.io, self.tracker, self.params)
+        self.tracker.observe(self._drv.odom, self.io.scan())
 
     def run(
         self,

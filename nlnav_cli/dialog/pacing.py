@@ -5,13 +5,13 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from typing import Any
 
 from nlnav_cli.sim.interfaces import Odometry, RobotIO, RobotLimits, Scan, Twist
 
 
 class PacedIO:
-    """Delegates to ``io``; ``pace()`` gives the wanted sim/real ratio, or None for full speed."""
+    """Delegates the six RobotIO members to ``io`` and nothing else; ``pace()`` gives the
+    wanted sim/real ratio, or None for full speed."""
 
     def __init__(self, io: RobotIO, pace: Callable[[], float | None]) -> None:
         self._io = io
@@ -48,6 +48,3 @@ class PacedIO:
         ahead_s = self._anchor[0] + (sim - self._anchor[1]) / ratio - now
         if ahead_s > 0:
             time.sleep(ahead_s)
-
-    def __getattr__(self, name: str) -> Any:
-        return getattr(self._io, name)

@@ -109,3 +109,47 @@ def wrap_angle(a_rad: float) -> float:
     if w <= 0.0:
         w += 2.0 * math.pi
     return w - math.pi
+
+
+class RobotPort:
+    """The one robot object a controller holds: limits, clock, scan, odometry and step.
+
+    It copies those six out of any ``RobotIO`` (the simulator, a pacing wrapper, a real
+    robot's driver) and forwards nothing else: no ``__getattr__``, no ``__dict__``, so the
+    simulator's truth API (true pose, regions, world) is not reachable through it by
+    accident. The executor wraps whatever it is given in one.
+    """
+
+    __slots__ = ("_limits", "_period_s", "_time_s", "_scan", "_odometry", "_step")
+
+    def __init__(self, io: RobotIO) -> None:
+        self._limits = io.limits
+        self._period_s = io.control_period_s
+        self._time_s = io.time_s
+        self._scan = io.scan
+        self._odometry = io.odometry
+        self._step = io.step
+
+    @classmethod
+    def of(cls, io: RobotIO) -> RobotPort:
+        return io if isinstance(io, RobotPort) else cls(io)
+
+    @property
+    def limits(self) -> RobotLimits:
+        return self._limits
+
+    @property
+    def control_period_s(self) -> float:
+        return self._period_s
+
+    def time_s(self) -> float:
+        return self._time_s()
+
+    def scan(self) -> Scan:
+        return self._scan()
+
+    def odometry(self) -> Odometry:
+        return self._odometry()
+
+    def step(self, cmd: Twist) -> None:
+        self._step(cmd)

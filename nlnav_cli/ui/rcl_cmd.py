@@ -1,7 +1,8 @@
 """``nlnav rcl``: run an RCL queue headless and report how it went.
 
-The one control-layer module that builds a Simulator (a top-level command
-wires the sim to the controller); ``run_queue`` is that wiring, reused by eval.
+A command-line front end, so it lives with the other front ends in ``ui``: it builds a
+Simulator and hands the controller its RobotIO side only (the executor wraps it in a
+``RobotPort``); ``run_queue`` is that wiring, reused by the robot tests.
 """
 
 from __future__ import annotations
