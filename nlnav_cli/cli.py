@@ -18,6 +18,7 @@ SUBCOMMANDS: tuple[str, ...] = (
     "nlnav_cli.language.parse_cmd",  # nlnav parse
     "nlnav_cli.eval.eval_cmd",  # nlnav eval
     "nlnav_cli.eval.bench_cmd",  # nlnav bench
+    "nlnav_cli.eval.robot_figures",  # nlnav robot
     "nlnav_cli.ui.map_cmd",  # nlnav map
     "nlnav_cli.ui.world_cmd",  # nlnav world
 )

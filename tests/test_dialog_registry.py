@@ -32,6 +32,7 @@ def test_every_subcommand_has_help() -> None:
         "eval",
         "faults",
         "bench",
+        "robot",
         "map",
         "world",
     }
