@@ -38,6 +38,12 @@ LEVELS: tuple[Level, ...] = (
     Level("lidar dropout", "0.1", Faults(lidar_dropout=0.1)),
     Level("odometry noise", "0.01", Faults(odom_noise=0.01)),
     Level("odometry noise", "0.02", Faults(odom_noise=0.02)),
+    Level("odometry bias and wheel slip", "0.02", Faults(odom_bias=0.02, wheel_slip=0.02)),
+    Level(
+        "real odometry (noise, bias, slip) and lidar noise",
+        "0.02 / 0.01",
+        Faults(lidar_noise_m=0.01, odom_noise=0.02, odom_bias=0.02, wheel_slip=0.02),
+    ),
     Level("clutter (obstacles)", "3", Faults(clutter=3)),
     Level("clutter (obstacles)", "6", Faults(clutter=6)),
 )
