@@ -5,6 +5,8 @@
   path, Ready, with no collision (``count_left 7`` passes when it fails cleanly).
 - ``turns``: the error of ``turn_left``/``turn_right`` (90 degrees) and ``turn_around``
   (180) against the true heading, worst and best, per odometry model.
+- ``worlds``: one plausible RCL queue for each writer-kit task on the hand-drawn worlds
+  (``worlds/tasks.jsonl``), no faults: does the robot reach the goal by the path?
 - ``pose``: the pose estimate's error against the truth over the whole route of the three
   study paths in one mapping session, measured at every control step: the worst on the
   route, where it was, and the error at the end; with lidar noise 0 and 0.01.
@@ -24,6 +26,7 @@ from typing import Any
 
 from nlnav_cli.sim.faults import Faults
 
+PARTS = ("cases", "turns", "pose", "worlds")
 REAL_ODOMETRY = {"odom_noise": 0.02, "odom_bias": 0.02, "wheel_slip": 0.02}
 
 
@@ -235,6 +238,8 @@ def _task(item: tuple[str, str, Any, int]) -> tuple[str, str, Any, int, Any]:
         return part, key, arg, seed, _run_cases(key, seed)
     if part == "turns":
         return part, key, arg, seed, _run_turns(key, seed)
+    if part == "worlds":
+        return part, key, arg, seed, _run_world_task(arg)
     return part, key, arg, seed, _run_pose(arg, seed)
 
 
@@ -242,7 +247,7 @@ def register(subparsers: Any) -> None:
     p = subparsers.add_parser(
         "robot", help="the README's robot figures: cases per fault setting, turns, pose error"
     )
-    p.add_argument("parts", nargs="*", choices=("cases", "turns", "pose"), default=None)
+    p.add_argument("parts", nargs="*", metavar="PART", help="cases, turns, pose, worlds (all)")
     p.add_argument("--seeds", type=int, default=5, help="seeds per setting (cases, pose)")
     p.add_argument("--turn-seeds", type=int, default=15, help="seeds for the turn errors")
     p.add_argument(
@@ -253,10 +258,15 @@ def register(subparsers: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    parts = args.parts or ["cases", "turns", "pose"]
+    parts = args.parts or list(PARTS)
     settings = [s for s in args.settings.split(",") if s]
-    if any(s not in SETTINGS for s in settings) or min(args.seeds, args.turn_seeds, args.jobs) < 1:
-        print("nlnav: unknown setting, or --seeds/--turn-seeds/--jobs below 1", file=sys.stderr)
+    if any(p not in PARTS for p in parts) or any(s not in SETTINGS for s in settings):
+        print(
+            f"nlnav: parts are {', '.join(PARTS)}; settings {', '.join(SETTINGS)}", file=sys.stderr
+        )
+        return 2
+    if min(args.seeds, args.turn_seeds, args.jobs) < 1:
+        print("nlnav: --seeds, --turn-seeds and --jobs must be 1 or more", file=sys.stderr)
         return 2
     tasks: list[tuple[str, str, Any, int]] = []
     if "cases" in parts:
@@ -265,6 +275,8 @@ def run(args: argparse.Namespace) -> int:
         tasks += [("turns", m, None, seed) for m in TURN_MODELS for seed in range(args.turn_seeds)]
     if "pose" in parts:
         tasks += [("pose", f"{n}", n, seed) for n in (0.0, 0.01) for seed in range(args.seeds)]
+    if "worlds" in parts:
+        tasks += [("worlds", t["world"], t, 0) for t in world_tasks()]
     results: list[tuple[str, str, Any, int, Any]] = []
     with mp.get_context("spawn").Pool(max(1, min(args.jobs, len(tasks)))) as pool:
         for res in pool.imap_unordered(_task, tasks):
@@ -280,6 +292,8 @@ def run(args: argparse.Namespace) -> int:
         out += _turns_table(results, args.turn_seeds)
     if "pose" in parts:
         out += _pose_table(results, args.seeds)
+    if "worlds" in parts:
+        out += _worlds_table(results)
     sys.stdout.write("\n".join(out) + "\n")
     return 0
 
@@ -334,3 +348,41 @@ def _pose_table(results: list, seeds: int) -> list[str]:
         "every control step."
     )
     return [*lines, "", note, ""]
+
+
+def world_tasks() -> list[dict[str, Any]]:
+    import json
+
+    from nlnav_cli.paths import worlds_dir
+
+    with open(worlds_dir() / "tasks.jsonl", encoding="utf-8") as fh:
+        return [json.loads(line) for line in fh if line.strip()]
+
+
+def _run_world_task(task: dict[str, Any]) -> tuple[bool, str]:
+    from nlnav_cli.control.executor import Executor
+    from nlnav_cli.eval.judge import collapse
+    from nlnav_cli.rcl import RclError, command_from_json
+    from nlnav_cli.sim.simulator import Simulator
+
+    try:
+        queue = [command_from_json(c) for c in task["rcl"]]
+    except RclError as exc:
+        return False, f"not RCL yet: {exc}"
+    with Simulator(task["world"], task["start"]) as sim:
+        result = Executor(sim).run(queue)
+        regions = collapse(sim.regions_visited())
+        good = str(result.status) == "Ready" and sim.region() == task["goal"]
+        good = good and list(regions) == task["path"] and sim.collisions == 0
+        return good, f"{result.message} (ended in {sim.region()}, via {', '.join(regions)})"
+
+
+def _worlds_table(results: list) -> list[str]:
+    lines = ["| world | tasks reached | failed (task: what happened) |", "|---|---|---|"]
+    for world in dict.fromkeys(r[1] for r in results if r[0] == "worlds"):
+        per = sorted((r for r in results if r[0] == "worlds" and r[1] == world),
+                     key=lambda r: r[2]["task"])  # fmt: skip
+        ok = sum(r[4][0] for r in per)
+        bad = "; ".join(f"{r[2]['task']}: {r[4][1]}" for r in per if not r[4][0])
+        lines.append(f"| {world} | {ok}/{len(per)} | {bad or '-'} |")
+    return [*lines, "", "`nlnav robot worlds`: one RCL queue per task of `worlds/tasks.jsonl`.", ""]
