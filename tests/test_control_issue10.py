@@ -10,10 +10,10 @@ import json
 import pytest
 from control_worlds import CROSSING, DOORS_AND_HALLS, L_BEND, NARROW, world
 
-from nlnav_cli.control.rcl_cmd import QueueOutcome, run_queue
 from nlnav_cli.rcl import parse_queue
 from nlnav_cli.sim.faults import Faults
 from nlnav_cli.sim.simulator import Simulator
+from nlnav_cli.ui.rcl_cmd import QueueOutcome, run_queue
 
 pytestmark = pytest.mark.slow
 

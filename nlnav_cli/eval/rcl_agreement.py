@@ -55,9 +55,9 @@ _sims: dict[str, Any] = {}
 
 
 def _physics(case: dict[str, Any]) -> dict[str, Any]:
-    from nlnav_cli.control.rcl_cmd import run_queue
     from nlnav_cli.rcl import command_from_json
     from nlnav_cli.sim.simulator import Simulator
+    from nlnav_cli.ui.rcl_cmd import run_queue
 
     sim = _sims.get(case["world"])
     if sim is None:
