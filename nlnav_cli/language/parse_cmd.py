@@ -1,4 +1,8 @@
-"""``nlnav parse [--json] TEXT``: show how a direction is understood, without a robot."""
+"""``nlnav parse [--json] TEXT``: show how a direction is understood, without a robot.
+
+Exits 0 when the text gives at least one robot command, 1 when it understood nothing
+(so scripts can tell), 2 for a usage error (argparse).
+"""
 
 from __future__ import annotations
 
@@ -14,7 +18,8 @@ def register(subparsers: Any) -> None:
     p = subparsers.add_parser(
         "parse",
         help="show the frames and RCL queue that a typed direction becomes",
-        description="Parse English directions into frames and a Robot Control Language queue.",
+        description="Parse English directions into frames and a Robot Control Language queue."
+        " Exits 1 when nothing was understood.",
     )
     p.add_argument("text", nargs="+", help="the directions, e.g. 'take the second left'")
     p.add_argument("--json", action="store_true", help="print one JSON object")
@@ -35,9 +40,9 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         json.dump(result.to_json(), sys.stdout, ensure_ascii=False)
         sys.stdout.write("\n")
-        return 0
-    render(result)
-    return 0
+    else:
+        render(result)
+    return 0 if result.rcl else 1
 
 
 def render(result: Any) -> None:
@@ -49,10 +54,12 @@ def render(result: Any) -> None:
 
     console = Console(highlight=False)
     table = Table(title=say("parse.frames_title"))
-    for col in ("#", "action", "direction", "count", "destination", "words"):
+    repeats = any(getattr(f, "repeat", 1) > 1 for f in result.frames)
+    times = ["times"] if repeats else []  # 'take two rights': count 1, two times
+    for col in ("#", "action", "direction", "count", *times, "destination", "words"):
         table.add_column(col)
     for i, f in enumerate(result.frames, 1):
-        cells = [f.action, f.direction, f.count, f.destination]
+        cells = [f.action, f.direction, f.count, *([f.repeat] if repeats else []), f.destination]
         shown = ("" if c is None else escape(str(c)) for c in cells)
         table.add_row(str(i), *shown, escape(" ".join(f.words)))
     console.print(table)
