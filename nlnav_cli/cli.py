@@ -27,7 +27,12 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="nlnav",
         description="Steer a simulated Turtlebot3 through a house with plain English.",
+        epilog="Without a COMMAND, nlnav is the chat: nlnav chat --help lists its options"
+        " and says how saved places work.",
     )
+    from nlnav_cli import __version__
+
+    parser.add_argument("--version", action="version", version=f"nlnav {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for modname in SUBCOMMANDS:
         importlib.import_module(modname).register(sub)
@@ -39,7 +44,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     known = set(parser._subparsers._group_actions[0].choices) if parser._subparsers else set()
     # A bare `nlnav` (or one with only chat options) is the chat.
-    bare = not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help"))
+    bare = not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version"))
     if "chat" in known and bare:
         argv = ["chat", *argv]
     args = parser.parse_args(argv)

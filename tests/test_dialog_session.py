@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -13,6 +14,7 @@ from nlnav_cli.dialog.pending import AwaitingPlace
 from nlnav_cli.dialog.reply import Kind
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.messages import say
+from nlnav_cli.sim.interfaces import Pose2D
 
 
 @pytest.fixture(scope="module")
@@ -94,23 +96,24 @@ def test_unknown_meta_command_and_missing_argument(fresh: Session) -> None:
 def test_where_at_the_start(fresh: Session) -> None:
     r = fresh.handle(":where")
     assert r.reply == (
-        "I think I'm at about x=0.0 m, y=0.0 m, facing about 0 degrees (from where I started). "
+        "I think I'm at about x=0.0 m, y=0.0 m, facing about 0 degrees (from where I started; "
+        "left is positive). "
         "That is at start."
     )
 
 
 def test_places_save_and_load(fresh: Session, tmp_path: Path) -> None:
-    assert fresh.handle(":places").reply.startswith("Places I know (1):\n  start: about x=0.0 m")
+    assert fresh.handle(":places").reply.startswith("I know 1 place:\n  start: about x=0.0 m")
     fresh.handle("this is the kitchen")
     assert "kitchen" in fresh.kb
     out = tmp_path / "places.json"
     r = fresh.handle(f":save {out}")
-    assert r.reply == f"Saved 1 places to {out}."
+    assert r.reply == f"Saved 1 place to {out}."  # singular
     assert set(json.loads(out.read_text())["places"]) == {"kitchen"}
     fresh.kb._places.clear()
     r = fresh.handle(f":load {out}")
     assert r.reply == (
-        f"Loaded 1 places from {out}: kitchen. I assume this session started where that one did."
+        f"Loaded 1 place from {out}: kitchen. I assume this session started where that one did."
     )
     assert "kitchen" in fresh.kb
     bad = tmp_path / "bad.json"
@@ -128,16 +131,79 @@ def test_naming_a_place_with_a_number(fresh: Session) -> None:
 
 def test_world_switch_and_a_bad_world(fresh: Session) -> None:
     r = fresh.handle(":world nowhere")
-    assert r.reply.startswith("I could not switch worlds:") and "nowhere" in r.reply
+    assert r.reply.startswith("I could not switch worlds. There is no world")
+    assert "nowhere" in r.reply
     assert fresh.world.name == "house"
 
 
 def test_world_switch_to_office_and_back(fresh: Session) -> None:
     r = fresh.handle(":world office")
-    assert r.reply == "Now in world office, at start. I know 0 places here."
+    # the count agrees with :places, which lists the start too
+    assert r.reply == "Now in world office, at start. I know 1 place here: start."
+    assert fresh.handle(":places").reply.startswith("I know 1 place:\n  start:")
     assert fresh.world.name == "office" and r.truth["region"] == "corridor"
     r = fresh.handle(":world house")
     assert fresh.world.name == "house" and r.truth["region"] == "entrance"
+
+
+def test_where_rounds_to_the_decimetre_and_agrees_with_places(fresh: Session) -> None:
+    fresh.kb.save("desk", Pose2D(1.36, -0.04, -math.pi / 2))
+    row = next(r for r in fresh.handle(":places").reply.splitlines() if "desk" in r)
+    assert row == "  desk: about x=1.4 m, y=0.0 m, facing about -90 degrees"  # not 1.5, not 270
+
+
+def test_naming_another_place_while_waiting_names_that_place(fresh: Session) -> None:
+    """While it waits for the kitchen, 'you are now in the cave' saves the cave; it asks again."""
+    fresh.handle("go to the kitchen")
+    r = fresh.handle("you are now in the cave")
+    assert r.rcl == (("save_location", "cave"),)
+    assert "cave" in fresh.kb and "kitchen" not in fresh.kb
+    assert "the cave" in r.reply and "I still don't know where the kitchen is" in r.reply
+    assert r.question == "Can you tell me how to get there?"
+    r = fresh.handle("you are now in the kitchen")
+    assert "kitchen" in fresh.kb and fresh.pending is None
+
+
+def test_preview_mode_shows_the_queue_and_waits(fresh: Session) -> None:
+    fresh.handle(":confirm on")
+    try:
+        r = fresh.handle("turn left then turn around")
+        assert r.result is None and r.question == "Shall I go ahead?"
+        assert r.rcl == (("turn_left",), ("turn_around",)) and fresh.moved is False
+        r = fresh.handle(":step")
+        assert r.rcl == (("turn_left",),) and r.result is not None
+        assert "Next: turn around." in r.reply and r.result.completed == 1
+        r = fresh.handle("take the second left")  # new words replace the waiting queue
+        assert r.result is None and r.rcl == (("count_left", 2),)
+        assert fresh.handle("no").reply.startswith("OK, I won't go.")
+        assert fresh.handle(":step").reply.startswith("Nothing is waiting to run.")
+    finally:
+        fresh.handle(":confirm off")
+    assert fresh.handle(":confirm maybe").reply == "Usage: :confirm on|off"
+
+
+def test_plan_comes_before_the_drive(fresh: Session) -> None:
+    """Show before it moves: plan() moves nothing; run() drives and words the outcome."""
+    plan = fresh.plan("turn left")
+    assert plan.drives and plan.reply.reply == "I understood: turn left."
+    assert plan.reply.rcl == (("turn_left",),) and plan.reply.result is None
+    assert fresh.moved is False
+    seen: list[float] = []
+    reply = fresh.run(plan, on_progress=lambda p: seen.append(p.sim_time_s))
+    assert reply.reply == "Done." and reply.rcl == (("turn_left",),) and seen
+    assert fresh.plan(":where").drives is False
+
+
+def test_while_driving_read_only_commands_answer_and_directions_wait(fresh: Session) -> None:
+    fresh._driving = True  # as seen from the front end's thread during a run
+    try:
+        assert fresh.during_run(":where").reply.startswith("I think I'm at")
+        assert fresh.during_run("where am I").reply.startswith("I think I'm at")
+        assert fresh.during_run(":reset").reply.startswith("I can't do :reset while I drive")
+        assert fresh.during_run("take the second left").queued
+        assert fresh.during_run("quit").quit and fresh.stopping
+    finally:
+        fresh._driving = False
 
 
 def test_quit(fresh: Session) -> None:

@@ -183,7 +183,7 @@ def test_interactive_on_a_terminal_then_sigterm_saves_and_exits_0(tmp_path: Path
         return until in seen
 
     try:
-        assert pump(b"Ctrl-D leaves")
+        assert pump(b"Ctrl-D")
         os.write(master, b"this is the lab\r")
         assert pump(b"I'll remember this place as the lab.")
         proc.send_signal(signal.SIGTERM)
@@ -198,3 +198,50 @@ def test_interactive_on_a_terminal_then_sigterm_saves_and_exits_0(tmp_path: Path
     assert b"Traceback" not in seen
     assert "lab" in json.loads(kb.read_text())["places"]
     assert "this is the lab" in (tmp_path / "nlnav" / "history").read_text()
+
+
+def test_piped_mode_starts_fresh_unless_kb_is_given_and_says_what_it_remembers(
+    tmp_path: Path,
+) -> None:
+    """A README example gives the same output on every machine: saved places stay out of
+    piped mode unless --kb names them, and then it says what came back and from where."""
+    from nlnav_cli.dialog.kb import KnowledgeBase
+    from nlnav_cli.sim.interfaces import Pose2D
+
+    saved = tmp_path / "nlnav" / "places" / "house.json"  # the per-world default file
+    KnowledgeBase("house", "start", saved).save("lab", Pose2D(1.0, 0.0, 0.0))
+    out = _nlnav(stdin=":places\n", env_home=tmp_path)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.splitlines() == [
+        "> :places",
+        "I know 1 place:",
+        "  start: about x=0.0 m, y=0.0 m, facing about 0 degrees",
+    ]
+    out = _nlnav("--kb", str(saved), stdin=":places\n", env_home=tmp_path)
+    first = out.stdout.splitlines()[0]
+    assert first == f"I remember 1 place in house from last time: lab (from {saved}; " + (
+        "--fresh starts without them)."
+    )
+    assert "lab: about x=1.0 m" in out.stdout
+    empty = _nlnav(stdin="", env_home=tmp_path)  # stdin already at its end
+    assert empty.returncode == 0 and "no directions on standard input" in empty.stderr
+
+
+def test_fresh_and_confirm_flags_and_version(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from nlnav_cli.cli import build_parser, main
+    from nlnav_cli.ui.chat_cmd import open_session
+
+    args = build_parser().parse_args(["chat", "--fresh", "--confirm", "--kb", str(tmp_path / "k")])
+    session = open_session(args)
+    try:
+        assert session.kb.path is None and session.confirm is True
+        assert session.memory_notice().startswith("I'm starting fresh in house")
+    finally:
+        session.close()
+    with pytest.raises(SystemExit) as exc:
+        main(["--version"])
+    assert exc.value.code == 0 and capsys.readouterr().out.strip() == "nlnav 0.1.0"
+    help_text = build_parser()._subparsers._group_actions[0].choices["chat"].format_help()
+    assert "Piped input starts fresh unless --kb" in " ".join(help_text.split())

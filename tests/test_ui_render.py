@@ -99,11 +99,27 @@ def test_rich_reply_renders_a_frames_table_and_queue() -> None:
 
 def test_live_and_toolbar_lines() -> None:
     p = Progress(1, Command("count_left", 2), RobotState.RUN, 1, 2, 3.24, 12.5, Pose2D(0, 3, 0))
-    assert live_line(p) == 'Run ["count_left", 2] | openings 1 of 2 | 3.2 m | 12.5 s'
+    assert live_line(p) == 'Run ["count_left", 2] | openings 1 of 2 | 3.2 m driven | 12.5 s'
     line = toolbar_line("Ready", None, 0.5, 1.25, math.pi / 2)
-    assert line == "Ready | - | odom x=0.50 y=1.25 yaw=90 deg"
-    assert toolbar_line("Error", None, -0.001, 0.0, -0.001).endswith("x=0.00 y=0.00 yaw=0 deg")
+    assert line == "Ready | - | odom x=0.50 y=1.25 heading=90 deg"
+    assert toolbar_line("Error", None, -0.001, 0.0, -0.001).endswith("x=0.00 y=0.00 heading=0 deg")
     assert live_pose_line(p) == f"{live_line(p)} | odom x=0.00 y=3.00"
+    go = Progress(0, Command("go_to_location", "kitchen"), RobotState.RUN, None, None, 2.0, 9.0,
+                  Pose2D(0, 0, 0))  # fmt: skip
+    assert "2.0 m driven, 4.5 m to go" in live_pose_line(go, 4.5, "hall1")
+    assert live_pose_line(go, 4.5, "hall1").endswith("| sim: hall1")
+
+
+def test_one_heading_convention_everywhere() -> None:
+    """The toolbar and :places/:where agree: degrees from the start, left positive."""
+    from nlnav_cli.dialog.meta import heading_deg
+
+    right = -math.pi / 2
+    assert heading_deg(right) == -90.0 and heading_deg(3 * math.pi / 2) == -90.0
+    assert heading_deg(math.pi) == 180.0 and heading_deg(-math.pi) == 180.0
+    assert toolbar_line("Ready", None, 0, 0, right).endswith("heading=-90 deg")
+    line = toolbar_line("Ready", None, 0, 0, 0.0, at_place="the kitchen", region="kitchen")
+    assert line.endswith("heading=0 deg | at the kitchen | sim: kitchen")
 
 
 def test_transcripts_read_header_inputs_and_new_sessions(tmp_path: Path) -> None:

@@ -44,6 +44,27 @@ def confirm(session: Session, parsed: Any, plan: str) -> dict[str, Any]:
     return {"reply": " ".join(parts), "question": question, "plan": plan}
 
 
+def preview(plan: str) -> dict[str, Any]:
+    """Preview mode (--confirm): 'I understood: ... Shall I go ahead? ...' before moving."""
+    question = say("chat.ask_go_ahead")
+    text = f"{say('chat.understood', plan=plan)} {question} {say('chat.preview_choices')}"
+    return {"reply": text, "question": question, "plan": plan}
+
+
+def next_step(
+    session: Session, said: dict[str, Any], rest: tuple[Command, ...], place: str | None
+) -> dict[str, Any]:
+    """After one ``:step``: the rest waits for yes, no, :step or new directions."""
+    from nlnav_cli.dialog.describe import describe_plan
+    from nlnav_cli.dialog.pending import AwaitingConfirm
+
+    session.pending = AwaitingConfirm(rest, place)
+    question = say("chat.ask_go_ahead")
+    nxt = say("chat.step_next", plan=describe_plan(rest, session.words))
+    text = " ".join([said["reply"], nxt, question, say("chat.preview_choices")])
+    return {"reply": text, "question": question}
+
+
 def _failure_text(session: Session, failure: Failure | None, text: str) -> str:
     """The failure in the catalogue's words, with place names said naturally ('the kitchen')
     and openings named as the person named them ('a 4th door')."""
@@ -86,4 +107,9 @@ def after_run(
     session.pending = None if answered or place is None else AwaitingPlace(place)
     if not parts and queue and queue[-1].name == "stop":
         parts.append(say("robot.stopped"))
-    return {"reply": " ".join(parts) or say("chat.done"), "question": None}
+    question = None
+    if place is not None and not answered and result.saved:
+        # Another place was named while the question waited: that place is saved; ask again.
+        question = say("chat.ask_how")
+        parts += [say("chat.still_asking", place=session.place_phrase(place)), question]
+    return {"reply": " ".join(parts) or say("chat.done"), "question": question}

@@ -7,6 +7,7 @@ from enum import StrEnum
 from typing import Any
 
 from nlnav_cli.control.contracts import RunResult
+from nlnav_cli.rcl import Command
 
 
 class Kind(StrEnum):
@@ -36,6 +37,7 @@ class Reply:
     result: RunResult | None = None  # None when nothing ran
     view: str | None = None  # an extra picture for the front end to draw ("map", "help")
     quit: bool = False
+    queued: bool = False  # typed while driving: the front end runs it after the current queue
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -50,3 +52,23 @@ class Reply:
             "understood": self.understood,
             "unknown": list(self.unknown),
         }
+
+
+@dataclass(frozen=True)
+class Plan:
+    """What a line means before anything moves ("show before it moves").
+
+    ``reply`` is shown first: the frames, the queue and "I understood: ...", or, when
+    ``queue`` is empty, the whole answer. ``Session.run(plan)`` drives the queue and
+    returns the outcome; ``Session.handle`` composes both for piped mode and tests.
+    """
+
+    reply: Reply
+    queue: tuple[Command, ...] = ()  # empty: nothing to run
+    place: str | None = None  # the unknown place these directions answer
+    rest: tuple[Command, ...] = ()  # :step: what stays waiting after ``queue``
+    fields: dict[str, Any] = field(default_factory=dict)  # frames, rcl... for the outcome reply
+
+    @property
+    def drives(self) -> bool:
+        return bool(self.queue)

@@ -7,7 +7,10 @@ the outcome. It never prints.
 
 from __future__ import annotations
 
+import math
 import threading
+from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -15,9 +18,9 @@ from nlnav_cli.control.contracts import Progress, ProgressFn, RobotState
 from nlnav_cli.control.grid import OccupancyGrid
 from nlnav_cli.dialog import meta, outcome
 from nlnav_cli.dialog.describe import describe_plan
-from nlnav_cli.dialog.kb import KbNotice, KnowledgeBase, default_kb_path, place_key
+from nlnav_cli.dialog.kb import KbNotice, KnowledgeBase, default_kb_path
 from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, Pending, pending_place
-from nlnav_cli.dialog.reply import Kind, Reply
+from nlnav_cli.dialog.reply import Kind, Plan, Reply
 from nlnav_cli.dialog.rig import Rig, grid_from_json
 from nlnav_cli.dialog.words import (
     Answer,
@@ -25,6 +28,7 @@ from nlnav_cli.dialog.words import (
     answer_of,
     clean_line,
     default_words,
+    is_stop,
     meta_of,
 )
 from nlnav_cli.dialog.words import place_phrase as _phrase
@@ -59,6 +63,8 @@ class Session:
         self._stop = threading.Event()
         self._busy = threading.Lock()
         self._driving = False
+        self.confirm = False  # preview mode: show the queue and wait for yes before driving
+        self.truth_snapshot: dict[str, Any] = {}
         self._kb_explicit = kb_path is not None
         self._memory_only = memory_only
         self.rig = Rig(world, start, robot, seed, faults or Faults(), lambda: self.pace)
@@ -84,6 +90,21 @@ class Session:
         """Handling a line (which may be driving the robot)."""
         return self._busy.locked()
 
+    @property
+    def driving(self) -> bool:
+        """The robot is moving (not just planning or answering)."""
+        return self._driving
+
+    @property
+    def stopping(self) -> bool:
+        """A stop was asked for the line being handled."""
+        return self._stop.is_set()
+
+    def meta_name(self, line: str) -> str | None:
+        """The meta-command a line is (':where', 'where am I', 'quit'), else None."""
+        name, _ = self._meta_name(clean_line(line))
+        return None if name is None else (meta.canonical(name) or name)
+
     def pose(self) -> Pose2D:
         """The robot's own estimate (map frame), never the truth."""
         if self._driving and self.last_progress is not None:
@@ -91,11 +112,35 @@ class Session:
         return self.executor.tracker.pose
 
     def truth(self) -> dict[str, Any]:
-        return self.rig.truth()
+        """The simulator's view (display and tests only); a snapshot while the robot drives."""
+        if self._driving:
+            return dict(self.truth_snapshot)
+        self.truth_snapshot = self.rig.truth()
+        return dict(self.truth_snapshot)
 
     def startup_notices(self) -> list[str]:
         """What to tell the person before the first prompt (e.g. an unreadable places file)."""
         return [n.text() for n in self.kb.take_notices()]
+
+    def memory_notice(self) -> str:
+        """What it remembers from last time and from where, or that it starts fresh."""
+        from nlnav_cli.dialog.meta import count_places  # meta imports this module's type only
+
+        names = say("chat.words_join").join(n for n, _ in self.kb.items())
+        world, path = self.rig.world.name, str(self.kb.path)
+        if self.kb.path is None:
+            return say("chat.memory_fresh", world=world)
+        if not self.kb.writable:
+            return say("chat.memory_unreadable", world=world, path=path)
+        if len(self.kb):
+            return say(
+                "chat.memory_loaded",
+                places=count_places(len(self.kb)),
+                world=world,
+                path=path,
+                names=names,
+            )
+        return say("chat.memory_empty", world=world, path=path)
 
     def place_phrase(self, name: str) -> str:
         return _phrase(name, self.words)
@@ -104,16 +149,71 @@ class Session:
         """Ask a running queue to stop (thread-safe: the REPL calls it while handle() runs)."""
         self._stop.set()
 
-    # -- the one entry point -----------------------------------------------------------
+    # -- the entry points ----------------------------------------------------------------
     def handle(self, line: str, *, on_progress: ProgressFn | None = None) -> Reply:
-        """One line in, one reply out. A stop() from now on stops what this line starts."""
+        """One line in, one reply out: plan() then run(), for piped mode and the tests.
+
+        A stop() from now on stops what this line starts."""
         with self._busy:
             self._stop.clear()
-            return self._guarded(line, on_progress)
+            plan = self._guarded(line, lambda: self._plan(line))
+            if not plan.drives:
+                return plan.reply
+            return self._guarded(line, lambda: self._run(plan, on_progress, None)).reply
 
-    def _guarded(self, line: str, on_progress: ProgressFn | None) -> Reply:
+    def plan(self, line: str) -> Plan:
+        """What ``line`` means and, when it drives, the queue to show before anything moves."""
+        with self._busy:
+            self._stop.clear()
+            return self._guarded(line, lambda: self._plan(line))
+
+    def run(
+        self,
+        plan: Plan,
+        on_progress: ProgressFn | None = None,
+        should_stop: Callable[[], bool] | None = None,
+    ) -> Reply:
+        """Drive ``plan``'s queue and word the outcome (the frames and queue included)."""
+        if not plan.drives:
+            return plan.reply
+        with self._busy:
+            return self._guarded(
+                plan.reply.input, lambda: self._run(plan, on_progress, should_stop)
+            ).reply
+
+    def during_run(self, line: str) -> Reply:
+        """A line typed while the robot drives (called from the front end's own thread).
+
+        stop stops; read-only meta-commands answer from a snapshot; other commands are
+        refused with a reason; new directions are queued, to run after these."""
+        text = clean_line(line)
+        name, body = self._meta_name(text)
+        if is_stop(text, self.words) or (name is None and answer_of(text, self.words) is Answer.NO):
+            self.stop()
+            return self.reply(line, Kind.BUSY, say("chat.stopping"))
+        if name is not None and meta.canonical(name) == "quit":
+            self.stop()
+            return self.reply(line, Kind.BUSY, say("chat.bye"), quit=True)
+        if name is not None and meta.canonical(name) in meta.READ_ONLY:
+            return _as_reply(meta.run_meta(self, line, body))
+        if name is not None:
+            msg = say("chat.busy_meta", name=meta.canonical(name) or name[:30])
+            return self.reply(line, Kind.BUSY, msg)
+        if not text:
+            return self.reply(line, Kind.BUSY, say("chat.busy"))
+        return self.reply(line, Kind.BUSY, say("chat.queued"), queued=True)
+
+    def _meta_name(self, text: str) -> tuple[str | None, str]:
+        """('where', 'where') for ':where' or 'where am I'; (None, '') for directions."""
+        if text.startswith(":"):
+            body = text[1:]
+            return body.strip().partition(" ")[0].lower(), body
+        said = meta_of(text, self.words)
+        return (said, said) if said is not None else (None, "")
+
+    def _guarded(self, line: str, work: Callable[[], Plan]) -> Plan:
         try:
-            return self._handle(line, on_progress)
+            return work()
         except Exception as exc:  # a bug must not end the chat; it is recorded for the tests
             self.internal_errors.append(f"{type(exc).__name__}: {exc}")
             if self.executor.state not in (RobotState.READY, RobotState.ERROR):
@@ -121,39 +221,36 @@ class Session:
                 self.executor.current = None
             text = say("chat.run_error", why=f"{type(exc).__name__}: {exc}")
             text = f"{text} {say('chat.where_next')}"
-            return self.reply(line, Kind.INVALID, text, question=say("chat.where_next"))
+            return Plan(self.reply(line, Kind.INVALID, text, question=say("chat.where_next")))
 
-    def _handle(self, line: str, on_progress: ProgressFn | None) -> Reply:
+    def _plan(self, line: str) -> Plan:
         text = clean_line(line)
         if not text:
-            return self._empty(line)
+            return Plan(self._empty(line))
         if len(text) > self.words.max_line_chars:
             msg = say("chat.too_long", length=len(text), limit=self.words.max_line_chars)
-            return self.reply(line, Kind.INVALID, msg, question=msg)
-        if text.startswith(":"):
-            return meta.run_meta(self, line, text[1:])
-        said_meta = meta_of(text, self.words)
-        if said_meta is not None:
-            return meta.run_meta(self, line, said_meta)
+            return Plan(self.reply(line, Kind.INVALID, msg, question=msg))
+        name, body = self._meta_name(text)
+        if name is not None:
+            return _as_plan(meta.run_meta(self, line, body))
         pending = self.pending
         answer = answer_of(text, self.words)
         if isinstance(pending, AwaitingConfirm) and answer is not None:
             self.pending = AwaitingPlace(pending.place) if pending.place else None
             if answer is Answer.YES:
-                return self.run_queue(
-                    line, pending.queue, pending.place, on_progress, kind=Kind.ANSWER
-                )
+                return self.drive_plan(line, pending.queue, pending.place, kind=Kind.ANSWER)
             msg = f"{say('chat.not_going')} {say('chat.where_next')}"
-            return self.reply(line, Kind.ANSWER, msg, question=say("chat.where_next"))
+            return Plan(self.reply(line, Kind.ANSWER, msg, question=say("chat.where_next")))
         if isinstance(pending, AwaitingPlace) and answer is Answer.NO:
             self.pending = None
             msg = say("chat.dropped_question", place=self.place_phrase(pending.place))
-            return self.reply(line, Kind.ANSWER, msg)
+            return Plan(self.reply(line, Kind.ANSWER, msg))
         if isinstance(pending, AwaitingPlace) and answer is Answer.YES:
-            return self.reply(line, Kind.ANSWER, say("chat.ask_how"), question=say("chat.ask_how"))
+            q = say("chat.ask_how")
+            return Plan(self.reply(line, Kind.ANSWER, q, question=q))
         if isinstance(pending, AwaitingConfirm):
             self.pending = AwaitingPlace(pending.place) if pending.place else None
-        return self._directions(line, text, on_progress)
+        return self._directions(line, text)
 
     def _empty(self, line: str) -> Reply:
         if isinstance(self.pending, AwaitingConfirm):
@@ -167,19 +264,20 @@ class Session:
             )
         return self.reply(line, Kind.EMPTY, say("chat.empty"))
 
-    def _directions(self, line: str, text: str, on_progress: ProgressFn | None) -> Reply:
+    def _directions(self, line: str, text: str) -> Plan:
         parsed = parse(text, known_places=self.kb.names())
         queue = tuple(parsed.rcl)
         base = {
-            "frames": tuple(dict(f) for f in parsed.to_json()["frames"]),
+            "frames": _frames(parsed),
             "rcl": tuple(tuple(c.to_json()) for c in queue),
             "understood": bool(parsed.understood),
             "unknown": tuple(parsed.unknown),
         }
         if not queue and self.pending is None and answer_of(text, self.words) is not None:
-            return self.reply(line, Kind.ANSWER, say("chat.no_question"), **base)
+            return Plan(self.reply(line, Kind.ANSWER, say("chat.no_question"), **base))
         if not queue:
-            return self.reply(line, Kind.DIRECTIONS, **outcome.not_understood(self, parsed), **base)
+            said = outcome.not_understood(self, parsed)
+            return Plan(self.reply(line, Kind.DIRECTIONS, **said, **base))
         missing = [
             str(c.arg) for c in queue if c.name == "go_to_location" and str(c.arg) not in self.kb
         ]
@@ -188,46 +286,91 @@ class Session:
             place = self.place_phrase(missing[0])
             q = say("chat.ask_how")
             msg = f"{say('chat.unknown_place', place=place)} {q}"
-            return self.reply(line, Kind.DIRECTIONS, msg, question=q, **base)
+            return Plan(self.reply(line, Kind.DIRECTIONS, msg, question=q, **base))
         place = pending_place(self.pending)
-        saves = {place_key(str(c.arg)) for c in queue if c.name == "save_location"}
-        if place is not None and place_key(place) not in saves:
-            queue = (*queue, Command("save_location", place))  # the answer to the question
+        # The answer to the question is saved at the end, unless the person names a place
+        # themselves: that names that place, and the question stays (after_run asks again).
+        if place is not None and not any(c.name == "save_location" for c in queue):
+            queue = (*queue, Command("save_location", place))
             base["rcl"] = tuple(tuple(c.to_json()) for c in queue)
         plan = describe_plan(queue, self.words)
         if parsed.unknown or not parsed.understood:
             self.pending = AwaitingConfirm(queue, place)
-            return self.reply(line, Kind.DIRECTIONS, **outcome.confirm(self, parsed, plan), **base)
-        return self.run_queue(line, queue, place, on_progress, plan=plan, **base)
+            said = outcome.confirm(self, parsed, plan)
+            return Plan(self.reply(line, Kind.DIRECTIONS, **said, **base))
+        if self.confirm:
+            self.pending = AwaitingConfirm(queue, place)
+            return Plan(self.reply(line, Kind.DIRECTIONS, **outcome.preview(plan), **base))
+        return self.drive_plan(line, queue, place, plan=plan, **base)
 
-    def run_queue(
+    def step_plan(self, line: str) -> Plan | Reply:
+        """``:step``: run only the next command of the queue waiting for a yes."""
+        pending = self.pending
+        if not isinstance(pending, AwaitingConfirm):
+            return self.reply(line, Kind.META, say("chat.step_nothing"))
+        self.pending = AwaitingPlace(pending.place) if pending.place else None
+        first, rest = pending.queue[:1], pending.queue[1:]
+        return self.drive_plan(line, first, pending.place, rest=rest, kind=Kind.ANSWER)
+
+    def drive_plan(
         self,
         line: str,
         queue: tuple[Command, ...],
         place: str | None,
-        on_progress: ProgressFn | None,
+        *,
+        rest: tuple[Command, ...] = (),
+        kind: Kind = Kind.DIRECTIONS,
         **base: Any,
-    ) -> Reply:
-        """Run ``queue`` on the robot; ``place`` is the unknown place these directions answer."""
-        base.setdefault("rcl", tuple(tuple(c.to_json()) for c in queue))
+    ) -> Plan:
+        """A queue to run; its first reply says what will happen, before anything moves."""
+        base.setdefault("rcl", tuple(tuple(c.to_json()) for c in queue))  # what runs now
         base.setdefault("plan", describe_plan(queue, self.words))
+        key = "chat.step_now" if rest else "chat.understood"
+        first = say(key, plan=describe_plan(queue, self.words))
+        shown = self.reply(line, kind, first, **base)
+        return Plan(shown, queue, place, rest, {"kind": kind, **base})
+
+    def _run(
+        self,
+        plan: Plan,
+        on_progress: ProgressFn | None,
+        should_stop: Callable[[], bool] | None,
+    ) -> Plan:
+        """Run the plan's queue on the robot and word the outcome."""
+        queue, line = plan.queue, plan.reply.input
+        walked = [0.0]
 
         def progress(p: Progress) -> None:
+            last = self.last_progress
+            if last is not None and last.index <= p.index:
+                walked[0] += math.hypot(p.pose.x_m - last.pose.x_m, p.pose.y_m - last.pose.y_m)
+            # odometry distance for every command (go_to's planner drives on its own)
+            p = replace(p, distance_m=max(p.distance_m, walked[0]))
+            self.truth_snapshot = self.rig.truth()  # the simulator, read on its own thread
             self.last_progress = p
             if on_progress is not None:
                 on_progress(p)
 
+        def stop() -> bool:
+            return self._stop.is_set() or (should_stop is not None and should_stop())
+
         self.last_progress = None
         self._driving = self.moved = True
         try:
-            result = self.executor.run(queue, on_progress=progress, should_stop=self._stop.is_set)
+            result = self.executor.run(queue, on_progress=progress, should_stop=stop)
         finally:
             self._driving = False
-        said = outcome.after_run(self, queue, result, place, text=line)
-        return self.reply(line, base.pop("kind", Kind.DIRECTIONS), result=result, **said, **base)
+        said = outcome.after_run(self, queue, result, plan.place, text=line)
+        if plan.rest and result.status is RobotState.READY and not result.cancelled:
+            said = outcome.next_step(self, said, plan.rest, plan.place)
+        fields = dict(plan.fields)
+        kind = fields.pop("kind", Kind.DIRECTIONS)
+        return Plan(self.reply(line, kind, result=result, **said, **fields))
 
     def reply(self, line: str, kind: Kind, reply: str, **fields: Any) -> Reply:
-        notices = [n.text() for n in self.kb.take_notices()]
+        """While the robot drives (an answer from the front end's thread) the simulator is
+        not touched (truth() is the last snapshot) and notices wait for the outcome."""
+        notices = [] if self._driving else [n.text() for n in self.kb.take_notices()]
         if notices:
             reply = " ".join([reply, *notices])
         return Reply(
@@ -300,3 +443,22 @@ class Session:
         if len(self.kb) or self.moved:
             self.kb.flush()
         self.rig.close()
+
+
+def _as_plan(result: Reply | Plan) -> Plan:
+    return result if isinstance(result, Plan) else Plan(result)
+
+
+def _as_reply(result: Reply | Plan) -> Reply:
+    return result.reply if isinstance(result, Plan) else result
+
+
+def _frames(parsed: Any) -> tuple[dict[str, Any], ...]:
+    """The frames as JSON, with ``repeat`` when a block is said more than once ('two rights')."""
+    out = []
+    for frame, obj in zip(parsed.to_json()["frames"], parsed.frames, strict=False):
+        row = dict(frame)
+        if int(getattr(obj, "repeat", 1) or 1) > 1:
+            row["repeat"] = int(obj.repeat)
+        out.append(row)
+    return tuple(out)

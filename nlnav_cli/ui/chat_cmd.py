@@ -27,15 +27,41 @@ class Terminated(Exception):
     """SIGTERM arrived: save and leave with status 0."""
 
 
+PLACES_HELP = (
+    "Places you teach the robot are saved per world in your data folder and come back in the"
+    " next interactive session (it says so at start; --fresh starts without them). Piped"
+    " input starts fresh unless --kb FILE is given, so a script gives the same output on"
+    " every machine."
+)
+
+
 def _chat_options(p: argparse.ArgumentParser) -> None:
     add_robot_arguments(p)
-    p.add_argument("--kb", metavar="FILE", help="the places file (default: one per world)")
+    p.add_argument(
+        "--kb",
+        metavar="FILE",
+        help="the places file (default: one per world in the terminal; none when piped)",
+    )
+    p.add_argument(
+        "--fresh",
+        action="store_true",
+        help="start with no saved places and keep new ones for this session only",
+    )
+    p.add_argument(
+        "--confirm",
+        action="store_true",
+        help="preview mode: show the queue and wait for yes, no, :step or new words",
+    )
     p.add_argument("--json", action="store_true", help="one JSON object per input line")
     add_fault_arguments(p)
 
 
 def register(sub: Any) -> None:
-    chat = sub.add_parser("chat", help="talk to the robot in plain English (the default)")
+    chat = sub.add_parser(
+        "chat",
+        help="talk to the robot in plain English (the default)",
+        description="Talk to the robot in plain English. " + PLACES_HELP,
+    )
     _chat_options(chat)
     chat.add_argument(
         "--pace",
@@ -69,15 +95,18 @@ def open_session(args: argparse.Namespace, *, memory_only: bool = False) -> Any:
 
     try:
         faults = faults_from_args(args)
-        return Session(
+        fresh = bool(getattr(args, "fresh", False))
+        session = Session(
             args.world,
             args.start,
             args.robot,
             args.seed,
             faults,
-            args.kb,
-            memory_only=memory_only,
+            None if fresh else args.kb,
+            memory_only=memory_only or fresh,
         )
+        session.confirm = bool(getattr(args, "confirm", False))
+        return session
     except WorldError as exc:
         _err(str(exc))
     except (ValueError, KeyError) as exc:
@@ -95,7 +124,7 @@ def map_extra(session: Any, reply: Any) -> list[str]:
         from nlnav_cli.messages import say
 
         return [say("chat.map_unavailable")]
-    return map_text(session, width=80).splitlines()
+    return map_text(session, width=80, height=40).splitlines()
 
 
 def _install_signals(session: Any, ended: list[bool]) -> Callable[[], None]:
@@ -163,7 +192,8 @@ def run_chat(args: argparse.Namespace) -> int:
     started = time.perf_counter()
     interactive = sys.stdin.isatty() and sys.stdout.isatty() and not args.json
     warm = Warmup()
-    session = open_session(args)
+    # Piped input starts fresh unless --kb is given: the same script, the same output anywhere.
+    session = open_session(args, memory_only=not interactive and args.kb is None)
     if session is None:
         return 2
     if args.startup_check or os.environ.get(STARTUP_ENV) == "1":
@@ -180,26 +210,45 @@ def run_chat(args: argparse.Namespace) -> int:
 
         return run_repl(session, pace=args.pace or None, warmup=warm)
     warm.wait()
-    return _run_piped(session, _stdin_lines(sys.stdin), sys.stdout, json_mode=args.json)
+    return _run_piped(
+        session, _stdin_lines(sys.stdin), sys.stdout, json_mode=args.json, announce=bool(args.kb)
+    )
 
 
-def _run_piped(session: Any, lines: Any, out: TextIO, *, json_mode: bool) -> int:
+def _run_piped(
+    session: Any, lines: Any, out: TextIO, *, json_mode: bool, announce: bool = False
+) -> int:
+    """``announce``: say what the --kb file brought back (piped mode starts fresh otherwise)."""
     from nlnav_cli.ui.piped import run_lines
 
     ended: list[bool] = []
     restore = _install_signals(session, ended)
     try:
         if not json_mode:
+            if announce:
+                out.write(session.memory_notice() + "\n")
             for notice in session.startup_notices():
                 out.write(notice + "\n")
-        return run_lines(
+        read = [0]
+
+        def counted() -> Iterator[str]:
+            for line in lines:
+                read[0] += 1
+                yield line
+
+        code = run_lines(
             session,
-            lines,
+            counted(),
             out,
             json_mode=json_mode,
             extra=map_extra,
             should_end=lambda: bool(ended),
         )
+        if not read[0]:  # stdin was already at its end: say how to use it, not nothing
+            from nlnav_cli.messages import say
+
+            print(say("chat.eof_hint"), file=sys.stderr)
+        return code
     except Terminated:
         return 0
     except KeyboardInterrupt:

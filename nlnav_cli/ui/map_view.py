@@ -10,6 +10,7 @@ module draws the truth; the control layer never sees it.
 
 from __future__ import annotations
 
+import copy
 import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -46,8 +47,12 @@ def scene_of(session: Any) -> MapScene | None:
     grid = getattr(tracker, "grid", None)
     if grid is None:
         return None
+    if getattr(session, "driving", False):  # another thread moves the robot: draw a copy
+        grid = copy.copy(grid)
+        grid.logodds = grid.logodds.copy()
+    pose = session.pose() if hasattr(session, "pose") else tracker.pose
     places = tuple(session.kb.all_items()) if hasattr(session.kb, "all_items") else ()
-    return MapScene(grid, tracker.pose, tuple(getattr(tracker, "trail", ())), places)
+    return MapScene(grid, pose, tuple(getattr(tracker, "trail", ())), places)
 
 
 def _up(x: Any, y: Any) -> tuple[Any, Any]:
@@ -70,12 +75,15 @@ def _known_box(scene: MapScene) -> tuple[float, float, float, float]:
     return float(us.min()) - m, float(vs.min()) - m, float(us.max()) + m, float(vs.max()) + m
 
 
-def render(scene: MapScene, width: int = 80) -> Text:
-    """The map as rich Text at most ``width`` characters wide (a character is twice as tall),
-    drawn with the heading the robot started with pointing up."""
+def render(scene: MapScene, width: int = 80, height: int | None = None) -> Text:
+    """The map as rich Text at most ``width`` characters wide and ``height`` rows tall (a
+    character is twice as tall as wide), drawn with the heading the robot started with
+    pointing up."""
     width = max(20, int(width))
     u0, v0, u1, v1 = _known_box(scene)
     cell_w = max((u1 - u0) / width, scene.grid.resolution_m)  # metres per character column
+    if height is not None:
+        cell_w = max(cell_w, (v1 - v0) / (2.0 * max(4, int(height))))
     cell_h = 2.0 * cell_w
     n_cols = max(1, min(width, math.ceil((u1 - u0) / cell_w)))
     n_rows = max(1, math.ceil((v1 - v0) / cell_h))
@@ -120,6 +128,13 @@ def render(scene: MapScene, width: int = 80) -> Text:
     return _trim(out)
 
 
+def legend() -> str:
+    """What the map's characters mean (one line)."""
+    from nlnav_cli.messages import say
+
+    return say("chat.map_legend", wall=WALL, floor=FLOOR, trail=TRAIL, place=PLACE, me=ARROWS[2])
+
+
 def _label(chars: np.ndarray, styles: np.ndarray, r: int, c: int, name: str) -> None:
     """Write ``name`` beside the mark at (r, c): right, left, above or below, wherever it
     covers no wall; to the right over whatever is there when no side is clear."""
@@ -147,14 +162,14 @@ def _trim(text: Text) -> Text:
     return Text("\n").join(lines[keep[0] : keep[-1] + 1])
 
 
-def map_text(session: Any, width: int = 80) -> str:
-    """The map as plain text (what the piped chat prints for :map)."""
+def map_text(session: Any, width: int = 80, height: int | None = None) -> str:
+    """The map as plain text with its legend (what the piped chat prints for :map)."""
     scene = scene_of(session)
     if scene is None:
         from nlnav_cli.messages import say
 
         return say("chat.map_unavailable")
-    return render(scene, width).plain
+    return render(scene, width, height).plain + "\n" + legend()
 
 
 def save_png(

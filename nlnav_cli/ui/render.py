@@ -4,15 +4,16 @@ terminal. Only the front ends call these; the dialog core never prints."""
 from __future__ import annotations
 
 import json
-import math
 import unicodedata
 from typing import Any
 
+from rich import box
 from rich.console import Console, Group
 from rich.table import Table
 from rich.text import Text
 
 from nlnav_cli.control.contracts import Progress
+from nlnav_cli.dialog.meta import heading_deg
 from nlnav_cli.dialog.reply import Kind, Reply
 from nlnav_cli.messages import say
 
@@ -37,7 +38,10 @@ def visible(text: str, limit: int = ECHO_MAX_CHARS) -> str:
 def frame_summary(frame: dict[str, Any]) -> str:
     """'(take, left, 2)': the frame's filled slots in thesis order (action, direction, ...)."""
     parts = [frame.get(k) for k in ("action", "direction", "count", "destination")]
-    return "(" + ", ".join(str(p) for p in parts if p not in (None, "")) + ")"
+    shown = [str(p) for p in parts if p not in (None, "")]
+    if int(frame.get("repeat") or 1) > 1:
+        shown.append(f"x{frame['repeat']}")  # 'take two rights': (take, right, 1, x2)
+    return "(" + ", ".join(shown) + ")"
 
 
 def plain_lines(reply: Reply, extra: list[str] | None = None) -> list[str]:
@@ -60,24 +64,38 @@ def json_line(reply: Reply) -> str:
 
 
 def frames_table(reply: Reply) -> Table:
-    table = Table(title="frames", title_justify="left", expand=False, pad_edge=False)
-    for col in ("#", "action", "direction", "count", "destination", "words"):
-        table.add_column(col)
+    """The frames, one row each; a 'times' column when a block repeats ('take two rights')."""
+    repeats = any(int(f.get("repeat") or 1) > 1 for f in reply.frames)
+    table = Table(
+        title="frames",
+        title_justify="left",
+        box=box.SIMPLE_HEAD,
+        show_edge=False,
+        padding=(0, 1),
+        expand=False,
+    )
+    cols = ["#", "action", "direction", "count", *(["times"] if repeats else []), "destination"]
+    for col in [*cols, "words"]:
+        table.add_column(col, overflow="fold")
     for i, f in enumerate(reply.frames, 1):
         words = f.get("words") or ""
         if isinstance(words, list | tuple):
             words = " ".join(str(w) for w in words)
-        cells = [f.get(k) for k in ("action", "direction", "count", "destination")]
+        cells = [f.get(k) for k in ("action", "direction", "count")]
+        if repeats:
+            cells.append(f.get("repeat") or 1)
+        cells.append(f.get("destination"))
         table.add_row(str(i), *("" if c is None else str(c) for c in cells), str(words))
     return table
 
 
-def rich_reply(reply: Reply) -> Group:
-    """Frames table, RCL queue and the answer, for the interactive chat."""
+def rich_reply(reply: Reply, *, outcome_only: bool = False) -> Group:
+    """Frames table, RCL queue and the answer, for the interactive chat; ``outcome_only``
+    after a drive, when the frames and queue were shown before it moved."""
     parts: list[Any] = []
-    if reply.kind is Kind.DIRECTIONS and reply.frames:
+    if reply.kind is Kind.DIRECTIONS and reply.frames and not outcome_only:
         parts.append(frames_table(reply))
-    if reply.rcl and reply.kind in (Kind.DIRECTIONS, Kind.ANSWER):
+    if reply.rcl and reply.kind in (Kind.DIRECTIONS, Kind.ANSWER) and not outcome_only:
         queue = Text("rcl ", style="bold")
         queue.append(json.dumps([list(c) for c in reply.rcl]), style="cyan")
         parts.append(queue)
@@ -106,17 +124,20 @@ def render_ansi(renderable: Any, *, width: int = 100, color: bool = True) -> str
     return buf.getvalue()
 
 
-def live_line(p: Progress) -> str:
-    """'Run ["count_left", 2] | openings 1 of 2 | 3.2 m | 12.4 s'."""
+def live_line(p: Progress, to_go_m: float | None = None) -> str:
+    """'Run ["count_left", 2] | openings 1 of 2 | 3.2 m driven | 12.4 s'; for a go-to, also
+    the straight-line metres still to go."""
     counted = ""
     if p.target is not None:
         counted = say("chat.live_counted", counted=p.counted or 0, target=p.target)
+    to_go = say("chat.live_to_go", to_go_m=to_go_m) if to_go_m is not None else ""
     return say(
         "chat.live",
         state=str(p.state),
         command=str(p.command),
         counted=counted,
         distance_m=p.distance_m,
+        to_go=to_go,
         sim_time_s=p.sim_time_s,
     )
 
@@ -126,17 +147,35 @@ def _cm(value_m: float) -> float:
     return round(value_m, 2) + 0.0
 
 
-def toolbar_line(state: str, command: Any, x_m: float, y_m: float, yaw_rad: float) -> str:
+def toolbar_line(
+    state: str,
+    command: Any,
+    x_m: float,
+    y_m: float,
+    yaw_rad: float,
+    *,
+    at_place: str | None = None,
+    region: str | None = None,
+) -> str:
+    """The idle toolbar: state, command, odometry pose, the known place it is at (if any)
+    and, marked as such, the simulator's region."""
+    extra = say("chat.toolbar_at", place=at_place) if at_place else ""
+    if region is not None:
+        extra += say("chat.toolbar_truth", region=region or "-")
     return say(
         "chat.toolbar",
         state=state,
         command=str(command) if command is not None else say("chat.toolbar_idle"),
         x_m=_cm(x_m),
         y_m=_cm(y_m),
-        heading_deg=round(math.degrees(yaw_rad)) + 0.0,
+        heading_deg=heading_deg(yaw_rad),
+        at=extra,
     )
 
 
-def live_pose_line(p: Progress) -> str:
+def live_pose_line(p: Progress, to_go_m: float | None = None, region: str | None = None) -> str:
     """The live line with the odometry pose, for the toolbar while the robot drives."""
-    return say("chat.live_pose", live=live_line(p), x_m=_cm(p.pose.x_m), y_m=_cm(p.pose.y_m))
+    line = say(
+        "chat.live_pose", live=live_line(p, to_go_m), x_m=_cm(p.pose.x_m), y_m=_cm(p.pose.y_m)
+    )
+    return line + (say("chat.toolbar_truth", region=region or "-") if region is not None else "")

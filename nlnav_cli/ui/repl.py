@@ -1,73 +1,102 @@
 """The interactive chat: prompt-toolkit with history, suggestions, completion and a toolbar.
 
-Directions run in a worker thread so the prompt stays responsive: typing
-"stop" or pressing Ctrl-C while the robot drives stops it and drops the queue.
-Replies are rendered with rich and printed above the prompt.
+Directions run in a worker thread so the prompt stays responsive. Each line is
+planned first and what it understood (frames, queue) is shown before the robot
+moves; the toolbar is the live line; then the outcome. While it drives, "stop"
+or Ctrl-C stops it and drops the queue, read-only meta-commands answer from a
+snapshot, and new directions wait their turn. Replies are rendered with rich and
+printed above the prompt.
 """
 
 from __future__ import annotations
 
 import asyncio
 import contextlib
-import json
+import math
 import os
 import signal
+from collections import deque
 from collections.abc import Callable, Iterable
 from concurrent.futures import Future, ThreadPoolExecutor
-from pathlib import Path
 from typing import Any
 
 from prompt_toolkit import PromptSession
 from prompt_toolkit.application import run_in_terminal
 from prompt_toolkit.auto_suggest import AutoSuggestFromHistory
-from prompt_toolkit.completion import Completer, Completion
+from prompt_toolkit.completion import Completer, Completion, PathCompleter
 from prompt_toolkit.document import Document
 from prompt_toolkit.formatted_text import ANSI
 from prompt_toolkit.history import FileHistory, History, InMemoryHistory
 from prompt_toolkit.shortcuts import print_formatted_text
+from rich.text import Text
 
 from nlnav_cli.dialog import meta
+from nlnav_cli.dialog.pending import AwaitingConfirm
 from nlnav_cli.dialog.reply import Reply
 from nlnav_cli.dialog.session import Session
-from nlnav_cli.dialog.words import is_stop
 from nlnav_cli.messages import say
-from nlnav_cli.paths import DATA_DIR, user_data_dir
-from nlnav_cli.ui.render import live_pose_line, render_ansi, rich_reply, toolbar_line
+from nlnav_cli.paths import user_data_dir
+from nlnav_cli.sim.world import shipped_worlds
+from nlnav_cli.ui.map_view import legend, render, scene_of
+from nlnav_cli.ui.render import (
+    live_pose_line,
+    render_ansi,
+    rich_reply,
+    toolbar_line,
+    visible,
+)
 
 WriteFn = Callable[[str], None]
 
+# The lexicon's word classes worth offering: real words a person types in directions.
+# Fillers, contractions and the typo/abbreviation tables are left out on purpose.
+_COMPLETION_CLASSES = (
+    "verbs",
+    "directions",
+    "entrance_nouns",
+    "path_nouns",
+    "end_words",
+    "units",
+    "ordinals",
+    "cardinals",
+    "next_words",
+    "last_words",
+    "multipliers",
+    "start_names",
+    "place_nouns",
+    "typo_targets",
+)
 
-def lexicon_words(path: Path = DATA_DIR / "lexicon.json") -> list[str]:
-    """Single words from the parser's lexicon file, for completion (empty if it is missing)."""
+
+def lexicon_words(lexicon: Any = None) -> list[str]:
+    """Single real words of the parser's lexicon, for completion: never a typo the parser
+    corrects ('hallwy'), a contraction ('hafta') or filler ('kinda')."""
+    from nlnav_cli.language.lexicon import load_lexicon
+
+    lex = lexicon or load_lexicon()
+    not_words: set[str] = set(getattr(lex, "abbreviations", {})) | set(
+        getattr(lex, "contractions", {})
+    )
+    for src, _ in getattr(lex, "rewrites", ()):
+        if len(src) == 1:  # a one-word rewrite is a spelling the parser corrects
+            not_words.update(src)
     found: set[str] = set()
-
-    def walk(node: Any) -> None:
-        if isinstance(node, str):
-            for word in node.split():
-                if word.isalpha() and 2 < len(word) <= 20:
-                    found.add(word.lower())
-        elif isinstance(node, dict):
-            for key, value in node.items():
-                if not str(key).startswith("_"):
-                    walk(key)
-                    walk(value)
-        elif isinstance(node, list):
-            for item in node:
-                walk(item)
-
-    try:
-        walk(json.loads(path.read_text(encoding="utf-8")))
-    except (OSError, ValueError):
-        return []
+    for cls in _COMPLETION_CLASSES:
+        for phrase in getattr(lex, cls, ()):
+            for word in str(phrase).lower().split():
+                if word.isalpha() and 2 < len(word) <= 20 and word not in not_words:
+                    found.add(word)
     return sorted(found)
 
 
 class ChatCompleter(Completer):
-    """Meta-commands after ':', else lexicon words and the saved places."""
+    """Meta-commands after ':'; world names after ':world'; paths after ':load'/':save';
+    else lexicon words and the places the robot knows."""
 
     def __init__(self, session: Session, words: Iterable[str]) -> None:
         self.session = session
         self.words = sorted(set(words))
+        self.paths = PathCompleter(expanduser=True)
 
     def get_completions(self, document: Document, complete_event: Any) -> Iterable[Completion]:
         text = document.text_before_cursor
@@ -75,6 +104,22 @@ class ChatCompleter(Completer):
             for cmd in meta.COMMANDS:
                 if f":{cmd.name}".startswith(text):
                     yield Completion(f":{cmd.name}", -len(text), display_meta=cmd.description)
+            return
+        if text.startswith(":"):
+            name, _, arg = text[1:].partition(" ")
+            name = meta.canonical(name) or ""
+            if name == "world":
+                for world in shipped_worlds():
+                    if world.startswith(arg.strip()):
+                        yield Completion(world, -len(arg.lstrip()), display_meta="world")
+            elif name in ("load", "save"):
+                yield from self.paths.get_completions(
+                    Document(arg.lstrip(), len(arg.lstrip())), complete_event
+                )
+            elif name == "confirm":
+                for value in ("on", "off"):
+                    if value.startswith(arg.strip()):
+                        yield Completion(value, -len(arg.lstrip()))
             return
         word = document.get_word_before_cursor(WORD=True).lower()
         if not word:
@@ -97,6 +142,7 @@ class Repl:
         pace: float | None = 4.0,
         color: bool = True,
         width: int | None = None,
+        height: int | None = None,
         warmup: Any = None,
         **prompt_kwargs: Any,
     ) -> None:
@@ -105,9 +151,11 @@ class Repl:
         self.pace = pace
         self.color = color
         self.width = width
+        self.height = height
         self._write = write
         self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="nlnav-robot")
         self._worker: Future[Reply] | None = None
+        self.waiting: deque[str] = deque()  # directions typed while driving, run in turn
         self.submitted = 0  # lines read from the prompt so far
         self.prompt = PromptSession(
             history=history or InMemoryHistory(),
@@ -125,14 +173,38 @@ class Repl:
         return self._worker is not None and not self._worker.done()
 
     def toolbar(self) -> str:
+        """The live line while driving; else the state, pose and place. The simulator's region
+        is marked 'sim:' (the robot itself knows only the places it was told)."""
         s = self.session
+        region = s.truth_snapshot.get("region", "") if s.truth_snapshot else None
+        p = s.last_progress
+        if self.running and p is not None:
+            return live_pose_line(p, self._to_go_m(p), region)
         pose = s.pose()
-        if self.running and s.last_progress is not None:
-            return live_pose_line(s.last_progress)
-        return toolbar_line(str(s.state), s.current, pose.x_m, pose.y_m, pose.yaw_rad)
+        near = meta.nearest_place(s, pose)
+        at = s.place_phrase(near[1]) if near and near[0] <= s.words.at_place_m else None
+        return toolbar_line(
+            str(s.state), s.current, pose.x_m, pose.y_m, pose.yaw_rad, at_place=at, region=region
+        )
+
+    def _to_go_m(self, p: Any) -> float | None:
+        """Straight-line metres to the place a go-to is heading for."""
+        if p.command.name != "go_to_location":
+            return None
+        goal = self.session.kb.lookup(str(p.command.arg))
+        if goal is None:
+            return None
+        return math.hypot(goal.x_m - p.pose.x_m, goal.y_m - p.pose.y_m)
 
     def message(self) -> str:
-        return "(driving; type stop) > " if self.running else "> "
+        if self.running:
+            waiting = f"; {len(self.waiting)} waiting" if self.waiting else ""
+            if self.session.driving:
+                return f"(driving{waiting}; type stop) > "
+            return f"{say('chat.thinking')} > "
+        if isinstance(self.session.pending, AwaitingConfirm):
+            return "(yes/no/:step) > "
+        return "> "
 
     def show(self, text: str) -> None:
         if self._write is not None:
@@ -140,72 +212,113 @@ class Repl:
             return
         print_formatted_text(ANSI(text), end="")
 
-    def show_reply(self, reply: Reply) -> None:
-        width = self.width or self.prompt.output.get_size().columns or 100
-        width = max(40, width)
-        text = render_ansi(rich_reply(reply), width=width, color=self.color)
+    def _size(self) -> tuple[int, int]:
+        size = self.prompt.output.get_size()
+        width = self.width or size.columns or 100
+        height = self.height or size.rows or 40
+        return max(40, width), max(12, height)
+
+    def show_reply(self, reply: Reply, *, outcome_only: bool = False) -> None:
+        width, height = self._size()
+        shown = rich_reply(reply, outcome_only=outcome_only)
+        text = render_ansi(shown, width=width, color=self.color)
         if reply.view == "map":
-            text += self._map(width)
+            text += self._map(width, height)
         self.show(text)
 
-    def _map(self, width: int) -> str:
-        """The robot's map in colour (engineer E's renderer), fitted to the terminal."""
-        try:
-            from nlnav_cli.ui.map_view import render, scene_of
-        except ImportError:
-            return say("chat.map_unavailable") + "\n"
+    def _map(self, width: int, height: int) -> str:
+        """The robot's map in colour, fitted to the terminal (room left for the prompt)."""
         scene = scene_of(self.session)
         if scene is None:
             return say("chat.map_unavailable") + "\n"
-        return render_ansi(render(scene, width - 2), width=width, color=self.color)
+        picture = render(scene, width - 2, max(6, height - 6))
+        return render_ansi(picture, width=width, color=self.color) + legend() + "\n"
 
-    def say_plain(self, key: str) -> None:
-        self.show(say(key) + "\n")
+    def say_plain(self, key: str, **fields: Any) -> None:
+        width, _ = self._size()
+        self.show(render_ansi(Text(say(key, **fields)), width=width, color=False))
 
-    # -- running lines ------------------------------------------------------------------
-    def _finished(self, fut: Future[Reply]) -> None:
-        try:
-            reply = fut.result()
-        except Exception as exc:  # handle() never raises; this is a last guard
-            self.show(f"{type(exc).__name__}: {exc}\n")
-            return
+    def post(self, reply: Reply, *, outcome_only: bool = False) -> None:
+        """Show a reply from the worker thread, above the prompt, in order."""
         app = self.prompt.app
         if app.is_running and app.loop is not None:
-            app.loop.call_soon_threadsafe(lambda: run_in_terminal(lambda: self.show_reply(reply)))
+            app.loop.call_soon_threadsafe(
+                lambda: run_in_terminal(lambda: self.show_reply(reply, outcome_only=outcome_only))
+            )
         else:
-            self.show_reply(reply)
+            self.show_reply(reply, outcome_only=outcome_only)
 
+    # -- running lines ------------------------------------------------------------------
     def submit(self, line: str) -> bool:
         """Handle one typed line; False when the person wants to leave."""
         self.submitted += 1
+        s = self.session
         if self.running:
-            stripped = line.strip().lower()
-            if is_stop(line, self.session.words):
-                self.session.stop()
-            elif stripped in (":quit", ":exit", ":q"):
-                self.session.stop()
-                return False
-            else:
-                self.say_plain("chat.busy")
-            return True
-        if line.strip().startswith(":"):
-            reply = self.session.handle(line)
+            reply = s.during_run(line)
+            if reply.queued:
+                self.waiting.append(line)
+            elif s.stopping:
+                self._drop_waiting()
             self.show_reply(reply)
             return not reply.quit
-        self._worker = self._pool.submit(self._handle, line)
-        self._worker.add_done_callback(self._finished)
+        name = s.meta_name(line)
+        if name is not None and name != "step":  # no robot, no parser: answered at once
+            reply = s.handle(line)
+            self.show_reply(reply)
+            return not reply.quit
+        self._worker = self._pool.submit(self._work, line)
+        self._worker.add_done_callback(self._crashed)
         return True
 
-    def _handle(self, line: str) -> Reply:
+    def _crashed(self, fut: Future[Reply]) -> None:
+        exc = fut.exception()
+        if exc is not None:  # the session never raises; this is a last guard
+            self.show(f"{type(exc).__name__}: {exc}\n")
+
+    def _work(self, line: str) -> Reply:
+        """The worker: each line (and each one typed meanwhile) planned, shown, then run."""
+        while True:
+            reply = self._one(line)
+            if not self.waiting:
+                return reply
+            ended_well = reply.question is None and (
+                reply.result is None or (reply.status == "Ready" and not reply.result.cancelled)
+            )
+            if not ended_well:
+                self._drop_waiting()
+                return reply
+            line = self.waiting.popleft()
+
+    def _one(self, line: str) -> Reply:
         if self.warmup is not None:
             self.warmup.wait()
-        return self.session.handle(line)
+        plan = self.session.plan(line)
+        if not plan.drives:
+            self.post(plan.reply)
+            return plan.reply
+        self.post(plan.reply)  # what it understood, before it moves
+        reply = self.session.run(plan)
+        self.post(reply, outcome_only=True)
+        return reply
+
+    def _drop_waiting(self) -> None:
+        dropped = []
+        while self.waiting:
+            dropped.append(self.waiting.popleft())
+        if dropped:
+            shown = say("chat.words_join").join(f"'{visible(d, 60)}'" for d in dropped)
+            self.show(say("chat.queue_dropped", lines=shown) + "\n")
 
     async def run_async(self) -> int:
         self.session.pace = self.pace
+        width, _ = self._size()
+        welcome = say(
+            "chat.welcome", world=self.session.world.name, example=say("chat.welcome_example")
+        )
+        self.show(render_ansi(Text(welcome), width=width, color=False))
+        self.show(render_ansi(Text(self.session.memory_notice()), width=width, color=False))
         for notice in self.session.startup_notices():
             self.show(notice + "\n")
-        self.say_plain("chat.welcome")
         if self.warmup is not None:  # load the model once the first prompt is on the screen
             asyncio.get_running_loop().call_later(0.1, self.warmup.start)
         while True:
@@ -214,6 +327,7 @@ class Repl:
             except KeyboardInterrupt:
                 if self.running:
                     self.session.stop()
+                    self._drop_waiting()
                 else:
                     self.say_plain("chat.ctrl_c")
                 continue
@@ -221,15 +335,16 @@ class Repl:
                 break
             if not self.submit(line):
                 break
-        self.finish()
+        await self.finish()
         return 0
 
-    def finish(self) -> None:
-        """Stop a running queue, wait for it, and shut the worker down."""
+    async def finish(self) -> None:
+        """Stop a running queue, wait for it (its replies still shown), shut the worker down."""
         if self._worker is not None and not self._worker.done():
             self.session.stop()
             with contextlib.suppress(Exception):
-                self._worker.result(timeout=30)
+                await asyncio.wait_for(asyncio.wrap_future(self._worker), timeout=30)
+        await asyncio.sleep(0.05)  # let replies posted by the worker print
         self._pool.shutdown(wait=True)
 
     def terminate(self) -> None:
