@@ -37,3 +37,20 @@ def test_every_subcommand_has_help() -> None:
     }
     for name in sub.choices:
         assert helps.get(name), f"nlnav {name} has no help line"
+
+
+def test_every_help_example_is_understood() -> None:
+    """:help's example sentences are real: each gives a queue (answers are the chat's words)."""
+    from nlnav_cli.dialog.meta import help_examples
+    from nlnav_cli.dialog.words import answer_of, default_words, is_stop
+    from nlnav_cli.language.parser import parse
+
+    examples = help_examples()
+    assert len(examples) >= 5
+    for kind, sentences in examples.items():
+        for sentence in sentences:
+            words = default_words()
+            if answer_of(sentence, words) is not None or is_stop(sentence, words):
+                continue
+            parsed = parse(sentence, known_places=["kitchen"])
+            assert parsed.rcl and not parsed.unknown, (kind, sentence)

@@ -56,6 +56,26 @@ def test_png_is_written(tmp_path) -> None:  # type: ignore[no-untyped-def]
     pytest.importorskip("matplotlib")
     out = tmp_path / "map.png"
     walls = [(-1.1, -1.6, 5.1, -1.5), (-1.1, 2.5, 5.1, 2.6)]
-    save_png(out, _scene(), true_walls=walls, start_world=Pose2D(0.6, 0.6, math.pi / 2),
-             true_trail=[(0.6, 0.6), (0.6, 2.0)])  # fmt: skip
+    drawn = save_png(out, _scene(), true_walls=walls, start_world=Pose2D(0.6, 0.6, math.pi / 2),
+                     true_trail=[(0.6, 0.6), (0.6, 2.0)], title="after t.txt")  # fmt: skip
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert drawn["title"] == "after t.txt"
+    assert drawn["legend"] == ["estimated trail (the robot's own)", "true trail (simulator)"]
+    untitled = save_png(tmp_path / "m2.png", _scene())  # no truth: no true trail listed
+    assert untitled["title"] and untitled["legend"] == ["estimated trail (the robot's own)"]
+
+
+@pytest.mark.parametrize(("width", "height"), [(80, 24), (120, 40), (120, 12)])
+def test_text_fits_the_terminal_both_ways(width: int, height: int) -> None:
+    """:map fits the terminal's width and height, so the robot's marker never scrolls away."""
+    lines = render(_scene(), width, height).plain.splitlines()
+    assert len(lines) <= height and max(len(ln) for ln in lines) <= width
+    assert sum(ln.count(a) for ln in lines for a in ARROWS) == 1
+
+
+def test_the_legend_names_every_mark() -> None:
+    from nlnav_cli.ui.map_view import legend
+
+    text = legend()
+    for mark, word in [(WALL, "wall"), (TRAIL, "trail"), (PLACE, "place"), ("↑", "me")]:
+        assert f"{mark} " in text and word in text

@@ -34,3 +34,20 @@ def test_a_broken_world_names_file_and_line(
     assert main(["world", str(bad)]) == 2
     err = capsys.readouterr().err
     assert str(bad) in err and "line 3" in err
+
+
+def test_region_names_stay_inside_their_space(tmp_path: Path) -> None:
+    """'entrance' in the house's narrow entrance is shrunk to fit between its walls."""
+    pytest.importorskip("matplotlib")
+    from nlnav_cli.sim.world import load_world
+    from nlnav_cli.ui.world_view import save_world_png
+
+    world = load_world("house")
+    labels = save_world_png(world, tmp_path / "w.png")
+    assert set(labels) == set(world.regions)
+    for region, (lx0, ly0, lx1, ly1) in labels.items():
+        assert any(
+            rx0 <= lx0 and lx1 <= rx1 and ry0 <= ly0 and ly1 <= ry1
+            for name, rx0, ry0, rx1, ry1 in world.spaces
+            if name == region
+        ), region

@@ -94,8 +94,10 @@ def run(args: argparse.Namespace) -> int:
         if args.png:
             sim = session.rig.sim
             try:
+                title = say("nav.map_png_title", world=session.world.name, path=path.name)
                 save_png(args.png, scene, true_walls=session.world.wall_boxes,
-                         start_world=sim.start_pose, true_trail=sim.true_trail)  # fmt: skip
+                         start_world=sim.start_pose, true_trail=sim.true_trail,
+                         title=title)  # fmt: skip
             except PlotUnavailable:
                 print(say("nav.map_needs_plot"), file=sys.stderr)
                 return 1

@@ -179,9 +179,11 @@ def save_png(
     true_walls: Iterable[tuple[float, float, float, float]] = (),
     start_world: Pose2D | None = None,
     true_trail: Sequence[tuple[float, float]] = (),
-) -> None:
+    title: str | None = None,
+) -> dict[str, Any]:
     """Write the map as an image; the truth (world frame) is moved into the map frame by
-    ``start_world``. Raises PlotUnavailable when matplotlib is missing."""
+    ``start_world``. Returns the title and legend drawn. Raises PlotUnavailable when
+    matplotlib is missing."""
     try:
         import matplotlib
 
@@ -207,18 +209,28 @@ def save_png(
             m = _to_map(corners, start_world)
             ax.add_patch(Polygon(np.stack(_up(m[:, 0], m[:, 1]), axis=1), color="tab:red",
                                  alpha=0.18, lw=0))  # fmt: skip
-        if true_trail:
-            t = _to_map(true_trail, start_world)
-            tu, tv = _up(t[:, 0], t[:, 1])
-            ax.plot(tu, tv, color="tab:red", lw=1.0, ls="--", label="true trail")
-    if scene.trail:
+    if scene.trail:  # wide and pale underneath, so the true trail on top stays visible
         e = np.asarray(scene.trail)
         eu, ev = _up(e[:, 0], e[:, 1])
-        ax.plot(eu, ev, color="tab:blue", lw=1.2, label="estimated trail")
+        ax.plot(eu, ev, color="tab:blue", lw=4.0, alpha=0.45, solid_capstyle="round",
+                label="estimated trail (the robot's own)", zorder=3)  # fmt: skip
+    if start_world is not None and true_trail:
+        t = _to_map(true_trail, start_world)
+        tu, tv = _up(t[:, 0], t[:, 1])
+        ax.plot(tu, tv, color="tab:red", lw=1.2, ls=(0, (4, 2)),
+                label="true trail (simulator)", zorder=4)  # fmt: skip
+    spots: list[tuple[float, float, list[str]]] = []  # places at one spot share a label
     for name, p in scene.places:
         pu, pv = _up(p.x_m, p.y_m)
-        ax.plot(pu, pv, "D", color="tab:cyan", ms=6)
-        ax.annotate(name, (pu, pv), xytext=(4, 4), textcoords="offset points", fontsize=9)
+        near = next((sp for sp in spots if math.hypot(sp[0] - pu, sp[1] - pv) < 0.25), None)
+        if near is None:
+            spots.append((pu, pv, [name]))
+        else:
+            near[2].append(name)
+    for pu, pv, names in spots:
+        ax.plot(pu, pv, "D", color="tab:cyan", ms=6, zorder=5)
+        ax.annotate(", ".join(names), (pu, pv), xytext=(5, -12), textcoords="offset points",
+                    fontsize=9, zorder=6)  # fmt: skip
     pz = scene.pose
     pu, pv = _up(pz.x_m, pz.y_m)
     du, dv = _up(0.3 * math.cos(pz.yaw_rad), 0.3 * math.sin(pz.yaw_rad))
@@ -226,13 +238,16 @@ def save_png(
     ax.set_xlim(bx0, bx1)
     ax.set_ylim(by0, by1)
     ax.set_aspect("equal")
+    ax.set_title(title or "The robot's map, from its lidar and odometry", fontsize=11)
     ax.set_xlabel("metres to the right of the start")
     ax.set_ylabel("metres ahead of the start")
+    shown: list[str] = []
     if scene.trail or true_trail:
-        ax.legend(loc="best", fontsize=8)
+        shown = [t.get_text() for t in ax.legend(loc="best", fontsize=8).get_texts()]
     fig.tight_layout()
     fig.savefig(str(path))
     plt.close(fig)
+    return {"title": ax.get_title(), "legend": shown}
 
 
 def _to_map(points: Iterable[tuple[float, float]], start_world: Pose2D) -> np.ndarray:
