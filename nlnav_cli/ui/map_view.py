@@ -10,6 +10,7 @@ module draws the truth; the control layer never sees it.
 
 from __future__ import annotations
 
+import copy
 import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -46,8 +47,12 @@ def scene_of(session: Any) -> MapScene | None:
     grid = getattr(tracker, "grid", None)
     if grid is None:
         return None
+    if getattr(session, "driving", False):  # another thread moves the robot: draw a copy
+        grid = copy.copy(grid)
+        grid.logodds = grid.logodds.copy()
+    pose = session.pose() if hasattr(session, "pose") else tracker.pose
     places = tuple(session.kb.all_items()) if hasattr(session.kb, "all_items") else ()
-    return MapScene(grid, tracker.pose, tuple(getattr(tracker, "trail", ())), places)
+    return MapScene(grid, pose, tuple(getattr(tracker, "trail", ())), places)
 
 
 def _up(x: Any, y: Any) -> tuple[Any, Any]:
@@ -70,12 +75,15 @@ def _known_box(scene: MapScene) -> tuple[float, float, float, float]:
     return float(us.min()) - m, float(vs.min()) - m, float(us.max()) + m, float(vs.max()) + m
 
 
-def render(scene: MapScene, width: int = 80) -> Text:
-    """The map as rich Text at most ``width`` characters wide (a character is twice as tall),
-    drawn with the heading the robot started with pointing up."""
+def render(scene: MapScene, width: int = 80, height: int | None = None) -> Text:
+    """The map as rich Text at most ``width`` characters wide and ``height`` rows tall (a
+    character is twice as tall as wide), drawn with the heading the robot started with
+    pointing up."""
     width = max(20, int(width))
     u0, v0, u1, v1 = _known_box(scene)
     cell_w = max((u1 - u0) / width, scene.grid.resolution_m)  # metres per character column
+    if height is not None:
+        cell_w = max(cell_w, (v1 - v0) / (2.0 * max(4, int(height))))
     cell_h = 2.0 * cell_w
     n_cols = max(1, min(width, math.ceil((u1 - u0) / cell_w)))
     n_rows = max(1, math.ceil((v1 - v0) / cell_h))
@@ -120,6 +128,13 @@ def render(scene: MapScene, width: int = 80) -> Text:
     return _trim(out)
 
 
+def legend() -> str:
+    """What the map's characters mean (one line)."""
+    from nlnav_cli.messages import say
+
+    return say("chat.map_legend", wall=WALL, floor=FLOOR, trail=TRAIL, place=PLACE, me=ARROWS[2])
+
+
 def _label(chars: np.ndarray, styles: np.ndarray, r: int, c: int, name: str) -> None:
     """Write ``name`` beside the mark at (r, c): right, left, above or below, wherever it
     covers no wall; to the right over whatever is there when no side is clear."""
@@ -147,14 +162,14 @@ def _trim(text: Text) -> Text:
     return Text("\n").join(lines[keep[0] : keep[-1] + 1])
 
 
-def map_text(session: Any, width: int = 80) -> str:
-    """The map as plain text (what the piped chat prints for :map)."""
+def map_text(session: Any, width: int = 80, height: int | None = None) -> str:
+    """The map as plain text with its legend (what the piped chat prints for :map)."""
     scene = scene_of(session)
     if scene is None:
         from nlnav_cli.messages import say
 
         return say("chat.map_unavailable")
-    return render(scene, width).plain
+    return render(scene, width, height).plain + "\n" + legend()
 
 
 def save_png(
@@ -164,9 +179,11 @@ def save_png(
     true_walls: Iterable[tuple[float, float, float, float]] = (),
     start_world: Pose2D | None = None,
     true_trail: Sequence[tuple[float, float]] = (),
-) -> None:
+    title: str | None = None,
+) -> dict[str, Any]:
     """Write the map as an image; the truth (world frame) is moved into the map frame by
-    ``start_world``. Raises PlotUnavailable when matplotlib is missing."""
+    ``start_world``. Returns the title and legend drawn. Raises PlotUnavailable when
+    matplotlib is missing."""
     try:
         import matplotlib
 
@@ -192,18 +209,28 @@ def save_png(
             m = _to_map(corners, start_world)
             ax.add_patch(Polygon(np.stack(_up(m[:, 0], m[:, 1]), axis=1), color="tab:red",
                                  alpha=0.18, lw=0))  # fmt: skip
-        if true_trail:
-            t = _to_map(true_trail, start_world)
-            tu, tv = _up(t[:, 0], t[:, 1])
-            ax.plot(tu, tv, color="tab:red", lw=1.0, ls="--", label="true trail")
-    if scene.trail:
+    if scene.trail:  # wide and pale underneath, so the true trail on top stays visible
         e = np.asarray(scene.trail)
         eu, ev = _up(e[:, 0], e[:, 1])
-        ax.plot(eu, ev, color="tab:blue", lw=1.2, label="estimated trail")
+        ax.plot(eu, ev, color="tab:blue", lw=4.0, alpha=0.45, solid_capstyle="round",
+                label="estimated trail (the robot's own)", zorder=3)  # fmt: skip
+    if start_world is not None and true_trail:
+        t = _to_map(true_trail, start_world)
+        tu, tv = _up(t[:, 0], t[:, 1])
+        ax.plot(tu, tv, color="tab:red", lw=1.2, ls=(0, (4, 2)),
+                label="true trail (simulator)", zorder=4)  # fmt: skip
+    spots: list[tuple[float, float, list[str]]] = []  # places at one spot share a label
     for name, p in scene.places:
         pu, pv = _up(p.x_m, p.y_m)
-        ax.plot(pu, pv, "D", color="tab:cyan", ms=6)
-        ax.annotate(name, (pu, pv), xytext=(4, 4), textcoords="offset points", fontsize=9)
+        near = next((sp for sp in spots if math.hypot(sp[0] - pu, sp[1] - pv) < 0.25), None)
+        if near is None:
+            spots.append((pu, pv, [name]))
+        else:
+            near[2].append(name)
+    for pu, pv, names in spots:
+        ax.plot(pu, pv, "D", color="tab:cyan", ms=6, zorder=5)
+        ax.annotate(", ".join(names), (pu, pv), xytext=(5, -12), textcoords="offset points",
+                    fontsize=9, zorder=6)  # fmt: skip
     pz = scene.pose
     pu, pv = _up(pz.x_m, pz.y_m)
     du, dv = _up(0.3 * math.cos(pz.yaw_rad), 0.3 * math.sin(pz.yaw_rad))
@@ -211,13 +238,16 @@ def save_png(
     ax.set_xlim(bx0, bx1)
     ax.set_ylim(by0, by1)
     ax.set_aspect("equal")
+    ax.set_title(title or "The robot's map, from its lidar and odometry", fontsize=11)
     ax.set_xlabel("metres to the right of the start")
     ax.set_ylabel("metres ahead of the start")
+    shown: list[str] = []
     if scene.trail or true_trail:
-        ax.legend(loc="best", fontsize=8)
+        shown = [t.get_text() for t in ax.legend(loc="best", fontsize=8).get_texts()]
     fig.tight_layout()
     fig.savefig(str(path))
     plt.close(fig)
+    return {"title": ax.get_title(), "legend": shown}
 
 
 def _to_map(points: Iterable[tuple[float, float]], start_world: Pose2D) -> np.ndarray:
