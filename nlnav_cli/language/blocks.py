@@ -147,6 +147,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
         discourse = w == "right" and _is_discourse_right(out, toks, i, lex)
         if discourse or (w == "right" and _is_intensifier(out, toks, i)):
             sym = Sym("FILL", w, w, i)
+        if w == "cross" and nxt in lex.path_nouns:
+            sym = Sym("FILL", w, w, i)  # "the cross hallway": a hallway across, not a crossing
         if w in ("turns", "turn") and prev is not None and prev.text in _BEND_SUBJECTS:
             sym = Sym("BEND", "verb", w, i)  # "the hall turns left", "where it turns"
         if w == "step" and _list_marker(out, toks, i + 1):

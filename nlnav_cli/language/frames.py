@@ -77,7 +77,9 @@ def _kind(block: list[Sym], lex: Lexicon) -> str | None:
     nouns = [s for s in block if s.cls in ("ENTR", "PATH", "JUNC")]
     if not nouns:
         return None
-    noun = nouns[-1]
+    count_at = next((k for k, s in enumerate(block) if s.cls in _COUNTING), -1)
+    after = [s for s in nouns if s.index > block[count_at].index] if count_at >= 0 else []
+    noun = (after or nouns)[0]  # "the first room on the left of the corridor": a room
     if noun.cls in ("PATH", "JUNC"):
         return "hall"
     door = noun.text in lex.door_nouns or noun.text.rstrip("s") in lex.door_nouns
@@ -85,6 +87,7 @@ def _kind(block: list[Sym], lex: Lexicon) -> str | None:
 
 
 _ROUND = frozenset({"around", "round"})
+_COUNTING = frozenset({"ORD", "CARD", "NEXT", "LAST", "INDEF"})
 
 
 def _bend_frames(block, classes, side, verb, dirs, base, lex, known) -> list[Frame] | None:
@@ -184,7 +187,7 @@ def block_frames(
         if side is None and dirs & {"forward", "through"}:
             return [Frame("note", **base)]  # "you'll see a room in front of you"
         n = info.get("plural_n") or count or 1
-        return [Frame("mention", side, n, **base)]
+        return [Frame("mention", side, n, kind=_kind(block, lex), **base)]
     if negated and not sides and verb in ("take", "enter", "go", "turn"):
         return [Frame("skip", None, 0, relative=True, **base)]  # "don't go in": pass it
     number_classes = {"ORD", "CARD", "NEXT", "LAST", "INDEF", "SIDE", "PATH", "END", "AFTER"}
@@ -220,7 +223,7 @@ def block_frames(
         if texts and all(s.cls in ("VERB", "FILL", "ENTR") for s in block) and not has_entr:
             n = 0  # "ignore it": the opening already mentioned
         ordinal = count is not None and not info.get("plural_n") and "ORD" in classes
-        return [Frame("skip", side, n, relative=not ordinal, **base)]
+        return [Frame("skip", side, n, relative=not ordinal, kind=_kind(block, lex), **base)]
     if info["last"] is not None:
         if side is None:
             return bad("missing_side", "last")

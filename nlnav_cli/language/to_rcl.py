@@ -72,6 +72,7 @@ class _Route:
         self.short = False  # the pending drive is "a bit", not "on down the hall"
         self.only_passing = False  # the pending drive was only implied by a pass
         self.last: Frame | None = None
+        self.crossed = False  # the last step crossed a junction
 
     def emit(self, name: str, arg: int | float | str | None = None) -> None:
         self.out.append(Command(name, arg))
@@ -170,6 +171,8 @@ class _Route:
 
 def _apply(route: _Route, f: Frame) -> None:
     a = f.action
+    if a not in ("cross", "skip", "mention", "note"):
+        route.crossed = False
     if a == "stop":
         route.flush()
         route.emit("stop")
@@ -202,6 +205,8 @@ def _apply(route: _Route, f: Frame) -> None:
         route.pending = "end" if f.destination == "end" else "hall"
         if f.kind == "follow":
             route.pending = "follow"
+    elif a in ("skip", "mention") and f.kind == "hall" and route.crossed:
+        route.crossed = False  # "cross the hall; you'll pass a hallway on your right": the same
     elif a == "skip":
         if not f.count:  # "ignore it": what was mentioned is passed
             for k, v in route.mentions.items():
@@ -249,6 +254,7 @@ def _apply(route: _Route, f: Frame) -> None:
             route.emit("cross_junction")
             route.driven = True
             route.reset_skips()
+            route.crossed = True
         elif route.pending is None:
             route.pending = "move"
     elif a == "last" and f.direction and f.count:
