@@ -28,7 +28,7 @@ def question_for(
     words = " ".join(unknown)
     if not rcl:
         return say("eval.not_understood", words=words) if words else say("eval.nothing_understood")
-    places = {p.lower() for p in known_places}
+    places = {p.lower() for p in known_places} | {"start"}  # where it began is always known
     for cmd in rcl:  # the chat asks about an unknown place first, as nlnav's dialog does
         if cmd[0] == "go_to_location" and len(cmd) > 1 and str(cmd[1]).lower() not in places:
             return say("eval.unknown_place", name=cmd[1])

@@ -377,5 +377,8 @@ def expected_outcome(
     graph = graph_for(world, robot)
     pose = graph.world.poses[start] if isinstance(start, str) else start
     cmds = tuple(c if isinstance(c, Command) else command_from_json(list(c)) for c in queue)
-    ex = SymbolicExecutor(GraphRobot.at(graph, pose), places or DictPlaces(), today=today)
+    book = places or DictPlaces()
+    if book.lookup("start") is None:
+        book.save("start", Pose2D(0.0, 0.0, 0.0))  # where it began is always known (map origin)
+    ex = SymbolicExecutor(GraphRobot.at(graph, pose), book, today=today)
     return ex.run(cmds)

@@ -147,6 +147,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
         discourse = w == "right" and _is_discourse_right(out, toks, i, lex)
         if discourse or (w == "right" and _is_intensifier(out, toks, i)):
             sym = Sym("FILL", w, w, i)
+        if sym.cls == "MULT" and (nxt in lex.entrance_nouns or nxt in lex.door_nouns):
+            sym = Sym("FILL", w, w, i)  # "the double doors": one wide door
         if w == "cross" and nxt in lex.path_nouns:
             sym = Sym("FILL", w, w, i)  # "the cross hallway": a hallway across, not a crossing
         if w in ("turns", "turn") and prev is not None and prev.text in _BEND_SUBJECTS:
@@ -200,14 +202,18 @@ def _list_marker(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
     return after not in ("", ".", ",") and not after.isdigit()
 
 
+_STEP_FILLERS = frozenset({"out", "in", "inside", "outside"})  # "Out, right, ...": a step
 _AFFIRM = frozenset({"yeah", "yes", "yep", "yup", "ok", "okay", "exactly", "is", "that"})
 
 
 def _is_discourse_right(before: list[Sym], toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:
-    """ "Right, go forward and ...", "yeah right.": agreement, not a side."""
+    """ "Right, go forward and ...", "yeah right.": agreement, not a side. Only before any
+    step: "Out, right, follow it" and "Exit room. Right. Follow hallway." turn right."""
     ends = i + 1 >= len(toks) or toks[i + 1].text in (".", "!", ",", "?")
     if before and before[-1].text in _AFFIRM and ends:
         return True
+    if any(s.cls not in ("FILL", "SEP") or s.text in _STEP_FILLERS for s in before):
+        return False
     if before and not (before[-1].cls == "SEP" or before[-1].text in ("okay", "so")):
         return False
     if i + 1 >= len(toks) or toks[i + 1].text not in (",", "so", "okay", "now", "then", "."):

@@ -44,6 +44,7 @@ def _before(
 
 
 _OUT_OF = frozenset({"out", "of"})
+_BY_DOOR = frozenset({"by", "through", "via", "using", "thru"})
 _OUT_ALONE = frozenset({("out",), ("out", "of", "here"), ("out", "of", "there")})
 
 
@@ -179,6 +180,9 @@ def block_frames(
     if leaving is not None and not negated and not dirs & {"around", "back"}:
         if side is None:
             return [Frame("exit", **base)]  # "go straight out of the room"
+        if _BY_DOOR & set(texts) and has_entr and len(sides) == 1 and not count:
+            # "leave by the door on your right": which door, so face it first
+            return [Frame("turn", side, **base), Frame("exit", **base)]
         rest = block_frames(leaving, lex, known, side_hint)  # "exit the room to the right"
         return [Frame("exit", **base), *(replace(f, words=texts, used=used) for f in rest)]
     if verb == "stop" and not (side and (count or has_entr or rel)):
@@ -272,6 +276,8 @@ def block_frames(
         if not (0 < d <= 50):
             return bad("bad_distance", "move")
         return [Frame("move", "forward", distance_m=d, **base)]
+    if has_path and not verbs and not dirs and {"in", "inside", "once"} & set(texts):
+        return [Frame("note", **base)]  # "once in the hallway, ...": where, not a drive
     hall = has_path or "down" in dirs or verb == "follow"
     if hall and verb != "enter" and "through" not in dirs:
         course = "follow" if verb == "follow" else None  # along its bends, see to_rcl

@@ -81,6 +81,11 @@ def _locating(block: list[Sym]) -> bool:
     return first is not None and first.cls == "VERB" and "to" in words[:3]
 
 
+def _ended(out: Blocks) -> bool:
+    """The side before this block already belongs to an end said before it."""
+    return len(out) >= 2 and _sideless_end(out[-2][1])
+
+
 def _then_what(block: list[Sym], where: list[Sym]) -> bool:
     """A turn or a "go in" with no count of its own, on the same side as ``where``."""
     if _classes(block) & _NUMBERS or _classes(block) & {"PATH", "END"}:
@@ -102,8 +107,8 @@ def merge_blocks(blocks: Blocks) -> Blocks:
             side_pair = join != "then" and (
                 (_side_only(block) and _sideless_count(prev, strict=False))
                 or (_side_only(prev) and _sideless_count(block, strict=True))
-                or (_side_only(prev) and _sideless_end(block))  # "on the left, at the far end"
-            )
+                or (_side_only(prev) and _sideless_end(block) and not _ended(out))
+            )  # "on the left, at the far end"; but "end, left, end, left" is two turns
             located = _locating(prev) or _doors_down(prev)
             if side_pair or (located and _then_what(block, prev)):
                 out[-1] = (out[-1][0], [*prev, *block])

@@ -139,8 +139,10 @@ def parse_tokens(
         earlier = [f for f in frames if f.action in DECISIONS]
         if got and decided and _restates(block, got, decided[-1], lex):
             got = [replace(f, action="note") for f in got]  # "..., which is the last one"
-        elif got and earlier and _restates(block, got, earlier[-1], lex, opener_only=True):
-            got = [replace(f, action="note") for f in got]  # ". That's the one before the last."
+        elif got and earlier and _restates(block, got, earlier[-1], lex, opener_only=True) and (
+            earlier[-1].action in ("count", "last")  # "... door. It's the one before the last."
+        ):
+            got = [replace(f, action="note") for f in got]
         elif got and earlier and _contrasts(block, got):
             got = [replace(f, action="note") for f in got]  # "the fourth door, not the last one"
         elif got and _describes(block, got):
@@ -221,7 +223,8 @@ def _restates(
     if one and classes & {"ORD", "LAST"} and not classes & {"NEXT", "REPEAT", "AFTER"}:
         return True  # "the last door on the left, the fifth one"; "the next one" is another
     classes = {s.cls for s in block}
-    return "END" in classes and classes <= _POSITION_ONLY
+    where_door = decision.action in ("count", "last")  # "the second door, near the end"
+    return where_door and "END" in classes and classes <= _POSITION_ONLY
 
 
 _NOT = frozenset({"not", "never", "dont"})
@@ -281,7 +284,8 @@ def _describes(block: list[Sym], got: list[Frame]) -> bool:
 
 
 def _turns_with_it(got: list[Frame]) -> bool:
-    return all(f.problem == "missing_side" or f.action in ("move", "down_hall") for f in got)
+    """ "where the corridor turns, turn with it": a sideless turn right after a bend."""
+    return all(f.problem == "missing_side" and f.action == "turn" for f in got)
 
 
 def _unplaced(
@@ -322,11 +326,14 @@ def _explains_goto(
 ) -> bool:
     """ "go to room B, it's the second door on the left": the route says how to get there.
 
-    Only for a place not known yet; "go to the kitchen and then take a left" keeps both.
+    Only for a place not known yet, or the start said in a sentence of its own; "go to the
+    kitchen and then take a left" keeps both.
     """
-    if prev.action != "goto" or prev.destination in known or prev.destination == "start":
+    if prev.action != "goto" or not any(f.action in _ROUTE_ACTIONS for f in got):
         return False
-    if not any(f.action in _ROUTE_ACTIONS for f in got):
+    if prev.destination == "start":
+        return join in SENTENCE_JOINS  # "Let's go home! Turn around and ...": how to get there
+    if prev.destination in known:
         return False
     return join in _DESCRIBING or (bool(block) and block[0].text in ("it", "which", "by"))
 

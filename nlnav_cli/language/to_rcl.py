@@ -202,6 +202,8 @@ def _apply(route: _Route, f: Frame) -> None:
             route.pending = "move"
         route.only_passing = False
     elif a == "down_hall":
+        if route.pending == "bend":
+            route.flush()  # "round the corner, then straight on to the end": the bend first
         route.pending = "end" if f.destination == "end" else "hall"
         if f.kind == "follow":
             route.pending = "follow"
@@ -272,13 +274,14 @@ def _apply(route: _Route, f: Frame) -> None:
 
 def _after_following(route: _Route, f: Frame) -> bool:
     """ "follow the hallway (to the end), then turn left": following a hallway keeps to
-    its course round bends up to where it ends [go_down_hall]; a turn said without a
-    door or a count is made there. A counted door along it ("follow it, the second door
-    on the left") is counted on the way, as in Table 3.8."""
+    its course round bends up to where it ends [go_down_hall], at a junction or a dead end;
+    a turn said without a door or a count is made there, on the spot. A counted door along
+    it ("follow it, the second door on the left") is counted on the way (Table 3.8)."""
     if route.pending != "follow" or (f.action == "count" and (not f.loose or f.kind)):
         return False
     route.flush()
-    route.end_turn(str(f.direction))
+    route.emit(f"turn_{f.direction}")  # go_down_hall ends where the way turns off: turn there
+    route.reset_skips()
     return True
 
 
@@ -292,7 +295,7 @@ def _count(route: _Route, f: Frame) -> None:
     if route.pending == "bend":
         route.flush()  # "round the bend, then the first door on the left"
     at_end = route.pending == "end" and (f.loose or f.relative or f.count == 1)
-    down_hall = route.pending == "hall" and f.loose
+    down_hall = route.pending == "hall" and f.loose and f.kind != "door"  # "a door": counted
     down_hall = down_hall and route.rules.hall_then_loose_turn == "down_hall_turn"
     if at_end or down_hall:
         route.end_turn(side)
