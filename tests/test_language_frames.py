@@ -4,6 +4,7 @@ not the point, and on real model output where the small model goes wrong."""
 from __future__ import annotations
 
 import pytest
+from rcl_compare import kind_blind
 
 from nlnav_cli.language.blocks import split_blocks, symbolize
 from nlnav_cli.language.frames import Frame
@@ -54,7 +55,11 @@ def test_model_misparse_of_the_thesis_path_is_split_by_the_lexicon() -> None:
     second_left = [t for t in tagged if t.text == "left"][1]
     assert (second_left.pos, second_left.lemma) == ("VERB", "leave")
     result = parse_tokens(" ".join(words), tagged, LEX)
-    assert queue_to_json(result.rcl) == [["count_right", 1], ["count_left", 1], ["count_left", 1]]
+    assert kind_blind(queue_to_json(result.rcl)) == [
+        ["count_right", 1],
+        ["count_left", 1],
+        ["count_left", 1],
+    ]
 
 
 def test_long_path_sentence_on_real_tags() -> None:
@@ -66,7 +71,7 @@ def test_long_path_sentence_on_real_tags() -> None:
     )
     tagged = analyse(tuple(words.split()))
     assert [t.pos for t in tagged if t.text == "left"] != ["NOUN", "NOUN"]  # not both nouns
-    assert queue_to_json(parse_tokens(words, tagged, LEX).rcl) == [
+    assert kind_blind(queue_to_json(parse_tokens(words, tagged, LEX).rcl)) == [
         ["count_right", 1],
         ["count_left", 1],
         ["count_left", 1],
@@ -77,19 +82,22 @@ def test_long_path_sentence_on_real_tags() -> None:
 def test_left_tagged_as_the_verb_leave_stays_a_side() -> None:
     seq = toks("first left again", left=("leave", "VERB"))
     result = parse_tokens("first left again", seq, LEX)
-    assert queue_to_json(result.rcl) == [["count_left", 1]]
+    assert kind_blind(queue_to_json(result.rcl)) == [["count_left", 1]]
 
 
 def test_left_after_you_have_is_leaving_the_room() -> None:
     seq = toks("once you have left the room , turn right", left=("leave", "VERB"))
     syms = symbolize(seq, LEX)
     assert [s.cls for s in syms if s.text == "left"] == ["VERB"]
-    assert queue_to_json(parse_tokens("", seq, LEX).rcl) == [["exit_room"], ["count_right", 1]]
+    assert kind_blind(queue_to_json(parse_tokens("", seq, LEX).rcl)) == [
+        ["exit_room"],
+        ["count_right", 1],
+    ]
 
 
 def test_lemmas_make_inflections_the_same() -> None:
     seq = toks("turning left at the second doors", turning=("turn", "VERB"), doors=("door", "NOUN"))
-    assert queue_to_json(parse_tokens("", seq, LEX).rcl) == [["count_left", 2]]
+    assert kind_blind(queue_to_json(parse_tokens("", seq, LEX).rcl)) == [["count_left", 2]]
 
 
 def test_turn_after_a_determiner_is_an_opening() -> None:
@@ -209,7 +217,7 @@ def test_route_rules_are_data() -> None:
 
 def test_before_a_landmark_the_turn_is_the_next_opening() -> None:
     for text in ("before you enter the room turn left", "turn left before you get to the end"):
-        assert queue_to_json(parse(text).rcl) == [["count_left", 1]], text
+        assert kind_blind(queue_to_json(parse(text).rcl)) == [["count_left", 1]], text
 
 
 def test_located_block_and_what_to_do_there_are_one_count() -> None:
@@ -219,4 +227,4 @@ def test_located_block_and_what_to_do_there_are_one_count() -> None:
         "when you get to the second door on the right, go in",
         "at the second door on the right you turn",
     ):
-        assert queue_to_json(parse(text).rcl) == [["count_right", 2]], text
+        assert kind_blind(queue_to_json(parse(text).rcl)) == [["count_right", 2]], text

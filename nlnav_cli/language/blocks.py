@@ -96,6 +96,8 @@ def _word_sym(tok: Tok, lex: Lexicon, index: int) -> Sym:
             return Sym("PATH", word, w, index, plural=plural)
     if w in lex.end_words:
         return Sym("END", w, w, index)
+    if w in lex.compass_words:
+        return Sym("COMPASS", w, w, index)
     if w in lex.units:
         return Sym("UNIT", lex.units[w], w, index)
     if w == "past":
@@ -149,6 +151,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("FILL", w, w, i)
         if sym.cls == "MULT" and (nxt in lex.entrance_nouns or nxt in lex.door_nouns):
             sym = Sym("FILL", w, w, i)  # "the double doors": one wide door
+        if w in ("cross", "crosses", "meet", "meets") and prev is not None and prev.cls == "PATH":
+            sym = Sym("JUNC", w, w, i)  # "where the corridors cross": the crossing itself
         if w == "cross" and nxt in lex.path_nouns:
             sym = Sym("FILL", w, w, i)  # "the cross hallway": a hallway across, not a crossing
         if w in ("turns", "turn") and prev is not None and prev.text in _BEND_SUBJECTS:
@@ -171,6 +175,7 @@ _INTENSIFIED = frozenset(
 )
 _ONLY_PLACES = frozenset({"in", "there", "here", "near", "next", "beside", "by", "opposite"})
 _SIDE_BEFORE = frozenset({"a", "the", "your", "ur", "to", "on", "hand", "hard", "sharp", "of"})
+_SIDE_BEFORE |= {"at", "in"}  # "turn at right", "the door at right after" (learners' English)
 _SIDE_BEFORE |= {"first", "second", "third", "next", "last", "another", "turn", "go", "take"}
 _SIDE_BEFORE |= {"make", "hang", "hook", "bear", "veer", "head", "its", "his", "her", "my"}
 
@@ -185,7 +190,8 @@ def _is_intensifier(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
         return False
     prev = before[-1] if before else None
     if prev is None or prev.cls == "SEP":
-        return nxt in _ONLY_PLACES  # "..., right in the middle"; "right at the end" is a side
+        far = nxt == "to" and i + 3 < len(toks) and toks[i + 3].text in ("top", "end", "bottom")
+        return nxt in _ONLY_PLACES or far  # "..., right to the top"; "right at the end": a side
     if nxt == "then":
         return False  # "turn right then left"
     if prev.text in _SIDE_BEFORE or prev.cls in ("VERB", "ORD", "NEXT", "INDEF", "CARD"):

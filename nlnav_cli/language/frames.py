@@ -88,6 +88,7 @@ def _kind(block: list[Sym], lex: Lexicon) -> str | None:
 
 
 _ROUND = frozenset({"around", "round"})
+_OVER = frozenset({"over", "past", "beyond", "across"})
 _COUNTING = frozenset({"ORD", "CARD", "NEXT", "LAST", "INDEF"})
 
 
@@ -120,7 +121,8 @@ def _junction_frames(block, classes, side, verb, dirs, info, base) -> list[Frame
     "cross the hall", "go straight across into the corridor opposite" crosses it."""
     texts = set(s.text for s in block)
     across = "across" in texts or "opposite" in texts or verb == "cross"
-    across = across or ("through" in dirs and "JUNC" in classes)
+    over = _OVER & texts or verb == "skip" or "PAST" in classes  # "over/past the crossing"
+    across = across or (("through" in dirs or over) and "JUNC" in classes)
     if across and not side and (classes & {"PATH", "JUNC"} or verb == "cross" or "into" in texts):
         return [Frame("cross", "forward", **base)]
     if "JUNC" not in classes:
@@ -128,8 +130,10 @@ def _junction_frames(block, classes, side, verb, dirs, info, base) -> list[Frame
     if side and not classes & {"ENTR", "LAST"}:
         n = info["count"] or 1
         return [Frame("count", side, n, relative=info["count"] is None, kind="hall", **base)]
-    if not side and dirs & {"forward", "through"}:
+    if not side and dirs & {"through"}:
         return [Frame("cross", "forward", **base)]
+    if not side:
+        return [Frame("move", "forward", kind="junction", **base)]  # "go to the crossing"
     return None
 
 
@@ -204,6 +208,8 @@ def block_frames(
     for n in (count, info["last"], info.get("plural_n")):
         if n is not None and not _valid_count(n, lex):
             return bad("too_many" if n > lex.max_count else "bad_count")
+    if "COMPASS" in classes and not side and not classes & {"ORD", "ENTR", "PATH", "END", "JUNC"}:
+        return [Frame("note", **base)]  # "heading west": the robot has no compass
     bend = _bend_frames(block, classes, side, verb, dirs, base, lex, known)
     if bend is not None:
         return bend

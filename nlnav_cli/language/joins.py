@@ -73,7 +73,7 @@ def _locating(block: list[Sym]) -> bool:
     second right": where, not what (the block after says what to do there)."""
     first = _first(block)
     classes = _classes(block)
-    if not classes & {"ORD", "NEXT", "ENTR", "SIDE"} or _verbs(block) - {"go"}:
+    if not classes & {"ORD", "NEXT", "ENTR", "SIDE", "JUNC", "BEND"} or _verbs(block) - {"go"}:
         return False
     if first is not None and first.cls == "CTX" and first.text in _LOCATING:
         return True

@@ -34,8 +34,8 @@ class RouteRules:
     hall_then_loose_turn: str = "down_hall_turn"  # or "count"
     exit_room: str = "first"  # or "never"
     pass_other_side: bool = True
-    cross_junction: str = "absorb"  # or "emit"
-    count_kinds: bool = False
+    cross_junction: str = "emit"  # or "absorb"
+    count_kinds: bool = True
 
 
 @dataclass(frozen=True)
@@ -89,6 +89,7 @@ class Lexicon:
     door_nouns: frozenset[str] = frozenset()
     errand_verbs: frozenset[str] = frozenset()
     person_words: frozenset[str] = frozenset()
+    compass_words: frozenset[str] = frozenset()
 
     def known_word(self, word: str) -> bool:
         """True when the word already has a meaning here (never typo-correct it)."""
@@ -172,6 +173,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         door_nouns=frozenset(raw.get("door_nouns", ())),
         errand_verbs=frozenset(raw.get("errand_verbs", ())),
         person_words=frozenset(raw.get("person_words", ())),
+        compass_words=frozenset(raw.get("compass_words", ())),
         route_rules=RouteRules(
             **{k: v for k, v in raw.get("route_rules", {}).items() if not k.startswith("_")}
         ),

@@ -11,6 +11,7 @@ from nlnav_cli.language.frame import Frame
 from nlnav_cli.language.lexicon import Lexicon, Phrase
 
 _NOT_NAMES = frozenset({"ADJ", "ADV", "VERB", "AUX", "PRON", "INTJ", "CCONJ", "SCONJ", "PART"})
+_KINDS = frozenset({"ENTR", "PATH", "FILL", "CTX", "JUNC", "BEND"})  # "the crossing": no name
 IT = frozenset({"it", "that", "them", "this", "those"})
 LEAD_FILLERS = frozenset({"okay", "so", "now", "then", "finally", "please", "just", "and", "well"})
 
@@ -46,7 +47,7 @@ def place_name(
     bad |= {"AFTER", "MULT"}
     if any(s.cls in bad for s in syms):
         return None
-    if any(w in IT for w in words) or all(s.cls in ("ENTR", "PATH", "FILL", "CTX") for s in syms):
+    if any(w in IT for w in words) or all(s.cls in _KINDS for s in syms):
         return None  # "the room", "the hallway": a description, not a name
     others = [s for s in syms if s.cls == "OTHER"]
     if others and all(str(s.value) in _NOT_NAMES for s in others) and len(syms) == len(others):

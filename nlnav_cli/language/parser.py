@@ -135,8 +135,9 @@ def parse_tokens(
             body, negated = [*body, _NOT_SYM], True  # "don't go to the end and turn left"
         negated_before = negated
         got = block_frames(body, lex, known, side_hint=side_hint)
-        decided = [f for f in frames[sentence_start:] if f.action in DECISIONS]
-        earlier = [f for f in frames if f.action in DECISIONS]
+        naming = any(f.action in ("save", "goto") for f in got)
+        decided = [f for f in frames[sentence_start:] if f.action in DECISIONS and not naming]
+        earlier = [f for f in frames if f.action in DECISIONS and not naming]
         if got and decided and _restates(block, got, decided[-1], lex):
             got = [replace(f, action="note") for f in got]  # "..., which is the last one"
         elif got and earlier and _restates(block, got, earlier[-1], lex, opener_only=True) and (
@@ -223,8 +224,11 @@ def _restates(
     if one and classes & {"ORD", "LAST"} and not classes & {"NEXT", "REPEAT", "AFTER"}:
         return True  # "the last door on the left, the fifth one"; "the next one" is another
     classes = {s.cls for s in block}
-    where_door = decision.action in ("count", "last")  # "the second door, near the end"
-    return where_door and "END" in classes and classes <= _POSITION_ONLY
+    where_door = decision.action in ("count", "last") and any(  # "the second door, near the end"
+        w in lex.entrance_nouns for w in decision.words
+    )
+    drives = {"to", "down", "till", "until"} & {s.text for s in block}  # "hallway to the end"
+    return where_door and not drives and "END" in classes and classes <= _POSITION_ONLY
 
 
 _NOT = frozenset({"not", "never", "dont"})

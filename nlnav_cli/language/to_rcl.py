@@ -49,9 +49,10 @@ from nlnav_cli.language.lexicon import RouteRules
 from nlnav_cli.rcl import Command
 
 _AFTER_ENTERING = frozenset({"count_left", "count_right", "last_left", "last_right"})
-_AFTER_ENTERING |= {"down_hall_turn"}
+_AFTER_ENTERING |= {"down_hall_turn", "round_bend"}
+_AFTER_ENTERING |= {f"count_{k}s_{s}" for k in ("door", "hall") for s in ("left", "right")}
 _DRIVES = _AFTER_ENTERING | {"go_down_hall", "move_forward", "pass_left", "pass_right"}
-_DRIVES |= {"exit_room"}
+_DRIVES |= {"exit_room", "cross_junction"}
 _OTHER = {"left": "right", "right": "left"}
 _NEGATIONS = frozenset({"not", "never", "dont"})  # "take the second left, not the first"
 
@@ -85,7 +86,7 @@ class _Route:
             self.pending = None
             self.driven = True
             return
-        if self.pending == "move":
+        if self.pending in ("move", "junction"):
             self.emit("move_forward")
         elif self.pending in ("hall", "end", "follow"):
             self.emit("go_down_hall")
@@ -170,9 +171,14 @@ class _Route:
 
 
 def _apply(route: _Route, f: Frame) -> None:
-    a = f.action
-    if a not in ("cross", "skip", "mention", "note"):
+    crossed = route.crossed
+    _apply_one(route, f)
+    if f.action not in ("cross", "skip", "mention", "note") and crossed:
         route.crossed = False
+
+
+def _apply_one(route: _Route, f: Frame) -> None:
+    a = f.action
     if a == "stop":
         route.flush()
         route.emit("stop")
@@ -185,6 +191,8 @@ def _apply(route: _Route, f: Frame) -> None:
             route.flush()
             route.emit("move_forward", f.distance_m)
             route.driven = False  # a measured drive ends where a turn is made in place
+        elif f.kind == "junction":
+            route.pending = "junction"  # "go to the crossing, then turn left": turn there
         elif route.pending is None and not (f.direction is None and route.just_entered()):
             route.pending = "move"
             route.short = f.loose
@@ -285,9 +293,17 @@ def _after_following(route: _Route, f: Frame) -> bool:
     return True
 
 
+def _at_junction(route: _Route, f: Frame) -> bool:
+    """ "go to the crossing, then turn left": the turn is into a hallway there."""
+    if route.pending != "junction" or (f.action == "count" and not f.loose):
+        return False
+    route.count(str(f.direction), 1, "hall")
+    return True
+
+
 def _count(route: _Route, f: Frame) -> None:
     side = str(f.direction)
-    if _after_following(route, f):
+    if _after_following(route, f) or _at_junction(route, f):
         return
     if route.pending == "bend" and f.loose and f.kind is None:
         route.end_turn(side)  # "at the corner, take a left"; "round it, a door on the left" counts
@@ -301,12 +317,14 @@ def _count(route: _Route, f: Frame) -> None:
         route.end_turn(side)
     else:
         route.pass_other(side, f.count, f.relative)
+        if route.crossed and f.count and f.count > 1 and not f.relative:
+            route.out.pop()  # "go across the hall, take the second right": counted from here
         route.count(side, route.resolve(side, f.count, f.relative), f.kind)
 
 
 def _turn(route: _Route, f: Frame) -> None:
     side = str(f.direction)
-    if _after_following(route, f):
+    if _after_following(route, f) or _at_junction(route, f):
         return
     passed = route.passed(side) + route.mentioned(side)
     if route.pending in ("hall", "end", "bend"):
