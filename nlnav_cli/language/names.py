@@ -12,6 +12,7 @@ from nlnav_cli.language.lexicon import Lexicon, Phrase
 
 _NOT_NAMES = frozenset({"ADJ", "ADV", "VERB", "AUX", "PRON", "INTJ", "CCONJ", "SCONJ", "PART"})
 _KINDS = frozenset({"ENTR", "PATH", "FILL", "CTX", "JUNC", "BEND"})  # "the crossing": no name
+_STARTED = frozenset({"started", "began", "begun", "start"})
 IT = frozenset({"it", "that", "them", "this", "those"})
 LEAD_FILLERS = frozenset({"okay", "so", "now", "then", "finally", "please", "just", "and", "well"})
 
@@ -52,8 +53,8 @@ def place_name(
     others = [s for s in syms if s.cls == "OTHER"]
     if others and all(str(s.value) in _NOT_NAMES for s in others) and len(syms) == len(others):
         return None  # "this is weird": an adjective, not a place
-    if words[0] in lex.start_names or words == ["start"]:
-        return "start"
+    if words[0] in lex.start_names or words == ["start"] or _STARTED & set(words):
+        return "start"  # "the room where you started", "the place you began"
     return " ".join(words)
 
 
@@ -83,4 +84,33 @@ def named_frame(block: list[Sym], lex: Lexicon, known: frozenset[str]) -> Frame 
         if name and not any(s.cls == "PATH" for s in rest):  # "the far side of the hall"
             opening = m[0] in lex.goto_open_prefixes  # "enter room C", "go into the kitchen"
             return Frame("goto", destination=name, words=texts, used=used, loose=opening)
+    errand = _errand(body, lex)
+    if errand is not None:
+        name, person = errand
+        return Frame("goto", destination=name, words=texts, used=used, kind=person)
+    bare = place_name(body, lex)
+    if bare is not None and bare in known and bare != "start":
+        return Frame("goto", destination=bare, words=texts, used=used)  # "the kitchen again"
     return None
+
+
+_ROUTE = frozenset({"SIDE", "DIR", "ORD", "ENTR", "PATH", "END", "JUNC", "BEND", "NEXT", "LAST"})
+
+
+def _errand(body: list[Sym], lex: Lexicon) -> tuple[str, str | None] | None:
+    """ "bring this cup to the kitchen", "take these glasses to my husband Frank": an errand
+    verb, a thing with nothing of a route in it, "to", then a place or a person. The
+    errand is going there; a person ("kind" "person") is asked about, not driven to."""
+    if not body or body[0].text not in lex.errand_verbs:
+        return None
+    to = next((k for k, s in enumerate(body) if s.text == "to"), None)
+    if to is None or to < 2 or any(s.cls in _ROUTE for s in body[1:to]):
+        return None
+    rest = body[to + 1 :]
+    words = [s.text for s in rest]
+    person = any(w in lex.person_words for w in words)
+    if person:
+        names = [w for w in words if w not in lex.person_words and w not in lex.name_stopwords]
+        rest = [s for s in rest if s.text in names] or rest
+    name = place_name(rest, lex)
+    return (name, "person" if person else None) if name else None

@@ -61,12 +61,33 @@ def tokenize(text: str) -> list[str]:
     return _TOKEN.findall(text)
 
 
+def _by_first_word(
+    rewrites: tuple[tuple[Phrase, Phrase], ...],
+) -> dict[str, list[tuple[Phrase, Phrase]]]:
+    index: dict[str, list[tuple[Phrase, Phrase]]] = {}
+    for src, dst in rewrites:  # already longest first; kept in that order per word
+        if src:
+            index.setdefault(src[0], []).append((src, dst))
+    return index
+
+
+_INDEX: dict[int, tuple[tuple, dict[str, list[tuple[Phrase, Phrase]]]]] = {}
+
+
 def apply_rewrites(words: list[str], rewrites: tuple[tuple[Phrase, Phrase], ...]) -> list[str]:
-    """Replace lexicon phrases left to right, longest first at each position."""
+    """Replace lexicon phrases left to right, longest first at each position.
+
+    The rewrites are looked up by their first word (hundreds of them, tried at every
+    word, were most of a sentence's parse time)."""
+    cached = _INDEX.get(id(rewrites))
+    if cached is None or cached[0] is not rewrites:
+        cached = (rewrites, _by_first_word(rewrites))
+        _INDEX[id(rewrites)] = cached
+    index = cached[1]
     out: list[str] = []
     i = 0
     while i < len(words):
-        for src, dst in rewrites:
+        for src, dst in index.get(words[i], ()):
             n = len(src)
             if tuple(words[i : i + n]) == src:
                 out.extend(dst)

@@ -10,6 +10,7 @@ cannot act on them.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass, replace
 from typing import Any
@@ -23,6 +24,7 @@ from nlnav_cli.language.nlp import Tok, analyse, real_words, stop_words
 from nlnav_cli.language.normalize import normalize
 from nlnav_cli.language.roles import (
     DECISIONS,
+    ROUTE_CLASSES,
     corrected_side,
     drop_guards,
     is_courtesy,
@@ -50,6 +52,8 @@ class ParseResult:
     understood: bool
     unknown: tuple[str, ...]
     notes: tuple[str, ...] = ()
+    courtesy: bool = False  # only thanks, greetings, sign-offs: nothing to do, nothing to ask
+    persons: tuple[str, ...] = ()  # go-to destinations that are people ("Where is Miguel?")
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -60,6 +64,8 @@ class ParseResult:
             "understood": self.understood,
             "unknown": list(self.unknown),
             "notes": list(self.notes),
+            "courtesy": self.courtesy,
+            "persons": list(self.persons),
         }
 
 
@@ -177,7 +183,8 @@ def parse_tokens(
     frames = _enter_named_rooms(frames, known)
     frames = _landmark_places(frames, known, lex)
     rcl = frames_to_rcl(frames, lex.max_commands, lex.route_rules)
-    if not rcl and not unknown:  # nothing understood at all: say which words, whatever they were
+    courtesy = not rcl and _all_courtesy(all_syms, toks)
+    if not rcl and not unknown and not courtesy:  # nothing understood: say which words
         unknown = [
             w for b in split_blocks_with_joins(all_syms) for w in _unplaced(b[1], toks, lex, stops)
         ]
@@ -195,7 +202,32 @@ def parse_tokens(
         understood=understood,
         unknown=tuple(dict.fromkeys(unknown)),
         notes=tuple(notes),
+        courtesy=courtesy,
+        persons=_persons(frames, text, known),
     )
+
+
+def _all_courtesy(syms: tuple[Sym, ...], toks: tuple[Tok, ...]) -> bool:
+    """ "Thank you very much.", "cheers pal", "thanks, sweetheart": nothing to do and
+    nothing to ask; a word the lexicon does not know is allowed only as a vocative noun."""
+    if any(s.cls in ROUTE_CLASSES for s in syms) or not any(s.cls == "FILL" for s in syms):
+        return False
+    return all(s.cls != "OTHER" or toks[s.index].pos in ("NOUN", "PROPN", "INTJ") for s in syms)
+
+
+def _persons(frames: list[Frame], text: str, known: frozenset[str]) -> tuple[str, ...]:
+    """Go-to destinations that are people: said as one ("my husband Frank") or written
+    with a capital and no article ("take this pen to Miguel")."""
+    out = []
+    for f in frames:
+        name = f.destination
+        if f.action != "goto" or not name or name in known or name == "start":
+            continue
+        capital = re.search(rf"(?<![\w.!?] )\b{re.escape(name.title())}\b", text) is not None
+        article = re.search(rf"\bthe {re.escape(name)}\b", text, re.IGNORECASE) is not None
+        if f.kind == "person" or (capital and " " not in name and not article):
+            out.append(name)
+    return tuple(dict.fromkeys(out))
 
 
 SENTENCE_JOINS = frozenset({".", "!", "?", ";"})
