@@ -302,7 +302,7 @@ def _count(
     return out
 
 
-END_ZONE_M = 1.2  # openings whose far side is this near the end are part of the end
+END_ZONE_M = 0.6  # openings whose far side is this near the end wall are part of the end
 
 
 def _end_kind(ops: list[Opening], door: float | None, lane_end: float) -> str:

@@ -1,0 +1,171 @@
+"""The symbolic executor, command by command, on the shipped and the hand-drawn worlds.
+
+Poses are world metres; tolerances are a raster cell (2.5 cm) plus rounding.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from nlnav_cli.control.contracts import RobotState
+from nlnav_cli.eval.symbolic import DictPlaces, expected_outcome
+from nlnav_cli.sim.robots import robot_limits
+
+WORLDS = Path(__file__).parent / "worlds"
+CROSS, TEE, ELL = (str(WORLDS / f"{n}.world") for n in ("cross", "tee", "ell"))
+TOL_M = 0.03
+HALF_LEN_M = robot_limits("waffle_pi").half_length_m
+
+
+def _ok(world: str, start: str, queue: list, regions: tuple[str, ...], **kw: object):  # type: ignore[no-untyped-def]
+    out = expected_outcome(world, start, queue, **kw)  # type: ignore[arg-type]
+    assert out.status is RobotState.READY, out.failure
+    assert out.regions == regions
+    assert out.final_region == regions[-1]
+    return out
+
+
+def _fails(world: str, start: str, queue: list, key: str, **kw: object):  # type: ignore[no-untyped-def]
+    out = expected_outcome(world, start, queue, **kw)  # type: ignore[arg-type]
+    assert out.status is RobotState.ERROR and out.failure is not None
+    assert out.failure.key == key
+    return out
+
+
+@pytest.mark.parametrize(
+    "start, queue, regions",
+    [
+        ("start", [["count_left", 2]], ("entrance", "hall1", "B")),
+        ("start", [["down_hall_turn", "left"]], ("entrance", "hall1", "B")),
+        ("start", [["last_left", 1]], ("entrance", "hall1", "B")),
+        ("start", [["pass_left", 1], ["count_left", 1]], ("entrance", "hall1", "B")),
+        ("start", [["count_left", 1]], ("entrance", "hall1", "A")),
+        ("start", [["count_right", 1]], ("entrance", "hall1", "hall2")),
+        ("start", [["down_hall_turn", "right"]], ("entrance", "hall1", "hall2")),
+        ("in_B", [["turn_around"], ["count_right", 2], ["count_left", 1]], ("B", "hall1", "hall2", "C")),
+        (
+            "in_C",
+            [["turn_around"], ["count_right", 1], ["count_left", 1], ["count_left", 1], ["go_down_hall"]],
+            ("C", "hall2", "hall1", "entrance"),
+        ),
+    ],
+)  # fmt: skip
+def test_the_thesis_paths_and_their_variants_on_the_house(start, queue, regions) -> None:  # type: ignore[no-untyped-def]
+    _ok("house", start, queue, regions)
+
+
+def test_entering_stops_past_the_frame_facing_in() -> None:
+    out = _ok("house", "start", [["count_left", 2]], ("entrance", "hall1", "B"))
+    # centred on the door (6.6 + 0.45), turned left, advanced wall 0.6 + 0.75 from x = 0.6
+    assert out.pose.x_m == pytest.approx(0.6 - 1.35, abs=TOL_M)
+    assert out.pose.y_m == pytest.approx(7.05, abs=TOL_M)
+    assert out.pose.yaw_rad == pytest.approx(math.pi, abs=1e-9)
+
+
+def test_counts_that_run_out_fail_at_the_end_with_the_controllers_message() -> None:
+    out = _fails("house", "start", [["count_left", 3]], "robot.count_not_found")
+    assert out.failure.fields == {"ordinal": "3rd", "noun": "opening", "side": "left"}
+    assert out.pose.y_m == pytest.approx(7.7 - HALF_LEN_M - 0.22, abs=TOL_M)
+    _fails("house", "start", [["last_left", 3]], "robot.last_not_found")
+    out = _fails("house", "start", [["pass_left", 3]], "robot.pass_not_found")
+    # B's far jamb (7.5) is past where the robot stops (7.4): it passed one, as physics says
+    assert out.failure.fields["counted"] == 1 and out.failure.fields["wanted"] == 3
+    _fails("house", "start", [["down_hall_turn", "left"], ["down_hall_turn", "left"]],
+           "robot.no_turn_at_end")  # fmt: skip
+
+
+def test_count_doors_and_halls_count_one_kind_and_today_every_opening_counts() -> None:
+    _fails("house", "start", [["count_doors_right", 1]], "robot.count_not_found")
+    _ok("house", "start", [["count_doors_right", 1]], ("entrance", "hall1", "hall2"), today=True)
+    _ok("house", "start", [["count_doors_left", 2]], ("entrance", "hall1", "B"))
+    _ok(CROSS, "start", [["count_halls_left", 1]], ("south", "middle", "west"))
+    _ok(CROSS, "start", [["count_halls_right", 1]], ("south", "middle", "east"))
+    _ok(CROSS, "start", [["count_doors_left", 1]], ("south", "r1"))
+    _fails(CROSS, "start", [["count_doors_left", 2]], "robot.count_not_found")
+
+
+def test_last_and_pass_in_the_office() -> None:
+    _ok("office", "start", [["last_left", 1]], ("corridor", "L5"))
+    _ok("office", "start", [["last_left", 2]], ("corridor", "L4"))
+    _ok("office", "start", [["last_right", 1]], ("corridor", "R5"))
+    _ok("office", "start", [["pass_left", 2], ["count_right", 1]], ("corridor", "R2"))
+    _ok("office", "start", [["count_right", 5]], ("corridor", "R5"))
+    _ok("office", "start", [["count_right", 6]], ("corridor", "north_hall"))
+    _ok("office", "start", [["down_hall_turn", "left"]], ("corridor", "north_hall"))
+
+
+def test_pass_stops_just_past_the_far_jamb() -> None:
+    out = _ok("office", "start", [["pass_left", 1]], ("corridor",))
+    assert out.pose.y_m == pytest.approx(3.45 + 0.15, abs=TOL_M)
+
+
+def test_go_down_hall_follows_bends_up_to_a_junction_or_a_dead_end() -> None:
+    out = _ok(ELL, "start", [["go_down_hall"]], ("hall",))
+    assert (out.pose.x_m, out.pose.y_m) == pytest.approx((9.0 - HALF_LEN_M - 0.35, 7.5), abs=TOL_M)
+    out = _ok(ELL, "start", [["go_down_hall"]], ("hall",), today=True)  # stops at the bend
+    assert out.pose.y_m == pytest.approx(8.0 - HALF_LEN_M - 0.35, abs=TOL_M)
+    out = _ok("house", "start", [["go_down_hall"]], ("entrance", "hall1"))  # a junction
+    assert out.pose.y_m == pytest.approx(7.7 - HALF_LEN_M - 0.35, abs=TOL_M)
+    _ok(TEE, "start", [["go_down_hall"]], ("stem", "bar"))  # a T
+    _ok(CROSS, "start", [["go_down_hall"]], ("south", "middle", "north"))  # straight through
+
+
+def test_cross_junction_goes_straight_over_into_the_way_opposite() -> None:
+    out = _ok(CROSS, "start", [["cross_junction"]], ("south", "middle", "north"))
+    assert out.pose.y_m == pytest.approx(7.4 + 1.0, abs=0.05)
+    _ok("house", "in_B", [["exit_room"], ["cross_junction"]], ("B", "hall1", "hall2"))
+    _fails(TEE, "start", [["cross_junction"]], "robot.no_junction")  # a wall opposite
+    _fails(CROSS, "start", [["cross_junction"]], "robot.unknown_command", today=True)
+
+
+def test_exit_room_stops_in_the_nearest_frame_facing_out() -> None:
+    out = expected_outcome("house", "in_B", [["exit_room"]])
+    assert out.ok and out.regions == ("B",) and out.final_region is None  # in the door frame
+    assert (out.pose.x_m, out.pose.y_m, out.pose.yaw_rad) == pytest.approx(
+        (-0.05, 7.05, 0.0), abs=TOL_M
+    )
+    out = expected_outcome(ELL, "in_study", [["exit_room"]])
+    assert (out.pose.x_m, out.pose.y_m) == pytest.approx((-0.05, 4.9), abs=TOL_M)  # the nearer
+    out = expected_outcome(ELL, "in_lounge", [["exit_room"]])  # a 2 m doorless opening
+    assert out.ok and out.pose.x_m == pytest.approx(1.05, abs=TOL_M)
+    _fails(ELL, "in_lounge", [["exit_room"]], "robot.no_exit", today=True)
+    _fails("house", "start", [["exit_room"]], "robot.no_exit")  # a hallway, not a room
+    twice = expected_outcome("house", "in_B", [["exit_room"], ["exit_room"]])
+    assert twice.ok and twice.pose == out_pose_b()
+
+
+def out_pose_b():  # type: ignore[no-untyped-def]
+    return expected_outcome("house", "in_B", [["exit_room"]]).pose
+
+
+def test_leaving_and_turning_walks_the_hall_beside_the_door() -> None:
+    _ok(ELL, "in_study", [["exit_room"], ["turn_left"], ["go_down_hall"]], ("study", "hall"))
+    _ok("house", "in_B", [["exit_room"], ["turn_right"], ["go_down_hall"]],
+        ("B", "hall1", "entrance"))  # fmt: skip
+
+
+def test_moves_and_turns() -> None:
+    out = _ok(ELL, "start", [["move_forward", 2]], ("hall",))
+    assert out.pose.y_m == pytest.approx(0.4 + 2.0, abs=TOL_M)
+    out = _ok(ELL, "start", [["turn_around"], ["move_forward"]], ("hall",))
+    assert out.pose.y_m == pytest.approx(HALF_LEN_M + 0.22, abs=TOL_M)  # stops at the wall
+    out = _ok(
+        "house", "start", [["turn_left"], ["turn_right"], ["turn_right"], ["stop"]], ("entrance",)
+    )
+    assert out.pose.yaw_rad == pytest.approx(0.0, abs=1e-9)
+
+
+def test_save_and_go_to_a_place_by_the_graph() -> None:
+    places = DictPlaces()
+    queue = [["save_location", "home"], ["count_left", 2], ["save_location", "kitchen"],
+             ["go_to_location", "home"], ["go_to_location", "kitchen"]]  # fmt: skip
+    path = ("entrance", "hall1", "B", "hall1", "entrance", "hall1", "B")
+    out = _ok("house", "start", queue, path, places=places)
+    assert out.saved == ("home", "kitchen")
+    assert (out.pose.x_m, out.pose.y_m) == pytest.approx((-0.75, 7.05), abs=TOL_M)
+    home = places.lookup("HOME")
+    assert home is not None and (home.x_m, home.y_m, home.yaw_rad) == (0.0, 0.0, 0.0)
+    _fails("house", "start", [["go_to_location", "attic"]], "nav.unknown_place")
