@@ -45,12 +45,10 @@ def _fails(world: str, start: str, queue: list, key: str, **kw: object):  # type
         ("start", [["count_left", 1]], ("entrance", "hall1", "A")),
         ("start", [["count_right", 1]], ("entrance", "hall1", "hall2")),
         ("start", [["down_hall_turn", "right"]], ("entrance", "hall1", "hall2")),
-        ("in_B", [["turn_around"], ["count_right", 2], ["count_left", 1]], ("B", "hall1", "hall2", "C")),
-        (
-            "in_C",
-            [["turn_around"], ["count_right", 1], ["count_left", 1], ["count_left", 1], ["go_down_hall"]],
-            ("C", "hall2", "hall1", "entrance"),
-        ),
+        ("in_B", [["turn_around"], ["count_right", 2], ["count_left", 1]],
+         ("B", "hall1", "hall2", "C")),
+        ("in_C", [["turn_around"], ["count_right", 1], ["count_left", 1], ["count_left", 1],
+                  ["go_down_hall"]], ("C", "hall2", "hall1", "entrance")),
     ],
 )  # fmt: skip
 def test_the_thesis_paths_and_their_variants_on_the_house(start, queue, regions) -> None:  # type: ignore[no-untyped-def]
