@@ -89,6 +89,20 @@ class RouteGraph:
         self.params = params or ControlParams()
         self._legs: dict[tuple[int, int, int], Leg] = {}
         self._cache: dict[tuple[object, ...], float] = {}
+        self._segs: dict[tuple[object, ...], tuple[str, ...]] = {}
+
+    def segment_regions(
+        self, a: tuple[float, float], b: tuple[float, float]
+    ) -> tuple[str, ...]:
+        """Regions along the straight drive a -> b (sampled every 5 cm), cached by the cm."""
+        key = ("seg", *(int(round(v * 100)) for v in (*a, *b)))
+        got = self._segs.get(key)
+        if got is None:
+            n = max(int(math.ceil(math.hypot(b[0] - a[0], b[1] - a[1]) / 0.05)), 1)
+            t = np.linspace(0.0, 1.0, n + 1)[:, None]
+            pts = np.asarray(a) + t * (np.asarray(b) - np.asarray(a))
+            got = self._segs[key] = self.floor.region_path(pts)
+        return got
 
     def lane_end(self, h: int, u_m: float, v_m: float, half_m: float) -> float:
         """``FloorView.lane_end``, cached on the 2.5 cm grid."""

@@ -111,14 +111,13 @@ class GraphRobot:
 
     def regions(self) -> tuple[str, ...]:
         """Regions the trail passes through, sampled every 5 cm, repeats collapsed."""
-        pts = np.asarray(self.trail, dtype=float)
-        if len(pts) > 1:
-            seg = np.diff(pts, axis=0)
-            n = np.maximum(np.ceil(np.hypot(seg[:, 0], seg[:, 1]) / 0.05), 1).astype(int)
-            k = np.repeat(np.arange(len(seg)), n)
-            t = (np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n) + 1) / np.repeat(n, n)
-            pts = np.vstack([pts[:1], pts[k] + seg[k] * t[:, None]])
-        return self.graph.floor.region_path(pts)
+        out: list[str] = []
+        seg = self.graph.segment_regions
+        for a, b in zip(self.trail, self.trail[1:] or self.trail, strict=False):
+            for r in seg(a, b):
+                if not out or out[-1] != r:
+                    out.append(r)
+        return tuple(out)
 
     # -- on a leg ----------------------------------------------------------------------
     def leg(self) -> Leg:
