@@ -22,8 +22,6 @@ import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
-import numpy as np
-
 from nlnav_cli.control.contracts import Failure, PlaceBook, RobotState, RunResult
 from nlnav_cli.eval.exits import in_hallway, nearest_exit
 from nlnav_cli.eval.floor import heading_index, heading_yaw
