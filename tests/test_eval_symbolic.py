@@ -167,3 +167,14 @@ def test_save_and_go_to_a_place_by_the_graph() -> None:
     home = places.lookup("HOME")
     assert home is not None and (home.x_m, home.y_m, home.yaw_rad) == (0.0, 0.0, 0.0)
     _fails("house", "start", [["go_to_location", "attic"]], "nav.unknown_place")
+
+
+def test_a_door_just_past_a_corner_counts_from_the_turn() -> None:
+    """The advance after a turn (wall + 0.75 m) leaves the robot beside a door 0.4 m past
+    the corner; a person counts it, so the contract counts from the turn (issue 10 class 1).
+    Today's controller starts counting beside it and misses it."""
+    corner = str(WORLDS / "corner.world")
+    out = _ok(corner, "start", [["count_right", 1], ["count_left", 1]], ("hall", "den"))
+    assert out.pose.x_m == pytest.approx(2.0, abs=TOL_M)  # back to the door's middle
+    _fails(corner, "start", [["count_right", 1], ["count_left", 1]], "robot.count_not_found",
+           today=True)  # fmt: skip

@@ -73,6 +73,7 @@ class GraphRobot:
     y_m: float
     h: int
     trail: list[tuple[float, float]] = field(default_factory=list)
+    entry: tuple[int, float, float] | None = None  # where the last turn into a way was made
     start: Pose2D = field(default_factory=lambda: Pose2D(0.0, 0.0, 0.0))
 
     @classmethod
@@ -147,6 +148,7 @@ class GraphRobot:
         p = self.graph.params
         self.along(leg, op.near_m + min(op.width_m / 2.0, 0.9))
         self.h = (self.h + (1 if op.side == "left" else -1)) % 4
+        self.entry = (self.h, self.x_m, self.y_m)  # the turn point, before the advance
         depth = min(max(op.wall_m + p.enter_extra_m, 0.9), 1.6)
         view = self.graph.floor.view(self.h)
         u, v = view.to_view(self.x_m, self.y_m)
@@ -164,6 +166,7 @@ class SymbolicExecutor:
         self.robot = robot
         self.places = places
         self.today = today  # as today's controller does it, without the contract's additions
+        self._entry: tuple[int, float, float] | None = None
         self.state = RobotState.READY
         self.current: Command | None = None
 
@@ -172,6 +175,7 @@ class SymbolicExecutor:
         cmds = tuple(queue)
         for i, cmd in enumerate(cmds):
             try:
+                self._entry, self.robot.entry = self.robot.entry, None
                 self._one(cmd, saved)
             except _Fail as exc:
                 self.state = RobotState.ERROR
@@ -228,7 +232,7 @@ class SymbolicExecutor:
 
     def _count(self, side: str, n: int, kinds: tuple[str, ...] | None) -> None:
         r, p = self.robot, self.robot.graph.params
-        leg = r.leg()
+        leg = self._count_leg()
         stop = r.stop_at(leg, p.stop_gap_m)
         seen = [o for o in leg.side(side) if o.confirm_m <= stop + 1e-6]
         if kinds is not None:
@@ -239,9 +243,19 @@ class SymbolicExecutor:
         r.along(leg, seen[n - 1].confirm_m)
         r.enter(leg, seen[n - 1])
 
+    def _count_leg(self) -> Leg:
+        """The leg a count runs on: from where the robot stands, or (the contract) from the
+        turn that brought it here, so a door just past a corner counts (issue 10 class 1)."""
+        r = self.robot
+        here = r.leg()
+        if self.today or self._entry is None or self._entry[0] != r.h:
+            return here
+        h, x, y = self._entry
+        return r.graph.leg(x, y, h, line_m=here.line_m)
+
     def _last(self, side: str, n: int) -> None:
         r, p = self.robot, self.robot.graph.params
-        leg = r.leg()
+        leg = self._count_leg()
         r.along(leg, r.stop_at(leg, p.last_look_m))
         every = leg.side(side)
         doors = [o for o in every if o.far_m < leg.end_m - 0.1]
@@ -253,7 +267,7 @@ class SymbolicExecutor:
 
     def _pass(self, side: str, n: int) -> None:
         r, p = self.robot, self.robot.graph.params
-        leg = r.leg()
+        leg = self._count_leg()
         stop = r.stop_at(leg, p.stop_gap_m)
         seen = [o for o in leg.side(side) if o.confirm_m <= stop + 1e-6]
         goal = seen[n - 1].far_m + p.pass_beyond_m if len(seen) >= n else math.inf
