@@ -27,6 +27,12 @@ class Throughput:
     wall_s: float  # parse + judge, workers already warm
     parse_s: float  # summed over workers
     judge_s: float
+    cpu_s: float = 0.0  # CPU seconds the workers spent (the machine may be shared)
+
+    @property
+    def per_cpu_s(self) -> float:
+        """Sentences per CPU second: what one free core does, whatever else runs."""
+        return self.cases / self.cpu_s if self.cpu_s > 0 else 0.0
 
     @property
     def sentences_per_s(self) -> float:
@@ -39,6 +45,8 @@ class Throughput:
             "parse_s": round(self.parse_s, 4),
             "judge_s": round(self.judge_s, 4),
             "sentences_per_s": round(self.sentences_per_s, 1),
+            "cpu_s": round(self.cpu_s, 4),
+            "sentences_per_cpu_s": round(self.per_cpu_s, 1),
         }
 
 
@@ -80,14 +88,18 @@ def judge_on_graph(
     )  # fmt: skip
 
 
-def _chunk(cases: Sequence[Case], robot: str, today: bool) -> tuple[list[CaseResult], float, float]:
+Chunk = tuple[list[CaseResult], float, float, float]  # results, parse s, judge s, CPU s
+
+
+def _chunk(cases: Sequence[Case], robot: str, today: bool) -> Chunk:
     from nlnav_cli.language.parser import parse_many
 
+    c0 = time.process_time()
     t0 = time.perf_counter()
     parsed = [p.to_json() for p in parse_many([c.text for c in cases])]
     t1 = time.perf_counter()
     results = [judge_on_graph(c, p, robot, today) for c, p in zip(cases, parsed, strict=True)]
-    return results, t1 - t0, time.perf_counter() - t1
+    return results, t1 - t0, time.perf_counter() - t1, time.process_time() - c0
 
 
 def _warm(robot: str) -> None:
@@ -105,7 +117,7 @@ def _ping(_: int) -> None:
     time.sleep(0.3)  # long enough that each worker takes one: all are warm after the map
 
 
-def _work(item: tuple[list[Case], str, bool]) -> tuple[list[CaseResult], float, float]:
+def _work(item: tuple[list[Case], str, bool]) -> Chunk:
     return _chunk(*item)
 
 
@@ -117,8 +129,8 @@ def run_parse_only(
     if jobs == 1:
         _warm(robot)
         t0 = time.perf_counter()
-        results, parse_s, judge_s = _chunk(cases, robot, today)
-        return results, Throughput(len(cases), time.perf_counter() - t0, parse_s, judge_s)
+        results, parse_s, judge_s, cpu_s = _chunk(cases, robot, today)
+        return results, Throughput(len(cases), time.perf_counter() - t0, parse_s, judge_s, cpu_s)
     size = (len(cases) + jobs - 1) // jobs
     parts = [(list(cases[i : i + size]), robot, today) for i in range(0, len(cases), size)]
     ctx = mp.get_context("spawn")
@@ -127,5 +139,6 @@ def run_parse_only(
         t0 = time.perf_counter()
         got = pool.map(_work, parts, chunksize=1)
         wall = time.perf_counter() - t0
-    results = [r for part, _, _ in got for r in part]
-    return results, Throughput(len(cases), wall, sum(g[1] for g in got), sum(g[2] for g in got))
+    results = [r for part, *_ in got for r in part]
+    parse_s, judge_s, cpu_s = (sum(g[k] for g in got) for k in (1, 2, 3))
+    return results, Throughput(len(cases), wall, parse_s, judge_s, cpu_s)

@@ -62,7 +62,8 @@ def _speed_line(speed: Throughput) -> Text:
     return Text(
         f"\nparse-only: {speed.cases} sentences in {speed.wall_s:.2f} s = "
         f"{speed.sentences_per_s:.0f} sentences/s (parsing {speed.parse_s:.2f} s, "
-        f"judging on the graph {speed.judge_s:.2f} s, summed over workers)"
+        f"judging on the graph {speed.judge_s:.2f} s, summed over workers); "
+        f"{speed.per_cpu_s:.0f} sentences per CPU second"
     )
 
 

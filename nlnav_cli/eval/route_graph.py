@@ -91,9 +91,7 @@ class RouteGraph:
         self._cache: dict[tuple[object, ...], float] = {}
         self._segs: dict[tuple[object, ...], tuple[str, ...]] = {}
 
-    def segment_regions(
-        self, a: tuple[float, float], b: tuple[float, float]
-    ) -> tuple[str, ...]:
+    def segment_regions(self, a: tuple[float, float], b: tuple[float, float]) -> tuple[str, ...]:
         """Regions along the straight drive a -> b (sampled every 5 cm), cached by the cm."""
         key = ("seg", *(int(round(v * 100)) for v in (*a, *b)))
         got = self._segs.get(key)
