@@ -133,3 +133,16 @@ def test_every_leg_of_every_world_is_well_formed(world: str) -> None:
             assert o.kind in KINDS and o.side in ("left", "right")
             assert o.width_m >= g.params.min_opening_m
             assert leg.start_m - 0.61 <= o.near_m < o.far_m <= leg.lane_end_m + 0.03
+
+
+def test_what_turning_into_each_opening_leads_to() -> None:
+    from nlnav_cli.eval.symbolic import turn_into
+
+    g = graph_for("house")
+    leg = g.leg(0.6, 0.6, 1)
+    to_hall2 = turn_into(g, leg, leg.side("right")[0])
+    assert to_hall2.region == "hall2"
+    assert to_hall2.pose.yaw_rad == pytest.approx(0.0, abs=1e-9)  # facing east
+    assert to_hall2.leg.end == "bend_right"  # hall2's east arm bends south
+    to_b = turn_into(g, leg, leg.side("left")[1])
+    assert to_b.region == "B" and to_b.pose.x_m == pytest.approx(-0.75, abs=0.03)

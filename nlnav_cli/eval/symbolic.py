@@ -353,6 +353,23 @@ class SymbolicExecutor:
         return self.robot.graph.floor.region_at(self.robot.x_m, self.robot.y_m)
 
 
+@dataclass(frozen=True)
+class Landing:
+    """Where turning into an opening leads: the region, the pose and the leg ahead."""
+
+    region: str | None
+    pose: Pose2D
+    leg: Leg
+
+
+def turn_into(graph: RouteGraph, leg: Leg, op: Opening) -> Landing:
+    """Turn into ``op`` of ``leg`` as the count commands do (centre, turn, advance)."""
+    x, y = graph.floor.view(leg.h).to_world(leg.start_m, leg.line_m)
+    bot = GraphRobot(graph, x, y, leg.h)
+    bot.enter(leg, op)
+    return Landing(graph.floor.region_at(bot.x_m, bot.y_m), bot.pose, bot.leg())
+
+
 class DictPlaces:
     """A PlaceBook in memory (names compared without case)."""
 
