@@ -178,3 +178,23 @@ def test_a_door_just_past_a_corner_counts_from_the_turn() -> None:
     assert out.pose.x_m == pytest.approx(2.0, abs=TOL_M)  # back to the door's middle
     _fails(corner, "start", [["count_right", 1], ["count_left", 1]], "robot.count_not_found",
            today=True)  # fmt: skip
+
+
+@pytest.mark.parametrize("world", ["house", "office", CROSS, TEE, ELL])
+def test_every_generated_queue_ends_on_free_floor_with_a_known_outcome(world: str) -> None:
+    """The oracle's sample of queues (every command, both sides) never crashes, and every
+    run ends Ready or with a catalogue failure, the robot on free floor."""
+    from nlnav_cli.eval.rcl_agreement import generated_cases
+    from nlnav_cli.eval.route_graph import graph_for
+    from nlnav_cli.messages import say
+
+    g = graph_for(world)
+    cases = generated_cases(world)
+    assert len(cases) >= 17
+    for case in cases:
+        for today in (False, True):
+            out = expected_outcome(world, case["start"], case["queue"], today=today)
+            assert out.status in (RobotState.READY, RobotState.ERROR)
+            assert g.floor.is_free(out.pose.x_m, out.pose.y_m), case
+            if out.failure is not None:
+                assert say(out.failure.key, **out.failure.fields)
