@@ -1,7 +1,7 @@
 """Generated RCL cases run both ways: physics and the route graph, and how often they agree.
 
-    python -m nlnav_cli.eval.rcl_agreement --jobs 2 --save /tmp/rcl_physics.json
-    python -m nlnav_cli.eval.rcl_agreement --load /tmp/rcl_physics.json   # graph side only
+    python -m nlnav_cli.eval.rcl_agreement --jobs 2 --save /tmp/rcl_physics.jsonl
+    python -m nlnav_cli.eval.rcl_agreement --load /tmp/rcl_physics.jsonl  # graph side only
 
 Every named pose of each world gets the same queues: each command with small
 counts on both sides, after the moves that get a robot out of where it stands
@@ -69,11 +69,41 @@ def _physics(case: dict[str, Any]) -> dict[str, Any]:
             "message": got.result.message}  # fmt: skip
 
 
-def run_physics(cases: Sequence[dict[str, Any]], jobs: int) -> list[dict[str, Any]]:
-    if jobs <= 1:
-        return [_physics(c) for c in cases]
-    with mp.get_context("spawn").Pool(jobs) as pool:
-        return pool.map(_physics, cases, chunksize=4)
+def run_physics(
+    cases: Sequence[dict[str, Any]], jobs: int, save: Path | None = None
+) -> list[dict[str, Any]]:
+    """Physics outcomes in case order; with ``save`` each is appended (JSON lines) as it
+    comes, so a long run that is stopped keeps what it did."""
+    out: list[dict[str, Any]] = []
+    fh = save.open("w", encoding="utf-8") if save is not None else None
+    try:
+        if jobs <= 1:
+            results = map(_physics, cases)
+        else:
+            pool = mp.get_context("spawn").Pool(jobs)
+            results = pool.imap(_physics, cases, chunksize=1)
+        for res in results:
+            out.append(res)
+            if fh is not None:
+                fh.write(json.dumps(res) + "\n")
+                fh.flush()
+    finally:
+        if fh is not None:
+            fh.close()
+        if jobs > 1:
+            pool.close()
+    return out
+
+
+def interleaved(cases: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Round robin over (world, pose, prefix) so a partial run samples every start."""
+    groups: dict[str, list[dict[str, Any]]] = {}
+    for c in cases:
+        groups.setdefault(c["id"].rsplit("-", 1)[0], []).append(c)
+    out = []
+    for k in range(max(len(g) for g in groups.values())):
+        out += [g[k] for g in groups.values() if k < len(g)]
+    return out
 
 
 def graph_side(case: dict[str, Any], today: bool) -> dict[str, Any]:
@@ -117,17 +147,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--world", action="append", help="worlds (default: house, office)")
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--save", type=Path, help="write the physics outcomes here")
+    ap.add_argument("--save", type=Path, help="write the physics outcomes here (JSON lines)")
     ap.add_argument("--load", type=Path, help="read physics outcomes saved before (no physics)")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args(argv)
     if args.load is not None:
-        physics = json.loads(args.load.read_text(encoding="utf-8"))
+        lines = args.load.read_text(encoding="utf-8").splitlines()
+        physics = [json.loads(line) for line in lines if line.strip()]
     else:
         cases = [c for w in (args.world or ["house", "office"]) for c in generated_cases(w)]
-        physics = run_physics(cases, args.jobs)
-        if args.save is not None:
-            args.save.write_text(json.dumps(physics), encoding="utf-8")
+        physics = run_physics(interleaved(cases), args.jobs, args.save)
     result = {mode: agreement(physics, mode == "today") for mode in ("today", "contract")}
     if args.json:
         print(json.dumps(result))
