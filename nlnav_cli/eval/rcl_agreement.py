@@ -115,12 +115,13 @@ def graph_side(case: dict[str, Any], today: bool) -> dict[str, Any]:
 
 
 def agreement(physics: Sequence[dict[str, Any]], today: bool) -> dict[str, Any]:
-    ready = same_ready = same = 0
+    ready = same_ready = same = same_msg = 0
     diffs = []
     for ph in physics:
         g = graph_side(ph, today)
         match = all(ph[k] == g[k] for k in ("status", "final_region", "regions"))
         same += match
+        same_msg += match and ph["message"] == g["message"]
         if ph["status"] == "Ready" and not ph.get("collisions"):
             ready += 1
             same_ready += match
@@ -137,6 +138,7 @@ def agreement(physics: Sequence[dict[str, Any]], today: bool) -> dict[str, Any]:
     return {
         "cases": len(physics),
         "same": same,
+        "same_with_message": same_msg,
         "physics_ready": ready,
         "same_on_physics_ready": same_ready,
         "disagreements": diffs,
@@ -166,7 +168,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         n_ok, n_ready = a["same_on_physics_ready"], a["physics_ready"]
         print(
             f"{mode}: same outcome on {n_ok}/{n_ready} cases physics ends Ready "
-            f"({100 * r:.1f}%), on {a['same']}/{a['cases']} in all"
+            f"({100 * r:.1f}%), on {a['same']}/{a['cases']} in all "
+            f"({a['same_with_message']} with the same message too)"
         )
         for d in a["disagreements"]:
             print(f"  {d['id']} {json.dumps(d['queue'])}\n    physics {d['physics']}\n"

@@ -33,6 +33,11 @@ from nlnav_cli.sim.interfaces import Pose2D
 from nlnav_cli.sim.world import World
 
 MAX_BENDS = 12
+_DRIVES = frozenset(
+    {"move_forward", "count_left", "count_right", "count_doors_left", "count_doors_right",
+     "count_halls_left", "count_halls_right", "last_left", "last_right", "pass_left",
+     "pass_right", "down_hall_turn", "go_down_hall", "cross_junction"}
+)  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -193,6 +198,8 @@ class SymbolicExecutor:
         p = r.graph.params
         if name == "stop":
             return
+        if name in _DRIVES and self._jamb_ahead():
+            raise _Fail("robot.blocked")
         if name in ("turn_left", "turn_right", "turn_around"):
             if name != "turn_around" and not self.today and r.graph.floor.in_door(r.x_m, r.y_m):
                 r.step_out()
@@ -242,6 +249,16 @@ class SymbolicExecutor:
             raise _Fail("robot.count_not_found", ordinal=ordinal(n), noun="opening", side=side)
         r.along(leg, seen[n - 1].confirm_m)
         r.enter(leg, seen[n - 1])
+
+    def _jamb_ahead(self) -> bool:
+        """Standing in a door frame facing along the wall: the jamb is right ahead, and the
+        controller's guard takes a jamb seen end-on (a short surface) for an obstacle."""
+        r = self.robot
+        if not r.graph.floor.in_door(r.x_m, r.y_m):
+            return False
+        leg = r.leg()
+        room = leg.lane_end_m - leg.start_m - r.graph.limits.half_length_m
+        return room < r.graph.params.door_max_m  # the lane ends at the frame's own jamb
 
     def _count_leg(self) -> Leg:
         """The leg a count runs on: from where the robot stands, or (the contract) from the
