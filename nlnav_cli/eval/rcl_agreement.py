@@ -55,27 +55,34 @@ _sims: dict[str, Any] = {}
 
 
 def _physics(case: dict[str, Any]) -> dict[str, Any]:
-    from nlnav_cli.control.rcl_cmd import run_queue
+    """One queue on the simulator, as the study runner drives it (a fresh executor with an
+    empty place book, one simulator per world reset to the start; no faults: no random draw)."""
+    from nlnav_cli.control.executor import Executor
+    from nlnav_cli.eval.runner import MemoryPlaces
     from nlnav_cli.rcl import command_from_json
     from nlnav_cli.sim.simulator import Simulator
 
     sim = _sims.get(case["world"])
     if sim is None:
         sim = _sims[case["world"]] = Simulator(case["world"], start=case["start"])
+    sim.reset(case["start"])
     queue = tuple(command_from_json(c) for c in case["queue"])
-    got = run_queue(queue, sim, start=case["start"])
-    return {**case, "status": str(got.result.status), "final_region": got.final_region,
-            "regions": list(collapse(got.regions)), "collisions": got.collisions,
-            "message": got.result.message}  # fmt: skip
+    t0 = sim.time_s()
+    result = Executor(sim, places=MemoryPlaces()).run(
+        queue, should_stop=lambda: sim.time_s() - t0 > 900.0
+    )
+    return {**case, "status": str(result.status), "final_region": sim.region(),
+            "regions": list(collapse(sim.regions_visited())), "collisions": sim.collisions,
+            "message": result.message}  # fmt: skip
 
 
 def run_physics(
-    cases: Sequence[dict[str, Any]], jobs: int, save: Path | None = None
+    cases: Sequence[dict[str, Any]], jobs: int, save: Path | None = None, each: Any = None
 ) -> list[dict[str, Any]]:
-    """Physics outcomes in case order; with ``save`` each is appended (JSON lines) as it
-    comes, so a long run that is stopped keeps what it did."""
+    """Physics outcomes in case order; with ``save`` (or an open file ``each``) each is
+    written (JSON lines) as it comes, so a long run that is stopped keeps what it did."""
     out: list[dict[str, Any]] = []
-    fh = save.open("w", encoding="utf-8") if save is not None else None
+    fh = save.open("w", encoding="utf-8") if save is not None else each
     try:
         if jobs <= 1:
             results = map(_physics, cases)
@@ -88,7 +95,7 @@ def run_physics(
                 fh.write(json.dumps(res) + "\n")
                 fh.flush()
     finally:
-        if fh is not None:
+        if fh is not None and save is not None:
             fh.close()
         if jobs > 1:
             pool.close()
