@@ -136,3 +136,34 @@ def test_score_turn(expect: str, moved: bool, asked: bool, region: str, ok: bool
     after = {"region": region, "x": 0.6, "y": 3.0 if moved else 0.6, "yaw": 1.571}
     reply = SimpleNamespace(question="Where?" if asked else None, reply="...", rcl=())
     assert score_turn(Turn("u", expect), before, after, reply).ok is ok
+
+
+def test_corpus_physics_drives_each_distinct_queue_once(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Physics itself is stubbed here: the point is the bookkeeping (one drive per distinct
+    queue, a cache that resumes, verdicts as the study runner gives them)."""
+    from nlnav_cli.eval import corpus_physics
+
+    driven: list[str] = []
+
+    def fake(cases, jobs, save=None, each=None):  # type: ignore[no-untyped-def]
+        out = []
+        for c in cases:
+            driven.append(c["id"])
+            got = {"count_left": "B"}.get(c["queue"][0][0], "corridor")
+            rec = {**c, "status": "Ready", "final_region": got, "collisions": 0,
+                   "regions": ["entrance", "hall1", got], "message": "Done."}  # fmt: skip
+            each.write(json.dumps(rec) + "\n")
+            out.append(rec)
+        return out
+
+    monkeypatch.setattr(corpus_physics, "run_physics", fake)
+    corpus = _corpus(tmp_path)
+    args = [str(corpus), "--cache", str(tmp_path / "q.jsonl"), "--out", str(tmp_path)]
+    assert corpus_physics.main(args) == 0
+    n_first = len(driven)
+    assert n_first == len(set(driven)) == 4  # four distinct queues; the question is not driven
+    items = {i["id"]: i for i in json.loads((tmp_path / "c.physics.json").read_text())["items"]}
+    assert items["p1-1"]["ok"] and items["q-1"]["status"] == "Question"
+    assert corpus_physics.main(args) == 0 and len(driven) == n_first  # all from the cache
