@@ -89,6 +89,21 @@ class Floor:
         keep = np.concatenate(([True], ids[1:] != ids[:-1]))
         return tuple(self.regions[k - 1] for k in ids[keep].tolist())
 
+    def visible(self, a: tuple[float, float], b: tuple[float, float], reach_m: float) -> bool:
+        """A lidar beam from a reaches b: within reach and free floor all the way."""
+        d = math.hypot(b[0] - a[0], b[1] - a[1])
+        if d > reach_m:
+            return False
+        t = np.linspace(0.0, 1.0, max(int(d / (RES_M / 2)), 2))[:, None]
+        pts = np.asarray(a) + t * (np.asarray(b) - np.asarray(a))
+        ij = np.floor((pts - (self.ox_m, self.oy_m)) / RES_M).astype(int)
+        ok = (
+            (ij >= 0).all(axis=1)
+            & (ij[:, 0] < self.free.shape[0])
+            & (ij[:, 1] < self.free.shape[1])
+        )
+        return bool(ok.all() and self.free[ij[:, 0], ij[:, 1]].all())
+
     def in_door(self, x_m: float, y_m: float) -> bool:
         i, j = self.cell(x_m, y_m)
         return self.inside(i, j) and bool(self.door[i, j])

@@ -22,11 +22,13 @@ import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from nlnav_cli.control.contracts import Failure, PlaceBook, RobotState, RunResult
 from nlnav_cli.eval.exits import in_hallway, nearest_exit
 from nlnav_cli.eval.floor import heading_index, heading_yaw
 from nlnav_cli.eval.goto import path_between
-from nlnav_cli.eval.route_graph import Leg, Opening, RouteGraph, graph_for
+from nlnav_cli.eval.route_graph import LIDAR_RANGE_M, Leg, Opening, RouteGraph, graph_for
 from nlnav_cli.messages import ordinal
 from nlnav_cli.rcl import Command, command_from_json
 from nlnav_cli.sim.interfaces import Pose2D
@@ -260,6 +262,24 @@ class SymbolicExecutor:
         room = leg.lane_end_m - leg.start_m - r.graph.limits.half_length_m
         return room < r.graph.params.door_max_m  # the lane ends at the frame's own jamb
 
+    def _sees(self, leg: Leg, op: Opening, at_m: float) -> bool:
+        """The controller's ``side_gaps`` from where it stopped: beams must pass the side's
+        wall line (the side distance there, at most 3 m) by half a metre in the gap."""
+        r = self.robot
+        sign = 1.0 if op.side == "left" else -1.0
+        view = r.graph.floor.view(leg.h)
+        _, dl, dr = view.depths(at_m, at_m + 0.03, leg.line_m, LIDAR_RANGE_M)
+        here = (dl if op.side == "left" else dr)[:1]
+        wall = min(float(here[0]) if here.size else 3.0, 3.0)
+        u0 = r.graph.floor.view(leg.h).to_view(r.x_m, r.y_m)[0]
+        for a in np.linspace(op.near_m + 0.05, op.far_m - 0.05, 5):
+            # a beam that crosses the wall line (wall + 0.15) at a goes on to wall + 0.5
+            k = (wall + 0.5) / (wall + 0.15)
+            end = view.to_world(u0 + k * (a - u0), leg.line_m + sign * (wall + 0.5))
+            if r.graph.floor.visible((r.x_m, r.y_m), end, LIDAR_RANGE_M):
+                return True
+        return False
+
     def _count_leg(self) -> Leg:
         """The leg a count runs on: from where the robot stands, or (the contract) from the
         turn that brought it here, so a door just past a corner counts (issue 10 class 1)."""
@@ -273,8 +293,11 @@ class SymbolicExecutor:
     def _last(self, side: str, n: int) -> None:
         r, p = self.robot, self.robot.graph.params
         leg = self._count_leg()
-        r.along(leg, r.stop_at(leg, p.last_look_m))
-        every = leg.side(side)
+        stop = r.stop_at(leg, p.last_look_m)
+        r.along(leg, stop)
+        # openings not passed yet are read from the scan where the robot stopped: only
+        # those it can see (a room's doorway hides the hall beyond it)
+        every = [o for o in leg.side(side) if o.confirm_m <= stop or self._sees(leg, o, stop)]
         doors = [o for o in every if o.far_m < leg.end_m - 0.1]
         if n > len(doors):
             doors = every
