@@ -49,6 +49,8 @@ def _fails(world: str, start: str, queue: list, key: str, **kw: object):  # type
          ("B", "hall1", "hall2", "C")),
         ("in_C", [["turn_around"], ["count_right", 1], ["count_left", 1], ["count_left", 1],
                   ["go_down_hall"]], ("C", "hall2", "hall1", "entrance")),
+        ("in_C", [["turn_around"], ["exit_room"], ["count_right", 1], ["count_left", 1],
+                  ["count_left", 1], ["go_down_hall"]], ("C", "hall2", "hall1", "entrance")),
     ],
 )  # fmt: skip
 def test_the_thesis_paths_and_their_variants_on_the_house(start, queue, regions) -> None:  # type: ignore[no-untyped-def]
@@ -198,3 +200,9 @@ def test_every_generated_queue_ends_on_free_floor_with_a_known_outcome(world: st
             assert g.floor.is_free(out.pose.x_m, out.pose.y_m), case
             if out.failure is not None:
                 assert say(out.failure.key, **out.failure.fields)
+
+
+def test_turning_in_a_door_frame_faces_the_jamb_today() -> None:
+    """Today's controller turns in the frame, and its guard then stops at the jamb."""
+    _fails("house", "in_B", [["exit_room"], ["turn_left"], ["count_left", 1]], "robot.blocked",
+           today=True)  # fmt: skip

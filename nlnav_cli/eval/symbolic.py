@@ -256,11 +256,11 @@ class SymbolicExecutor:
         """Standing in a door frame facing along the wall: the jamb is right ahead, and the
         controller's guard takes a jamb seen end-on (a short surface) for an obstacle."""
         r = self.robot
-        if not r.graph.floor.in_door(r.x_m, r.y_m):
-            return False
-        leg = r.leg()
-        room = leg.lane_end_m - leg.start_m - r.graph.limits.half_length_m
-        return room < r.graph.params.door_max_m  # the lane ends at the frame's own jamb
+        for x0, y0, x1, y1 in r.graph.world.doors:
+            if x0 <= r.x_m <= x1 and y0 <= r.y_m <= y1:
+                along_y = (x1 - x0) < (y1 - y0)  # a door in a wall running north-south
+                return along_y == (r.h % 2 == 1)  # facing along that wall
+        return False
 
     def _sees(self, leg: Leg, op: Opening, at_m: float) -> bool:
         """The controller's ``side_gaps`` from where it stopped: beams must pass the side's
