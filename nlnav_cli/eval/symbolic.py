@@ -200,6 +200,8 @@ class SymbolicExecutor:
         p = r.graph.params
         if name == "stop":
             return
+        if name == "cross_junction" and self.today:
+            raise _Fail("robot.unknown_command", name=name)
         if name in _DRIVES and self._jamb_ahead():
             raise _Fail("robot.blocked")
         if name in ("turn_left", "turn_right", "turn_around"):
@@ -224,8 +226,6 @@ class SymbolicExecutor:
         elif name == "go_down_hall":
             self._down_hall()
         elif name == "cross_junction":
-            if self.today:
-                raise _Fail("robot.unknown_command", name=name)
             self._cross()
         elif name == "exit_room":
             self._exit()
