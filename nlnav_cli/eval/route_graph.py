@@ -17,7 +17,6 @@ and a hallway), or a doorway straight across a narrow hall (``doorway_ends``).
 from __future__ import annotations
 
 import math
-from collections import deque
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -25,12 +24,11 @@ import numpy as np
 
 from nlnav_cli.control.params import ControlParams
 from nlnav_cli.eval.floor import RES_M, Floor, build_floor
+from nlnav_cli.eval.side_counter import LIDAR_RANGE_M, SWEEP_M, count_openings
 from nlnav_cli.sim.interfaces import RobotLimits
 from nlnav_cli.sim.robots import robot_limits
 from nlnav_cli.sim.world import World, load_world
 
-LIDAR_RANGE_M = 3.5
-SWEEP_M = 0.05  # distance driven between two lidar sweeps at cruise speed (0.26 m/s, 5 Hz)
 HALL_MAX_WIDTH_M = 2.5  # hallways are 0.9-2.5 m wide (issue 10); rooms are wider or squarer
 KINDS = ("door", "hall", "wide")
 
@@ -180,7 +178,7 @@ class RouteGraph:
         stop = min(lane_end, door or math.inf)
         ops: list[Opening] = []
         for side, d in (("left", dl), ("right", dr)):
-            for near, far, wall, conf in _count(u, d, u0, stop, p):
+            for near, far, wall, conf in count_openings(u, d, u0, stop, p):
                 ops.append(self._opening(view, h, line, side, near, far, wall, conf, stop))
         ops.sort(key=lambda o: (o.near_m, o.side))
         return Leg(h, line, u0, lane_end, door, tuple(ops), _end_kind(ops, door, lane_end))
@@ -250,68 +248,6 @@ class RouteGraph:
             for r in self.world.regions
             if r not in self.hall_regions
         }
-
-
-def _count(
-    u: np.ndarray, d: np.ndarray, u0: float, stop: float, p: ControlParams
-) -> list[tuple[float, float, float, float]]:
-    """The controller's SideCounter on a side-distance profile: (near, far, wall, confirmed at).
-
-    Sampled once a sweep from u0 to ``stop``; the baseline is the 75th percentile of the
-    wall distances of the last ``baseline_window_m``; an opening is counted on the second
-    open sweep, then the counter re-arms when the wall is back.
-    """
-    step = max(int(round(SWEEP_M / RES_M)), 1)
-    i0 = int(np.searchsorted(u, u0))
-    i1 = int(np.searchsorted(u, stop))
-    walls: deque[tuple[float, float]] = deque()
-    armed, above, below, closed = False, 0, 0, 0
-    out = []
-    far_reach = LIDAR_RANGE_M - 1e-6
-
-    def add(s: float, dist: float) -> None:
-        walls.append((s, dist))
-        while walls and s - walls[0][0] > p.baseline_window_m:
-            walls.popleft()
-
-    for i in range(i0, i1, step):
-        s, side = float(u[i]), float(d[i]) if d[i] < far_reach else math.inf
-        if not walls:
-            if side < p.far_side_m:
-                add(s, side)
-                armed = True
-            continue
-        lines = sorted(w for _, w in walls)
-        wall = max(0.05, lines[int(0.75 * (len(lines) - 1))])
-        thr = max(p.opening_ratio * wall, wall + p.opening_depth_m)
-        if not armed:
-            back = min(p.rearm_ratio * wall, wall + 0.25)
-            below = below + 1 if side < back else 0
-            closed = closed + 1 if side <= thr else 0
-            if below >= p.confirm_scans or closed >= p.confirm_scans + 3:
-                armed, above = True, 0
-            if side < p.far_side_m and (below or closed > p.confirm_scans):
-                add(s, side)
-            continue
-        if side <= thr:
-            above = 0
-            if side < p.far_side_m:
-                add(s, side)
-            continue
-        above += 1
-        if above < p.confirm_scans:
-            continue
-        shut = d <= thr
-        before = np.nonzero(shut[: i + 1])[0]
-        near = float(u[before[-1]] + 0.5 * RES_M) if before.size else s - 0.6
-        near = max(near, s - 0.6)
-        after = np.nonzero(shut[i:])[0]
-        far = float(u[i + after[0]] - 0.5 * RES_M) if after.size else float(u[-1] + 0.5 * RES_M)
-        armed, below = False, 0
-        if far - near < p.min_opening_m:
-            continue
-        out.append((near, far, wall, s))
-    return out
 
 
 END_ZONE_M = 0.6  # openings whose far side is this near the end wall are part of the end
