@@ -20,21 +20,28 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
 from nlnav_cli.control.contracts import Failure, PlaceBook, RobotState, RunResult
 from nlnav_cli.eval.exits import in_hallway, nearest_exit
-from nlnav_cli.eval.floor import heading_index, heading_yaw
+from nlnav_cli.eval.floor import heading_index
 from nlnav_cli.eval.goto import path_between
-from nlnav_cli.eval.route_graph import Leg, Opening, RouteGraph, graph_for
+from nlnav_cli.eval.graph_robot import GraphRobot, Landing, turn_into  # noqa: F401 (API)
+from nlnav_cli.eval.route_graph import Leg, Opening, graph_for
+from nlnav_cli.eval.side_counter import LIDAR_RANGE_M
 from nlnav_cli.messages import ordinal
 from nlnav_cli.rcl import Command, command_from_json
 from nlnav_cli.sim.interfaces import Pose2D
 from nlnav_cli.sim.world import World
 
 MAX_BENDS = 12
+_DRIVES = frozenset(
+    {"move_forward", "count_left", "count_right", "count_doors_left", "count_doors_right",
+     "count_halls_left", "count_halls_right", "last_left", "last_right", "pass_left",
+     "pass_right", "down_hall_turn", "go_down_hall", "cross_junction"}
+)  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -66,98 +73,6 @@ class _Fail(Exception):
         self.failure = Failure(key, dict(fields))
 
 
-@dataclass
-class GraphRobot:
-    """A robot on the graph: position, heading (quarter turns) and the trail it drove."""
-
-    graph: RouteGraph
-    x_m: float
-    y_m: float
-    h: int
-    trail: list[tuple[float, float]] = field(default_factory=list)
-    start: Pose2D = field(default_factory=lambda: Pose2D(0.0, 0.0, 0.0))
-
-    @classmethod
-    def at(cls, graph: RouteGraph, pose: Pose2D) -> GraphRobot:
-        r = cls(graph, pose.x_m, pose.y_m, heading_index(pose.yaw_rad), start=pose)
-        r.trail.append((pose.x_m, pose.y_m))
-        return r
-
-    @property
-    def pose(self) -> Pose2D:
-        return Pose2D(float(self.x_m), float(self.y_m), heading_yaw(self.h))
-
-    def map_pose(self) -> Pose2D:
-        """The pose in the map frame (the start pose is its origin), as the tracker keeps it."""
-        s = self.start
-        dx, dy = self.x_m - s.x_m, self.y_m - s.y_m
-        c, sn = math.cos(s.yaw_rad), math.sin(s.yaw_rad)
-        yaw = math.atan2(
-            math.sin(heading_yaw(self.h) - s.yaw_rad), math.cos(heading_yaw(self.h) - s.yaw_rad)
-        )
-        return Pose2D(c * dx + sn * dy, -sn * dx + c * dy, yaw)
-
-    def world_pose(self, m: Pose2D) -> Pose2D:
-        s = self.start
-        c, sn = math.cos(s.yaw_rad), math.sin(s.yaw_rad)
-        return Pose2D(
-            s.x_m + c * m.x_m - sn * m.y_m, s.y_m + sn * m.x_m + c * m.y_m, s.yaw_rad + m.yaw_rad
-        )
-
-    def go(self, x_m: float, y_m: float) -> None:
-        """Drive straight to (x, y); the trail keeps the corners, the judge samples it."""
-        self.x_m, self.y_m = float(x_m), float(y_m)
-        self.trail.append((self.x_m, self.y_m))
-
-    def regions(self) -> tuple[str, ...]:
-        """Regions the trail passes through, sampled every 5 cm, repeats collapsed."""
-        pts = np.asarray(self.trail, dtype=float)
-        if len(pts) > 1:
-            seg = np.diff(pts, axis=0)
-            n = np.maximum(np.ceil(np.hypot(seg[:, 0], seg[:, 1]) / 0.05), 1).astype(int)
-            k = np.repeat(np.arange(len(seg)), n)
-            t = (np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n) + 1) / np.repeat(n, n)
-            pts = np.vstack([pts[:1], pts[k] + seg[k] * t[:, None]])
-        return self.graph.floor.region_path(pts)
-
-    # -- on a leg ----------------------------------------------------------------------
-    def leg(self) -> Leg:
-        return self.graph.leg(self.x_m, self.y_m, self.h)
-
-    def along(self, leg: Leg, u_m: float) -> None:
-        x, y = self.graph.floor.view(leg.h).to_world(u_m, leg.line_m)
-        self.go(x, y)
-
-    def stop_at(self, leg: Leg, gap_m: float, doorway_ends: bool = True) -> float:
-        end = leg.end_m if doorway_ends else leg.lane_end_m
-        return max(end - self.graph.limits.half_length_m - gap_m, leg.start_m)
-
-    def step_out(self) -> None:
-        """Turning in a door frame turns in the hallway beside it: first out to its middle.
-
-        (Today's controller turns in the frame and stops askew, issue 10 class 7.)"""
-        dx, dy = ((1, 0), (0, 1), (-1, 0), (0, -1))[self.h]
-        px, py = self.x_m + 0.15 * dx, self.y_m + 0.15 * dy
-        for _, x0, y0, x1, y1 in self.graph.world.spaces:
-            if x0 <= px <= x1 and y0 <= py <= y1:
-                lo, hi = (x0, x1) if dx else (y0, y1)
-                if hi - lo <= self.graph.params.corridor_max_m:
-                    mid = 0.5 * (lo + hi)
-                    self.go(mid if dx else self.x_m, self.y_m if dx else mid)
-                return
-
-    def enter(self, leg: Leg, op: Opening) -> None:
-        p = self.graph.params
-        self.along(leg, op.near_m + min(op.width_m / 2.0, 0.9))
-        self.h = (self.h + (1 if op.side == "left" else -1)) % 4
-        depth = min(max(op.wall_m + p.enter_extra_m, 0.9), 1.6)
-        view = self.graph.floor.view(self.h)
-        u, v = view.to_view(self.x_m, self.y_m)
-        room = self.graph.lane_end(self.h, u, v, self.graph.limits.half_width_m + p.guard_margin_m)
-        ahead = min(depth, room - u - self.graph.limits.half_length_m - p.stop_gap_m)
-        self.go(*view.to_world(u + max(ahead, 0.0), v))
-
-
 class SymbolicExecutor:
     """Runs queues on the graph; the place book maps names to map-frame poses."""
 
@@ -167,6 +82,7 @@ class SymbolicExecutor:
         self.robot = robot
         self.places = places
         self.today = today  # as today's controller does it, without the contract's additions
+        self._entry: tuple[int, float, float] | None = None
         self.state = RobotState.READY
         self.current: Command | None = None
 
@@ -175,6 +91,7 @@ class SymbolicExecutor:
         cmds = tuple(queue)
         for i, cmd in enumerate(cmds):
             try:
+                self._entry, self.robot.entry = self.robot.entry, None
                 self._one(cmd, saved)
             except _Fail as exc:
                 self.state = RobotState.ERROR
@@ -192,6 +109,10 @@ class SymbolicExecutor:
         p = r.graph.params
         if name == "stop":
             return
+        if name == "cross_junction" and self.today:
+            raise _Fail("robot.unknown_command", name=name)
+        if name in _DRIVES and self._jamb_ahead():
+            raise _Fail("robot.blocked")
         if name in ("turn_left", "turn_right", "turn_around"):
             if name != "turn_around" and not self.today and r.graph.floor.in_door(r.x_m, r.y_m):
                 r.step_out()
@@ -220,8 +141,6 @@ class SymbolicExecutor:
                 raise _Fail("robot.bend_both_ways" if both else "robot.no_bend")
             self._end_turn(leg, leg.end.removeprefix("bend_"))
         elif name == "cross_junction":
-            if self.today:
-                raise _Fail("robot.unknown_command", name=name)
             self._cross()
         elif name == "exit_room":
             self._exit()
@@ -237,7 +156,7 @@ class SymbolicExecutor:
 
     def _count(self, side: str, n: int, kinds: tuple[str, ...] | None) -> None:
         r, p = self.robot, self.robot.graph.params
-        leg = r.leg()
+        leg = self._count_leg()
         stop = r.stop_at(leg, p.stop_gap_m)
         seen = [o for o in leg.side(side) if o.confirm_m <= stop + 1e-6]
         if kinds is not None:
@@ -248,11 +167,52 @@ class SymbolicExecutor:
         r.along(leg, seen[n - 1].confirm_m)
         r.enter(leg, seen[n - 1])
 
+    def _jamb_ahead(self) -> bool:
+        """Standing in a door frame facing along the wall: the jamb is right ahead, and the
+        controller's guard takes a jamb seen end-on (a short surface) for an obstacle."""
+        r = self.robot
+        for x0, y0, x1, y1 in r.graph.world.doors:
+            if x0 <= r.x_m <= x1 and y0 <= r.y_m <= y1:
+                along_y = (x1 - x0) < (y1 - y0)  # a door in a wall running north-south
+                return along_y == (r.h % 2 == 1)  # facing along that wall
+        return False
+
+    def _sees(self, leg: Leg, op: Opening, at_m: float) -> bool:
+        """The controller's ``side_gaps`` from where it stopped: beams must pass the side's
+        wall line (the side distance there, at most 3 m) by half a metre in the gap."""
+        r = self.robot
+        sign = 1.0 if op.side == "left" else -1.0
+        view = r.graph.floor.view(leg.h)
+        _, dl, dr = view.depths(at_m, at_m + 0.03, leg.line_m, LIDAR_RANGE_M)
+        here = (dl if op.side == "left" else dr)[:1]
+        wall = min(float(here[0]) if here.size else 3.0, 3.0)
+        u0 = r.graph.floor.view(leg.h).to_view(r.x_m, r.y_m)[0]
+        for a in np.linspace(op.near_m + 0.05, op.far_m - 0.05, 5):
+            # a beam that crosses the wall line (wall + 0.15) at a goes on to wall + 0.5
+            k = (wall + 0.5) / (wall + 0.15)
+            end = view.to_world(u0 + k * (a - u0), leg.line_m + sign * (wall + 0.5))
+            if r.graph.floor.visible((r.x_m, r.y_m), end, LIDAR_RANGE_M):
+                return True
+        return False
+
+    def _count_leg(self) -> Leg:
+        """The leg a count runs on: from where the robot stands, or (the contract) from the
+        turn that brought it here, so a door just past a corner counts (issue 10 class 1)."""
+        r = self.robot
+        here = r.leg()
+        if self.today or self._entry is None or self._entry[0] != r.h:
+            return here
+        h, x, y = self._entry
+        return r.graph.leg(x, y, h, line_m=here.line_m)
+
     def _last(self, side: str, n: int) -> None:
         r, p = self.robot, self.robot.graph.params
-        leg = r.leg()
-        r.along(leg, r.stop_at(leg, p.last_look_m))
-        every = leg.side(side)
+        leg = self._count_leg()
+        stop = r.stop_at(leg, p.last_look_m)
+        r.along(leg, stop)
+        # openings not passed yet are read from the scan where the robot stopped: only
+        # those it can see (a room's doorway hides the hall beyond it)
+        every = [o for o in leg.side(side) if o.confirm_m <= stop or self._sees(leg, o, stop)]
         doors = [o for o in every if o.far_m < leg.end_m - 0.1]
         if n > len(doors):
             doors = every
@@ -262,7 +222,7 @@ class SymbolicExecutor:
 
     def _pass(self, side: str, n: int) -> None:
         r, p = self.robot, self.robot.graph.params
-        leg = r.leg()
+        leg = self._count_leg()
         stop = r.stop_at(leg, p.stop_gap_m)
         seen = [o for o in leg.side(side) if o.confirm_m <= stop + 1e-6]
         goal = seen[n - 1].far_m + p.pass_beyond_m if len(seen) >= n else math.inf
