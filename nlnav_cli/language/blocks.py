@@ -126,6 +126,14 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
         sym = number_sym(tok.text, i) or _word_sym(tok, lex, i)
         if sym.cls == "CARD" and _list_marker(out, toks, i):
             sym = Sym("FILL", tok.text, tok.text, i)  # "1. turn around 2. take the ..."
+        elif sym.cls == "CARD" and out and out[-1].text == "number":
+            sym = Sym("ORD", sym.value, tok.text, i)  # "door number four": the fourth
+        elif sym.cls == "CARD" and _counting_aloud(out, sym):
+            sym = Sym("FILL", tok.text, tok.text, i)  # "one, two, three, four!"
+            for k in range(len(out) - 1, max(-1, len(out) - 4), -1):
+                if out[k].cls == "CARD":
+                    out[k] = Sym("FILL", out[k].text, out[k].text, out[k].index)  # its "one"
+                    break
         prev = out[-1] if out else None
         nxt = toks[i + 1].text if i + 1 < len(toks) else ""
         w = tok.text
@@ -189,6 +197,8 @@ def _is_intensifier(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
     if nxt not in _INTENSIFIED and not (nxt == "to" and after in ("the", "end")):
         return False
     prev = before[-1] if before else None
+    if prev is None and nxt == "up":
+        return True  # "Right up the corridor to the end, ..."
     if prev is None or prev.cls == "SEP":
         far = nxt == "to" and i + 3 < len(toks) and toks[i + 3].text in ("top", "end", "bottom")
         return nxt in _ONLY_PLACES or far  # "..., right to the top"; "right at the end": a side
@@ -197,6 +207,20 @@ def _is_intensifier(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
     if prev.text in _SIDE_BEFORE or prev.cls in ("VERB", "ORD", "NEXT", "INDEF", "CARD"):
         return prev.text == "go" and nxt in ("up", "to")  # "go right up the hall"
     return True
+
+
+def _counting_aloud(before: list[Sym], sym: Sym) -> bool:
+    """A number right after the number before it, a comma or two apart: counting aloud."""
+    prev = [s for s in before[-3:] if s.cls != "SEP"]
+    if not prev:
+        return False
+    last = prev[-1]
+    counted = last.cls in ("CARD", "FILL") and last.text != sym.text
+    return counted and _NUMBER_WORDS.get(last.text, -9) == int(sym.value) - 1  # type: ignore[call-overload]
+
+
+_NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "1": 1, "2": 2}
+_NUMBER_WORDS |= {"3": 3, "4": 4, "5": 5, "6": 6, "seven": 7, "eight": 8}
 
 
 def _list_marker(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:

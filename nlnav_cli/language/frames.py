@@ -161,7 +161,8 @@ def block_frames(
     verb = verbs[-1] if len(verbs) > 1 and verbs[0] == "go" else (verbs[0] if verbs else None)
     sides = [str(s.value) for s in block if s.cls == "SIDE"]
     side = sides[0] if sides else None
-    hintable = bool({"ORD", "NEXT", "LAST"} & classes or "one" in texts) and "END" not in classes
+    one = any(s.text == "one" and s.cls == "ENTR" for s in block)
+    hintable = bool({"ORD", "NEXT", "LAST"} & classes or one) and "END" not in classes
     if side is None and side_hint and hintable:
         side = side_hint
     dirs = {str(s.value) for s in block if s.cls == "DIR"}
@@ -216,6 +217,8 @@ def block_frames(
     junction = _junction_frames(block, classes, side, verb, dirs, info, base)
     if junction is not None:
         return junction
+    if verb == "count" and not info["count"] and not info["last"]:
+        return [Frame("note", side, **base)]  # "count the doors on your left": how, not which
     if verb == "face" and not side and not dirs & {"around", "back"}:
         return [Frame("note", **base)]  # "so you face the door": a description
     back_to = any(a == "back" and b == "to" for a, b in zip(texts, texts[1:], strict=False))

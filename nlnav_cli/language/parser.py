@@ -251,6 +251,8 @@ def _restates(
         return True
     if opener_only:
         return False
+    if decision.action == "count" and "LAST" in {s.cls for s in block} and len(got) == 1:
+        return True  # "the fourth door on the right, one before the last": one door, twice
     one = any(s.cls == "ENTR" and s.text in ("one", "ones") for s in block)
     classes = {s.cls for s in block}
     if one and classes & {"ORD", "LAST"} and not classes & {"NEXT", "REPEAT", "AFTER"}:
