@@ -3,7 +3,8 @@
 The writers (eval/README.md, "Independent corpora") saw only a map picture and a plain
 description; their raw files (eval/independent/raw/) are the input. A line is sealed when
 the sha256 of its writer and text falls in the first TEST_SHARE of the hash range, so a
-line's set never changes when more lines are written, and nobody chooses it. Run: ``python eval/split_corpus.py OUT_DIR RAW.jsonl [RAW.jsonl ...]``.
+line's set never changes when more lines are written, and nobody chooses it.
+Run: ``python eval/split_corpus.py OUT_DIR RAW.jsonl [RAW.jsonl ...]``.
 Dialog files (lines with "turns") are split the same way by world.
 """
 
@@ -18,6 +19,7 @@ from pathlib import Path
 
 TEST_SHARE = 0.35  # of each line's hash range; lines read before sealing stay in dev
 FIRST_WRITERS = frozenset({"w1", "w2"})
+FIRST_SHARE = 0.3  # the first split's sealed share of each route group
 
 
 def _key(writer: str, row: dict) -> str:
@@ -38,8 +40,8 @@ def _first_split_dev(groups: dict[str, list[tuple[str, dict]]]) -> set[str]:
     sealed the top 30%; its dev lines were read while tuning, so they stay in dev."""
     seen: set[str] = set()
     for rows in groups.values():
-        early = sorted((kr for kr in rows if kr[1]["writer"] in FIRST_WRITERS), key=lambda kr: kr[0])
-        seen.update(k for k, _ in early[math.ceil(TEST_SHARE * len(early)) :])
+        early = sorted((kr for kr in rows if kr[1]["writer"] in FIRST_WRITERS), key=lambda k: k[0])
+        seen.update(k for k, _ in early[math.ceil(FIRST_SHARE * len(early)) :])
     return seen
 
 
