@@ -55,7 +55,7 @@ def test_smoke_three_cases_through_the_command(
     ]
     f = tmp_path / "smoke.jsonl"
     f.write_text("\n".join(json.dumps(x) for x in lines) + "\n", encoding="utf-8")
-    assert main(["eval", str(f), "--json", "--jobs", "2"]) == 0
+    assert main(["eval", str(f), "--json", "--jobs", "2"]) == 1  # issue 11: a bad line fails
     captured = capsys.readouterr()
     assert f"{f}, line 2: missing field(s)" in captured.err
     out = json.loads(captured.out)
