@@ -62,3 +62,28 @@ door -0.1 1.0 0 1.9
 pose start -1.5 1.45 0
 pose facing_away -1.5 2.2 180
 """
+
+# A room left through a 2 m doorless opening onto a hall, with a plain door room beyond.
+WIDE = """
+name wide
+space hall 0 0 1.2 9.0
+space R -3.1 2.0 -0.1 5.5
+space S -3.1 5.6 -0.1 8.6
+door -0.1 2.5 0 4.5
+door -0.1 6.5 0 7.4
+pose start 0.6 0.5 90
+pose in_R -1.8 3.2 180
+"""
+
+# A 1.4 m hall with a bench (a 0.6 m box) against its east wall, half across the way,
+# and two rooms on the west.
+BENCH = """
+name bench
+space hall 0 0 1.4 10.0
+space L1 -3.1 1.5 -0.1 4.5
+space L2 -3.1 6.0 -0.1 9.0
+door -0.1 2.5 0 3.4
+door -0.1 7.0 0 7.9
+box 1.1 5.0 0.6
+pose start 0.7 0.5 90
+"""

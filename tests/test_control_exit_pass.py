@@ -15,7 +15,7 @@ from numpy.testing import assert_allclose
 from test_control_geometry import LIMITS, cast, corridor
 
 from nlnav_cli.control.contracts import Progress, RobotState
-from nlnav_cli.control.doorway import find_doorway, in_door_frame, in_hallway
+from nlnav_cli.control.doorway import WIDE_MAX_M, find_doorway, in_door_frame, in_hallway
 from nlnav_cli.control.executor import Executor
 from nlnav_cli.control.geometry import base_points
 from nlnav_cli.control.params import ControlParams
@@ -65,6 +65,31 @@ def test_the_nearest_of_two_doorways_is_preferred() -> None:
 @pytest.mark.parametrize(("a", "b"), [(0.0, 0.4), (-1.1, 1.1)])
 def test_gaps_too_narrow_or_too_wide_are_not_doorways(a: float, b: float) -> None:
     assert find_doorway(cast(room([("e", a, b)])), LIMITS, P) is None
+
+
+def test_a_wide_doorless_opening_is_a_way_out_when_asked_for() -> None:
+    # issue 10 class 3: 1.5-3 m openings; exit_room looks for them when no door is seen
+    door = find_doorway(cast(room([("e", -1.1, 1.1)])), LIMITS, P, max_width_m=WIDE_MAX_M)
+    assert door is not None
+    assert_allclose(door.centre, (1.5, 0.0), atol=0.03)
+    assert_allclose(door.width_m, 2.2, atol=0.1)  # the last wall hits, 1 degree apart
+
+
+def test_a_door_by_the_room_s_corner_is_found() -> None:
+    # class 4: the door's far jamb is 0.15 m from the corner; the wall turns there
+    door = find_doorway(cast(room([("e", 0.45, 1.35)])), LIMITS, P)
+    assert door is not None
+    assert_allclose(door.centre, (1.5, 0.9), atol=0.03)
+
+
+@pytest.mark.parametrize("y0", [0.9, 0.6, 0.3])
+def test_a_couch_in_a_room_does_not_make_it_a_hallway(y0: float) -> None:
+    # class 4: the couch's 0.8 m face and the wall across are straight and parallel,
+    # but they do not run on past the robot both ways as a hallway's walls do
+    couch = [(-0.4, -0.6, 0.4, -0.6), (-0.4, -0.6, -0.4, -1.5), (0.4, -0.6, 0.4, -1.5)]
+    scan = cast(room([("e", 0.2, 1.1)]) + couch, y0=y0)
+    assert not in_hallway(*base_points(scan, LIMITS), P)
+    assert find_doorway(scan, LIMITS, P) is not None
 
 
 def test_a_closed_room_has_no_doorway() -> None:

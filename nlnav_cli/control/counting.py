@@ -16,6 +16,7 @@ from nlnav_cli.control.doorway import in_door_frame
 from nlnav_cli.control.drive import drive_to_s, follow
 from nlnav_cli.control.driver import CommandFailed, Driver, View
 from nlnav_cli.control.geometry import front_gap, side_distance
+from nlnav_cli.control.hall import way_on
 from nlnav_cli.control.openings import DOOR, HALL, Opening, SideCounter, straight_wall
 from nlnav_cli.control.turning import turn_by
 from nlnav_cli.messages import ordinal
@@ -29,17 +30,18 @@ def feed(drv: Driver, counter: SideCounter, view: View) -> Opening | None:
     return counter.update(s, l_robot, side_m, view.ax, view.ay)
 
 
-def new_counter(drv: Driver, side: str) -> SideCounter:
+def new_counter(drv: Driver, side: str, seed: bool = True) -> SideCounter:
     """A counter for ``side`` that already holds an opening the robot starts beside.
 
     After a turn into a hallway the robot stands up to 1.6 m into it; a door beside
     it there is one a person counts, but the counter would find no wall before it
     and drive past. So the start sweep is read at once: if a straight wall runs
     along that side (behind and ahead), an opening in it abreast of the robot counts.
+    Not with ``seed`` False: the opening beside is the room the robot just came out of.
     """
     counter = SideCounter(side, drv.params)
     view = drv.sense()
-    if in_door_frame(view.bx, view.by):
+    if not seed or in_door_frame(view.bx, view.by):
         return counter  # the jambs beside are the door the robot stands in, not one to count
     wall = straight_wall(view.ax, view.ay, side, drv.params.far_side_m)
     if wall is None:
@@ -56,9 +58,9 @@ def new_counter(drv: Driver, side: str) -> SideCounter:
     return counter
 
 
-def count_and_enter(drv: Driver, side: str, n: int, on_turn=None) -> None:
+def count_and_enter(drv: Driver, side: str, n: int, on_turn=None, *, seed: bool = True) -> None:
     """Drive counting openings on ``side``; enter the Nth, or fail at the end of the hallway."""
-    counter = new_counter(drv, side)
+    counter = new_counter(drv, side, seed)
     drv.counted, drv.target = 0, n
 
     def hook(view: View) -> bool:
@@ -75,16 +77,19 @@ def count_and_enter(drv: Driver, side: str, n: int, on_turn=None) -> None:
 
 
 NOUNS = {DOOR: "door", HALL: "hallway"}
+WALK_BACK_M = 1.5  # an opening farther behind than this is walked back to, not reversed to
 
 
-def count_kind_and_enter(drv: Driver, side: str, n: int, kind: str, on_turn=None) -> None:
+def count_kind_and_enter(
+    drv: Driver, side: str, n: int, kind: str, on_turn=None, *, seed: bool = True
+) -> None:
     """As count_and_enter, but only openings of ``kind`` (DOOR or HALL) count.
 
     Every opening is still found as by the plain count; its kind comes from what the
     scan shows through it (``SideCounter.kind``), usually before the robot is abreast
     of it. The robot stops at the Nth of the kind and enters it (back up if it went on).
     """
-    counter = new_counter(drv, side)
+    counter = new_counter(drv, side, seed)
     drv.counted, drv.target = 0, n
     chosen: list[int] = []
 
@@ -144,7 +149,17 @@ def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int
         op = counter.openings[index]
     width = op.far_s - op.near_s if math.isfinite(op.far_s) else 1.0
     centre = op.near_s + min(width / 2.0, 0.9)
-    drive_to_s(drv, centre)
+    back_m = drv.along()[0] - centre
+    if back_m > WALK_BACK_M:
+        # far behind (last_X): turn round and walk back, steering past what stands in the
+        # hallway as on the way there; the opening is then on the other side
+        _turn(drv, math.pi, on_turn)
+        s0 = drv.along()[0]
+        follow(drv, stop_gap_m=p.stop_gap_m, max_m=back_m, doorway_ends=False)
+        drive_to_s(drv, s0 + back_m)
+        side = "right" if side == "left" else "left"
+    else:
+        drive_to_s(drv, centre)
     if on_turn is not None:
         on_turn(True)
     turn_by(drv, math.pi / 2 if side == "left" else -math.pi / 2)
@@ -158,6 +173,14 @@ def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int
         # something just inside (a box in the room): fine once the body is past the frame
         if exc.failure.key != "robot.blocked" or drv.along()[0] - s0 < op.wall_m + 0.3:
             raise
+
+
+def _turn(drv: Driver, delta_rad: float, on_turn=None) -> None:
+    if on_turn is not None:
+        on_turn(True)
+    turn_by(drv, delta_rad)
+    if on_turn is not None:
+        on_turn(False)
 
 
 def down_hall_turn(drv: Driver, side: str, on_turn=None) -> None:
@@ -238,20 +261,25 @@ def _beams_through(view: View, sign: float, wall: float, x0: float, x1: float) -
     return int(np.count_nonzero(passing)) >= 3
 
 
-def last_and_enter(drv: Driver, side: str, n: int, on_turn=None) -> None:
+def last_and_enter(drv: Driver, side: str, n: int, on_turn=None, *, seed: bool = True) -> None:
     """Drive to the end remembering openings on ``side``, go back to the Nth from the end, enter."""
     p = drv.params
-    counter = new_counter(drv, side)
+    counter = new_counter(drv, side, seed)
     drv.counted, drv.target = 0, None
+
+    lim = drv.limits
+    need = 2.0 * (lim.half_width_m + p.side_clearance_m)
 
     def hook(view: View) -> bool:
         if feed(drv, counter, view) is not None:
             drv.counted = len(counter.openings)
-        return False
+        # Stop while the end is still a little way off (so the robot does not drive out
+        # into a crossing it will not use) and read the rest of the side from the scan;
+        # furniture closing only the robot's lane is no end: the follower steers past it.
+        gap = front_gap(view.bx, view.by, lim, p.guard_margin_m)
+        return gap <= p.last_look_m and not way_on(view, gap + lim.half_length_m + 0.3, need)
 
-    # Stop while the end is still a little way off (so the robot does not drive out
-    # into a crossing it will not use) and read the rest of the side from the scan.
-    follow(drv, stop_gap_m=p.last_look_m, max_m=p.max_forward_m, on_view=hook)
+    follow(drv, stop_gap_m=p.stop_gap_m, max_m=p.max_forward_m, on_view=hook)
     view = drv.sense()
     ahead = front_gap(view.bx, view.by, drv.limits, p.guard_margin_m)
     end_x = min(ahead, p.last_look_m + 0.3) + drv.limits.half_length_m
@@ -278,14 +306,14 @@ def _overlap(a: Opening, b: Opening) -> bool:
     return a.near_s < b.far_s and b.near_s < a1
 
 
-def pass_openings(drv: Driver, side: str, n: int) -> None:
+def pass_openings(drv: Driver, side: str, n: int, *, seed: bool = True) -> None:
     """Drive on past N openings on ``side`` without turning; stop just past the Nth's far jamb.
 
     Counted exactly like count_left/right; the stop is far enough past the jamb
     that a count started here does not see that opening again.
     """
     p = drv.params
-    counter = new_counter(drv, side)
+    counter = new_counter(drv, side, seed)
     drv.counted, drv.target = 0, n
 
     def goal() -> float | None:

@@ -27,6 +27,7 @@ from nlnav_cli.sim.interfaces import Pose2D, RobotLimits, Scan, wrap_angle
 
 WALL_HALF_M = 0.05  # the frame's middle lies this far past the jamb line (walls are ~0.1 m)
 HALL_MAX_M = 2.6  # a wall nearer than this straight out of a door is a hallway's far wall
+WIDE_MAX_M = 3.1  # a doorless opening out of a room is up to this wide (issue 10: 1.5-3 m)
 
 
 @dataclass(frozen=True)
@@ -71,7 +72,8 @@ def in_hallway(bx: np.ndarray, by: np.ndarray, params: ControlParams) -> bool:
     """Two straight, parallel walls close on both sides, in some direction: a hallway, not a room.
 
     Tried every 5 degrees (the robot may stand askew); the walls must fit lines along
-    that direction, so the two walls of a room's corner seen across it do not count.
+    that direction, so the two walls of a room's corner seen across it do not count,
+    and run on past the robot both ways, so furniture standing in a room does not.
     """
     for deg in range(0, 180, 5):
         ax, ay = to_axis(bx, by, math.radians(deg))
@@ -85,9 +87,20 @@ def in_hallway(bx: np.ndarray, by: np.ndarray, params: ControlParams) -> bool:
             continue
         sides = zip(("left", "right"), near, strict=True)
         fits = [wall_direction(ax, ay, side, d) for side, d in sides]
-        if all(f is not None and abs(f[0]) < math.radians(10.0) for f in fits):
+        if not all(f is not None and abs(f[0]) < math.radians(10.0) for f in fits):
+            continue
+        if all(_runs_on(ax, sign * ay, d) for sign, d in zip((1.0, -1.0), near, strict=True)):
             return True
     return False
+
+
+def _runs_on(ax: np.ndarray, lat: np.ndarray, wall_m: float) -> bool:
+    """The wall's hits run on behind and ahead of the robot, over 1.5 m at least.
+
+    A hallway's walls do; the face of a couch or a cupboard in a room does not.
+    """
+    x = ax[(np.abs(ax) < 1.2) & (np.abs(lat - wall_m) < 0.06)]
+    return x.size >= 8 and float(np.ptp(x)) >= 1.5 and x.min() < -0.4 and x.max() > 0.4
 
 
 def in_door_frame(bx: np.ndarray, by: np.ndarray) -> bool:
@@ -117,9 +130,16 @@ def _wall_line(lat_m: np.ndarray) -> float:
     return float(np.median(lat_m[np.abs(lat_m - peak) < 0.08]))
 
 
-def find_doorway(scan: Scan, limits: RobotLimits, params: ControlParams) -> Doorway | None:
-    """The nearest doorway in the sweep (base frame), or None."""
+def find_doorway(
+    scan: Scan, limits: RobotLimits, params: ControlParams, max_width_m: float | None = None
+) -> Doorway | None:
+    """The nearest doorway in the sweep (base frame), or None.
+
+    Jambs ``door_min_m``..``door_max_m`` apart (or ``max_width_m``: a wide doorless
+    opening is looked for only when no door is seen).
+    """
     p = params
+    widest = p.door_max_m if max_width_m is None else max_width_m
     r = np.asarray(scan.ranges_m, dtype=float)
     n = r.size
     ok = np.isfinite(r) & (r >= scan.range_min_m)
@@ -140,13 +160,16 @@ def find_doorway(scan: Scan, limits: RobotLimits, params: ControlParams) -> Door
             if k < 4 or k > n // 3:
                 continue
             door = Doorway(float(x[a]), float(y[a]), float(x[b]), float(y[b]))
-            if not p.door_min_m <= door.width_m <= p.door_max_m:
+            if not p.door_min_m <= door.width_m <= widest:
                 continue
             between = (a + 1 + np.arange(k - 1)) % n
             if not _passes(door, rr[between], th[between], ox, oy, p.door_depth_m):
                 continue
             walls = ((a - 1 - np.arange(90)) % n, (b + 1 + np.arange(90)) % n)
-            if not all(_in_line(door, x[w], y[w], ok[w]) for w in walls):
+            beside = [_beside_jamb(door, x[w], y[w], ok[w]) for w in walls]
+            # the wall goes on in line on both sides, or on one while the other is the
+            # room's corner (a door up to 0.2 m from it: that wall turns toward the robot)
+            if "line" not in beside or any(b_ is None for b_ in beside):
                 continue
             dist = math.hypot(*door.centre)
             if best is None or dist < best[0]:
@@ -167,18 +190,25 @@ def _passes(
     return r.size >= 3 and np.count_nonzero(through) >= 0.75 * r.size
 
 
-def _in_line(door: Doorway, px: np.ndarray, py: np.ndarray, ok: np.ndarray) -> bool:
-    """The wall goes on beside the jamb: hits 0.2-0.6 m from it lie on the jamb line.
+def _beside_jamb(door: Doorway, px: np.ndarray, py: np.ndarray, ok: np.ndarray) -> str | None:
+    """How the wall goes on beside a jamb: "line" (hits 0.2-0.6 m from it on the jamb
+    line), "corner" (they are on the robot's side of it: the room's corner is right
+    there), or None (they leave the line outward, or none are seen).
 
     So a chord across a room's corner (its walls leave the line at once) is not a door.
     """
     ex, ey = (door.bx_m - door.ax_m) / door.width_m, (door.by_m - door.ay_m) / door.width_m
-    off = np.abs((px - door.ax_m) * ey - (py - door.ay_m) * ex)
+    signed = (px - door.ax_m) * ey - (py - door.ay_m) * ex
+    toward = -1.0 if (0.0 - door.ax_m) * ey - (0.0 - door.ay_m) * ex < 0.0 else 1.0
     near = np.minimum(
         np.hypot(px - door.ax_m, py - door.ay_m), np.hypot(px - door.bx_m, py - door.by_m)
     )
     beside = ok & (near > 0.2) & (near < 0.6)
-    return int(np.count_nonzero(beside & (off < 0.15))) >= 3
+    if int(np.count_nonzero(beside & (np.abs(signed) < 0.15))) >= 3:
+        return "line"
+    if int(np.count_nonzero(beside & (toward * signed > 0.1))) >= 3:
+        return "corner"
+    return None
 
 
 def _middle(scan: Scan, limits: RobotLimits) -> tuple[float, float]:
@@ -204,6 +234,11 @@ def _face(drv: Driver, yaw_rad: float, on_turn=None) -> None:
         on_turn(False)
 
 
+def _any_doorway(scan: Scan, limits: RobotLimits, p: ControlParams) -> Doorway | None:
+    """A door, else a wide doorless opening."""
+    return find_doorway(scan, limits, p) or find_doorway(scan, limits, p, WIDE_MAX_M)
+
+
 def exit_room(drv: Driver, on_turn=None) -> None:
     """Face the room's doorway, drive up square to it and stop in its frame, facing out."""
     p = drv.params
@@ -214,7 +249,7 @@ def exit_room(drv: Driver, on_turn=None) -> None:
         return  # already standing in a doorway (said twice): nothing to do
     if in_hallway(bx, by, p):
         raise CommandFailed(Failure("robot.no_exit"))
-    door = find_doorway(view.scan, drv.limits, p)
+    door = _any_doorway(view.scan, drv.limits, p)
     if door is None:
         # a far corner of a room bigger than the lidar's reach: one step toward the middle
         mx, my = _middle(view.scan, drv.limits)
@@ -223,7 +258,7 @@ def exit_room(drv: Driver, on_turn=None) -> None:
         _face(drv, math.atan2(s * mx + c * my, c * mx - s * my), on_turn)
         drive_to_s(drv, drv.along()[0] + min(math.hypot(mx, my), 1.0))
         view = drv.sense()
-        door = find_doorway(view.scan, drv.limits, p)
+        door = _any_doorway(view.scan, drv.limits, p)
     if door is None:
         raise CommandFailed(Failure("robot.no_exit"))
     cx, cy, nx, ny = _in_odom(view.pose, door)
@@ -245,7 +280,7 @@ def exit_room(drv: Driver, on_turn=None) -> None:
     _face(drv, math.atan2(ny, nx), on_turn)
     # a second look, nearer and square on: keep it if it is the same doorway
     view = drv.sense()
-    again = find_doorway(view.scan, drv.limits, p)
+    again = _any_doorway(view.scan, drv.limits, p)
     if again is not None:
         cx2, cy2, _, _ = _in_odom(view.pose, again)
         if math.hypot(cx2 - cx, cy2 - cy) < 0.3:

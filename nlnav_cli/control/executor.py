@@ -62,6 +62,7 @@ class Executor:
         self.failure: Failure | None = None
         self._drv = Driver(io, self.tracker, self.params)
         self._in_frame = False  # exit_room left the robot in a door frame, facing out
+        self._left_room = False  # ...and it has at most turned since: the room is beside it
         self.tracker.observe(self._drv.odom, io.scan())
 
     def run(
@@ -134,16 +135,25 @@ class Executor:
         self.state = RobotState.TURN if turning else RobotState.RUN
 
     def _one(self, cmd: Command, saved: list[str]) -> Failure | None:
+        """One command, with what the robot remembers of leaving a room just before.
+
+        A turn after exit_room is made in the hallway's middle, not in the frame; and
+        the first count after leaving does not count the room it came out of.
+        """
         in_frame, self._in_frame = self._in_frame, False
+        left_room, self._left_room = self._left_room, False
         if cmd.name in ("turn_left", "turn_right") and in_frame:
             step_out_of_frame(self._drv)  # turn in the hallway, not in the frame
-        failure = self._dispatch(cmd, saved)
-        self._in_frame = failure is None and (
-            cmd.name == "exit_room" or in_frame and cmd.name in ("save_location", "stop")
+        failure = self._dispatch(cmd, saved, seed=not left_room)
+        still = cmd.name in ("save_location", "stop")
+        self._in_frame = failure is None and (cmd.name == "exit_room" or in_frame and still)
+        turned = cmd.name in ("turn_left", "turn_right", "turn_around")
+        self._left_room = failure is None and (
+            cmd.name == "exit_room" or left_room and (still or turned)
         )
         return failure
 
-    def _dispatch(self, cmd: Command, saved: list[str]) -> Failure | None:
+    def _dispatch(self, cmd: Command, saved: list[str], *, seed: bool) -> Failure | None:
         drv, name, arg = self._drv, cmd.name, cmd.arg
         if name == "stop":
             drv.halt()
@@ -156,16 +166,17 @@ class Executor:
         elif name == "turn_around":
             turn_by(drv, math.pi)
         elif name in ("count_left", "count_right"):
-            count_and_enter(drv, name.split("_")[1], int(arg), self._on_turn)
+            count_and_enter(drv, name.split("_")[1], int(arg), self._on_turn, seed=seed)
         elif name.startswith(("count_doors_", "count_halls_")):
             kind = DOOR if name.startswith("count_doors_") else HALL
-            count_kind_and_enter(drv, name.rsplit("_", 1)[1], int(arg), kind, self._on_turn)
+            side = name.rsplit("_", 1)[1]
+            count_kind_and_enter(drv, side, int(arg), kind, self._on_turn, seed=seed)
         elif name == "cross_junction":
             cross_junction(drv)
         elif name in ("last_left", "last_right"):
-            last_and_enter(drv, name.split("_")[1], int(arg), self._on_turn)
+            last_and_enter(drv, name.split("_")[1], int(arg), self._on_turn, seed=seed)
         elif name in ("pass_left", "pass_right"):
-            pass_openings(drv, name.split("_")[1], int(arg))
+            pass_openings(drv, name.split("_")[1], int(arg), seed=seed)
         elif name == "exit_room":
             exit_room(drv, self._on_turn)
         elif name == "go_down_hall":

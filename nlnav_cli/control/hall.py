@@ -172,3 +172,17 @@ def doorway_ahead(view: View, half_width_m: float, corridor_max_m: float) -> flo
     if idx.size == 0:
         return None
     return 0.3 + float(idx[0]) * bin_m
+
+
+def way_on(view: View, reach_x_m: float, need_m: float, near_m: float = 0.5) -> bool:
+    """True when the hits up to ``reach_x_m`` ahead leave a lane ``need_m`` wide near the robot.
+
+    What closes the robot's own lane ahead is then furniture to steer past (a bench
+    by the wall), not the end of the hallway: an end wall closes every lane.
+    """
+    sel = (view.ax > 0.1) & (view.ax < reach_x_m)
+    reach = 3.0
+    return any(
+        hi - lo >= need_m and lo < near_m and hi > -near_m
+        for lo, hi in free_gaps(view.ay[sel], reach)
+    )
