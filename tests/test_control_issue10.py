@@ -8,7 +8,7 @@ from __future__ import annotations
 import json
 
 import pytest
-from control_worlds import CROSSING, DOORS_AND_HALLS, L_BEND, NARROW, world
+from control_worlds import BENCH, CROSSING, DOORS_AND_HALLS, L_BEND, NARROW, WIDE, world
 
 from nlnav_cli.control.rcl_cmd import QueueOutcome, run_queue
 from nlnav_cli.rcl import parse_queue
@@ -139,3 +139,34 @@ def test_leaving_into_a_narrow_hall_then_turning(narrow: Simulator, turn: str, y
 def test_out_of_the_room_and_across_into_the_corridor_opposite(narrow: Simulator) -> None:
     out = run(narrow, [["exit_room"], ["cross_junction"]], start="facing_away")
     assert_reached(out, ["R", "hall", "corr"])
+
+
+# -- class 3: a wide doorless opening; class 4: a bench in the hall --------------------------
+@pytest.fixture(scope="module")
+def wide() -> Simulator:
+    sim = Simulator(world(WIDE), "start", seed=0, faults=NOISY)
+    yield sim
+    sim.close()
+
+
+def test_out_through_a_wide_opening_and_the_next_left(wide: Simulator) -> None:
+    # R is left through its 2 m opening; then north, the first left is S (not R again)
+    out = run(wide, [["exit_room"], ["turn_left"], ["count_left", 1]], start="in_R")
+    assert_reached(out, ["R", "hall", "S"])
+
+
+def test_a_wide_opening_counts_once(wide: Simulator) -> None:
+    assert_reached(run(wide, [["count_left", 2]]), ["hall", "S"])
+
+
+@pytest.fixture(scope="module")
+def bench() -> Simulator:
+    sim = Simulator(world(BENCH), "start", seed=0, faults=NOISY)
+    yield sim
+    sim.close()
+
+
+@pytest.mark.parametrize(("n", "goal"), [(1, "L2"), (2, "L1")])
+def test_last_doors_past_a_bench(bench: Simulator, n: int, goal: str) -> None:
+    # L2 is past the bench: the bench is not the hallway's end; L1 is walked back to
+    assert_reached(run(bench, [["last_left", n]]), ["hall", goal])
