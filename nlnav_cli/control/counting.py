@@ -1,8 +1,9 @@
 """Counting behaviours: count_left/right N, down_hall_turn, last_left/right N, pass_left/right N.
 
-They find openings with ``SideCounter`` while following the hallway, then
-share one way in: centre on the opening (its extent measured from the scan),
-turn 90 degrees toward it, advance past the door frame.
+They find openings with ``SideCounter`` while following the hallway (one the
+robot starts beside counts too: ``new_counter``), then share one way in:
+centre on the opening (its extent measured from the scan), turn 90 degrees
+toward it, advance past the door frame. count_doors/halls_X: behaviours/kinds.py.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from nlnav_cli.control.drive import drive_to_s, follow
 from nlnav_cli.control.driver import CommandFailed, Driver, View
 from nlnav_cli.control.geometry import front_gap, side_distance
 from nlnav_cli.control.hall import way_on
-from nlnav_cli.control.openings import DOOR, HALL, Opening, SideCounter, straight_wall
+from nlnav_cli.control.openings import Opening, SideCounter, straight_wall
 from nlnav_cli.control.turning import turn_by
 from nlnav_cli.messages import ordinal
 
@@ -76,56 +77,7 @@ def count_and_enter(drv: Driver, side: str, n: int, on_turn=None, *, seed: bool 
     enter(drv, counter, side, on_turn)
 
 
-NOUNS = {DOOR: "door", HALL: "hallway"}
 WALK_BACK_M = 1.5  # an opening farther behind than this is walked back to, not reversed to
-
-
-def count_kind_and_enter(
-    drv: Driver, side: str, n: int, kind: str, on_turn=None, *, seed: bool = True
-) -> None:
-    """As count_and_enter, but only openings of ``kind`` (DOOR or HALL) count.
-
-    Every opening is still found as by the plain count; its kind comes from what the
-    scan shows through it (``SideCounter.kind``), usually before the robot is abreast
-    of it. The robot stops at the Nth of the kind and enters it (back up if it went on).
-    """
-    counter = new_counter(drv, side, seed)
-    drv.counted, drv.target = 0, n
-    chosen: list[int] = []
-
-    def hook(view: View) -> bool:
-        feed(drv, counter, view)
-        s = drv.along(view)[0]
-        kinds = [counter.kind(i, s) for i in range(len(counter.openings))]
-        matching = [i for i, k in enumerate(kinds) if k == kind]
-        undecided = [i for i, k in enumerate(kinds) if k is None]
-        drv.counted = len(matching)
-        if len(matching) >= n and not any(i < matching[n - 1] for i in undecided):
-            chosen.append(matching[n - 1])
-            return True
-        return False
-
-    p = drv.params
-    how = follow(drv, stop_gap_m=p.stop_gap_m, max_m=p.max_forward_m, on_view=hook)
-    if how != "hook":
-        # at the end: an opening still undecided is judged by what was seen of it
-        s = drv.along()[0]
-        final = [
-            i for i in range(len(counter.openings))
-            if (counter.kind(i, s) or _final_kind(counter, i)) == kind
-        ]  # fmt: skip
-        if len(final) < n:
-            fields = {"ordinal": ordinal(n), "noun": NOUNS[kind], "side": side}
-            raise CommandFailed(Failure("robot.count_not_found", fields))
-        chosen.append(final[n - 1])
-    last = chosen[0] == len(counter.openings) - 1
-    enter(drv, counter, side, on_turn, index=-1 if last else chosen[0])
-
-
-def _final_kind(counter: SideCounter, i: int) -> str:
-    op = counter.openings[i]
-    width = op.far_s - op.near_s if math.isfinite(op.far_s) else math.inf
-    return counter.evidence[i].final_kind(width) if i < len(counter.evidence) else DOOR
 
 
 def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int = -1) -> None:

@@ -13,6 +13,7 @@ from collections.abc import Iterable
 
 from nlnav_cli.control.behaviours.bends import go_down_hall
 from nlnav_cli.control.behaviours.junction import cross_junction
+from nlnav_cli.control.behaviours.kinds import count_kind_and_enter
 from nlnav_cli.control.contracts import (
     Failure,
     Navigator,
@@ -26,7 +27,6 @@ from nlnav_cli.control.contracts import (
 )
 from nlnav_cli.control.counting import (
     count_and_enter,
-    count_kind_and_enter,
     down_hall_turn,
     last_and_enter,
     pass_openings,
