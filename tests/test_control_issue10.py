@@ -90,6 +90,19 @@ def test_go_down_hall_follows_an_l_bend_to_the_dead_end(l_bend: Simulator) -> No
     assert out.pose.x_m > 7.2 and 4.8 < out.pose.y_m < 6.0  # at the east leg's end (x 8)
 
 
+def test_round_bend_turns_the_one_way_the_hall_goes_on(l_bend: Simulator) -> None:
+    # "follow the hall round the bend, then the first door on the left": no side said
+    out = run(l_bend, [["round_bend"], ["count_left", 1]])
+    assert_reached(out, ["hall", "N"])
+
+
+def test_round_bend_where_the_hall_does_not_bend_says_so(crossing: Simulator) -> None:
+    # the straight goes on over the crossing to a dead end: no bend to follow there
+    out = run(crossing, [["round_bend"]])
+    assert out.result.failure is not None and out.result.failure.key == "robot.no_bend"
+    assert out.collisions == 0
+
+
 def test_cross_junction_where_the_way_only_turns_fails(l_bend: Simulator) -> None:
     out = run(l_bend, [["cross_junction"]])
     assert out.result.failure is not None and out.result.failure.key == "robot.no_way_across"
