@@ -279,8 +279,9 @@ def run(args: argparse.Namespace) -> int:
         tasks += [("worlds", t["world"], t, 0) for t in world_tasks()]
     results: list[tuple[str, str, Any, int, Any]] = []
     with mp.get_context("spawn").Pool(max(1, min(args.jobs, len(tasks)))) as pool:
-        for res in pool.imap_unordered(_task, tasks):
+        for done, res in enumerate(pool.imap_unordered(_task, tasks), 1):
             results.append(res)
+            print(f"{done}/{len(tasks)} runs ({res[0]} {res[1]})", file=sys.stderr, flush=True)
             if res[0] == "cases":
                 for why in res[4][2]:
                     print(f"failed [{res[1]} seed {res[3]}] {why}", file=sys.stderr, flush=True)
