@@ -54,3 +54,14 @@ def test_every_help_example_is_understood() -> None:
                 continue
             parsed = parse(sentence, known_places=["kitchen"])
             assert parsed.rcl and not parsed.unknown, (kind, sentence)
+
+
+def test_help_fits_an_80_column_terminal() -> None:
+    from nlnav_cli.dialog.session import Session
+
+    s = Session("house", "start", seed=0, memory_only=True)
+    try:
+        rows = s.handle(":help").reply.splitlines()
+    finally:
+        s.close()
+    assert max(len(r) for r in rows) <= 80, max(rows, key=len)

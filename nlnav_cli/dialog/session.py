@@ -71,6 +71,7 @@ class Session:
         self.moved = False  # driven since the session (or :reset) began
         self.kb = self._open_kb(Path(kb_path) if kb_path is not None else None)
         self.executor = self.rig.new_executor(self.kb, self._stored_grid())
+        self.truth()  # a first snapshot for the display (the toolbar's simulator region)
 
     # -- state a front end may read ----------------------------------------------------
     @property
@@ -325,8 +326,12 @@ class Session:
         """A queue to run; its first reply says what will happen, before anything moves."""
         base.setdefault("rcl", tuple(tuple(c.to_json()) for c in queue))  # what runs now
         base.setdefault("plan", describe_plan(queue, self.words))
-        key = "chat.step_now" if rest else "chat.understood"
-        first = say(key, plan=describe_plan(queue, self.words))
+        if rest:
+            first = say("chat.step_now", plan=describe_plan(queue, self.words))
+        elif kind is Kind.ANSWER:
+            first = say("chat.going_ahead")  # the queue was shown with the question
+        else:
+            first = say("chat.understood", plan=describe_plan(queue, self.words))
         shown = self.reply(line, kind, first, **base)
         return Plan(shown, queue, place, rest, {"kind": kind, **base})
 

@@ -232,7 +232,8 @@ class Repl:
         if scene is None:
             return say("chat.map_unavailable") + "\n"
         picture = render(scene, width - 2, max(6, height - 6))
-        return render_ansi(picture, width=width, color=self.color) + legend() + "\n"
+        shown = render_ansi(picture, width=width, color=self.color)
+        return shown + render_ansi(Text(legend(), style="dim"), width=width, color=self.color)
 
     def say_plain(self, key: str, **fields: Any) -> None:
         width, _ = self._size()
