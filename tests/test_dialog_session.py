@@ -206,6 +206,15 @@ def test_while_driving_read_only_commands_answer_and_directions_wait(fresh: Sess
         fresh._driving = False
 
 
+def test_the_live_distance_moves_during_a_go_to(fresh: Session) -> None:
+    """go_to's planner drives on its own; the live line's metres still grow (not 0.0 m)."""
+    fresh.handle("move forward 1 meter")
+    seen: list[float] = []
+    r = fresh.handle("go to the start", on_progress=lambda p: seen.append(p.distance_m))
+    assert r.rcl == (("go_to_location", "start"),) and r.status == "Ready", r.reply
+    assert seen and max(seen) > 0.6 and seen == sorted(seen)
+
+
 def test_quit(fresh: Session) -> None:
     r = fresh.handle(":quit")
     assert r.quit and r.reply == "Bye."

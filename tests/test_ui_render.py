@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from io import StringIO
 from pathlib import Path
 
@@ -95,6 +96,8 @@ def test_rich_reply_renders_a_frames_table_and_queue() -> None:
     assert "frames" in text and "action" in text and "destination" in text
     assert "take" in text and "left" in text
     assert '[["count_left", 2]]' in text and "Done." in text
+    row = next(ln for ln in text.splitlines() if "take" in ln and "left" in ln)
+    assert re.search(r"take\s{3,}left\s{3,}2", row), row  # cells padded, not cramped
 
 
 def test_live_and_toolbar_lines() -> None:

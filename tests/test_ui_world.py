@@ -16,6 +16,8 @@ def test_summary_names_regions_and_poses() -> None:
     assert lines[1] == "regions: entrance, hall1, A, B, hall2, C"
     assert "pose start: x=0.60 y=0.60 heading 90 deg" in lines
     assert "pose in_C: x=9.20 y=3.45 heading 0 deg" in lines
+    assert "pose in_B: x=-1.20 y=7.05 heading 180 deg" in lines
+    assert not any(" heading 270 deg" in ln for ln in lines)  # signed, as in the chat
 
 
 def test_png_is_written(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

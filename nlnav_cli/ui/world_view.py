@@ -10,13 +10,15 @@ import math
 from pathlib import Path
 from typing import Any
 
+from nlnav_cli.dialog.meta import heading_deg
 from nlnav_cli.sim.world import World
 
 PALETTE = ("#dbe9f6", "#fde2c8", "#dff2d8", "#f6d5e5", "#e8e0f5", "#fff3bf", "#d7f0ef")
 
 
 def summary(world: World) -> list[str]:
-    """Plain lines: size, regions and poses (headings in degrees, 0 = east, 90 = north)."""
+    """Plain lines: size, regions and poses (headings in degrees, 0 = east, 90 = north,
+    -90 = south: the same signed convention as the chat's toolbar and :places)."""
     x0, y0, x1, y1 = world.bounds
     lines = [
         f"{world.name} ({world.path}): {x1 - x0:.1f} m x {y1 - y0:.1f} m, "
@@ -24,7 +26,7 @@ def summary(world: World) -> list[str]:
         "regions: " + ", ".join(world.regions),
     ]
     for name, pose in world.poses.items():
-        heading = math.degrees(pose.yaw_rad) % 360
+        heading = heading_deg(pose.yaw_rad)  # the one convention: (-180, 180], left positive
         lines.append(f"pose {name}: x={pose.x_m:.2f} y={pose.y_m:.2f} heading {heading:.0f} deg")
     return lines
 
