@@ -10,7 +10,8 @@ from typing import TYPE_CHECKING, Any
 
 from nlnav_cli.dialog.kb import KbError
 from nlnav_cli.dialog.reply import Kind, Plan, Reply
-from nlnav_cli.messages import catalogue, say
+from nlnav_cli.dialog.words import DialogWords, default_words
+from nlnav_cli.messages import say
 
 if TYPE_CHECKING:
     from nlnav_cli.dialog.session import Session
@@ -69,15 +70,14 @@ def _say(session: Session, line: str, text: str, **fields: Any) -> Reply:
     return session.reply(line, Kind.META, text, **fields)
 
 
-def help_examples() -> dict[str, list[str]]:
-    """Example sentences for each kind of thing a person can say (messages.toml)."""
-    table: Any = catalogue().get("chat.help_examples", {})
-    return {str(k): [str(s) for s in v] for k, v in table.items()}
+def help_examples(words: DialogWords | None = None) -> dict[str, list[str]]:
+    """Example sentences for each kind of thing a person can say (data/dialog.toml)."""
+    return {kind: list(sentences) for kind, sentences in (words or default_words()).help_examples}
 
 
 def _help(session: Session, line: str, arg: str) -> Reply:
     rows = [say("chat.help_examples_header")]
-    for kind, sentences in help_examples().items():
+    for kind, sentences in help_examples(session.words).items():
         quoted = say("chat.words_join").join(f'"{s}"' for s in sentences)
         rows.append(say("chat.help_example_line", kind=kind, sentences=quoted))
     rows.append(say("chat.help_header"))

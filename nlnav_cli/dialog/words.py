@@ -42,6 +42,7 @@ class DialogWords:
     at_place_m: float
     meta_phrases: dict[str, str]  # whole line -> meta-command name ("where am i" -> "where")
     opening_nouns: tuple[str, ...] = ()  # "door", "room": how the person named an opening
+    help_examples: tuple[tuple[str, tuple[str, ...]], ...] = ()  # (kind, sentences) for :help
 
 
 def load_words(path: Path | None = None) -> DialogWords:
@@ -64,6 +65,10 @@ def load_words(path: Path | None = None) -> DialogWords:
             phrase: name for name, phrases in raw["meta_phrases"].items() for phrase in phrases
         },
         opening_nouns=tuple(raw["failures"]["opening_nouns"]),
+        help_examples=tuple(
+            (str(kind), tuple(str(x) for x in sentences))
+            for kind, sentences in raw.get("help_examples", {}).items()
+        ),
     )
 
 
