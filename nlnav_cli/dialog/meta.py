@@ -66,6 +66,20 @@ def places_saved_where(session: Session) -> str:
     return say("chat.places_memory")
 
 
+def memory_notice(session: Session) -> str:
+    """At start: what it remembers from last time and from where, or that it starts fresh."""
+    kb, world = session.kb, session.world.name
+    names = say("chat.words_join").join(n for n, _ in kb.items())
+    if kb.path is None:
+        return say("chat.memory_fresh", world=world)
+    if not kb.writable:
+        return say("chat.memory_unreadable", world=world, path=str(kb.path))
+    if len(kb):
+        places = count_places(len(kb))
+        return say("chat.memory_loaded", places=places, world=world, path=kb.path, names=names)
+    return say("chat.memory_empty", world=world, path=str(kb.path))
+
+
 def _say(session: Session, line: str, text: str, **fields: Any) -> Reply:
     return session.reply(line, Kind.META, text, **fields)
 

@@ -16,7 +16,7 @@ from typing import Any
 
 from nlnav_cli.control.contracts import Progress, ProgressFn, RobotState
 from nlnav_cli.control.grid import OccupancyGrid
-from nlnav_cli.dialog import meta, outcome
+from nlnav_cli.dialog import busy, meta, outcome
 from nlnav_cli.dialog.describe import describe_plan
 from nlnav_cli.dialog.kb import KbNotice, KnowledgeBase, default_kb_path
 from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, Pending, pending_place
@@ -28,7 +28,6 @@ from nlnav_cli.dialog.words import (
     answer_of,
     clean_line,
     default_words,
-    is_stop,
     meta_of,
 )
 from nlnav_cli.dialog.words import place_phrase as _phrase
@@ -125,23 +124,7 @@ class Session:
 
     def memory_notice(self) -> str:
         """What it remembers from last time and from where, or that it starts fresh."""
-        from nlnav_cli.dialog.meta import count_places  # meta imports this module's type only
-
-        names = say("chat.words_join").join(n for n, _ in self.kb.items())
-        world, path = self.rig.world.name, str(self.kb.path)
-        if self.kb.path is None:
-            return say("chat.memory_fresh", world=world)
-        if not self.kb.writable:
-            return say("chat.memory_unreadable", world=world, path=path)
-        if len(self.kb):
-            return say(
-                "chat.memory_loaded",
-                places=count_places(len(self.kb)),
-                world=world,
-                path=path,
-                names=names,
-            )
-        return say("chat.memory_empty", world=world, path=path)
+        return meta.memory_notice(self)
 
     def place_phrase(self, name: str) -> str:
         return _phrase(name, self.words)
@@ -183,26 +166,8 @@ class Session:
             ).reply
 
     def during_run(self, line: str) -> Reply:
-        """A line typed while the robot drives (called from the front end's own thread).
-
-        stop stops; read-only meta-commands answer from a snapshot; other commands are
-        refused with a reason; new directions are queued, to run after these."""
-        text = clean_line(line)
-        name, body = self._meta_name(text)
-        if is_stop(text, self.words) or (name is None and answer_of(text, self.words) is Answer.NO):
-            self.stop()
-            return self.reply(line, Kind.BUSY, say("chat.stopping"))
-        if name is not None and meta.canonical(name) == "quit":
-            self.stop()
-            return self.reply(line, Kind.BUSY, say("chat.bye"), quit=True)
-        if name is not None and meta.canonical(name) in meta.READ_ONLY:
-            return _as_reply(meta.run_meta(self, line, body))
-        if name is not None:
-            msg = say("chat.busy_meta", name=meta.canonical(name) or name[:30])
-            return self.reply(line, Kind.BUSY, msg)
-        if not text:
-            return self.reply(line, Kind.BUSY, say("chat.busy"))
-        return self.reply(line, Kind.BUSY, say("chat.queued"), queued=True)
+        """A line typed while the robot drives (see dialog/busy.py)."""
+        return busy.during_run(self, line)
 
     def _meta_name(self, text: str) -> tuple[str | None, str]:
         """('where', 'where') for ':where' or 'where am I'; (None, '') for directions."""
