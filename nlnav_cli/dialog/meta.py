@@ -67,13 +67,14 @@ def places_saved_where(session: Session) -> str:
 
 
 def memory_notice(session: Session) -> str:
-    """At start: what it remembers from last time and from where, or that it starts fresh."""
+    """At start: what it remembers from last time and from where, or that it starts fresh
+    ('' when the places file could not be read: its own notice says so)."""
     kb, world = session.kb, session.world.name
     names = say("chat.words_join").join(n for n, _ in kb.items())
     if kb.path is None:
         return say("chat.memory_fresh", world=world)
     if not kb.writable:
-        return say("chat.memory_unreadable", world=world, path=str(kb.path))
+        return ""  # the start-up notice already says why the file was left alone
     if len(kb):
         places = count_places(len(kb))
         return say("chat.memory_loaded", places=places, world=world, path=kb.path, names=names)

@@ -225,7 +225,7 @@ def _run_piped(
     restore = _install_signals(session, ended)
     try:
         if not json_mode:
-            if announce:
+            if announce and len(session.kb):  # --kb brought places back: say which
                 out.write(session.memory_notice() + "\n")
             for notice in session.startup_notices():
                 out.write(notice + "\n")

@@ -231,7 +231,9 @@ class Repl:
             "chat.welcome", world=self.session.world.name, example=say("chat.welcome_example")
         )
         self.show(render_ansi(Text(welcome), width=width, color=False))
-        self.show(render_ansi(Text(self.session.memory_notice()), width=width, color=False))
+        memory = self.session.memory_notice()
+        if memory:
+            self.show(render_ansi(Text(memory), width=width, color=False))
         for notice in self.session.startup_notices():
             self.show(notice + "\n")
         if self.warmup is not None:  # load the model once the first prompt is on the screen
