@@ -31,7 +31,7 @@ from nlnav_cli.dialog.words import (
     meta_of,
 )
 from nlnav_cli.dialog.words import place_phrase as _phrase
-from nlnav_cli.language.parser import parse
+from nlnav_cli.language.parser import parse, place_answer
 from nlnav_cli.messages import say
 from nlnav_cli.rcl import Command
 from nlnav_cli.sim.faults import Faults
@@ -59,6 +59,8 @@ class Session:
         self.words = words or default_words()
         self.pace: float | None = None  # sim seconds per wall second; None = full speed
         self.pending: Pending = None
+        self.persons: set[str] = set()  # go-to names that are people ("Where is Miguel?")
+        self.found_at: dict[str, list[str]] = {}  # place -> people said to be there
         self.internal_errors: list[str] = []  # bugs turned into plain replies (tests assert none)
         self.last_progress: Progress | None = None
         self._stop = threading.Event()
@@ -241,6 +243,13 @@ class Session:
             "understood": bool(parsed.understood),
             "unknown": tuple(parsed.unknown),
         }
+        person = self._person_asked()
+        if person is not None and not queue:
+            where = place_answer(text, person=person)
+            if where is not None:
+                return self._person_is_at(line, person, where, base)
+        if not queue and parsed.courtesy:
+            return Plan(self.reply(line, Kind.ANSWER, say("chat.courtesy"), **base))
         if not queue and self.pending is None and answer_of(text, self.words) is not None:
             return Plan(self.reply(line, Kind.ANSWER, say("chat.no_question"), **base))
         if not queue:
@@ -252,6 +261,10 @@ class Session:
         if missing:
             self.pending = AwaitingPlace(missing[0])
             place = self.place_phrase(missing[0])
+            if missing[0] in parsed.persons:  # "take this pen to Miguel": "Where is Miguel?"
+                self.persons.add(missing[0])
+                q = say("chat.where_is_person", person=missing[0].title())
+                return Plan(self.reply(line, Kind.DIRECTIONS, q, question=q, **base))
             q = say("chat.ask_how")
             msg = f"{say('chat.unknown_place', place=place)} {q}"
             return Plan(self.reply(line, Kind.DIRECTIONS, msg, question=q, **base))
@@ -260,6 +273,10 @@ class Session:
         # themselves: that names that place, and the question stays (after_run asks again).
         if place is not None and not any(c.name == "save_location" for c in queue):
             queue = (*queue, Command("save_location", place))
+            base["rcl"] = tuple(tuple(c.to_json()) for c in queue)
+        for saved in [str(c.arg) for c in queue if c.name == "save_location"]:
+            for who in self.found_at.pop(saved, ()):  # "Miguel is in the kitchen": there too
+                queue = (*queue, Command("save_location", who))
             base["rcl"] = tuple(tuple(c.to_json()) for c in queue)
         plan = describe_plan(queue, self.words)
         if parsed.unknown or not parsed.understood:
@@ -270,6 +287,25 @@ class Session:
             self.pending = AwaitingConfirm(queue, place)
             return Plan(self.reply(line, Kind.DIRECTIONS, **outcome.preview(plan), **base))
         return self.drive_plan(line, queue, place, plan=plan, **base)
+
+    def _person_asked(self) -> str | None:
+        """The person the pending question is about ("Where is Miguel?"), if it is one."""
+        place = pending_place(self.pending)
+        return place if place is not None and place in self.persons else None
+
+    def _person_is_at(self, line: str, person: str, where: str, base: dict[str, Any]) -> Plan:
+        """ "The kitchen" after "Where is Miguel?": go there if it is known, else ask the way;
+        either way Miguel is remembered at the kitchen once the robot is there."""
+        if where in self.kb:
+            queue = (Command("go_to_location", where), Command("save_location", person))
+            self.pending = AwaitingPlace(person)
+            base["rcl"] = tuple(tuple(c.to_json()) for c in queue)
+            return self.drive_plan(line, queue, person, plan=describe_plan(queue, self.words))
+        self.found_at.setdefault(where, []).append(person)
+        self.pending = AwaitingPlace(where)
+        q = say("chat.ask_how")
+        msg = f"{say('chat.unknown_place', place=self.place_phrase(where))} {q}"
+        return Plan(self.reply(line, Kind.ANSWER, msg, question=q, **base))
 
     def step_plan(self, line: str) -> Plan | Reply:
         """``:step``: run only the next command of the queue waiting for a yes."""

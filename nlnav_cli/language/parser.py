@@ -19,7 +19,7 @@ from nlnav_cli.language.blocks import Sym, split_blocks_with_joins, symbolize
 from nlnav_cli.language.frames import Frame, block_frames
 from nlnav_cli.language.joins import PASS, continues_skip, merge_blocks
 from nlnav_cli.language.lexicon import Lexicon, load_lexicon
-from nlnav_cli.language.names import LEAD_FILLERS
+from nlnav_cli.language.names import LEAD_FILLERS, place_name
 from nlnav_cli.language.nlp import Tok, analyse, real_words, stop_words
 from nlnav_cli.language.normalize import normalize
 from nlnav_cli.language.roles import (
@@ -207,10 +207,35 @@ def parse_tokens(
     )
 
 
+_SUBJECTS = frozenset({"he", "she", "they", "it", "him", "her", "them"})
+_COPULA = frozenset({"is", "are", "was", "be", "should", "will", "probably", "usually"})
+_AT = frozenset({"in", "at", "inside", "by", "near", "over", "the", "a", "an"})
+
+
+def place_answer(text: str, *, person: str = "", lexicon: Lexicon | None = None) -> str | None:
+    """The place a short answer names: "the kitchen", "he's in the kitchen", "Miguel is at
+    the reception" -> "kitchen" / "reception"; None when the line says more than a place."""
+    lex = lexicon or load_lexicon()
+    words = list(normalize(text, lex, stop_words(), real_words()).words)
+    words = [w for w in words if w not in (".", "!", ",") and w not in LEAD_FILLERS]
+    names = set(person.split()) | _SUBJECTS
+    while words and (words[0] in names or words[0] in _COPULA or words[0] in _AT):
+        words = words[1:]
+    if not words or len(words) > 4:
+        return None
+    syms = symbolize(analyse(tuple(words)), lex)
+    if any(s.cls in ROUTE_CLASSES or s.cls == "INDEF" for s in syms):
+        return None
+    return place_name(list(syms), lex, lex.place_nouns)
+
+
 def _all_courtesy(syms: tuple[Sym, ...], toks: tuple[Tok, ...]) -> bool:
     """ "Thank you very much.", "cheers pal", "thanks, sweetheart": nothing to do and
     nothing to ask; a word the lexicon does not know is allowed only as a vocative noun."""
-    if any(s.cls in ROUTE_CLASSES for s in syms) or not any(s.cls == "FILL" for s in syms):
+    stops = stop_words()
+    if any(s.cls in ROUTE_CLASSES for s in syms) or not any(
+        s.cls == "FILL" and s.text not in stops for s in syms  # "thanks", not "the"
+    ):
         return False
     return all(s.cls != "OTHER" or toks[s.index].pos in ("NOUN", "PROPN", "INTJ") for s in syms)
 
@@ -223,7 +248,10 @@ def _persons(frames: list[Frame], text: str, known: frozenset[str]) -> tuple[str
         name = f.destination
         if f.action != "goto" or not name or name in known or name == "start":
             continue
-        capital = re.search(rf"(?<![\w.!?] )\b{re.escape(name.title())}\b", text) is not None
+        capital = any(
+            m.start() > 0 and not re.search(r"[.!?]\s*$", text[: m.start()])
+            for m in re.finditer(rf"\b{re.escape(name.title())}\b", text)
+        )  # capitalised, and not only because it starts a sentence
         article = re.search(rf"\bthe {re.escape(name)}\b", text, re.IGNORECASE) is not None
         if f.kind == "person" or (capital and " " not in name and not article):
             out.append(name)
