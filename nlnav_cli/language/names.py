@@ -12,6 +12,7 @@ from nlnav_cli.language.lexicon import Lexicon, Phrase
 
 _NOT_NAMES = frozenset({"ADJ", "ADV", "VERB", "AUX", "PRON", "INTJ", "CCONJ", "SCONJ", "PART"})
 _KINDS = frozenset({"ENTR", "PATH", "FILL", "CTX", "JUNC", "BEND"})  # "the crossing": no name
+_NAME_ADJECTIVES = frozenset({"front", "back", "side", "main", "little", "big"})
 _STARTED = frozenset({"started", "began", "begun", "start"})
 IT = frozenset({"it", "that", "them", "this", "those"})
 LEAD_FILLERS = frozenset({"okay", "so", "now", "then", "finally", "please", "just", "and", "well"})
@@ -46,8 +47,9 @@ def place_name(
     syms = [s for s in rest if s.text in words]
     bad = {"SIDE", "ORD", "NEXT", "LAST", "END", "BADNUM", "VERB", "INDEF", "PAST", "UNIT", "DIR"}
     bad |= {"AFTER", "MULT"}
-    if any(s.cls in bad for s in syms):
-        return None
+    adjective = {k for k, s in enumerate(syms[:-1]) if s.text in _NAME_ADJECTIVES}
+    if any(s.cls in bad and k not in adjective for k, s in enumerate(syms)):
+        return None  # "the front door", "the back office" are names; "front" alone is not
     if any(w in IT for w in words) or all(s.cls in _KINDS for s in syms):
         return None  # "the room", "the hallway": a description, not a name
     others = [s for s in syms if s.cls == "OTHER"]
@@ -88,9 +90,10 @@ def named_frame(block: list[Sym], lex: Lexicon, known: frozenset[str]) -> Frame 
     if errand is not None:
         name, person = errand
         return Frame("goto", destination=name, words=texts, used=used, kind=person)
-    bare = place_name(body, lex)
+    goes = body[:1] and body[0].cls == "VERB" and body[0].value == "go"
+    bare = place_name(body[1:] if goes else body, lex)
     if bare is not None and bare in known and bare != "start":
-        return Frame("goto", destination=bare, words=texts, used=used)  # "the kitchen again"
+        return Frame("goto", destination=bare, words=texts, used=used)  # "(go) kitchen again"
     return None
 
 

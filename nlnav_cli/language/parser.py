@@ -128,6 +128,7 @@ def parse_tokens(
     sentence = 0
     where: list[tuple[int, str]] = []  # per frame: its sentence and the join before its block
     negated_before = False
+    bare_name: str | None = None  # "Kitchen." before "Remember it."
     for k, (join, block) in enumerate(blocks):
         if join in SENTENCE_JOINS:
             sentence_start = len(frames)
@@ -155,6 +156,12 @@ def parse_tokens(
         elif got and _describes(block, got):
             got = [replace(f, action="note") for f in got]  # "it's a dead end", "it's long"
         steps = [f for f in frames if f.action not in ("note", "mention")]
+        if got and steps and steps[-1].action == "goto" and _goes_there(block, got):
+            got = [replace(f, action="note") for f in got]  # "... the doctor's room. Go there."
+        named = _names_it(block, lex)
+        if named and bare_name is not None:
+            got = [Frame("save", destination=bare_name, words=tuple(s.text for s in block))]
+        bare_name = _bare_name(block, got, lex)
         if got and got[0].action == "bend" and steps and steps[-1].action == "bend":
             got = got[1:] or [replace(got[0], action="note")]  # "after the bend": the same one
         if got and steps and steps[-1].action == "bend" and _turns_with_it(got):
@@ -237,7 +244,10 @@ def _all_courtesy(syms: tuple[Sym, ...], toks: tuple[Tok, ...]) -> bool:
         s.cls == "FILL" and s.text not in stops for s in syms  # "thanks", not "the"
     ):
         return False
-    return all(s.cls != "OTHER" or toks[s.index].pos in ("NOUN", "PROPN", "INTJ") for s in syms)
+    return all(
+        s.cls != "OTHER" or s.text in stops or toks[s.index].pos in ("NOUN", "PROPN", "INTJ")
+        for s in syms
+    )
 
 
 def _persons(frames: list[Frame], text: str, known: frozenset[str]) -> tuple[str, ...]:
@@ -314,6 +324,23 @@ def _contrasts(block: list[Sym], got: list[Frame]) -> bool:
     if not texts & _NOT:
         return False
     return all(f.action in ("skip", "last", "count", "note", "end_turn") for f in got)
+
+
+def _goes_there(block: list[Sym], got: list[Frame]) -> bool:
+    texts = {s.text for s in block}
+    return "there" in texts and all(f.action in ("move", "down_hall") for f in got)
+
+
+def _names_it(block: list[Sym], lex: Lexicon) -> bool:
+    """ "remember it", "save this": naming with the name said just before."""
+    words = [s.text for s in block if s.text not in LEAD_FILLERS and s.cls != "SEP"]
+    return tuple(words) in set(lex.arrival_prefixes) and words[-1] in ("it", "this", "here")
+
+
+def _bare_name(block: list[Sym], got: list[Frame], lex: Lexicon) -> str | None:
+    if got or not block or any(s.cls in ROUTE_CLASSES for s in block):
+        return None
+    return place_name(list(block), lex, lex.place_nouns)
 
 
 _OBJECTS = frozenset({"you", "me", "us", "him", "her", "them", "it", "yourself"})
