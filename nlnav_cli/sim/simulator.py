@@ -24,9 +24,13 @@ from nlnav_cli.sim.scene import WORLD_GROUP, Scene
 from nlnav_cli.sim.world import World, WorldError, load_world
 
 CONTROL_PERIOD_S = 0.05
-PHYSICS_HZ = 120  # measured: turns match odometry within 0.1 deg at 120-240 Hz; 120 is 30 % faster
+# Three physics steps per control period. Measured with the contact settings of scene.py
+# (python -m nlnav_cli.eval.physics_check): at 60 Hz turns match odometry within 0.03 deg
+# and odometry ends the study paths within 0.5 cm of the truth; at 40 Hz wheels slip in
+# turns (0.6 deg a turn).
+PHYSICS_HZ = 60
 SCAN_EVERY = 4  # control periods per lidar sweep: 0.2 s, the LDS-01's 5 Hz
-SETTLE_STEPS = 24  # physics steps (0.2 s) to let the robot settle on its wheels at start
+SETTLE_STEPS = round(0.2 * PHYSICS_HZ)  # physics steps (0.2 s) to settle on the wheels at start
 OBSTACLE_DIAMETER_M = 0.4  # the --obstacle cylinder
 TOUCH_M = 0.001  # contact distance that counts as touching
 
