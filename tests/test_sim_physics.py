@@ -331,3 +331,30 @@ def test_a_start_inside_a_wall_is_refused(house: Simulator) -> None:
     assert math.dist((house.odometry().pose.x_m, 0), (odom.x_m, 0)) < 0.01
     house.reset("start")
     assert house.region() == "entrance"
+
+
+@pytest.mark.parametrize("name", ["house", "office"])
+def test_the_lidar_sees_what_pybullet_rays_see(name: str) -> None:
+    """The numpy caster against pybullet's own ray test on the physics bodies, from poses
+    spread over every space, with clutter and an obstacle: the same beams return, at the
+    same range: within 1 cm at worst (pybullet casts at a cylinder with a collision margin),
+    within 0.5 mm for nearly all."""
+    rng = np.random.default_rng(4)
+    with Simulator(name, "start", seed=3, faults=Faults(clutter=6)) as sim:
+        lidar, checked = sim._lidar, 0
+        for _region, x0, y0, x1, y1 in sim.world.spaces:
+            for _ in range(6):
+                x, y = rng.uniform(x0 + 0.2, x1 - 0.2), rng.uniform(y0 + 0.2, y1 - 0.2)
+                if any(math.hypot(x - o.x, y - o.y) < o.size for o in sim.obstacles):
+                    continue  # inside or at the face of an obstacle: no lidar stands there
+                yaw = rng.uniform(-math.pi, math.pi)
+                ours = lidar.cast(x, y, 0.13, yaw)
+                ref = lidar.bullet_cast(x, y, 0.13, yaw)
+                # a beam grazing a corner may go either way: at most 4 of the 360
+                both = np.isfinite(ours) & np.isfinite(ref)
+                diff = np.abs(ours[both] - ref[both])
+                grazing = (np.isfinite(ours) != np.isfinite(ref)).sum() + (diff > 0.01).sum()
+                assert grazing <= 4, (x, y, yaw)
+                assert np.percentile(diff, 95) < 0.0005
+                checked += 1
+        assert checked >= 4 * len(sim.world.spaces)

@@ -1,4 +1,9 @@
-"""The LDS-01 laser scanner: 360 beams by batch ray casting, with optional noise and dropout."""
+"""The LDS-01 laser scanner: 360 beams cast against the scene's bodies, with optional noise
+and dropout.
+
+The sweep is cast by ``raycast.PrismCaster`` (exact, in numpy); ``bullet_cast`` casts the
+same beams with pybullet's ``rayTestBatch``, the reference the tests hold it to.
+"""
 
 from __future__ import annotations
 
@@ -7,6 +12,7 @@ import math
 import numpy as np
 
 from nlnav_cli.sim.bullet import p
+from nlnav_cli.sim.raycast import PrismCaster
 
 BEAMS = 360
 RANGE_MIN_M = 0.12
@@ -18,18 +24,28 @@ class Lidar:
     by collision group, so rays start at the scanner itself: something nearer than the
     minimum range is "no return", as on the real sensor, never a reading from beyond it."""
 
-    def __init__(self, client: int, ray_mask: int) -> None:
+    def __init__(self, client: int, ray_mask: int, prisms: PrismCaster) -> None:
         self._client = client
         self._mask = ray_mask
+        self._prisms = prisms
         angles = np.radians(np.arange(BEAMS, dtype=np.float64))
         self._cos = np.cos(angles)
         self._sin = np.sin(angles)
 
+    def _directions(self, yaw_rad: float) -> tuple[np.ndarray, np.ndarray]:
+        c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+        return c * self._cos - s * self._sin, s * self._cos + c * self._sin
+
     def cast(self, x_m: float, y_m: float, z_m: float, yaw_rad: float) -> np.ndarray:
         """True ranges (metres, math.inf for no return) for beams i = i degrees CCW from forward."""
-        c, s = math.cos(yaw_rad), math.sin(yaw_rad)
-        dx = c * self._cos - s * self._sin
-        dy = s * self._cos + c * self._sin
+        dx, dy = self._directions(yaw_rad)
+        ranges = self._prisms.cast(x_m, y_m, z_m, dx, dy, RANGE_MAX_M)
+        ranges[ranges < RANGE_MIN_M] = math.inf
+        return ranges
+
+    def bullet_cast(self, x_m: float, y_m: float, z_m: float, yaw_rad: float) -> np.ndarray:
+        """The same sweep by pybullet's ray test against the physics bodies (the reference)."""
+        dx, dy = self._directions(yaw_rad)
         origin = np.array([x_m, y_m, z_m])
         dirs = np.stack([dx, dy, np.zeros(BEAMS)], axis=1)
         starts = np.broadcast_to(origin, dirs.shape)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from nlnav_cli.sim.bullet import p
 from nlnav_cli.sim.clutter import Obstacle
+from nlnav_cli.sim.raycast import PrismCaster
 from nlnav_cli.sim.robots import RobotSpec
 from nlnav_cli.sim.world import WALL_HEIGHT_M, World
 
@@ -36,9 +37,13 @@ CYLINDER_HEIGHT_M = 1.7  # person-sized
 
 
 class Scene:
-    """One DIRECT physics client with a world's static bodies and one robot."""
+    """One DIRECT physics client with a world's static bodies and one robot.
+
+    Every static body is also registered, with its footprint, in ``prisms``: the
+    lidar casts against that (see ``raycast.py``)."""
 
     def __init__(self, world: World, spec: RobotSpec, physics_hz: int) -> None:
+        self.prisms = PrismCaster()
         self.client = p.connect(p.DIRECT)
         try:
             self._setup(physics_hz)
@@ -57,15 +62,21 @@ class Scene:
             shape = p.createCollisionShape(
                 p.GEOM_BOX, halfExtents=[ob.size / 2, ob.size / 2, h / 2], physicsClientId=cid
             )
+            body = self._static(shape, [ob.x, ob.y, h / 2])
+            half = ob.size / 2
+            self.prisms.add_box(body, ob.x - half, ob.y - half, ob.x + half, ob.y + half, h)
         else:
             h = CYLINDER_HEIGHT_M
             shape = p.createCollisionShape(
                 p.GEOM_CYLINDER, radius=ob.size / 2, height=h, physicsClientId=cid
             )
-        return self._static(shape, [ob.x, ob.y, h / 2])
+            body = self._static(shape, [ob.x, ob.y, h / 2])
+            self.prisms.add_cylinder(body, ob.x, ob.y, ob.size / 2, h)
+        return body
 
     def remove(self, body: int) -> None:
         p.removeBody(body, physicsClientId=self.client)
+        self.prisms.remove(body)
 
     def close(self) -> None:
         if self.client >= 0:
@@ -114,7 +125,9 @@ class Scene:
                 collisionFramePositions=[[(b[0] + b[2]) / 2, (b[1] + b[3]) / 2, h] for b in chunk],
                 physicsClientId=self.client,
             )
-            self._static(shape, [0.0, 0.0, 0.0])
+            body = self._static(shape, [0.0, 0.0, 0.0])
+            for i, b in enumerate(chunk):
+                self.prisms.add_box((body, i), *b, WALL_HEIGHT_M)
 
     def _load_robot(self, spec: RobotSpec) -> tuple[int, list[int]]:
         cid = self.client

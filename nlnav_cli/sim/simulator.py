@@ -60,7 +60,7 @@ class Simulator:
         try:
             self._obstacle_bodies: list[int] = []
             self.obstacles: list[Obstacle] = self._place_obstacles()
-            self._lidar = Lidar(self._client, WORLD_GROUP)
+            self._lidar = Lidar(self._client, WORLD_GROUP, self._scene.prisms)
             self._odom = WheelOdometry(
                 self._spec.wheel_radius_m,
                 self._spec.wheel_separation_m,
