@@ -23,25 +23,41 @@ SUBCOMMANDS: tuple[str, ...] = (
 )
 
 
-def build_parser() -> argparse.ArgumentParser:
+# Which module registers each subcommand: `nlnav parse ...` imports only parse_cmd, not
+# the simulator (pybullet) or rich's progress bars that other subcommands need at import.
+# tests/test_dialog_registry.py checks this against what the modules register.
+COMMAND_MODULE: dict[str, str] = {
+    "chat": "nlnav_cli.ui.chat_cmd",
+    "run": "nlnav_cli.ui.chat_cmd",
+    "rcl": "nlnav_cli.control.rcl_cmd",
+    "parse": "nlnav_cli.language.parse_cmd",
+    "eval": "nlnav_cli.eval.eval_cmd",
+    "faults": "nlnav_cli.eval.eval_cmd",
+    "bench": "nlnav_cli.eval.bench_cmd",
+    "map": "nlnav_cli.ui.map_cmd",
+    "world": "nlnav_cli.ui.world_cmd",
+}
+
+
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """The whole command line, or with ``only`` just the module that registers that command."""
     parser = argparse.ArgumentParser(
         prog="nlnav",
         description="Steer a simulated Turtlebot3 through a house with plain English.",
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for modname in SUBCOMMANDS:
+    for modname in SUBCOMMANDS if only is None else (COMMAND_MODULE[only],):
         importlib.import_module(modname).register(sub)
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
-    parser = build_parser()
-    known = set(parser._subparsers._group_actions[0].choices) if parser._subparsers else set()
     # A bare `nlnav` (or one with only chat options) is the chat.
     bare = not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help"))
-    if "chat" in known and bare:
+    if bare:
         argv = ["chat", *argv]
+    parser = build_parser(argv[0] if argv and argv[0] in COMMAND_MODULE else None)
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()

@@ -37,3 +37,16 @@ def test_every_subcommand_has_help() -> None:
     }
     for name in sub.choices:
         assert helps.get(name), f"nlnav {name} has no help line"
+
+
+def test_each_subcommand_is_found_in_the_module_that_registers_it() -> None:
+    """`nlnav CMD` builds only CMD's module (fast start-up): the map must be right."""
+    from nlnav_cli.cli import COMMAND_MODULE
+
+    full = build_parser()
+    sub = next(a for a in full._actions if isinstance(a, argparse._SubParsersAction))
+    assert set(COMMAND_MODULE) == set(sub.choices)
+    for name in COMMAND_MODULE:
+        one = build_parser(name)
+        one_sub = next(a for a in one._actions if isinstance(a, argparse._SubParsersAction))
+        assert name in one_sub.choices
