@@ -59,7 +59,11 @@ class PrismCaster:
         surface within ``max_m``; ``np.inf`` where there is none."""
         all_boxes, all_cyls = self._built()
         best = np.full(dx.shape, np.inf)
-        boxes = all_boxes[all_boxes[:, 4] > z_m]
+        # only boxes taller than the beams and within range of the origin can be hit
+        gap_x = np.maximum(np.maximum(all_boxes[:, 0] - x_m, x_m - all_boxes[:, 2]), 0.0)
+        gap_y = np.maximum(np.maximum(all_boxes[:, 1] - y_m, y_m - all_boxes[:, 3]), 0.0)
+        near = (gap_x * gap_x + gap_y * gap_y <= max_m * max_m) & (all_boxes[:, 4] > z_m)
+        boxes = all_boxes[near]
         if len(boxes):
             ddx = np.where(np.abs(dx) < _TINY, _TINY, dx)[:, None]
             ddy = np.where(np.abs(dy) < _TINY, _TINY, dy)[:, None]
