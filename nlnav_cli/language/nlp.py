@@ -9,7 +9,9 @@ neither is the dependency tree, because the small model's trees of
 imperative routes are unreliable (it makes "left" the ROOT of "take the
 first right, then the first left and first left again"); command blocks come
 from the lexicon and separators instead. Leaving out ``parser`` halves the
-parse time (about 6 ms instead of 11 ms a sentence on this machine).
+parse time (about 6 ms instead of 11 ms a sentence on this machine). The
+sentence recogniser is off in the model anyway (each line is one turn); excluding
+it, rather than leaving it disabled, skips loading its weights.
 """
 
 from __future__ import annotations
@@ -18,7 +20,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
 
-EXCLUDED_PIPES = ("ner", "parser")
+EXCLUDED_PIPES = ("ner", "parser", "senter")
 
 
 @dataclass(frozen=True)
