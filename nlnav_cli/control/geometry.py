@@ -86,7 +86,8 @@ def wall_direction(
     if float(px.max() - px.min()) < 0.6:
         return None
     slope, icpt = _line_fit(px, py)
-    rms = float(np.sqrt(np.mean((py - (slope * px + icpt)) ** 2)))
+    res = py - (slope * px + icpt)
+    rms = math.sqrt(float(np.dot(res, res)) / res.size)
     if rms > 0.03:  # not a straight wall (an arc of a cylinder, a jamb and a box)
         return None
     return math.atan(slope), int(px.size)
@@ -94,7 +95,8 @@ def wall_direction(
 
 def _line_fit(px: np.ndarray, py: np.ndarray) -> tuple[float, float]:
     """Least-squares y = slope * x + icpt (closed form: this runs on every sweep)."""
-    mx, my = float(px.mean()), float(py.mean())
+    n = px.size  # sum / n: the mean without np.mean's per-call overhead (runs 5x a sweep)
+    mx, my = float(px.sum()) / n, float(py.sum()) / n
     dx = px - mx
     den = float(np.dot(dx, dx))
     slope = float(np.dot(dx, py - my)) / den if den > 1e-12 else 0.0
