@@ -23,8 +23,8 @@ from nlnav_cli.sim.interfaces import Twist, wrap_angle
 def free_gaps(ys: np.ndarray, reach_m: float) -> list[tuple[float, float]]:
     """Free lateral intervals between occupied lateral positions, within +-reach."""
     pts = np.sort(np.concatenate(([-reach_m], ys[np.abs(ys) < reach_m], [reach_m])))
-    d = np.diff(pts)
-    return [(float(pts[i]), float(pts[i + 1])) for i in range(d.size) if d[i] > 1e-6]
+    keep = np.flatnonzero(np.diff(pts) > 1e-6)
+    return list(zip(pts[keep].tolist(), pts[keep + 1].tolist(), strict=True))
 
 
 @dataclass(frozen=True)
