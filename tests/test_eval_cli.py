@@ -121,3 +121,19 @@ def test_prompt_timing_sees_a_prompt_toolkit_prompt(tmp_path: Path) -> None:
 
 def test_prompt_timing_is_none_when_no_prompt_comes(tmp_path: Path) -> None:
     assert time_to_prompt([sys.executable, "-c", "print('hello')"], timeout_s=10) is None
+
+
+def test_the_physical_limit_of_a_route() -> None:
+    """Centre-line length at full speed plus in-place turns at the full rate: 1 m north,
+    a right-angle turn, 1 m east; a start facing south adds a half turn."""
+    import math
+
+    from nlnav_cli.eval.study import StudyPath
+    from nlnav_cli.sim.robots import robot_limits
+
+    lim = robot_limits("waffle_pi")
+    sp = StudyPath("p", "house", "start", "B", (), (), centre_line=((0.0, 0.0), (0.0, 1.0)))
+    north = sp.limit_s((1.0, 1.0), math.pi / 2, lim)
+    assert north == pytest.approx(2.0 / 0.26 + (math.pi / 2) / 1.82)
+    south = sp.limit_s((1.0, 1.0), -math.pi / 2, lim)
+    assert south == pytest.approx(north + math.pi / 1.82)
