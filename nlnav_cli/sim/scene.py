@@ -22,7 +22,8 @@ STATIC_MASK = ROBOT_GROUP | RAY_GROUP
 WHEEL_FRICTION = 1.2
 CASTER_FRICTION = 0.0
 GROUND_FRICTION = 1.0
-# measured: 10 iterations leave a yaw drift of 0.15 deg/m, 30 of 0.02; 50 cost 30 % more
+# measured at 120 Hz: 10 iterations leave a yaw drift of 0.15 deg/m, 30 of 0.02; 50 cost 30 %
+# more. With the contact settings below, 15 leave 0.19 deg/m; 30 at 60 Hz leave 0.10.
 SOLVER_ITERATIONS = 30
 # A contact point is dropped once its bodies are this far apart. Bullet's default (2 cm) keeps
 # the points a rolling wheel has left behind: eight contact rows instead of four, each solved
