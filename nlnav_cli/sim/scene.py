@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from nlnav_cli.sim.bullet import p
 from nlnav_cli.sim.clutter import Obstacle
+from nlnav_cli.sim.raycast import PrismCaster
 from nlnav_cli.sim.robots import RobotSpec
 from nlnav_cli.sim.world import WALL_HEIGHT_M, World
 
@@ -21,8 +22,14 @@ STATIC_MASK = ROBOT_GROUP | RAY_GROUP
 WHEEL_FRICTION = 1.2
 CASTER_FRICTION = 0.0
 GROUND_FRICTION = 1.0
-# measured: 10 iterations leave a yaw drift of 0.15 deg/m, 30 of 0.02; 50 cost 30 % more
+# measured at 120 Hz: 10 iterations leave a yaw drift of 0.15 deg/m, 30 of 0.02; 50 cost 30 %
+# more. With the contact settings below, 15 leave 0.19 deg/m; 30 at 60 Hz leave 0.10.
 SOLVER_ITERATIONS = 30
+# A contact point is dropped once its bodies are this far apart. Bullet's default (2 cm) keeps
+# the points a rolling wheel has left behind: eight contact rows instead of four, each solved
+# 30 times a step, for nothing (points apart carry no force). Half a millimetre keeps the
+# point under each wheel and caster. (pybullet holds this one value for the whole process.)
+CONTACT_BREAKING_M = 0.0005
 CASTER_STIFFNESS = 3000.0  # N/m: soft casters share the load evenly, so the robot tracks straight
 CASTER_DAMPING = 80.0
 COMPOUND_MAX = 16  # pybullet's limit on shapes in one collision-shape array
@@ -31,9 +38,13 @@ CYLINDER_HEIGHT_M = 1.7  # person-sized
 
 
 class Scene:
-    """One DIRECT physics client with a world's static bodies and one robot."""
+    """One DIRECT physics client with a world's static bodies and one robot.
+
+    Every static body is also registered, with its footprint, in ``prisms``: the
+    lidar casts against that (see ``raycast.py``)."""
 
     def __init__(self, world: World, spec: RobotSpec, physics_hz: int) -> None:
+        self.prisms = PrismCaster()
         self.client = p.connect(p.DIRECT)
         try:
             self._setup(physics_hz)
@@ -52,15 +63,21 @@ class Scene:
             shape = p.createCollisionShape(
                 p.GEOM_BOX, halfExtents=[ob.size / 2, ob.size / 2, h / 2], physicsClientId=cid
             )
+            body = self._static(shape, [ob.x, ob.y, h / 2])
+            half = ob.size / 2
+            self.prisms.add_box(body, ob.x - half, ob.y - half, ob.x + half, ob.y + half, h)
         else:
             h = CYLINDER_HEIGHT_M
             shape = p.createCollisionShape(
                 p.GEOM_CYLINDER, radius=ob.size / 2, height=h, physicsClientId=cid
             )
-        return self._static(shape, [ob.x, ob.y, h / 2])
+            body = self._static(shape, [ob.x, ob.y, h / 2])
+            self.prisms.add_cylinder(body, ob.x, ob.y, ob.size / 2, h)
+        return body
 
     def remove(self, body: int) -> None:
         p.removeBody(body, physicsClientId=self.client)
+        self.prisms.remove(body)
 
     def close(self) -> None:
         if self.client >= 0:
@@ -75,6 +92,10 @@ class Scene:
             numSubSteps=0,
             deterministicOverlappingPairs=1,
             numSolverIterations=SOLVER_ITERATIONS,
+            # the pyramid friction model: as exact here (turns match odometry within 0.01 deg)
+            # and a quarter cheaper than the implicit cone
+            enableConeFriction=0,
+            contactBreakingThreshold=CONTACT_BREAKING_M,
             physicsClientId=cid,
         )
 
@@ -105,7 +126,9 @@ class Scene:
                 collisionFramePositions=[[(b[0] + b[2]) / 2, (b[1] + b[3]) / 2, h] for b in chunk],
                 physicsClientId=self.client,
             )
-            self._static(shape, [0.0, 0.0, 0.0])
+            body = self._static(shape, [0.0, 0.0, 0.0])
+            for i, b in enumerate(chunk):
+                self.prisms.add_box((body, i), *b, WALL_HEIGHT_M)
 
     def _load_robot(self, spec: RobotSpec) -> tuple[int, list[int]]:
         cid = self.client
