@@ -12,6 +12,7 @@ from nlnav_cli.language.lexicon import Lexicon, Phrase
 
 _NOT_NAMES = frozenset({"ADJ", "ADV", "VERB", "AUX", "PRON", "INTJ", "CCONJ", "SCONJ", "PART"})
 _KINDS = frozenset({"ENTR", "PATH", "FILL", "CTX", "JUNC", "BEND"})  # "the crossing": no name
+_PRONOUNS = frozenset({"how", "what", "why", "when", "you", "we", "i", "he", "she", "they"})
 _NAME_ADJECTIVES = frozenset({"front", "back", "side", "main", "little", "big"})
 _STARTED = frozenset({"started", "began", "begun", "start"})
 IT = frozenset({"it", "that", "them", "this", "those"})
@@ -50,6 +51,8 @@ def place_name(
     adjective = {k for k, s in enumerate(syms[:-1]) if s.text in _NAME_ADJECTIVES}
     if any(s.cls in bad and k not in adjective for k, s in enumerate(syms)):
         return None  # "the front door", "the back office" are names; "front" alone is not
+    if _PRONOUNS & set(words):
+        return None  # "here's how you get there": a way of speaking, not a place
     if any(w in IT for w in words) or all(s.cls in _KINDS for s in syms):
         return None  # "the room", "the hallway": a description, not a name
     others = [s for s in syms if s.cls == "OTHER"]

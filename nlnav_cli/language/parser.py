@@ -186,6 +186,8 @@ def parse_tokens(
         asks = asks and not (negated and any(f.action in DECISIONS for f in frames))
         if not got and asks and not labels_next and not _narration(block, lex):
             unknown.extend(_unplaced(block, toks, lex, stops))
+        if got:
+            unknown.extend(_landmarks(block, toks, known))  # "the first left after the bathroom"
     frames = tidy_route(frames, where)
     frames = _enter_named_rooms(frames, known)
     frames = _landmark_places(frames, known, lex)
@@ -324,6 +326,24 @@ def _contrasts(block: list[Sym], got: list[Frame]) -> bool:
     if not texts & _NOT:
         return False
     return all(f.action in ("skip", "last", "count", "note", "end_turn") for f in got)
+
+
+_LANDMARK_AT = frozenset({"after", "past", "before", "beyond", "by", "opposite"})
+
+
+def _landmarks(block: list[Sym], toks: tuple[Tok, ...], known: frozenset[str]) -> list[str]:
+    """A place used as a landmark that nobody has taught the robot: said back, never
+    dropped silently ("after the bathroom" asks whether to go ahead without it)."""
+    out = []
+    for k, s in enumerate(block):
+        passing = s.cls == "VERB" and s.value == "skip"  # "go past the bathroom"
+        if s.text not in _LANDMARK_AT and s.cls not in ("AFTER", "PAST") and not passing:
+            continue
+        rest = block[k + 1 : k + 4]
+        nouns = [x for x in rest if x.cls == "OTHER" and toks[x.index].pos in ("NOUN", "PROPN")]
+        if nouns and nouns[0].text not in known:
+            out.append(" ".join([s.text, *(x.text for x in rest[: rest.index(nouns[0]) + 1])]))
+    return out
 
 
 def _goes_there(block: list[Sym], got: list[Frame]) -> bool:

@@ -258,6 +258,8 @@ def _apply_one(route: _Route, f: Frame) -> None:
             route.end_turn(f.direction)  # "round the corner to the left": turn at its end
         else:
             route.pending = "bend"  # a turn said next is the bend's side, else round_bend
+    elif a == "cross" and route.out and route.out[-1].name == "cross_junction" and route.crossed:
+        pass  # "cross the hall and go into the corridor opposite": one crossing
     elif a == "cross":
         if route.rules.cross_junction == "emit":
             route.pending = None

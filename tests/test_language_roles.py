@@ -1,0 +1,118 @@
+"""Issue 14's classes of what people do, each pinned with sentences of our own (none of them
+from a corpus): courtesy, descriptions, negation, guards, bends, junctions, naming,
+landmarks and the start, many sentences, errands and people, learners' English. The RCL
+here is exact, kinds included: "the second door" counts doors."""
+
+from __future__ import annotations
+
+import pytest
+
+from nlnav_cli.language.parser import parse, place_answer
+from nlnav_cli.rcl import queue_to_json
+
+CASES = [
+    # 1. courtesy and framing start no question
+    ("Would you be so kind as to take the second left? Cheers, much appreciated",
+     [["count_left", 2]]),
+    ("if it's no trouble, take the first right", [["count_right", 1]]),
+    ("here's how you get there: take the second left", [["count_left", 2]]),
+    ("Hello there! Go right up the hallway to the very end and turn left. God bless.",
+     [["down_hall_turn", "left"]]),
+    # 2. descriptions restate a decision, they add no count
+    ("Take the second right, which is right at the end of the hall.", [["count_right", 2]]),
+    ("It's the fourth room on the left, the one before the last.", [["count_doors_left", 4]]),
+    ("There are three doors on the right. You want the last one.", [["last_right", 1]]),
+    ("You'll see a door on your left, that's not it, it's the next one.", [["count_left", 2]]),
+    ("take the third door on the right. yes, the third door on the right.",
+     [["count_doors_right", 3]]),
+    ("take the first door on the right. you'll pass one on the left first, ignore it.",
+     [["count_doors_right", 1]]),
+    ("Go up the hall, it's a dead end. Take the second door on your left.",
+     [["count_doors_left", 2]]),
+    # 3. negation and skipping
+    ("don't take the first right, take the second", [["count_right", 2]]),
+    ("take the fifth door on the left, not the last one", [["count_doors_left", 5]]),
+    ("don't go to the end and turn left; take the second door on the left",
+     [["count_doors_left", 2]]),
+    # 4. conditions and guards are not movements
+    ("take the second left. if you hit a dead end, come back", [["count_left", 2]]),
+    ("take the first door on the left. if you pass a door on your right you've gone too far",
+     [["count_doors_left", 1]]),
+    # 5. bends: round is not turn_around
+    ("follow the hall round the corner to the left", [["down_hall_turn", "left"]]),
+    ("go around the bend and take the first left", [["round_bend"], ["count_left", 1]]),
+    ("where the corridor turns, turn with it", [["round_bend"]]),
+    ("at the corner go right", [["down_hall_turn", "right"]]),
+    ("turn right, follow the hall to the end, turn left and go down to the front door",
+     [["turn_right"], ["go_down_hall"], ["turn_left"], ["go_down_hall"]]),
+    # 6. junctions and crossings
+    ("at the intersection turn right", [["count_halls_right", 1]]),
+    ("cross the hall and go into the corridor opposite", [["cross_junction"]]),
+    ("go straight through the crossing, then the first door on the left",
+     [["cross_junction"], ["count_doors_left", 1]]),
+    ("go to the crossing, then turn left", [["count_halls_left", 1]]),
+    ("take the second corridor on the right", [["count_halls_right", 2]]),
+    # 7. naming never moves the robot
+    ("this is the front door", [["save_location", "front door"]]),
+    ("we're at the entrance now", [["save_location", "entrance"]]),
+    ("this room is my study", [["save_location", "study"]]),
+    ("Pantry. Remember it.", [["save_location", "pantry"]]),
+    # 9. the start is always a known place
+    ("go back to where you started", [["go_to_location", "start"]]),
+    ("please return to the room where you began", [["go_to_location", "start"]]),
+    # 10. explanations in many sentences
+    ("Step one: turn around. Step two: take the second right. Step three: the first left.",
+     [["turn_around"], ["count_right", 2], ["count_left", 1]]),
+    ("First turn around, then take the second right, after that the first left, and finally "
+     "you are there", [["turn_around"], ["count_right", 2], ["count_left", 1]]),
+    # 11. errands
+    ("bring this object to the kitchen", [["go_to_location", "kitchen"]]),
+    ("carry these plates to the dining room please", [["go_to_location", "dining room"]]),
+    # 12. learners' English
+    ("give a half turn and go out", [["turn_around"], ["exit_room"]]),
+    ("in the final of the corridor turn at right", [["down_hall_turn", "right"]]),
+    ("the room is the first door of the left", [["count_doors_left", 1]]),
+    ("you don't take the first right, you take the second", [["count_right", 2]]),
+    # the thesis's two failed sentences (chapter 4)
+    ("go forward, ignore a left and then enter the next room on the left",
+     [["count_doors_left", 2]]),
+    ("Turn around and take a right, then take a left and go forward, before you enter the "
+     "room turn left and go down the hallway",
+     [["turn_around"], ["count_right", 1], ["count_left", 1], ["count_left", 1],
+      ["go_down_hall"]]),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(("text", "rcl"), CASES, ids=[c[0][:48] for c in CASES])
+def test_what_people_mean(text: str, rcl: list) -> None:
+    result = parse(text)
+    assert queue_to_json(result.rcl) == rcl
+    assert result.understood and result.unknown == (), result.unknown
+
+
+def test_courtesy_alone_is_neither_a_step_nor_a_question() -> None:
+    for text in ("Thank you very much.", "cheers pal", "Thanks, that was lovely."):
+        got = parse(text)
+        assert got.courtesy and not got.rcl and got.unknown == (), text
+    moon = parse("go forward and moonwalk")  # an unknown word where a verb goes is asked
+    assert moon.unknown == ("moonwalk",) and not moon.courtesy
+
+
+def test_a_landmark_named_but_unknown_is_never_dropped_silently() -> None:
+    got = parse("take the first left after the bathroom")
+    assert got.rcl and (got.unknown or not got.understood)
+
+
+def test_people_are_told_from_places() -> None:
+    assert parse("take this pen to Miguel").persons == ("miguel",)
+    assert parse("Take these glasses to my husband Frank.").persons == ("frank",)
+    assert parse("bring this cup to the kitchen").persons == ()
+
+
+@pytest.mark.parametrize(
+    ("answer", "place"),
+    [("The kitchen", "kitchen"), ("he's in the kitchen", "kitchen"),
+     ("Miguel is at the reception", "reception"), ("the second door on the left", None)],
+)  # fmt: skip
+def test_a_short_answer_names_a_place(answer: str, place: str | None) -> None:
+    assert place_answer(answer, person="miguel") == place
