@@ -7,7 +7,7 @@ A corpus is written by hand, so a typo in one line must not stop the study:
 from __future__ import annotations
 
 import json
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -115,22 +115,25 @@ def _known(names: Iterable[str]) -> str:
     return ", ".join(sorted(names))
 
 
+def json_lines(lines: Iterable[str], errors: list[CorpusError]) -> Iterator[tuple[int, Any]]:
+    """(line number, value) of each non-blank JSON line; a bad line becomes an error."""
+    for lineno, raw in enumerate(lines, start=1):
+        if not raw.strip():
+            continue
+        try:
+            yield lineno, json.loads(raw)
+        except json.JSONDecodeError as exc:
+            errors.append(CorpusError(lineno, f"not JSON ({exc.msg} at column {exc.colno})"))
+        except RecursionError:
+            errors.append(CorpusError(lineno, "not JSON (nested too deeply)"))
+
+
 def parse_corpus(lines: Iterable[str], facts: WorldLookup) -> tuple[list[Case], list[CorpusError]]:
     """Cases from JSON lines (blank lines skipped), plus an error for every unusable line."""
     cases: list[Case] = []
     errors: list[CorpusError] = []
     seen: dict[str, int] = {}
-    for lineno, raw in enumerate(lines, start=1):
-        if not raw.strip():
-            continue
-        try:
-            obj = json.loads(raw)
-        except json.JSONDecodeError as exc:
-            errors.append(CorpusError(lineno, f"not JSON ({exc.msg} at column {exc.colno})"))
-            continue
-        except RecursionError:
-            errors.append(CorpusError(lineno, "not JSON (nested too deeply)"))
-            continue
+    for lineno, obj in json_lines(lines, errors):
         why = _check(obj, facts)
         if why is None and obj["id"] in seen:
             why = f"id '{obj['id']}' was already used on line {seen[obj['id']]}"

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from nlnav_cli.eval.corpus import CorpusError, WorldLookup, world_lookup_from_sim
+from nlnav_cli.eval.corpus import CorpusError, WorldLookup, json_lines, world_lookup_from_sim
 
 SPECIAL = ("ask", "stay")
 
@@ -79,14 +79,7 @@ def parse_dialogs(lines: list[str], facts: WorldLookup) -> tuple[list[Dialog], l
     dialogs: list[Dialog] = []
     errors: list[CorpusError] = []
     seen: set[str] = set()
-    for lineno, raw in enumerate(lines, start=1):
-        if not raw.strip():
-            continue
-        try:
-            obj = json.loads(raw)
-        except json.JSONDecodeError as exc:
-            errors.append(CorpusError(lineno, f"not JSON ({exc.msg} at column {exc.colno})"))
-            continue
+    for lineno, obj in json_lines(lines, errors):
         why = _check(obj, facts)
         if why is None and obj["id"] in seen:
             why = f"id '{obj['id']}' was already used"

@@ -58,7 +58,7 @@ def _physics(case: dict[str, Any]) -> dict[str, Any]:
     """One queue on the simulator, as the study runner drives it (a fresh executor with an
     empty place book, one simulator per world reset to the start; no faults: no random draw)."""
     from nlnav_cli.control.executor import Executor
-    from nlnav_cli.eval.runner import MemoryPlaces
+    from nlnav_cli.eval.places import MemoryPlaces
     from nlnav_cli.rcl import command_from_json
     from nlnav_cli.sim.simulator import Simulator
 

@@ -20,9 +20,9 @@ import numpy as np
 
 from nlnav_cli.eval.corpus import Case
 from nlnav_cli.eval.judge import collapse, question_for, verdict
+from nlnav_cli.eval.places import MemoryPlaces
 from nlnav_cli.messages import say
 from nlnav_cli.sim.faults import Faults
-from nlnav_cli.sim.interfaces import Pose2D
 
 
 @dataclass(frozen=True)
@@ -69,19 +69,6 @@ class CaseResult:
 def case_seed(run_seed: int, index: int) -> int:
     """A per-case seed that depends only on the run's seed and the case's position."""
     return int(np.random.SeedSequence([run_seed, index]).generate_state(1)[0])
-
-
-class MemoryPlaces:
-    """A PlaceBook for one case: places saved during the queue live only for that case."""
-
-    def __init__(self) -> None:
-        self._places: dict[str, Pose2D] = {}
-
-    def lookup(self, name: str) -> Pose2D | None:
-        return self._places.get(name.lower())
-
-    def save(self, name: str, pose: Pose2D) -> None:
-        self._places[name.lower()] = pose
 
 
 class CaseRunner:

@@ -29,6 +29,7 @@ from nlnav_cli.eval.exits import in_hallway, nearest_exit
 from nlnav_cli.eval.floor import heading_index
 from nlnav_cli.eval.goto import path_between
 from nlnav_cli.eval.graph_robot import GraphRobot, Landing, turn_into  # noqa: F401 (API)
+from nlnav_cli.eval.places import MemoryPlaces
 from nlnav_cli.eval.route_graph import Leg, Opening, graph_for
 from nlnav_cli.eval.side_counter import LIDAR_RANGE_M
 from nlnav_cli.messages import ordinal
@@ -308,17 +309,7 @@ class SymbolicExecutor:
         return self.robot.graph.floor.region_at(self.robot.x_m, self.robot.y_m)
 
 
-class DictPlaces:
-    """A PlaceBook in memory (names compared without case)."""
-
-    def __init__(self) -> None:
-        self._p: dict[str, Pose2D] = {}
-
-    def lookup(self, name: str) -> Pose2D | None:
-        return self._p.get(name.lower())
-
-    def save(self, name: str, pose: Pose2D) -> None:
-        self._p[name.lower()] = pose
+DictPlaces = MemoryPlaces  # the symbolic run's place book is the study's
 
 
 def expected_outcome(
