@@ -13,33 +13,25 @@ import importlib
 import os
 import sys
 
-# Each module's register() adds one or more subcommands.
-SUBCOMMANDS: tuple[str, ...] = (
-    "nlnav_cli.ui.chat_cmd",  # nlnav (chat, default), nlnav run FILE
-    "nlnav_cli.ui.rcl_cmd",  # nlnav rcl
-    "nlnav_cli.language.parse_cmd",  # nlnav parse
-    "nlnav_cli.eval.eval_cmd",  # nlnav eval
-    "nlnav_cli.eval.bench_cmd",  # nlnav bench
-    "nlnav_cli.eval.robot_figures",  # nlnav robot
-    "nlnav_cli.ui.map_cmd",  # nlnav map
-    "nlnav_cli.ui.world_cmd",  # nlnav world
-)
-
-
 # Which module registers each subcommand: `nlnav parse ...` imports only parse_cmd, not
 # the simulator (pybullet) or rich's progress bars that other subcommands need at import.
 # tests/test_dialog_registry.py checks this against what the modules register.
 COMMAND_MODULE: dict[str, str] = {
     "chat": "nlnav_cli.ui.chat_cmd",
     "run": "nlnav_cli.ui.chat_cmd",
-    "rcl": "nlnav_cli.control.rcl_cmd",
+    "rcl": "nlnav_cli.ui.rcl_cmd",
     "parse": "nlnav_cli.language.parse_cmd",
     "eval": "nlnav_cli.eval.eval_cmd",
     "faults": "nlnav_cli.eval.eval_cmd",
     "bench": "nlnav_cli.eval.bench_cmd",
+    "robot": "nlnav_cli.eval.robot_figures",
     "map": "nlnav_cli.ui.map_cmd",
     "world": "nlnav_cli.ui.world_cmd",
 }
+
+
+# Each module's register() adds one or more subcommands.
+SUBCOMMANDS: tuple[str, ...] = tuple(dict.fromkeys(COMMAND_MODULE.values()))
 
 
 def build_parser(only: str | None = None) -> argparse.ArgumentParser:

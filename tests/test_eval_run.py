@@ -66,7 +66,7 @@ def test_smoke_three_cases_through_the_command(
         "B",
         ["entrance", "hall1", "B"],
     )
-    assert p1["rcl"] == [["count_left", 2]] and p1["status"] == "Ready"
+    assert p1["rcl"] == [["count_doors_left", 2]] and p1["status"] == "Ready"
     assert p1["collisions"] == 0 and p1["sim_time_s"] > 0
     assert (q["ok"], q["status"]) == (False, "Question")
     assert "moonwalk" in q["reason"]

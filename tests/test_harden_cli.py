@@ -146,15 +146,28 @@ def test_rcl_reads_a_queue_file_and_caps_simulated_time(tmp_path: Path) -> None:
     assert out.returncode == 2 and b"a device" in out.stderr
 
 
+def _cpu_s(pid: int) -> float:
+    """User + system CPU seconds of a process so far (Linux /proc)."""
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except OSError:
+        return 0.0
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
 def test_ctrl_c_during_rcl_reports_what_ran_and_exits_130(tmp_path: Path) -> None:
     proc = subprocess.Popen(
-        [sys.executable, "-m", "nlnav_cli", "rcl", json.dumps([["turn_left"]] * 150)],
+        [sys.executable, "-m", "nlnav_cli", "rcl", json.dumps([["turn_around"]] * 200)],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         env=_env(tmp_path),
         cwd=ROOT,
     )
-    time.sleep(10.0)  # the simulator is up and turning (start-up takes ~3 s)
+    # Interrupt once the process has worked a while (CPU seconds, not wall time, so a busy
+    # machine does not matter): start-up is ~1.5 s of CPU, the 200 turns many more.
+    deadline = time.monotonic() + 120
+    while _cpu_s(proc.pid) < 3.0 and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.1)
     proc.send_signal(signal.SIGINT)
     out, err = proc.communicate(timeout=120)
     assert proc.returncode == 130, err

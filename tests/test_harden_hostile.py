@@ -91,7 +91,7 @@ def test_garbage_through_nlnav_parse(capsys: pytest.CaptureFixture[str]) -> None
         args = ["parse", _text(rng, 20)]
         if rng.random() < 0.3:
             args.append("--json")
-        assert main(args) == 0
+        assert main(args) in (0, 1)  # 1: nothing understood (nlnav parse's exit status)
         out = capsys.readouterr()
         assert "\x1b" not in out.out and "\x9b" not in out.out
 

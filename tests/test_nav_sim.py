@@ -74,8 +74,10 @@ def test_office_back_to_a_room_after_driving_elsewhere() -> None:
         _run(ex, '[["count_left", 2], ["save_location", "lab"]]')
         assert sim.region() == "L2"
         saved = sim.true_pose()
+        # out of L2 and left up the corridor: R2's door, just past the turn, is the first
+        # right (issue 10, class 1: a door right after a turn is counted), R3 the second
         _run(ex, '[["turn_around"], ["down_hall_turn", "left"], ["count_right", 2]]')
-        assert sim.region() == "R4"
+        assert sim.region() == "R3"
         _run(ex, '[["go_to_location", "lab"]]')
         now = sim.true_pose()
         assert sim.region() == "L2"

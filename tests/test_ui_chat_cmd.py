@@ -209,7 +209,9 @@ def test_piped_mode_starts_fresh_unless_kb_is_given_and_says_what_it_remembers(
     from nlnav_cli.sim.interfaces import Pose2D
 
     saved = tmp_path / "nlnav" / "places" / "house.json"  # the per-world default file
+    saved.parent.mkdir(parents=True)  # a save makes no folder outside nlnav's own (issue 11)
     KnowledgeBase("house", "start", saved).save("lab", Pose2D(1.0, 0.0, 0.0))
+    assert saved.is_file()
     out = _nlnav(stdin=":places\n", env_home=tmp_path)
     assert out.returncode == 0, out.stderr
     assert out.stdout.splitlines() == [

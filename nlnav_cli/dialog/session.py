@@ -248,10 +248,10 @@ class Session:
             where = place_answer(text, person=person)
             if where is not None:
                 return self._person_is_at(line, person, where, base)
-        if not queue and parsed.courtesy:
-            return Plan(self.reply(line, Kind.ANSWER, say("chat.courtesy"), **base))
         if not queue and self.pending is None and answer_of(text, self.words) is not None:
             return Plan(self.reply(line, Kind.ANSWER, say("chat.no_question"), **base))
+        if not queue and parsed.courtesy:
+            return Plan(self.reply(line, Kind.ANSWER, say("chat.courtesy"), **base))
         if not queue:
             said = outcome.not_understood(self, parsed)
             return Plan(self.reply(line, Kind.DIRECTIONS, **said, **base))

@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from nlnav_cli.eval.corpus import CorpusError, WorldLookup, json_lines, world_lookup_from_sim
+from nlnav_cli.files import MAX_CORPUS_BYTES, read_text
 
 SPECIAL = ("ask", "stay")
 
@@ -39,16 +40,15 @@ class Dialog:
 
 
 def is_dialog_file(path: Path) -> bool:
-    """The first non-blank line is a JSON object with ``turns`` (unreadable: False)."""
+    """The first non-blank line is a JSON object with ``turns`` (unreadable: False, and
+    the corpus loader then says why). Read with the same bounds as any corpus."""
     try:
-        with open(path, encoding="utf-8") as fh:
-            for raw in fh:
-                if raw.strip():
-                    obj = json.loads(raw)
-                    return isinstance(obj, dict) and "turns" in obj
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+        text = read_text(path, max_bytes=MAX_CORPUS_BYTES)
+        first = next((line for line in text.splitlines() if line.strip()), "")
+        obj = json.loads(first) if first else None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError):
         return False
-    return False
+    return isinstance(obj, dict) and "turns" in obj
 
 
 def _check(obj: Any, facts: WorldLookup) -> str | None:
@@ -96,5 +96,5 @@ def parse_dialogs(lines: list[str], facts: WorldLookup) -> tuple[list[Dialog], l
 def load_dialogs(
     path: Path, facts: WorldLookup | None = None
 ) -> tuple[list[Dialog], list[CorpusError]]:
-    text = Path(path).read_text(encoding="utf-8")
+    text = read_text(path, max_bytes=MAX_CORPUS_BYTES)
     return parse_dialogs(text.splitlines(), facts or world_lookup_from_sim())

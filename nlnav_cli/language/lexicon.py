@@ -90,6 +90,7 @@ class Lexicon:
     errand_verbs: frozenset[str] = frozenset()
     person_words: frozenset[str] = frozenset()
     compass_words: frozenset[str] = frozenset()
+    courtesy_words: frozenset[str] = frozenset()
 
     def known_word(self, word: str) -> bool:
         """True when the word already has a meaning here (never typo-correct it)."""
@@ -174,6 +175,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         errand_verbs=frozenset(raw.get("errand_verbs", ())),
         person_words=frozenset(raw.get("person_words", ())),
         compass_words=frozenset(raw.get("compass_words", ())),
+        courtesy_words=frozenset(raw.get("courtesy_words", ())),
         route_rules=RouteRules(
             **{k: v for k, v in raw.get("route_rules", {}).items() if not k.startswith("_")}
         ),

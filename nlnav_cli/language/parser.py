@@ -192,7 +192,7 @@ def parse_tokens(
     frames = _enter_named_rooms(frames, known)
     frames = _landmark_places(frames, known, lex)
     rcl = frames_to_rcl(frames, lex.max_commands, lex.route_rules)
-    courtesy = not rcl and _all_courtesy(all_syms, toks)
+    courtesy = not rcl and _all_courtesy(all_syms, toks, lex)
     if not rcl and not unknown and not courtesy:  # nothing understood: say which words
         unknown = [
             w for b in split_blocks_with_joins(all_syms) for w in _unplaced(b[1], toks, lex, stops)
@@ -238,12 +238,12 @@ def place_answer(text: str, *, person: str = "", lexicon: Lexicon | None = None)
     return place_name(list(syms), lex, lex.place_nouns)
 
 
-def _all_courtesy(syms: tuple[Sym, ...], toks: tuple[Tok, ...]) -> bool:
+def _all_courtesy(syms: tuple[Sym, ...], toks: tuple[Tok, ...], lex: Lexicon) -> bool:
     """ "Thank you very much.", "cheers pal", "thanks, sweetheart": nothing to do and
     nothing to ask; a word the lexicon does not know is allowed only as a vocative noun."""
     stops = stop_words()
     if any(s.cls in ROUTE_CLASSES for s in syms) or not any(
-        s.cls == "FILL" and s.text not in stops for s in syms  # "thanks", not "the"
+        s.text in lex.courtesy_words for s in syms  # "thanks", not "do a little dance"
     ):
         return False
     return all(
