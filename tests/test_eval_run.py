@@ -8,6 +8,7 @@ module-scoped fixture and held to 95% per group as CI does.
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -16,6 +17,9 @@ from nlnav_cli.cli import main
 from nlnav_cli.eval.corpus import load_corpus
 from nlnav_cli.eval.report import summarize
 from nlnav_cli.eval.runner import CaseResult, RunConfig, run_cases
+from nlnav_cli.language.parser import parse_many
+from nlnav_cli.rcl import queue_to_json
+from nlnav_cli.sim.faults import Faults
 
 ROOT = Path(__file__).resolve().parents[1]
 MIN_RATE = 0.95
@@ -83,12 +87,27 @@ def test_smoke_three_cases_through_the_command(
 
 @pytest.fixture(scope="module")
 def corpus_results() -> list[CaseResult]:
+    """Every case's verdict from physics, one drive per distinct (route, queue).
+
+    Without faults a run draws no random number, so cases whose text parses to the same
+    queue on the same route end the same way (the graph helper checked it on all 193
+    house cases); the ~260 cases need about 40 drives."""
     cases = []
     for name in ("house_paths.jsonl", "office.jsonl"):
         got, errors = load_corpus(ROOT / "eval" / name)
         assert errors == []
         cases.extend(got)
-    return run_cases(cases, RunConfig(), jobs=2)
+    assert RunConfig().faults == Faults()  # the shortcut holds only without faults
+    keys = [
+        json.dumps([c.world, c.start, c.goal, c.path, queue_to_json(p.rcl), p.understood])
+        for c, p in zip(cases, parse_many([c.text for c in cases]), strict=True)
+    ]
+    first = {k: c for k, c in reversed(list(zip(keys, cases, strict=True)))}
+    driven = dict(zip(first, run_cases(list(first.values()), RunConfig(), jobs=2), strict=True))
+    return [
+        replace(driven[k], id=c.id, group=c.group, text=c.text)
+        for k, c in zip(keys, cases, strict=True)
+    ]
 
 
 @pytest.mark.parametrize("group", ["house-p1", "house-p2", "house-p3", "office"])
