@@ -52,6 +52,14 @@ CASES = [
      [["cross_junction"], ["count_doors_left", 1]]),
     ("go to the crossing, then turn left", [["count_halls_left", 1]]),
     ("take the second corridor on the right", [["count_halls_right", 2]]),
+    # 6b. the doorway straight ahead at the end: through it (cross_junction), the hall first
+    ("drive to the end of the hall, the door in front of you is the pantry, go in",
+     [["cross_junction"]]),
+    ("take the first right and follow it round to the end; the room dead ahead is the one",
+     [["count_right", 1], ["round_bend"], ["cross_junction"]]),
+    ("head out the door ahead of you and take a left", [["exit_room"], ["count_left", 1]]),
+    ("take the first left and go straight to the front door",
+     [["count_left", 1], ["go_down_hall"]]),
     # 7. naming never moves the robot
     ("this is the front door", [["save_location", "front door"]]),
     ("we're at the entrance now", [["save_location", "entrance"]]),

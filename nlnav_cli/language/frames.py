@@ -137,6 +137,34 @@ def _junction_frames(block, classes, side, verb, dirs, info, base) -> list[Frame
     return None
 
 
+_FACING = frozenset({"opposite", "facing"})
+
+
+def _door_ahead(block, classes, side, dirs, info, negated, lex) -> list[Frame] | None:
+    """ "at the end, the door straight ahead is the room", "the door in front of you, go in":
+    a doorway named with no side and no count, straight ahead, is the way on through it
+    (``cross``, kind "ahead"); said with the end of the hall, the hall is driven to its end
+    first. A door ahead *passed* or *counted* is not this."""
+    texts = {s.text for s in block}
+    facing = "forward" in dirs or bool(_FACING & texts)
+    doors = [s for s in block if s.cls == "ENTR" and s.text not in lex.place_nouns]
+    if side or negated or not facing or not doors or "PAST" in classes:
+        return None  # "go straight to the entrance": a place at the end, not a door
+    if info["count"] is not None or info["last"] is not None or classes & {"ORD", "LAST"}:
+        return None
+    named = any(  # "the front door", "the front entrance": a name, not where it is
+        a.cls == "DIR" and a.value == "forward" and b.cls == "ENTR"
+        for a, b in zip(block, block[1:], strict=False)
+    )
+    if named:
+        return None
+    base = {"words": tuple(s.text for s in block), "used": frozenset(s.index for s in block)}
+    ahead = Frame("cross", "forward", kind="ahead", **base)
+    if "END" in classes:
+        return [Frame("down_hall", "down", destination="end", **base), ahead]
+    return [ahead]
+
+
 def _valid_count(n: int | None, lex: Lexicon) -> bool:
     return n is None or 1 <= n <= lex.max_count
 
@@ -245,6 +273,9 @@ def block_frames(
         if side is None:
             return bad("missing_side", "last")
         return [Frame("last", side, count, **base)]  # "the third room from the end"
+    ahead = _door_ahead(block, classes, side, dirs, info, negated, lex)
+    if ahead is not None:
+        return ahead
     if "END" in classes:
         if side:
             return [Frame("end_turn", side, destination="end", **base)]

@@ -43,6 +43,7 @@ Rules (what a person means, not what the words say one by one):
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import replace
 
 from nlnav_cli.language.frames import Frame
 from nlnav_cli.language.lexicon import RouteRules
@@ -167,7 +168,8 @@ class _Route:
             self.reset_skips()
 
     def just_entered(self) -> bool:
-        return bool(self.out) and self.out[-1].name in _AFTER_ENTERING and self.pending is None
+        last = self.out[-1].name if self.out else None
+        return (last in _AFTER_ENTERING or last == "cross_junction") and self.pending is None
 
 
 def _apply(route: _Route, f: Frame) -> None:
@@ -212,8 +214,9 @@ def _apply_one(route: _Route, f: Frame) -> None:
     elif a == "down_hall":
         if route.pending == "bend":
             route.flush()  # "round the corner, then straight on to the end": the bend first
+        following = route.pending == "follow" and f.destination == "end"  # "follow it to the end"
         route.pending = "end" if f.destination == "end" else "hall"
-        if f.kind == "follow":
+        if f.kind == "follow" or following:
             route.pending = "follow"
     elif a in ("skip", "mention") and f.kind == "hall" and route.crossed:
         route.crossed = False  # "cross the hall; you'll pass a hallway on your right": the same
@@ -260,7 +263,15 @@ def _apply_one(route: _Route, f: Frame) -> None:
             route.pending = "bend"  # a turn said next is the bend's side, else round_bend
     elif a == "cross" and route.out and route.out[-1].name == "cross_junction" and route.crossed:
         pass  # "cross the hall and go into the corridor opposite": one crossing
+    elif a == "cross" and f.kind == "ahead" and route.pending is None and route.out and (
+        route.out[-1].name == "exit_room"
+    ):
+        pass  # "leave by the door in front of you": the door it has just gone out by
+    elif a == "cross" and f.kind == "ahead" and route.in_room() and not route.driven:
+        _apply_one(route, replace(f, action="exit"))  # "go through the door in front of you"
     elif a == "cross":
+        if route.pending in ("bend", "follow"):
+            route.flush()  # "follow the hall round to its end, go straight into the room"
         if route.rules.cross_junction == "emit":
             route.pending = None
             route.emit("cross_junction")
