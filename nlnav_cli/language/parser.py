@@ -376,6 +376,9 @@ def _unknown_verb(join: str, block: list[Sym], toks: tuple[Tok, ...], lex: Lexic
     words = [s for s in block if s.text not in lex.fillers and s.text not in LEAD_FILLERS]
     if not words or words[0].cls != "OTHER" or toks[words[0].index].pos not in CONTENT_POS:
         return False
+    k = block[0].index - 2  # the word before the join
+    if k >= 0 and toks[k].pos == "ADJ" and toks[words[0].index].pos == "ADJ":
+        return False  # "nice and close": one description, not a way to move
     nxt = words[0].index + 1
     return not (nxt < len(toks) and toks[nxt].text in _OBJECTS)
 

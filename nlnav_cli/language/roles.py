@@ -34,6 +34,7 @@ ROUTE_CLASSES = frozenset(
     | {"BADNUM", "START", "PAST", "REPEAT", "MULT", "BEND", "JUNC"}
 )
 DECISIONS = frozenset({"count", "end_turn", "last", "turn"})
+_NOT = frozenset({"not", "dont", "never"})
 
 
 def sentences(syms: tuple[Sym, ...]) -> list[list[Sym]]:
@@ -132,7 +133,11 @@ def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]
     * A count with no side ("the closest one") whose sentence names the side elsewhere
       ("..., on the left-hand side") is not a question: the sided count carries it.
     * The same decision said again in a later block, not as a next step ("third door on
-      the right. Yes, the third door on the right"), is one decision.
+      the right. Yes, the third door on the right"), is one decision. A first opening said
+      again counts once when it is said in a sentence of its own and is a door (the robot
+      is in the room then: a second door would need a way out first) or has no verb
+      ("The first door on the right. First door, right side."). A negated pass between
+      them ("not the one on the right") is part of the same description.
     * Passing or mentioning openings after the last decision, when nothing follows
       ("the first door on the right; you'll pass one on the left first, ignore it"),
       describes the way to it: no step of its own.
@@ -148,9 +153,14 @@ def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]
             continue
         if f.action in ("count", "last") and last is not None and _same(last[1], f):
             again = where[k][1] in ("then", "and") or "again" in f.words or f.repeat > 1
-            if not again and ((f.count or 1) > 1 or f.action == "last"):
+            later = where[k][0] > where[last[0]][0]  # in a sentence of its own
+            into_room = last[1].kind == "door" or f.bare  # a second door needs a way out
+            into_room = into_room and f.kind in (None, last[1].kind)  # not "right. The door on"
+            if not again and ((f.count or 1) > 1 or f.action == "last" or later and into_room):
                 out[k] = replace(f, action="note")  # said again, not a next step
                 continue
+        if f.action == "skip" and last is not None and _NOT & set(f.words):
+            continue  # "first on the left. Not the one on the right. First on the left."
         affirms = f.action == "turn" and f.bare and last is not None and where[k][1] != "then"
         if affirms and last[1].action in ("count", "last") and last[1].direction == f.direction:
             out[k] = replace(f, action="note")  # "first door on the right. Right side."
