@@ -117,6 +117,29 @@ def test_a_landmark_named_but_unknown_is_never_dropped_silently() -> None:
     assert got.rcl and (got.unknown or not got.understood)
 
 
+@pytest.mark.parametrize(
+    ("text", "rcl", "said_back"),
+    [  # the route decides without the landmark: it is said back, not asked about
+        ("it's the third door on your left, just past the fern", [["count_doors_left", 3]],
+         ("the fern",)),
+        ("walk by the laundry on your right and take the next door on the left",
+         [["pass_right", 1], ["count_doors_left", 1]], ("the laundry",)),
+        ("go past the gym and the sauna, then the last room on the right",
+         [["last_right", 1]], ("the gym", "the sauna")),
+    ],
+)  # fmt: skip
+def test_a_landmark_the_route_does_not_need_is_said_back(text, rcl, said_back) -> None:
+    got = parse(text)
+    assert queue_to_json(got.rcl) == rcl and got.understood
+    assert got.unknown == () and got.landmarks == said_back
+
+
+def test_a_landmark_the_count_starts_from_is_asked() -> None:
+    for text in ("the first door after the fern", "go past the gym and take the next left"):
+        got = parse(text)
+        assert got.unknown and not got.landmarks, text
+
+
 def test_people_are_told_from_places() -> None:
     assert parse("take this pen to Miguel").persons == ("miguel",)
     assert parse("Take these glasses to my husband Frank.").persons == ("frank",)

@@ -29,6 +29,7 @@ from nlnav_cli.dialog.words import (
     clean_line,
     default_words,
     meta_of,
+    quote_words,
 )
 from nlnav_cli.dialog.words import place_phrase as _phrase
 from nlnav_cli.language.parser import parse, place_answer
@@ -286,7 +287,11 @@ class Session:
         if self.confirm:
             self.pending = AwaitingConfirm(queue, place)
             return Plan(self.reply(line, Kind.DIRECTIONS, **outcome.preview(plan), **base))
-        return self.drive_plan(line, queue, place, plan=plan, **base)
+        aside = ""
+        if parsed.landmarks:  # "past the plant": said back, the rest of the route decides
+            words = quote_words(tuple(parsed.landmarks), self.words)
+            aside = say("chat.landmarks_unused", words=words)
+        return self.drive_plan(line, queue, place, plan=plan, aside=aside, **base)
 
     def _person_asked(self) -> str | None:
         """The person the pending question is about ("Where is Miguel?"), if it is one."""
@@ -324,6 +329,7 @@ class Session:
         *,
         rest: tuple[Command, ...] = (),
         kind: Kind = Kind.DIRECTIONS,
+        aside: str = "",
         **base: Any,
     ) -> Plan:
         """A queue to run; its first reply says what will happen, before anything moves."""
@@ -335,7 +341,7 @@ class Session:
             first = say("chat.going_ahead")  # the queue was shown with the question
         else:
             first = say("chat.understood", plan=describe_plan(queue, self.words))
-        shown = self.reply(line, kind, first, **base)
+        shown = self.reply(line, kind, f"{first} {aside}" if aside else first, **base)
         return Plan(shown, queue, place, rest, {"kind": kind, **base})
 
     def _run(

@@ -54,6 +54,7 @@ class ParseResult:
     notes: tuple[str, ...] = ()
     courtesy: bool = False  # only thanks, greetings, sign-offs: nothing to do, nothing to ask
     persons: tuple[str, ...] = ()  # go-to destinations that are people ("Where is Miguel?")
+    landmarks: tuple[str, ...] = ()  # unknown landmarks the route does not need: said back
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -66,6 +67,7 @@ class ParseResult:
             "notes": list(self.notes),
             "courtesy": self.courtesy,
             "persons": list(self.persons),
+            "landmarks": list(self.landmarks),
         }
 
 
@@ -129,6 +131,8 @@ def parse_tokens(
     where: list[tuple[int, str]] = []  # per frame: its sentence and the join before its block
     negated_before = False
     bare_name: str | None = None  # "Kitchen." before "Remember it."
+    marks: list[tuple[int, str, list[Frame]]] = []  # landmarks nobody taught: (frame, words)
+    marked = False  # the block before named one
     for k, (join, block) in enumerate(blocks):
         if join in SENTENCE_JOINS:
             sentence_start = len(frames)
@@ -184,11 +188,19 @@ def parse_tokens(
         labels_next = k + 1 < len(blocks) and blocks[k + 1][0] in (":", "-")
         asks = not is_courtesy(block) or _unknown_verb(join, block, toks, lex)
         asks = asks and not (negated and any(f.action in DECISIONS for f in frames))
-        if not got and asks and not labels_next and not _narration(block, lex):
+        listed = marked and join == "and" and not got and _only_nouns(block, toks)
+        if listed:  # "past the kitchen and the bathroom": a second landmark of the same kind
+            marks.append((marks[-1][0], " ".join(s.text for s in block), marks[-1][2]))
+        elif not got and asks and not labels_next and not _narration(block, lex):
             unknown.extend(_unplaced(block, toks, lex, stops))
-        if got:
-            unknown.extend(_landmarks(block, toks, known))  # "the first left after the bathroom"
+        marked = listed
+        if got:  # "the first left after the bathroom"
+            found = _landmarks(block, toks, known)
+            marks.extend((len(frames) - len(got), m, got) for m in found)
+            marked = bool(found)
     frames = tidy_route(frames, where)
+    asked, checks = _weigh_landmarks(marks, frames, where)
+    unknown.extend(asked)
     frames = _enter_named_rooms(frames, known)
     frames = _landmark_places(frames, known, lex)
     rcl = frames_to_rcl(frames, lex.max_commands, lex.route_rules)
@@ -213,6 +225,7 @@ def parse_tokens(
         notes=tuple(notes),
         courtesy=courtesy,
         persons=_persons(frames, text, known),
+        landmarks=tuple(dict.fromkeys(checks)),
     )
 
 
@@ -329,6 +342,7 @@ def _contrasts(block: list[Sym], got: list[Frame]) -> bool:
 
 
 _LANDMARK_AT = frozenset({"after", "past", "before", "beyond", "by", "opposite"})
+_LANDMARK_WORDS = _LANDMARK_AT | {"pass", "passed", "passing"}
 
 
 def _landmarks(block: list[Sym], toks: tuple[Tok, ...], known: frozenset[str]) -> list[str]:
@@ -344,6 +358,61 @@ def _landmarks(block: list[Sym], toks: tuple[Tok, ...], known: frozenset[str]) -
         if nouns and nouns[0].text not in known:
             out.append(" ".join([s.text, *(x.text for x in rest[: rest.index(nouns[0]) + 1])]))
     return out
+
+
+def _weigh_landmarks(
+    marks: list[tuple[int, str, list[Frame]]], frames: list[Frame], where: list[tuple[int, str]]
+) -> tuple[list[str], list[str]]:
+    """Which unknown landmarks to ask about, and which only confirm the route.
+
+    A careful person asks about a landmark only where the route hangs on it. "Go past the
+    pharmacy on your left" is read as one opening passed on that side; "the second door
+    on the right, past the plant", "the last door, after the kitchen" and "at the end,
+    past the bench, turn left" decide by themselves. "The first door after the plant" and
+    "go past the kitchen and take the next left" count from the landmark: those are asked.
+    """
+    asked: list[str] = []
+    checks: list[str] = []
+    for at, words, got in marks:
+        what = words.split(" ", 1)[-1] if words.split(" ", 1)[0] in _LANDMARK_WORDS else words
+        if any(f.action in ("skip", "mention") and f.direction and f.count for f in got):
+            checks.append(what)  # the landmark is an opening passed on a side
+            continue
+        decision = _anchored_decision(at, got, frames, where)
+        if decision is not None and _decides_alone(decision):
+            checks.append(what)
+        else:
+            asked.append(words)
+    return asked, checks
+
+
+def _only_nouns(block: list[Sym], toks: tuple[Tok, ...]) -> bool:
+    kinds = [s.cls == "FILL" or toks[s.index].pos in ("NOUN", "PROPN", "DET") for s in block]
+    return bool(block) and all(kinds) and any(s.cls == "OTHER" for s in block)
+
+
+def _anchored_decision(
+    at: int, got: list[Frame], frames: list[Frame], where: list[tuple[int, str]]
+) -> Frame | None:
+    """The decision a landmark goes with: its own block's, else the next one in its
+    sentence, else (said after it: "..., past the plant") the one before it."""
+    own = [f for f in got if f.action in DECISIONS]
+    if own:
+        return own[0]
+    sentence = where[at][0] if at < len(where) else None
+    for k in range(at, len(frames)):
+        if frames[k].action in DECISIONS and where[k][0] == sentence:
+            return frames[k]
+    for k in range(min(at, len(frames)) - 1, -1, -1):
+        if frames[k].action in DECISIONS:
+            return frames[k] if where[k][0] == sentence else None
+    return None
+
+
+def _decides_alone(f: Frame) -> bool:
+    if f.action in ("last", "end_turn"):
+        return True
+    return f.action == "count" and (f.count or 1) > 1 and not f.relative
 
 
 def _goes_there(block: list[Sym], got: list[Frame]) -> bool:
