@@ -35,6 +35,10 @@ CASES = [
      [["count_doors_right", 1]]),
     ("Go up the hall, it's a dead end. Take the second door on your left.",
      [["count_doors_left", 2]]),
+    ("Go to the end and turn left. Lab 4 is the door on your right.",
+     [["down_hall_turn", "left"], ["count_doors_right", 1]]),  # a number in a name counts nothing
+    ("take the second right. it's a pretty big room, you can't miss it",
+     [["count_right", 2]]),  # a room described, no side asked for
     # 3. negation and skipping
     ("don't take the first right, take the second", [["count_right", 2]]),
     ("take the fifth door on the left, not the last one", [["count_doors_left", 5]]),

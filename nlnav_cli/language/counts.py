@@ -45,6 +45,18 @@ def _after(block: list[Sym], k: int) -> bool:
     return j >= 0 and block[j].cls == "AFTER"
 
 
+_NOUN_TAGS = frozenset({"NOUN", "PROPN"})
+
+
+def _names_number(block: list[Sym], k: int) -> bool:
+    """A number right after a noun ("exam 2", "classroom 3", "room 12") names the room."""
+    prev = block[k - 1] if k else None
+    if prev is None or not (prev.cls == "OTHER" and prev.value in _NOUN_TAGS or prev.cls == "ENTR"):
+        return False
+    nxt = block[k + 1] if k + 1 < len(block) else None
+    return nxt is None or nxt.cls not in ("ENTR", "PATH", "SIDE", "UNIT")
+
+
 def count_info(block: list[Sym]) -> dict[str, Any]:
     """The count a block says, the distance it says, and whether it is relative."""
     info: dict[str, Any] = {"count": None, "relative": False, "loose": False, "repeat": 1}
@@ -69,6 +81,8 @@ def count_info(block: list[Sym]) -> dict[str, Any]:
         elif s.cls == "ORD" and not info.get("ordinal") and not _after(block, k):
             info["count"] = int(s.value)  # type: ignore[call-overload]
             info["ordinal"] = True  # beats a bare number ("go 2 the 3rd door": texting "to")
+        elif s.cls == "CARD" and _names_number(block, k):
+            continue  # "exam 2", "office 2 is on the left": part of a room's name, not a count
         elif s.cls == "CARD" and not _after(block, k):
             following = [x for x in block[k + 1 :] if x.cls in ("SIDE", "ENTR", "PATH")]
             if following and following[0].plural:

@@ -327,6 +327,9 @@ def block_frames(
     if verb == "exit":
         return [Frame("exit", **base)]
     if count is not None or has_entr and (rel or loose):
+        deciding = verb in ("take", "enter", "go", "turn") or classes & {"ORD", "NEXT", "LAST"}
+        if not deciding:
+            return [Frame("note", **base)]  # "it's a fairly big room", "one near you"
         return bad("missing_side")
     if drives_until(block, texts):
         return [Frame("down_hall", "forward", destination="end", **base)]
