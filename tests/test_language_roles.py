@@ -39,6 +39,14 @@ CASES = [
      [["down_hall_turn", "left"], ["count_doors_right", 1]]),  # a number in a name counts nothing
     ("take the second right. it's a pretty big room, you can't miss it",
      [["count_right", 2]]),  # a room described, no side asked for
+    # 5b. corners named as places, and the next corner
+    ("drive to the end and turn right. the den is the first door on your right, past the corner",
+     [["down_hall_turn", "right"], ["count_doors_right", 1]]),
+    ("go to the next corner and turn right", [["down_hall_turn", "right"]]),
+    # 2b. what an opening is, and where: said, not steps or questions
+    ("the gym is the big double door on your left", [["count_doors_left", 1]]),
+    ("go along the hall, the den is the wide opening on your right", [["count_right", 1]]),
+    ("the second door on the right, opposite the laundry doors", [["count_doors_right", 2]]),
     # 3. negation and skipping
     ("don't take the first right, take the second", [["count_right", 2]]),
     ("take the fifth door on the left, not the last one", [["count_doors_left", 5]]),

@@ -22,7 +22,7 @@ class Frame:
     repeat: int = 1
     distance_m: float | None = None
     problem: str | None = None
-    kind: str | None = None  # of the counted opening: "door", "hall", or None for any
+    kind: str | None = None  # of the counted opening: "door", "hall", "opening" (named, any kind)
     used: frozenset[int] = field(default_factory=frozenset)
 
     def to_json(self) -> dict[str, Any]:

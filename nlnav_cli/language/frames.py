@@ -74,17 +74,25 @@ def _leaving_part(block: list[Sym], verb: str | None) -> list[Sym] | None:
 
 def _kind(block: list[Sym], lex: Lexicon) -> str | None:
     """What kind of opening a count names: a door ("the second room"), a hallway ("the
-    second corridor", "at the junction"), or any ("the second left", "the next opening")."""
+    second corridor", "at the junction"), an opening of any kind named as one ("the wide
+    opening": counted, never a turn at the end), or None ("the second left", "the next one")."""
     nouns = [s for s in block if s.cls in ("ENTR", "PATH", "JUNC")]
     if not nouns:
         return None
     count_at = next((k for k, s in enumerate(block) if s.cls in _COUNTING), -1)
     after = [s for s in nouns if s.index > block[count_at].index] if count_at >= 0 else []
+    side_at = next((s.index for s in block if s.cls == "SIDE"), None)
+    said = [s for s in nouns if side_at is not None and s.index < side_at]
+    into = [s for s in nouns if side_at is not None and s.index > side_at and s.cls != "ENTR"]
+    if count_at < 0 and said and not into:
+        after = said[-1:]  # "the lobby is the double door on your right": a door
     noun = (after or nouns)[0]  # "the first room on the left of the corridor": a room
     if noun.cls in ("PATH", "JUNC"):
         return "hall"
     door = noun.text in lex.door_nouns or noun.text.rstrip("s") in lex.door_nouns
-    return "door" if door else None
+    if door:
+        return "door"
+    return "opening" if noun.text in lex.opening_nouns else None  # "the wide opening"
 
 
 _ROUND = frozenset({"around", "round"})
@@ -103,6 +111,9 @@ def _bend_frames(block, classes, side, verb, dirs, base, lex, known) -> list[Fra
     bendy_round = bendy_round and verb not in ("turn", "face", "return")
     if "BEND" not in classes and not bendy_round:
         return None
+    first = [s for s in block if s.cls in ("ORD", "NEXT")]
+    if "BEND" in classes and not classes & {"ENTR", "LAST"} and all(s.value == 1 for s in first):
+        return [Frame("bend", side, **base)]  # "drive to the next corner and turn left"
     if classes & {"ORD", "ENTR", "LAST", "NEXT"}:
         k = next(i for i, s in enumerate(block) if s.cls == "BEND") if "BEND" in classes else 0
         after = {"after", "past", "round", "around", "beyond"} & set(texts[:k])
@@ -137,7 +148,7 @@ def _junction_frames(block, classes, side, verb, dirs, info, base) -> list[Frame
     return None
 
 
-_FACING = frozenset({"opposite", "facing"})
+_FACING = frozenset({"facing"})  # "opposite the lobby" says where a door is, not that it is ahead
 
 
 def _door_ahead(block, classes, side, dirs, info, negated, lex) -> list[Frame] | None:
@@ -146,7 +157,13 @@ def _door_ahead(block, classes, side, dirs, info, negated, lex) -> list[Frame] |
     (``cross``, kind "ahead"); said with the end of the hall, the hall is driven to its end
     first. A door ahead *passed* or *counted* is not this."""
     texts = {s.text for s in block}
-    facing = "forward" in dirs or bool(_FACING & texts)
+    words = [s.text for s in block]
+    ahead_of_you = any(  # "in front of you" is ahead; "in front of the lobby" is across from it
+        s.cls == "DIR" and s.value == "forward"
+        and (words[k + 1 : k + 2] != ["of"] or words[k + 2 : k + 3] in (["you"], ["yourself"]))
+        for k, s in enumerate(block)
+    )
+    facing = ahead_of_you or bool(_FACING & texts)
     doors = [s for s in block if s.cls == "ENTR" and s.text not in lex.place_nouns]
     if side or negated or not facing or not doors or "PAST" in classes:
         return None  # "go straight to the entrance": a place at the end, not a door

@@ -87,6 +87,7 @@ class Lexicon:
     bend_verbs: frozenset[str] = frozenset()
     junction_nouns: frozenset[str] = frozenset()
     door_nouns: frozenset[str] = frozenset()
+    opening_nouns: frozenset[str] = frozenset()
     errand_verbs: frozenset[str] = frozenset()
     person_words: frozenset[str] = frozenset()
     compass_words: frozenset[str] = frozenset()
@@ -172,6 +173,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         bend_verbs=frozenset(raw.get("bend_verbs", ())),
         junction_nouns=frozenset(raw.get("junction_nouns", ())),
         door_nouns=frozenset(raw.get("door_nouns", ())),
+        opening_nouns=frozenset(raw.get("opening_nouns", ())),
         errand_verbs=frozenset(raw.get("errand_verbs", ())),
         person_words=frozenset(raw.get("person_words", ())),
         compass_words=frozenset(raw.get("compass_words", ())),

@@ -166,7 +166,7 @@ def parse_tokens(
         if named and bare_name is not None:
             got = [Frame("save", destination=bare_name, words=tuple(s.text for s in block))]
         bare_name = _bare_name(block, got, lex)
-        if got and got[0].action == "bend" and steps and steps[-1].action == "bend":
+        if got and got[0].action == "bend" and steps and _same_corner(block, got[0], steps[-1]):
             got = got[1:] or [replace(got[0], action="note")]  # "after the bend": the same one
         if got and steps and steps[-1].action == "bend" and _turns_with_it(got):
             got = [replace(f, action="note", problem=None) for f in got]  # "turn with it"
@@ -191,7 +191,9 @@ def parse_tokens(
         listed = marked and join == "and" and not got and _only_nouns(block, toks)
         if listed:  # "past the kitchen and the bathroom": a second landmark of the same kind
             marks.append((marks[-1][0], " ".join(s.text for s in block), marks[-1][2]))
-        elif not got and asks and not labels_next and not _narration(block, lex):
+        elif not got and asks and not labels_next and not _narration(block, lex) and not (
+            _locates(block) and any(f.action in DECISIONS for f in frames)
+        ):
             unknown.extend(_unplaced(block, toks, lex, stops))
         marked = listed
         if got:  # "the first left after the bathroom"
@@ -384,6 +386,30 @@ def _weigh_landmarks(
         else:
             asked.append(words)
     return asked, checks
+
+
+_LOCATIVE = frozenset({"opposite", "across", "beside", "next", "near", "facing", "forward", "by"})
+_DECIDES = frozenset({"VERB", "SIDE", "ORD", "NEXT", "LAST", "CARD"})
+
+
+def _locates(block: list[Sym]) -> bool:
+    """ "..., opposite the big double doors", "across from the lobby": where the opening just
+    chosen is, said after it; with no verb, side or count of its own it decides nothing."""
+    words = [s for s in block if s.text not in LEAD_FILLERS and s.cls != "FILL" or s.cls == "DIR"]
+    return bool(words) and words[0].text in _LOCATIVE and not any(s.cls in _DECIDES for s in block)
+
+
+_AT_CORNER = frozenset({"after", "past", "beyond"})
+
+
+def _same_corner(block: list[Sym], bend: Frame, prev: Frame) -> bool:
+    """ "turn left at the end. The first door on your left after the corner": the corner
+    named as a place ("after the corner", no side) is the one just turned, or the one the
+    last count was counted round."""
+    if prev.action == "bend":
+        return True
+    placed = bend.direction is None and bool(_AT_CORNER & {s.text for s in block})
+    return placed and prev.action in ("end_turn", "count", "turn")
 
 
 def _only_nouns(block: list[Sym], toks: tuple[Tok, ...]) -> bool:

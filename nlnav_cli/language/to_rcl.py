@@ -324,7 +324,7 @@ def _count(route: _Route, f: Frame) -> None:
     if route.pending == "bend":
         route.flush()  # "round the bend, then the first door on the left"
     at_end = route.pending == "end" and (f.loose or f.relative or f.count == 1)
-    down_hall = route.pending == "hall" and f.loose and f.kind != "door"  # "a door": counted
+    down_hall = route.pending == "hall" and f.loose and f.kind not in ("door", "opening")
     down_hall = down_hall and route.rules.hall_then_loose_turn == "down_hall_turn"
     if at_end or down_hall:
         route.end_turn(side)
