@@ -47,6 +47,11 @@ CASES = [
     ("the gym is the big double door on your left", [["count_doors_left", 1]]),
     ("go along the hall, the den is the wide opening on your right", [["count_right", 1]]),
     ("the second door on the right, opposite the laundry doors", [["count_doors_right", 2]]),
+    # 6c. a side hallway passed is crossed; counting starts after it
+    ("go past the little corridor on your left, then take the next door on the left",
+     [["cross_junction"], ["count_doors_left", 1]]),
+    ("out you go, then left, it's the last door on the right",
+     [["exit_room"], ["count_left", 1], ["last_right", 1]]),
     # 3. negation and skipping
     ("don't take the first right, take the second", [["count_right", 2]]),
     ("take the fifth door on the left, not the last one", [["count_doors_left", 5]]),

@@ -72,6 +72,26 @@ def _leaving_part(block: list[Sym], verb: str | None) -> list[Sym] | None:
     return [s for k, s in enumerate(block) if k not in drop]
 
 
+_NOUNISH = frozenset({"ENTR", "PATH", "JUNC", "OTHER"})
+
+
+def _passes_a_hallway(block: list[Sym]) -> bool:
+    """ "past the side corridor on the right", "pass the crossing": what is passed is a
+    hallway (the first noun after the passing word), so passing it is crossing it."""
+    at = next((k for k, s in enumerate(block) if s.cls == "PAST" or s.value == "skip"), None)
+    if at is None:
+        return False
+    nouns = [s for s in block[at + 1 :] if s.cls in _NOUNISH or s.text in IT]
+    return bool(nouns) and nouns[0].cls in ("PATH", "JUNC")
+
+
+def _out_you_go(block: list[Sym]) -> bool:
+    """ "out you go", "get out": "out" with nothing but a verb of going and small words."""
+    if "out" not in {s.text for s in block}:
+        return False
+    return all(s.cls == "FILL" or s.cls == "VERB" and s.value == "go" for s in block)
+
+
 def _kind(block: list[Sym], lex: Lexicon) -> str | None:
     """What kind of opening a count names: a door ("the second room"), a hallway ("the
     second corridor", "at the junction"), an opening of any kind named as one ("the wide
@@ -223,8 +243,8 @@ def block_frames(
         return [Frame(action, side, count, None, problem=problem, **base)]
 
     leaving = _leaving_part(block, verb)
-    if tuple(t for t in texts if t not in LEAD_FILLERS) in _OUT_ALONE:
-        return [Frame("exit", **base)]  # "turn around, out, 2nd r"
+    if tuple(t for t in texts if t not in LEAD_FILLERS) in _OUT_ALONE or _out_you_go(block):
+        return [Frame("exit", **base)]  # "turn around, out, 2nd r", "out you go"
     if leaving is not None and negated and not side:
         return [Frame("note", **base)]  # "don't leave the room": nothing to do
     if leaving is not None and not negated and not dirs & {"around", "back"}:
@@ -276,6 +296,9 @@ def block_frames(
             out.append(Frame("count", side, count or 1, relative=count is None, **base))
         return out
     skip = verb == "skip" or "PAST" in classes
+    if skip and not negated and _passes_a_hallway(block):
+        n = info.get("plural_n") or count or 1  # "past the side corridor on the right": across it
+        return [Frame("cross", "forward", **base) for _ in range(min(n, lex.max_count))]
     if skip:
         n = info.get("plural_n") or count or (1 if (loose or has_entr or side) else 0)
         if texts and all(s.cls in ("VERB", "FILL", "ENTR") for s in block) and not has_entr:

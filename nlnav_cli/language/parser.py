@@ -436,7 +436,10 @@ def _anchored_decision(
 
 
 def _decides_alone(f: Frame) -> bool:
-    if f.action in ("last", "end_turn"):
+    """The decision stands without the landmark: from the end, an ordinal past the first,
+    or a hallway counted beside a room ("the corridor after the pharmacy": rooms are not
+    hallways, so the first one is the first one)."""
+    if f.action in ("last", "end_turn") or f.action == "count" and f.kind == "hall":
         return True
     return f.action == "count" and (f.count or 1) > 1 and not f.relative
 

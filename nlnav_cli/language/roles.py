@@ -161,6 +161,8 @@ def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]
                 continue
         if f.action == "skip" and last is not None and _NOT & set(f.words):
             continue  # "first on the left. Not the one on the right. First on the left."
+        if f.action == "enter" and last is not None:
+            continue  # "the last door on the left. Enter. Yes, the very last one."
         affirms = f.action == "turn" and f.bare and last is not None and where[k][1] != "then"
         if affirms and last[1].action in ("count", "last") and last[1].direction == f.direction:
             out[k] = replace(f, action="note")  # "first door on the right. Right side."
