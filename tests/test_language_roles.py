@@ -52,6 +52,13 @@ CASES = [
      [["cross_junction"], ["count_doors_left", 1]]),
     ("out you go, then left, it's the last door on the right",
      [["exit_room"], ["count_left", 1], ["last_right", 1]]),
+    # 2c. the goal's name said after the way, a number in it, "both"
+    ("take the second right. Music room.", [["count_right", 2], ["save_location", "music room"]]),
+    ("Music room. Take the second right.", [["count_right", 2]]),
+    ("go past both bedroom doors on your left, then the next door on the left",
+     [["count_doors_left", 3]]),
+    ("turn right, then lab 4 door is on your left", [["turn_right"], ["count_doors_left", 1]]),
+    ("the first door on your right, just ahead", [["count_doors_right", 1]]),
     # 3. negation and skipping
     ("don't take the first right, take the second", [["count_right", 2]]),
     ("take the fifth door on the left, not the last one", [["count_doors_left", 5]]),

@@ -45,16 +45,17 @@ def _after(block: list[Sym], k: int) -> bool:
     return j >= 0 and block[j].cls == "AFTER"
 
 
-_NOUN_TAGS = frozenset({"NOUN", "PROPN"})
-
-
 def _names_number(block: list[Sym], k: int) -> bool:
-    """A number right after a noun ("exam 2", "classroom 3", "room 12") names the room."""
+    """A number right after a noun ("exam 2", "classroom 3 door", "room 12") names the
+    room: after a word the lexicon does not know (the model may tag "classroom" a verb)
+    or an entrance noun, unless openings are counted next ("2 doors", "3 metres")."""
     prev = block[k - 1] if k else None
-    if prev is None or not (prev.cls == "OTHER" and prev.value in _NOUN_TAGS or prev.cls == "ENTR"):
+    if prev is None or prev.cls not in ("OTHER", "ENTR") or prev.value in ("DET", "NUM"):
         return False
     nxt = block[k + 1] if k + 1 < len(block) else None
-    return nxt is None or nxt.cls not in ("ENTR", "PATH", "SIDE", "UNIT")
+    return nxt is None or nxt.cls not in ("PATH", "SIDE", "UNIT") and not (
+        nxt.cls == "ENTR" and nxt.plural
+    )
 
 
 def count_info(block: list[Sym]) -> dict[str, Any]:

@@ -146,6 +146,15 @@ def parse_tokens(
             body, negated = [*body, _NOT_SYM], True  # "don't go to the end and turn left"
         negated_before = negated
         got = block_frames(body, lex, known, side_hint=side_hint)
+        if got and _locates(block) and all(f.action == "move" for f in got) and any(
+            f.action in DECISIONS for f in frames[sentence_start:]
+        ):
+            got = [replace(f, action="note") for f in got]  # "first door on the right, just ahead"
+        label = None if got else _label(block, lex)
+        if label is not None:  # the goal's name: at the end it names where the route ends
+            said = tuple(s.text for s in block)
+            ends = any(f.action in DECISIONS for f in frames)
+            got = [Frame("save" if ends else "note", destination=label, kind="label", words=said)]
         naming = any(f.action in ("save", "goto") for f in got)
         decided = [f for f in frames[sentence_start:] if f.action in DECISIONS and not naming]
         earlier = [f for f in frames if f.action in DECISIONS and not naming]
@@ -173,6 +182,8 @@ def parse_tokens(
         if frames and got and _explains_goto(join, block, frames[-1], known, got):
             frames[-1] = replace(frames[-1], action="note")  # the way to it follows
         correcting = correcting or _corrects(block, lex)
+        if got and correcting and got[0].kind == "label":
+            got = []  # "... down to spawn, I mean the front door": the place, not a new step
         if got and correcting and starts:
             start = starts.pop()
             got = _corrected(frames[start:], got)
@@ -180,7 +191,7 @@ def parse_tokens(
         if got and frames and _same_turn(join, block, frames[-1], got[0]):
             frames.pop()  # "turn right at the second right": one command
             where.pop()
-        if got:
+        if got and got[0].kind != "label":  # a name said between is not what a correction fixes
             correcting = False
             starts.append(len(frames))
         frames.extend(got)
@@ -201,11 +212,14 @@ def parse_tokens(
             marks.extend((len(frames) - len(got), m, got) for m in found)
             marked = bool(found)
     frames = tidy_route(frames, where)
+    frames = _labels_at_the_end(frames)
     asked, checks = _weigh_landmarks(marks, frames, where)
     unknown.extend(asked)
     frames = _enter_named_rooms(frames, known)
     frames = _landmark_places(frames, known, lex)
     rcl = frames_to_rcl(frames, lex.max_commands, lex.route_rules)
+    if not rcl:  # a name said with no way there is not a label of anything
+        frames = [f for f in frames if not (f.kind == "label" and f.action == "note")]
     courtesy = not rcl and _all_courtesy(all_syms, toks, lex)
     if not rcl and not unknown and not courtesy:  # nothing understood: say which words
         unknown = [
@@ -388,7 +402,8 @@ def _weigh_landmarks(
     return asked, checks
 
 
-_LOCATIVE = frozenset({"opposite", "across", "beside", "next", "near", "facing", "forward", "by"})
+_LOCATIVE = frozenset({"opposite", "across", "beside", "next", "near", "facing", "by"})
+_LOCATIVE |= {"forward", "ahead", "front"}
 _DECIDES = frozenset({"VERB", "SIDE", "ORD", "NEXT", "LAST", "CARD"})
 
 
@@ -410,6 +425,29 @@ def _same_corner(block: list[Sym], bend: Frame, prev: Frame) -> bool:
         return True
     placed = bend.direction is None and bool(_AT_CORNER & {s.text for s in block})
     return placed and prev.action in ("end_turn", "count", "turn")
+
+
+def _label(block: list[Sym], lex: Lexicon) -> str | None:
+    """ "... first door on the right. Staff room.": a bare name said after the way there
+    names where it ends (a room noun allowed: "staff room", "exam 2")."""
+    if any(s.cls not in ("OTHER", "ENTR", "FILL", "CARD", "SEP") for s in block):
+        return None
+    if any(s.cls == "OTHER" and s.value not in ("NOUN", "PROPN") for s in block):
+        return None  # "opposite the art room", "hmm", "let me check"
+    nouns = [s for s in block if s.cls == "OTHER"]
+    if not nouns or len(nouns) < 2 and not any(s.cls in ("ENTR", "CARD") for s in block):
+        return None  # one bare word ("ugh", "argh") is not surely a name
+    return place_name([s for s in block if s.cls != "SEP"], lex, lex.place_nouns)
+
+
+def _labels_at_the_end(frames: list[Frame]) -> list[Frame]:
+    """A label names the route's end; said before more steps it only described the goal."""
+    out = list(frames)
+    for k, f in enumerate(out):
+        later = any(g.action not in ("note", "save", "mention") for g in out[k + 1 :])
+        if f.action == "save" and f.kind == "label" and later:
+            out[k] = replace(f, action="note")
+    return out
 
 
 def _only_nouns(block: list[Sym], toks: tuple[Tok, ...]) -> bool:

@@ -149,8 +149,8 @@ def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]
             out[k] = replace(f, action="note", problem=None)
     last: tuple[int, Frame] | None = None
     for k, f in enumerate(out):
-        if f.problem or f.action not in _STEPS:
-            continue
+        if f.problem or f.action not in _STEPS or f.kind == "label":
+            continue  # a room's name said between ("... on the right. Staff room. The right.")
         if f.action in ("count", "last") and last is not None and _same(last[1], f):
             again = where[k][1] in ("then", "and") or "again" in f.words or f.repeat > 1
             later = where[k][0] > where[last[0]][0]  # in a sentence of its own
