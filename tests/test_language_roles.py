@@ -59,6 +59,11 @@ CASES = [
      [["count_doors_left", 3]]),
     ("turn right, then lab 4 door is on your left", [["turn_right"], ["count_doors_left", 1]]),
     ("the first door on your right, just ahead", [["count_doors_right", 1]]),
+    # 6d. the door at the corner where the robot turned is not ahead of it
+    ("go to the end and turn left, skip the door at the corner, then the next door on the right",
+     [["down_hall_turn", "left"], ["count_doors_right", 1]]),
+    ("leave the room and turn right, and it's the first door on your right",
+     [["exit_room"], ["count_right", 1], ["count_doors_right", 1]]),
     # 3. negation and skipping
     ("don't take the first right, take the second", [["count_right", 2]]),
     ("take the fifth door on the left, not the last one", [["count_doors_left", 5]]),

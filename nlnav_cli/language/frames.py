@@ -136,9 +136,10 @@ def _bend_frames(block, classes, side, verb, dirs, base, lex, known) -> list[Fra
         return [Frame("bend", side, **base)]  # "drive to the next corner and turn left"
     if classes & {"ORD", "ENTR", "LAST", "NEXT"}:
         k = next(i for i, s in enumerate(block) if s.cls == "BEND") if "BEND" in classes else 0
-        after = {"after", "past", "round", "around", "beyond"} & set(texts[:k])
+        door = next((i for i, s in enumerate(block[:k]) if s.cls == "ENTR"), -1)
+        after = {"after", "past", "round", "around", "beyond"} & set(texts[door + 1 : k])
         if not after:
-            return None  # "the door at the corner": the count says it all
+            return None  # "the door at the corner", "past the door at the corner": a door
         rest = [s for s in block if s.cls != "BEND" and s.text not in after]
         counted = block_frames(rest, lex, known)
         return [Frame("bend", None, **base), *counted]  # "the first door after the corner"
@@ -304,7 +305,10 @@ def block_frames(
         if texts and all(s.cls in ("VERB", "FILL", "ENTR") for s in block) and not has_entr:
             n = 0  # "ignore it": the opening already mentioned
         ordinal = count is not None and not info.get("plural_n") and "ORD" in classes
-        return [Frame("skip", side, n, relative=not ordinal, kind=_kind(block, lex), **base)]
+        corner = "BEND" in classes and "ENTR" in classes  # "skip the door at the corner"
+        where = "corner" if corner else None
+        kind = _kind(block, lex)
+        return [Frame("skip", side, n, where, relative=not ordinal, kind=kind, **base)]
     if info["last"] is not None:
         if side is None:
             return bad("missing_side", "last")

@@ -158,7 +158,8 @@ def parse_tokens(
         naming = any(f.action in ("save", "goto") for f in got)
         decided = [f for f in frames[sentence_start:] if f.action in DECISIONS and not naming]
         earlier = [f for f in frames if f.action in DECISIONS and not naming]
-        if got and decided and _restates(block, got, decided[-1], lex):
+        joins_hall = _joins_the_hall(frames, decided[-1]) if decided else False
+        if got and decided and not joins_hall and _restates(block, got, decided[-1], lex):
             got = [replace(f, action="note") for f in got]  # "..., which is the last one"
         elif got and earlier and _restates(block, got, earlier[-1], lex, opener_only=True) and (
             earlier[-1].action in ("count", "last")  # "... door. It's the one before the last."
@@ -301,6 +302,16 @@ def _persons(frames: list[Frame], text: str, known: frozenset[str]) -> tuple[str
 
 SENTENCE_JOINS = frozenset({".", "!", "?", ";"})
 _POSITION_ONLY = frozenset({"END", "FILL", "CTX", "SIDE", "PATH", "OTHER", "ENTR"})
+
+
+def _joins_the_hall(frames: list[Frame], decision: Frame) -> bool:
+    """ "go out, turn right, and it's the first door on your right": a sideless turn right
+    after leaving a room is the way into the hallway, so what follows is a new decision."""
+    k = next((i for i in range(len(frames) - 1, -1, -1) if frames[i] is decision), None)
+    if k is None or decision.action != "turn" or decision.count is not None:
+        return False
+    before = [f for f in frames[:k] if f.action not in ("note", "mention")]
+    return bool(before) and before[-1].action == "exit"
 
 
 def _restates(

@@ -167,6 +167,13 @@ class _Route:
             self.emit(f"pass_{other}", k)
             self.reset_skips()
 
+    def turned_at_corner(self) -> bool:
+        """The last step turned where the hall ends or bends, and nothing has driven since."""
+        if self.pending is not None or not self.out:
+            return False
+        turns = ("down_hall_turn", "round_bend", "turn_left", "turn_right", "count_halls_")
+        return self.out[-1].name.startswith(turns)
+
     def just_entered(self) -> bool:
         last = self.out[-1].name if self.out else None
         return (last in _AFTER_ENTERING or last == "cross_junction") and self.pending is None
@@ -220,6 +227,8 @@ def _apply_one(route: _Route, f: Frame) -> None:
             route.pending = "follow"
     elif a in ("skip", "mention") and f.kind == "hall" and route.crossed:
         route.crossed = False  # "cross the hall; you'll pass a hallway on your right": the same
+    elif a == "skip" and f.destination == "corner" and route.turned_at_corner():
+        pass  # "left at the end; skip the door at the corner": it is where it turned, not ahead
     elif a == "skip":
         if not f.count:  # "ignore it": what was mentioned is passed
             for k, v in route.mentions.items():
