@@ -134,10 +134,10 @@ def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]
       ("..., on the left-hand side") is not a question: the sided count carries it.
     * The same decision said again in a later block, not as a next step ("third door on
       the right. Yes, the third door on the right"), is one decision. A first opening said
-      again counts once when it is said in a sentence of its own and is a door (the robot
-      is in the room then: a second door would need a way out first) or has no verb
-      ("The first door on the right. First door, right side."). A negated pass between
-      them ("not the one on the right") is part of the same description.
+      again counts once when it is said in a sentence of its own after a door (the robot
+      is in the room then: a second door would need a way out first): "The first door on
+      the right. First door, right side." ("First left. First left." is two turns.) A
+      negated pass between them ("not the one on the right") is part of the description.
     * Passing or mentioning openings after the last decision, when nothing follows
       ("the first door on the right; you'll pass one on the left first, ignore it"),
       describes the way to it: no step of its own.
@@ -154,7 +154,7 @@ def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]
         if f.action in ("count", "last") and last is not None and _same(last[1], f):
             again = where[k][1] in ("then", "and") or "again" in f.words or f.repeat > 1
             later = where[k][0] > where[last[0]][0]  # in a sentence of its own
-            into_room = last[1].kind == "door" or f.bare  # a second door needs a way out
+            into_room = last[1].kind == "door"  # a second door needs a way out first
             into_room = into_room and f.kind in (None, last[1].kind)  # not "right. The door on"
             if not again and ((f.count or 1) > 1 or f.action == "last" or later and into_room):
                 out[k] = replace(f, action="note")  # said again, not a next step
