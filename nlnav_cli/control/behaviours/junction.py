@@ -1,12 +1,23 @@
-"""cross_junction: straight on across the next junction (or a hall), into the way opposite.
+"""cross_junction: straight on across the next junction into the way opposite, or through the
+doorway straight ahead where the hallway ends first.
 
 In a hallway, driving on, both sides are counted as for count_halls_X: the junction is the
 first opening on either side that is a hallway (a door into a room is passed
 by), together with any opening across from it; the robot stops once its whole
 body is past their far corners, in the way opposite. Started where no wall is
-near on a side (a door frame facing a hall, a room), the junction is where the
-robot is, and the way opposite begins where both sides close in. No way
-opposite (the front closes first) fails, and so does coming to no junction.
+near on a side (a door frame facing a cross hall, a junction, a room), the
+junction is where the robot is, and the way opposite begins where both sides
+close in; a door frame that opens onto the head of a hallway (both sides close
+at once) is no junction, and the robot goes on down that hallway as from inside it.
+
+A doorway the robot drives into before it is across (the hallway ends in it,
+a dead end or an L-bend with the door in the wall straight ahead, or it is the
+way opposite the junction) is gone through: the follower steers into the gap,
+and the robot stops inside the room as far in as count_X leaves it
+(``enter_extra_m`` past the wall line), facing in. Seen with the controller's
+own tests, from the scan only: ``doorway_ahead`` (a narrow hallway ends in a
+door) and ``in_door_frame`` (standing in one). No way opposite and no doorway
+(the front closes first) fails, and so does coming to no junction.
 """
 
 from __future__ import annotations
@@ -15,46 +26,140 @@ import math
 
 from nlnav_cli.control.contracts import Failure
 from nlnav_cli.control.counting import feed
-from nlnav_cli.control.doorway import in_door_frame, in_hallway
+from nlnav_cli.control.doorway import WALL_HALF_M, in_door_frame, in_hallway
 from nlnav_cli.control.drive import drive_to_s, follow
 from nlnav_cli.control.driver import CommandFailed, Driver, View
 from nlnav_cli.control.geometry import base_points, side_distance
+from nlnav_cli.control.hall import doorway_ahead
 from nlnav_cli.control.openings import HALL, Opening, SideCounter
 
 OPEN_M = 1.4  # a hallway is at most 2.5 m wide: centred in it, each side is nearer than this
 INTO_M = 0.45  # the robot's centre this far past the far corner: its body is in the way on
+DOOR_IS_OPPOSITE_M = 0.3  # a doorway at most this far past the junction's far side is its way on
+CLEAR_OF_FRAME_M = 0.25  # from a door frame's middle (exit_room stops there), clear of it
+INSIDE_M = 0.3  # past the door's plane by this much, furniture just inside ends the drive
 
 
 def cross_junction(drv: Driver) -> None:
     p = drv.params
     bx, by = base_points(drv.sense().scan, drv.limits)
-    if in_door_frame(bx, by) or not in_hallway(bx, by, p):
-        _cross_from_open(drv)
+    from_open = in_door_frame(bx, by) or not in_hallway(bx, by, p)
+    if not from_open or not _cross_from_open(drv):
+        _cross_in_hall(drv)
+
+
+SIDES = ("left", "right")
+
+
+class DoorAhead:
+    """The doorway the robot is driving into, as a plane along the axis (its near face).
+
+    From ``doorway_ahead`` (a narrow hallway ends in a door: seen up to 2.5 m off) and
+    from ``in_door_frame`` (jambs right beside: the frame's middle less half a wall).
+    A frame within ``CLEAR_OF_FRAME_M`` of the start is the one the robot started in
+    (exit_room leaves it there), not one to go through.
+    """
+
+    def __init__(self, drv: Driver, view: View, *, way_out: bool = False) -> None:
+        self.drv = drv
+        self._from_s = drv.along(view)[0] + CLEAR_OF_FRAME_M
+        self._far_s = math.inf  # seen ahead by doorway_ahead
+        self._frame_s: list[float] = []  # sweeps taken standing in the frame
+        self._frame_done = False
+        self._way_out = way_out  # the first frame is the room's way out: passed, not entered
+
+    def feed(self, view: View) -> None:
+        drv, s = self.drv, self.drv.along(view)[0]
+        x = doorway_ahead(view, drv.limits.half_width_m, drv.params.doorway_hall_max_m)
+        if x is not None:
+            self._far_s = min(self._far_s, s + x)
+        if s < self._from_s or self._frame_done:
+            return
+        if in_door_frame(view.bx, view.by):
+            self._frame_s.append(s)
+        elif self._frame_s and self._way_out:
+            self._frame_s.clear()  # out of the room: the next doorway is one to go through
+            self._way_out = False
+        elif self._frame_s:
+            self._frame_done = True  # through it: a second frame is the room's far side
+
+    @property
+    def _frame_plane_s(self) -> float:
+        if not self._frame_s or self._way_out:
+            return math.inf
+        return sum(self._frame_s) / len(self._frame_s) - WALL_HALF_M
+
+    @property
+    def plane_s(self) -> float:
+        """The door's near face along the axis (inf: none seen)."""
+        return min(self._far_s, self._frame_plane_s)
+
+    def goal(self) -> float:
+        return self.plane_s + self.drv.params.enter_extra_m
+
+    def inside(self, s: float) -> bool:
+        """Past the door's plane far enough that the body is through the frame."""
+        return s > self.plane_s + INSIDE_M
+
+
+def _drive(drv: Driver, hook) -> str:  # type: ignore[no-untyped-def]
+    """Follow (through doorways: the follower steers into the gap) until the hook says stop."""
+    p = drv.params
+    return follow(
+        drv, stop_gap_m=p.stop_gap_m, max_m=p.max_forward_m, on_view=hook, doorway_ends=False
+    )
+
+
+def _finish(drv: Driver, how: str, goal: float | None, door: DoorAhead, fail: str) -> None:
+    """Creep to the goal the hook stopped at, or accept furniture just inside a room."""
+    if how == "hook" and goal is not None:
+        if drv.along()[0] < goal:
+            drive_to_s(drv, goal)
         return
+    if door.inside(drv.along()[0]):
+        return  # through the doorway; something in the room ends the drive
+    raise CommandFailed(Failure(fail))
+
+
+def _cross_in_hall(drv: Driver) -> None:
+    p = drv.params
     counters = {side: SideCounter(side, p) for side in SIDES}
+    door = DoorAhead(drv, drv.sense())
+    far: list[float] = []  # the junction's far side, once seen (fixed)
     goal: list[float] = []
 
     def hook(view: View) -> bool:
         for counter in counters.values():
             feed(drv, counter, view)
-        if not goal:
-            g = _goal(counters, drv.along(view)[0])
-            if g is None:
-                return False
-            goal.append(g)
-        return drv.along(view)[0] >= goal[0] - 0.1
+        door.feed(view)
+        s = drv.along(view)[0]
+        if not far:
+            f = _far_side(counters, s)
+            if f is not None:
+                far.append(f)
+        goal[:] = _goal(door, far[0] if far else None)
+        return bool(goal) and s >= goal[0] - 0.1
 
-    how = follow(
-        drv, stop_gap_m=p.stop_gap_m, max_m=p.max_forward_m, on_view=hook, doorway_ends=False
-    )
-    if how != "hook":
-        found = any(_first_hall(c, drv.along()[0]) for c in counters.values())
-        raise CommandFailed(Failure("robot.no_way_across" if found else "robot.no_junction"))
-    if drv.along()[0] < goal[0]:
-        drive_to_s(drv, goal[0])
+    try:
+        how = _drive(drv, hook)
+    except CommandFailed as exc:
+        if exc.failure.key != "robot.blocked" or not door.inside(drv.along()[0]):
+            raise
+        return
+    found = bool(far) or any(_first_hall(c, drv.along()[0]) for c in counters.values())
+    _finish(drv, how, goal[0] if goal else None, door, _fail_key(found))
 
 
-SIDES = ("left", "right")
+def _goal(door: DoorAhead, far_s: float | None) -> list[float]:
+    """Where to stop: inside the room through a doorway met before the way opposite (the
+    hallway ends in it, or it is the way on), else past the junction's far side; [] not yet."""
+    if math.isfinite(door.plane_s) and (far_s is None or door.plane_s < far_s + DOOR_IS_OPPOSITE_M):
+        return [door.goal()]
+    return [] if far_s is None else [far_s + INTO_M]
+
+
+def _fail_key(found: bool) -> str:
+    return "robot.no_way_across" if found else "robot.no_junction"
 
 
 def _first_hall(counter: SideCounter, s: float) -> Opening | None:
@@ -67,8 +172,8 @@ def _first_hall(counter: SideCounter, s: float) -> Opening | None:
     return None
 
 
-def _goal(counters: dict[str, SideCounter], s: float) -> float | None:
-    """Where to stop: past the far corners of the first hallway and what is across from it."""
+def _far_side(counters: dict[str, SideCounter], s: float) -> float | None:
+    """The far corners of the first hallway and of what is across from it (the farthest)."""
     firsts = [op for c in counters.values() if (op := _first_hall(c, s)) is not None]
     if not firsts:
         return None
@@ -79,28 +184,53 @@ def _goal(counters: dict[str, SideCounter], s: float) -> float | None:
     ]
     if any(not math.isfinite(op.far_s) for op in across):
         return None  # a far corner not seen yet
-    return max(op.far_s for op in across) + INTO_M
+    return max(op.far_s for op in across)
 
 
-def _cross_from_open(drv: Driver) -> None:
-    """From an open spot (a door frame facing a hall): on until both sides close in."""
+def _cross_from_open(drv: Driver) -> bool:
+    """From an open spot (a door frame facing a cross hall, a junction): on until both sides
+    close in, or into a doorway met first. False when the way ahead is a hallway from the
+    start (a door at a hallway's head): no junction here, the hallway rule goes on from there.
+    """
     p = drv.params
+    view0 = drv.sense()
+    window = p.side_half_window_deg
+    sides0 = [side_distance(view0.scan, d, window, view0.rel_yaw_rad) for d in SIDES]
+    # open on both sides and not in a frame: a room (or a crossing's middle); its own door
+    # is the way out to the junction, not a doorway to go into
+    room = min(sides0) > OPEN_M and not in_door_frame(view0.bx, view0.by)
+    door = DoorAhead(drv, view0, way_out=room)
+    # the sides are first read clear of the frame started in, or from a room once they close
+    # (in its doorway): a hallway straight on from there is no junction
+    look_s = [math.inf if room else drv.along(view0)[0] + CLEAR_OF_FRAME_M]
     closed_s: list[float] = []
+    first: list[bool] = []  # both sides closed at the first look: the head of a hallway
+    goal: list[float] = []
 
     def hook(view: View) -> bool:
+        door.feed(view)
         s = drv.along(view)[0]
-        window = p.side_half_window_deg
-        if max(side_distance(view.scan, d, window, view.rel_yaw_rad) for d in SIDES) > OPEN_M:
+        opened = max(side_distance(view.scan, d, window, view.rel_yaw_rad) for d in SIDES) > OPEN_M
+        if not opened and not math.isfinite(look_s[0]):
+            look_s[0] = s + CLEAR_OF_FRAME_M
+        if not first and s >= look_s[0]:
+            first.append(not opened)
+            if not opened and not math.isfinite(door.plane_s):
+                return True  # the head of a hallway
+        if opened:
             closed_s.clear()
-            return False
-        if not closed_s:
+        elif not closed_s:
             closed_s.append(s)
-        return s - closed_s[0] >= INTO_M - 0.1
+        goal[:] = _goal(door, closed_s[0] if closed_s else None)
+        return bool(goal) and s >= goal[0] - 0.1
 
-    how = follow(
-        drv, stop_gap_m=p.stop_gap_m, max_m=p.max_forward_m, on_view=hook, doorway_ends=False
-    )
-    if how != "hook":
-        raise CommandFailed(Failure("robot.no_way_across"))
-    if drv.along()[0] < closed_s[0] + INTO_M:
-        drive_to_s(drv, closed_s[0] + INTO_M)
+    try:
+        how = _drive(drv, hook)
+    except CommandFailed as exc:
+        if exc.failure.key != "robot.blocked" or not door.inside(drv.along()[0]):
+            raise
+        return True
+    if how == "hook" and first == [True] and not math.isfinite(door.plane_s):
+        return False
+    _finish(drv, how, goal[0] if goal else None, door, "robot.no_way_across")
+    return True
