@@ -11,7 +11,9 @@ of the nearest way out facing out. Beyond today's controller (issue 10), as
 the RCL contract says: ``count_doors_*``/``count_halls_*`` count one kind of
 opening, ``go_down_hall`` follows bends up to a junction or dead end,
 ``cross_junction`` goes straight over the next junction into the way
-opposite, and a wide doorless opening is a way out of a room.
+opposite, or through the doorway straight ahead when the hallway ends in one
+first (into the room, ``enter_extra_m`` past the wall line, as a count enters),
+and a wide doorless opening is a way out of a room.
 
 ``expected_outcome(world, start, queue)`` is the oracle for generated worlds.
 """
@@ -38,6 +40,9 @@ from nlnav_cli.sim.interfaces import Pose2D
 from nlnav_cli.sim.world import World
 
 MAX_BENDS = 12
+DOOR_IS_OPPOSITE_M = 0.3  # as the controller: a doorway this near the junction's far side
+INSIDE_M = 0.3  # ...and through it once this far past its plane (behaviours/junction.py)
+OPEN_M = 1.4  # both sides farther than this at the start: a room, as the controller reads it
 _DRIVES = frozenset(
     {"move_forward", "count_left", "count_right", "count_doors_left", "count_doors_right",
      "count_halls_left", "count_halls_right", "last_left", "last_right", "pass_left",
@@ -260,19 +265,63 @@ class SymbolicExecutor:
         raise _Fail("robot.too_long")
 
     def _cross(self) -> None:
+        """Over the first hallway junction into the way opposite, or, when a doorway comes
+        first (the hallway ends in it, or it is the way opposite), through it into the room."""
         r, p = self.robot, self.robot.graph.params
         leg = r.leg()
         halls = [o for o in leg.openings if o.kind == "hall" and o.far_m > leg.start_m + 0.3]
+        far = max((o.far_m for o in halls if o.near_m < halls[0].far_m), default=math.inf)
+        door = self._door_ahead(leg)
+        if door is not None and door[0] < far + DOOR_IS_OPPOSITE_M:
+            self._through(leg, *door)
+            return
         if not halls:
+            r.along(leg, r.stop_at(leg, p.stop_gap_m, doorway_ends=False))
             raise _Fail("robot.no_junction")
-        first = halls[0]
-        group = [o for o in halls if o.near_m < first.far_m]
-        far = max(o.far_m for o in group)
         limit = leg.lane_end_m - r.graph.limits.half_length_m - p.stop_gap_m
         if limit < far + 0.3:
             r.along(leg, r.stop_at(leg, p.stop_gap_m))
             raise _Fail("robot.no_junction")
         r.along(leg, min(far + 1.0, limit))
+
+    def _door_ahead(self, leg: Leg) -> tuple[float, float] | None:
+        """(near face, middle across) of the doorway the follower drives into on ``leg``: the
+        controller's ``doorway_ahead`` (a narrow hall ends in it), or a door in the wall that
+        closes the lane with the line through it (``in_door_frame`` as the robot gets there);
+        not the frame the robot starts in."""
+        r, g = self.robot, self.robot.graph
+        p, view = g.params, g.floor.view(leg.h)
+        fit = 2.0 * (g.limits.half_width_m + p.guard_margin_m)
+        found: list[tuple[float, float]] = []
+        for x0, y0, x1, y1 in g.world.doors:
+            (ua, va), (ub, vb) = view.to_view(x0, y0), view.to_view(x1, y1)
+            u0, u1, v0, v1 = min(ua, ub), max(ua, ub), min(va, vb), max(va, vb)
+            width = v1 - v0  # a door, not a wide opening: the jambs are beside the robot in it
+            across = u1 - u0 < width and fit <= width <= p.door_max_m and v0 < leg.line_m < v1
+            if across and leg.start_m + 0.1 < u0 <= leg.lane_end_m + 0.05:
+                found.append((u0, 0.5 * (v0 + v1)))
+        found.sort()
+        _, dl, dr = view.depths(leg.start_m, leg.start_m + 0.03, leg.line_m, LIDAR_RANGE_M)
+        room = dl.size and min(dl[0], dr[0]) > OPEN_M and not g.floor.in_door(r.x_m, r.y_m)
+        if room and found:
+            found.pop(0)  # open on both sides (a room): its own door is the way out, passed
+        if leg.door_ahead_m is not None:
+            found.append((leg.door_ahead_m, leg.line_m))
+        return min(found) if found else None
+
+    def _through(self, leg: Leg, plane_m: float, mid_m: float) -> None:
+        """Into the doorway's gap (the follower centres in it) and on inside as a count
+        enters a room: ``enter_extra_m`` past the wall line, facing in."""
+        r, g = self.robot, self.robot.graph
+        p, lim = g.params, g.limits
+        r.along(leg, max(leg.start_m, plane_m - 0.6))
+        view = g.floor.view(leg.h)
+        r.go(*view.to_world(plane_m, mid_m))
+        room = g.lane_end(leg.h, plane_m, mid_m, lim.half_width_m + p.guard_margin_m)
+        stop = min(plane_m + p.enter_extra_m, room - lim.half_length_m - p.stop_gap_m)
+        r.go(*view.to_world(max(stop, plane_m), mid_m))
+        if stop < plane_m + INSIDE_M:
+            raise _Fail("robot.blocked")  # something right inside the doorway
 
     def _exit(self) -> None:
         r = self.robot
