@@ -29,7 +29,10 @@ SPEC: dict[str, str | None] = {
     "count_doors_right": "count",  # ("the third door on the right" with a corridor between doors)
     "count_halls_left": "count",  # only hallways branching off count: "the second corridor on the
     "count_halls_right": "count",  # left", "at the intersection turn right" (count_halls_right 1)
-    "cross_junction": None,  # straight on across the next junction or hall, into the way opposite
+    "cross_junction": None,  # straight on across the next junction into the way opposite, or,
+    # when the hall ends first (a dead end, an L-bend) in a doorway straight ahead, or the robot
+    # stands at the end or a junction facing one, through it into the room ("the door dead
+    # ahead at the end of the hall"), stopping inside as count_* does, facing in
     "pass_left": "count",  # drive past N openings on that side without turning, stop just past
     "pass_right": "count",  # the Nth: "go past the first door on the right, then the next left"
     "exit_room": None,  # face the room's doorway (seen by the lidar), drive up into the door frame
