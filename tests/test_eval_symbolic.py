@@ -121,6 +121,54 @@ def test_cross_junction_goes_straight_over_into_the_way_opposite() -> None:
     _fails(CROSS, "start", [["cross_junction"]], "robot.unknown_command", today=True)
 
 
+IN_C_TO_HALL1 = [["turn_around"], ["exit_room"], ["count_right", 1], ["go_down_hall"]]
+TO_EAST_LEG = [["down_hall_turn", "right"]]  # the apartment: up the hall, right at its bend
+
+
+def test_cross_junction_goes_into_the_room_straight_ahead_where_the_hall_ends() -> None:
+    """'The door dead ahead at the end of the hall': through it, enter_extra_m (0.75 m) past
+    the wall line on the door's middle, facing in, as a count enters a room."""
+    # round hall2 to hall1, standing where B's door is straight across: into B
+    out = _ok("house", "in_C", [*IN_C_TO_HALL1, ["cross_junction"]], ("C", "hall2", "hall1", "B"))
+    assert (out.pose.x_m, out.pose.y_m) == pytest.approx((0.0 - 0.75, 7.05), abs=TOL_M)
+    assert out.pose.yaw_rad == pytest.approx(math.pi, abs=1e-9)
+    # the master bedroom's door ends the east leg: from its end, or straight on from the bend
+    for queue in ([*TO_EAST_LEG, ["go_down_hall"]], TO_EAST_LEG):
+        out = _ok("apartment", "start", [*queue, ["cross_junction"]], ("hall", "master_bedroom"))
+        assert (out.pose.x_m, out.pose.y_m) == pytest.approx((7.0 + 0.75, 5.45), abs=TOL_M)
+    # out of the master bedroom the hall runs on from its door (no junction there) to the
+    # L-bend, where the kitchen door is in the wall straight ahead (0.25 m off the hall's line)
+    out = _ok("apartment", "in_master", [["exit_room"], ["cross_junction"]],
+              ("master_bedroom", "hall", "kitchen"))  # fmt: skip
+    assert (out.pose.x_m, out.pose.y_m) == pytest.approx((0.0 - 0.75, 5.2), abs=TOL_M)
+
+
+def test_go_down_hall_stops_short_of_the_door_ahead_and_crossings_are_unchanged() -> None:
+    out = _ok("apartment", "start", [*TO_EAST_LEG, ["go_down_hall"]], ("hall",))
+    assert out.pose.x_m == pytest.approx(7.0 - HALF_LEN_M - 0.35, abs=TOL_M)  # it follows halls
+    out = _ok("house", "in_C", IN_C_TO_HALL1, ("C", "hall2", "hall1"))
+    assert out.pose.x_m > 0.3  # in hall1, short of B's door (x = 0)
+    # a 4-way crossing: over it into the way opposite, and the counts go on from there
+    out = _ok("school", "start", [["cross_junction"]], ("main_south", "cross_hall", "main_north"))
+    assert 11.8 + HALF_LEN_M < out.pose.y_m < 13.2
+    _ok("school", "start", [["cross_junction"], ["count_right", 1]],
+        ("main_south", "cross_hall", "main_north", "library"))  # fmt: skip
+    # from a room facing its door: out of it and across the hall into the way opposite
+    _ok("house", "in_B", [["turn_around"], ["cross_junction"]], ("B", "hall1", "hall2"))
+    # a room straight across the cross hall from the music room's door: into it
+    _ok("school", "in_music", [["turn_around"], ["cross_junction"]],
+        ("music", "cross_hall", "art_room"))  # fmt: skip
+
+
+def test_cross_junction_at_a_dead_end_without_a_door_still_fails() -> None:
+    _fails(ELL, "start", [["go_down_hall"], ["cross_junction"]], "robot.no_junction")
+    # hall1's north end: B's door is beside, not ahead, and hall2 turns off: no way across
+    out = _fails("house", "start", [["cross_junction"]], "robot.no_junction")
+    assert out.regions == ("entrance", "hall1")
+    # a 2 m doorless opening is no doorway to go through (its jambs are not beside the robot)
+    _fails("apartment", "in_living", [["turn_around"], ["cross_junction"]], "robot.no_junction")
+
+
 def test_exit_room_stops_in_the_nearest_frame_facing_out() -> None:
     out = expected_outcome("house", "in_B", [["exit_room"]])
     assert out.ok and out.regions == ("B",) and out.final_region is None  # in the door frame
