@@ -2,6 +2,7 @@
 
     python -m nlnav_cli.eval.rcl_agreement --jobs 2 --save /tmp/rcl_physics.jsonl
     python -m nlnav_cli.eval.rcl_agreement --load /tmp/rcl_physics.jsonl  # graph side only
+    python -m nlnav_cli.eval.rcl_agreement --jobs 1 --only cross_junction --world apartment
 
 Every named pose of each world gets the same queues: each command with small
 counts on both sides, after the moves that get a robot out of where it stands
@@ -159,12 +160,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--save", type=Path, help="write the physics outcomes here (JSON lines)")
     ap.add_argument("--load", type=Path, help="read physics outcomes saved before (no physics)")
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--only", metavar="COMMAND", help="only the cases that end with this command")
     args = ap.parse_args(argv)
     if args.load is not None:
         lines = args.load.read_text(encoding="utf-8").splitlines()
         physics = [json.loads(line) for line in lines if line.strip()]
     else:
         cases = [c for w in (args.world or ["house", "office"]) for c in generated_cases(w)]
+        cases = [c for c in cases if args.only is None or c["queue"][-1][0] == args.only]
         physics = run_physics(interleaved(cases), args.jobs, args.save)
     result = {mode: agreement(physics, mode == "today") for mode in ("today", "contract")}
     if args.json:
