@@ -64,6 +64,14 @@ CASES = [
      [["down_hall_turn", "left"], ["count_doors_right", 1]]),
     ("leave the room and turn right, and it's the first door on your right",
      [["exit_room"], ["count_right", 1], ["count_doors_right", 1]]),
+    # 2d. corrections said on the fly
+    ("the second door on the right - left! sorry. the second door on the left.",
+     [["count_doors_left", 2]]),
+    ("it's the last door on the left, no wait, the one before that. Third door on the left.",
+     [["last_left", 2]]),
+    ("take the third door on the left, no sorry, it's the second door on the left",
+     [["count_doors_left", 2]]),
+    ("it's the fourth door on your left, the second-to-last one", [["count_doors_left", 4]]),
     # 3. negation and skipping
     ("don't take the first right, take the second", [["count_right", 2]]),
     ("take the fifth door on the left, not the last one", [["count_doors_left", 5]]),

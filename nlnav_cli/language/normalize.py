@@ -41,8 +41,12 @@ class Normalized:
         return " ".join(self.words)
 
 
+_WORD_HYPHEN = re.compile(r"(?<=[^\W\d_])-(?=[^\W\d_])")  # "second-to-last", "x-ray"
+
+
 def clean_characters(text: str) -> str:
     text = unicodedata.normalize("NFKC", text)
+    text = _WORD_HYPHEN.sub(" ", text)  # a hyphen inside a word joins it; a dash between splits
     text = text.replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
     out = []
     for ch in text:

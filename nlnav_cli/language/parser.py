@@ -133,6 +133,7 @@ def parse_tokens(
     bare_name: str | None = None  # "Kitchen." before "Remember it."
     marks: list[tuple[int, str, list[Frame]]] = []  # landmarks nobody taught: (frame, words)
     marked = False  # the block before named one
+    fixed_before: str | None = None  # the side of a decision the block before corrected
     for k, (join, block) in enumerate(blocks):
         if join in SENTENCE_JOINS:
             sentence_start = len(frames)
@@ -159,7 +160,20 @@ def parse_tokens(
         decided = [f for f in frames[sentence_start:] if f.action in DECISIONS and not naming]
         earlier = [f for f in frames if f.action in DECISIONS and not naming]
         joins_hall = _joins_the_hall(frames, decided[-1]) if decided else False
-        if got and decided and not joins_hall and _restates(block, got, decided[-1], lex):
+        fixing = correcting or _corrects(block, lex)  # "no, sorry, it's the first door": a fix
+        asks_nothing = False
+        fixed_side = fixed_before if got and not fixing else None
+        fixed_before = None
+        dash_fix = join in _DASHES and bool(frames) and corrected_side(frames[-1:], got) is not None
+        if dash_fix and frames[-1].direction != got[0].direction:
+            frames[-1] = corrected_side(frames[-1:], got)[0]  # "third door on the right - left!"
+            got, asks_nothing = [], True
+        elif got and fixing and decided and _differs(got, decided[-1]):
+            got = _one_before(block, got, decided[-1])  # "the last door - no, the one before it"
+            fixed_before = next((f.direction for f in got if f.action in DECISIONS), None)
+        elif got and fixed_side and join in SENTENCE_JOINS and _confirms(block, got, fixed_side):
+            got = [replace(f, action="note") for f in got]  # "... the one before it. Fourth door."
+        elif got and decided and not joins_hall and _restates(block, got, decided[-1], lex):
             got = [replace(f, action="note") for f in got]  # "..., which is the last one"
         elif got and earlier and _restates(block, got, earlier[-1], lex, opener_only=True) and (
             earlier[-1].action in ("count", "last")  # "... door. It's the one before the last."
@@ -203,8 +217,8 @@ def parse_tokens(
         listed = marked and join == "and" and not got and _only_nouns(block, toks)
         if listed:  # "past the kitchen and the bathroom": a second landmark of the same kind
             marks.append((marks[-1][0], " ".join(s.text for s in block), marks[-1][2]))
-        elif not got and asks and not labels_next and not _narration(block, lex) and not (
-            _locates(block) and any(f.action in DECISIONS for f in frames)
+        elif not got and asks and not asks_nothing and not labels_next and not (
+            _narration(block, lex) or _locates(block) and any(f.action in DECISIONS for f in frames)
         ):
             unknown.extend(_unplaced(block, toks, lex, stops))
         marked = listed
@@ -304,6 +318,40 @@ SENTENCE_JOINS = frozenset({".", "!", "?", ";"})
 _POSITION_ONLY = frozenset({"END", "FILL", "CTX", "SIDE", "PATH", "OTHER", "ENTR"})
 
 
+def _confirms(block: list[Sym], got: list[Frame], side: str) -> bool:
+    """A verbless decision on the same side right after a correction says it again."""
+    if any(s.cls == "VERB" for s in block) or not all(f.action in DECISIONS for f in got):
+        return False
+    return all(f.direction == side for f in got)
+
+
+def _differs(got: list[Frame], decision: Frame) -> bool:
+    """A correction that names another opening than the decision it follows."""
+    f = next((g for g in got if g.action in DECISIONS), None)
+    if f is None:
+        return False
+    return (f.action, f.direction, f.count) != (decision.action, decision.direction, decision.count)
+
+
+_REFERS = frozenset({"that", "it", "this", "last"})
+
+
+def _one_before(block: list[Sym], got: list[Frame], decision: Frame) -> list[Frame]:
+    """ "the last door on the right - no, the one before that": one nearer than the
+    decision corrected (the 2nd from the end; the 2nd door after "the third")."""
+    words = [s.text for s in block]
+    k = words.index("before") if "before" in words else -1
+    if k < 0 or not _REFERS & set(words[k + 1 : k + 3]) or decision.direction not in SIDES:
+        return got
+    n = decision.count or 1
+    said = tuple(words)
+    if decision.action == "last":
+        return [Frame("last", decision.direction, n + 1, words=said)]
+    if decision.action == "count" and n > 1:
+        return [replace(decision, count=n - 1, relative=False, words=said)]
+    return got
+
+
 def _joins_the_hall(frames: list[Frame], decision: Frame) -> bool:
     """ "go out, turn right, and it's the first door on your right": a sideless turn right
     after leaving a room is the way into the hallway, so what follows is a new decision."""
@@ -346,6 +394,7 @@ def _restates(
 
 
 _NOT = frozenset({"not", "never", "dont"})
+_DASHES = frozenset({"-", "\u2014", "\u2013"})  # a dash before a bare side: a side corrected
 _NOT_SYM = Sym("OTHER", "PART", "not", -1)
 _INSTEAD = frozenset({"instead", "rather", "but"})
 
