@@ -254,3 +254,14 @@ def test_turning_in_a_door_frame_faces_the_jamb_today() -> None:
     """Today's controller turns in the frame, and its guard then stops at the jamb."""
     _fails("house", "in_B", [["exit_room"], ["turn_left"], ["count_left", 1]], "robot.blocked",
            today=True)  # fmt: skip
+
+
+def test_a_turn_at_the_end_into_a_side_open_from_the_start() -> None:
+    # ring: out of the kitchen and right, the corner is so near that no wall is seen on the
+    # right before it; physics turns there (open), and so does the oracle (issue 14 dev set)
+    out = expected_outcome(
+        "ring", "in_kitchen",
+        [["turn_around"], ["exit_room"], ["count_right", 1], ["down_hall_turn", "right"],
+         ["count_doors_right", 1]],
+    )  # fmt: skip
+    assert out.status is RobotState.READY and out.final_region == "storage"

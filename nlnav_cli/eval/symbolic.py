@@ -244,8 +244,23 @@ class SymbolicExecutor:
         r.along(leg, s)
         near = [o for o in leg.side(side) if o.far_m - s > -1.0 and o.near_m - s < 0.4]
         if not near:
+            near = self._open_beside(leg, side, s)
+        if not near:
             raise _Fail("robot.no_turn_at_end", side=side)
         r.enter(leg, near[-1])
+
+    def _open_beside(self, leg: Leg, side: str, s: float) -> list[Opening]:
+        """At the end, a side open all the way from where the drive began (no wall was seen
+        before it, so nothing was counted): the controller turns into it as it is open."""
+        r = self.robot
+        u, dl, dr = r.graph.floor.view(leg.h).depths(leg.start_m, s + 0.05, leg.line_m, 3.0)
+        d, other = (dl, dr) if side == "left" else (dr, dl)
+        if not d.size or float(d.min()) <= OPEN_M or float(other[-1]) > OPEN_M:
+            return []  # not open, or not a hallway (a room is open on every side)
+        if not r.graph.is_hall(self._here()):
+            return []
+        wall = min(float(d.min()), 1.0)
+        return [Opening(side, s - 0.5, s + 0.5, wall, s, "hall", None, False)]
 
     def _down_hall(self) -> None:
         """To the end of the hallway, and on round its bends (one way on, to one side)."""
