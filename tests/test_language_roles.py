@@ -72,6 +72,11 @@ CASES = [
     ("take the third door on the left, no sorry, it's the second door on the left",
      [["count_doors_left", 2]]),
     ("it's the fourth door on your left, the second-to-last one", [["count_doors_left", 4]]),
+    # 8b. where a door is, said by what is across from it
+    ("round the corner to the right, the pantry is the first door on your right, opposite the "
+     "lounge doors", [["down_hall_turn", "right"], ["count_doors_right", 1]]),
+    ("the den is the first door on the right, across from office 2", [["count_doors_right", 1]]),
+    ("the lobby is the door on your left", [["count_doors_left", 1]]),
     # 3. negation and skipping
     ("don't take the first right, take the second", [["count_right", 2]]),
     ("take the fifth door on the left, not the last one", [["count_doors_left", 5]]),

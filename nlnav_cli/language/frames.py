@@ -152,6 +152,11 @@ def _junction_frames(block, classes, side, verb, dirs, info, base) -> list[Frame
     """Where hallways meet: "at the intersection turn right" takes a hallway there;
     "cross the hall", "go straight across into the corridor opposite" crosses it."""
     texts = set(s.text for s in block)
+    words = [s.text for s in block]
+    placed = any(a == "across" and b == "from" for a, b in zip(words, words[1:], strict=False))
+    placed = placed or "opposite" in texts and verb is None and words[-1] != "opposite"
+    if placed and "JUNC" not in classes:
+        return None  # "opposite the lobby doors", "across from the office": where a door is
     across = "across" in texts or "opposite" in texts or verb == "cross"
     over = _OVER & texts or verb == "skip" or "PAST" in classes  # "over/past the crossing"
     across = across or (("through" in dirs or over) and "JUNC" in classes)

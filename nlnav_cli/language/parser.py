@@ -147,7 +147,7 @@ def parse_tokens(
             body, negated = [*body, _NOT_SYM], True  # "don't go to the end and turn left"
         negated_before = negated
         got = block_frames(body, lex, known, side_hint=side_hint)
-        if got and _locates(block) and all(f.action == "move" for f in got) and any(
+        if got and _locates(block) and all(f.action in ("move", "down_hall") for f in got) and any(
             f.action in DECISIONS for f in frames[sentence_start:]
         ):
             got = [replace(f, action="note") for f in got]  # "first door on the right, just ahead"
@@ -419,6 +419,7 @@ def _contrasts(block: list[Sym], got: list[Frame]) -> bool:
 
 _LANDMARK_AT = frozenset({"after", "past", "before", "beyond", "by", "opposite"})
 _LANDMARK_WORDS = _LANDMARK_AT | {"pass", "passed", "passing"}
+_BESIDE = frozenset({"opposite", "by", "beside", "near", "across"})
 
 
 def _landmarks(block: list[Sym], toks: tuple[Tok, ...], known: frozenset[str]) -> list[str]:
@@ -455,7 +456,8 @@ def _weigh_landmarks(
             checks.append(what)  # the landmark is an opening passed on a side
             continue
         decision = _anchored_decision(at, got, frames, where)
-        if decision is not None and _decides_alone(decision):
+        beside = words.split(" ", 1)[0] in _BESIDE  # "opposite the lab": where, not from where
+        if decision is not None and (beside or _decides_alone(decision)):
             checks.append(what)
         else:
             asked.append(words)
@@ -464,7 +466,7 @@ def _weigh_landmarks(
 
 _LOCATIVE = frozenset({"opposite", "across", "beside", "next", "near", "facing", "by"})
 _LOCATIVE |= {"forward", "ahead", "front"}
-_DECIDES = frozenset({"VERB", "SIDE", "ORD", "NEXT", "LAST", "CARD"})
+_DECIDES = frozenset({"VERB", "SIDE", "ORD", "NEXT", "LAST"})
 
 
 def _locates(block: list[Sym]) -> bool:
