@@ -13,6 +13,8 @@ from nlnav_cli.language.lexicon import Lexicon, Phrase
 _NOT_NAMES = frozenset({"ADJ", "ADV", "VERB", "AUX", "PRON", "INTJ", "CCONJ", "SCONJ", "PART"})
 _KINDS = frozenset({"ENTR", "PATH", "FILL", "CTX", "JUNC", "BEND"})  # "the crossing": no name
 _PRONOUNS = frozenset({"how", "what", "why", "when", "you", "we", "i", "he", "she", "they"})
+_ALL_PRONOUNS = _PRONOUNS | {"me", "him", "her", "us", "them", "it", "its", "mine", "yours"}
+_ALL_PRONOUNS |= {"his", "hers", "ours", "theirs", "myself", "yourself", "someone", "anyone"}
 _NAME_ADJECTIVES = frozenset({"front", "back", "side", "main", "little", "big"})
 _STARTED = frozenset({"started", "began", "begun", "start"})
 IT = frozenset({"it", "that", "them", "this", "those"})
@@ -56,8 +58,9 @@ def place_name(
     if any(w in IT for w in words) or all(s.cls in _KINDS for s in syms):
         return None  # "the room", "the hallway": a description, not a name
     others = [s for s in syms if s.cls == "OTHER"]
-    if others and all(str(s.value) in _NOT_NAMES for s in others) and len(syms) == len(others):
-        return None  # "this is weird": an adjective, not a place
+    tagged = [s for s in others if not (s.value == "PRON" and s.text not in _ALL_PRONOUNS)]
+    if tagged and all(str(s.value) in _NOT_NAMES for s in tagged) and len(syms) == len(others):
+        return None  # "this is weird": an adjective, not a place ("HR" tagged a pronoun is one)
     if words[0] in lex.start_names or words == ["start"] or _STARTED & set(words):
         return "start"  # "the room where you started", "the place you began"
     return " ".join(words)
