@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import Any
@@ -33,7 +34,8 @@ class Reply:
     plan: str = ""  # the queue in English ("take the 2nd left")
     understood: bool | None = None  # None when the line was not parsed
     unknown: tuple[str, ...] = ()
-    truth: dict[str, Any] = field(default_factory=dict)  # simulator truth, display/tests only
+    # simulator truth, display/tests only (read lazily before the robot first moves)
+    truth: Mapping[str, Any] = field(default_factory=dict)
     result: RunResult | None = None  # None when nothing ran
     view: str | None = None  # an extra picture for the front end to draw ("map", "help")
     quit: bool = False

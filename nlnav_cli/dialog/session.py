@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -67,14 +67,16 @@ class Session:
         self._busy = threading.Lock()
         self._driving = False
         self.confirm = False  # preview mode: show the queue and wait for yes before driving
-        self.truth_snapshot: dict[str, Any] = {}
+        self.truth_snapshot: Mapping[str, Any] = {}
         self._kb_explicit = kb_path is not None
         self._memory_only = memory_only
         self.rig = rig or Rig(world, start, robot, seed, faults or Faults(), lambda: self.pace)
         self.moved = False  # driven since the session (or :reset) began
         self.kb = self._open_kb(Path(kb_path) if kb_path is not None else None)
-        self.executor = self.rig.new_executor(self.kb, self._stored_grid())
-        self.truth()  # a first snapshot for the display (the toolbar's simulator region)
+        self.rig.new_executor(self.kb, self._stored_grid())  # built when first needed
+        # a first snapshot for the display (the toolbar's simulator region); before the
+        # robot is built it is the start, read from the simulator only when looked at
+        self.truth_snapshot = self.rig.truth()
 
     # -- state a front end may read ----------------------------------------------------
     @property
@@ -82,12 +84,19 @@ class Session:
         return self.rig.world
 
     @property
+    def executor(self) -> Any:
+        """The robot's executor (building the simulator, if nothing has needed it yet)."""
+        return self.rig.executor
+
+    @property
     def state(self) -> RobotState:
-        return self.executor.state
+        ex = self.rig.executor_if_built
+        return ex.state if ex is not None else RobotState.READY
 
     @property
     def current(self) -> Command | None:
-        return self.executor.current
+        ex = self.rig.executor_if_built
+        return ex.current if ex is not None else None
 
     @property
     def running(self) -> bool:
@@ -117,10 +126,14 @@ class Session:
 
     def truth(self) -> dict[str, Any]:
         """The simulator's view (display and tests only); a snapshot while the robot drives."""
+        return dict(self._truth_view())
+
+    def _truth_view(self) -> Mapping[str, Any]:
+        """truth() as a reply holds it: not read from an unbuilt simulator until looked at."""
         if self._driving:
             return dict(self.truth_snapshot)
         self.truth_snapshot = self.rig.truth()
-        return dict(self.truth_snapshot)
+        return self.truth_snapshot
 
     def startup_notices(self) -> list[str]:
         """What to tell the person before the first prompt (e.g. an unreadable places file)."""
@@ -186,9 +199,10 @@ class Session:
             return work()
         except Exception as exc:  # a bug must not end the chat; it is recorded for the tests
             self.internal_errors.append(f"{type(exc).__name__}: {exc}")
-            if self.executor.state not in (RobotState.READY, RobotState.ERROR):
-                self.executor.state = RobotState.ERROR  # needs new directions, like a failure
-                self.executor.current = None
+            ex = self.rig.executor_if_built
+            if ex is not None and ex.state not in (RobotState.READY, RobotState.ERROR):
+                ex.state = RobotState.ERROR  # needs new directions, like a failure
+                ex.current = None
             text = say("chat.run_error", why=f"{type(exc).__name__}: {exc}")
             text = f"{text} {say('chat.where_next')}"
             return Plan(self.reply(line, Kind.INVALID, text, question=say("chat.where_next")))
@@ -384,9 +398,9 @@ class Session:
         return Reply(
             input=line,
             kind=kind,
-            status=str(self.executor.state),
+            status=str(self.state),
             reply=reply,
-            truth=self.truth(),
+            truth=self._truth_view(),
             **fields,
         )
 
@@ -423,14 +437,14 @@ class Session:
         grid = self._stored_grid(record)
         if grid is None:
             return False
-        self.executor = self.rig.new_executor(self.kb, grid)
+        self.rig.new_executor(self.kb, grid)
         return True
 
     def reset(self) -> None:
         """A new episode: the robot back at its start, fresh odometry; places are kept."""
         self.pending = None
         self.moved = False
-        self.executor = self.rig.reset(self.kb)
+        self.rig.reset(self.kb)
 
     def switch_world(self, world: str) -> None:
         """Raises (WorldError, ValueError, KeyError) when the world cannot be opened."""
@@ -444,7 +458,7 @@ class Session:
             self._memory_only = True  # the --kb file belongs to the first world
         self.moved = False
         self.kb = self._open_kb(None)
-        self.executor = self.rig.new_executor(self.kb, self._stored_grid())
+        self.rig.new_executor(self.kb, self._stored_grid())
 
     def close(self) -> None:
         """Save the places (already written after each change) and free the simulator."""

@@ -74,6 +74,10 @@ class GraphRig:
         self.executor = GraphExecutor(self.bot, places)
         return self.executor
 
+    @property
+    def executor_if_built(self) -> GraphExecutor | None:
+        return self.executor
+
     def grid(self) -> None:
         return None
 

@@ -66,8 +66,11 @@ def analyse(words: tuple[str, ...]) -> tuple[Tok, ...]:
 
 @lru_cache(maxsize=1)
 def real_words() -> frozenset[str]:
-    """Lowercase words in the model's vocabulary: English words, not typos, as a rule."""
-    return frozenset(w for w in get_nlp().vocab.strings if w.isalpha() and w.islower())
+    """Lowercase words in the model's vocabulary: English words, not typos, as a rule.
+
+    Built at the first parse of the process (some 85,000 strings): C-level filters,
+    not a generator, since the first answer waits for it."""
+    return frozenset(filter(str.islower, filter(str.isalpha, get_nlp().vocab.strings)))
 
 
 @lru_cache(maxsize=1)

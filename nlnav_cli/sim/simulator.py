@@ -19,6 +19,7 @@ from nlnav_cli.sim.faults import Faults
 from nlnav_cli.sim.interfaces import Odometry, Pose2D, RobotLimits, Scan, Twist
 from nlnav_cli.sim.lidar import RANGE_MAX_M, RANGE_MIN_M, Lidar, corrupt
 from nlnav_cli.sim.odometry import WheelOdometry
+from nlnav_cli.sim.preflight import OBSTACLE_DIAMETER_M, check_obstacle_clear, resolve_start
 from nlnav_cli.sim.robots import robot_spec
 from nlnav_cli.sim.scene import WORLD_GROUP, Scene
 from nlnav_cli.sim.world import World, WorldError, load_world
@@ -32,7 +33,6 @@ PHYSICS_HZ = 60
 SCAN_EVERY = 4  # control periods per lidar sweep: 0.2 s, the LDS-01's 5 Hz
 MAX_TRAIL_POINTS = 20_000  # true trail for the display: ~2 MB at most, however long the session
 SETTLE_STEPS = round(0.2 * PHYSICS_HZ)  # physics steps (0.2 s) to settle on the wheels at start
-OBSTACLE_DIAMETER_M = 0.4  # the --obstacle cylinder
 TOUCH_M = 0.001  # contact distance that counts as touching
 
 
@@ -211,15 +211,7 @@ class Simulator:
 
     # ---- internals -----------------------------------------------------------------------
     def _resolve(self, start: str | Pose2D) -> Pose2D:
-        if isinstance(start, Pose2D):
-            return start
-        pose = self.world.poses.get(start)
-        if pose is None:
-            known = ", ".join(self.world.poses)
-            raise WorldError(
-                say("cli.pose_not_found", world=self.world.name, pose=start, known=known)
-            )
-        return pose
+        return resolve_start(self.world, start)
 
     def _check_free(self, start: str | Pose2D) -> None:
         """A start pose that puts the robot's body into a wall or an obstacle is refused."""
@@ -232,14 +224,7 @@ class Simulator:
             raise WorldError(say("world.pose_in_wall", pose=name, world=self.world.name))
 
     def _check_clear(self, pose: Pose2D, start: str | Pose2D) -> None:
-        """The --obstacle cylinder must not stand on the robot (it would be born inside it)."""
-        if self.faults.obstacle_xy is None:
-            return
-        x, y = self.faults.obstacle_xy
-        clear_m = self._limits.footprint_radius_m + OBSTACLE_DIAMETER_M / 2 + 0.05
-        if math.hypot(x - pose.x_m, y - pose.y_m) < clear_m:
-            name = start if isinstance(start, str) else f"{pose.x_m:.2f},{pose.y_m:.2f}"
-            raise WorldError(say("world.obstacle_on_robot", x=x, y=y, pose=name, clear_m=clear_m))
+        check_obstacle_clear(self.faults, self._limits, pose, start)
 
     def _place_obstacles(self) -> list[Obstacle]:
         obstacles = [Obstacle(f.kind, f.x_m, f.y_m, f.size_m) for f in self.world.furniture]

@@ -1,21 +1,22 @@
 """Turning a Reply into what a person reads: plain text for pipes and transcripts, rich for a
-terminal. Only the front ends call these; the dialog core never prints."""
+terminal. Only the front ends call these; the dialog core never prints.
+
+rich is imported by the functions that draw with it, so piped mode starts without it."""
 
 from __future__ import annotations
 
 import json
-from typing import Any
-
-from rich import box
-from rich.console import Console, Group
-from rich.table import Table
-from rich.text import Text
+from typing import TYPE_CHECKING, Any
 
 from nlnav_cli.control.contracts import Progress
 from nlnav_cli.dialog.meta import heading_deg
 from nlnav_cli.dialog.reply import Kind, Reply
 from nlnav_cli.messages import say
 from nlnav_cli.safe_text import clean
+
+if TYPE_CHECKING:
+    from rich.console import Group
+    from rich.table import Table
 
 ECHO_MAX_CHARS = 200
 _STYLE = {"Ready": "green", "Run": "cyan", "Turn": "cyan", "Error": "red"}
@@ -56,6 +57,9 @@ def json_line(reply: Reply) -> str:
 
 def frames_table(reply: Reply) -> Table:
     """The frames, one row each; a 'times' column when a block repeats ('take two rights')."""
+    from rich import box
+    from rich.table import Table
+
     repeats = any(int(f.get("repeat") or 1) > 1 for f in reply.frames)
     table = Table(
         title="frames",
@@ -84,6 +88,9 @@ def frames_table(reply: Reply) -> Table:
 def rich_reply(reply: Reply, *, outcome_only: bool = False) -> Group:
     """Frames table, RCL queue and the answer, for the interactive chat; ``outcome_only``
     after a drive, when the frames and queue were shown before it moved."""
+    from rich.console import Group
+    from rich.text import Text
+
     parts: list[Any] = []
     if reply.kind is Kind.DIRECTIONS and reply.frames and not outcome_only:
         parts.append(frames_table(reply))
@@ -102,6 +109,8 @@ def rich_reply(reply: Reply, *, outcome_only: bool = False) -> Group:
 def render_ansi(renderable: Any, *, width: int = 100, color: bool = True) -> str:
     """Render with rich into a string (ANSI codes when ``color``), for prompt-toolkit to print."""
     from io import StringIO
+
+    from rich.console import Console
 
     buf = StringIO()
     console = Console(
