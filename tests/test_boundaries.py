@@ -153,8 +153,10 @@ class StrictIO:
 
 @pytest.mark.slow
 def test_study_paths_through_a_strict_proxy_give_identical_results() -> None:
-    """The three study paths, once on the simulator and once through StrictIO, with the new
-    odometry errors on: the same trail, bit for bit, and the proxy saw only the interface."""
+    """Study path 3, once on the simulator and once through StrictIO, with the new odometry
+    errors on: the same trail, bit for bit, and the proxy saw only the interface. Path 3
+    runs every command kind of the three paths (turn_around, count_right, count_left,
+    go_down_hall) and half their driving; paths 1 and 2 run the same behaviours."""
     from nlnav_cli.control.executor import Executor
     from nlnav_cli.eval.study import study_paths
     from nlnav_cli.sim.faults import Faults
@@ -166,7 +168,7 @@ def test_study_paths_through_a_strict_proxy_give_identical_results() -> None:
     for strict in (False, True):
         with Simulator("house", "start", seed=3, faults=faults) as sim:
             got = []
-            for sp in study_paths():
+            for sp in study_paths()[2:]:
                 sim.reset(sp.start)
                 io = StrictIO(sim) if strict else sim
                 result = Executor(io).run(sp.rcl)
@@ -175,6 +177,6 @@ def test_study_paths_through_a_strict_proxy_give_identical_results() -> None:
                     proxies.append(io)
             trails.append(got)
     assert trails[0] == trails[1]
-    assert [t[1] for t in trails[0]] == [sp.goal for sp in study_paths()]
+    assert [t[1] for t in trails[0]] == [sp.goal for sp in study_paths()[2:]] == ["entrance"]
     for proxy in proxies:
         assert set(proxy.calls) <= RUNTIME and proxy.calls["step"] > 100

@@ -165,25 +165,41 @@ model.load()
 """
 
 
-def _process_s(argv: list[str], stdin: str | None = None, repeats: int = 3) -> float:
-    """Best of N wall times of a whole process (launch to exit)."""
+def _process_s(
+    argv: list[str], stdin: str | None = None, repeats: int = 3, env: dict[str, str] | None = None
+) -> float:
+    """Best of N wall times of a whole process (launch to exit), after one run not counted."""
     best = math.inf
-    for _ in range(repeats):
+    for i in range(repeats + 1):
         t0 = time.perf_counter()
         subprocess.run(
-            argv, input=stdin, capture_output=True, text=True, check=False, timeout=120
+            argv, input=stdin, capture_output=True, text=True, check=False, timeout=120, env=env
         )
-        best = min(best, time.perf_counter() - t0)
+        if i:
+            best = min(best, time.perf_counter() - t0)
     return best
+
+
+def warm_env(cache_dir: str) -> dict[str, str]:
+    """The environment for the timed processes: Python keeps its bytecode cache, in
+    ``cache_dir`` (an installed package has its cache from pip; without one, a checkout
+    under PYTHONDONTWRITEBYTECODE would time the compiling of every module on each run)."""
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    env["PYTHONPYCACHEPREFIX"] = cache_dir
+    return env
 
 
 def measure_processes() -> dict[str, float]:
     """Whole processes against their floor, measured in turn in the same run: ``nlnav parse``
     against a bare spaCy load, and the first answer of a line that does not drive."""
+    import tempfile
+
     py = sys.executable
-    floor = _process_s([py, "-c", SPACY_FLOOR])
-    parse = _process_s([py, "-m", "nlnav_cli", "parse", "take the second left"])
-    first = _process_s([py, "-m", "nlnav_cli"], stdin="moonwalk\n")
+    with tempfile.TemporaryDirectory(prefix="nlnav-pyc-") as cache:
+        env = warm_env(cache)
+        floor = _process_s([py, "-c", SPACY_FLOOR], env=env)
+        parse = _process_s([py, "-m", "nlnav_cli", "parse", "take the second left"], env=env)
+        first = _process_s([py, "-m", "nlnav_cli"], stdin="moonwalk\n", env=env)
     return {
         "spacy_load_floor_s": floor,
         "parse_process_s": parse,
