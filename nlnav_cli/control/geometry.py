@@ -17,6 +17,20 @@ from nlnav_cli.sim.interfaces import RobotLimits, Scan
 FAR_M = 10.0  # stands in for "no return" in statistics
 
 
+def median(values: np.ndarray) -> float:
+    """``float(np.median(values))`` of a 1-D array of finite numbers, bit for bit, without
+    np.median's generic machinery (about 30 us a call; the controller takes several a sweep).
+    The middle element, or the mean of the middle two, of a partition."""
+    n = values.size
+    if n == 0:
+        return math.nan
+    k = n // 2
+    if n % 2:
+        return float(np.partition(values, k)[k])
+    part = np.partition(values, (k - 1, k))
+    return float((part[k - 1] + part[k]) / 2.0)
+
+
 def base_points(scan: Scan, limits: RobotLimits) -> tuple[np.ndarray, np.ndarray]:
     """Hit points (x, y) in the base frame; beams with no return are left out."""
     r = np.asarray(scan.ranges_m, dtype=float)
@@ -50,7 +64,7 @@ def side_distance(scan: Scan, side: str, half_window_deg: float, rel_yaw_rad: fl
         return FAR_M
     rs = np.where(np.isfinite(r[sel]) & (r[sel] >= scan.range_min_m), r[sel], FAR_M)
     perp = rs * np.cos(d[sel])
-    return float(np.median(perp))
+    return median(perp)
 
 
 def front_gap(x: np.ndarray, y: np.ndarray, limits: RobotLimits, margin_m: float) -> float:

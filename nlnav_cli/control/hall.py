@@ -16,7 +16,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from nlnav_cli.control.driver import Driver, View
-from nlnav_cli.control.geometry import FAR_M, front_gap, wall_direction
+from nlnav_cli.control.geometry import FAR_M, front_gap, median, wall_direction
 from nlnav_cli.sim.interfaces import Twist, wrap_angle
 
 
@@ -52,7 +52,7 @@ class HallFollower:
         for side, sign in (("left", 1.0), ("right", -1.0)):
             lat = sign * ay[(np.abs(ax) < 0.4) & (sign * ay > 0.05)]
             if lat.size >= 5:
-                near = float(np.median(lat))
+                near = median(lat)
                 if near < p.align_max_m:
                     fit = wall_direction(ax, ay, side, near)
                     if fit is not None:
