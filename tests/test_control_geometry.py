@@ -235,3 +235,17 @@ def test_a_doorway_across_the_hallway_is_found() -> None:
     assert door is not None
     assert_allclose(door, 1.5, atol=0.1)
     assert doorway_ahead(view_of(cast(corridor())), LIMITS.half_width_m, 1.8) is None
+
+
+def test_median_is_numpys_bit_for_bit() -> None:
+    """geometry.median replaces np.median on the controller's hot path: same float, odd and
+    even sizes, ties, one element; nan for none."""
+    from nlnav_cli.control.geometry import median
+
+    rng = np.random.default_rng(7)
+    for n in [1, 2, 3, 4, 5, 36, 37, 360, *rng.integers(1, 400, size=200).tolist()]:
+        a = rng.normal(0.0, rng.uniform(0.01, 5.0), size=n)
+        if n % 3 == 0:
+            a = np.round(a, 1)  # ties
+        assert median(a) == float(np.median(a)), n
+    assert math.isnan(median(np.array([])))
