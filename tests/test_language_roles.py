@@ -77,6 +77,9 @@ CASES = [
      "lounge doors", [["down_hall_turn", "right"], ["count_doors_right", 1]]),
     ("the den is the first door on the right, across from office 2", [["count_doors_right", 1]]),
     ("the lobby is the door on your left", [["count_doors_left", 1]]),
+    ("turn right out of the room and go straight down the hall, to the exit. stop there.",
+     [["exit_room"], ["count_right", 1], ["go_down_hall"], ["stop"]]),
+    ("take the second left, the big double door", [["count_left", 2]]),
     # 3. negation and skipping
     ("don't take the first right, take the second", [["count_right", 2]]),
     ("take the fifth door on the left, not the last one", [["count_doors_left", 5]]),

@@ -25,7 +25,8 @@ _UNTIL_TARGETS = frozenset({"ENTR", "OTHER", "START", "PATH", "END"})
 def drives_until(block: list[Sym], texts: tuple[str, ...]) -> bool:
     """ "go straight until you reach the entrance", "head straight to the entrance": to the end."""
     for k, s in enumerate(block):
-        if s.text in ("until", "till") or (s.text == "to" and k > 0):
+        verbless = not any(x.cls == "VERB" for x in block)  # "..., down the hall, to the entrance"
+        if s.text in ("until", "till") or (s.text == "to" and (k > 0 or verbless)):
             rest = [x for x in block[k + 1 :] if x.cls != "FILL" or x.text in ("reach", "get")]
             if rest and (rest[0].cls in _UNTIL_TARGETS or rest[0].text in ("reach", "get")):
                 return True

@@ -214,11 +214,12 @@ def parse_tokens(
         labels_next = k + 1 < len(blocks) and blocks[k + 1][0] in (":", "-")
         asks = not is_courtesy(block) or _unknown_verb(join, block, toks, lex)
         asks = asks and not (negated and any(f.action in DECISIONS for f in frames))
+        placed = _locates(block) or _apposition(block)  # where or what the opening just chosen is
         listed = marked and join == "and" and not got and _only_nouns(block, toks)
         if listed:  # "past the kitchen and the bathroom": a second landmark of the same kind
             marks.append((marks[-1][0], " ".join(s.text for s in block), marks[-1][2]))
         elif not got and asks and not asks_nothing and not labels_next and not (
-            _narration(block, lex) or _locates(block) and any(f.action in DECISIONS for f in frames)
+            _narration(block, lex) or placed and any(f.action in DECISIONS for f in frames)
         ):
             unknown.extend(_unplaced(block, toks, lex, stops))
         marked = listed
@@ -487,6 +488,13 @@ def _same_corner(block: list[Sym], bend: Frame, prev: Frame) -> bool:
         return True
     placed = bend.direction is None and bool(_AT_CORNER & {s.text for s in block})
     return placed and prev.action in ("end_turn", "count", "turn")
+
+
+def _apposition(block: list[Sym]) -> bool:
+    """ "..., the big double door", "..., that room": the opening just chosen, named again."""
+    if not any(s.cls == "ENTR" for s in block):
+        return False
+    return all(s.cls in ("FILL", "ENTR", "SEP") or s.value == "ADJ" for s in block)
 
 
 def _label(block: list[Sym], lex: Lexicon) -> str | None:
