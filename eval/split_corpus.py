@@ -6,6 +6,8 @@ the sha256 of its writer and text falls in the first TEST_SHARE of the hash rang
 line's set never changes when more lines are written, and nobody chooses it.
 Run: ``python eval/split_corpus.py OUT_DIR RAW.jsonl [RAW.jsonl ...]``.
 Dialog files (lines with "turns") are split the same way by world.
+``--seal-all`` (before OUT_DIR) seals every line: a fresh corpus written after the parser
+work, scored once and never read (round 3, eval/README.md).
 """
 
 from __future__ import annotations
@@ -45,7 +47,7 @@ def _first_split_dev(groups: dict[str, list[tuple[str, dict]]]) -> set[str]:
     return seen
 
 
-def split(raw_files: list[Path]) -> tuple[list[dict], list[dict]]:
+def split(raw_files: list[Path], seal_all: bool = False) -> tuple[list[dict], list[dict]]:
     groups: dict[str, list[tuple[str, dict]]] = defaultdict(list)
     for path in raw_files:
         writer = path.stem
@@ -60,16 +62,21 @@ def split(raw_files: list[Path]) -> tuple[list[dict], list[dict]]:
     for name in sorted(groups):
         for k, (key, row) in enumerate(sorted(groups[name], key=lambda kr: kr[0])):
             row = {"id": f"{name}-{row['writer']}-{k:03d}", "group": name, **row}
-            sealed = int(key, 16) < TEST_SHARE * 16 ** len(key) and key not in seen
+            sealed = seal_all or int(key, 16) < TEST_SHARE * 16 ** len(key) and key not in seen
             (test if sealed else dev).append(row)
     return dev, test
 
 
 def main(argv: list[str]) -> int:
+    seal_all = argv[:1] == ["--seal-all"]
+    argv = argv[1:] if seal_all else argv
     out = Path(argv[0])
-    dev, test = split([Path(p) for p in argv[1:]])
-    stem = "dialogs" if dev and "turns" in dev[0] else "directions"
+    dev, test = split([Path(p) for p in argv[1:]], seal_all)
+    rows_seen = dev or test
+    stem = "dialogs" if rows_seen and "turns" in rows_seen[0] else "directions"
     for name, rows in (("dev", dev), ("test", test)):
+        if seal_all and name == "dev":
+            continue
         path = out / f"{stem}_{name}.jsonl"
         text = "".join(json.dumps(r, ensure_ascii=False) + "\n" for r in rows)
         path.write_text(text, encoding="utf-8")
