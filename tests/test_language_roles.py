@@ -85,6 +85,10 @@ CASES = [
     ("take the fifth door on the left, not the last one", [["count_doors_left", 5]]),
     ("don't go to the end and turn left; take the second door on the left",
      [["count_doors_left", 2]]),
+    ("leave the room. don't turn left out of the door, turn right",
+     [["exit_room"], ["count_right", 1]]),
+    ("go to the end, and at the end don't go into the room in front of you; turn left",
+     [["down_hall_turn", "left"]]),
     # 4. conditions and guards are not movements
     ("take the second left. if you hit a dead end, come back", [["count_left", 2]]),
     ("take the first door on the left. if you pass a door on your right you've gone too far",

@@ -251,8 +251,8 @@ def block_frames(
     leaving = _leaving_part(block, verb)
     if tuple(t for t in texts if t not in LEAD_FILLERS) in _OUT_ALONE or _out_you_go(block):
         return [Frame("exit", **base)]  # "turn around, out, 2nd r", "out you go"
-    if leaving is not None and negated and not side:
-        return [Frame("note", **base)]  # "don't leave the room": nothing to do
+    if leaving is not None and negated:
+        return [Frame("note", **base)]  # "don't leave the room", "don't turn left out of the door"
     if leaving is not None and not negated and not dirs & {"around", "back"}:
         if side is None:
             return [Frame("exit", **base)]  # "go straight out of the room"

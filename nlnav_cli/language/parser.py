@@ -130,6 +130,7 @@ def parse_tokens(
     sentence = 0
     where: list[tuple[int, str]] = []  # per frame: its sentence and the join before its block
     negated_before = False
+    dangling = False  # the block before ended in its negation ("at the end do not")
     bare_name: str | None = None  # "Kitchen." before "Remember it."
     marks: list[tuple[int, str, list[Frame]]] = []  # landmarks nobody taught: (frame, words)
     marked = False  # the block before named one
@@ -141,11 +142,11 @@ def parse_tokens(
         side_hint = next((f.direction for f in reversed(frames) if f.direction in SIDES), None)
         body = [PASS, *block] if continues_skip(join, block, frames) else block
         negated = bool(_NOT & {s.text for s in block})
-        if negated_before and join in ("and", "or") and not negated and not _INSTEAD & {
-            s.text for s in block
-        }:
+        carried = join in ("and", "or") or dangling and join == ""  # "at the end don't | go in"
+        if negated_before and carried and not negated and not _INSTEAD & {s.text for s in block}:
             body, negated = [*body, _NOT_SYM], True  # "don't go to the end and turn left"
         negated_before = negated
+        dangling = bool(block) and block[-1].text in _NOT
         got = block_frames(body, lex, known, side_hint=side_hint)
         if got and _locates(block) and all(f.action in ("move", "down_hall") for f in got) and any(
             f.action in DECISIONS for f in frames[sentence_start:]
