@@ -89,6 +89,9 @@ CASES = [
      [["exit_room"], ["count_right", 1]]),
     ("go to the end, and at the end don't go into the room in front of you; turn left",
      [["down_hall_turn", "left"]]),
+    ("go out, then right down the hall, and it's the first door on your right",
+     [["exit_room"], ["count_halls_right", 1], ["count_doors_right", 1]]),
+    ("leave by the door on your left, not the one behind you", [["turn_left"], ["exit_room"]]),
     # 4. conditions and guards are not movements
     ("take the second left. if you hit a dead end, come back", [["count_left", 2]]),
     ("take the first door on the left. if you pass a door on your right you've gone too far",

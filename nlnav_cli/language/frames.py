@@ -294,6 +294,8 @@ def block_frames(
         return [Frame("note", **base)]  # "so you face the door": a description
     back_to = any(a == "back" and b == "to" for a, b in zip(texts, texts[1:], strict=False))
     back = "back" in dirs and not back_to and verb in (None, "turn", "go", "face", "return")
+    if ("around" in dirs or back) and negated and not has_path:
+        return [Frame("note", **base)]  # "not the one behind you", "don't turn back"
     if "around" in dirs or back or (verb == "return" and not side):
         out = [Frame("turn_around", "around", **base)]
         if has_path or "down" in dirs:

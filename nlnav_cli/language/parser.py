@@ -176,8 +176,8 @@ def parse_tokens(
             got = [replace(f, action="note") for f in got]  # "... the one before it. Fourth door."
         elif got and decided and not joins_hall and _restates(block, got, decided[-1], lex):
             got = [replace(f, action="note") for f in got]  # "..., which is the last one"
-        elif got and earlier and _restates(block, got, earlier[-1], lex, opener_only=True) and (
-            earlier[-1].action in ("count", "last")  # "... door. It's the one before the last."
+        elif got and earlier and not joins_hall and earlier[-1].action in ("count", "last") and (
+            _restates(block, got, earlier[-1], lex, True)  # "... door. The one before the last."
         ):
             got = [replace(f, action="note") for f in got]
         elif got and earlier and _contrasts(block, got):
@@ -358,7 +358,11 @@ def _joins_the_hall(frames: list[Frame], decision: Frame) -> bool:
     """ "go out, turn right, and it's the first door on your right": a sideless turn right
     after leaving a room is the way into the hallway, so what follows is a new decision."""
     k = next((i for i in range(len(frames) - 1, -1, -1) if frames[i] is decision), None)
-    if k is None or decision.action != "turn" or decision.count is not None:
+    joining = decision.action == "turn" and decision.count is None
+    joining = joining or decision.action == "count" and decision.kind in (None, "hall") and (
+        (decision.count or 1) == 1 and (decision.loose or decision.relative or decision.bare)
+    )  # "go out, then right down the hall, and it's the first door on your right"
+    if k is None or not joining:
         return False
     before = [f for f in frames[:k] if f.action not in ("note", "mention")]
     return bool(before) and before[-1].action == "exit"
