@@ -92,6 +92,8 @@ CASES = [
     ("go out, then right down the hall, and it's the first door on your right",
      [["exit_room"], ["count_halls_right", 1], ["count_doors_right", 1]]),
     ("leave by the door on your left, not the one behind you", [["turn_left"], ["exit_room"]]),
+    ("1. Turn 180 degrees. 2. Exit the room (approx. 2 m). 3. Turn right. 4. First door right.",
+     [["turn_around"], ["exit_room"], ["turn_right"], ["count_doors_right", 1]]),
     # 4. conditions and guards are not movements
     ("take the second left. if you hit a dead end, come back", [["count_left", 2]]),
     ("take the first door on the left. if you pass a door on your right you've gone too far",

@@ -56,6 +56,7 @@ _DRIVES = _AFTER_ENTERING | {"go_down_hall", "move_forward", "pass_left", "pass_
 _DRIVES |= {"exit_room", "cross_junction"}
 _OTHER = {"left": "right", "right": "left"}
 _NEGATIONS = frozenset({"not", "never", "dont"})  # "take the second left, not the first"
+_EXIT_DEPTH_M = 3.0  # a distance said with leaving a room, up to this, is the way to its door
 
 
 class _Route:
@@ -413,6 +414,10 @@ def _measured(queue: list[Command]) -> list[Command]:
                 continue
             if c.arg is not None and abs(float(c.arg) - float(prev.arg)) <= 0.15 * float(prev.arg):
                 continue
+        if c.name == "move_forward" and prev is not None and prev.name == "exit_room" and (
+            c.arg is not None and float(c.arg) <= _EXIT_DEPTH_M
+        ):
+            continue  # "exit the room through the door (approx. 1.8 m)": how far the door is
         counted = c.name.startswith(("count_", "last_")) and prev is not None
         if counted and prev.name == "move_forward" and prev.arg is not None:
             out.pop()
