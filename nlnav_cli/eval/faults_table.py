@@ -128,7 +128,9 @@ def markdown(rows: list[tuple[Level, tuple[int, int], tuple[int, int]]], note: s
 
 def register(subparsers: Any) -> None:
     p = subparsers.add_parser(
-        "faults", help="success of the study paths and the eval corpus under each simulated fault"
+        "faults",
+        help="success of the study paths and the eval corpus under each simulated fault "
+        "(--random N: generated worlds against the oracle)",
     )
     add_arguments(p)
     p.set_defaults(func=run)
@@ -140,9 +142,16 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--corpus", type=Path, default=PACKAGE_DIR.parent / "eval")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     p.add_argument("--no-corpus", action="store_true", help="only the RCL study paths")
+    from nlnav_cli.eval import random_table
+
+    random_table.add_arguments(p)
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.random is not None or args.load is not None:
+        from nlnav_cli.eval import random_table
+
+        return random_table.run(args)
     if args.seeds < 1 or args.stride < 1 or args.jobs < 1:
         print("--seeds, --stride and --jobs must be 1 or more", file=sys.stderr)
         return 2
