@@ -29,6 +29,7 @@ from nlnav_cli.sim.interfaces import RobotLimits
 from nlnav_cli.sim.robots import robot_limits
 from nlnav_cli.sim.world import World, load_world
 
+HUB_DOORS = 3  # a strip joined to nothing but doors is a hallway with this many doors on it
 HALL_MAX_WIDTH_M = 2.5  # hallways are 0.9-2.5 m wide (issue 10); rooms are wider or squarer
 KINDS = ("door", "hall", "wide")
 
@@ -138,7 +139,23 @@ class RouteGraph:
             tot = area.setdefault(s[0], [0.0, 0.0])
             tot[0] += a
             tot[1] += a if is_strip else 0.0
-        return frozenset(r for r, (a, hall) in area.items() if hall >= 0.5 * a)
+        return frozenset(
+            r for r, (a, hall) in area.items() if hall >= 0.5 * a and self._hub_or_joined(r)
+        )
+
+    def _hub_or_joined(self, region: str) -> bool:
+        """A hallway opens straight (no door) onto another region, or many doors open onto it.
+
+        A long narrow room (a 2.3 x 4.3 m classroom) is shaped like a strip, but it is
+        reached through one or two doors and joins nothing else: the robot sees a door.
+        A region of several spaces (an L-shaped hall) is joined too.
+        """
+        mine = [s[1:] for s in self.world.spaces if s[0] == region]
+        others = [s[1:] for s in self.world.spaces if s[0] != region]
+        if len(mine) > 1 or any(_shared_edge(a, b) >= 0.5 for a in mine for b in others):
+            return True
+        doors = sum(any(_shared_edge(d, a) > 0.0 for a in mine) for d in self.world.doors)
+        return doors >= HUB_DOORS
 
     def is_hall(self, region: str | None) -> bool:
         return region is not None and region in self.hall_regions
