@@ -27,6 +27,7 @@ from nlnav_cli.sim.interfaces import Pose2D, RobotLimits, Scan, wrap_angle
 
 WALL_HALF_M = 0.05  # the frame's middle lies this far past the jamb line (walls are ~0.1 m)
 HALL_MAX_M = 2.6  # a wall nearer than this straight out of a door is a hallway's far wall
+HALL_OPEN_M = 3.0  # a hallway runs on at least this far one way or the other
 WIDE_MAX_M = 3.1  # a doorless opening out of a room is up to this wide (issue 10: 1.5-3 m)
 
 
@@ -89,7 +90,13 @@ def in_hallway(bx: np.ndarray, by: np.ndarray, params: ControlParams) -> bool:
         fits = [wall_direction(ax, ay, side, d) for side, d in sides]
         if not all(f is not None and abs(f[0]) < math.radians(10.0) for f in fits):
             continue
-        if all(_runs_on(ax, sign * ay, d) for sign, d in zip((1.0, -1.0), near, strict=True)):
+        if not all(_runs_on(ax, sign * ay, d) for sign, d in zip((1.0, -1.0), near, strict=True)):
+            continue
+        # a hallway (6 m or more) goes on at least one way; a narrow room closes both ends
+        lane = np.abs(ay) < 0.25
+        ahead = np.min(ax[lane & (ax > 0.0)], initial=FAR_M)
+        behind = np.min(-ax[lane & (ax < 0.0)], initial=FAR_M)
+        if max(ahead, behind) >= HALL_OPEN_M:
             return True
     return False
 
@@ -235,8 +242,15 @@ def _face(drv: Driver, yaw_rad: float, on_turn=None) -> None:
 
 
 def _any_doorway(scan: Scan, limits: RobotLimits, p: ControlParams) -> Doorway | None:
-    """A door, else a wide doorless opening."""
-    return find_doorway(scan, limits, p) or find_doorway(scan, limits, p, WIDE_MAX_M)
+    """A door, else a wide doorless opening; the wide one when it is the nearer.
+
+    A door at the top of the door range (1.6 m) may measure a little wider; the door
+    across the hallway, seen through it, must not win then."""
+    door = find_doorway(scan, limits, p)
+    wide = find_doorway(scan, limits, p, WIDE_MAX_M)
+    if door is None or wide is None:
+        return door or wide
+    return wide if math.hypot(*wide.centre) < math.hypot(*door.centre) - 0.3 else door
 
 
 def exit_room(drv: Driver, on_turn=None) -> None:

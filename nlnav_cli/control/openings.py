@@ -203,7 +203,13 @@ class KindEvidence:
         return None
 
     def final_kind(self, width_m: float) -> str:
-        """The kind once the robot is past: the hits if they tell, else by width."""
+        """The kind once the robot is past: the hits if they tell, else by width.
+
+        A side hallway's walls run on from the jambs, close by, so passing one always
+        shows some of them; nothing at all on those lines is a room deeper than the
+        lidar's reach, seen through its door."""
+        if self.hall < 6:
+            return self.kind(width_m) or DOOR
         return self.kind(width_m) or (DOOR if width_m <= 1.3 else HALL)
 
 
@@ -222,14 +228,22 @@ def kind_hits(
     """
     sign = 1.0 if side == "left" else -1.0
     lat = sign * ay
-    behind = (lat > wall_m + 0.3) & (lat < wall_m + 2.5)
+    behind = (lat > wall_m + 0.3) & (lat < wall_m + 3.4)  # a room's back wall, up to its reach
     x_cross = ax * wall_m / np.where(lat > 0.0, lat, 1.0)
     through = behind & (x_cross > near_x + 0.02) & (x_cross < far_x - 0.02)
     x = ax[through]
     outside = (x < near_x - 0.3) | (x > far_x + 0.3)
     deep = lat[through] > wall_m + 0.4
-    on_jamb_line = (np.abs(x - near_x) < 0.12) | (np.abs(x - far_x) < 0.12)
-    return int(np.count_nonzero(outside)), int(np.count_nonzero(on_jamb_line & deep))
+    # a side hallway has walls on both jamb lines; a room whose side wall runs on from
+    # one jamb (a door by the room's corner) has one
+    # (and a wall along the line shows at several depths; a back wall crossing it, at one)
+    lat_t = lat[through]
+    counts = []
+    for jamb_x in (near_x, far_x):
+        on = (np.abs(x - jamb_x) < 0.12) & deep
+        spread = float(np.ptp(lat_t[on])) if np.any(on) else 0.0
+        counts.append(int(np.count_nonzero(on)) if spread >= 0.25 else 0)
+    return int(np.count_nonzero(outside)), 2 * min(counts)
 
 
 def straight_wall(ax: np.ndarray, ay: np.ndarray, side: str, far_m: float) -> float | None:

@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from nlnav_cli.control.doorway import HALL_MAX_M, WALL_HALF_M
 from nlnav_cli.eval.floor import heading_index, heading_yaw
 from nlnav_cli.eval.route_graph import Leg, Opening, RouteGraph
 from nlnav_cli.sim.interfaces import Pose2D
@@ -90,9 +91,12 @@ class GraphRobot:
         for _, x0, y0, x1, y1 in self.graph.world.spaces:
             if x0 <= px <= x1 and y0 <= py <= y1:
                 lo, hi = (x0, x1) if dx else (y0, y1)
-                if hi - lo <= self.graph.params.corridor_max_m:
+                if hi - lo <= HALL_MAX_M:  # the controller's step_out_of_frame: the middle
                     mid = 0.5 * (lo + hi)
                     self.go(mid if dx else self.x_m, self.y_m if dx else mid)
+                else:  # no wall across within reach: a plain step out
+                    step = 0.5 * (WALL_HALF_M + 1.2) + 0.05
+                    self.go(self.x_m + step * dx, self.y_m + step * dy)
                 return
 
     def enter(self, leg: Leg, op: Opening) -> None:
