@@ -135,17 +135,21 @@ def _turn(drv: Driver, delta_rad: float, on_turn=None) -> None:
         on_turn(False)
 
 
-def down_hall_turn(drv: Driver, side: str, on_turn=None) -> None:
-    """Go to the end of the hallway, then turn into the opening there on ``side`` if any."""
+def down_hall_turn(drv: Driver, side: str, on_turn=None, *, seed: bool = True) -> None:
+    """Go to the end of the hallway, then turn into the opening there on ``side`` if any.
+
+    Not with ``seed`` False into the room the robot just came out of (beside where it
+    starts): near the end of a hallway that door is within reach of the end."""
     p = drv.params
     counter = SideCounter(side, p)
+    s_start = drv.along()[0]
 
     def hook(view: View) -> bool:
         feed(drv, counter, view)
         return False
 
     follow(drv, stop_gap_m=p.end_gap_m, max_m=p.max_forward_m, on_view=hook)
-    op = end_opening(drv, counter, side)
+    op = end_opening(drv, counter, side, None if seed else s_start)
     if op is None:
         raise CommandFailed(Failure("robot.no_turn_at_end", {"side": side}))
     counter.openings.append(op)
@@ -184,8 +188,11 @@ def side_gaps(
     return found
 
 
-def end_opening(drv: Driver, counter: SideCounter, side: str) -> Opening | None:
-    """The opening on ``side`` beside the robot at the end of the hallway, from the scan."""
+def end_opening(
+    drv: Driver, counter: SideCounter, side: str, not_at_s: float | None = None
+) -> Opening | None:
+    """The opening on ``side`` beside the robot at the end of the hallway, from the scan
+    (not one spanning ``not_at_s``: the room just left)."""
     p = drv.params
     view = drv.sense()
     s = drv.along(view)[0]
@@ -193,6 +200,8 @@ def end_opening(drv: Driver, counter: SideCounter, side: str) -> Opening | None:
     gaps = side_gaps(drv, counter, side, view, front)
     # the last opening, up to a metre before the end
     near = [o for o in gaps if o.far_s - s > -1.0 and o.near_s - s < 0.4]
+    if not_at_s is not None:
+        near = [o for o in near if not o.near_s - 0.1 <= not_at_s <= o.far_s + 0.1]
     return near[-1] if near else None
 
 

@@ -185,7 +185,7 @@ class Executor:
         elif name == "round_bend":
             round_bend(drv, self._on_turn)
         elif name == "down_hall_turn":
-            down_hall_turn(drv, str(arg), self._on_turn)
+            down_hall_turn(drv, str(arg), self._on_turn, seed=seed)
         elif name == "save_location":
             if self.places is None:
                 return Failure("robot.no_places")

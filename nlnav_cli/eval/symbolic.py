@@ -84,6 +84,8 @@ class SymbolicExecutor:
         self.places = places
         self.today = today  # as today's controller does it, without the contract's additions
         self._entry: tuple[int, float, float] | None = None
+        self._left_room = False  # the first count after exit_room does not count that room
+        self._seed = True
         self.state = RobotState.READY
         self.current: Command | None = None
 
@@ -93,7 +95,12 @@ class SymbolicExecutor:
         for i, cmd in enumerate(cmds):
             try:
                 self._entry, self.robot.entry = self.robot.entry, None
-                self._one(cmd, saved)
+                left_room, self._left_room = self._left_room, False
+                self._one(cmd, saved, seed=not left_room)
+                kept = cmd.name in ("save_location", "stop", "turn_left", "turn_right")
+                self._left_room = (
+                    cmd.name == "exit_room" or left_room and (kept or cmd.name == "turn_around")
+                )
             except _Fail as exc:
                 self.state = RobotState.ERROR
                 return self._outcome(RobotState.ERROR, i, exc.failure, i, saved)
@@ -105,8 +112,9 @@ class SymbolicExecutor:
         final = r.graph.floor.region_at(r.x_m, r.y_m)
         return Outcome(status, completed, failure, failed, r.regions(), final, r.pose, tuple(saved))
 
-    def _one(self, cmd: Command, saved: list[str]) -> None:
+    def _one(self, cmd: Command, saved: list[str], seed: bool = True) -> None:
         r, name, arg = self.robot, cmd.name, cmd.arg
+        self._seed = seed
         p = r.graph.params
         if name == "stop":
             return
@@ -160,13 +168,47 @@ class SymbolicExecutor:
         leg = self._count_leg()
         stop = r.stop_at(leg, p.stop_gap_m)
         seen = [o for o in leg.side(side) if o.confirm_m <= stop + 1e-6]
+        seen = self._with_beside(leg, side, seen)
         if kinds is not None:
             seen = [o for o in seen if o.kind in kinds]
         if len(seen) < n:
             r.along(leg, stop)
             raise _Fail("robot.count_not_found", ordinal=ordinal(n), noun="opening", side=side)
-        r.along(leg, seen[n - 1].confirm_m)
+        r.along(leg, max(seen[n - 1].confirm_m, leg.start_m))
         r.enter(leg, seen[n - 1])
+
+    def _with_beside(self, leg: Leg, side: str, ops: list[Opening]) -> list[Opening]:
+        beside = self._beside(leg, side)
+        if beside is None:
+            return ops
+        return [beside, *(o for o in ops if o.near_m > beside.far_m - 0.05)]
+
+    def _beside(self, leg: Leg, side: str) -> Opening | None:
+        """The opening the robot stands abreast of, which the controller counts first
+        (``counting.new_counter``, or its first sweep reads the jamb beside as the wall).
+        Not after a turn (the count runs from the turn point), in a door frame, or on
+        the first count after exit_room (that is the room just left)."""
+        r = self.robot
+        g = r.graph
+        if self.today or not self._seed or leg.start_m != r.leg().start_m:
+            return None
+        if g.floor.in_door(r.x_m, r.y_m):
+            return None
+        view = g.floor.view(leg.h)
+        u0 = view.to_view(r.x_m, r.y_m)[0]
+        here = g.floor.region_at(r.x_m, r.y_m)
+        for back in (2.0, 1.5, 1.0, 0.6):
+            x, y = view.to_world(u0 - back, leg.line_m)
+            if g.floor.is_free(x, y) and g.floor.region_at(x, y) == here:
+                break
+        else:
+            return None
+        behind = g.leg(x, y, leg.h, line_m=leg.line_m)
+        for o in behind.side(side):
+            abreast = o.near_m <= u0 + 0.05 and o.far_m >= u0 - 0.1
+            if abreast:
+                return o
+        return None
 
     def _jamb_ahead(self) -> bool:
         """Standing in a door frame facing along the wall: the jamb is right ahead, and the
@@ -210,10 +252,13 @@ class SymbolicExecutor:
         r, p = self.robot, self.robot.graph.params
         leg = self._count_leg()
         stop = r.stop_at(leg, p.last_look_m)
+        first = self._with_beside(leg, side, [])
         r.along(leg, stop)
         # openings not passed yet are read from the scan where the robot stopped: only
         # those it can see (a room's doorway hides the hall beyond it)
         every = [o for o in leg.side(side) if o.confirm_m <= stop or self._sees(leg, o, stop)]
+        if first:
+            every = [first[0], *(o for o in every if o.near_m > first[0].far_m - 0.05)]
         doors = [o for o in every if o.far_m < leg.end_m - 0.1]
         if n > len(doors):
             doors = every
@@ -226,6 +271,7 @@ class SymbolicExecutor:
         leg = self._count_leg()
         stop = r.stop_at(leg, p.stop_gap_m)
         seen = [o for o in leg.side(side) if o.confirm_m <= stop + 1e-6]
+        seen = self._with_beside(leg, side, seen)
         goal = seen[n - 1].far_m + p.pass_beyond_m if len(seen) >= n else math.inf
         if goal - 0.1 > stop:
             r.along(leg, stop)
