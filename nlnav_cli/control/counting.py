@@ -37,14 +37,15 @@ def new_counter(drv: Driver, side: str, seed: bool = True) -> SideCounter:
     After a turn into a hallway the robot stands up to 1.6 m into it; a door beside
     it there is one a person counts, but the counter would find no wall before it
     and drive past. So the start sweep is read at once: if a straight wall runs
-    along that side (behind and ahead), an opening in it abreast of the robot counts.
+    along that side (behind or ahead), an opening in it abreast of the robot counts.
+    So does one beside a robot put at a hallway's end (the oracle's rule too).
     Not with ``seed`` False: the opening beside is the room the robot just came out of.
     """
     counter = SideCounter(side, drv.params)
     view = drv.sense()
     if not seed or in_door_frame(view.bx, view.by):
         return counter  # the jambs beside are the door the robot stands in, not one to count
-    wall = straight_wall(view.ax, view.ay, side, drv.params.far_side_m)
+    wall = straight_wall(view.ax, view.ay, side, drv.params.far_side_m, one_way=True)
     if wall is None:
         return counter
     s, l_robot = drv.along(view)

@@ -104,9 +104,10 @@ def in_hallway(bx: np.ndarray, by: np.ndarray, params: ControlParams) -> bool:
 def _runs_on(ax: np.ndarray, lat: np.ndarray, wall_m: float) -> bool:
     """The wall's hits run on behind and ahead of the robot, over 1.5 m at least.
 
-    A hallway's walls do; the face of a couch or a cupboard in a room does not.
+    A hallway's walls do; the face of a couch or a cupboard in a room does not. Seen
+    2.5 m each way, so a door beside the robot at a hallway's end leaves enough wall.
     """
-    x = ax[(np.abs(ax) < 1.2) & (np.abs(lat - wall_m) < 0.06)]
+    x = ax[(np.abs(ax) < 2.5) & (np.abs(lat - wall_m) < 0.06)]
     return x.size >= 8 and float(np.ptp(x)) >= 1.5 and x.min() < -0.4 and x.max() > 0.4
 
 

@@ -178,11 +178,18 @@ def way_on(view: View, reach_x_m: float, need_m: float, near_m: float = 0.5) -> 
     """True when the hits up to ``reach_x_m`` ahead leave a lane ``need_m`` wide near the robot.
 
     What closes the robot's own lane ahead is then furniture to steer past (a bench
-    by the wall), not the end of the hallway: an end wall closes every lane.
+    by the wall), not the end of the hallway: an end wall closes every lane. The lane
+    must lie between the hallway's walls beside the robot: one reaching past a wall
+    line is a bend or a side hallway opening there, not a way past furniture.
     """
     sel = (view.ax > 0.1) & (view.ax < reach_x_m)
     reach = 3.0
+    here = (view.ax > -0.5) & (view.ax < 0.3)
+    ys = view.ay[here]
+    right = float(np.max(ys[ys < 0.0], initial=-reach))
+    left = float(np.min(ys[ys > 0.0], initial=reach))
     return any(
         hi - lo >= need_m and lo < near_m and hi > -near_m
+        and lo > right - 0.15 and hi < left + 0.15
         for lo, hi in free_gaps(view.ay[sel], reach)
     )

@@ -246,7 +246,9 @@ def kind_hits(
     return int(np.count_nonzero(outside)), 2 * min(counts)
 
 
-def straight_wall(ax: np.ndarray, ay: np.ndarray, side: str, far_m: float) -> float | None:
+def straight_wall(
+    ax: np.ndarray, ay: np.ndarray, side: str, far_m: float, one_way: bool = False
+) -> float | None:
     """Distance to a straight wall along the axis on ``side``, seen 2 m fore and aft, or None.
 
     The lateral distance most hits share (5 cm bins), if those hits lie on a line along
@@ -267,10 +269,11 @@ def straight_wall(ax: np.ndarray, ay: np.ndarray, side: str, far_m: float) -> fl
         return None
     # along the axis: a stretch of the line at least 0.3 m long behind and ahead of the
     # robot (a wall across the axis meets the line in a point), no hole wider than 3 m
+    # (``one_way``: ahead or behind is enough, as at a hallway's end)
     behind, ahead = xs[xs < 0.0], xs[xs > 0.0]
-    for part in (behind, ahead):
-        if part.size < 4 or float(np.ptp(part)) < 0.3:
-            return None
+    ok = [part.size >= 4 and float(np.ptp(part)) >= 0.3 for part in (behind, ahead)]
+    if not (any(ok) if one_way else all(ok)):
+        return None
     if float(np.max(np.diff(xs))) > 3.1:
         return None
     return float(np.median(lat[on]))
