@@ -228,6 +228,7 @@ def last_and_enter(drv: Driver, side: str, n: int, on_turn=None, *, seed: bool =
     p = drv.params
     counter = new_counter(drv, side, seed)
     drv.counted, drv.target = 0, None
+    s_start = drv.along()[0]
 
     lim = drv.limits
     need = 2.0 * (lim.half_width_m + p.side_clearance_m)
@@ -249,6 +250,8 @@ def last_and_enter(drv: Driver, side: str, n: int, on_turn=None, *, seed: bool =
     seen_to = max((o.far_s for o in counter.openings if math.isfinite(o.far_s)), default=-math.inf)
     gaps = side_gaps(drv, counter, side, view, end_x)
     later = [o for o in gaps if o.near_s > seen_to - 0.1 and o.far_s > s - 0.3]
+    if not seed:  # not the room just left, beside where the robot started
+        later = [o for o in later if not o.near_s - 0.1 <= s_start <= o.far_s + 0.1]
     counted = [o for o in counter.openings if not any(_overlap(o, g) for g in later)]
     every = counted + later
     # "the last door" means a door along the hallway, not the crossing at its very end

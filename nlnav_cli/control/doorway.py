@@ -27,7 +27,8 @@ from nlnav_cli.sim.interfaces import Pose2D, RobotLimits, Scan, wrap_angle
 
 WALL_HALF_M = 0.05  # the frame's middle lies this far past the jamb line (walls are ~0.1 m)
 HALL_MAX_M = 2.6  # a wall nearer than this straight out of a door is a hallway's far wall
-HALL_OPEN_M = 3.0  # a hallway runs on at least this far one way or the other
+HALL_OPEN_M = 3.0  # a hallway runs on at least this far one way or the other...
+HALL_KEEPS = 0.75  # ...about as wide as where the robot stands (furniture narrows it a little)
 WIDE_MAX_M = 3.1  # a doorless opening out of a room is up to this wide (issue 10: 1.5-3 m)
 
 
@@ -92,13 +93,22 @@ def in_hallway(bx: np.ndarray, by: np.ndarray, params: ControlParams) -> bool:
             continue
         if not all(_runs_on(ax, sign * ay, d) for sign, d in zip((1.0, -1.0), near, strict=True)):
             continue
-        # a hallway (6 m or more) goes on at least one way; a narrow room closes both ends
+        # a hallway (6 m or more) goes on at least one way, as wide as here; a narrow
+        # room closes both ends (its door may show the hall beyond, through a narrow gap)
         lane = np.abs(ay) < 0.25
-        ahead = np.min(ax[lane & (ax > 0.0)], initial=FAR_M)
-        behind = np.min(-ax[lane & (ax < 0.0)], initial=FAR_M)
-        if max(ahead, behind) >= HALL_OPEN_M:
-            return True
+        for way in (1.0, -1.0):
+            free = np.min(way * ax[lane & (way * ax > 0.0)], initial=FAR_M)
+            if free >= HALL_OPEN_M and _width_on(ax * way, ay) >= HALL_KEEPS * sum(near):
+                return True
     return False
+
+
+def _width_on(ax: np.ndarray, ay: np.ndarray) -> float:
+    """The free width around the robot's line 1-2 m ahead (a doorway narrows it)."""
+    ys = ay[(ax > 1.0) & (ax < 2.0)]
+    lo = float(np.max(ys[ys < 0.0], initial=-FAR_M))
+    hi = float(np.min(ys[ys > 0.0], initial=FAR_M))
+    return hi - lo
 
 
 def _runs_on(ax: np.ndarray, lat: np.ndarray, wall_m: float) -> bool:
