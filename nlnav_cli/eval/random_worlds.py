@@ -83,6 +83,21 @@ def run_world(
     seed: int, per_pose: int | None, faults: Faults, max_sim_s: float = MAX_SIM_S
 ) -> list[dict[str, Any]]:
     """All planned runs of one generated world: the oracle's outcome and physics'."""
+    from nlnav_cli.sim.world import parse_world
+
+    world = parse_world(world_text(seed), f"random_{seed}")
+    plan = planned(seed, world, per_pose)
+    return run_cases(seed, [(p.pose, p.queue) for p in plan], faults, max_sim_s, plan)
+
+
+def run_cases(
+    seed: int,
+    cases: list[tuple[str, list[list[Any]]]],
+    faults: Faults,
+    max_sim_s: float = MAX_SIM_S,
+    plan: list[Planned] | None = None,
+) -> list[dict[str, Any]]:
+    """(pose, queue) runs on one generated world, in order: one Simulator, reset to each pose."""
     from nlnav_cli.control.executor import Executor
     from nlnav_cli.eval.judge import collapse
     from nlnav_cli.eval.places import MemoryPlaces
@@ -94,7 +109,8 @@ def run_world(
     text = world_text(seed)
     world = parse_world(text, f"random_{seed}")
     kind = skeleton_kind(text)
-    plan = planned(seed, world, per_pose)
+    if plan is None:
+        plan = [Planned(pose, "?", queue, str(queue[-1][0])) for pose, queue in cases]
     rows: list[dict[str, Any]] = []
     sim = Simulator(world, start=plan[0].pose if plan else "start", seed=seed, faults=faults)
     try:
