@@ -19,6 +19,7 @@ from nlnav_cli.control.openings import HALL, KindEvidence, Opening, SideCounter,
 from nlnav_cli.control.turning import turn_by
 
 MAX_BENDS = 8  # a hallway that keeps bending (a ring) ends after this many
+END_ZONE_M = 0.6  # an opening at the end reaches this close to the end wall
 
 
 def go_down_hall(drv: Driver, on_turn=None) -> int:
@@ -59,10 +60,16 @@ def bend_side(drv: Driver, counters: dict[str, SideCounter]) -> str | None:
     """The side of the L-bend the robot stands at, or None (a junction, a door, a dead end)."""
     p = drv.params
     view = drv.sense()
-    if front_gap(view.bx, view.by, drv.limits, p.guard_margin_m) > p.end_gap_m + 0.25:
+    gap = front_gap(view.bx, view.by, drv.limits, p.guard_margin_m)
+    if gap > p.end_gap_m + 0.25:
         return None  # stopped at a doorway across the way, not at an end wall
     ends = {side: end_opening(drv, c, side) for side, c in counters.items()}
-    open_sides = [side for side, op in ends.items() if op is not None]
+    # a door that ends more than END_ZONE_M before the end wall is along the hall, not at
+    # its end: the bend is still the only way on (the oracle's rule too)
+    end_s = drv.along(view)[0] + gap + drv.limits.half_length_m
+    open_sides = [
+        side for side, op in ends.items() if op is not None and op.far_s > end_s - END_ZONE_M
+    ]
     if len(open_sides) != 1:
         return None
     side = open_sides[0]
