@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from nlnav_cli.control.doorway import HALL_KEEPS, HALL_OPEN_M
 from nlnav_cli.eval.floor import RES_M
 
 if TYPE_CHECKING:
@@ -73,7 +74,22 @@ def in_hallway(graph: RouteGraph, x_m: float, y_m: float) -> bool:
         ml, mr = float(np.median(dl)), float(np.median(dr))
         if ml + mr >= graph.params.corridor_max_m:
             continue
-        if np.mean(np.abs(dl - ml) < 0.08) >= 0.4 and np.mean(np.abs(dr - mr) < 0.08) >= 0.4:
+        straight = np.mean(np.abs(dl - ml) < 0.08) >= 0.4 and np.mean(np.abs(dr - mr) < 0.08) >= 0.4
+        if straight and _goes_on(graph, x_m, y_m, h, ml + mr):
+            return True
+    return False
+
+
+def _goes_on(graph: RouteGraph, x_m: float, y_m: float, h: int, width_m: float) -> bool:
+    """The controller's test too: one way along the axis is free for 3 m, and 1-2 m out it
+    is about as wide as here (a narrow room's door shows the hall beyond, but narrowly)."""
+    for way in (h, h + 2):
+        view = graph.floor.view(way)
+        u, v = view.to_view(x_m, y_m)
+        if view.lane_end(u, v, 0.25) - u < HALL_OPEN_M:
+            continue
+        _, dl, dr = view.depths(u + 1.0, u + 2.0, v, 3.5)
+        if dl.size and float(np.min(dl)) + float(np.min(dr)) >= HALL_KEEPS * width_m:
             return True
     return False
 

@@ -43,6 +43,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--json", action="store_true", help="one JSON object instead of tables")
     g.add_argument("--save", type=Path, metavar="F.jsonl", help="write every run here")
     g.add_argument("--load", type=Path, metavar="F.jsonl", help="table from saved runs")
+    g.add_argument(
+        "--rejudge",
+        action="store_true",
+        help="with --load: ask the oracle again (physics as saved; the oracle as it is now)",
+    )
 
 
 def summarize(rows: list[dict[str, Any]], worst: int = 10) -> dict[str, Any]:
@@ -115,6 +120,11 @@ def run(args: argparse.Namespace) -> int:
         text = args.load.read_text(encoding="utf-8")
         rows = [json.loads(line) for line in text.splitlines() if line.strip()]
         note = f"Loaded from {args.load}."
+        if args.rejudge:
+            from nlnav_cli.eval.random_worlds import rejudge
+
+            rows = rejudge(rows)
+            note += " Oracle asked again."
     else:
         if args.random < 1 or args.first < 0 or args.per_pose < 0 or args.jobs < 1:
             print("--random and --jobs must be 1 or more, --first and --per-pose 0 or more",

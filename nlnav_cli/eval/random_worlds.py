@@ -141,6 +141,24 @@ def run_cases(
     return rows
 
 
+def rejudge(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Saved runs with the oracle's side computed again (physics as saved)."""
+    from nlnav_cli.eval.symbolic import expected_outcome
+    from nlnav_cli.sim.world import parse_world
+
+    worlds: dict[int, Any] = {}
+    out = []
+    for r in rows:
+        w = worlds.get(r["seed"])
+        if w is None:
+            w = worlds[r["seed"]] = parse_world(world_text(r["seed"]), f"random_{r['seed']}")
+        o = expected_outcome(w, r["pose"], r["queue"])
+        out.append({**r, "oracle": [str(o.status), o.final_region],
+                    "oracle_regions": list(o.regions),
+                    "oracle_message": o.failure.text() if o.failure else "Done."})  # fmt: skip
+    return out
+
+
 def reaches(row: dict[str, Any]) -> bool:
     return row["physics"][1] == row["oracle"][1] and row["collisions"] == 0
 
