@@ -50,10 +50,14 @@ def new_counter(drv: Driver, side: str, seed: bool = True) -> SideCounter:
         return counter
     s, l_robot = drv.along(view)
     front = min(front_gap(view.bx, view.by, drv.limits, drv.params.guard_margin_m), 1.0)
+    # an opening that starts at the end wall behind is the corner the hallway turns at
+    # (a loop's corner), not a door beside the robot
+    lane = (view.ax < 0.0) & (np.abs(view.ay) < drv.limits.half_width_m)
+    rear = float(np.min(-view.ax[lane], initial=np.inf))
     beside = [
         op
         for op in side_gaps(drv, counter, side, view, front + drv.limits.half_length_m, wall)
-        if op.near_s <= s + 0.05 and op.far_s >= s - 0.1
+        if op.near_s <= s + 0.05 and op.far_s >= s - 0.1 and op.near_s - s > 0.15 - rear
     ]
     if beside:
         counter.seed(beside[-1], s, l_robot)

@@ -269,10 +269,12 @@ def straight_wall(
         return None
     # along the axis: a stretch of the line at least 0.3 m long behind and ahead of the
     # robot (a wall across the axis meets the line in a point), no hole wider than 3 m
-    # (``one_way``: ahead or behind is enough, as at a hallway's end)
+    # (``one_way``: at a hallway's end the wall behind may be as short as 0.1 m)
     behind, ahead = xs[xs < 0.0], xs[xs > 0.0]
-    ok = [part.size >= 4 and float(np.ptp(part)) >= 0.3 for part in (behind, ahead)]
-    if not (any(ok) if one_way else all(ok)):
+    short = 0.1 if one_way else 0.3
+    if behind.size < 3 or float(np.ptp(behind)) < short or float(np.min(behind)) > -short:
+        return None
+    if ahead.size < 4 or float(np.ptp(ahead)) < 0.3:
         return None
     if float(np.max(np.diff(xs))) > 3.1:
         return None
