@@ -162,6 +162,14 @@ def run(args: argparse.Namespace) -> int:
         (lv, got.get(("rcl", li), (0, 0)), got.get(("case", li), (0, 0)))
         for li, lv in enumerate(LEVELS)
     ]
+    if args.no_corpus:
+        note = (
+            f"RCL paths: the three study queues x {args.seeds} seeds; no corpus. Measured in "
+            f"{time.perf_counter() - t0:.0f} s with {args.jobs} jobs; reproduce with "
+            f"`nlnav faults --seeds {args.seeds} --no-corpus`."
+        )
+        sys.stdout.write(markdown(rows, note))
+        return 0
     note = (
         f"RCL paths: the three study queues x {args.seeds} seeds. Corpus: every "
         f"{args.stride}th case of {args.corpus.name}/*.jsonl ({len(cases)} cases), each seeded "
