@@ -37,22 +37,27 @@ def new_counter(drv: Driver, side: str, seed: bool = True) -> SideCounter:
     After a turn into a hallway the robot stands up to 1.6 m into it; a door beside
     it there is one a person counts, but the counter would find no wall before it
     and drive past. So the start sweep is read at once: if a straight wall runs
-    along that side (behind and ahead), an opening in it abreast of the robot counts.
+    along that side (behind or ahead), an opening in it abreast of the robot counts.
+    So does one beside a robot put at a hallway's end (the oracle's rule too).
     Not with ``seed`` False: the opening beside is the room the robot just came out of.
     """
     counter = SideCounter(side, drv.params)
     view = drv.sense()
     if not seed or in_door_frame(view.bx, view.by):
         return counter  # the jambs beside are the door the robot stands in, not one to count
-    wall = straight_wall(view.ax, view.ay, side, drv.params.far_side_m)
+    wall = straight_wall(view.ax, view.ay, side, drv.params.far_side_m, one_way=True)
     if wall is None:
         return counter
     s, l_robot = drv.along(view)
     front = min(front_gap(view.bx, view.by, drv.limits, drv.params.guard_margin_m), 1.0)
+    # an opening that starts at the end wall behind is the corner the hallway turns at
+    # (a loop's corner), not a door beside the robot
+    lane = (view.ax < 0.0) & (np.abs(view.ay) < drv.limits.half_width_m)
+    rear = float(np.min(-view.ax[lane], initial=np.inf))
     beside = [
         op
         for op in side_gaps(drv, counter, side, view, front + drv.limits.half_length_m, wall)
-        if op.near_s <= s + 0.05 and op.far_s >= s - 0.1
+        if op.near_s <= s + 0.05 and op.far_s >= s - 0.1 and op.near_s - s > 0.15 - rear
     ]
     if beside:
         counter.seed(beside[-1], s, l_robot)
@@ -135,17 +140,21 @@ def _turn(drv: Driver, delta_rad: float, on_turn=None) -> None:
         on_turn(False)
 
 
-def down_hall_turn(drv: Driver, side: str, on_turn=None) -> None:
-    """Go to the end of the hallway, then turn into the opening there on ``side`` if any."""
+def down_hall_turn(drv: Driver, side: str, on_turn=None, *, seed: bool = True) -> None:
+    """Go to the end of the hallway, then turn into the opening there on ``side`` if any.
+
+    Not with ``seed`` False into the room the robot just came out of (beside where it
+    starts): near the end of a hallway that door is within reach of the end."""
     p = drv.params
     counter = SideCounter(side, p)
+    s_start = drv.along()[0]
 
     def hook(view: View) -> bool:
         feed(drv, counter, view)
         return False
 
     follow(drv, stop_gap_m=p.end_gap_m, max_m=p.max_forward_m, on_view=hook)
-    op = end_opening(drv, counter, side)
+    op = end_opening(drv, counter, side, None if seed else s_start)
     if op is None:
         raise CommandFailed(Failure("robot.no_turn_at_end", {"side": side}))
     counter.openings.append(op)
@@ -184,8 +193,11 @@ def side_gaps(
     return found
 
 
-def end_opening(drv: Driver, counter: SideCounter, side: str) -> Opening | None:
-    """The opening on ``side`` beside the robot at the end of the hallway, from the scan."""
+def end_opening(
+    drv: Driver, counter: SideCounter, side: str, not_at_s: float | None = None
+) -> Opening | None:
+    """The opening on ``side`` beside the robot at the end of the hallway, from the scan
+    (not one spanning ``not_at_s``: the room just left)."""
     p = drv.params
     view = drv.sense()
     s = drv.along(view)[0]
@@ -193,6 +205,8 @@ def end_opening(drv: Driver, counter: SideCounter, side: str) -> Opening | None:
     gaps = side_gaps(drv, counter, side, view, front)
     # the last opening, up to a metre before the end
     near = [o for o in gaps if o.far_s - s > -1.0 and o.near_s - s < 0.4]
+    if not_at_s is not None:
+        near = [o for o in near if not o.near_s - 0.1 <= not_at_s <= o.far_s + 0.1]
     return near[-1] if near else None
 
 
@@ -218,6 +232,7 @@ def last_and_enter(drv: Driver, side: str, n: int, on_turn=None, *, seed: bool =
     p = drv.params
     counter = new_counter(drv, side, seed)
     drv.counted, drv.target = 0, None
+    s_start = drv.along()[0]
 
     lim = drv.limits
     need = 2.0 * (lim.half_width_m + p.side_clearance_m)
@@ -239,6 +254,8 @@ def last_and_enter(drv: Driver, side: str, n: int, on_turn=None, *, seed: bool =
     seen_to = max((o.far_s for o in counter.openings if math.isfinite(o.far_s)), default=-math.inf)
     gaps = side_gaps(drv, counter, side, view, end_x)
     later = [o for o in gaps if o.near_s > seen_to - 0.1 and o.far_s > s - 0.3]
+    if not seed:  # not the room just left, beside where the robot started
+        later = [o for o in later if not o.near_s - 0.1 <= s_start <= o.far_s + 0.1]
     counted = [o for o in counter.openings if not any(_overlap(o, g) for g in later)]
     every = counted + later
     # "the last door" means a door along the hallway, not the crossing at its very end

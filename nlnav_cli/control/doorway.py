@@ -27,6 +27,8 @@ from nlnav_cli.sim.interfaces import Pose2D, RobotLimits, Scan, wrap_angle
 
 WALL_HALF_M = 0.05  # the frame's middle lies this far past the jamb line (walls are ~0.1 m)
 HALL_MAX_M = 2.6  # a wall nearer than this straight out of a door is a hallway's far wall
+HALL_OPEN_M = 3.0  # a hallway runs on at least this far one way or the other...
+HALL_KEEPS = 0.75  # ...about as wide as where the robot stands (furniture narrows it a little)
 WIDE_MAX_M = 3.1  # a doorless opening out of a room is up to this wide (issue 10: 1.5-3 m)
 
 
@@ -89,17 +91,33 @@ def in_hallway(bx: np.ndarray, by: np.ndarray, params: ControlParams) -> bool:
         fits = [wall_direction(ax, ay, side, d) for side, d in sides]
         if not all(f is not None and abs(f[0]) < math.radians(10.0) for f in fits):
             continue
-        if all(_runs_on(ax, sign * ay, d) for sign, d in zip((1.0, -1.0), near, strict=True)):
-            return True
+        if not all(_runs_on(ax, sign * ay, d) for sign, d in zip((1.0, -1.0), near, strict=True)):
+            continue
+        # a hallway (6 m or more) goes on at least one way, as wide as here; a narrow
+        # room closes both ends (its door may show the hall beyond, through a narrow gap)
+        lane = np.abs(ay) < 0.25
+        for way in (1.0, -1.0):
+            free = np.min(way * ax[lane & (way * ax > 0.0)], initial=FAR_M)
+            if free >= HALL_OPEN_M and _width_on(ax * way, ay) >= HALL_KEEPS * sum(near):
+                return True
     return False
+
+
+def _width_on(ax: np.ndarray, ay: np.ndarray) -> float:
+    """The free width around the robot's line 1-2 m ahead (a doorway narrows it)."""
+    ys = ay[(ax > 1.0) & (ax < 2.0)]
+    lo = float(np.max(ys[ys < 0.0], initial=-FAR_M))
+    hi = float(np.min(ys[ys > 0.0], initial=FAR_M))
+    return hi - lo
 
 
 def _runs_on(ax: np.ndarray, lat: np.ndarray, wall_m: float) -> bool:
     """The wall's hits run on behind and ahead of the robot, over 1.5 m at least.
 
-    A hallway's walls do; the face of a couch or a cupboard in a room does not.
+    A hallway's walls do; the face of a couch or a cupboard in a room does not. Seen
+    2.5 m each way, so a door beside the robot at a hallway's end leaves enough wall.
     """
-    x = ax[(np.abs(ax) < 1.2) & (np.abs(lat - wall_m) < 0.06)]
+    x = ax[(np.abs(ax) < 2.5) & (np.abs(lat - wall_m) < 0.06)]
     return x.size >= 8 and float(np.ptp(x)) >= 1.5 and x.min() < -0.4 and x.max() > 0.4
 
 
@@ -235,8 +253,15 @@ def _face(drv: Driver, yaw_rad: float, on_turn=None) -> None:
 
 
 def _any_doorway(scan: Scan, limits: RobotLimits, p: ControlParams) -> Doorway | None:
-    """A door, else a wide doorless opening."""
-    return find_doorway(scan, limits, p) or find_doorway(scan, limits, p, WIDE_MAX_M)
+    """A door, else a wide doorless opening; the wide one when it is the nearer.
+
+    A door at the top of the door range (1.6 m) may measure a little wider; the door
+    across the hallway, seen through it, must not win then."""
+    door = find_doorway(scan, limits, p)
+    wide = find_doorway(scan, limits, p, WIDE_MAX_M)
+    if door is None or wide is None:
+        return door or wide
+    return wide if math.hypot(*wide.centre) < math.hypot(*door.centre) - 0.3 else door
 
 
 def exit_room(drv: Driver, on_turn=None) -> None:
