@@ -115,7 +115,7 @@ def test_go_down_hall_follows_bends_up_to_a_junction_or_a_dead_end() -> None:
 
 def test_cross_junction_goes_straight_over_into_the_way_opposite() -> None:
     out = _ok(CROSS, "start", [["cross_junction"]], ("south", "middle", "north"))
-    assert out.pose.y_m == pytest.approx(7.4 + 1.0, abs=0.05)
+    assert out.pose.y_m == pytest.approx(7.4 + 0.45, abs=0.05)  # as the controller, INTO_M
     _ok("house", "in_B", [["exit_room"], ["cross_junction"]], ("B", "hall1", "hall2"))
     _fails(TEE, "start", [["cross_junction"]], "robot.no_junction")  # a wall opposite
     _fails(CROSS, "start", [["cross_junction"]], "robot.unknown_command", today=True)
@@ -158,6 +158,36 @@ def test_go_down_hall_stops_short_of_the_door_ahead_and_crossings_are_unchanged(
     # a room straight across the cross hall from the music room's door: into it
     _ok("school", "in_music", [["turn_around"], ["cross_junction"]],
         ("music", "cross_hall", "art_room"))  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    "world, start, queue, regions",
+    [
+        # classroom_3's door is 0.4 m past the crossing's far corner: the robot stops beside it
+        ("school", "start", [["cross_junction"], ["count_doors_left", 1]],
+         ("main_south", "cross_hall", "main_north", "classroom_3")),
+        ("school", "start", [["cross_junction"], ["count_left", 1]],
+         ("main_south", "cross_hall", "main_north", "classroom_3")),
+        ("school", "start", [["cross_junction"], ["count_doors_left", 2]],
+         ("main_south", "cross_hall", "main_north", "classroom_4")),
+        ("school", "start", [["cross_junction"], ["pass_left", 1], ["count_left", 1]],
+         ("main_south", "cross_hall", "main_north", "classroom_4")),
+        ("school", "start", [["cross_junction"], ["last_left", 1]],
+         ("main_south", "cross_hall", "main_north", "classroom_4")),
+        # no door close by: the same doors as before
+        ("school", "start", [["cross_junction"], ["count_doors_right", 1]],
+         ("main_south", "cross_hall", "main_north", "library")),
+        ("clinic", "start", [["cross_junction"], ["count_doors_right", 1]], ("hall", "xray")),
+        # exam_2's door opens across the side hall (its near jamb before the far corner): no
+        ("clinic", "start", [["cross_junction"], ["count_doors_left", 1]], ("hall", "treatment")),
+        ("house", "in_B", [["turn_around"], ["exit_room"], ["cross_junction"], ["round_bend"],
+                           ["count_doors_left", 1]], ("B", "hall1", "hall2", "C")),
+    ],
+)  # fmt: skip
+def test_a_count_after_a_crossing_counts_from_its_far_corner(world, start, queue, regions) -> None:  # type: ignore[no-untyped-def]
+    """'Straight over the crossing, then the first door on your left': a door whose near jamb
+    is past the crossing's far corner counts, even one the robot stops beside."""
+    _ok(world, start, queue, regions)
 
 
 def test_cross_junction_at_a_dead_end_without_a_door_still_fails() -> None:

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from nlnav_cli.control.behaviours.junction import INTO_M
 from nlnav_cli.control.contracts import Failure, PlaceBook, RobotState, RunResult
 from nlnav_cli.eval.exits import in_hallway, nearest_exit
 from nlnav_cli.eval.floor import heading_index
@@ -282,7 +283,10 @@ class SymbolicExecutor:
         if limit < far + 0.3:
             r.along(leg, r.stop_at(leg, p.stop_gap_m))
             raise _Fail("robot.no_junction")
-        r.along(leg, min(far + 1.0, limit))
+        r.along(leg, min(far + INTO_M, limit))
+        # a count next counts from the far corner: "over the crossing, then the first door on
+        # the left" is a door just past it, which the robot may stop beside
+        self.robot.entry = (leg.h, *r.graph.floor.view(leg.h).to_world(far, leg.line_m))
 
     def _door_ahead(self, leg: Leg) -> tuple[float, float] | None:
         """(near face, middle across) of the doorway the follower drives into on ``leg``: the
