@@ -87,3 +87,22 @@ door -0.1 7.0 0 7.9
 box 1.1 5.0 0.6
 pose start 0.7 0.5 90
 """
+
+# A 4-way crossing of two 1.8 m halls with a door on the left 0.2 m past its far corner
+# (cross_junction stops beside it: too little wall runs on behind the robot to read), a
+# second one on the left further on, and one on the right 1.8 m past the corner.
+CROSSING_DOORS = """
+name crossing_doors
+space south 0 0 1.8 4.0
+space junction 0 4.0 1.8 5.8
+space north 0 5.8 1.8 12.0
+space west -4.0 4.0 0 5.8
+space east 1.8 4.0 5.8 5.8
+space NW -3.1 5.9 -0.1 8.4
+space NW2 -3.1 8.5 -0.1 11.9
+space NE 1.9 5.9 4.9 9.5
+door -0.1 6.0 0 6.9
+door -0.1 9.0 0 9.9
+door 1.8 7.6 1.9 8.5
+pose start 0.9 0.5 90
+"""

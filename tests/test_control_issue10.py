@@ -8,8 +8,18 @@ from __future__ import annotations
 import json
 
 import pytest
-from control_worlds import BENCH, CROSSING, DOORS_AND_HALLS, L_BEND, NARROW, WIDE, world
+from control_worlds import (
+    BENCH,
+    CROSSING,
+    CROSSING_DOORS,
+    DOORS_AND_HALLS,
+    L_BEND,
+    NARROW,
+    WIDE,
+    world,
+)
 
+from nlnav_cli.eval.symbolic import expected_outcome
 from nlnav_cli.rcl import parse_queue
 from nlnav_cli.sim.faults import Faults
 from nlnav_cli.sim.simulator import Simulator
@@ -183,3 +193,20 @@ def bench() -> Simulator:
 def test_last_doors_past_a_bench(bench: Simulator, n: int, goal: str) -> None:
     # L2 is past the bench: the bench is not the hallway's end; L1 is walked back to
     assert_reached(run(bench, [["last_left", n]]), ["hall", goal])
+
+
+def test_over_the_crossing_then_the_first_door_is_the_one_right_after_it() -> None:
+    """The door 0.2 m past the far corner is beside the robot when cross_junction stops, with
+    too little wall behind to read; the count after the crossing counts it (so does the graph),
+    and one 1.8 m on is counted as before."""
+    w = world(CROSSING_DOORS)
+    with Simulator(w, "start", seed=0, faults=NOISY) as sim:
+        for side, room in (("left", "NW"), ("right", "NE")):
+            queue = [["cross_junction"], [f"count_{side}", 1]]
+            out = run(sim, queue)
+            assert_reached(out, ["south", "junction", "north", room])
+            graph = expected_outcome(w, "start", queue)
+            assert graph.ok and (graph.final_region, list(graph.regions)) == (
+                out.final_region,
+                list(out.regions),
+            )

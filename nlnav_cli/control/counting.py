@@ -31,7 +31,9 @@ def feed(drv: Driver, counter: SideCounter, view: View) -> Opening | None:
     return counter.update(s, l_robot, side_m, view.ax, view.ay)
 
 
-def new_counter(drv: Driver, side: str, seed: bool = True) -> SideCounter:
+def new_counter(
+    drv: Driver, side: str, seed: bool = True, after_s: float | None = None
+) -> SideCounter:
     """A counter for ``side`` that already holds an opening the robot starts beside.
 
     After a turn into a hallway the robot stands up to 1.6 m into it; a door beside
@@ -39,29 +41,41 @@ def new_counter(drv: Driver, side: str, seed: bool = True) -> SideCounter:
     and drive past. So the start sweep is read at once: if a straight wall runs
     along that side (behind and ahead), an opening in it abreast of the robot counts.
     Not with ``seed`` False: the opening beside is the room the robot just came out of.
+    Just over a crossing (``after_s``: its far corner, from cross_junction) the wall
+    need only run on ahead, and the opening must begin past that corner: "over the
+    crossing, then the first door on the left" is the door right after it.
     """
     counter = SideCounter(side, drv.params)
     view = drv.sense()
     if not seed or in_door_frame(view.bx, view.by):
         return counter  # the jambs beside are the door the robot stands in, not one to count
-    wall = straight_wall(view.ax, view.ay, side, drv.params.far_side_m)
+    wall = straight_wall(view.ax, view.ay, side, drv.params.far_side_m, behind_too=after_s is None)
     if wall is None:
         return counter
     s, l_robot = drv.along(view)
     front = min(front_gap(view.bx, view.by, drv.limits, drv.params.guard_margin_m), 1.0)
+    past = -math.inf if after_s is None else after_s - 0.05  # not the crossing itself
     beside = [
         op
         for op in side_gaps(drv, counter, side, view, front + drv.limits.half_length_m, wall)
-        if op.near_s <= s + 0.05 and op.far_s >= s - 0.1
+        if op.near_s <= s + 0.05 and op.far_s >= s - 0.1 and op.near_s >= past
     ]
     if beside:
         counter.seed(beside[-1], s, l_robot)
     return counter
 
 
-def count_and_enter(drv: Driver, side: str, n: int, on_turn=None, *, seed: bool = True) -> None:
+def count_and_enter(
+    drv: Driver,
+    side: str,
+    n: int,
+    on_turn=None,
+    *,
+    seed: bool = True,
+    after_s: float | None = None,
+) -> None:
     """Drive counting openings on ``side``; enter the Nth, or fail at the end of the hallway."""
-    counter = new_counter(drv, side, seed)
+    counter = new_counter(drv, side, seed, after_s)
     drv.counted, drv.target = 0, n
 
     def hook(view: View) -> bool:
@@ -213,10 +227,18 @@ def _beams_through(view: View, sign: float, wall: float, x0: float, x1: float) -
     return int(np.count_nonzero(passing)) >= 3
 
 
-def last_and_enter(drv: Driver, side: str, n: int, on_turn=None, *, seed: bool = True) -> None:
+def last_and_enter(
+    drv: Driver,
+    side: str,
+    n: int,
+    on_turn=None,
+    *,
+    seed: bool = True,
+    after_s: float | None = None,
+) -> None:
     """Drive to the end remembering openings on ``side``, go back to the Nth from the end, enter."""
     p = drv.params
-    counter = new_counter(drv, side, seed)
+    counter = new_counter(drv, side, seed, after_s)
     drv.counted, drv.target = 0, None
 
     lim = drv.limits
@@ -258,14 +280,16 @@ def _overlap(a: Opening, b: Opening) -> bool:
     return a.near_s < b.far_s and b.near_s < a1
 
 
-def pass_openings(drv: Driver, side: str, n: int, *, seed: bool = True) -> None:
+def pass_openings(
+    drv: Driver, side: str, n: int, *, seed: bool = True, after_s: float | None = None
+) -> None:
     """Drive on past N openings on ``side`` without turning; stop just past the Nth's far jamb.
 
     Counted exactly like count_left/right; the stop is far enough past the jamb
     that a count started here does not see that opening again.
     """
     p = drv.params
-    counter = new_counter(drv, side, seed)
+    counter = new_counter(drv, side, seed, after_s)
     drv.counted, drv.target = 0, n
 
     def goal() -> float | None:

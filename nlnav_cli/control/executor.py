@@ -64,6 +64,7 @@ class Executor:
         self._drv = Driver(self.io, self.tracker, self.params)
         self._in_frame = False  # exit_room left the robot in a door frame, facing out
         self._left_room = False  # ...and it has at most turned since: the room is beside it
+        self._crossed_s: float | None = None  # cross_junction stopped past this far corner
         self.tracker.observe(self._drv.odom, self.io.scan())
 
     def run(
@@ -143,10 +144,13 @@ class Executor:
         """
         in_frame, self._in_frame = self._in_frame, False
         left_room, self._left_room = self._left_room, False
+        crossed, self._crossed_s = self._crossed_s, None
         if cmd.name in ("turn_left", "turn_right") and in_frame:
             step_out_of_frame(self._drv)  # turn in the hallway, not in the frame
-        failure = self._dispatch(cmd, saved, seed=not left_room)
+        failure = self._dispatch(cmd, saved, seed=not left_room, after_s=crossed)
         still = cmd.name in ("save_location", "stop")
+        if failure is None and still:
+            self._crossed_s = crossed  # a count after the crossing still counts from it
         self._in_frame = failure is None and (cmd.name == "exit_room" or in_frame and still)
         turned = cmd.name in ("turn_left", "turn_right", "turn_around")
         self._left_room = failure is None and (
@@ -154,7 +158,9 @@ class Executor:
         )
         return failure
 
-    def _dispatch(self, cmd: Command, saved: list[str], *, seed: bool) -> Failure | None:
+    def _dispatch(
+        self, cmd: Command, saved: list[str], *, seed: bool, after_s: float | None = None
+    ) -> Failure | None:
         drv, name, arg = self._drv, cmd.name, cmd.arg
         if name == "stop":
             drv.halt()
@@ -167,17 +173,21 @@ class Executor:
         elif name == "turn_around":
             turn_by(drv, math.pi)
         elif name in ("count_left", "count_right"):
-            count_and_enter(drv, name.split("_")[1], int(arg), self._on_turn, seed=seed)
+            side = name.split("_")[1]
+            count_and_enter(drv, side, int(arg), self._on_turn, seed=seed, after_s=after_s)
         elif name.startswith(("count_doors_", "count_halls_")):
             kind = DOOR if name.startswith("count_doors_") else HALL
             side = name.rsplit("_", 1)[1]
-            count_kind_and_enter(drv, side, int(arg), kind, self._on_turn, seed=seed)
+            count_kind_and_enter(
+                drv, side, int(arg), kind, self._on_turn, seed=seed, after_s=after_s
+            )
         elif name == "cross_junction":
-            cross_junction(drv)
+            self._crossed_s = cross_junction(drv)
         elif name in ("last_left", "last_right"):
-            last_and_enter(drv, name.split("_")[1], int(arg), self._on_turn, seed=seed)
+            side = name.split("_")[1]
+            last_and_enter(drv, side, int(arg), self._on_turn, seed=seed, after_s=after_s)
         elif name in ("pass_left", "pass_right"):
-            pass_openings(drv, name.split("_")[1], int(arg), seed=seed)
+            pass_openings(drv, name.split("_")[1], int(arg), seed=seed, after_s=after_s)
         elif name == "exit_room":
             exit_room(drv, self._on_turn)
         elif name == "go_down_hall":

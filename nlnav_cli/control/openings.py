@@ -232,12 +232,15 @@ def kind_hits(
     return int(np.count_nonzero(outside)), int(np.count_nonzero(on_jamb_line & deep))
 
 
-def straight_wall(ax: np.ndarray, ay: np.ndarray, side: str, far_m: float) -> float | None:
+def straight_wall(
+    ax: np.ndarray, ay: np.ndarray, side: str, far_m: float, *, behind_too: bool = True
+) -> float | None:
     """Distance to a straight wall along the axis on ``side``, seen 2 m fore and aft, or None.
 
     The lateral distance most hits share (5 cm bins), if those hits lie on a line along
     the axis over at least 1.2 m: a hallway's side wall, not the walls of a room or of a
-    door frame (those run across the axis, and share no distance along it).
+    door frame (those run across the axis, and share no distance along it). Without
+    ``behind_too`` only the stretch ahead must be there (just past a crossing, none is behind).
     """
     sign = 1.0 if side == "left" else -1.0
     lat = sign * ay
@@ -254,7 +257,7 @@ def straight_wall(ax: np.ndarray, ay: np.ndarray, side: str, far_m: float) -> fl
     # along the axis: a stretch of the line at least 0.3 m long behind and ahead of the
     # robot (a wall across the axis meets the line in a point), no hole wider than 3 m
     behind, ahead = xs[xs < 0.0], xs[xs > 0.0]
-    for part in (behind, ahead):
+    for part in (behind, ahead) if behind_too else (ahead,):
         if part.size < 4 or float(np.ptp(part)) < 0.3:
             return None
     if float(np.max(np.diff(xs))) > 3.1:

@@ -40,12 +40,17 @@ CLEAR_OF_FRAME_M = 0.25  # from a door frame's middle (exit_room stops there), c
 INSIDE_M = 0.3  # past the door's plane by this much, furniture just inside ends the drive
 
 
-def cross_junction(drv: Driver) -> None:
+def cross_junction(drv: Driver) -> float | None:
+    """Returns the junction's far corner (odometry s along the axis) when the robot crossed
+    one and stopped past it (a count next starts from there), None through a doorway."""
     p = drv.params
     bx, by = base_points(drv.sense().scan, drv.limits)
     from_open = in_door_frame(bx, by) or not in_hallway(bx, by, p)
-    if not from_open or not _cross_from_open(drv):
-        _cross_in_hall(drv)
+    if from_open:
+        done, far_s = _cross_from_open(drv)
+        if done:
+            return far_s
+    return _cross_in_hall(drv)
 
 
 SIDES = ("left", "right")
@@ -121,7 +126,7 @@ def _finish(drv: Driver, how: str, goal: float | None, door: DoorAhead, fail: st
     raise CommandFailed(Failure(fail))
 
 
-def _cross_in_hall(drv: Driver) -> None:
+def _cross_in_hall(drv: Driver) -> float | None:
     p = drv.params
     counters = {side: SideCounter(side, p) for side in SIDES}
     door = DoorAhead(drv, drv.sense())
@@ -145,9 +150,17 @@ def _cross_in_hall(drv: Driver) -> None:
     except CommandFailed as exc:
         if exc.failure.key != "robot.blocked" or not door.inside(drv.along()[0]):
             raise
-        return
+        return None
     found = bool(far) or any(_first_hall(c, drv.along()[0]) for c in counters.values())
     _finish(drv, how, goal[0] if goal else None, door, _fail_key(found))
+    return _corner(far[0] if far else None, goal, how)
+
+
+def _corner(far_s: float | None, goal: list[float], how: str) -> float | None:
+    """The far corner when the stop was the one past it (not inside a doorway)."""
+    if how != "hook" or far_s is None or not goal or goal[0] != far_s + INTO_M:
+        return None
+    return far_s
 
 
 def _goal(door: DoorAhead, far_s: float | None) -> list[float]:
@@ -187,10 +200,11 @@ def _far_side(counters: dict[str, SideCounter], s: float) -> float | None:
     return max(op.far_s for op in across)
 
 
-def _cross_from_open(drv: Driver) -> bool:
+def _cross_from_open(drv: Driver) -> tuple[bool, float | None]:
     """From an open spot (a door frame facing a cross hall, a junction): on until both sides
-    close in, or into a doorway met first. False when the way ahead is a hallway from the
-    start (a door at a hallway's head): no junction here, the hallway rule goes on from there.
+    close in, or into a doorway met first. (False, None) when the way ahead is a hallway from
+    the start (a door at a hallway's head): no junction here, the hallway rule goes on from
+    there; else (True, where both sides closed in, or None through a doorway).
     """
     p = drv.params
     view0 = drv.sense()
@@ -229,8 +243,8 @@ def _cross_from_open(drv: Driver) -> bool:
     except CommandFailed as exc:
         if exc.failure.key != "robot.blocked" or not door.inside(drv.along()[0]):
             raise
-        return True
+        return True, None
     if how == "hook" and first == [True] and not math.isfinite(door.plane_s):
-        return False
+        return False, None
     _finish(drv, how, goal[0] if goal else None, door, "robot.no_way_across")
-    return True
+    return True, _corner(closed_s[0] if closed_s else None, goal, how)

@@ -19,7 +19,14 @@ NOUNS = {DOOR: "door", HALL: "hallway"}
 
 
 def count_kind_and_enter(
-    drv: Driver, side: str, n: int, kind: str, on_turn=None, *, seed: bool = True
+    drv: Driver,
+    side: str,
+    n: int,
+    kind: str,
+    on_turn=None,
+    *,
+    seed: bool = True,
+    after_s: float | None = None,
 ) -> None:
     """As count_and_enter, but only openings of ``kind`` (DOOR or HALL) count.
 
@@ -27,7 +34,7 @@ def count_kind_and_enter(
     scan shows through it (``SideCounter.kind``), usually before the robot is abreast
     of it. The robot stops at the Nth of the kind and enters it (back up if it went on).
     """
-    counter = new_counter(drv, side, seed)
+    counter = new_counter(drv, side, seed, after_s)
     drv.counted, drv.target = 0, n
     chosen: list[int] = []
 
