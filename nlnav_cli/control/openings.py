@@ -240,11 +240,12 @@ def straight_wall(
     The lateral distance most hits share (5 cm bins), if those hits lie on a line along
     the axis over at least 1.2 m: a hallway's side wall, not the walls of a room or of a
     door frame (those run across the axis, and share no distance along it). Without
-    ``behind_too`` only the stretch ahead must be there (just past a crossing, none is behind).
+    ``behind_too`` the wall is read ahead only (just past a crossing, none runs behind: what
+    is there is the crossing's corner, off the line when the axis is a little askew).
     """
     sign = 1.0 if side == "left" else -1.0
     lat = sign * ay
-    sel = (np.abs(ax) < 2.0) & (lat > 0.05) & (lat < far_m)
+    sel = (np.abs(ax) < 2.0) & (lat > 0.05) & (lat < far_m) & (behind_too | (ax > 0.0))
     if np.count_nonzero(sel) < 12:
         return None
     bins = np.round(lat[sel] / 0.05)
