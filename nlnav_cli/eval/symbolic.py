@@ -11,7 +11,8 @@ of the nearest way out facing out. Beyond today's controller (issue 10), as
 the RCL contract says: ``count_doors_*``/``count_halls_*`` count one kind of
 opening, ``go_down_hall`` follows bends up to a junction or dead end,
 ``cross_junction`` goes straight over the next junction into the way
-opposite, or through the doorway straight ahead when the hallway ends in one
+opposite (stopping ``INTO_M`` past its far corner; a count next counts from that
+corner), or through the doorway straight ahead when the hallway ends in one
 first (into the room, ``enter_extra_m`` past the wall line, as a count enters),
 and a wide doorless opening is a way out of a room.
 
