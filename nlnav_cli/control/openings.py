@@ -247,17 +247,25 @@ def kind_hits(
 
 
 def straight_wall(
-    ax: np.ndarray, ay: np.ndarray, side: str, far_m: float, one_way: bool = False
+    ax: np.ndarray,
+    ay: np.ndarray,
+    side: str,
+    far_m: float,
+    one_way: bool = False,
+    *,
+    behind_too: bool = True,
 ) -> float | None:
     """Distance to a straight wall along the axis on ``side``, seen 2 m fore and aft, or None.
 
     The lateral distance most hits share (5 cm bins), if those hits lie on a line along
     the axis over at least 1.2 m: a hallway's side wall, not the walls of a room or of a
-    door frame (those run across the axis, and share no distance along it).
+    door frame (those run across the axis, and share no distance along it). Without
+    ``behind_too`` the wall is read ahead only (just past a crossing, none runs behind: what
+    is there is the crossing's corner, off the line when the axis is a little askew).
     """
     sign = 1.0 if side == "left" else -1.0
     lat = sign * ay
-    sel = (np.abs(ax) < 2.0) & (lat > 0.05) & (lat < far_m)
+    sel = (np.abs(ax) < 2.0) & (lat > 0.05) & (lat < far_m) & (behind_too | (ax > 0.0))
     if np.count_nonzero(sel) < 12:
         return None
     bins = np.round(lat[sel] / 0.05)
@@ -271,8 +279,11 @@ def straight_wall(
     # robot (a wall across the axis meets the line in a point), no hole wider than 3 m
     # (``one_way``: at a hallway's end the wall behind may be as short as 0.1 m)
     behind, ahead = xs[xs < 0.0], xs[xs > 0.0]
+    # (``behind_too`` False: after a crossing only the stretch ahead is this hall's wall)
     short = 0.1 if one_way else 0.3
-    if behind.size < 3 or float(np.ptp(behind)) < short or float(np.min(behind)) > -short:
+    if behind_too and (
+        behind.size < 3 or float(np.ptp(behind)) < short or float(np.min(behind)) > -short
+    ):
         return None
     if ahead.size < 4 or float(np.ptp(ahead)) < 0.3:
         return None
