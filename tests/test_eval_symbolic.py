@@ -295,3 +295,12 @@ def test_a_turn_at_the_end_into_a_side_open_from_the_start() -> None:
          ["count_doors_right", 1]],
     )  # fmt: skip
     assert out.status is RobotState.READY and out.final_region == "storage"
+
+
+def test_the_door_at_the_corner_turned_on_the_spot_is_not_counted() -> None:
+    # house: follow hall2 to its end, turn left on the spot; B's door is beside the robot
+    # there, but it was ahead as the robot came: "the first door on your right" is A
+    # (the executor keeps the same rule; issue 14 dev set, where people say so)
+    q = [["turn_around"], ["exit_room"], ["count_right", 1], ["go_down_hall"], ["turn_left"]]
+    out = expected_outcome("house", "in_C", [*q, ["count_doors_right", 1]])
+    assert out.status is RobotState.READY and out.final_region == "A"

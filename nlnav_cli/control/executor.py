@@ -64,6 +64,8 @@ class Executor:
         self._drv = Driver(self.io, self.tracker, self.params)
         self._in_frame = False  # exit_room left the robot in a door frame, facing out
         self._left_room = False  # ...and it has at most turned since: the room is beside it
+        self._followed = False  # the last drive followed a hall to its end (go_down_hall)
+        self._at_corner = False  # ...and then turned on the spot there
         self._crossed_s: float | None = None  # cross_junction stopped past this far corner
         self.tracker.observe(self._drv.odom, self.io.scan())
 
@@ -147,8 +149,16 @@ class Executor:
         crossed, self._crossed_s = self._crossed_s, None
         if cmd.name in ("turn_left", "turn_right") and in_frame:
             step_out_of_frame(self._drv)  # turn in the hallway, not in the frame
-        failure = self._dispatch(cmd, saved, seed=not left_room, after_s=crossed)
+        at_corner, self._at_corner = self._at_corner, False
+        seed = not left_room and not at_corner
+        failure = self._dispatch(cmd, saved, seed=seed, after_s=crossed)
         still = cmd.name in ("save_location", "stop")
+        # turned on the spot where the hall it followed ends: the door beside is the corner's,
+        # ahead of it as it came (people do not count it), not one along the new way
+        on_spot = cmd.name in ("turn_left", "turn_right")
+        self._at_corner = failure is None and (on_spot and self._followed or at_corner and still)
+        followed = cmd.name == "go_down_hall" or self._followed and still
+        self._followed = failure is None and followed
         if failure is None and still:
             self._crossed_s = crossed  # a count after the crossing still counts from it
         self._in_frame = failure is None and (cmd.name == "exit_room" or in_frame and still)

@@ -92,6 +92,8 @@ class SymbolicExecutor:
         self.today = today  # as today's controller does it, without the contract's additions
         self._entry: tuple[int, float, float] | None = None
         self._left_room = False  # the first count after exit_room does not count that room
+        self._followed = False  # the last drive followed a hall to its end
+        self._at_corner = False  # ...and then turned on the spot there: its door is not counted
         self._seed = True
         self.state = RobotState.READY
         self.current: Command | None = None
@@ -103,11 +105,16 @@ class SymbolicExecutor:
             try:
                 self._entry, self.robot.entry = self.robot.entry, None
                 left_room, self._left_room = self._left_room, False
-                self._one(cmd, saved, seed=not left_room)
+                at_corner, self._at_corner = self._at_corner, False
+                self._one(cmd, saved, seed=not left_room and not at_corner)
                 kept = cmd.name in ("save_location", "stop", "turn_left", "turn_right")
                 self._left_room = (
                     cmd.name == "exit_room" or left_room and (kept or cmd.name == "turn_around")
                 )
+                still = cmd.name in ("save_location", "stop")
+                on_spot = cmd.name in ("turn_left", "turn_right")  # as the executor: the corner
+                self._at_corner = on_spot and self._followed or at_corner and still
+                self._followed = cmd.name == "go_down_hall" or self._followed and still
             except _Fail as exc:
                 self.state = RobotState.ERROR
                 return self._outcome(RobotState.ERROR, i, exc.failure, i, saved)
