@@ -1,4 +1,7 @@
-"""Shared pytest set-up: `pytest --update-golden` rewrites the golden transcripts."""
+"""Shared pytest set-up: `pytest --update-golden` rewrites the golden transcripts.
+
+Property tests draw from a fixed seed (hypothesis' ``derandomize``), so the same tree
+gives the same run: every random draw comes from one seed, in the tests too."""
 
 from __future__ import annotations
 
@@ -6,6 +9,10 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
+
+settings.register_profile("nlnav", derandomize=True, database=None)
+settings.load_profile("nlnav")
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:

@@ -107,6 +107,16 @@ class DoorAhead:
         return s > self.plane_s + INSIDE_M
 
 
+def _drive_to_door(drv: Driver, hook, door) -> str | None:  # type: ignore[no-untyped-def]
+    """As ``_drive``; None when the way is blocked inside the doorway ahead (it is gone into)."""
+    try:
+        return _drive(drv, hook)
+    except CommandFailed as exc:
+        if exc.failure.key != "robot.blocked" or not door.inside(drv.along()[0]):
+            raise
+        return None
+
+
 def _drive(drv: Driver, hook) -> str:  # type: ignore[no-untyped-def]
     """Follow (through doorways: the follower steers into the gap) until the hook says stop."""
     p = drv.params
@@ -145,11 +155,8 @@ def _cross_in_hall(drv: Driver) -> float | None:
         goal[:] = _goal(door, far[0] if far else None)
         return bool(goal) and s >= goal[0] - 0.1
 
-    try:
-        how = _drive(drv, hook)
-    except CommandFailed as exc:
-        if exc.failure.key != "robot.blocked" or not door.inside(drv.along()[0]):
-            raise
+    how = _drive_to_door(drv, hook, door)
+    if how is None:
         return None
     found = bool(far) or any(_first_hall(c, drv.along()[0]) for c in counters.values())
     _finish(drv, how, goal[0] if goal else None, door, _fail_key(found))
@@ -238,11 +245,8 @@ def _cross_from_open(drv: Driver) -> tuple[bool, float | None]:
         goal[:] = _goal(door, closed_s[0] if closed_s else None)
         return bool(goal) and s >= goal[0] - 0.1
 
-    try:
-        how = _drive(drv, hook)
-    except CommandFailed as exc:
-        if exc.failure.key != "robot.blocked" or not door.inside(drv.along()[0]):
-            raise
+    how = _drive_to_door(drv, hook, door)
+    if how is None:
         return True, None
     if how == "hook" and first == [True] and not math.isfinite(door.plane_s):
         return False, None
