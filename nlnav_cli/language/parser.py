@@ -197,7 +197,7 @@ def parse_tokens(
             got = [replace(f, action="note", problem=None) for f in got]  # "turn with it"
         if frames and got and _explains_goto(join, block, frames[-1], known, got):
             frames[-1] = replace(frames[-1], action="note")  # the way to it follows
-        correcting = correcting or _corrects(block, lex)
+        correcting = fixing
         if got and correcting and got[0].kind == "label":
             got = []  # "... down to spawn, I mean the front door": the place, not a new step
         if got and correcting and starts:
