@@ -182,6 +182,15 @@ def test_preview_mode_shows_the_queue_and_waits(fresh: Session) -> None:
     assert fresh.handle(":confirm maybe").reply == "Usage: :confirm on|off"
 
 
+def test_a_landmark_the_route_does_not_need_is_said_back_not_asked(fresh: Session) -> None:
+    plan = fresh.plan("take the second door on your right, just past the fern")
+    assert plan.drives and plan.reply.question is None and fresh.moved is False
+    assert "I don't know 'the fern' yet" in plan.reply.reply
+    asked = fresh.plan("take the first door after the fern")
+    assert not asked.drives and asked.reply.question and "fern" in asked.reply.reply
+    fresh.handle("no")
+
+
 def test_plan_comes_before_the_drive(fresh: Session) -> None:
     """Show before it moves: plan() moves nothing; run() drives and words the outcome."""
     plan = fresh.plan("turn left")
