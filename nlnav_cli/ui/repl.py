@@ -70,7 +70,7 @@ class Repl:
         self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="nlnav-robot")
         self._worker: Future[Reply] | None = None
         self.waiting: deque[str] = deque()  # directions typed while driving, run in turn
-        self.submitted = 0  # lines read from the prompt so far
+        self.submitted = 0  # lines read from the prompt and handed on so far
         self.prompt = PromptSession(
             history=history or InMemoryHistory(),
             auto_suggest=AutoSuggestFromHistory(),
@@ -166,7 +166,12 @@ class Repl:
     # -- running lines ------------------------------------------------------------------
     def submit(self, line: str) -> bool:
         """Handle one typed line; False when the person wants to leave."""
-        self.submitted += 1
+        try:
+            return self._submit(line)
+        finally:  # counted once handled, so "read and idle" never sees a line not yet started
+            self.submitted += 1
+
+    def _submit(self, line: str) -> bool:
         s = self.session
         if self.running:
             reply = s.during_run(line)
