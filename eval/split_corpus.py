@@ -68,6 +68,9 @@ def split(raw_files: list[Path], seal_all: bool = False) -> tuple[list[dict], li
 
 
 def main(argv: list[str]) -> int:
+    if not argv or argv[0] in ("-h", "--help") or len(argv) < 2 + (argv[0] == "--seal-all"):
+        print(__doc__)
+        return 0 if argv[:1] in (["-h"], ["--help"]) else 2
     seal_all = argv[:1] == ["--seal-all"]
     argv = argv[1:] if seal_all else argv
     out = Path(argv[0])

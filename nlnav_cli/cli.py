@@ -58,7 +58,10 @@ def main(argv: list[str] | None = None) -> int:
     if bare:
         argv = ["chat", *argv]
     parser = build_parser(argv[0] if argv and argv[0] in COMMAND_MODULE else None)
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as done:  # --help, --version, or a usage error argparse has printed
+        return done.code if isinstance(done.code, int) else 2
     if not getattr(args, "func", None):
         parser.print_help()
         return 0

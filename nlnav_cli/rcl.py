@@ -29,6 +29,8 @@ SPEC: dict[str, str | None] = {
     "count_doors_right": "count",  # ("the third door on the right" with a corridor between doors)
     "count_halls_left": "count",  # only hallways branching off count: "the second corridor on the
     "count_halls_right": "count",  # left", "at the intersection turn right" (count_halls_right 1)
+    "count_wide_left": "count",  # only wide doorless openings into rooms count (wider than any
+    "count_wide_right": "count",  # door): "the big opening on the left, no door"
     "cross_junction": None,  # straight on across the next junction into the way opposite, or,
     # when the hall ends first (a dead end, an L-bend) in a doorway straight ahead, or the robot
     # stands at the end or a junction facing one, through it into the room ("the door dead

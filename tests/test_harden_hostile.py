@@ -104,7 +104,7 @@ def test_garbage_through_nlnav_rcl(capsys: pytest.CaptureFixture[str]) -> None:
         try:
             parse_queue(text)
         except RclError:
-            assert main(["rcl", text]) == 2
+            assert main(["rcl", "--", text]) == 2  # "--": garbage may start with "-"
             err = capsys.readouterr().err
             assert "not a valid RCL queue" in err and "\x1b" not in err
             continue

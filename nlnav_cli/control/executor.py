@@ -13,7 +13,7 @@ from collections.abc import Iterable
 
 from nlnav_cli.control.behaviours.bends import go_down_hall
 from nlnav_cli.control.behaviours.junction import cross_junction
-from nlnav_cli.control.behaviours.kinds import count_kind_and_enter
+from nlnav_cli.control.behaviours.kinds import WIDE, count_kind_and_enter
 from nlnav_cli.control.behaviours.round_bend import round_bend
 from nlnav_cli.control.contracts import (
     Failure,
@@ -185,8 +185,8 @@ class Executor:
         elif name in ("count_left", "count_right"):
             side = name.split("_")[1]
             count_and_enter(drv, side, int(arg), self._on_turn, seed=seed, after_s=after_s)
-        elif name.startswith(("count_doors_", "count_halls_")):
-            kind = DOOR if name.startswith("count_doors_") else HALL
+        elif name.startswith(("count_doors_", "count_halls_", "count_wide_")):
+            kind = {"doors": DOOR, "halls": HALL, "wide": WIDE}[name.split("_")[1]]
             side = name.rsplit("_", 1)[1]
             count_kind_and_enter(
                 drv, side, int(arg), kind, self._on_turn, seed=seed, after_s=after_s

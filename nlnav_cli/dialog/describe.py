@@ -18,7 +18,7 @@ def describe_command(cmd: Command, words: DialogWords) -> str:
         if arg == 1:
             return say("chat.rcl_count_first", side=side)
         return say("chat.rcl_count", ordinal=ordinal(int(arg or 1)), side=side)
-    if name.startswith(("count_doors_", "count_halls_")):
+    if name.startswith(("count_doors_", "count_halls_", "count_wide_")):
         kind, side = name.split("_")[1:]
         if arg == 1:
             return say(f"chat.rcl_count_{kind}_first", side=side)

@@ -28,6 +28,7 @@ BODIES: tuple[tuple[list[Any], ...], ...] = (
     (["count_left", 1],), (["count_left", 2],), (["count_right", 1],), (["count_right", 2],),
     (["count_doors_left", 1],), (["count_doors_right", 1],),
     (["count_halls_left", 1],), (["count_halls_right", 1],),
+    (["count_wide_left", 1],), (["count_wide_right", 1],),
     (["last_left", 1],), (["last_right", 1],),
     (["pass_left", 1], ["count_left", 1]), (["pass_right", 1], ["count_right", 1]),
     (["down_hall_turn", "left"],), (["down_hall_turn", "right"],),

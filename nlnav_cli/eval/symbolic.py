@@ -8,7 +8,7 @@ opening on that side within a metre of the end, ``last_*`` leaves out the
 opening whose far side is the end wall unless nothing else would do,
 ``pass_*`` stops 0.15 m past the far jamb, ``exit_room`` stops in the frame
 of the nearest way out facing out. Beyond today's controller (issue 10), as
-the RCL contract says: ``count_doors_*``/``count_halls_*`` count one kind of
+the RCL contract says: ``count_doors_*``/``count_halls_*``/``count_wide_*`` count one kind of
 opening, ``go_down_hall`` follows bends up to a junction or dead end,
 ``cross_junction`` goes straight over the next junction into the way
 opposite (stopping ``INTO_M`` past its far corner; a count next counts from that
@@ -47,8 +47,9 @@ INSIDE_M = 0.3  # ...and through it once this far past its plane (behaviours/jun
 OPEN_M = 1.4  # both sides farther than this at the start: a room, as the controller reads it
 _DRIVES = frozenset(
     {"move_forward", "count_left", "count_right", "count_doors_left", "count_doors_right",
-     "count_halls_left", "count_halls_right", "last_left", "last_right", "pass_left",
-     "pass_right", "down_hall_turn", "go_down_hall", "cross_junction"}
+     "count_halls_left", "count_halls_right", "count_wide_left", "count_wide_right",
+     "last_left", "last_right", "pass_left", "pass_right", "down_hall_turn", "go_down_hall",
+     "cross_junction"}
 )  # fmt: skip
 
 
@@ -145,7 +146,9 @@ class SymbolicExecutor:
             dist = min(float(arg) if arg else p.default_forward_m, p.max_forward_m)
             r.along(leg, min(leg.start_m + dist, r.stop_at(leg, p.stop_gap_m, doorway_ends=False)))
         elif name.startswith("count_"):
-            kind = {"doors": ("door", "wide"), "halls": ("hall",)}.get(name.split("_")[1])
+            kind = {"doors": ("door", "wide"), "halls": ("hall",), "wide": ("wide",)}.get(
+                name.split("_")[1]
+            )
             kind = None if self.today else kind
             self._count(str(name.rsplit("_", 1)[1]), int(arg), kind)  # type: ignore[arg-type]
         elif name in ("last_left", "last_right"):

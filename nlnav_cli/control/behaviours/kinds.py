@@ -1,7 +1,10 @@
-"""count_doors_X / count_halls_X: count only doorways into rooms, or only hallways branching off.
+"""count_doors_X / count_halls_X / count_wide_X: count one kind of opening.
 
 Openings are found as by the plain count; their kind is read from what the
-scan shows through them (``SideCounter.kind``, openings.py).
+scan shows through them (``SideCounter.kind``, openings.py): a doorway into a
+room, or a hallway going on. A *wide* opening is a doorway into a room wider
+than any door (``door_max_m``): the doorless gap into a waiting area or a
+living room, which people pick by its width ("the big opening on the left").
 """
 
 from __future__ import annotations
@@ -13,9 +16,11 @@ from nlnav_cli.control.counting import enter, feed, new_counter
 from nlnav_cli.control.drive import follow
 from nlnav_cli.control.driver import CommandFailed, Driver, View
 from nlnav_cli.control.openings import DOOR, HALL, SideCounter
+from nlnav_cli.control.params import ControlParams
 from nlnav_cli.messages import ordinal
 
-NOUNS = {DOOR: "door", HALL: "hallway"}
+WIDE = "wide"
+NOUNS = {DOOR: "door", HALL: "hallway", WIDE: "wide opening"}
 
 
 def count_kind_and_enter(
@@ -28,7 +33,7 @@ def count_kind_and_enter(
     seed: bool = True,
     after_s: float | None = None,
 ) -> None:
-    """As count_and_enter, but only openings of ``kind`` (DOOR or HALL) count.
+    """As count_and_enter, but only openings of ``kind`` (DOOR, HALL or WIDE) count.
 
     Every opening is still found as by the plain count; its kind comes from what the
     scan shows through it (``SideCounter.kind``), usually before the robot is abreast
@@ -36,12 +41,13 @@ def count_kind_and_enter(
     """
     counter = new_counter(drv, side, seed, after_s)
     drv.counted, drv.target = 0, n
+    p = drv.params
     chosen: list[int] = []
 
     def hook(view: View) -> bool:
         feed(drv, counter, view)
         s = drv.along(view)[0]
-        kinds = [counter.kind(i, s) for i in range(len(counter.openings))]
+        kinds = [_as(kind, counter, i, counter.kind(i, s), p) for i in range(len(counter.openings))]
         matching = [i for i, k in enumerate(kinds) if k == kind]
         undecided = [i for i, k in enumerate(kinds) if k is None]
         drv.counted = len(matching)
@@ -50,14 +56,13 @@ def count_kind_and_enter(
             return True
         return False
 
-    p = drv.params
     how = follow(drv, stop_gap_m=p.stop_gap_m, max_m=p.max_forward_m, on_view=hook)
     if how != "hook":
         # at the end: an opening still undecided is judged by what was seen of it
         s = drv.along()[0]
         final = [
             i for i in range(len(counter.openings))
-            if (counter.kind(i, s) or _final_kind(counter, i)) == kind
+            if _as(kind, counter, i, counter.kind(i, s) or _final_kind(counter, i), p) == kind
         ]  # fmt: skip
         if len(final) < n:
             fields = {"ordinal": ordinal(n), "noun": NOUNS[kind], "side": side}
@@ -71,3 +76,16 @@ def _final_kind(counter: SideCounter, i: int) -> str:
     op = counter.openings[i]
     width = op.far_s - op.near_s if math.isfinite(op.far_s) else math.inf
     return counter.evidence[i].final_kind(width) if i < len(counter.evidence) else DOOR
+
+
+def _as(want: str, counter: SideCounter, i: int, seen: str | None, p: ControlParams) -> str | None:
+    """The kind of opening ``i`` for a count of ``want``. A wide opening is still a door
+    for count_doors (a room is entered through it); for count_wide a doorway into a room
+    reads WIDE once its jambs are seen farther apart than any door, and is undecided
+    while its far jamb is still ahead."""
+    if want != WIDE or seen != DOOR:
+        return seen
+    op = counter.openings[i]
+    if not math.isfinite(op.far_s):
+        return None
+    return WIDE if op.far_s - op.near_s > p.door_max_m + 0.05 else DOOR
