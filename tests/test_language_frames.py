@@ -107,6 +107,14 @@ def test_turn_after_a_determiner_is_an_opening() -> None:
     assert syms[0].cls == "VERB"
 
 
+def test_an_ing_form_before_a_noun_names_a_thing() -> None:
+    wait = ("wait", "VERB")
+    syms = symbolize(toks("go past the waiting area", waiting=wait, area=("area", "NOUN")), LEX)
+    assert [s.cls for s in syms if s.text == "waiting"] == ["OTHER"]
+    syms = symbolize(toks("stop waiting here", waiting=wait, here=("here", "ADV")), LEX)
+    assert [s.cls for s in syms if s.text == "waiting"] == ["VERB"]
+
+
 def test_first_opening_a_sentence_before_a_verb_is_a_sequence_word() -> None:
     syms = symbolize(toks("first , turn around"), LEX)
     assert syms[0].cls == "FILL"

@@ -45,7 +45,14 @@ CASES = [
     ("go to the next corner and turn right", [["down_hall_turn", "right"]]),
     # 2b. what an opening is, and where: said, not steps or questions
     ("the gym is the big double door on your left", [["count_doors_left", 1]]),
-    ("go along the hall, the den is the wide opening on your right", [["count_right", 1]]),
+    ("go along the hall, the den is the wide opening on your right", [["count_wide_right", 1]]),
+    # 2c. an opening picked by its width: counted as wide, never a door or a turn at the end
+    ("the lounge is the big open space on your left", [["count_wide_left", 1]]),
+    ("enter the gap without a door on the right", [["count_wide_right", 1]]),
+    ("go to the large opening on the right near the end", [["count_wide_right", 1]]),
+    ("take the big room on the left", [["count_doors_left", 1]]),
+    ("turn left into the big hall", [["count_halls_left", 1]]),
+    ("go in the open door on your right", [["count_doors_right", 1]]),
     ("the second door on the right, opposite the laundry doors", [["count_doors_right", 2]]),
     # 6c. a side hallway passed is crossed; counting starts after it
     ("go past the little corridor on your left, then take the next door on the left",

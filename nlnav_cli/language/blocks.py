@@ -165,6 +165,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("FILL", w, w, i)  # "the cross hallway": a hallway across, not a crossing
         if w in ("turns", "turn") and prev is not None and prev.text in _BEND_SUBJECTS:
             sym = Sym("BEND", "verb", w, i)  # "the hall turns left", "where it turns"
+        if sym.cls == "VERB" and w.endswith("ing") and _modifies_a_noun(out, toks, i):
+            sym = Sym("OTHER", "NOUN", w, i)  # "the waiting area", "your dining room": a name
         if w == "step" and _list_marker(out, toks, i + 1):
             sym = Sym("FILL", w, w, i)  # "step 2: take the ..."
         sequence = w in ("first", "next") and _is_sequence_word(out, toks, i, lex)
@@ -172,6 +174,16 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("FILL", w, w, i)
         out.append(sym)
     return tuple(out)
+
+
+_DETERMINERS = frozenset({"the", "a", "an", "your", "ur", "this", "that", "my", "our"})
+
+
+def _modifies_a_noun(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
+    """A verb's -ing form between a determiner and a noun names a thing, not a movement."""
+    if not before or before[-1].text not in _DETERMINERS or i + 1 >= len(toks):
+        return False
+    return toks[i + 1].pos in ("NOUN", "PROPN")
 
 
 _BEND_SUBJECTS = frozenset({"it", "hall", "hallway", "corridor", "passage", "which", "that"})

@@ -22,7 +22,8 @@ class Frame:
     repeat: int = 1
     distance_m: float | None = None
     problem: str | None = None
-    kind: str | None = None  # of the counted opening: "door", "hall", "opening" (named, any kind)
+    kind: str | None = None  # of the counted opening: "door", "hall", "wide" (picked
+    # by its width, count_wide_*), "opening" (named, any kind)
     used: frozenset[int] = field(default_factory=frozenset)
 
     def to_json(self) -> dict[str, Any]:

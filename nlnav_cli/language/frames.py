@@ -107,12 +107,37 @@ def _kind(block: list[Sym], lex: Lexicon) -> str | None:
     if count_at < 0 and said and not into:
         after = said[-1:]  # "the lobby is the double door on your right": a door
     noun = (after or nouns)[0]  # "the first room on the left of the corridor": a room
+    if _wide(block, lex):
+        return "wide"
     if noun.cls in ("PATH", "JUNC"):
         return "hall"
     door = noun.text in lex.door_nouns or noun.text.rstrip("s") in lex.door_nouns
     if door:
         return "door"
-    return "opening" if noun.text in lex.opening_nouns else None  # "the wide opening"
+    return "opening" if noun.text in lex.opening_nouns else None  # "the gap on the right"
+
+
+_NO_DOOR = frozenset({"no", "without", "not"})
+
+
+def _wide(block: list[Sym], lex: Lexicon) -> bool:
+    """An opening picked by its width: a wide word before a noun that is not a door, a
+    room or a hallway ("the big opening", "the open waiting area", "a wide gap"), or a
+    door said to be missing ("the opening without a door", "no door")."""
+    for k, s in enumerate(block):
+        if s.text in lex.wide_words:
+            noun = next((t for t in block[k + 1 : k + 4] if t.cls in _NOUNISH), None)
+            if noun is not None and noun.cls in ("ENTR", "OTHER") and not _doorish(noun, lex):
+                return True
+        if s.text in _NO_DOOR:
+            nxt = next((t for t in block[k + 1 : k + 3] if t.cls != "INDEF"), None)
+            if nxt is not None and nxt.cls == "ENTR" and _doorish(nxt, lex):
+                return True
+    return False
+
+
+def _doorish(s: Sym, lex: Lexicon) -> bool:
+    return s.text in lex.door_nouns or s.text.rstrip("s") in lex.door_nouns
 
 
 _ROUND = frozenset({"around", "round"})
@@ -327,6 +352,10 @@ def block_frames(
     ahead = _door_ahead(block, classes, side, dirs, info, negated, lex)
     if ahead is not None:
         return ahead
+    if "END" in classes and side and not negated and _wide(block, lex):
+        explicit = count is not None  # "the wide opening on the right near the end": by width
+        return [Frame("count", side, count or 1, relative=not explicit, loose=not explicit,
+                      kind="wide", **base)]  # fmt: skip
     if "END" in classes:
         if side:
             return [Frame("end_turn", side, destination="end", **base)]

@@ -88,6 +88,7 @@ class Lexicon:
     junction_nouns: frozenset[str] = frozenset()
     door_nouns: frozenset[str] = frozenset()
     opening_nouns: frozenset[str] = frozenset()
+    wide_words: frozenset[str] = frozenset()
     errand_verbs: frozenset[str] = frozenset()
     person_words: frozenset[str] = frozenset()
     compass_words: frozenset[str] = frozenset()
@@ -174,6 +175,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         junction_nouns=frozenset(raw.get("junction_nouns", ())),
         door_nouns=frozenset(raw.get("door_nouns", ())),
         opening_nouns=frozenset(raw.get("opening_nouns", ())),
+        wide_words=frozenset(raw.get("wide_words", ())),
         errand_verbs=frozenset(raw.get("errand_verbs", ())),
         person_words=frozenset(raw.get("person_words", ())),
         compass_words=frozenset(raw.get("compass_words", ())),

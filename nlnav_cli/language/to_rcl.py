@@ -52,6 +52,7 @@ from nlnav_cli.rcl import Command
 _AFTER_ENTERING = frozenset({"count_left", "count_right", "last_left", "last_right"})
 _AFTER_ENTERING |= {"down_hall_turn", "round_bend"}
 _AFTER_ENTERING |= {f"count_{k}s_{s}" for k in ("door", "hall") for s in ("left", "right")}
+_AFTER_ENTERING |= {"count_wide_left", "count_wide_right"}
 _DRIVES = _AFTER_ENTERING | {"go_down_hall", "move_forward", "pass_left", "pass_right"}
 _DRIVES |= {"exit_room", "cross_junction"}
 _OTHER = {"left": "right", "right": "left"}
@@ -133,8 +134,12 @@ class _Route:
 
     def count(self, side: str, n: int, kind: str | None = None) -> None:
         self.pending = None
-        typed = self.rules.count_kinds and kind in ("door", "hall")
-        self.emit(f"count_{kind}s_{side}" if typed else f"count_{side}", n)
+        if self.rules.count_kinds and kind == "wide":
+            self.emit(f"count_wide_{side}", n)
+        elif self.rules.count_kinds and kind in ("door", "hall"):
+            self.emit(f"count_{kind}s_{side}", n)
+        else:
+            self.emit(f"count_{side}", n)
         self.driven = True
         self.reset_skips()
 
@@ -334,7 +339,7 @@ def _count(route: _Route, f: Frame) -> None:
     if route.pending == "bend":
         route.flush()  # "round the bend, then the first door on the left"
     at_end = route.pending == "end" and (f.loose or f.relative or f.count == 1)
-    down_hall = route.pending == "hall" and f.loose and f.kind not in ("door", "opening")
+    down_hall = route.pending == "hall" and f.loose and f.kind not in ("door", "opening", "wide")
     down_hall = down_hall and route.rules.hall_then_loose_turn == "down_hall_turn"
     if at_end or down_hall:
         route.end_turn(side)
