@@ -46,6 +46,14 @@ CASES = [
     # 2b. what an opening is, and where: said, not steps or questions
     ("the gym is the big double door on your left", [["count_doors_left", 1]]),
     ("go along the hall, the den is the wide opening on your right", [["count_wide_right", 1]]),
+    # 2d. a list of places passed shares the side said at its end: each is one opening
+    ("pass the kitchen and the bathroom on your left, then take the next left",
+     [["count_left", 3]]),
+    ("go past the study, the den and the lab on your right, then the next door on the right",
+     [["count_doors_right", 4]]),
+    # a thing by the wall passed is no opening: the count runs from here
+    ("go past the plant on your left, then take the second door on the left",
+     [["count_doors_left", 2]]),
     # 2c. an opening picked by its width: counted as wide, never a door or a turn at the end
     ("the lounge is the big open space on your left", [["count_wide_left", 1]]),
     ("enter the gap without a door on the right", [["count_wide_right", 1]]),

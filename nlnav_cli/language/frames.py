@@ -136,6 +136,13 @@ def _wide(block: list[Sym], lex: Lexicon) -> bool:
     return False
 
 
+def furniture_passed(block: list[Sym], lex: Lexicon) -> bool:
+    """The first noun after the passing word is a thing standing in the hall, not a room."""
+    at = next((k for k, s in enumerate(block) if s.cls == "PAST" or s.value == "skip"), None)
+    nouns = [s for s in block[(at or 0) + 1 :] if s.cls in _NOUNISH]
+    return bool(nouns) and nouns[0].text in lex.furniture_nouns
+
+
 def _doorish(s: Sym, lex: Lexicon) -> bool:
     return s.text in lex.door_nouns or s.text.rstrip("s") in lex.door_nouns
 
@@ -336,6 +343,8 @@ def block_frames(
         n = info.get("plural_n") or count or (1 if (loose or has_entr or side) else 0)
         if texts and all(s.cls in ("VERB", "FILL", "ENTR") for s in block) and not has_entr:
             n = 0  # "ignore it": the opening already mentioned
+        if not has_entr and furniture_passed(block, lex):
+            n = 0  # "past the plant on your right": a thing by the wall, no opening
         ordinal = count is not None and not info.get("plural_n") and "ORD" in classes
         corner = "BEND" in classes and "ENTR" in classes  # "skip the door at the corner"
         where = "corner" if corner else None

@@ -164,4 +164,6 @@ def continues_skip(join: str, block: list[Sym], frames: list[Frame]) -> bool:
         return False
     if {"is", "are", "want", "need"} & {s.text for s in block}:
         return False  # "..., the third one is the room": the goal, not another pass
+    if join in (",", "and") and "OTHER" in classes and classes <= {"FILL", "OTHER"}:
+        return True  # "pass the toilet, the pharmacy and ...": one more place passed
     return bool(classes & {"SIDE", "ENTR"})

@@ -89,6 +89,7 @@ class Lexicon:
     door_nouns: frozenset[str] = frozenset()
     opening_nouns: frozenset[str] = frozenset()
     wide_words: frozenset[str] = frozenset()
+    furniture_nouns: frozenset[str] = frozenset()
     errand_verbs: frozenset[str] = frozenset()
     person_words: frozenset[str] = frozenset()
     compass_words: frozenset[str] = frozenset()
@@ -176,6 +177,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         door_nouns=frozenset(raw.get("door_nouns", ())),
         opening_nouns=frozenset(raw.get("opening_nouns", ())),
         wide_words=frozenset(raw.get("wide_words", ())),
+        furniture_nouns=frozenset(raw.get("furniture_nouns", ())),
         errand_verbs=frozenset(raw.get("errand_verbs", ())),
         person_words=frozenset(raw.get("person_words", ())),
         compass_words=frozenset(raw.get("compass_words", ())),

@@ -16,7 +16,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from nlnav_cli.language.blocks import Sym, split_blocks_with_joins, symbolize
-from nlnav_cli.language.frames import Frame, block_frames
+from nlnav_cli.language.frames import Frame, block_frames, furniture_passed
 from nlnav_cli.language.joins import PASS, continues_skip, merge_blocks
 from nlnav_cli.language.lexicon import Lexicon, load_lexicon
 from nlnav_cli.language.names import LEAD_FILLERS, place_name
@@ -141,6 +141,9 @@ def parse_tokens(
             sentence += 1
         side_hint = next((f.direction for f in reversed(frames) if f.direction in SIDES), None)
         body = [PASS, *block] if continues_skip(join, block, frames) else block
+        thing = "ENTR" not in {s.cls for s in block} and furniture_passed([PASS, *block], lex)
+        if body is not block and thing:
+            body = block  # "past office 2's door and the plant": a landmark of the list, no pass
         negated = bool(_NOT & {s.text for s in block})
         carried = join in ("and", "or") or dangling and join == ""  # "at the end don't | go in"
         if negated_before and carried and not negated and not _INSTEAD & {s.text for s in block}:
@@ -225,9 +228,11 @@ def parse_tokens(
             unknown.extend(_unplaced(block, toks, lex, stops))
         marked = listed
         if got:  # "the first left after the bathroom"
-            found = _landmarks(block, toks, known)
+            found = _landmarks(body, toks, known)  # with the "pass" a list item carries on
             marks.extend((len(frames) - len(got), m, got) for m in found)
             marked = bool(found)
+    frames = _share_list_side(frames, where)
+    marks = [(at, words, frames[at : at + len(got)]) for at, words, got in marks]
     frames = tidy_route(frames, where)
     frames = _labels_at_the_end(frames)
     asked, checks = _weigh_landmarks(marks, frames, where)
@@ -440,6 +445,31 @@ def _landmarks(block: list[Sym], toks: tuple[Tok, ...], known: frozenset[str]) -
         nouns = [x for x in rest if x.cls == "OTHER" and toks[x.index].pos in ("NOUN", "PROPN")]
         if nouns and nouns[0].text not in known:
             out.append(" ".join([s.text, *(x.text for x in rest[: rest.index(nouns[0]) + 1])]))
+    return out
+
+
+def _share_list_side(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]:
+    """ "pass the toilet, the pharmacy and the side corridor on your right": the side said
+    at the end of a list of places passed is every item's, and each is one opening."""
+    out = list(frames)
+    k = 0
+    while k < len(out):
+        m = k
+        while (
+            m + 1 < len(out)
+            and out[m].action == "skip"
+            and out[m + 1].action in ("skip", "cross")
+            and where[m + 1] in ((where[m][0], ","), (where[m][0], "and"))
+        ):
+            m += 1
+        last = out[m]
+        side = last.direction if last.direction in SIDES else None
+        if side is None and last.action == "cross":
+            side = next((w for w in last.words if w in SIDES), None)
+        for j in range(k, m):
+            if side is not None and out[j].action == "skip" and out[j].direction is None:
+                out[j] = replace(out[j], direction=side, count=max(out[j].count or 0, 1))
+        k = m + 1
     return out
 
 
