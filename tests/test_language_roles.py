@@ -51,6 +51,10 @@ CASES = [
      [["count_left", 3]]),
     ("go past the study, the den and the lab on your right, then the next door on the right",
      [["count_doors_right", 4]]),
+    # a door after a turn into a hallway is a new decision, not the turn said again
+    ("turn right at the crossing, and it's the door on your right",
+     [["count_halls_right", 1], ["count_doors_right", 1]]),
+    ("take the second right, it's the one at the end", [["count_right", 2]]),
     # a thing by the wall passed is no opening: the count runs from here
     ("go past the plant on your left, then take the second door on the left",
      [["count_doors_left", 2]]),

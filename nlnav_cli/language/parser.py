@@ -386,6 +386,9 @@ def _restates(
     sides = {f.direction for f in got if f.direction in SIDES}
     if sides - {decision.direction}:
         return False
+    doors = any(f.action in ("count", "last") and f.kind in ("door", "wide") for f in got)
+    if doors and (decision.action == "turn" or decision.kind == "hall"):
+        return False  # "turn right at the crossing, and it's the door on your right": a room
     if opens_restatement(block, lex):
         return True
     if opener_only:
