@@ -55,6 +55,16 @@ CASES = [
     ("turn right at the crossing, and it's the door on your right",
      [["count_halls_right", 1], ["count_doors_right", 1]]),
     ("take the second right, it's the one at the end", [["count_right", 2]]),
+    # crossings: "straight across", "after the crossing" (crossed once), typos of both
+    ("straight across, first left.", [["cross_junction"], ["count_left", 1]]),
+    ("go straight across it. right after the crossing, the first door on your left",
+     [["cross_junction"], ["count_doors_left", 1]]),
+    ("the first door on the right after the intersection",
+     [["cross_junction"], ["count_doors_right", 1]]),
+    ("go strait acros the crosing, then the first door on the left",
+     [["cross_junction"], ["count_doors_left", 1]]),
+    # a whole sentence pointing at the opening described makes it the decision
+    ("go forward. there is a door on your right. that's it.", [["count_doors_right", 1]]),
     # a thing by the wall passed is no opening: the count runs from here
     ("go past the plant on your left, then take the second door on the left",
      [["count_doors_left", 2]]),

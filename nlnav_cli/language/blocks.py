@@ -213,12 +213,27 @@ def _is_intensifier(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
         return True  # "Right up the corridor to the end, ..."
     if prev is None or prev.cls == "SEP":
         far = nxt == "to" and i + 3 < len(toks) and toks[i + 3].text in ("top", "end", "bottom")
+        if nxt in _JUST_AFTER and _side_said_later(toks, i + 2):
+            return True  # "right after the crossing, the first door on your left": just after
         return nxt in _ONLY_PLACES or far  # "..., right to the top"; "right at the end": a side
     if nxt == "then":
         return False  # "turn right then left"
     if prev.text in _SIDE_BEFORE or prev.cls in ("VERB", "ORD", "NEXT", "INDEF", "CARD"):
         return prev.text == "go" and nxt in ("up", "to")  # "go right up the hall"
     return True
+
+
+_JUST_AFTER = frozenset({"after", "past", "beyond", "before"})
+
+
+def _side_said_later(toks: tuple[Tok, ...], start: int) -> bool:
+    """A side word later in the same sentence."""
+    for t in toks[start:]:
+        if t.text in (".", "!", "?", ";"):
+            return False
+        if t.text in ("left", "right"):
+            return True
+    return False
 
 
 def _counting_aloud(before: list[Sym], sym: Sym) -> bool:

@@ -136,6 +136,14 @@ def _wide(block: list[Sym], lex: Lexicon) -> bool:
     return False
 
 
+def _after_a_crossing(block: list[Sym]) -> list[Frame]:
+    """A count said to start after a crossing crosses it first."""
+    at = next((k for k, s in enumerate(block) if s.cls == "AFTER"), None)
+    if at is None or not any(s.cls == "JUNC" for s in block[at + 1 : at + 4]):
+        return []
+    return [Frame("cross", "forward", destination="after", words=tuple(s.text for s in block))]
+
+
 def furniture_passed(block: list[Sym], lex: Lexicon) -> bool:
     """The first noun after the passing word is a thing standing in the hall, not a room."""
     at = next((k for k, s in enumerate(block) if s.cls == "PAST" or s.value == "skip"), None)
@@ -192,7 +200,14 @@ def _junction_frames(block, classes, side, verb, dirs, info, base) -> list[Frame
     across = "across" in texts or "opposite" in texts or verb == "cross"
     over = _OVER & texts or verb == "skip" or "PAST" in classes  # "over/past the crossing"
     across = across or (("through" in dirs or over) and "JUNC" in classes)
-    if across and not side and (classes & {"PATH", "JUNC"} or verb == "cross" or "into" in texts):
+    if "AFTER" in classes and "JUNC" in classes and not side and verb is None:
+        # "(right) after the crossing, the first door on your left": over it, unless it
+        # was just crossed (parser: the same crossing)
+        return [Frame("cross", "forward", destination="after", **base)]
+    bare = "across" in texts and not classes & {"ENTR", "PATH"} and bool({"it", "straight"} & texts)
+    if across and not side and (
+        classes & {"PATH", "JUNC"} or verb == "cross" or "into" in texts or bare
+    ):  # "straight across, then the first left"; "go straight across it"
         return [Frame("cross", "forward", **base)]
     if "JUNC" not in classes:
         return None
@@ -385,7 +400,8 @@ def block_frames(
                 count = info["plural_n"]  # "two doors down on the left": the second
             n = 1 if plural_side else (count or 1)
             explicit = count is not None and not plural_side
-            return [
+            over = _after_a_crossing(block)  # "the first door on the left after the crossing"
+            return over + [
                 Frame(
                     "count",
                     side,

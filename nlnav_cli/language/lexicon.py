@@ -83,6 +83,7 @@ class Lexicon:
     guard_phrases: tuple[Phrase, ...] = ()
     recovery_phrases: tuple[Phrase, ...] = ()
     restatement_openers: tuple[Phrase, ...] = ()
+    confirm_phrases: tuple[Phrase, ...] = ()
     bend_nouns: frozenset[str] = frozenset()
     bend_verbs: frozenset[str] = frozenset()
     junction_nouns: frozenset[str] = frozenset()
@@ -171,6 +172,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         guard_phrases=_phrases(raw.get("guard_phrases", [])),
         recovery_phrases=_phrases(raw.get("recovery_phrases", [])),
         restatement_openers=_phrases(raw.get("restatement_openers", [])),
+        confirm_phrases=_phrases(raw.get("confirm_phrases", [])),
         bend_nouns=frozenset(raw.get("bend_nouns", ())),
         bend_verbs=frozenset(raw.get("bend_verbs", ())),
         junction_nouns=frozenset(raw.get("junction_nouns", ())),

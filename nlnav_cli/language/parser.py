@@ -155,6 +155,9 @@ def parse_tokens(
             f.action in DECISIONS for f in frames[sentence_start:]
         ):
             got = [replace(f, action="note") for f in got]  # "first door on the right, just ahead"
+        if not got and _points_at_it(block, lex) and frames and frames[-1].action == "mention":
+            frames[-1] = replace(frames[-1], action="count", count=None, relative=True)
+            got = []  # "there's a door on your right. That's it.": that one
         label = None if got else _label(block, lex)
         if label is not None:  # the goal's name: at the end it names where the route ends
             said = tuple(s.text for s in block)
@@ -194,6 +197,9 @@ def parse_tokens(
         if named and bare_name is not None:
             got = [Frame("save", destination=bare_name, words=tuple(s.text for s in block))]
         bare_name = _bare_name(block, got, lex)
+        moved = [f for f in steps if not (f.action == "skip" and not f.count)]
+        if got and got[0].destination == "after" and moved and moved[-1].action == "cross":
+            got = got[1:] or [replace(got[0], action="note")]  # "... across it. After the crossing"
         if got and got[0].action == "bend" and steps and _same_corner(block, got[0], steps[-1]):
             got = got[1:] or [replace(got[0], action="note")]  # "after the bend": the same one
         if got and steps and steps[-1].action == "bend" and _turns_with_it(got):
@@ -506,6 +512,12 @@ def _weigh_landmarks(
 _LOCATIVE = frozenset({"opposite", "across", "beside", "next", "near", "facing", "by"})
 _LOCATIVE |= {"forward", "ahead", "front"}
 _DECIDES = frozenset({"VERB", "SIDE", "ORD", "NEXT", "LAST"})
+
+
+def _points_at_it(block: list[Sym], lex: Lexicon) -> bool:
+    """The whole block is a confirmation formula ("that's it", "that's the one")."""
+    words = tuple(s.text for s in block if s.text not in LEAD_FILLERS and s.cls != "SEP")
+    return any(words == p for p in lex.confirm_phrases)
 
 
 def _locates(block: list[Sym]) -> bool:
