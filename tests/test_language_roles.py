@@ -63,6 +63,9 @@ CASES = [
      [["cross_junction"], ["count_doors_right", 1]]),
     ("go strait acros the crosing, then the first door on the left",
      [["cross_junction"], ["count_doors_left", 1]]),
+    # "the door at the end" with no side is the one straight ahead there
+    ("go to the end and through the door at the very end", [["cross_junction"]]),
+    ("take the door at the end on the left", [["down_hall_turn", "left"]]),
     # a whole sentence pointing at the opening described makes it the decision
     ("go forward. there is a door on your right. that's it.", [["count_doors_right", 1]]),
     # a thing by the wall passed is no opening: the count runs from here
