@@ -63,6 +63,12 @@ CASES = [
      [["cross_junction"], ["count_doors_right", 1]]),
     ("go strait acros the crosing, then the first door on the left",
      [["cross_junction"], ["count_doors_left", 1]]),
+    # one door named by its count and by its place from the end is one decision
+    ("fourth door on your left. second-last on that side.", [["count_doors_left", 4]]),
+    ("take the last door on the right, the fifth one", [["last_right", 1]]),
+    ("that's the last room on the left. go up and take the fifth door on your left.",
+     [["count_doors_left", 5]]),
+    ("take the last left, then the second left", [["last_left", 1], ["count_left", 2]]),
     # "the door at the end" with no side is the one straight ahead there
     ("go to the end and through the door at the very end", [["cross_junction"]]),
     ("take the door at the end on the left", [["down_hall_turn", "left"]]),

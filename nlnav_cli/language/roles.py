@@ -159,6 +159,16 @@ def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]
             if not again and ((f.count or 1) > 1 or f.action == "last" or later and into_room):
                 out[k] = replace(f, action="note")  # said again, not a next step
                 continue
+        if f.action in ("count", "last") and last is not None and _two_names(last[1], f):
+            again = where[k][1] in ("then", "and") or "again" in f.words
+            if not again:  # "fourth door on the left. Second-last on that side.": one door
+                keep_new = last[1].bare and not f.bare
+                out[last[0] if keep_new else k] = replace(
+                    last[1] if keep_new else f, action="note"
+                )
+                if keep_new:
+                    last = (k, f)
+                continue
         if f.action == "skip" and last is not None and _NOT & set(f.words):
             continue  # "first on the left. Not the one on the right. First on the left."
         if f.action == "enter" and last is not None:
@@ -168,12 +178,30 @@ def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]
             out[k] = replace(f, action="note")  # "first door on the right. Right side."
             continue
         last = (k, f) if f.action in DECISIONS else None
+    for k, f in enumerate(out):  # "that's the last room on the left. Go up and take the fifth"
+        before = [j for j in range(k) if out[j].action in DECISIONS | _MOVES_ON]
+        if f.action in ("count", "last") and not f.bare and before:
+            j = before[-1]
+            if out[j].bare and _two_names(out[j], f) and where[j][0] < where[k][0]:
+                out[j] = replace(out[j], action="note")
     decisions = [k for k, f in enumerate(out) if f.action in DECISIONS and not f.problem]
     if decisions:
         for k in range(decisions[-1] + 1, len(out)):
             if out[k].action in ("skip", "mention"):
                 out[k] = replace(out[k], action="note")
     return out
+
+
+_MOVES_ON = frozenset({"exit", "enter", "cross", "bend", "turn_around"})
+
+
+def _two_names(a: Frame, b: Frame) -> bool:
+    """One opening named two ways: by its count from here and by its place from the end
+    ("the fourth door on your left, the one before the last"), on the same side."""
+    if {a.action, b.action} != {"count", "last"} or b.direction not in (None, a.direction):
+        return False
+    counted = a if a.action == "count" else b
+    return counted.count is not None and not counted.relative
 
 
 def _same(a: Frame, b: Frame) -> bool:
