@@ -63,6 +63,14 @@ CASES = [
      [["cross_junction"], ["count_doors_right", 1]]),
     ("go strait acros the crosing, then the first door on the left",
      [["cross_junction"], ["count_doors_left", 1]]),
+    # how far, roughly: a short loose drive, or where the door just chosen is
+    ("go straight for a few metres, then the first door on the left",
+     [["count_doors_left", 1]]),
+    ("pop into the first door on your right, just a little way up", [["count_doors_right", 1]]),
+    ("go to the crossing. turn left there.", [["count_halls_left", 1]]),
+    ("the first door on the left, that is the lab. enter.",
+     [["count_doors_left", 1], ["save_location", "lab"]]),
+    ("turn yourself and go out of the room, then right", [["exit_room"], ["count_right", 1]]),
     # one door named by its count and by its place from the end is one decision
     ("fourth door on your left. second-last on that side.", [["count_doors_left", 4]]),
     ("take the last door on the right, the fifth one", [["last_right", 1]]),

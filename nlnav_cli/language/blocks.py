@@ -30,6 +30,7 @@ CONTENT_CLASSES = frozenset(
 _BEFORE_NOUN = frozenset({"the", "a", "an", "another", "this", "that", "next", "last", "sharp"})
 _LEAVE_BEFORE = frozenset({"have", "has", "had", "you", "we", "i", "once", "after", "just"})
 _LEAVE_AFTER = frozenset({"the", "this", "that", "it", "room", "here", "there"})
+_TURNING = frozenset({"turn", "go", "take", "keep", "bear", "veer"})
 _PRONOUNS = frozenset({"you", "we", "i", "please", ","})
 _ORDINAL_SUFFIX = ("st", "nd", "rd", "th")
 
@@ -144,7 +145,10 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("VERB", lex.verbs[w], w, i)
         if w == "left" and nxt in _LEAVE_AFTER:
             said_leave = tok.lemma == "leave" and tok.pos == "VERB"
-            if (prev is not None and prev.text in _LEAVE_BEFORE) or said_leave and prev is not None:
+            turning = prev is not None and prev.cls == "VERB" and prev.value in _TURNING
+            if not turning and (
+                (prev is not None and prev.text in _LEAVE_BEFORE) or said_leave and prev is not None
+            ):  # "once you have left the room"; "turn left there" keeps its side
                 sym = Sym("VERB", "exit", w, i)
         if (
             w == "one"

@@ -420,6 +420,8 @@ def block_frames(
                 )
             ]
         return [Frame("turn", side, repeat=rep_n, **base)]
+    if info["distance"] is None and "UNIT" in classes and SHORT & set(texts):
+        return [Frame("move", "forward", loose=True, **base)]  # "go straight for a few metres"
     if info["distance"] is not None or "UNIT" in classes and "INDEF" not in classes:
         # A unit with no number read before it ("nan metres") is a distance I cannot drive;
         # the check is on the rounded value, so the RCL made from it is always valid.

@@ -151,7 +151,8 @@ def parse_tokens(
         negated_before = negated
         dangling = bool(block) and block[-1].text in _NOT
         got = block_frames(body, lex, known, side_hint=side_hint)
-        if got and _locates(block) and all(f.action in ("move", "down_hall") for f in got) and any(
+        where_it_is = _locates(block) or _how_far(block)
+        if got and where_it_is and all(f.action in ("move", "down_hall") for f in got) and any(
             f.action in DECISIONS for f in frames[sentence_start:]
         ):
             got = [replace(f, action="note") for f in got]  # "first door on the right, just ahead"
@@ -518,6 +519,17 @@ def _points_at_it(block: list[Sym], lex: Lexicon) -> bool:
     """The whole block is a confirmation formula ("that's it", "that's the one")."""
     words = tuple(s.text for s in block if s.text not in LEAD_FILLERS and s.cls != "SEP")
     return any(words == p for p in lex.confirm_phrases)
+
+
+_ROUGHLY = frozenset({"little", "bit", "few", "couple", "halfway", "midway", "way", "about"})
+
+
+def _how_far(block: list[Sym]) -> bool:
+    """ "..., just a little way up", "about halfway along": how far along the opening just
+    chosen is, said after it, with no verb, side or count of its own."""
+    if any(s.cls in _DECIDES or s.cls in ("ENTR", "PATH", "END", "UNIT") for s in block):
+        return False
+    return bool(_ROUGHLY & {s.text for s in block})
 
 
 def _locates(block: list[Sym]) -> bool:

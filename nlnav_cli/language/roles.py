@@ -143,6 +143,11 @@ def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]
       describes the way to it: no step of its own.
     """
     out = list(frames)
+    for k, f in enumerate(out):  # "turn yourself and exit the room": leaving faces the door
+        after = [g for g in out[k + 1 :] if g.action != "note"]
+        sideless = f.action == "turn" and f.problem == "missing_side"
+        if sideless and after and after[0].action == "exit":
+            out[k] = replace(f, action="note", problem=None)
     sided = {where[k][0] for k, f in enumerate(out) if f.action == "count" and f.direction}
     for k, f in enumerate(out):
         if f.problem == "missing_side" and where[k][0] in sided:

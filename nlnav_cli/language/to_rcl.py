@@ -181,7 +181,8 @@ class _Route:
         return self.out[-1].name.startswith(turns)
 
     def just_entered(self) -> bool:
-        last = self.out[-1].name if self.out else None
+        done = [c.name for c in self.out if c.name != "save_location"]  # a name is no move
+        last = done[-1] if done else None
         return (last in _AFTER_ENTERING or last == "cross_junction") and self.pending is None
 
 
