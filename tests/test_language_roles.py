@@ -90,6 +90,8 @@ CASES = [
     ("enter the gap without a door on the right", [["count_wide_right", 1]]),
     ("go to the large opening on the right near the end", [["count_wide_right", 1]]),
     ("take the big room on the left", [["count_doors_left", 1]]),
+    ("turn right. you will see an opening on the left, without door. enter there.",
+     [["turn_right"], ["count_wide_left", 1]]),
     ("turn left into the big hall", [["count_halls_left", 1]]),
     ("go in the open door on your right", [["count_doors_right", 1]]),
     ("the second door on the right, opposite the laundry doors", [["count_doors_right", 2]]),

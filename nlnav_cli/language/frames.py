@@ -120,6 +120,12 @@ def _kind(block: list[Sym], lex: Lexicon) -> str | None:
 _NO_DOOR = frozenset({"no", "without", "not"})
 
 
+def said_wide(block: list[Sym], lex: Lexicon) -> bool:
+    """A block that only says an opening is wide or has no door ("..., without door",
+    "a big open one"): what the opening just chosen is like, no step of its own."""
+    return _wide(block, lex) and not any(s.cls in ("VERB", "SIDE", "ORD", "NEXT") for s in block)
+
+
 def _wide(block: list[Sym], lex: Lexicon) -> bool:
     """An opening picked by its width: a wide word before a noun that is not a door, a
     room or a hallway ("the big opening", "the open waiting area", "a wide gap"), or a

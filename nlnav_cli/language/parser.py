@@ -16,7 +16,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from nlnav_cli.language.blocks import Sym, split_blocks_with_joins, symbolize
-from nlnav_cli.language.frames import Frame, block_frames, furniture_passed
+from nlnav_cli.language.frames import Frame, block_frames, furniture_passed, said_wide
 from nlnav_cli.language.joins import PASS, continues_skip, merge_blocks
 from nlnav_cli.language.lexicon import Lexicon, load_lexicon
 from nlnav_cli.language.names import LEAD_FILLERS, place_name
@@ -159,6 +159,11 @@ def parse_tokens(
         if not got and _points_at_it(block, lex) and frames and frames[-1].action == "mention":
             frames[-1] = replace(frames[-1], action="count", count=None, relative=True)
             got = []  # "there's a door on your right. That's it.": that one
+        wide_said = not got and bool(frames) and said_wide(block, lex)
+        if wide_said:  # "then a big opening on the left, without door": that one is wide
+            counts = [j for j, f in enumerate(frames) if f.action in DECISIONS | {"mention"}]
+            if counts and frames[counts[-1]].action in ("count", "mention"):
+                frames[counts[-1]] = replace(frames[counts[-1]], kind="wide")
         label = None if got else _label(block, lex)
         if label is not None:  # the goal's name: at the end it names where the route ends
             said = tuple(s.text for s in block)
@@ -169,7 +174,7 @@ def parse_tokens(
         earlier = [f for f in frames if f.action in DECISIONS and not naming]
         joins_hall = _joins_the_hall(frames, decided[-1]) if decided else False
         fixing = correcting or _corrects(block, lex)  # "no, sorry, it's the first door": a fix
-        asks_nothing = False
+        asks_nothing = wide_said
         fixed_side = fixed_before if got and not fixing else None
         fixed_before = None
         dash_fix = join in _DASHES and bool(frames) and corrected_side(frames[-1:], got) is not None

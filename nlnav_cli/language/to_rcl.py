@@ -70,6 +70,7 @@ class _Route:
         self.driven = False
         self.skips: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
         self.mentions: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
+        self.mentioned_kind: str | None = None  # of the opening mentioned last
         self.passed_upto: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
         self.pass_said = False  # a pass was said outright ("go past"), not "not the first"
         self.solo = solo
@@ -253,13 +254,16 @@ def _apply_one(route: _Route, f: Frame) -> None:
             route.only_passing = True
     elif a == "mention":
         route.mentions[f.direction] += f.count or 1
+        route.mentioned_kind = f.kind
         if route.pending is None:
             route.pending = "move"
             route.only_passing = True
     elif a == "count" and f.refers and f.direction:
         side = f.direction
-        if route.mentioned(side):
-            route.count(side, route.passed(side) + route.mentioned(side))
+        if route.mentioned(side):  # "you'll see a big opening on the left. Enter there."
+            kind = route.mentioned_kind if route.mentioned_kind == "wide" else None
+            n = route.passed(side) + route.mentioned(side)
+            route.count(side, 1 if kind else n, kind)
         elif not route.just_entered() and route.pending is None:
             route.pending = "move"  # "go in" with nothing mentioned: drive in
     elif a == "count" and f.direction:
