@@ -237,6 +237,25 @@ def test_a_doorway_across_the_hallway_is_found() -> None:
     assert doorway_ahead(view_of(cast(corridor())), LIMITS.half_width_m, 1.8) is None
 
 
+def l_bend_right(door: tuple[float, float] | None) -> list[Seg]:
+    """The hallway (walls at +-0.6) ends in a wall at x = 1.5; its right wall stops at
+    x = 0.4, where a side hallway goes off right; ``door`` (y from, to) is in the end wall."""
+    segs: list[Seg] = [(-2.0, 0.6, 1.5, 0.6), (-2.0, -0.6, 0.4, -0.6), (0.4, -0.6, 0.4, -3.0)]
+    if door is None:
+        return [*segs, (1.5, -3.0, 1.5, 0.6)]
+    lo, hi = door
+    return [*segs, (1.5, -3.0, 1.5, lo), (1.5, hi, 1.5, 0.6), (1.5, lo, 1.6, lo)]
+
+
+def test_a_doorway_flush_with_the_side_that_opens_at_the_end_is_found() -> None:
+    # the L-bend of the apartment: the door in the end wall reaches 0.1 m past the right
+    # wall's line, where the side hallway opens; the end wall runs on past its jamb
+    door = doorway_ahead(view_of(cast(l_bend_right((-0.7, 0.1)))), LIMITS.half_width_m, 1.8)
+    assert door is not None
+    assert_allclose(door, 1.5, atol=0.1)
+    assert doorway_ahead(view_of(cast(l_bend_right(None))), LIMITS.half_width_m, 1.8) is None
+
+
 def test_median_is_numpys_bit_for_bit() -> None:
     """geometry.median replaces np.median on the controller's hot path: same float, odd and
     even sizes, ties, one element; nan for none."""

@@ -137,14 +137,21 @@ def obstacle_ahead(view: View, bumper_m: float, half_lane_m: float) -> bool:
     return span < 0.9
 
 
+JAMB_OUT_M = 0.2  # a door's jamb this far past the hallway's wall line (a wall's thickness)
+ACROSS_M = 0.25  # ...with the wall across running on past the jamb at least this far
+
+
 def doorway_ahead(view: View, half_width_m: float, corridor_max_m: float) -> float | None:
     """Distance ahead (axis frame x) of a doorway across the hallway, or None.
 
     A hallway that runs into a wall with a door-sized hole in it ends there:
     a slice of the way ahead is narrowed from *both* sides to between the
     robot's width and 1.05 m. A box by one wall narrows only one side, so it
-    is not a doorway. Only checked while the robot is in a hallway (both
-    walls within ``corridor_max_m``).
+    is not a doorway. The hole may also be flush with a side that opens at the
+    end (an L-bend whose end wall has a door): narrowed on one side, and on the
+    other the jamb lies just past the wall line with the wall across running on
+    beyond it in the same slice (a side door's jamb is only a wall thick). Only
+    checked while the robot is in a hallway (both walls within ``corridor_max_m``).
     """
     ax, ay = view.ax, view.ay
     here = (ax > -0.3) & (ax < 0.25) & (np.abs(ay) < 1.6)
@@ -154,20 +161,26 @@ def doorway_ahead(view: View, half_width_m: float, corridor_max_m: float) -> flo
     if hi0 - lo0 > corridor_max_m:
         return None
     bin_m = 0.1
-    sel = (ax > 0.3) & (ax < 2.5) & (ay > lo0 - 0.05) & (ay < hi0 + 0.05)
+    reach = JAMB_OUT_M + ACROSS_M + 0.05
+    sel = (ax > 0.3) & (ax < 2.5) & (ay > lo0 - reach) & (ay < hi0 + reach)
     if not np.any(sel):
         return None
     bins = ((ax[sel] - 0.3) / bin_m).astype(int)
     y = ay[sel]
     n = int(bins.max()) + 1
-    right = np.full(n, -np.inf)
-    left = np.full(n, np.inf)
+    right, right_out = np.full(n, -np.inf), np.full(n, np.inf)
+    left, left_out = np.full(n, np.inf), np.full(n, -np.inf)
     neg = y < 0.0
     np.maximum.at(right, bins[neg], y[neg])
+    np.minimum.at(right_out, bins[neg], y[neg])
     np.minimum.at(left, bins[~neg], y[~neg])
+    np.maximum.at(left_out, bins[~neg], y[~neg])
     width = left - right
-    inward = (right > lo0 + 0.08) & (left < hi0 - 0.08)
-    door = inward & (width >= 2.0 * half_width_m + 0.1) & (width <= 1.05)
+    in_r, in_l = right > lo0 + 0.08, left < hi0 - 0.08
+    flush_r = (right < lo0 - 0.02) & (right >= lo0 - JAMB_OUT_M) & (right - right_out >= ACROSS_M)
+    flush_l = (left > hi0 + 0.02) & (left <= hi0 + JAMB_OUT_M) & (left_out - left >= ACROSS_M)
+    across = (in_r & in_l) | (in_r & flush_l) | (flush_r & in_l)
+    door = across & (width >= 2.0 * half_width_m + 0.1) & (width <= 1.05)
     idx = np.nonzero(door)[0]
     if idx.size == 0:
         return None

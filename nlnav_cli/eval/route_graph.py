@@ -22,6 +22,7 @@ from functools import cached_property
 
 import numpy as np
 
+from nlnav_cli.control.hall import ACROSS_M, JAMB_OUT_M
 from nlnav_cli.control.params import ControlParams
 from nlnav_cli.eval.floor import RES_M, Floor, build_floor
 from nlnav_cli.eval.side_counter import LIDAR_RANGE_M, SWEEP_M, count_openings
@@ -191,7 +192,7 @@ class RouteGraph:
         view = self.floor.view(h)
         lane_end = view.lane_end(u0, line, lim.half_width_m + p.guard_margin_m)
         u, dl, dr = view.depths(u0 - 0.6, lane_end, line, LIDAR_RANGE_M)
-        door = self._doorway_ahead(u, dl, dr, u0)
+        door = self._doorway_ahead(u, dl, dr, u0, view, line)
         stop = min(lane_end, door or math.inf)
         ops: list[Opening] = []
         for side, d in (("left", dl), ("right", dr)):
@@ -201,12 +202,22 @@ class RouteGraph:
         return Leg(h, line, u0, lane_end, door, tuple(ops), _end_kind(ops, door, lane_end))
 
     def _doorway_ahead(
-        self, u: np.ndarray, dl: np.ndarray, dr: np.ndarray, u0: float
+        self, u: np.ndarray, dl: np.ndarray, dr: np.ndarray, u0: float, view, line: float  # type: ignore[no-untyped-def]
     ) -> float | None:
         """The controller's ``doorway_ahead`` on the raster: from a narrow hall (both walls
         within ``doorway_hall_max_m``), a slice 0.3-2.5 m ahead narrowed from both sides to
-        a door's width (robot width + 0.1 up to 1.05 m)."""
+        a door's width (robot width + 0.1 up to 1.05 m), or narrowed from one side with the
+        other jamb just past the wall line and the wall across running on beyond it."""
         p, lim = self.params, self.limits
+
+        def flush(d: np.ndarray, here: float, j: np.ndarray, sign: float) -> np.ndarray:
+            near = (d[j] > here + 0.02) & (d[j] <= here + JAMB_OUT_M)
+            return near & np.array([
+                not any(self.floor.is_free(*view.to_world(float(u[k]), line + sign * v))
+                        for v in (float(d[k]) + 0.05, float(d[k]) + ACROSS_M - 0.02))
+                for k in j
+            ], dtype=bool)  # fmt: skip
+
         width = dl + dr
         cand = np.nonzero((width >= 2 * lim.half_width_m + 0.1) & (width <= 1.05))[0]
         if cand.size == 0:
@@ -217,7 +228,12 @@ class RouteGraph:
             if width[i] > p.doorway_hall_max_m:
                 continue
             ahead = cand[(u[cand] > u[i] + 0.3) & (u[cand] < u[i] + 2.5)]
-            hit = ahead[(dl[ahead] < dl[i] - 0.08) & (dr[ahead] < dr[i] - 0.08)]
+            in_l, in_r = dl[ahead] < dl[i] - 0.08, dr[ahead] < dr[i] - 0.08
+            across = in_l & in_r
+            if not np.all(across):
+                across |= in_l & flush(dr, float(dr[i]), ahead, -1.0)
+                across |= in_r & flush(dl, float(dl[i]), ahead, 1.0)
+            hit = ahead[across]
             if hit.size:
                 return float(u[hit[0]] - 0.5 * RES_M)
         return None
