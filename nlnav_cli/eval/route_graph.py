@@ -24,7 +24,7 @@ import numpy as np
 
 from nlnav_cli.control.hall import ACROSS_M, JAMB_OUT_M
 from nlnav_cli.control.params import ControlParams
-from nlnav_cli.eval.floor import RES_M, Floor, build_floor
+from nlnav_cli.eval.floor import RES_M, Floor, FloorView, build_floor
 from nlnav_cli.eval.side_counter import LIDAR_RANGE_M, SWEEP_M, count_openings
 from nlnav_cli.sim.interfaces import RobotLimits
 from nlnav_cli.sim.robots import robot_limits
@@ -202,7 +202,7 @@ class RouteGraph:
         return Leg(h, line, u0, lane_end, door, tuple(ops), _end_kind(ops, door, lane_end))
 
     def _doorway_ahead(
-        self, u: np.ndarray, dl: np.ndarray, dr: np.ndarray, u0: float, view, line: float  # type: ignore[no-untyped-def]
+        self, u: np.ndarray, dl: np.ndarray, dr: np.ndarray, u0: float, view: FloorView, line: float
     ) -> float | None:
         """The controller's ``doorway_ahead`` on the raster: from a narrow hall (both walls
         within ``doorway_hall_max_m``), a slice 0.3-2.5 m ahead narrowed from both sides to
