@@ -7,6 +7,8 @@ the left, and the counter sums what it sees through it.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 from test_control_geometry import LIMITS, Seg, cast
@@ -94,3 +96,85 @@ def test_a_straight_side_wall_is_found_beside_a_door_but_not_in_a_door_frame() -
     # in the east door frame of the room, facing out across a hallway
     frame = room([("e", 0.2, 1.1)]) + [(1.6, 0.2, 1.6, -1.5), (1.6, 1.1, 1.6, 1.5)]
     assert wall(frame, x0=1.55, y0=0.65) is None
+
+
+# -- count_wide: a doorless opening wider than any door, told from doors and junctions --------
+def wide_calls(segs: list[Seg], xs: np.ndarray, noise_m: float = 0.0, seed: int = 0) -> list:
+    """What count_wide_left makes of each opening at every sweep (``kinds.as_kind``),
+    the robot driving along y = 0 at the x of ``xs``; then at the end, as when the drive
+    stops there."""
+    from nlnav_cli.control.behaviours.kinds import WIDE, as_kind, lane_end
+
+    rng = np.random.default_rng(seed)
+    p = ControlParams()
+    counter = SideCounter("left", p)
+    calls: list[list] = []
+    for x in xs:
+        scan = cast(segs, x0=float(x))
+        if noise_m:
+            r = scan.ranges_m + rng.normal(0.0, noise_m, scan.ranges_m.size)
+            scan = type(scan)(0.0, r)
+        bx, by = base_points(scan, LIMITS)
+        counter.update(float(x), 0.0, side_distance(scan, "left", 10.0), bx, by)
+        end_x = float(x) + lane_end(bx, by, LIMITS, p.guard_margin_m)
+        calls.append(
+            [as_kind(WIDE, counter, i, counter.kind(i, float(x)), float(x), end_x, p)
+             for i in range(len(counter.openings))]
+        )  # fmt: skip
+    last = [counter.kind(i, math.inf) or DOOR for i in range(len(counter.openings))]
+    calls.append([as_kind(WIDE, counter, i, k, math.inf, end_x, p) for i, k in enumerate(last)])
+    return calls
+
+
+def first_call(calls: list[list]) -> list:
+    """Each opening's first decided kind (what the count acts on), in order."""
+    n = len(calls[-1])
+    return [next((c[i] for c in calls if len(c) > i and c[i] is not None), None) for i in range(n)]
+
+
+@pytest.mark.parametrize("noise_m", [0.0, 0.01, 0.03])
+def test_a_doorless_opening_wider_than_any_door_is_wide_before_the_robot_passes_it(
+    noise_m: float,
+) -> None:
+    from nlnav_cli.control.behaviours.kinds import WIDE
+
+    segs = with_left(room_behind(3.0, 5.0, 1.8, 6.5), 3.0, 5.0)  # 2 m, no door
+    calls = wide_calls(segs, ALONG, noise_m)
+    assert first_call(calls) == [WIDE]
+    decided = next(x for x, c in zip(ALONG, calls, strict=False) if c and c[0] == WIDE)
+    assert decided < 5.0  # before the far jamb: the robot need not back up to enter
+
+
+@pytest.mark.parametrize("noise_m", [0.0, 0.01, 0.03])
+@pytest.mark.parametrize(
+    "opening",
+    [
+        room_behind(3.0, 4.6, 1.8, 6.5),  # a 1.6 m double door: the widest door
+        room_behind(3.0, 4.65, 1.8, 6.5),  # 1.65 m: no wider than door_max_m + 0.05
+        room_behind(3.0, 3.9, 1.5, 5.5),  # a plain door
+        hall_off(3.0, 5.5),  # a 2.5 m side hallway
+    ],
+)
+def test_doors_and_side_hallways_are_never_wide(opening: list[Seg], noise_m: float) -> None:
+    from nlnav_cli.control.behaviours.kinds import WIDE
+
+    far = max(s[0] for s in opening if s[1] == 0.6)
+    calls = wide_calls(with_left(opening, 3.0, far), ALONG, noise_m)
+    assert all(WIDE not in c for c in calls)
+
+
+def test_a_junction_at_the_end_is_never_wide() -> None:
+    """The way ends at a crossing hall 2.4 m across, a bench in its far corner (the clinic's
+    side corridor meeting the hall): the bench bounds the gap on the left at 1.9 m and the
+    crossing hall's far wall shows through it as a room would; nor is the right arm wide,
+    whose far side is the wall ahead."""
+    from nlnav_cli.control.behaviours.kinds import WIDE
+
+    segs: list[Seg] = [
+        (-2.0, 0.6, 3.0, 0.6), (-2.0, -0.6, 3.0, -0.6),  # the corridor, up to the crossing
+        (3.0, 0.6, 3.0, 8.0), (3.0, -0.6, 3.0, -8.0),  # the crossing hall's near wall
+        (5.4, -8.0, 5.4, 8.0),  # ... and its far wall, ahead
+        (4.9, 0.85, 5.4, 0.85), (4.9, 0.85, 4.9, 1.35), (4.9, 1.35, 5.4, 1.35),  # the bench
+    ]  # fmt: skip
+    calls = wide_calls(segs, np.arange(0.0, 4.95, 0.05))
+    assert calls[-1] and all(WIDE not in c for c in calls)

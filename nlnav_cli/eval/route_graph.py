@@ -233,11 +233,18 @@ class RouteGraph:
                 if region is not None:
                     break
         width = far - near
+        at_end = far >= stop - 0.1
         if self.is_hall(region):
             kind = "hall"
+        elif at_end or round(width, 2) <= self.params.door_max_m + 0.05:
+            # (to the cm: a 1.65 m gap is no wider than a door, as the RCL contract says;
+            # a gap whose far side is the wall ending the way is where it turns, not a
+            # doorway cut in the side wall: a leg that runs on through a door across its
+            # end finds the room's inside there)
+            kind = "door"
         else:
-            kind = "door" if width <= self.params.door_max_m + 0.05 else "wide"
-        return Opening(side, near, far, wall, conf, kind, region, far >= stop - 0.1)
+            kind = "wide"
+        return Opening(side, near, far, wall, conf, kind, region, at_end)
 
     # -- the graph as a whole (for display and tests) ------------------------------------
     def hall_legs(self) -> list[tuple[str, Leg]]:

@@ -45,6 +45,7 @@ MAX_BENDS = 12
 DOOR_IS_OPPOSITE_M = 0.3  # as the controller: a doorway this near the junction's far side
 INSIDE_M = 0.3  # ...and through it once this far past its plane (behaviours/junction.py)
 OPEN_M = 1.4  # both sides farther than this at the start: a room, as the controller reads it
+_NOUNS = {"doors": "door", "halls": "hallway", "wide": "wide opening"}  # as kinds.NOUNS says
 _DRIVES = frozenset(
     {"move_forward", "count_left", "count_right", "count_doors_left", "count_doors_right",
      "count_halls_left", "count_halls_right", "count_wide_left", "count_wide_right",
@@ -150,7 +151,8 @@ class SymbolicExecutor:
                 name.split("_")[1]
             )
             kind = None if self.today else kind
-            self._count(str(name.rsplit("_", 1)[1]), int(arg), kind)  # type: ignore[arg-type]
+            noun = _NOUNS.get(name.split("_")[1], "opening") if kind is not None else "opening"
+            self._count(str(name.rsplit("_", 1)[1]), int(arg), kind, noun)  # type: ignore[arg-type]
         elif name in ("last_left", "last_right"):
             self._last(name.split("_")[1], int(arg))  # type: ignore[arg-type]
         elif name in ("pass_left", "pass_right"):
@@ -180,7 +182,9 @@ class SymbolicExecutor:
         else:
             raise _Fail("robot.unknown_command", name=name)
 
-    def _count(self, side: str, n: int, kinds: tuple[str, ...] | None) -> None:
+    def _count(
+        self, side: str, n: int, kinds: tuple[str, ...] | None, noun: str = "opening"
+    ) -> None:
         r, p = self.robot, self.robot.graph.params
         leg = self._count_leg()
         stop = r.stop_at(leg, p.stop_gap_m)
@@ -190,7 +194,7 @@ class SymbolicExecutor:
             seen = [o for o in seen if o.kind in kinds]
         if len(seen) < n:
             r.along(leg, stop)
-            raise _Fail("robot.count_not_found", ordinal=ordinal(n), noun="opening", side=side)
+            raise _Fail("robot.count_not_found", ordinal=ordinal(n), noun=noun, side=side)
         r.along(leg, max(seen[n - 1].confirm_m, leg.start_m))
         r.enter(leg, seen[n - 1])
 

@@ -11,15 +11,21 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from nlnav_cli.control.contracts import Failure
 from nlnav_cli.control.counting import enter, feed, new_counter
 from nlnav_cli.control.drive import follow
 from nlnav_cli.control.driver import CommandFailed, Driver, View
-from nlnav_cli.control.openings import DOOR, HALL, SideCounter
+from nlnav_cli.control.openings import DOOR, HALL, KindEvidence, SideCounter
 from nlnav_cli.control.params import ControlParams
 from nlnav_cli.messages import ordinal
+from nlnav_cli.sim.interfaces import RobotLimits
 
 WIDE = "wide"
+END_M = 0.15  # a far jamb this near the wall ahead is that wall: the opening ends the way
+WIDER_M = 0.025  # a gap reads wide once it measures this much over door_max_m + 0.05
+# (jambs are measured to 1-2 cm; openings are drawn to 5 cm, so a 1.65 m one stays a door)
 NOUNS = {DOOR: "door", HALL: "hallway", WIDE: "wide opening"}
 
 
@@ -47,7 +53,11 @@ def count_kind_and_enter(
     def hook(view: View) -> bool:
         feed(drv, counter, view)
         s = drv.along(view)[0]
-        kinds = [_as(kind, counter, i, counter.kind(i, s), p) for i in range(len(counter.openings))]
+        end_s = s + lane_end(view.ax, view.ay, drv.limits, p.guard_margin_m)
+        kinds = [
+            as_kind(kind, counter, i, counter.kind(i, s), s, end_s, p)
+            for i in range(len(counter.openings))
+        ]
         matching = [i for i, k in enumerate(kinds) if k == kind]
         undecided = [i for i, k in enumerate(kinds) if k is None]
         drv.counted = len(matching)
@@ -59,10 +69,13 @@ def count_kind_and_enter(
     how = follow(drv, stop_gap_m=p.stop_gap_m, max_m=p.max_forward_m, on_view=hook)
     if how != "hook":
         # at the end: an opening still undecided is judged by what was seen of it
-        s = drv.along()[0]
+        view = drv.sense()
+        s = drv.along(view)[0]
+        end_s = s + lane_end(view.ax, view.ay, drv.limits, p.guard_margin_m)
         final = [
             i for i in range(len(counter.openings))
-            if _as(kind, counter, i, counter.kind(i, s) or _final_kind(counter, i), p) == kind
+            if as_kind(kind, counter, i, counter.kind(i, s) or _final_kind(counter, i), math.inf,
+                   end_s, p) == kind
         ]  # fmt: skip
         if len(final) < n:
             fields = {"ordinal": ordinal(n), "noun": NOUNS[kind], "side": side}
@@ -78,14 +91,42 @@ def _final_kind(counter: SideCounter, i: int) -> str:
     return counter.evidence[i].final_kind(width) if i < len(counter.evidence) else DOOR
 
 
-def _as(want: str, counter: SideCounter, i: int, seen: str | None, p: ControlParams) -> str | None:
-    """The kind of opening ``i`` for a count of ``want``. A wide opening is still a door
-    for count_doors (a room is entered through it); for count_wide a doorway into a room
-    reads WIDE once its jambs are seen farther apart than any door, and is undecided
-    while its far jamb is still ahead."""
+def lane_end(ax: np.ndarray, ay: np.ndarray, limits: RobotLimits, margin_m: float) -> float:
+    """How far ahead of the robot (axis frame) the way ends: the nearest hit in its lane."""
+    lane = (ax > limits.half_length_m - 0.02) & (np.abs(ay) <= limits.half_width_m + margin_m)
+    return float(np.min(ax[lane], initial=math.inf))
+
+
+def as_kind(
+    want: str,
+    counter: SideCounter,
+    i: int,
+    seen: str | None,
+    s: float,
+    end_s: float,
+    p: ControlParams,
+) -> str | None:
+    """The kind of opening ``i`` for a count of ``want``, the robot at ``s`` along the axis
+    and the way ahead ending at ``end_s``.
+
+    A wide opening is still a door for count_doors (a room is entered through it). For
+    count_wide a doorway into a room reads WIDE once both jambs are seen farther apart
+    than any door (``door_max_m`` + 0.05) and what shows through it is a room and no
+    hallway: a room's hits outnumber hits on the lines going on from the jambs three to
+    one. A junction can look like a door for a sweep or two (a bench in the far corner of
+    a T bounds the gap; the crossing hall's far wall shows as a room), so it stays
+    undecided while the robot comes up to it and is a plain door once passed. An opening
+    whose far side is the wall that ends the way is where the hallway turns (doors by a
+    corner show rooms through both of its sides), never a doorway cut in the side wall;
+    and one whose far jamb was never seen has no width to go by: neither is wide."""
     if want != WIDE or seen != DOOR:
         return seen
     op = counter.openings[i]
     if not math.isfinite(op.far_s):
         return None
-    return WIDE if op.far_s - op.near_s > p.door_max_m + 0.05 else DOOR
+    if op.far_s - op.near_s <= p.door_max_m + 0.05 + WIDER_M or op.far_s >= end_s - END_M:
+        return DOOR
+    ev = counter.evidence[i] if i < len(counter.evidence) else KindEvidence()
+    if ev.room >= 3 * ev.hall:
+        return WIDE
+    return None if s <= op.far_s + 0.3 else DOOR
