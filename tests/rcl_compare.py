@@ -12,7 +12,7 @@ def kind_blind(queue: list) -> list:
     out = []
     for cmd in queue:
         name = cmd[0]
-        for kind in ("count_doors_", "count_halls_"):
+        for kind in ("count_doors_", "count_halls_", "count_wide_"):
             name = name.replace(kind, "count_")
         out.append([name, *cmd[1:]])
     return out

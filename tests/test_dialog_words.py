@@ -98,6 +98,8 @@ def test_quoted_words_are_few_short_and_clean() -> None:
         (Command("pass_right", 1), "go past the first opening on the right"),
         (Command("pass_left", 2), "go past the 2nd opening on the left"),
         (Command("exit_room"), "leave the room"),
+        (Command("count_wide_left", 1), "go into the wide opening on the left"),
+        (Command("count_wide_right", 2), "go into the 2nd wide opening on the right"),
     ],
 )
 def test_describe_each_command(cmd: Command, text: str) -> None:

@@ -116,3 +116,35 @@ def test_physics_reaches_the_oracle_s_region_on_a_small_sample() -> None:
         for row in rows:
             assert reaches(row) and agrees(row), row
     assert run_world  # the campaign's own runner is the one used above (same wiring)
+
+
+def test_the_oracle_s_wide_openings_are_the_generator_s_doorless_ones() -> None:
+    """count_wide's oracle: an opening is wide where the world cuts a gap into a room
+    wider than any door (over ``door_max_m`` + 0.05, to the cm), and every such gap off a
+    hallway is one. Not the inside of a room a leg runs on into through a door at its end,
+    nor a junction."""
+    from nlnav_cli.control.params import ControlParams
+
+    widest_door = ControlParams().door_max_m + 0.05
+    found = 0
+    for seed in SEEDS:
+        w = world(seed)
+        g = graph_for(w)
+        cuts: dict[str, list[float]] = {}  # room -> widths of its wide cuts off a hallway
+        for d in w.doors:
+            width = round(max(d[2] - d[0], d[3] - d[1]), 2)
+            sides = {s[0] for s in w.spaces if _touches(d, tuple(s[1:]))}
+            if width > widest_door and any(g.is_hall(r) for r in sides):
+                for r in sides - g.hall_regions:
+                    cuts.setdefault(r, []).append(width)
+        seen: set[str] = set()
+        for _, leg in g.hall_legs():
+            for o in leg.openings:
+                if o.kind == "wide":
+                    assert o.region is not None and not g.is_hall(o.region), (seed, o)
+                    assert any(abs(o.width_m - c) < 0.1 for c in cuts.get(o.region, [])), (
+                        seed, o)  # fmt: skip
+                    seen.add(o.region)
+        assert seen == set(cuts), seed
+        found += len(seen)
+    assert found >= 40  # the generator draws one in eight rooms doorless, 1.5-3 m

@@ -87,6 +87,60 @@ def test_count_doors_and_halls_count_one_kind_and_today_every_opening_counts() -
     _fails(CROSS, "start", [["count_doors_left", 2]], "robot.count_not_found")
 
 
+def test_count_wide_counts_only_doorless_openings_wider_than_any_door() -> None:
+    # the clinic's 2 m waiting-area opening, from the entrance and from two rooms, passing
+    # the 0.9-1 m doors on that side; the 1.2 m x-ray door and the side corridor are no wide
+    # opening on the right, nor the side corridor's T into the hall (a bench in its corner)
+    _ok("clinic", "start", [["count_wide_left", 1]], ("hall", "waiting"))
+    _ok("clinic", "in_lab", [["turn_around"], ["exit_room"], ["count_right", 1],
+                             ["down_hall_turn", "left"], ["count_wide_right", 1]],
+        ("lab", "side_hall", "hall", "waiting"))  # fmt: skip
+    _ok("clinic", "in_treatment",
+        [["turn_right"], ["exit_room"], ["turn_right"], ["count_wide_right", 1]],
+        ("treatment", "hall", "waiting"))  # fmt: skip
+    out = _fails("clinic", "start", [["count_wide_right", 1]], "robot.count_not_found")
+    assert out.failure is not None
+    assert out.failure.text() == "I could not find a 1st wide opening on the right."
+    _fails("clinic", "in_lab", [["exit_room"], ["turn_right"], ["count_wide_left", 1]],
+           "robot.count_not_found")  # fmt: skip
+    _ok("apartment", "start", [["down_hall_turn", "right"], ["count_wide_left", 1]],
+        ("hall", "living_room"))  # fmt: skip
+    # a double door is a door: the ring's 1.6 m lobby door, the school's 1.4 m library door
+    _fails("ring", "start", [["count_wide_right", 1]], "robot.count_not_found")
+    _ok("ring", "start", [["count_doors_right", 1]], ("south_hall", "lobby"))
+    _fails("school", "start", [["cross_junction"], ["count_wide_right", 1]],
+           "robot.count_not_found")  # fmt: skip
+    # a wide opening is a door to count_doors; today's controller counted every opening
+    _ok("clinic", "start", [["count_doors_left", 1]], ("hall", "waiting"))
+    _ok("clinic", "start", [["count_wide_right", 1]], ("hall", "toilet"), today=True)
+
+
+def test_a_gap_that_ends_the_way_is_no_wide_opening() -> None:
+    # a 1.8 m hall meets a crossing hall; straight across it a 1.25 m door into a classroom
+    # (the way runs on through it). The classroom's inside, right of the door, is no
+    # doorway cut in a side wall; nor is the 1.65 m gap, no wider than door_max_m + 0.05.
+    text = """
+name corner
+space hall_west 0 0 1.8 8
+space hall_north 0 8 8 9.8
+space classroom 0.1 9.9 3.25 12.5
+door 0.6 9.8 1.85 9.9
+space den 1.9 2.0 5.0 5.0
+door 1.8 2.5 1.9 4.15
+pose start 0.9 0.5 90
+"""
+    from nlnav_cli.eval.route_graph import RouteGraph
+    from nlnav_cli.sim.world import parse_world
+
+    w = parse_world(text, "corner")
+    leg = RouteGraph(w).leg(0.9, 0.5, 1)
+    kinds = [(o.region, o.kind) for o in leg.side("right")]
+    assert kinds == [("den", "door"), ("hall_north", "hall"), ("classroom", "door")]
+    out = expected_outcome(w, "start", [["count_wide_right", 1]])
+    assert out.status is RobotState.ERROR and out.failure is not None
+    assert out.failure.key == "robot.count_not_found"
+
+
 def test_last_and_pass_in_the_office() -> None:
     _ok("office", "start", [["last_left", 1]], ("corridor", "L5"))
     _ok("office", "start", [["last_left", 2]], ("corridor", "L4"))
