@@ -117,12 +117,13 @@ def wide_calls(segs: list[Seg], xs: np.ndarray, noise_m: float = 0.0, seed: int 
         bx, by = base_points(scan, LIMITS)
         counter.update(float(x), 0.0, side_distance(scan, "left", 10.0), bx, by)
         end_x = float(x) + lane_end(bx, by, LIMITS, p.guard_margin_m)
+        xy = (bx + float(x), by)
         calls.append(
-            [as_kind(WIDE, counter, i, counter.kind(i, float(x)), float(x), end_x, p)
+            [as_kind(WIDE, counter, i, counter.kind(i, float(x)), float(x), end_x, p, xy)
              for i in range(len(counter.openings))]
         )  # fmt: skip
     last = [counter.kind(i, math.inf) or DOOR for i in range(len(counter.openings))]
-    calls.append([as_kind(WIDE, counter, i, k, math.inf, end_x, p) for i, k in enumerate(last)])
+    calls.append([as_kind(WIDE, counter, i, k, math.inf, end_x, p, xy) for i, k in enumerate(last)])
     return calls
 
 
@@ -163,18 +164,33 @@ def test_doors_and_side_hallways_are_never_wide(opening: list[Seg], noise_m: flo
     assert all(WIDE not in c for c in calls)
 
 
-def test_a_junction_at_the_end_is_never_wide() -> None:
+@pytest.mark.parametrize("bench_y", [0.85, 0.6])
+def test_a_junction_at_the_end_is_never_wide(bench_y: float) -> None:
     """The way ends at a crossing hall 2.4 m across, a bench in its far corner (the clinic's
     side corridor meeting the hall): the bench bounds the gap on the left at 1.9 m and the
-    crossing hall's far wall shows through it as a room would; nor is the right arm wide,
-    whose far side is the wall ahead."""
+    crossing hall's far wall shows through it as a room would. With the bench on the wall
+    line (as a skewed heading shows it) the hallway's walls do not show on the jamb lines:
+    the right side open across the same gap tells it. Nor is the right arm wide, whose far
+    side is the wall ahead."""
     from nlnav_cli.control.behaviours.kinds import WIDE
 
+    b0, b1 = bench_y, bench_y + 0.5
     segs: list[Seg] = [
         (-2.0, 0.6, 3.0, 0.6), (-2.0, -0.6, 3.0, -0.6),  # the corridor, up to the crossing
         (3.0, 0.6, 3.0, 8.0), (3.0, -0.6, 3.0, -8.0),  # the crossing hall's near wall
         (5.4, -8.0, 5.4, 8.0),  # ... and its far wall, ahead
-        (4.9, 0.85, 5.4, 0.85), (4.9, 0.85, 4.9, 1.35), (4.9, 1.35, 5.4, 1.35),  # the bench
+        (4.9, b0, 5.4, b0), (4.9, b0, 4.9, b1), (4.9, b1, 5.4, b1),  # the bench
     ]  # fmt: skip
     calls = wide_calls(segs, np.arange(0.0, 4.95, 0.05))
     assert calls[-1] and all(WIDE not in c for c in calls)
+
+
+def test_a_wide_opening_just_before_a_dead_end_is_wide() -> None:
+    # 0.4 m of wall past it, then the end wall; the right wall runs on across from it
+    from nlnav_cli.control.behaviours.kinds import WIDE
+
+    segs: list[Seg] = [
+        (-2.0, 0.6, 3.0, 0.6), (5.0, 0.6, 5.4, 0.6), (-2.0, -0.6, 5.4, -0.6),
+        (5.4, -0.6, 5.4, 0.6), *room_behind(3.0, 5.0, 1.8, 6.5),
+    ]  # fmt: skip
+    assert first_call(wide_calls(segs, np.arange(0.0, 4.95, 0.05))) == [WIDE]

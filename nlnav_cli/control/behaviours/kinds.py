@@ -24,6 +24,7 @@ from nlnav_cli.sim.interfaces import RobotLimits
 
 WIDE = "wide"
 END_M = 0.15  # a far jamb this near the wall ahead is that wall: the opening ends the way
+END_ZONE_M = 0.6  # ...and this near it, part of the end when the other side opens too
 WIDER_M = 0.025  # a gap reads wide once it measures this much over door_max_m + 0.05
 # (jambs are measured to 1-2 cm; openings are drawn to 5 cm, so a 1.65 m one stays a door)
 NOUNS = {DOOR: "door", HALL: "hallway", WIDE: "wide opening"}
@@ -55,7 +56,7 @@ def count_kind_and_enter(
         s = drv.along(view)[0]
         end_s = s + lane_end(view.ax, view.ay, drv.limits, p.guard_margin_m)
         kinds = [
-            as_kind(kind, counter, i, counter.kind(i, s), s, end_s, p)
+            as_kind(kind, counter, i, counter.kind(i, s), s, end_s, p, (view.ax + s, view.ay))
             for i in range(len(counter.openings))
         ]
         matching = [i for i, k in enumerate(kinds) if k == kind]
@@ -75,7 +76,7 @@ def count_kind_and_enter(
         final = [
             i for i in range(len(counter.openings))
             if as_kind(kind, counter, i, counter.kind(i, s) or _final_kind(counter, i), math.inf,
-                   end_s, p) == kind
+                       end_s, p, (view.ax + s, view.ay)) == kind
         ]  # fmt: skip
         if len(final) < n:
             fields = {"ordinal": ordinal(n), "noun": NOUNS[kind], "side": side}
@@ -105,6 +106,7 @@ def as_kind(
     s: float,
     end_s: float,
     p: ControlParams,
+    scan_xy: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> str | None:
     """The kind of opening ``i`` for a count of ``want``, the robot at ``s`` along the axis
     and the way ahead ending at ``end_s``.
@@ -118,7 +120,10 @@ def as_kind(
     undecided while the robot comes up to it and is a plain door once passed. An opening
     whose far side is the wall that ends the way is where the hallway turns (doors by a
     corner show rooms through both of its sides), never a doorway cut in the side wall;
-    and one whose far jamb was never seen has no width to go by: neither is wide."""
+    and one whose far jamb was never seen has no width to go by: neither is wide. Nor is
+    a gap ending less than ``END_ZONE_M`` before that wall with the other side open across
+    it too (``scan_xy``: this sweep's hits, along the axis as ``s`` and across it): that is
+    a crossing hall at the end, whatever stands in its far corner."""
     if want != WIDE or seen != DOOR:
         return seen
     op = counter.openings[i]
@@ -126,7 +131,26 @@ def as_kind(
         return None
     if op.far_s - op.near_s <= p.door_max_m + 0.05 + WIDER_M or op.far_s >= end_s - END_M:
         return DOOR
+    if (
+        op.far_s >= end_s - END_ZONE_M
+        and scan_xy is not None
+        and _open_across(*scan_xy, counter.side, op.near_s, op.far_s, op.threshold_m)
+    ):
+        return DOOR
     ev = counter.evidence[i] if i < len(counter.evidence) else KindEvidence()
     if ev.room >= 3 * ev.hall:
         return WIDE
     return None if s <= op.far_s + 0.3 else DOOR
+
+
+def _open_across(
+    ax: np.ndarray, ay: np.ndarray, side: str, near_x: float, far_x: float, threshold_m: float
+) -> bool:
+    """Whether the other side is open across the gap near_x..far_x (along the axis, as the
+    hits ``ax``): in most of its 10 cm slices no hit is nearer than ``threshold_m`` there."""
+    sign = -1.0 if side == "left" else 1.0
+    lat = sign * ay
+    sel = (lat > 0.05) & (lat < threshold_m) & (ax > near_x + 0.1) & (ax < far_x - 0.1)
+    slices = max(int((far_x - near_x - 0.2) / 0.1), 1)
+    closed = np.unique(np.floor((ax[sel] - near_x - 0.1) / 0.1)).size
+    return closed < 0.5 * slices
