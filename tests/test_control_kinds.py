@@ -194,3 +194,13 @@ def test_a_wide_opening_just_before_a_dead_end_is_wide() -> None:
         (5.4, -0.6, 5.4, 0.6), *room_behind(3.0, 5.0, 1.8, 6.5),
     ]  # fmt: skip
     assert first_call(wide_calls(segs, np.arange(0.0, 4.95, 0.05))) == [WIDE]
+
+
+def test_an_opening_with_nothing_seen_through_it_is_not_wide() -> None:
+    # 1.8 m onto open floor beyond the lidar's reach: a door by default once passed, but
+    # nothing shows it is a room, so it is not called wide (the hall the robot came out
+    # into, seen from its doorway)
+    from nlnav_cli.control.behaviours.kinds import WIDE
+
+    calls = wide_calls(with_left([], 3.0, 4.8), ALONG)
+    assert calls[-1] and all(WIDE not in c for c in calls)

@@ -25,6 +25,7 @@ from nlnav_cli.sim.interfaces import RobotLimits
 WIDE = "wide"
 END_M = 0.15  # a far jamb this near the wall ahead is that wall: the opening ends the way
 END_ZONE_M = 0.6  # ...and this near it, part of the end when the other side opens too
+ROOM_HITS = 6  # a wide opening shows a room (KindEvidence.kind's count), never by default
 WIDER_M = 0.025  # a gap reads wide once it measures this much over door_max_m + 0.05
 # (jambs are measured to 1-2 cm; openings are drawn to 5 cm, so a 1.65 m one stays a door)
 NOUNS = {DOOR: "door", HALL: "hallway", WIDE: "wide opening"}
@@ -113,17 +114,19 @@ def as_kind(
 
     A wide opening is still a door for count_doors (a room is entered through it). For
     count_wide a doorway into a room reads WIDE once both jambs are seen farther apart
-    than any door (``door_max_m`` + 0.05) and what shows through it is a room and no
-    hallway: a room's hits outnumber hits on the lines going on from the jambs three to
-    one. A junction can look like a door for a sweep or two (a bench in the far corner of
-    a T bounds the gap; the crossing hall's far wall shows as a room), so it stays
-    undecided while the robot comes up to it and is a plain door once passed. An opening
-    whose far side is the wall that ends the way is where the hallway turns (doors by a
-    corner show rooms through both of its sides), never a doorway cut in the side wall;
-    and one whose far jamb was never seen has no width to go by: neither is wide. Nor is
-    a gap ending less than ``END_ZONE_M`` before that wall with the other side open across
-    it too (``scan_xy``: this sweep's hits, along the axis as ``s`` and across it): that is
-    a crossing hall at the end, whatever stands in its far corner."""
+    than any door (``door_max_m`` + 0.05, by ``WIDER_M``) and a room shows through it and
+    no hallway: at least ``ROOM_HITS`` room hits, three for each hit on the lines going on
+    from the jambs (a door by default, passed with nothing seen, is no ground to call it
+    wide). A junction can look like a door for a sweep or two (a bench in the far corner
+    of a T bounds the gap; the crossing hall's far wall shows as a room), so it stays
+    undecided while the robot comes up to it and is a plain door once passed.
+
+    Never wide: an opening whose far jamb was never seen (no width to go by); one whose
+    far side is the wall that ends the way (where the hallway turns; doors by the corner
+    show rooms through both its sides); one ending less than ``END_ZONE_M`` before that
+    wall with the other side open across it too (``scan_xy``: this sweep's hits, along the
+    axis as ``s`` and across it): a crossing hall at the end, whatever stands in its
+    corner."""
     if want != WIDE or seen != DOOR:
         return seen
     op = counter.openings[i]
@@ -138,7 +141,7 @@ def as_kind(
     ):
         return DOOR
     ev = counter.evidence[i] if i < len(counter.evidence) else KindEvidence()
-    if ev.room >= 3 * ev.hall:
+    if ev.room >= max(ROOM_HITS, 3 * ev.hall):
         return WIDE
     return None if s <= op.far_s + 0.3 else DOOR
 
