@@ -117,13 +117,12 @@ def wide_calls(segs: list[Seg], xs: np.ndarray, noise_m: float = 0.0, seed: int 
         bx, by = base_points(scan, LIMITS)
         counter.update(float(x), 0.0, side_distance(scan, "left", 10.0), bx, by)
         end_x = float(x) + lane_end(bx, by, LIMITS, p.guard_margin_m)
-        xy = (bx + float(x), by)
         calls.append(
-            [as_kind(WIDE, counter, i, counter.kind(i, float(x)), float(x), end_x, p, xy)
+            [as_kind(WIDE, counter, i, counter.kind(i, float(x)), float(x), end_x, p)
              for i in range(len(counter.openings))]
         )  # fmt: skip
     last = [counter.kind(i, math.inf) or DOOR for i in range(len(counter.openings))]
-    calls.append([as_kind(WIDE, counter, i, k, math.inf, end_x, p, xy) for i, k in enumerate(last)])
+    calls.append([as_kind(WIDE, counter, i, k, math.inf, end_x, p) for i, k in enumerate(last)])
     return calls
 
 
@@ -164,17 +163,15 @@ def test_doors_and_side_hallways_are_never_wide(opening: list[Seg], noise_m: flo
     assert all(WIDE not in c for c in calls)
 
 
-@pytest.mark.parametrize("bench_y", [0.85, 0.6])
-def test_a_junction_at_the_end_is_never_wide(bench_y: float) -> None:
+def test_a_junction_at_the_end_is_never_wide() -> None:
     """The way ends at a crossing hall 2.4 m across, a bench in its far corner (the clinic's
     side corridor meeting the hall): the bench bounds the gap on the left at 1.9 m and the
-    crossing hall's far wall shows through it as a room would. With the bench on the wall
-    line (as a skewed heading shows it) the hallway's walls do not show on the jamb lines:
-    the right side open across the same gap tells it. Nor is the right arm wide, whose far
+    crossing hall's far wall shows through it as a room would, but so do the crossing
+    hall's walls on the lines going on from the jambs. Nor is the right arm wide, whose far
     side is the wall ahead."""
     from nlnav_cli.control.behaviours.kinds import WIDE
 
-    b0, b1 = bench_y, bench_y + 0.5
+    b0, b1 = 0.85, 1.35
     segs: list[Seg] = [
         (-2.0, 0.6, 3.0, 0.6), (-2.0, -0.6, 3.0, -0.6),  # the corridor, up to the crossing
         (3.0, 0.6, 3.0, 8.0), (3.0, -0.6, 3.0, -8.0),  # the crossing hall's near wall

@@ -24,7 +24,6 @@ from nlnav_cli.sim.interfaces import RobotLimits
 
 WIDE = "wide"
 END_M = 0.15  # a far jamb this near the wall ahead is that wall: the opening ends the way
-END_ZONE_M = 0.6  # ...and this near it, part of the end when the other side opens too
 ROOM_HITS = 6  # a wide opening shows a room (KindEvidence.kind's count), never by default
 WIDER_M = 0.025  # a gap reads wide once it measures this much over door_max_m + 0.05
 # (jambs are measured to 1-2 cm; openings are drawn to 5 cm, so a 1.65 m one stays a door)
@@ -57,7 +56,7 @@ def count_kind_and_enter(
         s = drv.along(view)[0]
         end_s = s + lane_end(view.ax, view.ay, drv.limits, p.guard_margin_m)
         kinds = [
-            as_kind(kind, counter, i, counter.kind(i, s), s, end_s, p, (view.ax + s, view.ay))
+            as_kind(kind, counter, i, counter.kind(i, s), s, end_s, p)
             for i in range(len(counter.openings))
         ]
         matching = [i for i, k in enumerate(kinds) if k == kind]
@@ -77,7 +76,7 @@ def count_kind_and_enter(
         final = [
             i for i in range(len(counter.openings))
             if as_kind(kind, counter, i, counter.kind(i, s) or _final_kind(counter, i), math.inf,
-                       end_s, p, (view.ax + s, view.ay)) == kind
+                       end_s, p) == kind
         ]  # fmt: skip
         if len(final) < n:
             fields = {"ordinal": ordinal(n), "noun": NOUNS[kind], "side": side}
@@ -107,7 +106,6 @@ def as_kind(
     s: float,
     end_s: float,
     p: ControlParams,
-    scan_xy: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> str | None:
     """The kind of opening ``i`` for a count of ``want``, the robot at ``s`` along the axis
     and the way ahead ending at ``end_s``.
@@ -121,12 +119,9 @@ def as_kind(
     of a T bounds the gap; the crossing hall's far wall shows as a room), so it stays
     undecided while the robot comes up to it and is a plain door once passed.
 
-    Never wide: an opening whose far jamb was never seen (no width to go by); one whose
+    Never wide: an opening whose far jamb was never seen (no width to go by), or one whose
     far side is the wall that ends the way (where the hallway turns; doors by the corner
-    show rooms through both its sides); one ending less than ``END_ZONE_M`` before that
-    wall with the other side open across it too (``scan_xy``: this sweep's hits, along the
-    axis as ``s`` and across it): a crossing hall at the end, whatever stands in its
-    corner."""
+    show rooms through both its sides)."""
     if want != WIDE or seen != DOOR:
         return seen
     op = counter.openings[i]
@@ -134,26 +129,7 @@ def as_kind(
         return None
     if op.far_s - op.near_s <= p.door_max_m + 0.05 + WIDER_M or op.far_s >= end_s - END_M:
         return DOOR
-    if (
-        op.far_s >= end_s - END_ZONE_M
-        and scan_xy is not None
-        and _open_across(*scan_xy, counter.side, op.near_s, op.far_s, op.threshold_m)
-    ):
-        return DOOR
     ev = counter.evidence[i] if i < len(counter.evidence) else KindEvidence()
     if ev.room >= max(ROOM_HITS, 3 * ev.hall):
         return WIDE
     return None if s <= op.far_s + 0.3 else DOOR
-
-
-def _open_across(
-    ax: np.ndarray, ay: np.ndarray, side: str, near_x: float, far_x: float, threshold_m: float
-) -> bool:
-    """Whether the other side is open across the gap near_x..far_x (along the axis, as the
-    hits ``ax``): in most of its 10 cm slices no hit is nearer than ``threshold_m`` there."""
-    sign = -1.0 if side == "left" else 1.0
-    lat = sign * ay
-    sel = (lat > 0.05) & (lat < threshold_m) & (ax > near_x + 0.1) & (ax < far_x - 0.1)
-    slices = max(int((far_x - near_x - 0.2) / 0.1), 1)
-    closed = np.unique(np.floor((ax[sel] - near_x - 0.1) / 0.1)).size
-    return closed < 0.5 * slices
