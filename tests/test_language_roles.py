@@ -71,6 +71,10 @@ CASES = [
     ("the first door on the left, that is the lab. enter.",
      [["count_doors_left", 1], ["save_location", "lab"]]),
     ("turn yourself and go out of the room, then right", [["exit_room"], ["count_right", 1]]),
+    # courtesy and hedges before a go-to or an errand are not part of it
+    ("yo go to the kitchen", [["go_to_location", "kitchen"]]),
+    ("hello! kindly take this tiffin to the kitchen.", [["go_to_location", "kitchen"]]),
+    ("could you maybe go to the bathroom?", [["go_to_location", "bathroom"]]),
     # one door named by its count and by its place from the end is one decision
     ("fourth door on your left. second-last on that side.", [["count_doors_left", 4]]),
     ("take the last door on the right, the fifth one", [["last_right", 1]]),

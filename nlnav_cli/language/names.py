@@ -66,12 +66,17 @@ def place_name(
     return " ".join(words)
 
 
+_HEDGES = frozenset({"now", "maybe", "perhaps", "possibly", "kindly", "please"})
+
+
 def named_frame(block: list[Sym], lex: Lexicon, known: frozenset[str]) -> Frame | None:
     """Arrival ("this is the kitchen"), go-to ("take me to room 101") and purpose clauses."""
     lead = 0
-    while lead < len(block) and block[lead].text in LEAD_FILLERS:
+    while lead < len(block) and (  # "kindly take this to Priya", "yo go to the kitchen"
+        block[lead].text in LEAD_FILLERS or block[lead].text in lex.courtesy_words
+    ):
         lead += 1
-    body = [s for s in block[lead:] if s.text != "now"]
+    body = [s for s in block[lead:] if s.text not in _HEDGES]  # "could you maybe go to"
     words = [s.text for s in body]
     used = frozenset(s.index for s in block)
     texts = tuple(s.text for s in block)
