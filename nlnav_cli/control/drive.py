@@ -126,7 +126,7 @@ def drive_to_s(drv: Driver, s_goal: float, tol_m: float = 0.012) -> None:
                 break
             if fol.gap_now() <= p.stop_gap_m * 0.6:
                 break  # cannot get closer safely; turn from here
-            speed = max(0.03, min(p.cruise_mps * 0.7, 1.2 * abs(err)))
+            speed = max(p.creep_min_mps, min(p.creep_max_mps, p.creep_gain_per_s * abs(err)))
             view = drv.step(fol.twist(speed, p.stop_gap_m * 0.6))
             if view is not None:
                 fol.update(view)

@@ -11,14 +11,22 @@ class ControlParams:
     # driving
     cruise_mps: float = 0.26  # clamped to the model's max_linear_mps
     approach_mps: float = 0.08  # speed for short precise moves (centring on a door)
+    # drive_to_s (centring on a door): speed = gain x distance to go, within [min, max];
+    # gain x control period (0.2) is well below 1, so the approach cannot overshoot, and
+    # the floor moves 2.5 mm a control step against the 12 mm tolerance
+    creep_gain_per_s: float = 4.0
+    creep_min_mps: float = 0.05
+    creep_max_mps: float = 0.22
     default_forward_m: float = 1.0  # move_forward without a distance
     max_forward_m: float = 45.0  # bound on any single drive (generated worlds: ~40 m straights)
     max_command_s: float = 240.0  # bound on any single command (simulated seconds)
     # turning
-    turn_slow_rad: float = math.radians(25.0)  # start slowing this far from the target
+    # start slowing this far from the target: at the full 1.82 rad/s a control step turns
+    # 5.2 degrees, and turn_by never asks for more than 0.8x the error a step
+    turn_slow_rad: float = math.radians(12.0)
     turn_min_radps: float = 0.12
     turn_tolerance_rad: float = math.radians(0.4)
-    turn_settle_s: float = 0.3
+    turn_settle_s: float = 0.25  # within tolerance and still (< 0.02 rad/s) this long
     # front guard: the swept rectangle ahead of the bumper
     guard_margin_m: float = 0.06  # added to the half width on both sides
     stop_gap_m: float = 0.22  # stop when the nearest point ahead is this close to the bumper
