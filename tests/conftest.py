@@ -5,6 +5,9 @@ gives the same run: every random draw comes from one seed, in the tests too."""
 
 from __future__ import annotations
 
+import os
+import shutil
+import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -13,6 +16,37 @@ from hypothesis import settings
 
 settings.register_profile("nlnav", derandomize=True, database=None)
 settings.load_profile("nlnav")
+
+
+_PYCACHE_ENV = ("PYTHONPYCACHEPREFIX", "PYTHONDONTWRITEBYTECODE")
+_saved_env: dict[str, str | None] = {}
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """Give the ``nlnav`` processes that tests start one bytecode cache for the whole run.
+
+    The environment may set PYTHONDONTWRITEBYTECODE (the worktrees have no __pycache__),
+    and then every child compiled every module it imports again: tenths of a CPU second
+    for each of the dozens of launches. The cache lives in a temporary folder outside the
+    tree and goes at the end of the run; the xdist workers inherit it from the controller.
+    Nothing a test checks depends on it: only how long a launch takes to import."""
+    if os.environ.get("PYTEST_XDIST_WORKER") or "PYTHONPYCACHEPREFIX" in _saved_env:
+        return
+    _saved_env.update({k: os.environ.get(k) for k in _PYCACHE_ENV})
+    os.environ["PYTHONPYCACHEPREFIX"] = tempfile.mkdtemp(prefix="nlnav-test-pycache-")
+    os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
+
+
+def pytest_unconfigure(config: pytest.Config) -> None:
+    if not _saved_env:
+        return
+    shutil.rmtree(os.environ["PYTHONPYCACHEPREFIX"], ignore_errors=True)
+    for key, value in _saved_env.items():
+        if value is None:
+            os.environ.pop(key, None)
+        else:
+            os.environ[key] = value
+    _saved_env.clear()
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:
