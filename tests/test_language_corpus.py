@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 from rcl_compare import kind_blind
 
-from nlnav_cli.language.parser import parse
+from nlnav_cli.language.parser import parse_many
 from nlnav_cli.rcl import queue_to_json
 
 CORPUS = Path(__file__).parent / "corpus" / "directions.jsonl"
@@ -45,10 +45,12 @@ def test_corpus_covers_both_worlds(world: str) -> None:
 
 
 def test_corpus_pass_rate() -> None:
+    """Batched (one spaCy pass, 2-3x cheaper): parse_many gives what parse gives, pinned in
+    test_eval_parse_only and identical on this whole corpus when it was switched."""
     rows = load_rows()
     failures = []
-    for row in rows:
-        got = kind_blind(queue_to_json(parse(row["text"]).rcl))
+    for row, parsed in zip(rows, parse_many([r["text"] for r in rows]), strict=True):
+        got = kind_blind(queue_to_json(parsed.rcl))
         if got not in [kind_blind(q) for q in acceptable(row)]:
             failures.append(
                 f"line {row['line']}: {row['text']!r}\n  got {got}\n  want {acceptable(row)}"
