@@ -351,38 +351,10 @@ def test_a_turn_at_the_end_into_a_side_open_from_the_start() -> None:
     assert out.status is RobotState.READY and out.final_region == "storage"
 
 
-OUT_OF_MASTER = [["exit_room"]]  # the apartment: out into the east leg of the L, facing west
-
-
-@pytest.mark.parametrize(
-    "to_corner", [[["down_hall_turn", "left"]], [["go_down_hall"], ["turn_left"]]]
-)
-def test_the_door_abreast_of_the_corner_turned_at_counts_first(to_corner: list) -> None:
-    # apartment: west down the hall to its end and left (south); the kitchen door in the west
-    # wall spans the turn point, right beside a person who has turned: "turn left, and the
-    # first door on your right is the kitchen". down_hall_turn's advance takes the robot past
-    # it, so the count runs from the turn point; the bath door is the second.
-    q = [*OUT_OF_MASTER, *to_corner]
-    _ok("apartment", "in_master", [*q, ["count_doors_right", 1]], ("master_bedroom", "hall",
-        "kitchen"))  # fmt: skip
-    _ok("apartment", "in_master", [*q, ["count_right", 1]], ("master_bedroom", "hall", "kitchen"))
-    _ok("apartment", "in_master", [*q, ["count_doors_right", 2]], ("master_bedroom", "hall",
-        "bath"))  # fmt: skip
-    # house: the same corner (B's door spans the end of hall2 where it meets hall1); people
-    # there say "skip the door at the corner, the next door on your right"
-    q = [["turn_around"], ["exit_room"], ["count_right", 1], ["down_hall_turn", "left"]]
-    q += to_corner
-    _ok("house", "in_C", [*q, ["count_doors_right", 1]], ("C", "hall2", "hall1", "B"))
-    _ok("house", "in_C", [*q, ["count_doors_right", 2]], ("C", "hall2", "hall1", "A"))
-
-
-@pytest.mark.parametrize(
-    "to_corner", [[["down_hall_turn", "right"]], [["go_down_hall"], ["turn_right"]]]
-)
-def test_what_is_behind_the_corner_turned_at_is_not_counted(to_corner: list) -> None:
-    # apartment: north up the hall and right (east) at its top; the kitchen door is behind,
-    # and on the right the way the robot came (the hall's north leg) spans the turn point:
-    # neither counts, the first on the left is the living room, on the right the study
-    _ok("apartment", "start", [*to_corner, ["count_doors_left", 1]], ("hall", "living_room"))
-    _ok("apartment", "start", [*to_corner, ["count_left", 1]], ("hall", "living_room"))
-    _ok("apartment", "start", [*to_corner, ["count_right", 1]], ("hall", "study"))
+def test_the_door_at_the_corner_turned_on_the_spot_is_not_counted() -> None:
+    # house: follow hall2 to its end, turn left on the spot; B's door is beside the robot
+    # there, but it was ahead as the robot came: "the first door on your right" is A
+    # (the executor keeps the same rule; issue 14 dev set, where people say so)
+    q = [["turn_around"], ["exit_room"], ["count_right", 1], ["go_down_hall"], ["turn_left"]]
+    out = expected_outcome("house", "in_C", [*q, ["count_doors_right", 1]])
+    assert out.status is RobotState.READY and out.final_region == "A"

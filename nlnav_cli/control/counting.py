@@ -9,7 +9,6 @@ toward it, advance past the door frame. count_doors/halls_X: behaviours/kinds.py
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -24,14 +23,6 @@ from nlnav_cli.control.turning import turn_by
 from nlnav_cli.messages import ordinal
 
 
-@dataclass(frozen=True)
-class Turned:
-    """A turn made where a hallway ends: to which side, and where (odometry s on the new axis)."""
-
-    side: str
-    s: float
-
-
 def feed(drv: Driver, counter: SideCounter, view: View) -> Opening | None:
     """Give the counter this sweep: the side distance and the robot's place on the axis."""
     s, l_robot = drv.along(view)
@@ -41,11 +32,7 @@ def feed(drv: Driver, counter: SideCounter, view: View) -> Opening | None:
 
 
 def new_counter(
-    drv: Driver,
-    side: str,
-    seed: bool = True,
-    after_s: float | None = None,
-    turned: Turned | None = None,
+    drv: Driver, side: str, seed: bool = True, after_s: float | None = None
 ) -> SideCounter:
     """A counter for ``side`` that already holds an opening the robot starts beside.
 
@@ -58,14 +45,10 @@ def new_counter(
     Just over a crossing (``after_s``: its far corner, from cross_junction) the wall
     need only run on ahead, and the opening must begin past that corner: "over the
     crossing, then the first door on the left" is the door right after it.
-    After a turn where a hallway ends (``turned``: down_hall_turn's advance took the robot
-    past the turn point) the opening counted first is the one abreast of the turn point: a
-    person who turns at a corner counts the door right beside them there, not one wholly
-    behind them; on the side turned to, what is abreast of the turn point is the way they came.
     """
     counter = SideCounter(side, drv.params)
     view = drv.sense()
-    if not seed or in_door_frame(view.bx, view.by) or (turned and turned.side == side):
+    if not seed or in_door_frame(view.bx, view.by):
         return counter  # the jambs beside are the door the robot stands in, not one to count
     far = drv.params.far_side_m
     wall = straight_wall(view.ax, view.ay, side, far, one_way=True, behind_too=after_s is None)
@@ -79,11 +62,10 @@ def new_counter(
     lane = (view.ax < 0.0) & (np.abs(view.ay) < drv.limits.half_width_m)
     rear = float(np.min(-view.ax[lane], initial=np.inf))
     past = -math.inf if after_s is None else after_s - 0.05
-    at = s if turned is None else turned.s  # abreast of here, or of the turn point
     beside = [
         op
         for op in side_gaps(drv, counter, side, view, front + drv.limits.half_length_m, wall)
-        if op.near_s <= at + 0.05 and op.far_s >= at - 0.1 and op.near_s - s > 0.15 - rear
+        if op.near_s <= s + 0.05 and op.far_s >= s - 0.1 and op.near_s - s > 0.15 - rear
         and op.near_s >= past
     ]
     if beside:
@@ -99,10 +81,9 @@ def count_and_enter(
     *,
     seed: bool = True,
     after_s: float | None = None,
-    turned: Turned | None = None,
 ) -> None:
     """Drive counting openings on ``side``; enter the Nth, or fail at the end of the hallway."""
-    counter = new_counter(drv, side, seed, after_s, turned)
+    counter = new_counter(drv, side, seed, after_s)
     drv.counted, drv.target = 0, n
 
     def hook(view: View) -> bool:
@@ -121,9 +102,8 @@ def count_and_enter(
 WALK_BACK_M = 1.5  # an opening farther behind than this is walked back to, not reversed to
 
 
-def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int = -1) -> float:
-    """Centre on the counter's opening ``index``, turn toward it and advance inside; returns
-    the turn point (odometry s along the new axis)."""
+def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int = -1) -> None:
+    """Centre on the counter's opening ``index``, turn toward it and advance inside."""
     p = drv.params
     op = counter.openings[index]
     if index == -1 and not math.isfinite(op.far_s):
@@ -167,7 +147,6 @@ def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int
         # something just inside (a box in the room): fine once the body is past the frame
         if exc.failure.key != "robot.blocked" or drv.along()[0] - s0 < op.wall_m + 0.3:
             raise
-    return s0
 
 
 def _turn(drv: Driver, delta_rad: float, on_turn=None) -> None:
@@ -178,9 +157,8 @@ def _turn(drv: Driver, delta_rad: float, on_turn=None) -> None:
         on_turn(False)
 
 
-def down_hall_turn(drv: Driver, side: str, on_turn=None, *, seed: bool = True) -> Turned:
-    """Go to the end of the hallway, then turn into the opening there on ``side`` if any;
-    returns the turn point (a count next counts the door abreast of it: ``new_counter``).
+def down_hall_turn(drv: Driver, side: str, on_turn=None, *, seed: bool = True) -> None:
+    """Go to the end of the hallway, then turn into the opening there on ``side`` if any.
 
     Not with ``seed`` False into the room the robot just came out of (beside where it
     starts): near the end of a hallway that door is within reach of the end."""
@@ -197,7 +175,7 @@ def down_hall_turn(drv: Driver, side: str, on_turn=None, *, seed: bool = True) -
     if op is None:
         raise CommandFailed(Failure("robot.no_turn_at_end", {"side": side}))
     counter.openings.append(op)
-    return Turned(side, enter(drv, counter, side, on_turn))
+    enter(drv, counter, side, on_turn)
 
 
 def side_gaps(
@@ -274,11 +252,10 @@ def last_and_enter(
     *,
     seed: bool = True,
     after_s: float | None = None,
-    turned: Turned | None = None,
 ) -> None:
     """Drive to the end remembering openings on ``side``, go back to the Nth from the end, enter."""
     p = drv.params
-    counter = new_counter(drv, side, seed, after_s, turned)
+    counter = new_counter(drv, side, seed, after_s)
     drv.counted, drv.target = 0, None
     s_start = drv.along()[0]
 
@@ -324,13 +301,7 @@ def _overlap(a: Opening, b: Opening) -> bool:
 
 
 def pass_openings(
-    drv: Driver,
-    side: str,
-    n: int,
-    *,
-    seed: bool = True,
-    after_s: float | None = None,
-    turned: Turned | None = None,
+    drv: Driver, side: str, n: int, *, seed: bool = True, after_s: float | None = None
 ) -> None:
     """Drive on past N openings on ``side`` without turning; stop just past the Nth's far jamb.
 
@@ -338,7 +309,7 @@ def pass_openings(
     that a count started here does not see that opening again.
     """
     p = drv.params
-    counter = new_counter(drv, side, seed, after_s, turned)
+    counter = new_counter(drv, side, seed, after_s)
     drv.counted, drv.target = 0, n
 
     def goal() -> float | None:

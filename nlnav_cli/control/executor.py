@@ -27,7 +27,6 @@ from nlnav_cli.control.contracts import (
     Tracker,
 )
 from nlnav_cli.control.counting import (
-    Turned,
     count_and_enter,
     down_hall_turn,
     last_and_enter,
@@ -66,7 +65,7 @@ class Executor:
         self._in_frame = False  # exit_room left the robot in a door frame, facing out
         self._left_room = False  # ...and it has at most turned since: the room is beside it
         self._followed = False  # the last drive followed a hall to its end (go_down_hall)
-        self._turned: Turned | None = None  # a turn where a hall ends: a count next counts from it
+        self._at_corner = False  # ...and then turned on the spot there
         self._crossed_s: float | None = None  # cross_junction stopped past this far corner
         self.tracker.observe(self._drv.odom, self.io.scan())
 
@@ -150,38 +149,29 @@ class Executor:
         crossed, self._crossed_s = self._crossed_s, None
         if cmd.name in ("turn_left", "turn_right") and in_frame:
             step_out_of_frame(self._drv)  # turn in the hallway, not in the frame
-        turned, self._turned = self._turned, None
-        failure = self._dispatch(cmd, saved, seed=not left_room, after_s=crossed, turned=turned)
+        at_corner, self._at_corner = self._at_corner, False
+        seed = not left_room and not at_corner
+        failure = self._dispatch(cmd, saved, seed=seed, after_s=crossed)
         still = cmd.name in ("save_location", "stop")
-        # after a turn where the hall ends the door abreast of the turn point counts first, one
-        # wholly behind it does not (``new_counter``); down_hall_turn's advance takes the robot
-        # past that point, a turn on the spot where go_down_hall stopped leaves it there
-        if failure is None and cmd.name in ("turn_left", "turn_right") and self._followed:
-            self._turned = Turned(cmd.name.removeprefix("turn_"), self._drv.along()[0])
-        elif failure is None and still:
-            self._turned = turned
+        # turned on the spot where the hall it followed ends: the door beside is the corner's,
+        # ahead of it as it came (people do not count it), not one along the new way
+        on_spot = cmd.name in ("turn_left", "turn_right")
+        self._at_corner = failure is None and (on_spot and self._followed or at_corner and still)
         followed = cmd.name == "go_down_hall" or self._followed and still
         self._followed = failure is None and followed
         if failure is None and still:
             self._crossed_s = crossed  # a count after the crossing still counts from it
         self._in_frame = failure is None and (cmd.name == "exit_room" or in_frame and still)
-        turning = cmd.name in ("turn_left", "turn_right", "turn_around")
+        turned = cmd.name in ("turn_left", "turn_right", "turn_around")
         self._left_room = failure is None and (
-            cmd.name == "exit_room" or left_room and (still or turning)
+            cmd.name == "exit_room" or left_room and (still or turned)
         )
         return failure
 
     def _dispatch(
-        self,
-        cmd: Command,
-        saved: list[str],
-        *,
-        seed: bool,
-        after_s: float | None = None,
-        turned: Turned | None = None,
+        self, cmd: Command, saved: list[str], *, seed: bool, after_s: float | None = None
     ) -> Failure | None:
         drv, name, arg = self._drv, cmd.name, cmd.arg
-        after = {"seed": seed, "after_s": after_s, "turned": turned}
         if name == "stop":
             drv.halt()
         elif name == "move_forward":
@@ -194,26 +184,28 @@ class Executor:
             turn_by(drv, math.pi)
         elif name in ("count_left", "count_right"):
             side = name.split("_")[1]
-            count_and_enter(drv, side, int(arg), self._on_turn, **after)
+            count_and_enter(drv, side, int(arg), self._on_turn, seed=seed, after_s=after_s)
         elif name.startswith(("count_doors_", "count_halls_", "count_wide_")):
             kind = {"doors": DOOR, "halls": HALL, "wide": WIDE}[name.split("_")[1]]
             side = name.rsplit("_", 1)[1]
-            count_kind_and_enter(drv, side, int(arg), kind, self._on_turn, **after)
+            count_kind_and_enter(
+                drv, side, int(arg), kind, self._on_turn, seed=seed, after_s=after_s
+            )
         elif name == "cross_junction":
             self._crossed_s = cross_junction(drv)
         elif name in ("last_left", "last_right"):
             side = name.split("_")[1]
-            last_and_enter(drv, side, int(arg), self._on_turn, **after)
+            last_and_enter(drv, side, int(arg), self._on_turn, seed=seed, after_s=after_s)
         elif name in ("pass_left", "pass_right"):
-            pass_openings(drv, name.split("_")[1], int(arg), **after)
+            pass_openings(drv, name.split("_")[1], int(arg), seed=seed, after_s=after_s)
         elif name == "exit_room":
             exit_room(drv, self._on_turn)
         elif name == "go_down_hall":
             go_down_hall(drv, self._on_turn)
         elif name == "round_bend":
-            self._turned = round_bend(drv, self._on_turn)
+            round_bend(drv, self._on_turn)
         elif name == "down_hall_turn":
-            self._turned = down_hall_turn(drv, str(arg), self._on_turn, seed=seed)
+            down_hall_turn(drv, str(arg), self._on_turn, seed=seed)
         elif name == "save_location":
             if self.places is None:
                 return Failure("robot.no_places")

@@ -95,10 +95,8 @@ class SymbolicExecutor:
         self._entry: tuple[int, float, float] | None = None
         self._left_room = False  # the first count after exit_room does not count that room
         self._followed = False  # the last drive followed a hall to its end
-        self._turned: str | None = None  # the side of a turn where a hall ends (to count from)
-        self._corner: str | None = None  # ...as it holds for the running command
+        self._at_corner = False  # ...and then turned on the spot there: its door is not counted
         self._seed = True
-        self._turned_to: str | None = None  # the side the last end turn (_end_turn) took
         self.state = RobotState.READY
         self.current: Command | None = None
 
@@ -109,21 +107,15 @@ class SymbolicExecutor:
             try:
                 self._entry, self.robot.entry = self.robot.entry, None
                 left_room, self._left_room = self._left_room, False
-                self._corner, self._turned = self._turned, None
-                self._one(cmd, saved, seed=not left_room)
+                at_corner, self._at_corner = self._at_corner, False
+                self._one(cmd, saved, seed=not left_room and not at_corner)
                 kept = cmd.name in ("save_location", "stop", "turn_left", "turn_right")
                 self._left_room = (
                     cmd.name == "exit_room" or left_room and (kept or cmd.name == "turn_around")
                 )
                 still = cmd.name in ("save_location", "stop")
-                # as the executor: a turn where the hall ends, at its end or on the spot where
-                # go_down_hall stopped; a count next counts the door abreast of the turn point
-                if cmd.name in ("down_hall_turn", "round_bend"):
-                    self._turned = self._turned_to
-                elif cmd.name in ("turn_left", "turn_right") and self._followed:
-                    self._turned = cmd.name.removeprefix("turn_")
-                elif still:
-                    self._turned = self._corner
+                on_spot = cmd.name in ("turn_left", "turn_right")  # as the executor: the corner
+                self._at_corner = on_spot and self._followed or at_corner and still
                 self._followed = cmd.name == "go_down_hall" or self._followed and still
             except _Fail as exc:
                 self.state = RobotState.ERROR
@@ -215,16 +207,11 @@ class SymbolicExecutor:
     def _beside(self, leg: Leg, side: str) -> Opening | None:
         """The opening the robot stands abreast of, which the controller counts first
         (``counting.new_counter``, or its first sweep reads the jamb beside as the wall).
-        Not after a turn into a way (the count runs from the turn point), except where a hall
-        ends (``_corner_beside``); not in a door frame, nor on the first count after exit_room
-        (that is the room just left)."""
+        Not after a turn (the count runs from the turn point), in a door frame, or on
+        the first count after exit_room (that is the room just left)."""
         r = self.robot
         g = r.graph
-        if self.today or not self._seed:
-            return None
-        if self._corner is not None:
-            return self._corner_beside(leg, side)
-        if leg.start_m != r.leg().start_m:
+        if self.today or not self._seed or leg.start_m != r.leg().start_m:
             return None
         if g.floor.in_door(r.x_m, r.y_m):
             return None
@@ -241,24 +228,6 @@ class SymbolicExecutor:
         for o in behind.side(side):
             abreast = o.near_m <= u0 + 0.05 and o.far_m >= u0 - 0.1
             if abreast:
-                return o
-        return None
-
-    def _corner_beside(self, leg: Leg, side: str) -> Opening | None:
-        """After a turn where a hall ends, the opening abreast of the turn point (``leg``
-        starts there), as ``new_counter`` reads it: the door right beside a person who has
-        turned at the corner, not one wholly behind them, nor one starting at the wall behind
-        (the corner); on the side turned to, that is the way the robot came."""
-        g = self.robot.graph
-        if side == self._corner:
-            return None
-        view, u_t = g.floor.view(leg.h), leg.start_m
-        rear = 0.0  # free way behind the turn point, on the line
-        while rear < 2.0 and g.floor.is_free(*view.to_world(u_t - rear - 0.05, leg.line_m)):
-            rear += 0.05
-        x, y = view.to_world(u_t - max(rear - 0.1, 0.0), leg.line_m)
-        for o in g.leg(x, y, leg.h, line_m=leg.line_m).side(side):
-            if o.near_m <= u_t + 0.05 and o.far_m >= u_t - 0.1 and o.near_m > u_t - rear + 0.15:
                 return o
         return None
 
@@ -341,7 +310,6 @@ class SymbolicExecutor:
         if not near:
             raise _Fail("robot.no_turn_at_end", side=side)
         r.enter(leg, near[-1])
-        self._turned_to = side
 
     def _open_beside(self, leg: Leg, side: str, s: float) -> list[Opening]:
         """At the end, a side open all the way from where the drive began (no wall was seen
