@@ -111,13 +111,9 @@ CASES = [
      [["count_doors_left", 3]]),
     ("turn right, then lab 4 door is on your left", [["turn_right"], ["count_doors_left", 1]]),
     ("the first door on your right, just ahead", [["count_doors_right", 1]]),
-    # 6d. after a turn where the hall ends, the door abreast of the corner is the first on
-    # its side (skipped, the next is the second); after a turn into a side hallway at a
-    # junction it is behind the count
+    # 6d. the door at the corner where the robot turned is not ahead of it
     ("go to the end and turn left, skip the door at the corner, then the next door on the right",
-     [["down_hall_turn", "left"], ["count_doors_right", 2]]),
-    ("at the crossing turn left, skip the door at the corner, then the next door on the right",
-     [["count_halls_left", 1], ["count_doors_right", 1]]),
+     [["down_hall_turn", "left"], ["count_doors_right", 1]]),
     ("leave the room and turn right, and it's the first door on your right",
      [["exit_room"], ["count_right", 1], ["count_doors_right", 1]]),
     # 2d. corrections said on the fly

@@ -175,12 +175,11 @@ class _Route:
             self.reset_skips()
 
     def turned_at_corner(self) -> bool:
-        """The last step turned into a side hallway at a junction, and nothing has driven
-        since: a door at that corner is behind the count. (After a turn where a hall ends,
-        the door abreast of the turn point is counted first, so skipping it is a pass.)"""
+        """The last step turned where the hall ends or bends, and nothing has driven since."""
         if self.pending is not None or not self.out:
             return False
-        return self.out[-1].name.startswith("count_halls_")
+        turns = ("down_hall_turn", "round_bend", "turn_left", "turn_right", "count_halls_")
+        return self.out[-1].name.startswith(turns)
 
     def just_entered(self) -> bool:
         done = [c.name for c in self.out if c.name != "save_location"]  # a name is no move
