@@ -254,6 +254,11 @@ def test_a_doorway_flush_with_the_side_that_opens_at_the_end_is_found() -> None:
     assert door is not None
     assert_allclose(door, 1.5, atol=0.1)
     assert doorway_ahead(view_of(cast(l_bend_right(None))), LIMITS.half_width_m, 1.8) is None
+    # a crossing instead (the left wall stops at x = 0.4 too): a door across the cross hall
+    # is for cross_junction, not the end of this hall
+    crossing = [seg for seg in l_bend_right((-0.7, 0.1)) if seg != (-2.0, 0.6, 1.5, 0.6)]
+    crossing += [(-2.0, 0.6, 0.4, 0.6), (0.4, 0.6, 0.4, 3.0)]
+    assert doorway_ahead(view_of(cast(crossing)), LIMITS.half_width_m, 1.8) is None
 
 
 def test_median_is_numpys_bit_for_bit() -> None:

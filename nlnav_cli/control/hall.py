@@ -148,9 +148,10 @@ def doorway_ahead(view: View, half_width_m: float, corridor_max_m: float) -> flo
     a slice of the way ahead is narrowed from *both* sides to between the
     robot's width and 1.05 m. A box by one wall narrows only one side, so it
     is not a doorway. The hole may also be flush with a side that opens at the
-    end (an L-bend whose end wall has a door): narrowed on one side, and on the
-    other the jamb lies just past the wall line with the wall across running on
-    beyond it in the same slice (a side door's jamb is only a wall thick). Only
+    end (an L-bend whose end wall has a door): narrowed on one side, whose wall
+    runs on to it (a door across a crossing hall has none), and on the other the
+    jamb lies just past the wall line with the wall across running on beyond it
+    in the same slice (a side door's jamb is only a wall thick). Only
     checked while the robot is in a hallway (both walls within ``corridor_max_m``).
     """
     ax, ay = view.ax, view.ay
@@ -179,12 +180,20 @@ def doorway_ahead(view: View, half_width_m: float, corridor_max_m: float) -> flo
     in_r, in_l = right > lo0 + 0.08, left < hi0 - 0.08
     flush_r = (right < lo0 - 0.02) & (right >= lo0 - JAMB_OUT_M) & (right - right_out >= ACROSS_M)
     flush_l = (left > hi0 + 0.02) & (left <= hi0 + JAMB_OUT_M) & (left_out - left >= ACROSS_M)
-    across = (in_r & in_l) | (in_r & flush_l) | (flush_r & in_l)
+    run_r, run_l = _runs_on(right, lo0), _runs_on(-left, -hi0)  # the narrowing side's wall
+    across = (in_r & in_l) | (in_r & run_r & flush_l) | (flush_r & in_l & run_l)
     door = across & (width >= 2.0 * half_width_m + 0.1) & (width <= 1.05)
     idx = np.nonzero(door)[0]
     if idx.size == 0:
         return None
     return 0.3 + float(idx[0]) * bin_m
+
+
+def _runs_on(near: np.ndarray, line: float) -> np.ndarray:
+    """Per slice: the slices before it (from 0.3 m ahead) all have a point on the wall line
+    or nearer (``near``: the nearest point's lateral position, larger is nearer), but one."""
+    on = near >= line - 0.08
+    return np.cumsum(on) >= np.arange(on.size)
 
 
 def way_on(view: View, reach_x_m: float, need_m: float, near_m: float = 0.5) -> bool:

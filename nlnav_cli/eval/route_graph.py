@@ -230,9 +230,11 @@ class RouteGraph:
             ahead = cand[(u[cand] > u[i] + 0.3) & (u[cand] < u[i] + 2.5)]
             in_l, in_r = dl[ahead] < dl[i] - 0.08, dr[ahead] < dr[i] - 0.08
             across = in_l & in_r
-            if not np.all(across):
-                across |= in_l & flush(dr, float(dr[i]), ahead, -1.0)
-                across |= in_r & flush(dl, float(dl[i]), ahead, 1.0)
+            if not np.all(across):  # the narrowing side's wall runs on to the slice
+                run_l = np.array([np.all(dl[i:j] <= dl[i] + 0.08) for j in ahead], dtype=bool)
+                run_r = np.array([np.all(dr[i:j] <= dr[i] + 0.08) for j in ahead], dtype=bool)
+                across |= in_l & run_l & flush(dr, float(dr[i]), ahead, -1.0)
+                across |= in_r & run_r & flush(dl, float(dl[i]), ahead, 1.0)
             hit = ahead[across]
             if hit.size:
                 return float(u[hit[0]] - 0.5 * RES_M)
