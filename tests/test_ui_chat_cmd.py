@@ -242,8 +242,7 @@ def test_fresh_and_confirm_flags_and_version(
         assert session.memory_notice().startswith("I'm starting fresh in house")
     finally:
         session.close()
-    with pytest.raises(SystemExit) as exc:
-        main(["--version"])
-    assert exc.value.code == 0 and capsys.readouterr().out.strip() == "nlnav 0.1.0"
+    assert main(["--version"]) == 0  # argparse's exit becomes main's status
+    assert capsys.readouterr().out.strip() == "nlnav 0.1.0"
     help_text = build_parser()._subparsers._group_actions[0].choices["chat"].format_help()
     assert "Piped input starts fresh unless --kb" in " ".join(help_text.split())
