@@ -29,6 +29,7 @@ WALL_HALF_M = 0.05  # the frame's middle lies this far past the jamb line (walls
 HALL_MAX_M = 2.6  # a wall nearer than this straight out of a door is a hallway's far wall
 HALL_OPEN_M = 3.0  # a hallway runs on at least this far one way or the other...
 HALL_KEEPS = 0.75  # ...about as wide as where the robot stands (furniture narrows it a little)
+HALL_LONG_M = 6.0  # ...and is longer than this, end wall to end wall, where both are seen
 WIDE_MAX_M = 3.1  # a doorless opening out of a room is up to this wide (issue 10: 1.5-3 m)
 
 
@@ -93,12 +94,18 @@ def in_hallway(bx: np.ndarray, by: np.ndarray, params: ControlParams) -> bool:
             continue
         if not all(_runs_on(ax, sign * ay, d) for sign, d in zip((1.0, -1.0), near, strict=True)):
             continue
+        # the lane is read square to the walls as fitted, not at the 5 degree step: 10
+        # degrees askew, a narrow room's doorway lets a slanted lane out to the hall beyond
+        ax, ay = to_axis(bx, by, math.radians(deg) - 0.5 * (fits[0][0] + fits[1][0]))  # type: ignore[index]
         # a hallway (6 m or more) goes on at least one way, as wide as here; a narrow
-        # room closes both ends (its door may show the hall beyond, through a narrow gap)
+        # room closes both ends (its door may show the hall beyond, through a narrow gap),
+        # and so does one whose two end walls are both in sight, under HALL_LONG_M apart
         lane = np.abs(ay) < 0.25
+        free = {w: float(np.min(w * ax[lane & (w * ax > 0.0)], initial=FAR_M)) for w in (1.0, -1.0)}
+        if free[1.0] + free[-1.0] < HALL_LONG_M:
+            continue
         for way in (1.0, -1.0):
-            free = np.min(way * ax[lane & (way * ax > 0.0)], initial=FAR_M)
-            if free >= HALL_OPEN_M and _width_on(ax * way, ay) >= HALL_KEEPS * sum(near):
+            if free[way] >= HALL_OPEN_M and _width_on(ax * way, ay) >= HALL_KEEPS * sum(near):
                 return True
     return False
 

@@ -30,10 +30,12 @@ def follow(
     or ``max_m`` is driven ('distance'). Raises robot.blocked for an obstacle ahead.
 
     With ``doorway_ends`` a doorway straight across the hallway counts as its end
-    (the front closes ``stop_gap_m`` before the door's plane)."""
+    (the front closes ``stop_gap_m`` before the door's plane), and the follower does not
+    steer into a doorway in a wall across the way: it goes on through only if its line
+    does (as the route graph's lane)."""
     p = drv.params
     v = min(speed_mps or p.cruise_mps, drv.limits.max_linear_mps)
-    fol = HallFollower(drv)
+    fol = HallFollower(drv, doorways=not doorway_ends)
     at_door = [False]  # the gap ahead ends at a doorway, not at an obstacle or wall
     door_s = [math.inf]  # where a doorway across the way was seen (kept once seen)
 

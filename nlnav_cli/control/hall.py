@@ -17,6 +17,7 @@ import numpy as np
 
 from nlnav_cli.control.driver import Driver, View
 from nlnav_cli.control.geometry import FAR_M, front_gap, median, wall_direction
+from nlnav_cli.control.params import ControlParams
 from nlnav_cli.sim.interfaces import Twist, wrap_angle
 
 
@@ -37,10 +38,13 @@ class Steer:
 
 
 class HallFollower:
-    def __init__(self, drv: Driver, *, reverse: bool = False, lateral: bool = True) -> None:
+    def __init__(
+        self, drv: Driver, *, reverse: bool = False, lateral: bool = True, doorways: bool = True
+    ) -> None:
         self.drv = drv
         self.reverse = reverse
         self.lateral = lateral  # steer toward the middle of the way, or only hold the axis
+        self.doorways = doorways  # steer into a doorway in a wall across the way, or hold the line
         self.steer = Steer(drv.axis_yaw_rad + (math.pi if reverse else 0.0), FAR_M, drv.along()[0])
         self.last_view: View | None = None
 
@@ -69,9 +73,13 @@ class HallFollower:
             g for g in free_gaps(ay[sel], reach) if g[1] - g[0] >= 2 * need and g[0] <= 0 <= g[1]
         ]
         target = 0.0
+        if gaps and not self.doorways and not self.reverse and door_across(view, *gaps[0], p):
+            gaps = []  # a way on through a door is no hallway to centre in: the line is kept
         if gaps and self.lateral:
             lo, hi = gaps[0]
-            if hi - lo <= p.corridor_max_m:
+            # centre only between two walls seen: a side open past the reach (a corner,
+            # a junction) is no wall, and the middle with the reach is nowhere
+            if hi - lo <= p.corridor_max_m and -reach < lo and hi < reach:
                 target = 0.5 * (lo + hi)
             else:
                 target = min(max(0.0, lo + need + 0.1), hi - need - 0.1)
@@ -103,6 +111,28 @@ class HallFollower:
         if room <= 0.0:
             v = 0.0
         return Twist(-v if self.reverse else v, w)
+
+
+def door_across(view: View, lo_m: float, hi_m: float, p: ControlParams) -> bool:
+    """True when the free gap ``lo..hi`` ahead is a doorway in a wall across the way.
+
+    Narrower on both sides than the way beside the robot, door-sized, and with nothing
+    running on along its edges past the wall's face (a room behind it, wider than its
+    door); a narrower hallway going on has its walls along those edges.
+    """
+    ax, ay = view.ax, view.ay
+    here = (ax > -0.3) & (ax < 0.25)
+    right = float(np.max(ay[here & (ay < 0.0)], initial=-FAR_M))
+    left = float(np.min(ay[here & (ay > 0.0)], initial=FAR_M))
+    if not (lo_m > right + 0.08 and hi_m < left - 0.08 and hi_m - lo_m <= p.door_max_m + 0.1):
+        return False
+    edge = (ax > 0.2) & ((np.abs(ay - lo_m) < 0.25) | (np.abs(ay - hi_m) < 0.25))
+    if not np.any(edge):
+        return False
+    face = float(np.min(ax[edge]))
+    runs = (ax > face + 0.4) & (ax < face + 2.5)
+    on_lines = [int(np.count_nonzero(runs & (np.abs(ay - y) < 0.1))) for y in (lo_m, hi_m)]
+    return min(on_lines) < 5
 
 
 def obstacle_ahead(view: View, bumper_m: float, half_lane_m: float) -> bool:
@@ -189,7 +219,10 @@ def way_on(view: View, reach_x_m: float, need_m: float, near_m: float = 0.5) -> 
     right = float(np.max(ys[ys < 0.0], initial=-reach))
     left = float(np.min(ys[ys > 0.0], initial=reach))
     return any(
-        hi - lo >= need_m and lo < near_m and hi > -near_m
-        and lo > right - 0.15 and hi < left + 0.15
+        hi - lo >= need_m
+        and lo < near_m
+        and hi > -near_m
+        and lo > right - 0.15
+        and hi < left + 0.15
         for lo, hi in free_gaps(view.ay[sel], reach)
     )

@@ -14,8 +14,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from nlnav_cli.control.doorway import HALL_KEEPS, HALL_OPEN_M
+from nlnav_cli.control.doorway import HALL_KEEPS, HALL_LONG_M, HALL_OPEN_M
 from nlnav_cli.eval.floor import RES_M
+from nlnav_cli.eval.side_counter import LIDAR_RANGE_M
 
 if TYPE_CHECKING:
     from nlnav_cli.eval.route_graph import RouteGraph
@@ -82,11 +83,20 @@ def in_hallway(graph: RouteGraph, x_m: float, y_m: float) -> bool:
 
 def _goes_on(graph: RouteGraph, x_m: float, y_m: float, h: int, width_m: float) -> bool:
     """The controller's test too: one way along the axis is free for 3 m, and 1-2 m out it
-    is about as wide as here (a narrow room's door shows the hall beyond, but narrowly)."""
+    is about as wide as here (a narrow room's door shows the hall beyond, but narrowly);
+    end walls both within the lidar's reach must be ``HALL_LONG_M`` apart at least."""
+    free = {}
     for way in (h, h + 2):
         view = graph.floor.view(way)
         u, v = view.to_view(x_m, y_m)
-        if view.lane_end(u, v, 0.25) - u < HALL_OPEN_M:
+        seen = view.lane_end(u, v, 0.25) - u
+        free[way] = seen if seen <= LIDAR_RANGE_M else math.inf  # past the lidar's reach: open
+    if sum(free.values()) < HALL_LONG_M:
+        return False  # both end walls in sight, close together: a narrow room
+    for way in (h, h + 2):
+        view = graph.floor.view(way)
+        u, v = view.to_view(x_m, y_m)
+        if free[way] < HALL_OPEN_M:
             continue
         _, dl, dr = view.depths(u + 1.0, u + 2.0, v, 3.5)
         if dl.size and float(np.min(dl)) + float(np.min(dr)) >= HALL_KEEPS * width_m:

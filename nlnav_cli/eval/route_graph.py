@@ -162,7 +162,11 @@ class RouteGraph:
 
     # -- legs --------------------------------------------------------------------------
     def line_for(self, x_m: float, y_m: float, h: int) -> float:
-        """The lateral line the follower keeps from here: a hallway's middle, else here."""
+        """The lateral line the follower keeps from here: a hallway's middle, else here.
+
+        Not the middle when a wall across the way is already within the follower's
+        lookahead: it steers by the gap ahead then (a doorway in that wall: the line is
+        kept, ``hall.door_across``), not by the side walls."""
         view = self.floor.view(h)
         u, v = view.to_view(x_m, y_m)
         key = ("line", h, int(round(u / RES_M)), int(round(v / RES_M)))
@@ -170,8 +174,12 @@ class RouteGraph:
         if got is None:
             _, dl, dr = view.depths(u, u + RES_M, v, LIDAR_RANGE_M)
             got = v
-            if dl.size and dl[0] + dr[0] <= self.params.corridor_max_m:
-                got = v + 0.5 * float(dl[0] - dr[0])
+            p, lim = self.params, self.limits
+            if dl.size and dl[0] + dr[0] <= p.corridor_max_m:
+                mid, half = v + 0.5 * float(dl[0] - dr[0]), 0.5 * float(dl[0] + dr[0])
+                across = view.lane_end(u, mid, max(half - 0.05, RES_M)) - u  # wall to wall
+                if across > p.lookahead_m + lim.half_length_m:
+                    got = mid
             self._cache[key] = got
         return got
 

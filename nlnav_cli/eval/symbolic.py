@@ -211,7 +211,7 @@ class SymbolicExecutor:
         view = g.floor.view(leg.h)
         u0 = view.to_view(r.x_m, r.y_m)[0]
         here = g.floor.region_at(r.x_m, r.y_m)
-        for back in (2.0, 1.5, 1.0, 0.6):
+        for back in (2.0, 1.5, 1.0, 0.6, 0.4, 0.3, 0.2):  # (an end wall may be near behind)
             x, y = view.to_world(u0 - back, leg.line_m)
             if g.floor.is_free(x, y) and g.floor.region_at(x, y) == here:
                 break
