@@ -196,7 +196,7 @@ class KindEvidence:
 
     def kind(self, width_m: float) -> str | None:
         """DOOR, HALL, or None while the hits do not tell yet."""
-        if self.room >= 6 and self.room * 3 >= self.hall:
+        if self.room >= 6 and self.room >= self.hall:
             return DOOR
         if self.hall >= 16 and self.room <= 3:
             return HALL

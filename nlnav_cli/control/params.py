@@ -13,7 +13,7 @@ class ControlParams:
     approach_mps: float = 0.08  # speed for short precise moves (centring on a door)
     default_forward_m: float = 1.0  # move_forward without a distance
     max_forward_m: float = 45.0  # bound on any single drive (generated worlds: ~40 m straights)
-    max_command_s: float = 240.0  # bound on any single command (simulated seconds)
+    max_command_s: float = 360.0  # bound on any single command (simulated seconds; a ring of ~80 m)
     # turning
     turn_slow_rad: float = math.radians(25.0)  # start slowing this far from the target
     turn_min_radps: float = 0.12

@@ -320,11 +320,13 @@ class SymbolicExecutor:
     def _down_hall(self) -> None:
         """To the end of the hallway, and on round its bends (one way on, to one side)."""
         r = self.robot
+        home = (r.x_m, r.y_m)
         seen: set[tuple[int, int, int]] = set()
         for _ in range(MAX_BENDS):
             leg = r.leg()
             key = (leg.h, int(round(leg.line_m / 0.1)), int(round(leg.end_m / 0.1)))
-            if key in seen:  # round a ring back to where it began
+            if key in seen:  # round a ring: on to where it began, and stop there
+                r.go(*home)
                 raise _Fail("robot.too_long")
             seen.add(key)
             bend = leg.end.startswith("bend_") and r.graph.is_hall(self._here())

@@ -4,28 +4,39 @@ At the end of a straight the robot looks at both sides (the same end-of-hall
 reading as down_hall_turn). An L-bend is exactly one way on, to one side, that
 is a hallway (its walls run on from the corner), with the other side closed; a
 door there, a second way, or none at all is a junction or a dead end, and the
-robot stops. A doorway straight across the way also ends it.
+robot stops. A doorway straight across the way also ends it. Round a ring, back
+on the line it started on facing the same way (by odometry), it stops: too long.
 """
 
 from __future__ import annotations
 
 import math
 
+from nlnav_cli.control.contracts import Failure
 from nlnav_cli.control.counting import end_opening, feed
 from nlnav_cli.control.drive import drive_to_s, follow
-from nlnav_cli.control.driver import Driver, View
+from nlnav_cli.control.driver import CommandFailed, Driver, View
 from nlnav_cli.control.geometry import front_gap
 from nlnav_cli.control.openings import HALL, KindEvidence, Opening, SideCounter, kind_hits
 from nlnav_cli.control.turning import turn_by
+from nlnav_cli.sim.interfaces import Pose2D, wrap_angle
 
 MAX_BENDS = 8  # a hallway that keeps bending (a ring) ends after this many
 END_ZONE_M = 0.6  # an opening at the end reaches this close to the end wall
+RING_YAW_RAD = math.radians(30.0)  # back on the start's line (odometry): this square to it...
+RING_LINE_M = 0.6  # ...and this near it
 
 
 def go_down_hall(drv: Driver, on_turn=None) -> int:
     """Follow the hallway round its bends to a junction or a dead end; returns the bends taken."""
     p = drv.params
+    home = drv.odom.pose
     for bends in range(MAX_BENDS + 1):
+        if bends and _back_on_start_line(drv, home):
+            # round a ring: the start's hallway again, the same way; on to where the drive
+            # began, and stop there (the oracle's rule too)
+            _drive_home(drv, home)
+            raise CommandFailed(Failure("robot.too_long"))
         counters = {side: SideCounter(side, p) for side in ("left", "right")}
 
         how = follow(
@@ -45,6 +56,28 @@ def go_down_hall(drv: Driver, on_turn=None) -> int:
         if on_turn is not None:
             on_turn(False)
     return MAX_BENDS
+
+
+def _back_on_start_line(drv: Driver, home: Pose2D) -> bool:
+    """Facing the way the drive began, on its line, with where it began still ahead."""
+    q = drv.odom.pose
+    if abs(wrap_angle(q.yaw_rad - home.yaw_rad)) > RING_YAW_RAD:
+        return False
+    c, s = math.cos(home.yaw_rad), math.sin(home.yaw_rad)
+    dx, dy = home.x_m - q.x_m, home.y_m - q.y_m
+    return abs(-s * dx + c * dy) < RING_LINE_M and c * dx + s * dy > -RING_LINE_M
+
+
+def _drive_home(drv: Driver, home: Pose2D) -> None:
+    c, s = math.cos(home.yaw_rad), math.sin(home.yaw_rad)
+
+    def ahead_m() -> float:
+        q = drv.odom.pose
+        return c * (home.x_m - q.x_m) + s * (home.y_m - q.y_m)
+
+    if ahead_m() > 0.05:
+        p = drv.params
+        follow(drv, stop_gap_m=p.end_gap_m, max_m=ahead_m(), on_view=lambda _v: ahead_m() <= 0.05)
 
 
 def _feeder(drv: Driver, counters: dict[str, SideCounter]):  # noqa: ANN202
@@ -75,6 +108,10 @@ def bend_side(drv: Driver, counters: dict[str, SideCounter]) -> str | None:
     side = open_sides[0]
     op = ends[side]
     assert op is not None
+    if op.far_s > end_s + 0.05:
+        # its far side is the end wall: a door in that wall lets beams past the corner, but
+        # the side hallway's far wall runs on from the end wall's line
+        op = Opening(op.near_s, end_s, op.wall_m, op.threshold_m)
     if _kind_here(drv, counters[side], side, op, view) != HALL:
         return None
     counters[side].openings.append(op)
