@@ -62,14 +62,20 @@ def new_counter(
     lane = (view.ax < 0.0) & (np.abs(view.ay) < drv.limits.half_width_m)
     rear = float(np.min(-view.ax[lane], initial=np.inf))
     past = -math.inf if after_s is None else after_s - 0.05
+    x_to = front + drv.limits.half_length_m
     beside = [
         op
-        for op in side_gaps(drv, counter, side, view, front + drv.limits.half_length_m, wall)
+        for op in side_gaps(drv, counter, side, view, x_to, wall)
         if op.near_s <= s + 0.05 and op.far_s >= s - 0.1 and op.near_s - s > 0.15 - rear
         and op.near_s >= past
     ]
     if beside:
-        counter.seed(beside[-1], s, l_robot)
+        op = beside[-1]
+        open_on = op.far_s >= s + x_to - 0.02  # runs on past the look: no far jamb seen yet
+        if open_on:
+            op = Opening(op.near_s, math.inf, op.wall_m, op.threshold_m)
+        counter.seed(op, s, l_robot)
+        counter.pending_far = open_on  # found as the robot drives on (pass_X stops past it)
     return counter
 
 
