@@ -116,14 +116,13 @@ class HallFollower:
 def door_across(view: View, lo_m: float, hi_m: float, p: ControlParams) -> bool:
     """True when the free gap ``lo..hi`` ahead is a doorway in a wall across the way.
 
-    Narrower on both sides than the way beside the robot, door-sized, and with nothing
+    Narrower on both sides than the way beside the robot (over the last metre: not
+    the frame of a door it is passing through), door-sized, and with nothing
     running on along its edges past the wall's face (a room behind it, wider than its
     door); a narrower hallway going on has its walls along those edges.
     """
     ax, ay = view.ax, view.ay
-    here = (ax > -0.3) & (ax < 0.25)
-    right = float(np.max(ay[here & (ay < 0.0)], initial=-FAR_M))
-    left = float(np.min(ay[here & (ay > 0.0)], initial=FAR_M))
+    right, left = -_beside(ax, -ay), _beside(ax, ay)
     if not (lo_m > right + 0.08 and hi_m < left - 0.08 and hi_m - lo_m <= p.door_max_m + 0.1):
         return False
     edge = (ax > 0.2) & ((np.abs(ay - lo_m) < 0.25) | (np.abs(ay - hi_m) < 0.25))
@@ -133,6 +132,15 @@ def door_across(view: View, lo_m: float, hi_m: float, p: ControlParams) -> bool:
     runs = (ax > face + 0.4) & (ax < face + 2.5)
     on_lines = [int(np.count_nonzero(runs & (np.abs(ay - y) < 0.1))) for y in (lo_m, hi_m)]
     return min(on_lines) < 5
+
+
+def _beside(ax: np.ndarray, lat: np.ndarray) -> float:
+    """The side wall beside the robot over the last metre: the median of the nearest hit
+    per 10 cm (none: far), so the jambs of a door frame the robot stands in do not count."""
+    sel = (ax > -1.0) & (ax < 0.25) & (lat > 0.05)
+    near = np.full(13, FAR_M)
+    np.minimum.at(near, ((ax[sel] + 1.0) / 0.1).astype(int).clip(0, 12), lat[sel])
+    return float(np.median(near))
 
 
 def obstacle_ahead(view: View, bumper_m: float, half_lane_m: float) -> bool:
