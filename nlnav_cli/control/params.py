@@ -19,7 +19,7 @@ class ControlParams:
     creep_max_mps: float = 0.22
     default_forward_m: float = 1.0  # move_forward without a distance
     max_forward_m: float = 45.0  # bound on any single drive (generated worlds: ~40 m straights)
-    max_command_s: float = 240.0  # bound on any single command (simulated seconds)
+    max_command_s: float = 360.0  # bound on any single command (simulated seconds; a ring of ~80 m)
     # turning
     # start slowing this far from the target: at the full 1.82 rad/s a control step turns
     # 5.2 degrees, and turn_by never asks for more than 0.8x the error a step

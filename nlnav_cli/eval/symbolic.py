@@ -218,7 +218,7 @@ class SymbolicExecutor:
         view = g.floor.view(leg.h)
         u0 = view.to_view(r.x_m, r.y_m)[0]
         here = g.floor.region_at(r.x_m, r.y_m)
-        for back in (2.0, 1.5, 1.0, 0.6):
+        for back in (2.0, 1.5, 1.0, 0.6, 0.4, 0.3, 0.2):  # (an end wall may be near behind)
             x, y = view.to_world(u0 - back, leg.line_m)
             if g.floor.is_free(x, y) and g.floor.region_at(x, y) == here:
                 break
@@ -327,11 +327,13 @@ class SymbolicExecutor:
     def _down_hall(self) -> None:
         """To the end of the hallway, and on round its bends (one way on, to one side)."""
         r = self.robot
+        home = (r.x_m, r.y_m)
         seen: set[tuple[int, int, int]] = set()
         for _ in range(MAX_BENDS):
             leg = r.leg()
             key = (leg.h, int(round(leg.line_m / 0.1)), int(round(leg.end_m / 0.1)))
-            if key in seen:  # round a ring back to where it began
+            if key in seen:  # round a ring: on to where it began, and stop there
+                r.go(*home)
                 raise _Fail("robot.too_long")
             seen.add(key)
             bend = leg.end.startswith("bend_") and r.graph.is_hall(self._here())
