@@ -131,9 +131,11 @@ def _wide(block: list[Sym], lex: Lexicon) -> bool:
     room or a hallway ("the big opening", "the open waiting area", "a wide gap"), or a
     door said to be missing ("the opening without a door", "no door")."""
     for k, s in enumerate(block):
+        if any(t.text in _WHERE_ELSE for t in block[max(0, k - 3) : k]):
+            continue  # "opposite the big double doors": a landmark, not the opening counted
         if s.text in lex.wide_words:
-            noun = next((t for t in block[k + 1 : k + 4] if t.cls in _NOUNISH), None)
-            if noun is not None and noun.cls in ("ENTR", "OTHER") and not _doorish(noun, lex):
+            head = _head_noun(block[k + 1 :], lex)
+            if head is not None and head.cls in ("ENTR", "OTHER") and not _doorish(head, lex):
                 return True
         if s.text in _NO_DOOR:
             nxt = next((t for t in block[k + 1 : k + 3] if t.cls != "INDEF"), None)
@@ -155,6 +157,25 @@ def furniture_passed(block: list[Sym], lex: Lexicon) -> bool:
     at = next((k for k, s in enumerate(block) if s.cls == "PAST" or s.value == "skip"), None)
     nouns = [s for s in block[(at or 0) + 1 :] if s.cls in _NOUNISH]
     return bool(nouns) and nouns[0].text in lex.furniture_nouns
+
+
+_WHERE_ELSE = frozenset({"opposite", "across", "beside", "near", "facing", "past", "after"})
+
+
+def _head_noun(rest: list[Sym], lex: Lexicon) -> Sym | None:
+    """The last noun of the noun phrase that starts ``rest`` ("double doors" -> doors)."""
+    head = None
+    for t in rest[:4]:
+        nounish = t.cls in ("ENTR", "PATH", "JUNC") or t.cls == "OTHER" and t.value in (
+            "NOUN", "PROPN", "ADJ"
+        )
+        if nounish:
+            head = t
+        elif t.text in lex.wide_words or t.cls == "FILL" and head is None:
+            continue
+        else:
+            break
+    return head
 
 
 def _doorish(s: Sym, lex: Lexicon) -> bool:
@@ -179,7 +200,11 @@ def _bend_frames(block, classes, side, verb, dirs, base, lex, known) -> list[Fra
         return None
     first = [s for s in block if s.cls in ("ORD", "NEXT")]
     if "BEND" in classes and not classes & {"ENTR", "LAST"} and all(s.value == 1 for s in first):
-        return [Frame("bend", side, **base)]  # "drive to the next corner and turn left"
+        bends = [s for s in block if s.cls == "BEND"]
+        cards = [s for s in block if s.cls == "CARD" and isinstance(s.value, int)]
+        n = cards[0].value if cards and bends[0].text.endswith("s") and not first else 1
+        n = n if isinstance(n, int) and 1 <= n <= lex.max_count else 1
+        return [Frame("bend", side, **base) for _ in range(n)]  # "round two left corners"
     if classes & {"ORD", "ENTR", "LAST", "NEXT"}:
         k = next(i for i, s in enumerate(block) if s.cls == "BEND") if "BEND" in classes else 0
         door = next((i for i, s in enumerate(block[:k]) if s.cls == "ENTR"), -1)
