@@ -95,6 +95,7 @@ CASES = [
     ("go to the large opening on the right near the end", [["count_wide_right", 1]]),
     ("take the big room on the left", [["count_doors_left", 1]]),
     ("the second door on the left, opposite the big double doors", [["count_doors_left", 2]]),
+    ("the pantry is on your left", [["count_left", 1]]),
     ("round two left corners, then the first door on the left",
      [["down_hall_turn", "left"], ["down_hall_turn", "left"], ["count_doors_left", 1]]),
     ("turn right. you will see an opening on the left, without door. enter there.",

@@ -152,6 +152,20 @@ def _after_a_crossing(block: list[Sym]) -> list[Frame]:
     return [Frame("cross", "forward", destination="after", words=tuple(s.text for s in block))]
 
 
+def _placed_on_a_side(block: list[Sym]) -> bool:
+    """ "the kitchen is on your left", "it's just ahead on the right": a place said to be on
+    a side is an opening there, not a turn on the spot."""
+    if any(s.cls == "VERB" for s in block):
+        return False
+    side_at = next((k for k, s in enumerate(block) if s.cls == "SIDE"), None)
+    if side_at is None:
+        return False
+    cop = next((k for k, s in enumerate(block[:side_at]) if s.text in ("is", "are")), None)
+    if cop is None:
+        return False
+    return any(s.cls in ("OTHER", "ENTR", "PATH") or s.text == "it" for s in block[:cop])
+
+
 def furniture_passed(block: list[Sym], lex: Lexicon) -> bool:
     """The first noun after the passing word is a thing standing in the hall, not a room."""
     at = next((k for k, s in enumerate(block) if s.cls == "PAST" or s.value == "skip"), None)
@@ -425,6 +439,7 @@ def block_frames(
     if side:
         rep_n = rep if rep > 1 else 1
         counted = count is not None or rel or loose or has_entr or has_path
+        counted = counted or _placed_on_a_side(block)
         if negated and count is None and not rel and IT & set(texts):
             return [Frame("skip", side, 0, relative=True, **base)]  # "don't take that one"
         if negated and count is None and not has_entr and not has_path and not rel:
