@@ -345,6 +345,8 @@ def _count(route: _Route, f: Frame) -> None:
         route.flush()  # "round the bend, then the first door on the left"
     at_end = route.pending == "end" and (f.loose or f.relative or f.count == 1)
     down_hall = route.pending == "hall" and f.loose and f.kind not in ("door", "opening", "wide")
+    branch = f.kind == "hall" and bool(_BRANCH & set(f.words))  # "right into the side corridor"
+    down_hall = down_hall and not branch
     down_hall = down_hall and route.rules.hall_then_loose_turn == "down_hall_turn"
     if at_end or down_hall:
         route.end_turn(side)
@@ -353,6 +355,9 @@ def _count(route: _Route, f: Frame) -> None:
         if route.crossed and f.count and f.count > 1 and not f.relative:
             route.out.pop()  # "go across the hall, take the second right": counted from here
         route.count(side, route.resolve(side, f.count, f.relative), f.kind)
+
+
+_BRANCH = frozenset({"side", "little", "small", "narrow", "short", "branch"})
 
 
 def _turn(route: _Route, f: Frame) -> None:
