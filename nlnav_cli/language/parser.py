@@ -157,8 +157,8 @@ def parse_tokens(
         ):
             got = [replace(f, action="note") for f in got]  # "first door on the right, just ahead"
         if not got and _points_at_it(block, lex) and frames and frames[-1].action == "mention":
+            # "there's a door on your right. That's it.": the one just described
             frames[-1] = replace(frames[-1], action="count", count=None, relative=True)
-            got = []  # "there's a door on your right. That's it.": that one
         wide_said = not got and bool(frames) and said_wide(block, lex)
         if wide_said:  # "then a big opening on the left, without door": that one is wide
             counts = [j for j, f in enumerate(frames) if f.action in DECISIONS | {"mention"}]
