@@ -283,11 +283,10 @@ def _door_ahead(block, classes, side, dirs, info, negated, lex) -> list[Frame] |
     )
     doors = [s for s in block if s.cls == "ENTR" and s.text not in lex.place_nouns]
     at_end = any(  # "the door at the (very) end", "the room at the end of the hall"
-        words[s.index - block[0].index + 1 : s.index - block[0].index + 2] == ["at"]
-        and "END" in {t.cls for t in block[s.index - block[0].index + 1 :][:4]}
-        for s in doors
-        if s.text in lex.door_nouns
-    )
+        s.cls == "ENTR" and s.text in lex.door_nouns and words[k + 1 : k + 2] == ["at"]
+        and "END" in {t.cls for t in block[k + 1 : k + 5]}
+        for k, s in enumerate(block)
+    )  # fmt: skip
     facing = ahead_of_you or bool(_FACING & texts) or at_end
     if side or negated or not facing or not doors or "PAST" in classes:
         return None  # "go straight to the entrance": a place at the end, not a door
