@@ -36,9 +36,9 @@ def hall_off(a: float, b: float) -> list[Seg]:
     return [(a, 0.6, a, 8.0), (b, 0.6, b, 8.0)]
 
 
-def kinds_seen(segs: list[Seg], xs: np.ndarray, noise_m: float = 0.0, seed: int = 0) -> list:
+def drive_past(segs: list[Seg], xs: np.ndarray, counter: SideCounter, noise_m: float, seed: int):
+    """Feed ``counter`` a sweep at each x of ``xs`` (the robot on y = 0); yield (x, bx, by)."""
     rng = np.random.default_rng(seed)
-    counter = SideCounter("left", ControlParams())
     for x in xs:
         scan = cast(segs, x0=float(x))
         if noise_m:
@@ -46,6 +46,13 @@ def kinds_seen(segs: list[Seg], xs: np.ndarray, noise_m: float = 0.0, seed: int 
             scan = type(scan)(0.0, r)
         bx, by = base_points(scan, LIMITS)
         counter.update(float(x), 0.0, side_distance(scan, "left", 10.0), bx, by)
+        yield float(x), bx, by
+
+
+def kinds_seen(segs: list[Seg], xs: np.ndarray, noise_m: float = 0.0, seed: int = 0) -> list:
+    counter = SideCounter("left", ControlParams())
+    for _ in drive_past(segs, xs, counter, noise_m, seed):
+        pass
     return [counter.kind(i, float(xs[-1])) for i in range(len(counter.openings))]
 
 
@@ -105,20 +112,13 @@ def wide_calls(segs: list[Seg], xs: np.ndarray, noise_m: float = 0.0, seed: int 
     stops there."""
     from nlnav_cli.control.behaviours.kinds import WIDE, as_kind, lane_end
 
-    rng = np.random.default_rng(seed)
     p = ControlParams()
     counter = SideCounter("left", p)
     calls: list[list] = []
-    for x in xs:
-        scan = cast(segs, x0=float(x))
-        if noise_m:
-            r = scan.ranges_m + rng.normal(0.0, noise_m, scan.ranges_m.size)
-            scan = type(scan)(0.0, r)
-        bx, by = base_points(scan, LIMITS)
-        counter.update(float(x), 0.0, side_distance(scan, "left", 10.0), bx, by)
-        end_x = float(x) + lane_end(bx, by, LIMITS, p.guard_margin_m)
+    for x, bx, by in drive_past(segs, xs, counter, noise_m, seed):
+        end_x = x + lane_end(bx, by, LIMITS, p.guard_margin_m)
         calls.append(
-            [as_kind(WIDE, counter, i, counter.kind(i, float(x)), float(x), end_x, p)
+            [as_kind(WIDE, counter, i, counter.kind(i, x), x, end_x, p)
              for i in range(len(counter.openings))]
         )  # fmt: skip
     last = [counter.kind(i, math.inf) or DOOR for i in range(len(counter.openings))]

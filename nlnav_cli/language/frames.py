@@ -117,7 +117,7 @@ def _kind(block: list[Sym], lex: Lexicon) -> str | None:
     return "opening" if noun.text in lex.opening_nouns else None  # "the gap on the right"
 
 
-_NO_DOOR = frozenset({"no", "without", "not"})
+_NO_DOOR = frozenset({"no", "without"})  # "not the door" is a contrast, not a width
 
 
 def said_wide(block: list[Sym], lex: Lexicon) -> bool:
