@@ -22,7 +22,8 @@ CASES = [
     ("Take the second right, which is right at the end of the hall.", [["count_right", 2]]),
     ("It's the fourth room on the left, the one before the last.", [["count_doors_left", 4]]),
     ("There are three doors on the right. You want the last one.", [["last_right", 1]]),
-    ("You'll see a door on your left, that's not it, it's the next one.", [["count_left", 2]]),
+    ("You'll see a door on your left, that's not it, it's the next one.",
+     [["count_doors_left", 2]]),  # the next door: the kind mentioned carries
     ("take the third door on the right. yes, the third door on the right.",
      [["count_doors_right", 3]]),
     ("it's the first door on the right. First door, right-hand side. Nice and close.",
@@ -200,6 +201,22 @@ CASES = [
     ("in the final of the corridor turn at right", [["down_hall_turn", "right"]]),
     ("the room is the first door of the left", [["count_doors_left", 1]]),
     ("you don't take the first right, you take the second", [["count_right", 2]]),
+    # near the end: the end places the opening said next, the robot does not turn there
+    ("go nearly to the end of the corridor, the big gap on your left is it",
+     [["count_wide_left", 1]]),
+    ("walk almost to the end; the door on your right", [["last_right", 1]]),
+    ("follow the corridor right to the far end, wide gap on the left",
+     [["count_wide_left", 1]]),  # a wide opening is found by its width, not at the end
+    ("the big opening on the right past the two doors", [["count_wide_right", 1]]),
+    # which door to leave by, then where to turn
+    ("leave through the door on your left, then go right",
+     [["turn_left"], ["exit_room"], ["count_right", 1]]),
+    ("out the left-hand door, right in the corridor",
+     [["turn_left"], ["exit_room"], ["count_halls_right", 1]]),
+    # what is there, said with the side first, describes; the next step picks from it
+    ("On your left there are four doors. You want the third one.", [["count_doors_left", 3]]),
+    ("go to the end, then turn right. A bit further, on your left, there's a big open "
+     "space. Go in.", [["down_hall_turn", "right"], ["count_wide_left", 1]]),
     # the thesis's two failed sentences (chapter 4)
     ("go forward, ignore a left and then enter the next room on the left",
      [["count_doors_left", 2]]),
@@ -239,6 +256,8 @@ def test_a_landmark_named_but_unknown_is_never_dropped_silently() -> None:
          [["pass_right", 1], ["count_doors_left", 1]], ("the laundry",)),
         ("go past the gym and the sauna, then the last room on the right",
          [["last_right", 1]], ("the gym", "the sauna")),
+        ("the second door on the left after the sofa", [["count_doors_left", 2]],
+         ("the sofa",)),  # furniture by the wall is no opening and no place
     ],
 )  # fmt: skip
 def test_a_landmark_the_route_does_not_need_is_said_back(text, rcl, said_back) -> None:

@@ -159,7 +159,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
         ):
             sym = Sym("ENTR", "one", w, i)
         discourse = w == "right" and _is_discourse_right(out, toks, i, lex)
-        if discourse or (w == "right" and _is_intensifier(out, toks, i)):
+        into_hall = _into_a_hallway(toks, i, lex)  # "R in hall", "right into the corridor"
+        if discourse or (w == "right" and not into_hall and _is_intensifier(out, toks, i)):
             sym = Sym("FILL", w, w, i)
         if sym.cls == "MULT" and (nxt in lex.entrance_nouns or nxt in lex.door_nouns):
             sym = Sym("FILL", w, w, i)  # "the double doors": one wide door
@@ -228,6 +229,15 @@ def _is_intensifier(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
 
 
 _JUST_AFTER = frozenset({"after", "past", "beyond", "before"})
+
+
+def _into_a_hallway(toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:
+    """ "..., right in hall", "right into the side corridor": a turn into a hallway (a place
+    to stand is a room or a spot, "right in the corner"), said at the start of a clause."""
+    if i > 0 and toks[i - 1].text not in (",", ".", ";", "then", "and"):
+        return False
+    words = [t.text for t in toks[i + 1 : i + 5] if t.text not in ("the", "a", "this", "that")]
+    return len(words) >= 2 and words[0] in ("in", "into") and words[1] in lex.path_nouns
 
 
 def _side_said_later(toks: tuple[Tok, ...], start: int) -> bool:

@@ -12,10 +12,22 @@ from nlnav_cli.language.names import IT, LEAD_FILLERS, match_prefix
 
 
 def starts_with(block: list[Sym], prefixes: tuple[Phrase, ...]) -> bool:
+    """The block opens with one of ``prefixes``, after lead fillers and a side said first
+    ("on your right there are five doors", "at the left you will see a door")."""
     words = [s.text for s in block]
     while words and words[0] in LEAD_FILLERS:
         words = words[1:]
-    return match_prefix(words, prefixes) is not None
+    if match_prefix(words, prefixes) is not None:
+        return True
+    if not words or words[0] not in ("on", "at", "in"):
+        return False
+    side = next((k for k, s in enumerate(block) if s.cls == "SIDE"), None)
+    if side is None or side > 4:
+        return False
+    rest = [s.text for s in block[side + 1 :]]
+    while rest and rest[0] in ("side", "hand", "wall"):
+        rest = rest[1:]
+    return match_prefix(rest, prefixes) is not None
 
 
 SHORT = frozenset({"bit", "little", "slightly", "step", "steps", "few", "meter", "moment"})

@@ -72,6 +72,31 @@ def _leaving_part(block: list[Sym], verb: str | None) -> list[Sym] | None:
     return [s for k, s in enumerate(block) if k not in drop]
 
 
+def _past_as_after(block: list[Sym]) -> list[Sym]:
+    """ "the wide opening on your right past the two doors": "past" after the opening it
+    places, with no verb before it, says where that opening is (after them), not a pass."""
+    for k, s in enumerate(block):
+        if s.cls == "VERB":
+            return block
+        if s.cls == "PAST":
+            if any(t.cls == "ENTR" for t in block[:k]):
+                return [*block[:k], Sym("AFTER", s.text, s.text, s.index), *block[k + 1 :]]
+            return block
+    return block
+
+
+def _door_on_side(block: list[Sym]) -> bool:
+    """ "go out the door on your right": the side says which door ("on"), not where to
+    turn once out ("exit the room to the right")."""
+    for k, s in enumerate(block):
+        if s.cls == "SIDE":
+            before = [t.text for t in block[max(0, k - 3) : k] if t.text not in ("your", "the")]
+            doors = any(t.cls == "ENTR" for t in block[:k])
+            named = k + 1 < len(block) and block[k + 1].cls == "ENTR"  # "the right-hand door"
+            return named or doors and before[-1:] == ["on"]
+    return False
+
+
 _NOUNISH = frozenset({"ENTR", "PATH", "JUNC", "OTHER"})
 
 
@@ -320,6 +345,7 @@ def block_frames(
     named = named_frame(block, lex, known)
     if named is not None:
         return [named]
+    block = _past_as_after(block)
     cut = next((k for k, s in enumerate(block) if s.text == "before"), None)
     if cut is not None:
         return _before(block, cut, lex, known, side_hint)
@@ -353,9 +379,10 @@ def block_frames(
     if leaving is not None and not negated and not dirs & {"around", "back"}:
         if side is None:
             return [Frame("exit", **base)]  # "go straight out of the room"
-        if _BY_DOOR & set(texts) and has_entr and len(sides) == 1 and not count:
+        which = _BY_DOOR & set(texts) or _door_on_side(block)
+        if which and has_entr and len(sides) == 1 and not count:
             # "leave by the door on your right": which door, so face it first
-            return [Frame("turn", side, **base), Frame("exit", **base)]
+            return [Frame("turn", side, **{**base, "bare": False}), Frame("exit", **base)]
         rest = block_frames(leaving, lex, known, side_hint)  # "exit the room to the right"
         return [Frame("exit", **base), *(replace(f, words=texts, used=used) for f in rest)]
     if verb == "stop" and not (side and (count or has_entr or rel)):
@@ -434,7 +461,8 @@ def block_frames(
         if side:
             return [Frame("end_turn", side, destination="end", **base)]
         course = "follow" if verb == "follow" else None
-        return [Frame("down_hall", "down", destination="end", kind=course, **base)]
+        end = "near_end" if _approaching_end(block, lex) else "end"
+        return [Frame("down_hall", "down", destination=end, kind=course, **base)]
     if side:
         rep_n = rep if rep > 1 else 1
         counted = count is not None or rel or loose or has_entr or has_path
@@ -452,6 +480,9 @@ def block_frames(
             n = 1 if plural_side else (count or 1)
             explicit = count is not None and not plural_side
             over = _after_a_crossing(block)  # "the first door on the left after the crossing"
+            kind = _kind(block, lex)
+            if kind == "wide" and "AFTER" in classes and not {"ORD", "NEXT"} & classes:
+                n, explicit = 1, True  # "the big opening after two doors": they are doors
             return over + [
                 Frame(
                     "count",
@@ -460,7 +491,7 @@ def block_frames(
                     relative=not explicit,
                     loose=not explicit and not rel,
                     repeat=rep_n,
-                    kind=_kind(block, lex),
+                    kind=kind,
                     **base,
                 )
             ]
@@ -503,3 +534,14 @@ def block_frames(
     if verb == "take" and has_entr:
         return bad("missing_side")
     return []
+
+
+def _approaching_end(block: list[Sym], lex: Lexicon) -> bool:
+    """ "go almost to the end", "until nearly the final": the end is near where the next
+    opening is, not where the robot turns."""
+    for s in block:
+        if s.cls == "END":
+            return False
+        if s.text in lex.approach_words:
+            return True
+    return False

@@ -68,6 +68,25 @@ def _sideless_end(block: list[Sym]) -> bool:
     return "END" in classes and "SIDE" not in classes and "VERB" not in classes
 
 
+def _side_first(block: list[Sym]) -> bool:
+    """ "On right side, pass two doors": a side said first, where, for what follows."""
+    first = _first(block)
+    located = first is not None and first.text in ("on", "at", "in")
+    return located and _side_only(block) and "ENTR" not in _classes(block)
+
+
+def _sideless_openings(block: list[Sym]) -> bool:
+    """Openings with no side: passed ("pass two doors") or there ("there is a big opening")."""
+    classes = _classes(block)
+    return not _sides(block) and "ENTR" in classes and not classes & {"PATH", "END"}
+
+
+def _drives_to(block: list[Sym]) -> bool:
+    """ "R, to the far end": a turn and then a drive to the end, not a side at the end."""
+    first = _first(block)
+    return first is not None and first.text in ("to", "till", "until", "up")
+
+
 def _locating(block: list[Sym]) -> bool:
     """ "at the second right", "when you reach the first door on the left", "go to the
     second right": where, not what (the block after says what to do there)."""
@@ -107,8 +126,10 @@ def merge_blocks(blocks: Blocks) -> Blocks:
             side_pair = join != "then" and (
                 (_side_only(block) and _sideless_count(prev, strict=False))
                 or (_side_only(prev) and _sideless_count(block, strict=True))
-                or (_side_only(prev) and _sideless_end(block) and not _ended(out))
+                or (_side_only(prev) and _sideless_end(block) and not _ended(out)
+                    and not _drives_to(block))
             )  # "on the left, at the far end"; but "end, left, end, left" is two turns
+            side_pair = side_pair or (_side_first(prev) and _sideless_openings(block))
             located = _locating(prev) or _doors_down(prev)
             if side_pair or (located and _then_what(block, prev)):
                 out[-1] = (out[-1][0], [*prev, *block])
@@ -147,7 +168,9 @@ def _leading_after(blocks: Blocks) -> Blocks:
             turns_next = bool(_verbs(nxt) & {"turn", "take", "go"}) and not (
                 _classes(nxt) & {"ORD", "NEXT", "LAST", "CARD", "END"}
             )
-            block = [PASS, *rest] if turns_next else rest
+            said = [s for s in rest if s.cls != "FILL"]
+            passes = len(said) >= 2 and said[0].cls == "CARD" and said[1].cls == "ENTR"
+            block = [PASS, *rest] if turns_next or passes else rest  # "after two doors, ..."
             join = join or "then"
         out.append((join, block))
     return out

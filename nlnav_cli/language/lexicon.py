@@ -95,6 +95,7 @@ class Lexicon:
     person_words: frozenset[str] = frozenset()
     compass_words: frozenset[str] = frozenset()
     courtesy_words: frozenset[str] = frozenset()
+    approach_words: frozenset[str] = frozenset()
 
     def known_word(self, word: str) -> bool:
         """True when the word already has a meaning here (never typo-correct it)."""
@@ -184,6 +185,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         person_words=frozenset(raw.get("person_words", ())),
         compass_words=frozenset(raw.get("compass_words", ())),
         courtesy_words=frozenset(raw.get("courtesy_words", ())),
+        approach_words=frozenset(raw.get("approach_words", ())),
         route_rules=RouteRules(
             **{k: v for k, v in raw.get("route_rules", {}).items() if not k.startswith("_")}
         ),

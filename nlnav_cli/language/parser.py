@@ -229,7 +229,8 @@ def parse_tokens(
         where.extend((sentence, join) for _ in got)
         labels_next = k + 1 < len(blocks) and blocks[k + 1][0] in (":", "-")
         asks = not is_courtesy(block) or _unknown_verb(join, block, toks, lex)
-        asks = asks and not (negated and any(f.action in DECISIONS for f in frames))
+        steered = DECISIONS | {"bend", "cross", "down_hall"}  # "take the bend, not the door"
+        asks = asks and not (negated and any(f.action in steered for f in frames))
         placed = _locates(block) or _apposition(block)  # where or what the opening just chosen is
         listed = marked and join == "and" and not got and _only_nouns(block, toks)
         if listed:  # "past the kitchen and the bathroom": a second landmark of the same kind
@@ -247,7 +248,7 @@ def parse_tokens(
     marks = [(at, words, frames[at : at + len(got)]) for at, words, got in marks]
     frames = tidy_route(frames, where)
     frames = _labels_at_the_end(frames)
-    asked, checks = _weigh_landmarks(marks, frames, where)
+    asked, checks = _weigh_landmarks(marks, frames, where, lex)
     unknown.extend(asked)
     frames = _enter_named_rooms(frames, known)
     frames = _landmark_places(frames, known, lex)
@@ -458,6 +459,9 @@ def _landmarks(block: list[Sym], toks: tuple[Tok, ...], known: frozenset[str]) -
             continue
         rest = block[k + 1 : k + 4]
         nouns = [x for x in rest if x.cls == "OTHER" and toks[x.index].pos in ("NOUN", "PROPN")]
+        after = block[block.index(nouns[0]) + 1 :] if nouns else []
+        if after and after[0].cls == "ENTR":
+            continue  # "past the two exam doors": doors, counted, whatever they are called
         if nouns and nouns[0].text not in known:
             out.append(" ".join([s.text, *(x.text for x in rest[: rest.index(nouns[0]) + 1])]))
     return out
@@ -489,15 +493,20 @@ def _share_list_side(frames: list[Frame], where: list[tuple[int, str]]) -> list[
 
 
 def _weigh_landmarks(
-    marks: list[tuple[int, str, list[Frame]]], frames: list[Frame], where: list[tuple[int, str]]
+    marks: list[tuple[int, str, list[Frame]]],
+    frames: list[Frame],
+    where: list[tuple[int, str]],
+    lex: Lexicon,
 ) -> tuple[list[str], list[str]]:
     """Which unknown landmarks to ask about, and which only confirm the route.
 
     A careful person asks about a landmark only where the route hangs on it. "Go past the
     pharmacy on your left" is read as one opening passed on that side; "the second door
     on the right, past the plant", "the last door, after the kitchen" and "at the end,
-    past the bench, turn left" decide by themselves. "The first door after the plant" and
-    "go past the kitchen and take the next left" count from the landmark: those are asked.
+    past the bench, turn left" decide by themselves. "Go past the kitchen and take the
+    next left" counts from the landmark: that is asked. Furniture by the wall ("the first
+    door after the plant") is no opening and no place: the count goes on from here, and
+    the robot says it could not use the landmark.
     """
     asked: list[str] = []
     checks: list[str] = []
@@ -505,6 +514,9 @@ def _weigh_landmarks(
         what = words.split(" ", 1)[-1] if words.split(" ", 1)[0] in _LANDMARK_WORDS else words
         if any(f.action in ("skip", "mention") and f.direction and f.count for f in got):
             checks.append(what)  # the landmark is an opening passed on a side
+            continue
+        if lex.furniture_nouns & set(words.split()):
+            checks.append(what)  # "after the plant": a thing by the wall, no opening
             continue
         decision = _anchored_decision(at, got, frames, where)
         beside = words.split(" ", 1)[0] in _BESIDE  # "opposite the lab": where, not from where
@@ -682,9 +694,13 @@ def _unplaced(
 ) -> list[str]:
     """Words of a block that gave no frame and that carry meaning (not fillers)."""
     out = []
-    for s in block:
+    for k, s in enumerate(block):
         if s.text in stops or s.text in lex.fillers or not any(c.isalnum() for c in s.text):
             continue
+        nxt = [t.cls for t in block[k + 1 : k + 3]]
+        names_a_door = nxt[:1] == ["ENTR"] or nxt == ["OTHER", "ENTR"]
+        if s.cls == "OTHER" and names_a_door:
+            continue  # "not the kitchen door at the corner": which door, by its room's name
         if s.cls in _PLACEABLE or (s.cls == "OTHER" and toks[s.index].pos in CONTENT_POS):
             out.append(s.text)
     return out

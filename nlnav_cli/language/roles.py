@@ -192,6 +192,9 @@ def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]
     decisions = [k for k, f in enumerate(out) if f.action in DECISIONS and not f.problem]
     if decisions:
         for k in range(decisions[-1] + 1, len(out)):
+            entered = any(g.action == "enter" or g.refers for g in out[k + 1 :])
+            if out[k].action == "mention" and entered:
+                continue  # "..., there is a big opening on the left. You enter.": that one
             if out[k].action in ("skip", "mention"):
                 out[k] = replace(out[k], action="note")
     return out

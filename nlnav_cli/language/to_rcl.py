@@ -66,7 +66,7 @@ class _Route:
     def __init__(self, solo: bool, rules: RouteRules) -> None:
         self.rules = rules
         self.out: list[Command] = []
-        self.pending: str | None = None  # "move", "hall", "end" or "bend"
+        self.pending: str | None = None  # "move", "hall", "end", "near_end" or "bend"
         self.driven = False
         self.skips: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
         self.mentions: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
@@ -92,7 +92,7 @@ class _Route:
             return
         if self.pending in ("move", "junction"):
             self.emit("move_forward")
-        elif self.pending in ("hall", "end", "follow"):
+        elif self.pending in ("hall", "end", "near_end", "follow"):
             self.emit("go_down_hall")
         if self.pending:
             self.driven = True
@@ -223,14 +223,20 @@ def _apply_one(route: _Route, f: Frame) -> None:
             route.pending = "move"
         route.only_passing = False
     elif a == "enter":
-        if not route.just_entered() and route.pending is None:
+        sides = [k for k in ("left", "right") if route.mentions[k]]
+        if len(sides) == 1 and not route.mentions[None]:  # "there is a big opening. Enter."
+            side = sides[0]
+            kind = route.mentioned_kind if route.mentioned_kind == "wide" else None
+            route.count(side, 1 if kind else route.passed(side) + route.mentioned(side), kind)
+        elif not route.just_entered() and route.pending is None:
             route.pending = "move"
         route.only_passing = False
     elif a == "down_hall":
         if route.pending == "bend":
             route.flush()  # "round the corner, then straight on to the end": the bend first
-        following = route.pending == "follow" and f.destination == "end"  # "follow it to the end"
-        route.pending = "end" if f.destination == "end" else "hall"
+        following = route.pending == "follow" and f.destination in ("end", "near_end")
+        ends = {"end": "end", "near_end": "near_end"}
+        route.pending = ends.get(str(f.destination), "hall")
         if f.kind == "follow" or following:
             route.pending = "follow"
     elif a in ("skip", "mention") and f.kind == "hall" and route.crossed:
@@ -343,7 +349,17 @@ def _count(route: _Route, f: Frame) -> None:
         return
     if route.pending == "bend":
         route.flush()  # "round the bend, then the first door on the left"
-    at_end = route.pending == "end" and (f.loose or f.relative or f.count == 1)
+    first = f.loose or f.relative or f.count == 1
+    if route.pending in ("end", "near_end") and first and f.kind == "wide":
+        route.count(side, 1, "wide")  # "to the far end, the wide opening on the right": by width
+        return
+    if route.pending == "near_end" and first:
+        route.pending = None  # "almost to the end, the door on your right": the last one
+        route.emit(f"last_{side}", 1)
+        route.driven = True
+        route.reset_skips()
+        return
+    at_end = route.pending == "end" and first
     down_hall = route.pending == "hall" and f.loose and f.kind not in ("door", "opening", "wide")
     branch = f.kind == "hall" and bool(_BRANCH & set(f.words))  # "right into the side corridor"
     down_hall = down_hall and not branch
@@ -354,7 +370,13 @@ def _count(route: _Route, f: Frame) -> None:
         route.pass_other(side, f.count, f.relative)
         if route.crossed and f.count and f.count > 1 and not f.relative:
             route.out.pop()  # "go across the hall, take the second right": counted from here
-        route.count(side, route.resolve(side, f.count, f.relative), f.kind)
+        n = route.resolve(side, f.count, f.relative)
+        kind = f.kind
+        if kind is None and route.mentioned(side) and route.mentioned_kind == "door":
+            kind = "door"  # "there are four doors on your left; you want the third one"
+        if f.kind == "wide":  # the openings passed are doors: the wide one is found by width
+            n = f.count if f.count and not f.relative else 1
+        route.count(side, n, kind)
 
 
 _BRANCH = frozenset({"side", "little", "small", "narrow", "short", "branch"})
@@ -365,7 +387,15 @@ def _turn(route: _Route, f: Frame) -> None:
     if _after_following(route, f) or _at_junction(route, f):
         return
     passed = route.passed(side) + route.mentioned(side)
-    if route.pending in ("hall", "end", "bend"):
+    if route.mentioned(side):  # "you'll see a wide opening on your left. Turn left through it."
+        kind = route.mentioned_kind if route.mentioned_kind == "wide" else None
+        route.count(side, 1 if kind else passed, kind)
+    elif route.pending == "near_end":
+        route.pending = None  # "go nearly to the end and turn right": the last right before it
+        route.emit(f"last_{side}", 1)
+        route.driven = True
+        route.reset_skips()
+    elif route.pending in ("hall", "end", "bend"):
         route.end_turn(side)
     elif (
         route.pending is None
