@@ -217,6 +217,16 @@ CASES = [
     ("On your left there are four doors. You want the third one.", [["count_doors_left", 3]]),
     ("go to the end, then turn right. A bit further, on your left, there's a big open "
      "space. Go in.", [["down_hall_turn", "right"], ["count_wide_left", 1]]),
+    # after a turn to a side, "back" says where that way leads; alone it turns round
+    ("leave the room, go left, back towards the stairs, then the first door on your right",
+     [["exit_room"], ["count_left", 1], ["count_doors_right", 1]]),
+    ("go back down the hall", [["turn_around"], ["go_down_hall"]]),
+    # where the hall bends or ends places the door, no step and no question
+    ("take the third door on the right, just before the corridor bends",
+     [["count_doors_right", 3]]),
+    # a list of passes whose last item "it" is entered: that one is the goal
+    ("you pass the first door on the right, and the second door on the right, you go in it",
+     [["count_doors_right", 2]]),
     # the thesis's two failed sentences (chapter 4)
     ("go forward, ignore a left and then enter the next room on the left",
      [["count_doors_left", 2]]),

@@ -33,8 +33,12 @@ def _before(
     ahead, so the robot drives on and the turn is the next opening before it."""
     used = frozenset(s.index for s in block)
     head = [s for s in block[:cut] if s.text not in LEAD_FILLERS]
+    words = tuple(s.text for s in block)
+    said = [s for s in head if s.cls not in ("FILL", "CTX")]  # "located right before ..."
+    if any(s.cls in ("BEND", "END") for s in block[cut + 1 :]) and not said:
+        return [Frame("note", words=words, used=used)]  # "just before the hall turns": where
     if not head:
-        return [Frame("move", "forward", words=tuple(s.text for s in block), used=used)]
+        return [Frame("move", "forward", words=words, used=used)]
     out = []
     for f in block_frames(block[:cut], lex, known, side_hint):
         if f.action == "turn":

@@ -134,6 +134,7 @@ def parse_tokens(
     bare_name: str | None = None  # "Kitchen." before "Remember it."
     marks: list[tuple[int, str, list[Frame]]] = []  # landmarks nobody taught: (frame, words)
     marked = False  # the block before named one
+    continued: set[int] = set()  # frames passed only because a list of passes went on
     fixed_before: str | None = None  # the side of a decision the block before corrected
     for k, (join, block) in enumerate(blocks):
         if join in SENTENCE_JOINS:
@@ -141,6 +142,8 @@ def parse_tokens(
             sentence += 1
         side_hint = next((f.direction for f in reversed(frames) if f.direction in SIDES), None)
         body = [PASS, *block] if continues_skip(join, block, frames) else block
+        if body is not block:
+            continued.add(len(frames))
         thing = "ENTR" not in {s.cls for s in block} and furniture_passed([PASS, *block], lex)
         if body is not block and thing:
             body = block  # "past office 2's door and the plant": a landmark of the list, no pass
@@ -208,6 +211,10 @@ def parse_tokens(
             got = got[1:] or [replace(got[0], action="note")]  # "... across it. After the crossing"
         if got and got[0].action == "bend" and steps and _same_corner(block, got[0], steps[-1]):
             got = got[1:] or [replace(got[0], action="note")]  # "after the bend": the same one
+        if got and got[0].action == "turn_around" and frames and _back_after_turn(
+            block, join, frames[-1], where[-1][0] == sentence
+        ):
+            got = got[1:] or [replace(got[0], action="note")]  # "turn right, back towards X"
         if got and steps and steps[-1].action == "bend" and _turns_with_it(got):
             got = [replace(f, action="note", problem=None) for f in got]  # "turn with it"
         if frames and got and _explains_goto(join, block, frames[-1], known, got):
@@ -244,6 +251,7 @@ def parse_tokens(
             found = _landmarks(body, toks, known)  # with the "pass" a list item carries on
             marks.extend((len(frames) - len(got), m, got) for m in found)
             marked = bool(found)
+    frames = _entered_list_end(frames, continued)
     frames = _share_list_side(frames, where)
     marks = [(at, words, frames[at : at + len(got)]) for at, words, got in marks]
     frames = tidy_route(frames, where)
@@ -490,6 +498,33 @@ def _share_list_side(frames: list[Frame], where: list[tuple[int, str]]) -> list[
                 out[j] = replace(out[j], direction=side, count=max(out[j].count or 0, 1))
         k = m + 1
     return out
+
+
+def _entered_list_end(frames: list[Frame], continued: set[int]) -> list[Frame]:
+    """ "you pass the first door on the left, and the second door on the left, ..., you
+    enter in it": the last item of a list of passes that "it" is entered is the goal."""
+    out = list(frames)
+    for k, f in enumerate(out):
+        if not (f.action == "count" and f.refers):
+            continue
+        before = [j for j in range(k) if out[j].action not in ("note", "move")]
+        j = before[-1] if before else None
+        if j is not None and j in continued and out[j].action == "skip" and out[j].direction:
+            ordinal = not out[j].relative and out[j].count
+            if ordinal:
+                out[j] = replace(out[j], action="count")
+                out[k] = replace(f, action="note")
+    return out
+
+
+def _back_after_turn(block: list[Sym], join: str, prev: Frame, same_sentence: bool) -> bool:
+    """ "turn right, back down the hall towards the front door", "go left, heading back
+    to the entrance": after a turn to a side, "back" is where that way leads, no reversal."""
+    texts = {s.text for s in block}
+    if "back" not in texts or texts & {"around", "round", "turn", "about"}:
+        return False
+    sided = prev.action in ("turn", "count", "end_turn") and prev.direction in SIDES
+    return sided and same_sentence and join in (",", "and", "")
 
 
 def _weigh_landmarks(
