@@ -227,6 +227,14 @@ CASES = [
     # a list of passes whose last item "it" is entered: that one is the goal
     ("you pass the first door on the right, and the second door on the right, you go in it",
      [["count_doors_right", 2]]),
+    # typing slips where only a side or an ordinal can stand; numbers said as people do
+    ("turn tight", [["turn_right"]]),
+    ("go in the forth door on your lefty", [["count_doors_left", 4]]),
+    ("go forth and take the first left", [["count_left", 1]]),
+    ("door #2 on the right", [["count_doors_right", 2]]),
+    ("go forward two and a half metres", [["move_forward", 2.5]]),
+    ("the third door on the left, just past the middle of the hall",
+     [["count_doors_left", 3]]),  # how far along, not a landmark to ask about
     # the thesis's two failed sentences (chapter 4)
     ("go forward, ignore a left and then enter the next room on the left",
      [["count_doors_left", 2]]),

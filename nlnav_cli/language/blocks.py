@@ -146,6 +146,7 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
         if w == "left" and nxt in _LEAVE_AFTER:
             said_leave = tok.lemma == "leave" and tok.pos == "VERB"
             turning = prev is not None and prev.cls == "VERB" and prev.value in _TURNING
+            turning = turning or prev is not None and prev.cls == "BEND"  # "where it turns left"
             if not turning and (
                 (prev is not None and prev.text in _LEAVE_BEFORE) or said_leave and prev is not None
             ):  # "once you have left the room"; "turn left there" keeps its side

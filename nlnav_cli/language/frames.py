@@ -76,6 +76,23 @@ def _leaving_part(block: list[Sym], verb: str | None) -> list[Sym] | None:
     return [s for k, s in enumerate(block) if k not in drop]
 
 
+def _without_where_it_turns(block: list[Sym]) -> list[Sym]:
+    """ "at the end where it turns left the kitchen door is in front of you": a clause on
+    how the hall goes on, said to place a door, is no turn of the robot's."""
+    at = next((k for k, s in enumerate(block) if s.text == "where"), None)
+    if at is None:
+        return block
+    clause = block[at : at + 6]
+    bend = next((k for k, s in enumerate(clause) if s.cls == "BEND"), None)
+    if bend is None:
+        return block
+    end = at + bend + 1
+    if end < len(block) and block[end].cls == "SIDE":
+        end += 1
+    rest = [*block[:at], *block[end:]]
+    return rest if any(s.cls == "ENTR" for s in block[end:]) else block
+
+
 def _past_as_after(block: list[Sym]) -> list[Sym]:
     """ "the wide opening on your right past the two doors": "past" after the opening it
     places, with no verb before it, says where that opening is (after them), not a pass."""
@@ -349,7 +366,7 @@ def block_frames(
     named = named_frame(block, lex, known)
     if named is not None:
         return [named]
-    block = _past_as_after(block)
+    block = _without_where_it_turns(_past_as_after(block))
     cut = next((k for k, s in enumerate(block) if s.text == "before"), None)
     if cut is not None:
         return _before(block, cut, lex, known, side_hint)

@@ -68,6 +68,12 @@ def _sideless_end(block: list[Sym]) -> bool:
     return "END" in classes and "SIDE" not in classes and "VERB" not in classes
 
 
+def _only_ahead(block: list[Sym]) -> bool:
+    """ "the kitchen door is at the end, in front of you": where the door just said is."""
+    dirs = {str(s.value) for s in block if s.cls == "DIR"}
+    return dirs == {"forward"} and all(s.cls in ("DIR", "FILL") for s in block)
+
+
 def _side_first(block: list[Sym]) -> bool:
     """ "On right side, pass two doors": a side said first, where, for what follows."""
     first = _first(block)
@@ -130,6 +136,7 @@ def merge_blocks(blocks: Blocks) -> Blocks:
                     and not _drives_to(block))
             )  # "on the left, at the far end"; but "end, left, end, left" is two turns
             side_pair = side_pair or (_side_first(prev) and _sideless_openings(block))
+            side_pair = side_pair or (_only_ahead(block) and "ENTR" in _classes(prev))
             located = _locating(prev) or _doors_down(prev)
             if side_pair or (located and _then_what(block, prev)):
                 out[-1] = (out[-1][0], [*prev, *block])

@@ -96,6 +96,8 @@ class Lexicon:
     compass_words: frozenset[str] = frozenset()
     courtesy_words: frozenset[str] = frozenset()
     approach_words: frozenset[str] = frozenset()
+    position_nouns: frozenset[str] = frozenset()
+    typo_slots: tuple[dict[str, frozenset[str]], ...] = ()
 
     def known_word(self, word: str) -> bool:
         """True when the word already has a meaning here (never typo-correct it)."""
@@ -186,6 +188,11 @@ def load_lexicon_file(path: Path) -> Lexicon:
         compass_words=frozenset(raw.get("compass_words", ())),
         courtesy_words=frozenset(raw.get("courtesy_words", ())),
         approach_words=frozenset(raw.get("approach_words", ())),
+        position_nouns=frozenset(raw.get("position_nouns", ())),
+        typo_slots=tuple(
+            {k: frozenset(v) for k, v in slot.items() if not k.startswith("_")}
+            for slot in raw.get("typo_slots", ())
+        ),
         route_rules=RouteRules(
             **{k: v for k, v in raw.get("route_rules", {}).items() if not k.startswith("_")}
         ),

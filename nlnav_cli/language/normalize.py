@@ -15,7 +15,7 @@ import unicodedata
 from dataclasses import dataclass
 
 from nlnav_cli.language.lexicon import Lexicon, Phrase
-from nlnav_cli.language.typos import correct_word
+from nlnav_cli.language.typos import correct_word, slot_typo
 
 _TOKEN = re.compile(
     r"(?<![\w.])-\d+(?:\.\d+)?(?:st|nd|rd|th)?"  # a negative number
@@ -103,6 +103,37 @@ def apply_rewrites(words: list[str], rewrites: tuple[tuple[Phrase, Phrase], ...]
     return out
 
 
+_NUMBER_SIGNS = frozenset({"#", "number", "nr", "num"})  # "door #2", "room number 3"
+
+
+def _ordinal(n: int) -> str:
+    suffix = "th" if 10 <= n % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(n % 10, "th")
+    return f"{n}{suffix}"
+
+
+def _numbers_said(words: list[str], lex: Lexicon) -> list[str]:
+    """ "door #2" is the second door ("room number 3" stays a name); "thirteen and a half
+    metres" is 13.5 metres."""
+    out: list[str] = []
+    k = 0
+    while k < len(words):
+        w = words[k]
+        nxt = words[k + 1] if k + 1 < len(words) else ""
+        counted = bool(out) and out[-1] in lex.door_nouns and not out[-1].startswith("room")
+        if w in _NUMBER_SIGNS and nxt.isdigit() and 0 < int(nxt) < 100 and counted:
+            out.append(_ordinal(int(nxt)))
+            k += 2
+            continue
+        value = float(w) if re.fullmatch(r"\d+(?:\.\d+)?", w) else lex.cardinals.get(w)
+        if value is not None and words[k + 1 : k + 4] == ["and", "a", "half"]:
+            out.append(f"{float(value) + 0.5:g}")
+            k += 4
+            continue
+        out.append(w)
+        k += 1
+    return out
+
+
 def normalize(
     text: str, lex: Lexicon, stop_words: frozenset[str], real_words: frozenset[str] = frozenset()
 ) -> Normalized:
@@ -115,13 +146,16 @@ def normalize(
             continue
         words.extend(lex.contractions.get(w, w).split())
     words = [w[:-2] if w.endswith("'s") and len(w) > 2 else w for w in words]
+    words = _numbers_said(words, lex)
     words = apply_rewrites(words, lex.rewrites)
     corrections: list[tuple[str, str]] = []
     fixed: list[str] = []
-    for w in words:
+    for k, w in enumerate(words):
         new = lex.abbreviations.get(w)
         if new is None:
             new = correct_word(w, lex, stop_words, real_words)
+            if new == w:
+                new = slot_typo(fixed[-1] if fixed else "", w, words[k + 1 : k + 2], lex)
             if new != w:
                 corrections.append((w, new))
         fixed.extend(new.split())

@@ -211,6 +211,8 @@ def parse_tokens(
             got = got[1:] or [replace(got[0], action="note")]  # "... across it. After the crossing"
         if got and got[0].action == "bend" and steps and _same_corner(block, got[0], steps[-1]):
             got = got[1:] or [replace(got[0], action="note")]  # "after the bend": the same one
+        if got and frames and _places_the_last(block, got, frames[-1], where[-1][0] == sentence):
+            got = [replace(f, action="note") for f in got]  # "..., in the corner where it turns"
         if got and got[0].action == "turn_around" and frames and _back_after_turn(
             block, join, frames[-1], where[-1][0] == sentence
         ):
@@ -248,7 +250,7 @@ def parse_tokens(
             unknown.extend(_unplaced(block, toks, lex, stops))
         marked = listed
         if got:  # "the first left after the bathroom"
-            found = _landmarks(body, toks, known)  # with the "pass" a list item carries on
+            found = _landmarks(body, toks, known, lex)  # with the "pass" a list item carries on
             marks.extend((len(frames) - len(got), m, got) for m in found)
             marked = bool(found)
     frames = _entered_list_end(frames, continued)
@@ -457,7 +459,9 @@ _LANDMARK_WORDS = _LANDMARK_AT | {"pass", "passed", "passing"}
 _BESIDE = frozenset({"opposite", "by", "beside", "near", "across"})
 
 
-def _landmarks(block: list[Sym], toks: tuple[Tok, ...], known: frozenset[str]) -> list[str]:
+def _landmarks(
+    block: list[Sym], toks: tuple[Tok, ...], known: frozenset[str], lex: Lexicon
+) -> list[str]:
     """A place used as a landmark that nobody has taught the robot: said back, never
     dropped silently ("after the bathroom" asks whether to go ahead without it)."""
     out = []
@@ -470,6 +474,8 @@ def _landmarks(block: list[Sym], toks: tuple[Tok, ...], known: frozenset[str]) -
         after = block[block.index(nouns[0]) + 1 :] if nouns else []
         if after and after[0].cls == "ENTR":
             continue  # "past the two exam doors": doors, counted, whatever they are called
+        if nouns and nouns[0].text in lex.position_nouns:
+            continue  # "past the middle": how far along, not a place
         if nouns and nouns[0].text not in known:
             out.append(" ".join([s.text, *(x.text for x in rest[: rest.index(nouns[0]) + 1])]))
     return out
@@ -498,6 +504,17 @@ def _share_list_side(frames: list[Frame], where: list[tuple[int, str]]) -> list[
                 out[j] = replace(out[j], direction=side, count=max(out[j].count or 0, 1))
         k = m + 1
     return out
+
+
+def _places_the_last(block: list[Sym], got: list[Frame], prev: Frame, same: bool) -> bool:
+    """ "the kitchen door is in front of you, in the corner where the corridor turns
+    left": a clause that opens with "in"/"at" and says where the hall turns, right after
+    the opening it places, describes that opening."""
+    texts = [s.text for s in block]
+    if not same or not texts or texts[0] not in ("in", "at") or "where" not in texts:
+        return False
+    placed = prev.action in ("cross", "count", "last")
+    return placed and all(f.action in ("bend", "end_turn") for f in got)
 
 
 def _entered_list_end(frames: list[Frame], continued: set[int]) -> list[Frame]:

@@ -73,3 +73,18 @@ def _swapped(word: str, lex: Lexicon) -> str:
     hits = [t for t in lex.typo_targets if len(t) == 3 and sorted(t) == sorted(word)]
     hits = [t for t in hits if osa_distance(word, t, 1) == 1]
     return hits[0] if len(hits) == 1 else word
+
+
+def slot_typo(before: str, word: str, after: list[str], lex: Lexicon) -> str:
+    """A real word one slip from a side or an ordinal, where only that can stand: "turn
+    tight", "on your lefty", "the forth one". Anywhere else ("a tight turn", "go forth")
+    the word is left as it is."""
+    if len(word) < 4 or not word.isalpha() or lex.known_word(word):  # protection is the slot
+        return word
+    nxt = after[0] if after else ""
+    for slot in lex.typo_slots:
+        if before in slot["before"] and (nxt in slot["after"] or not nxt or not nxt.isalpha()):
+            hits = [t for t in slot["targets"] if osa_distance(word, t, 1) == 1]
+            if len(hits) == 1:
+                return hits[0]
+    return word
