@@ -235,6 +235,14 @@ CASES = [
     ("go forward two and a half metres", [["move_forward", 2.5]]),
     ("the third door on the left, just past the middle of the hall",
      [["count_doors_left", 3]]),  # how far along, not a landmark to ask about
+    # a place, then what to do there, then the next step: three, not one
+    ("walk to the junction, right, then the door on your right",
+     [["count_halls_right", 1], ["count_doors_right", 1]]),
+    # which opening is *not* meant, said as a description or the learner's way
+    ("take the second door on the left; the one on the right is a different room",
+     [["count_doors_left", 2]]),
+    ("After some meters, the door at the left side, you enter. The door at right no.",
+     [["count_doors_left", 1]]),
     # the thesis's two failed sentences (chapter 4)
     ("go forward, ignore a left and then enter the next room on the left",
      [["count_doors_left", 2]]),

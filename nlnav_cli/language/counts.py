@@ -31,6 +31,7 @@ def starts_with(block: list[Sym], prefixes: tuple[Phrase, ...]) -> bool:
 
 
 SHORT = frozenset({"bit", "little", "slightly", "step", "steps", "few", "meter", "moment"})
+SHORT |= {"some", "several", "couple"}  # "after some meters": a way, no number
 _UNTIL_TARGETS = frozenset({"ENTR", "OTHER", "START", "PATH", "END"})
 
 

@@ -126,6 +126,7 @@ def _then_what(block: list[Sym], where: list[Sym]) -> bool:
 
 def merge_blocks(blocks: Blocks) -> Blocks:
     out: Blocks = []
+    told = False  # the block before already says what to do where it places
     for join, block in _pass_first(blocks):
         if out:
             prev = out[-1][1]
@@ -137,10 +138,13 @@ def merge_blocks(blocks: Blocks) -> Blocks:
             )  # "on the left, at the far end"; but "end, left, end, left" is two turns
             side_pair = side_pair or (_side_first(prev) and _sideless_openings(block))
             side_pair = side_pair or (_only_ahead(block) and "ENTR" in _classes(prev))
-            located = _locating(prev) or _doors_down(prev)
-            if side_pair or (located and _then_what(block, prev)):
+            located = (_locating(prev) or _doors_down(prev)) and not told
+            then_what = located and _then_what(block, prev)
+            if side_pair or then_what:
                 out[-1] = (out[-1][0], [*prev, *block])
+                told = then_what  # "to the crossroads, left, door on your left": two steps
                 continue
+        told = False
         out.append((join, block))
     return _leading_after(out)
 

@@ -449,9 +449,15 @@ def _contrasts(block: list[Sym], got: list[Frame]) -> bool:
     Before any decision the same words pass openings ("don't take the first left, take
     the second")."""
     texts = {s.text for s in block}
-    if not texts & _NOT:
+    words = [s.text for s in block if s.cls != "SEP"]
+    trailing_no = words[-1:] == ["no"]  # "the door at left no": a learner's "not the left one"
+    other = bool(texts & {"is", "are"}) and bool(texts & _OTHER_ROOM)  # "... is a different room"
+    if not texts & _NOT and not trailing_no and not other:
         return False
     return all(f.action in ("skip", "last", "count", "note", "end_turn") for f in got)
+
+
+_OTHER_ROOM = frozenset({"different", "wrong", "another"})
 
 
 _LANDMARK_AT = frozenset({"after", "past", "before", "beyond", "by", "opposite"})

@@ -216,4 +216,6 @@ def _same(a: Frame, b: Frame) -> bool:
     """The same opening named twice; a bare "next one" after it is the one after."""
     if (a.action, a.direction, a.count or 1) != (b.action, b.direction, b.count or 1):
         return False
+    if "hall" in (a.kind, b.kind) and a.kind != b.kind:
+        return False  # "the crossroads, left, door on your left": a hallway, then a door
     return not b.relative or b.loose
