@@ -243,6 +243,15 @@ CASES = [
      [["count_doors_left", 2]]),
     ("After some meters, the door at the left side, you enter. The door at right no.",
      [["count_doors_left", 1]]),
+    # a request to go somewhere new, then the way: driven, and its end remembered
+    ("Could you go to the library please? Go up the hall and take the third door on "
+     "the right.", [["count_doors_right", 3], ["save_location", "library"]]),
+    # furniture counted by the wall is no opening
+    ("go past the first sofa, then the second sofa on your left, and take the next door "
+     "on the left", [["count_doors_left", 1]]),
+    # the door across named after the choice: which one is not meant
+    ("take the second door on the left. the right one is the kitchen",
+     [["count_doors_left", 2]]),
     # the thesis's two failed sentences (chapter 4)
     ("go forward, ignore a left and then enter the next room on the left",
      [["count_doors_left", 2]]),

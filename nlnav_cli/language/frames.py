@@ -219,6 +219,13 @@ def furniture_passed(block: list[Sym], lex: Lexicon) -> bool:
     return bool(nouns) and nouns[0].text in lex.furniture_nouns
 
 
+def _furniture_named(block: list[Sym], lex: Lexicon) -> bool:
+    """The thing the block counts or points at is furniture ("the second bench")."""
+    nouns = [s for s in block if s.cls in _NOUNISH and s.value in ("NOUN", "PROPN", None)]
+    nouns = [s for s in nouns if s.cls != "OTHER" or s.text in lex.furniture_nouns]
+    return bool(nouns) and nouns[0].text in lex.furniture_nouns
+
+
 _WHERE_ELSE = frozenset({"opposite", "across", "beside", "near", "facing", "past", "after"})
 
 
@@ -484,6 +491,8 @@ def block_frames(
         course = "follow" if verb == "follow" else None
         end = "near_end" if _approaching_end(block, lex) else "end"
         return [Frame("down_hall", "down", destination=end, kind=course, **base)]
+    if side and not has_entr and not has_path and _furniture_named(block, lex):
+        return [Frame("note", side, **base)]  # "then the second bench on your right": no opening
     if side:
         rep_n = rep if rep > 1 else 1
         counted = count is not None or rel or loose or has_entr or has_path

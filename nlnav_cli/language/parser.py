@@ -175,6 +175,7 @@ def parse_tokens(
         naming = any(f.action in ("save", "goto") for f in got)
         decided = [f for f in frames[sentence_start:] if f.action in DECISIONS and not naming]
         earlier = [f for f in frames if f.action in DECISIONS and not naming]
+        counted = [f for f in earlier if f.action == "count"]
         joins_hall = _joins_the_hall(frames, decided[-1]) if decided else False
         fixing = correcting or _corrects(block, lex)  # "no, sorry, it's the first door": a fix
         asks_nothing = wide_said
@@ -195,6 +196,8 @@ def parse_tokens(
             _restates(block, got, earlier[-1], lex, True)  # "... door. The one before the last."
         ):
             got = [replace(f, action="note") for f in got]
+        elif got and counted and _names_the_other(block, got, counted[-1]):
+            got = [replace(f, action="note") for f in got]  # "..., the left one is music"
         elif got and earlier and _contrasts(block, got):
             got = [replace(f, action="note") for f in got]  # "the fourth door, not the last one"
         elif got and _describes(block, got):
@@ -220,7 +223,7 @@ def parse_tokens(
         if got and steps and steps[-1].action == "bend" and _turns_with_it(got):
             got = [replace(f, action="note", problem=None) for f in got]  # "turn with it"
         if frames and got and _explains_goto(join, block, frames[-1], known, got):
-            frames[-1] = replace(frames[-1], action="note")  # the way to it follows
+            frames[-1] = replace(frames[-1], action="note", kind="way_there")  # the way follows
         correcting = fixing
         if got and correcting and got[0].kind == "label":
             got = []  # "... down to spawn, I mean the front door": the place, not a new step
@@ -258,6 +261,7 @@ def parse_tokens(
     marks = [(at, words, frames[at : at + len(got)]) for at, words, got in marks]
     frames = tidy_route(frames, where)
     frames = _labels_at_the_end(frames)
+    frames = _name_where_it_ends(frames)
     asked, checks = _weigh_landmarks(marks, frames, where, lex)
     unknown.extend(asked)
     frames = _enter_named_rooms(frames, known)
@@ -458,6 +462,17 @@ def _contrasts(block: list[Sym], got: list[Frame]) -> bool:
 
 
 _OTHER_ROOM = frozenset({"different", "wrong", "another"})
+
+
+def _names_the_other(block: list[Sym], got: list[Frame], decided: Frame) -> bool:
+    """After a door on one side is chosen, "the left one is music" names the door across:
+    which one it is *not*, no second step."""
+    if len(got) != 1 or got[0].action != "count" or got[0].count not in (None, 1):
+        return False
+    other = got[0].direction not in (None, decided.direction) and decided.action == "count"
+    texts = [s.text for s in block]
+    named = "is" in texts and any(s.cls == "OTHER" for s in block[texts.index("is") + 1 :])
+    return other and named and not any(s.cls == "VERB" for s in block)
 
 
 _LANDMARK_AT = frozenset({"after", "past", "before", "beyond", "by", "opposite"})
@@ -798,7 +813,27 @@ def _explains_goto(
         return join in SENTENCE_JOINS  # "Let's go home! Turn around and ...": how to get there
     if prev.destination in known:
         return False
+    if join in SENTENCE_JOINS and prev.loose is False and _asked_as_a_favour(prev):
+        return True  # "Could you go to the storage room? Go straight and ...": the way there
     return join in _DESCRIBING or (bool(block) and block[0].text in ("it", "which", "by"))
+
+
+_FAVOUR = frozenset({"please", "could", "would", "can", "kindly", "excuse"})
+
+
+def _name_where_it_ends(frames: list[Frame]) -> list[Frame]:
+    """ "go to room B, it's the second door on the left": the way there is driven, and
+    where it ends is remembered as room B, unless the route names its end itself."""
+    asked = [f for f in frames if f.action == "note" and f.kind == "way_there" and f.destination]
+    if not asked or any(f.action == "save" for f in frames):
+        return frames
+    return [*frames, Frame("save", destination=asked[-1].destination, words=asked[-1].words)]
+
+
+def _asked_as_a_favour(goto: Frame) -> bool:
+    """ "excuse me, please go to the master bedroom": a request that the route after it
+    explains, not a trip to a place the robot should already know."""
+    return bool(_FAVOUR & set(goto.words))
 
 
 def _enter_named_rooms(frames: list[Frame], known: frozenset[str]) -> list[Frame]:
