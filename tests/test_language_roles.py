@@ -252,6 +252,13 @@ CASES = [
     # the door across named after the choice: which one is not meant
     ("take the second door on the left. the right one is the kitchen",
      [["count_doors_left", 2]]),
+    # a corridor said to go off to a side, then taken or passed by "it"
+    ("walk up the hall; there is a short corridor going off to the left. turn down it and "
+     "take the first door on your right", [["count_halls_left", 1], ["count_doors_right", 1]]),
+    ("on your left you will pass a door and then a side corridor going off to the left, do "
+     "not go down it. the next door on your left is the one.",
+     [["cross_junction"], ["count_doors_left", 1]]),
+    ("take the first door on the left, you cannot miss it", [["count_doors_left", 1]]),
     # the thesis's two failed sentences (chapter 4)
     ("go forward, ignore a left and then enter the next room on the left",
      [["count_doors_left", 2]]),

@@ -424,7 +424,8 @@ def block_frames(
         return [Frame("skip", None, 0, relative=True, **base)]  # "don't go in": pass it
     number_classes = {"ORD", "CARD", "NEXT", "LAST", "INDEF", "SIDE", "PATH", "END", "AFTER"}
     refers = side_hint and not (classes & number_classes) and lex.reference_words & set(texts)
-    refers = refers and not (dirs - {"through"})
+    turning_in = verb == "turn" and bool(IT & set(texts)) and not has_path  # "turn down it"
+    refers = refers and not (dirs - ({"through", "down"} if turning_in else {"through"}))
     if refers and verb in ("take", "enter", "go", "turn") and not negated and "PAST" not in classes:
         return [Frame("count", side_hint, None, relative=True, refers=True, **base)]
     if info["bad"] is not None and info["distance"] is None:

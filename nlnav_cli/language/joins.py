@@ -68,6 +68,18 @@ def _sideless_end(block: list[Sym]) -> bool:
     return "END" in classes and "SIDE" not in classes and "VERB" not in classes
 
 
+_GOING_OFF = frozenset({"going", "running", "leading", "heading", "branching", "opening"})
+
+
+def _going_off(block: list[Sym]) -> bool:
+    """ "there's a narrow corridor | going off to your right": where the corridor goes,
+    said of it, with no step of its own."""
+    first = _first(block)
+    return first is not None and first.text in _GOING_OFF and bool(_sides(block)) and not (
+        _classes(block) & {"ORD", "NEXT", "LAST", "CARD", "ENTR", "PATH"}
+    )
+
+
 def _only_ahead(block: list[Sym]) -> bool:
     """ "the kitchen door is at the end, in front of you": where the door just said is."""
     dirs = {str(s.value) for s in block if s.cls == "DIR"}
@@ -138,6 +150,7 @@ def merge_blocks(blocks: Blocks) -> Blocks:
             )  # "on the left, at the far end"; but "end, left, end, left" is two turns
             side_pair = side_pair or (_side_first(prev) and _sideless_openings(block))
             side_pair = side_pair or (_only_ahead(block) and "ENTR" in _classes(prev))
+            side_pair = side_pair or (_going_off(block) and bool(_classes(prev) & {"PATH", "ENTR"}))
             located = (_locating(prev) or _doors_down(prev)) and not told
             then_what = located and _then_what(block, prev)
             if side_pair or then_what:

@@ -214,6 +214,14 @@ def parse_tokens(
             got = got[1:] or [replace(got[0], action="note")]  # "... across it. After the crossing"
         if got and got[0].action == "bend" and steps and _same_corner(block, got[0], steps[-1]):
             got = got[1:] or [replace(got[0], action="note")]  # "after the bend": the same one
+        if got and frames and negated and _not_that_one(got, frames[-1]):
+            last = frames[-1]  # "a little corridor on the right, don't go down it": passed
+            frames[-1] = (
+                replace(last, action="cross", direction="forward")
+                if last.kind == "hall"
+                else replace(last, action="skip", relative=True)
+            )
+            got = [replace(f, action="note") for f in got]
         if got and frames and _places_the_last(block, got, frames[-1], where[-1][0] == sentence):
             got = [replace(f, action="note") for f in got]  # "..., in the corner where it turns"
         if got and got[0].action == "turn_around" and frames and _back_after_turn(
@@ -472,7 +480,8 @@ def _names_the_other(block: list[Sym], got: list[Frame], decided: Frame) -> bool
     other = got[0].direction not in (None, decided.direction) and decided.action == "count"
     texts = [s.text for s in block]
     named = "is" in texts and any(s.cls == "OTHER" for s in block[texts.index("is") + 1 :])
-    return other and named and not any(s.cls == "VERB" for s in block)
+    across = "one" in texts[: texts.index("is")] if named else False  # "the left one", no noun
+    return other and named and across and not any(s.cls == "VERB" for s in block)
 
 
 _LANDMARK_AT = frozenset({"after", "past", "before", "beyond", "by", "opposite"})
@@ -525,6 +534,19 @@ def _share_list_side(frames: list[Frame], where: list[tuple[int, str]]) -> list[
                 out[j] = replace(out[j], direction=side, count=max(out[j].count or 0, 1))
         k = m + 1
     return out
+
+
+def _not_that_one(got: list[Frame], prev: Frame) -> bool:
+    """ "don't go down it", "don't take that one" right after an opening is placed: that
+    opening is passed, not entered."""
+    if prev.action != "count" or not prev.direction or prev.count not in (None, 1):
+        return False
+    words = set(got[0].words) if len(got) == 1 else set()
+    pointed = bool(words & {"it", "that", "this", "there"})  # the opening just said, no other
+    pointed = pointed and not words & {"all", "way", "end", "till", "miss", "door", "room"}
+    return pointed and got[0].action in ("skip", "note") and not got[0].count and (
+        got[0].direction is None
+    )
 
 
 def _places_the_last(block: list[Sym], got: list[Frame], prev: Frame, same: bool) -> bool:

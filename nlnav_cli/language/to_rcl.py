@@ -267,9 +267,9 @@ def _apply_one(route: _Route, f: Frame) -> None:
     elif a == "count" and f.refers and f.direction:
         side = f.direction
         if route.mentioned(side):  # "you'll see a big opening on the left. Enter there."
-            kind = route.mentioned_kind if route.mentioned_kind == "wide" else None
+            kind = route.mentioned_kind if route.mentioned_kind in ("wide", "hall") else None
             n = route.passed(side) + route.mentioned(side)
-            route.count(side, 1 if kind else n, kind)
+            route.count(side, 1 if kind else n, kind)  # a corridor or wide one: the next
         elif not route.just_entered() and route.pending is None:
             route.pending = "move"  # "go in" with nothing mentioned: drive in
     elif a == "count" and f.direction:
