@@ -300,6 +300,10 @@ def test_a_landmark_named_but_unknown_is_never_dropped_silently() -> None:
          [["last_right", 1]], ("the gym", "the sauna")),
         ("the second door on the left after the sofa", [["count_doors_left", 2]],
          ("the sofa",)),  # furniture by the wall is no opening and no place
+        ("go past the kitchen and the sofa on your right, then the next door on the right",
+         [["count_doors_right", 2]], ("the kitchen",)),  # the list's side is the kitchen's
+        ("walk past the gym and straight over the crossing, then the first door on your left",
+         [["cross_junction"], ["count_doors_left", 1]], ("the gym",)),  # counted afresh
     ],
 )  # fmt: skip
 def test_a_landmark_the_route_does_not_need_is_said_back(text, rcl, said_back) -> None:

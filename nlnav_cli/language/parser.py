@@ -521,10 +521,15 @@ def _share_list_side(frames: list[Frame], where: list[tuple[int, str]]) -> list[
         while (
             m + 1 < len(out)
             and out[m].action == "skip"
-            and out[m + 1].action in ("skip", "cross")
+            and (
+                out[m + 1].action in ("skip", "cross")
+                or out[m + 1].action == "note" and out[m + 1].direction in SIDES
+            )  # "past office 2 and the plant on the right": the plant's side is the list's
             and where[m + 1] in ((where[m][0], ","), (where[m][0], "and"))
         ):
             m += 1
+            if out[m].action == "note":
+                break
         last = out[m]
         side = last.direction if last.direction in SIDES else None
         if side is None and last.action == "cross":
@@ -612,6 +617,9 @@ def _weigh_landmarks(
             continue
         if lex.furniture_nouns & set(words.split()):
             checks.append(what)  # "after the plant": a thing by the wall, no opening
+            continue
+        if _counted_afresh(at + len(got), frames):
+            checks.append(what)  # "past the lab, then straight over the crossing": from there
             continue
         decision = _anchored_decision(at, got, frames, where)
         beside = words.split(" ", 1)[0] in _BESIDE  # "opposite the lab": where, not from where
@@ -715,6 +723,17 @@ def _anchored_decision(
         if frames[k].action in DECISIONS:
             return frames[k] if where[k][0] == sentence else None
     return None
+
+
+def _counted_afresh(start: int, frames: list[Frame]) -> bool:
+    """The next step after a landmark crosses a junction or takes a bend: what follows
+    is counted from there, whatever the landmark was."""
+    for f in frames[start:]:
+        if f.action in ("cross", "bend"):
+            return True
+        if f.action in DECISIONS:
+            return f.action == "end_turn"
+    return False
 
 
 def _decides_alone(f: Frame) -> bool:
