@@ -196,6 +196,12 @@ CASES = [
     # 11. errands
     ("bring this object to the kitchen", [["go_to_location", "kitchen"]]),
     ("carry these plates to the dining room please", [["go_to_location", "dining room"]]),
+    ("fetch my slippers from the bedroom", [["go_to_location", "bedroom"]]),
+    # going to a place, said the way people ask
+    ("can u go to my room", [["go_to_location", "my room"]]),  # whose room it is names it
+    ("Please you go to garage.", [["go_to_location", "garage"]]),
+    ("back to start.", [["go_to_location", "start"]]),
+    ("now go back to the room you started in", [["go_to_location", "start"]]),
     # 12. learners' English
     ("give a half turn and go out", [["turn_around"], ["exit_room"]]),
     ("in the final of the corridor turn at right", [["down_hall_turn", "right"]]),
@@ -277,7 +283,8 @@ def test_what_people_mean(text: str, rcl: list) -> None:
 
 
 def test_courtesy_alone_is_neither_a_step_nor_a_question() -> None:
-    for text in ("Thank you very much.", "cheers pal", "Thanks, that was lovely."):
+    thanks = ("Thank you very much.", "cheers pal", "Thanks, that was lovely.", "Thank you love.")
+    for text in thanks:
         got = parse(text)
         assert got.courtesy and not got.rcl and got.unknown == (), text
     moon = parse("go forward and moonwalk")  # an unknown word where a verb goes is asked

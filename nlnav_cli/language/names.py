@@ -42,9 +42,15 @@ def place_name(
     """The place named by ``rest`` ("the kitchen" -> "kitchen", "room 101"), or None.
 
     Nouns in ``place_nouns`` ("the entrance", "the hall") are a name too."""
-    words = _strip([s.text for s in rest], lex.name_stopwords | LEAD_FILLERS)
+    said = [s.text for s in rest]
+    words = _strip(said, lex.name_stopwords | LEAD_FILLERS)
     if not words or len(words) > 5:
         return None
+    if _STARTED & set(words) and not any(s.cls in ("SIDE", "ORD", "NEXT") for s in rest):
+        return "start"  # "the room you started in", "where you start"
+    owned = _owned(said, words, rest)
+    if owned is not None:
+        return owned  # "my room", "our office": a person's place, named by whose it is
     if len(words) <= 2 and all(w in place_nouns for w in words):
         return " ".join(words)  # "the entrance hall"
     syms = [s for s in rest if s.text in words]
@@ -66,7 +72,22 @@ def place_name(
     return " ".join(words)
 
 
+_POSSESSIVES = frozenset({"my", "our", "his", "her", "their"})
+
+
+def _owned(said: list[str], words: list[str], rest: list[Sym]) -> str | None:
+    """ "my room": a kind noun alone is no name, but whose it is makes it one."""
+    lead = [w for w in said if w not in ("the", "a", "an")]
+    if not lead or lead[0] not in _POSSESSIVES or len(words) > 2:
+        return None
+    kinds = [s for s in rest if s.text in words]
+    if kinds and all(s.cls in ("ENTR", "PATH") for s in kinds):
+        return " ".join([lead[0], *words])
+    return None
+
+
 _HEDGES = frozenset({"now", "maybe", "perhaps", "possibly", "kindly", "please"})
+_ASKING = frozenset({"you", "u", "can", "could", "would", "will", "pls", "plz"})  # "can u go"
 
 
 def named_frame(block: list[Sym], lex: Lexicon, known: frozenset[str]) -> Frame | None:
@@ -90,9 +111,12 @@ def named_frame(block: list[Sym], lex: Lexicon, known: frozenset[str]) -> Frame 
         name = place_name(body[len(m[0]) :], lex, lex.place_nouns)
         if name and name != "start":
             return Frame("save", destination=name, words=texts, used=used)
-    m = match_prefix(words, lex.goto_prefixes)
+    asked = body
+    while len(asked) > 2 and asked[0].text in _ASKING:
+        asked = asked[1:]  # "please you go to kitchen", "can u go to my room"
+    m = match_prefix([s.text for s in asked], lex.goto_prefixes)
     if m is not None:
-        rest = body[len(m[0]) :]
+        rest = asked[len(m[0]) :]
         name = place_name(rest, lex, lex.goto_place_nouns)
         if name and not any(s.cls == "PATH" for s in rest):  # "the far side of the hall"
             opening = m[0] in lex.goto_open_prefixes  # "enter room C", "go into the kitchen"
@@ -112,12 +136,13 @@ _ROUTE = frozenset({"SIDE", "DIR", "ORD", "ENTR", "PATH", "END", "JUNC", "BEND",
 
 
 def _errand(body: list[Sym], lex: Lexicon) -> tuple[str, str | None] | None:
-    """ "bring this cup to the kitchen", "take these glasses to my husband Frank": an errand
-    verb, a thing with nothing of a route in it, "to", then a place or a person. The
+    """ "bring this cup to the kitchen", "take these glasses to my husband Frank", "fetch the
+    paper from the front door": an errand verb, a thing with nothing of a route in it,
+    "to" or "from", then a place or a person. The
     errand is going there; a person ("kind" "person") is asked about, not driven to."""
     if not body or body[0].text not in lex.errand_verbs:
         return None
-    to = next((k for k, s in enumerate(body) if s.text == "to"), None)
+    to = next((k for k, s in enumerate(body) if s.text in ("to", "from")), None)
     if to is None or to < 2 or any(s.cls in _ROUTE for s in body[1:to]):
         return None
     rest = body[to + 1 :]

@@ -333,7 +333,10 @@ def _all_courtesy(syms: tuple[Sym, ...], toks: tuple[Tok, ...], lex: Lexicon) ->
     ):
         return False
     return all(
-        s.cls != "OTHER" or s.text in stops or toks[s.index].pos in ("NOUN", "PROPN", "INTJ")
+        s.cls != "OTHER"
+        or s.text in stops
+        or s.text in lex.courtesy_words  # "thank you love": tagged a verb, said as a vocative
+        or toks[s.index].pos in ("NOUN", "PROPN", "INTJ")
         for s in syms
     )
 
