@@ -265,6 +265,11 @@ CASES = [
      "not go down it. the next door on your left is the one.",
      [["cross_junction"], ["count_doors_left", 1]]),
     ("take the first door on the left, you cannot miss it", [["count_doors_left", 1]]),
+    # "in the hall turn right" turns the robot; "where the hall turns" places a door
+    ("leave the room. In the hall turn right. Then the first door on the left",
+     [["exit_room"], ["count_right", 1], ["count_doors_left", 1]]),
+    ("Up the corridor. Third door on your right, right where the corridor turns.",
+     [["count_doors_right", 3]]),
     # the thesis's two failed sentences (chapter 4)
     ("go forward, ignore a left and then enter the next room on the left",
      [["count_doors_left", 2]]),

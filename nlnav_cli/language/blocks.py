@@ -169,7 +169,9 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("JUNC", w, w, i)  # "where the corridors cross": the crossing itself
         if w == "cross" and nxt in lex.path_nouns:
             sym = Sym("FILL", w, w, i)  # "the cross hallway": a hallway across, not a crossing
-        if w in ("turns", "turn") and prev is not None and prev.text in _BEND_SUBJECTS:
+        placed = w == "turn" and any(t.text in _PLACED_IN for t in toks[max(0, i - 3) : i - 1])
+        subject = prev is not None and prev.text in _BEND_SUBJECTS
+        if w in ("turns", "turn") and subject and not placed:
             sym = Sym("BEND", "verb", w, i)  # "the hall turns left", "where it turns"
         if sym.cls == "VERB" and w.endswith("ing") and _modifies_a_noun(out, toks, i):
             sym = Sym("OTHER", "NOUN", w, i)  # "the waiting area", "your dining room": a name
@@ -192,6 +194,7 @@ def _modifies_a_noun(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
     return toks[i + 1].pos in ("NOUN", "PROPN")
 
 
+_PLACED_IN = frozenset({"in", "into", "at", "on"})  # "in the hall turn right": you turn there
 _BEND_SUBJECTS = frozenset({"it", "hall", "hallway", "corridor", "passage", "which", "that"})
 # After "right", these make it "all the way" / "just": "right at the end", "right there".
 _INTENSIFIED = frozenset(
@@ -200,6 +203,7 @@ _INTENSIFIED = frozenset(
     | {"round", "around", "through", "where", "beyond", "close", "infront", "then"}
 )
 _ONLY_PLACES = frozenset({"in", "there", "here", "near", "next", "beside", "by", "opposite"})
+_ONLY_PLACES |= {"where"}  # "second door on your left, right where the hall turns": just where
 _SIDE_BEFORE = frozenset({"a", "the", "your", "ur", "to", "on", "hand", "hard", "sharp", "of"})
 _SIDE_BEFORE |= {"at", "in"}  # "turn at right", "the door at right after" (learners' English)
 _SIDE_BEFORE |= {"first", "second", "third", "next", "last", "another", "turn", "go", "take"}

@@ -561,9 +561,9 @@ def _places_the_last(block: list[Sym], got: list[Frame], prev: Frame, same: bool
     """ "the kitchen door is in front of you, in the corner where the corridor turns
     left": a clause that opens with "in"/"at" and says where the hall turns, right after
     the opening it places, describes that opening."""
-    texts = [s.text for s in block]
-    if not same or not texts or texts[0] not in ("in", "at") or "where" not in texts:
-        return False
+    texts = [s.text for s in block if s.cls != "FILL" or s.text in ("in", "at")]
+    if not same or not texts or texts[0] not in ("in", "at", "where") or "where" not in texts:
+        return False  # "..., in the corner where it turns", "..., right where the hall turns"
     placed = prev.action in ("cross", "count", "last")
     return placed and all(f.action in ("bend", "end_turn") for f in got)
 
