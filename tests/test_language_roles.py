@@ -270,6 +270,13 @@ CASES = [
      [["exit_room"], ["count_right", 1], ["count_doors_left", 1]]),
     ("Up the corridor. Third door on your right, right where the corridor turns.",
      [["count_doors_right", 3]]),
+    # which of a room's doors to leave by, said first
+    ("Use the door on your left, go out. Then right.",
+     [["turn_left"], ["exit_room"], ["count_right", 1]]),
+    # Scots spellings; "where the hall stops" is its end, no stop
+    ("oot the door, left, doon tae the end", [["exit_room"], ["count_left", 1], ["go_down_hall"]]),
+    ("go up past one door on the left; at the end, where the hall stops, there is another "
+     "door on the left. That second one is it.", [["count_doors_left", 2]]),
     # the thesis's two failed sentences (chapter 4)
     ("go forward, ignore a left and then enter the next room on the left",
      [["count_doors_left", 2]]),

@@ -171,6 +171,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("FILL", w, w, i)  # "the cross hallway": a hallway across, not a crossing
         placed = w == "turn" and any(t.text in _PLACED_IN for t in toks[max(0, i - 3) : i - 1])
         subject = prev is not None and prev.text in _BEND_SUBJECTS
+        if w in ("stops", "ends", "finishes") and subject:
+            sym = Sym("END", "end", w, i)  # "where the hall stops at a wall": its end
         if w in ("turns", "turn") and subject and not placed:
             sym = Sym("BEND", "verb", w, i)  # "the hall turns left", "where it turns"
         if sym.cls == "VERB" and w.endswith("ing") and _modifies_a_noun(out, toks, i):

@@ -102,7 +102,7 @@ def _sideless_openings(block: list[Sym]) -> bool:
 def _drives_to(block: list[Sym]) -> bool:
     """ "R, to the far end": a turn and then a drive to the end, not a side at the end."""
     first = _first(block)
-    return first is not None and first.text in ("to", "till", "until", "up")
+    return first is not None and first.text in ("to", "till", "until", "up", "down", "along")
 
 
 def _locating(block: list[Sym]) -> bool:

@@ -265,6 +265,7 @@ def parse_tokens(
             marks.extend((len(frames) - len(got), m, got) for m in found)
             marked = bool(found)
     frames = _entered_list_end(frames, continued)
+    frames = _door_to_leave_by(frames)
     frames = _share_list_side(frames, where)
     marks = [(at, words, frames[at : at + len(got)]) for at, words, got in marks]
     frames = tidy_route(frames, where)
@@ -566,6 +567,21 @@ def _places_the_last(block: list[Sym], got: list[Frame], prev: Frame, same: bool
         return False  # "..., in the corner where it turns", "..., right where the hall turns"
     placed = prev.action in ("cross", "count", "last")
     return placed and all(f.action in ("bend", "end_turn") for f in got)
+
+
+def _door_to_leave_by(frames: list[Frame]) -> list[Frame]:
+    """ "Use the door on your right, go out", "right-hand door out": the first thing said
+    picks which of the room's doors to leave by, so the robot faces it and goes out."""
+    steps = [k for k, f in enumerate(frames) if f.action not in ("note", "mention")]
+    if len(steps) < 2:
+        return frames
+    first, then = frames[steps[0]], frames[steps[1]]
+    door = first.action == "count" and first.kind == "door" and first.loose  # no ordinal said
+    if not (door and first.direction and then.action == "exit"):
+        return frames
+    out = list(frames)
+    out[steps[0]] = replace(first, action="turn", count=None, kind=None, bare=False)
+    return out
 
 
 def _entered_list_end(frames: list[Frame], continued: set[int]) -> list[Frame]:
