@@ -277,6 +277,11 @@ CASES = [
     ("oot the door, left, doon tae the end", [["exit_room"], ["count_left", 1], ["go_down_hall"]]),
     ("go up past one door on the left; at the end, where the hall stops, there is another "
      "door on the left. That second one is it.", [["count_doors_left", 2]]),
+    # a door named twice in one breath; a lone "turn!" after it; "the final" as the end
+    ("Fifth and last door on the right. Enter.", [["last_right", 1]]),
+    ("the third door on the left... turn! in we go", [["count_doors_left", 3]]),
+    ("go in front until almost the final and enter in the last door of the left",
+     [["last_left", 1]]),
     # the thesis's two failed sentences (chapter 4)
     ("go forward, ignore a left and then enter the next room on the left",
      [["count_doors_left", 2]]),

@@ -148,10 +148,13 @@ def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]
         sideless = f.action == "turn" and f.problem == "missing_side"
         if sideless and after and after[0].action == "exit":
             out[k] = replace(f, action="note", problem=None)
-    sided = {where[k][0] for k, f in enumerate(out) if f.action == "count" and f.direction}
+    sided = {where[k][0] for k, f in enumerate(out) if f.action in ("count", "last") and f.direction}
     for k, f in enumerate(out):
         if f.problem == "missing_side" and where[k][0] in sided:
             out[k] = replace(f, action="note", problem=None)
+        chosen = k > 0 and out[k - 1].action in ("count", "last") and out[k - 1].direction
+        if f.problem == "missing_side" and f.action == "turn" and chosen:
+            out[k] = replace(f, action="note", problem=None)  # "the last door on the left... turn!"
     last: tuple[int, Frame] | None = None
     for k, f in enumerate(out):
         if f.problem or f.action not in _STEPS or f.kind == "label":
