@@ -148,7 +148,8 @@ def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]
         sideless = f.action == "turn" and f.problem == "missing_side"
         if sideless and after and after[0].action == "exit":
             out[k] = replace(f, action="note", problem=None)
-    sided = {where[k][0] for k, f in enumerate(out) if f.action in ("count", "last") and f.direction}
+    chose = ("count", "last")
+    sided = {where[k][0] for k, f in enumerate(out) if f.action in chose and f.direction}
     for k, f in enumerate(out):
         if f.problem == "missing_side" and where[k][0] in sided:
             out[k] = replace(f, action="note", problem=None)
