@@ -18,18 +18,28 @@ from typing import Any
 from nlnav_cli.language.blocks import Sym, split_blocks_with_joins, symbolize
 from nlnav_cli.language.frames import Frame, block_frames, furniture_passed, said_wide
 from nlnav_cli.language.joins import PASS, continues_skip, merge_blocks
+from nlnav_cli.language.landmarks import landmark_places, landmarks_in, weigh_landmarks
 from nlnav_cli.language.lexicon import Lexicon, load_lexicon
 from nlnav_cli.language.names import LEAD_FILLERS, place_name
 from nlnav_cli.language.nlp import Tok, analyse, real_words, stop_words
 from nlnav_cli.language.normalize import normalize
 from nlnav_cli.language.roles import (
     DECISIONS,
+    ROUTE_ACTIONS,
     ROUTE_CLASSES,
     corrected_side,
     drop_guards,
     is_courtesy,
     opens_restatement,
     tidy_route,
+)
+from nlnav_cli.language.route_tidy import (
+    door_to_leave_by,
+    enter_named_rooms,
+    entered_list_end,
+    labels_at_the_end,
+    name_where_it_ends,
+    share_list_side,
 )
 from nlnav_cli.language.to_rcl import frames_to_rcl
 from nlnav_cli.messages import ordinal, say
@@ -261,20 +271,20 @@ def parse_tokens(
             unknown.extend(_unplaced(block, toks, lex, stops))
         marked = listed
         if got:  # "the first left after the bathroom"
-            found = _landmarks(body, toks, known, lex)  # with the "pass" a list item carries on
+            found = landmarks_in(body, toks, known, lex)  # with the "pass" a list item carries on
             marks.extend((len(frames) - len(got), m, got) for m in found)
             marked = bool(found)
-    frames = _entered_list_end(frames, continued)
-    frames = _door_to_leave_by(frames)
-    frames = _share_list_side(frames, where)
+    frames = entered_list_end(frames, continued)
+    frames = door_to_leave_by(frames)
+    frames = share_list_side(frames, where)
     marks = [(at, words, frames[at : at + len(got)]) for at, words, got in marks]
     frames = tidy_route(frames, where)
-    frames = _labels_at_the_end(frames)
-    frames = _name_where_it_ends(frames)
-    asked, checks = _weigh_landmarks(marks, frames, where, lex)
+    frames = labels_at_the_end(frames)
+    frames = name_where_it_ends(frames)
+    asked, checks = weigh_landmarks(marks, frames, where, lex)
     unknown.extend(asked)
-    frames = _enter_named_rooms(frames, known)
-    frames = _landmark_places(frames, known, lex)
+    frames = enter_named_rooms(frames, known)
+    frames = landmark_places(frames, known, lex)
     rcl = frames_to_rcl(frames, lex.max_commands, lex.route_rules)
     if not rcl:  # a name said with no way there is not a label of anything
         frames = [f for f in frames if not (f.kind == "label" and f.action == "note")]
@@ -488,63 +498,6 @@ def _names_the_other(block: list[Sym], got: list[Frame], decided: Frame) -> bool
     return other and named and across and not any(s.cls == "VERB" for s in block)
 
 
-_LANDMARK_AT = frozenset({"after", "past", "before", "beyond", "by", "opposite"})
-_LANDMARK_WORDS = _LANDMARK_AT | {"pass", "passed", "passing"}
-_BESIDE = frozenset({"opposite", "by", "beside", "near", "across"})
-
-
-def _landmarks(
-    block: list[Sym], toks: tuple[Tok, ...], known: frozenset[str], lex: Lexicon
-) -> list[str]:
-    """A place used as a landmark that nobody has taught the robot: said back, never
-    dropped silently ("after the bathroom" asks whether to go ahead without it)."""
-    out = []
-    for k, s in enumerate(block):
-        passing = s.cls == "VERB" and s.value == "skip"  # "go past the bathroom"
-        if s.text not in _LANDMARK_AT and s.cls not in ("AFTER", "PAST") and not passing:
-            continue
-        rest = block[k + 1 : k + 4]
-        nouns = [x for x in rest if x.cls == "OTHER" and toks[x.index].pos in ("NOUN", "PROPN")]
-        after = block[block.index(nouns[0]) + 1 :] if nouns else []
-        if after and after[0].cls == "ENTR":
-            continue  # "past the two exam doors": doors, counted, whatever they are called
-        if nouns and nouns[0].text in lex.position_nouns:
-            continue  # "past the middle": how far along, not a place
-        if nouns and nouns[0].text not in known:
-            out.append(" ".join([s.text, *(x.text for x in rest[: rest.index(nouns[0]) + 1])]))
-    return out
-
-
-def _share_list_side(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]:
-    """ "pass the toilet, the pharmacy and the side corridor on your right": the side said
-    at the end of a list of places passed is every item's, and each is one opening."""
-    out = list(frames)
-    k = 0
-    while k < len(out):
-        m = k
-        while (
-            m + 1 < len(out)
-            and out[m].action == "skip"
-            and (
-                out[m + 1].action in ("skip", "cross")
-                or out[m + 1].action == "note" and out[m + 1].direction in SIDES
-            )  # "past office 2 and the plant on the right": the plant's side is the list's
-            and where[m + 1] in ((where[m][0], ","), (where[m][0], "and"))
-        ):
-            m += 1
-            if out[m].action == "note":
-                break
-        last = out[m]
-        side = last.direction if last.direction in SIDES else None
-        if side is None and last.action == "cross":
-            side = next((w for w in last.words if w in SIDES), None)
-        for j in range(k, m):
-            if side is not None and out[j].action == "skip" and out[j].direction is None:
-                out[j] = replace(out[j], direction=side, count=max(out[j].count or 0, 1))
-        k = m + 1
-    return out
-
-
 def _not_that_one(got: list[Frame], prev: Frame) -> bool:
     """ "don't go down it", "don't take that one" right after an opening is placed: that
     opening is passed, not entered."""
@@ -569,38 +522,6 @@ def _places_the_last(block: list[Sym], got: list[Frame], prev: Frame, same: bool
     return placed and all(f.action in ("bend", "end_turn") for f in got)
 
 
-def _door_to_leave_by(frames: list[Frame]) -> list[Frame]:
-    """ "Use the door on your right, go out", "right-hand door out": the first thing said
-    picks which of the room's doors to leave by, so the robot faces it and goes out."""
-    steps = [k for k, f in enumerate(frames) if f.action not in ("note", "mention")]
-    if len(steps) < 2:
-        return frames
-    first, then = frames[steps[0]], frames[steps[1]]
-    door = first.action == "count" and first.kind == "door" and first.loose  # no ordinal said
-    if not (door and first.direction and then.action == "exit"):
-        return frames
-    out = list(frames)
-    out[steps[0]] = replace(first, action="turn", count=None, kind=None, bare=False)
-    return out
-
-
-def _entered_list_end(frames: list[Frame], continued: set[int]) -> list[Frame]:
-    """ "you pass the first door on the left, and the second door on the left, ..., you
-    enter in it": the last item of a list of passes that "it" is entered is the goal."""
-    out = list(frames)
-    for k, f in enumerate(out):
-        if not (f.action == "count" and f.refers):
-            continue
-        before = [j for j in range(k) if out[j].action not in ("note", "move")]
-        j = before[-1] if before else None
-        if j is not None and j in continued and out[j].action == "skip" and out[j].direction:
-            ordinal = not out[j].relative and out[j].count
-            if ordinal:
-                out[j] = replace(out[j], action="count")
-                out[k] = replace(f, action="note")
-    return out
-
-
 def _back_after_turn(block: list[Sym], join: str, prev: Frame, same_sentence: bool) -> bool:
     """ "turn right, back down the hall towards the front door", "go left, heading back
     to the entrance": after a turn to a side, "back" is where that way leads, no reversal."""
@@ -609,44 +530,6 @@ def _back_after_turn(block: list[Sym], join: str, prev: Frame, same_sentence: bo
         return False
     sided = prev.action in ("turn", "count", "end_turn") and prev.direction in SIDES
     return sided and same_sentence and join in (",", "and", "")
-
-
-def _weigh_landmarks(
-    marks: list[tuple[int, str, list[Frame]]],
-    frames: list[Frame],
-    where: list[tuple[int, str]],
-    lex: Lexicon,
-) -> tuple[list[str], list[str]]:
-    """Which unknown landmarks to ask about, and which only confirm the route.
-
-    A careful person asks about a landmark only where the route hangs on it. "Go past the
-    pharmacy on your left" is read as one opening passed on that side; "the second door
-    on the right, past the plant", "the last door, after the kitchen" and "at the end,
-    past the bench, turn left" decide by themselves. "Go past the kitchen and take the
-    next left" counts from the landmark: that is asked. Furniture by the wall ("the first
-    door after the plant") is no opening and no place: the count goes on from here, and
-    the robot says it could not use the landmark.
-    """
-    asked: list[str] = []
-    checks: list[str] = []
-    for at, words, got in marks:
-        what = words.split(" ", 1)[-1] if words.split(" ", 1)[0] in _LANDMARK_WORDS else words
-        if any(f.action in ("skip", "mention") and f.direction and f.count for f in got):
-            checks.append(what)  # the landmark is an opening passed on a side
-            continue
-        if lex.furniture_nouns & set(words.split()):
-            checks.append(what)  # "after the plant": a thing by the wall, no opening
-            continue
-        if _counted_afresh(at + len(got), frames):
-            checks.append(what)  # "past the lab, then straight over the crossing": from there
-            continue
-        decision = _anchored_decision(at, got, frames, where)
-        beside = words.split(" ", 1)[0] in _BESIDE  # "opposite the lab": where, not from where
-        if decision is not None and (beside or _decides_alone(decision)):
-            checks.append(what)
-        else:
-            asked.append(words)
-    return asked, checks
 
 
 _LOCATIVE = frozenset({"opposite", "across", "beside", "next", "near", "facing", "by"})
@@ -711,57 +594,9 @@ def _label(block: list[Sym], lex: Lexicon) -> str | None:
     return place_name([s for s in block if s.cls != "SEP"], lex, lex.place_nouns)
 
 
-def _labels_at_the_end(frames: list[Frame]) -> list[Frame]:
-    """A label names the route's end; said before more steps it only described the goal."""
-    out = list(frames)
-    for k, f in enumerate(out):
-        later = any(g.action not in ("note", "save", "mention") for g in out[k + 1 :])
-        if f.action == "save" and f.kind == "label" and later:
-            out[k] = replace(f, action="note")
-    return out
-
-
 def _only_nouns(block: list[Sym], toks: tuple[Tok, ...]) -> bool:
     kinds = [s.cls == "FILL" or toks[s.index].pos in ("NOUN", "PROPN", "DET") for s in block]
     return bool(block) and all(kinds) and any(s.cls == "OTHER" for s in block)
-
-
-def _anchored_decision(
-    at: int, got: list[Frame], frames: list[Frame], where: list[tuple[int, str]]
-) -> Frame | None:
-    """The decision a landmark goes with: its own block's, else the next one in its
-    sentence, else (said after it: "..., past the plant") the one before it."""
-    own = [f for f in got if f.action in DECISIONS]
-    if own:
-        return own[0]
-    sentence = where[at][0] if at < len(where) else None
-    for k in range(at, len(frames)):
-        if frames[k].action in DECISIONS and where[k][0] == sentence:
-            return frames[k]
-    for k in range(min(at, len(frames)) - 1, -1, -1):
-        if frames[k].action in DECISIONS:
-            return frames[k] if where[k][0] == sentence else None
-    return None
-
-
-def _counted_afresh(start: int, frames: list[Frame]) -> bool:
-    """The next step after a landmark crosses a junction or takes a bend: what follows
-    is counted from there, whatever the landmark was."""
-    for f in frames[start:]:
-        if f.action in ("cross", "bend"):
-            return True
-        if f.action in DECISIONS:
-            return f.action == "end_turn"
-    return False
-
-
-def _decides_alone(f: Frame) -> bool:
-    """The decision stands without the landmark: from the end, an ordinal past the first,
-    or a hallway counted beside a room ("the corridor after the pharmacy": rooms are not
-    hallways, so the first one is the first one)."""
-    if f.action in ("last", "end_turn") or f.action == "count" and f.kind == "hall":
-        return True
-    return f.action == "count" and (f.count or 1) > 1 and not f.relative
 
 
 def _goes_there(block: list[Sym], got: list[Frame]) -> bool:
@@ -853,9 +688,6 @@ def _narration(block: list[Sym], lex: Lexicon) -> bool:
     return any(words[: len(p)] == p for p in lex.narration_prefixes)
 
 
-_ROUTE_ACTIONS = frozenset(
-    {"count", "turn", "end_turn", "last", "down_hall", "skip", "mention", "turn_around", "move"}
-)
 _DESCRIBING = frozenset({",", ":", ";", "-", "by", ""})
 
 
@@ -867,7 +699,7 @@ def _explains_goto(
     Only for a place not known yet, or the start said in a sentence of its own; "go to the
     kitchen and then take a left" keeps both.
     """
-    if prev.action != "goto" or not any(f.action in _ROUTE_ACTIONS for f in got):
+    if prev.action != "goto" or not any(f.action in ROUTE_ACTIONS for f in got):
         return False
     if prev.destination == "start":
         return join in SENTENCE_JOINS  # "Let's go home! Turn around and ...": how to get there
@@ -881,31 +713,10 @@ def _explains_goto(
 _FAVOUR = frozenset({"please", "could", "would", "can", "kindly", "excuse"})
 
 
-def _name_where_it_ends(frames: list[Frame]) -> list[Frame]:
-    """ "go to room B, it's the second door on the left": the way there is driven, and
-    where it ends is remembered as room B, unless the route names its end itself."""
-    asked = [f for f in frames if f.action == "note" and f.kind == "way_there" and f.destination]
-    if not asked or any(f.action == "save" for f in frames):
-        return frames
-    return [*frames, Frame("save", destination=asked[-1].destination, words=asked[-1].words)]
-
-
 def _asked_as_a_favour(goto: Frame) -> bool:
     """ "excuse me, please go to the master bedroom": a request that the route after it
     explains, not a trip to a place the robot should already know."""
     return bool(_FAVOUR & set(goto.words))
-
-
-def _enter_named_rooms(frames: list[Frame], known: frozenset[str]) -> list[Frame]:
-    """ "take the second right and go into room C": after a route, going into a room not
-    known yet is entering the one reached, not a trip to a saved place."""
-    out: list[Frame] = []
-    for f in frames:
-        routed = any(g.action in _ROUTE_ACTIONS for g in out)
-        if f.action == "goto" and f.loose and routed and f.destination not in known:
-            f = replace(f, action="enter")
-        out.append(f)
-    return out
 
 
 _AT = frozenset({"at", "on", "into", "onto", "in"})
@@ -921,19 +732,6 @@ def _same_turn(join: str, block: list[Sym], prev: Frame, f: Frame) -> bool:
     if not turn or not (prev.words[-1] in _AT or block[0].text in _AT):
         return False
     return f.action == "count" and f.direction == prev.direction and not f.relative
-
-
-def _landmark_places(frames: list[Frame], known: frozenset[str], lex: Lexicon) -> list[Frame]:
-    """ "go down the hall until you get to the entrance": after a route, an entrance
-    noun not saved as a place is where the hallway ends, not a trip to a place."""
-    out: list[Frame] = []
-    for f in frames:
-        routed = any(g.action in _ROUTE_ACTIONS for g in out)
-        place = f.destination in lex.goto_place_nouns and f.destination not in known
-        if f.action == "goto" and place and routed:
-            f = replace(f, action="down_hall", direction="forward", destination="end")
-        out.append(f)
-    return out
 
 
 def _problem_note(f: Frame) -> str:

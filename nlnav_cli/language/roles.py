@@ -34,6 +34,9 @@ ROUTE_CLASSES = frozenset(
     | {"BADNUM", "START", "PAST", "REPEAT", "MULT", "BEND", "JUNC"}
 )
 DECISIONS = frozenset({"count", "end_turn", "last", "turn"})
+ROUTE_ACTIONS = frozenset(
+    {"count", "turn", "end_turn", "last", "down_hall", "skip", "mention", "turn_around", "move"}
+)  # what steers the robot along a route
 _NOT = frozenset({"not", "dont", "never"})
 
 
