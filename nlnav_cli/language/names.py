@@ -9,6 +9,7 @@ from collections.abc import Iterable
 from nlnav_cli.language.blocks import Sym
 from nlnav_cli.language.frame import Frame
 from nlnav_cli.language.lexicon import Lexicon, Phrase
+from nlnav_cli.language.phrase_index import by_first_word
 
 _NOT_NAMES = frozenset({"ADJ", "ADV", "VERB", "AUX", "PRON", "INTJ", "CCONJ", "SCONJ", "PART"})
 _KINDS = frozenset({"ENTR", "PATH", "FILL", "CTX", "JUNC", "BEND"})  # "the crossing": no name
@@ -30,6 +31,10 @@ def _strip(words: list[str], drop: frozenset[str]) -> list[str]:
 
 
 def match_prefix(words: list[str], prefixes: Iterable[Phrase]) -> tuple[Phrase, list[str]] | None:
+    """The first of ``prefixes`` that ``words`` starts with, and the words after it."""
+    index = by_first_word(prefixes)
+    if index is not None:
+        prefixes = index.get(words[0], ()) if words else ()
     for p in prefixes:
         if tuple(words[: len(p)]) == p:
             return p, words[len(p) :]

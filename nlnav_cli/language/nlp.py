@@ -48,6 +48,16 @@ def get_nlp() -> Any:
     return model.load(exclude=list(EXCLUDED_PIPES))
 
 
+@lru_cache(maxsize=1)
+def get_tagger() -> Any:
+    """What tags one doc: the model's lean runner (same results, bit for bit; see
+    ``lean_pipe``), or the pipeline itself when its layout is not the known one."""
+    from nlnav_cli.language.lean_pipe import build
+
+    nlp = get_nlp()
+    return build(nlp) or nlp
+
+
 def warm_up() -> None:
     """Load the model and run it once, so the first real sentence is fast."""
     analyse(("go", "forward", "and", "take", "the", "second", "left"))
@@ -59,8 +69,7 @@ def analyse(words: tuple[str, ...]) -> tuple[Tok, ...]:
         return ()
     from spacy.tokens import Doc
 
-    nlp = get_nlp()
-    doc = nlp(Doc(nlp.vocab, words=list(words)))
+    doc = get_tagger()(Doc(get_nlp().vocab, words=list(words)))
     return tuple(Tok(t.text, t.lemma_.lower(), t.pos_, t.dep_, t.head.i) for t in doc)
 
 

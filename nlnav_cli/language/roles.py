@@ -26,6 +26,7 @@ from nlnav_cli.language.blocks import Sym
 from nlnav_cli.language.frame import Frame
 from nlnav_cli.language.lexicon import Lexicon, Phrase
 from nlnav_cli.language.names import LEAD_FILLERS
+from nlnav_cli.language.phrase_index import by_first_word
 
 SENTENCE_ENDS = frozenset({".", "!", "?", ";"})
 # Word classes that say something about the route: a sentence without any is courtesy.
@@ -48,6 +49,11 @@ def sentences(syms: tuple[Sym, ...]) -> list[list[Sym]]:
 
 
 def _contains(words: list[str], phrases: tuple[Phrase, ...]) -> bool:
+    index = by_first_word(phrases)
+    if index is not None:
+        return any(
+            tuple(words[k : k + len(p)]) == p for k, w in enumerate(words) for p in index.get(w, ())
+        )
     for p in phrases:
         n = len(p)
         if any(tuple(words[k : k + n]) == p for k in range(len(words) - n + 1)):

@@ -1,0 +1,215 @@
+"""The loaded spaCy pipeline run on one line with the same arithmetic and less dispatch.
+
+Why: a chat tags one short line at a time, and for 10 to 20 tokens spaCy's generic
+machinery costs more than the model. thinc walks some 70 layer objects per call (list,
+ragged and padded wrappers, dropout that is off at inference), and the attribute ruler
+runs all 179 of its patterns over every token although 171 of them look at one token
+only, whose outcome depends on nothing but that token's text, tag and label.
+
+``LeanPipeline`` runs the *same model*: the weights, the thinc ops (``hash``,
+``gather_add``, ``gemm``, ``maxout``, ``seq2col``) and the numpy reductions of the loaded
+``en_core_web_sm``, in the order its layers call them, so the tensors are equal bit for
+bit (tests/test_language_lean_pipe.py checks the tags, POS, morphology, lemmas and
+tensors against ``nlp(doc)``). The tagger's, the attribute ruler's and the lemmatizer's
+own ``set_annotations`` / ``__call__`` write the results. The attribute ruler's one-token
+patterns are matched by the real Matcher, once per distinct (text, tag, label), and
+remembered; its multi-token patterns run on every doc as before.
+
+``build`` returns None, and the caller keeps ``nlp(doc)``, for any pipeline whose layout
+is not exactly the one this file knows: another model version cannot change a result.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+_PIPES = ("tok2vec", "tagger", "attribute_ruler", "lemmatizer")
+_ONE_TOKEN_KEYS = frozenset({"ORTH", "TEXT", "LOWER", "IS_SPACE", "TAG", "DEP"})
+_MAX_REMEMBERED = 20_000  # distinct tokens kept (7.7 MB of rows at most); a chat uses far fewer
+_ENCODER = "expand_window>>maxout>>layernorm>>dropout"
+
+
+def _maxout(ops: Any, mo: Any) -> tuple[Any, Any, int, int]:
+    n_o, n_p, n_i = mo.get_dim("nO"), mo.get_dim("nP"), mo.get_dim("nI")
+    w = ops.reshape2f(mo.get_param("W"), n_o * n_p, n_i)
+    return w, ops.reshape1f(mo.get_param("b"), n_o * n_p), n_o, n_p
+
+
+def _maxout_layernorm(ops: Any, x: Any, mo: tuple[Any, Any, int, int], g: Any, b: Any) -> Any:
+    """thinc's ``maxout`` then ``layernorm`` forward, statement for statement."""
+    w, bias, n_o, n_p = mo
+    y = ops.gemm(x, w, trans2=True)
+    y += bias
+    best, _ = ops.maxout(ops.reshape3f(y, y.shape[0], n_o, n_p))
+    mu = best.mean(axis=1, keepdims=True)
+    var = best.var(axis=1, keepdims=True) + 1e-08
+    out = (best - mu) * var ** (-1.0 / 2.0)
+    out = out * g
+    out += b
+    return out
+
+
+class LeanPipeline:
+    """``nlp(doc)`` for ``en_core_web_sm`` 3.x with ner/parser/senter excluded."""
+
+    def __init__(self, nlp: Any, remember: int = _MAX_REMEMBERED) -> None:
+        t2v = nlp.get_pipe("tok2vec").model
+        self._ops = ops = t2v.ops
+        embed, encode = t2v.layers
+        features, _, hashed, mix, _ = embed.layers
+        self._columns = features.attrs["columns"]
+        self._tables = []
+        for getitem_hash in hashed.layers[0].layers:
+            getitem, he = getitem_hash.layers
+            table = he.get_param("E")
+            self._tables.append((getitem.attrs["index"], table, table.shape[0], he.attrs["seed"]))
+        mo, ln = mix.layers[0].layers[0].layers
+        self._mix = (_maxout(ops, mo), ln.get_param("G"), ln.get_param("b"))
+        self._pad = encode.attrs["pad"]
+        self._encoder = []
+        for res in encode.layers[0].layers:
+            window, rest = res.layers[0].layers
+            mo, ln = rest.layers[0].layers
+            n_w = window.attrs["window_size"]
+            self._encoder.append((n_w, _maxout(ops, mo), ln.get_param("G"), ln.get_param("b")))
+        self._tagger = nlp.get_pipe("tagger")
+        softmax = self._tagger.model.layers[1].layers[0]
+        self._softmax = (softmax.get_param("W"), softmax.get_param("b"))
+        self._lemmatizer = nlp.get_pipe("lemmatizer")
+        self._ruler = nlp.get_pipe("attribute_ruler")
+        self._one_token, self._multi = self._split_ruler(nlp)
+        self._seen: dict[tuple[int, int, int], tuple[int, ...]] = {}
+        width = self._mix[1].shape[0]
+        self._rows: dict[tuple[int, ...], int] = {}  # token features -> row of _store
+        self._remember = remember
+        self._store = ops.xp.empty((remember, width), dtype=self._mix[1].dtype)
+
+    def _split_ruler(self, nlp: Any) -> tuple[Any, Any]:
+        from spacy.matcher import Matcher
+
+        one, multi = Matcher(nlp.vocab), Matcher(nlp.vocab)
+        for attr_id in range(len(self._ruler.attrs)):
+            key = str(attr_id)
+            _, patterns = self._ruler.matcher.get(key)
+            alone = all(len(p) == 1 and set(p[0]) <= _ONE_TOKEN_KEYS for p in patterns)
+            (one if alone else multi).add(key, patterns)
+        return one, multi
+
+    def _embed(self, feats: Any) -> Any:
+        """The embedding and its mixing layer for some tokens' feature rows."""
+        ops = self._ops
+        feats = ops.flatten([ops.asarray2i(feats, dtype="uint64")])
+        parts = []
+        for index, table, rows, seed in self._tables:
+            ids = ops.as_contig(feats[index], dtype="uint64")
+            parts.append(ops.gather_add(table, ops.hash(ids, seed) % rows))
+        return _maxout_layernorm(ops, ops.xp.hstack(parts), *self._mix)
+
+    def _mixed(self, doc: Any) -> Any:
+        """``_embed`` for the doc's tokens. A token's row depends on its own features
+        only (each op works row by row), so a row is computed once per distinct token and
+        copied afterwards; new tokens are computed together, by the same ops."""
+        feats = doc.to_array(self._columns)
+        keys = [tuple(row) for row in feats.tolist()]
+        rows = self._rows
+        new = [i for i, k in enumerate(keys) if k not in rows]
+        if not new:
+            return self._store[[rows[k] for k in keys]]
+        fresh = self._embed(feats[new])
+        if len(rows) + len(new) > len(self._store):  # full: computed, not remembered
+            out = self._store[[rows.get(k, 0) for k in keys]]
+            out[new] = fresh
+            return out
+        for i, row in zip(new, fresh, strict=True):
+            if keys[i] not in rows:  # a token twice in one line is stored once
+                rows[keys[i]] = len(rows)
+                self._store[rows[keys[i]]] = row
+        return self._store[[rows[k] for k in keys]]
+
+    def tensor(self, doc: Any) -> Any:
+        """The tok2vec output for ``doc`` (what ``Tok2Vec.predict([doc])[0]`` gives)."""
+        ops = self._ops
+        x = ops.flatten([self._mixed(doc)], pad=self._pad)
+        # Each layer sees n_w rows either side, so a row of padding that no later layer
+        # reads is not computed: the rows kept are the same rows, by the same ops.
+        for n_w, mo, g, b in self._encoder:
+            y = _maxout_layernorm(ops, ops.seq2col(x, n_w)[n_w:-n_w], mo, g, b)
+            x = x[n_w:-n_w] + y
+        trim = (len(x) - len(doc)) // 2
+        return x[trim : trim + len(doc)]
+
+    def _ruler_matches(self, doc: Any) -> list[tuple[int, int, int, int]]:
+        """What ``AttributeRuler.match`` returns, the one-token part from memory."""
+        strings = doc.vocab.strings
+        keys = [(t.orth, t.tag, t.dep) for t in doc]
+        seen = self._seen
+        if any(k not in seen for k in keys):
+            found: list[list[int]] = [[] for _ in keys]
+            for m_id, start, _end in self._one_token(doc, allow_missing=True):
+                found[start].append(m_id)
+            here = {k: tuple(ids) for k, ids in zip(keys, found, strict=True)}
+            if len(seen) + len(here) <= self._remember:
+                seen.update(here)
+            seen = here
+        matches = [
+            (int(strings[m_id]), m_id, i, i + 1) for i, k in enumerate(keys) for m_id in seen[k]
+        ]
+        matches.extend(
+            (int(strings[m_id]), m_id, s, e) for m_id, s, e in self._multi(doc, allow_missing=True)
+        )
+        matches.sort()
+        return matches
+
+    def __call__(self, doc: Any) -> Any:
+        if len(doc) == 0:
+            raise ValueError("LeanPipeline needs at least one token")
+        x = self.tensor(doc)
+        doc.tensor = x
+        w, b = self._softmax
+        scores = self._ops.affine(self._ops.flatten([x]), w, b)
+        self._tagger.set_annotations([doc], [scores.argmax(axis=1)])
+        self._ruler.set_annotations(doc, self._ruler_matches(doc))
+        return self._lemmatizer(doc)
+
+
+def _layout_ok(nlp: Any) -> bool:
+    """True when the pipeline is exactly the layout ``LeanPipeline`` reads."""
+    if tuple(nlp.pipe_names) != _PIPES or nlp.disabled:
+        return False
+    t2v = nlp.get_pipe("tok2vec").model
+    if any("staticvectors" in layer.name for layer in t2v.walk()):
+        return False
+    embed, encode = t2v.layers
+    if embed.name.split(">>")[0] != "extract_features" or len(embed.layers) != 5:
+        return False
+    if [layer.name for layer in embed.layers[:2]] != ["extract_features", "list2ragged"]:
+        return False
+    if embed.layers[3].layers[0].name != "maxout>>layernorm>>dropout":
+        return False
+    if any(c.name != "ints-getitem>>hashembed" for c in embed.layers[2].layers[0].layers):
+        return False
+    if embed.layers[2].attrs.get("pad") != 0 or embed.layers[3].attrs.get("pad") != 0:
+        return False
+    residuals = encode.layers[0].layers
+    if not encode.name.startswith("with_array(") or not residuals:
+        return False
+    if any(r.name != f"residual({_ENCODER})" for r in residuals):
+        return False
+    windows = sum(r.layers[0].layers[0].attrs["window_size"] for r in residuals)
+    if windows > encode.attrs.get("pad", 0):  # the trimmed rows must all be padding
+        return False
+    tagger = nlp.get_pipe("tagger").model
+    if tagger.name != "tok2vec-listener>>with_array(softmax)":
+        return False
+    softmax = tagger.layers[1].layers[0]
+    if softmax.attrs.get("softmax_normalize") or tagger.layers[1].attrs.get("pad") != 0:
+        return False
+    return type(t2v.ops).__name__ == "NumpyOps"
+
+
+def build(nlp: Any) -> LeanPipeline | None:
+    """A ``LeanPipeline`` for ``nlp``, or None when its layout is not the known one."""
+    try:
+        return LeanPipeline(nlp) if _layout_ok(nlp) else None
+    except (AttributeError, KeyError, ValueError, IndexError):
+        return None
