@@ -21,6 +21,7 @@ is not exactly the one this file knows: another model version cannot change a re
 
 from __future__ import annotations
 
+from collections.abc import Callable, Hashable
 from typing import Any
 
 _PIPES = ("tok2vec", "tagger", "attribute_ruler", "lemmatizer")
@@ -35,18 +36,70 @@ def _maxout(ops: Any, mo: Any) -> tuple[Any, Any, int, int]:
     return w, ops.reshape1f(mo.get_param("b"), n_o * n_p), n_o, n_p
 
 
+def _moments(x: Any) -> tuple[Any, Any]:
+    """``x.mean(axis=1, keepdims=True)`` and ``x.var(axis=1, keepdims=True)``: the ufuncs
+    numpy's ``_mean`` and ``_var`` call, with the same arguments, without their Python
+    checks (a fifth of a small layer's time). Sums in float32, divisions by an intp."""
+    import numpy as np
+
+    n = np.intp(x.shape[1])
+    mu = np.add.reduce(x, 1, None, None, True)  # _var computes this same mean again
+    mu = np.true_divide(mu, n, out=mu, casting="unsafe", subok=False)
+    dev = np.subtract(x, mu, out=...)
+    dev = np.square(dev, out=dev)
+    var = np.add.reduce(dev, 1, None, None, keepdims=True, where=True)
+    var = np.true_divide(var, np.maximum(n - 0, 0), out=var, casting="unsafe", subok=False)
+    return mu, var
+
+
 def _maxout_layernorm(ops: Any, x: Any, mo: tuple[Any, Any, int, int], g: Any, b: Any) -> Any:
     """thinc's ``maxout`` then ``layernorm`` forward, statement for statement."""
     w, bias, n_o, n_p = mo
     y = ops.gemm(x, w, trans2=True)
     y += bias
     best, _ = ops.maxout(ops.reshape3f(y, y.shape[0], n_o, n_p))
-    mu = best.mean(axis=1, keepdims=True)
-    var = best.var(axis=1, keepdims=True) + 1e-08
+    mu, var = _moments(best)
+    var = var + 1e-08
     out = (best - mu) * var ** (-1.0 / 2.0)
     out = out * g
     out += b
     return out
+
+
+class _Rows:
+    """A layer's output rows remembered by what each row depends on (its key)."""
+
+    def __init__(self, size: int, width: int, dtype: Any) -> None:
+        import numpy as np
+
+        self.ids: dict[Hashable, int] = {}
+        self.rows = np.empty((size, width), dtype=dtype)  # pages are touched only when used
+
+    def through(
+        self, keys: list[Hashable | None], compute: Callable[[list[int]], Any]
+    ) -> tuple[Any, list[int | None]]:
+        """The rows for ``keys`` and their ids; ``compute(positions)`` gives the rows not
+        remembered (all at once, by the layer's own ops). A None key is never kept."""
+        ids = [None if k is None else self.ids.get(k) for k in keys]
+        new = [q for q, i in enumerate(ids) if i is None]
+        if not new:
+            return self.rows[ids], ids
+        fresh = compute(new)
+        out = self.rows[[0 if i is None else i for i in ids]]
+        out[new] = fresh
+        for j, q in enumerate(new):
+            ids[q] = self._keep(keys[q], fresh[j])
+        return out, ids
+
+    def _keep(self, key: Hashable | None, row: Any) -> int | None:
+        if key is None:
+            return None
+        if key not in self.ids:
+            if len(self.ids) == len(self.rows):
+                return None  # full: computed each time from now on
+            self.ids[key] = len(self.ids)
+            self.rows[self.ids[key]] = row
+        return self.ids[key]
 
 
 class LeanPipeline:
@@ -79,10 +132,9 @@ class LeanPipeline:
         self._ruler = nlp.get_pipe("attribute_ruler")
         self._one_token, self._multi = self._split_ruler(nlp)
         self._seen: dict[tuple[int, int, int], tuple[int, ...]] = {}
-        width = self._mix[1].shape[0]
-        self._rows: dict[tuple[int, ...], int] = {}  # token features -> row of _store
         self._remember = remember
-        self._store = ops.xp.empty((remember, width), dtype=self._mix[1].dtype)
+        width, dtype = self._mix[1].shape[0], self._mix[1].dtype
+        self._embedded = _Rows(remember, width, dtype)
 
     def _split_ruler(self, nlp: Any) -> tuple[Any, Any]:
         from spacy.matcher import Matcher
@@ -105,35 +157,19 @@ class LeanPipeline:
             parts.append(ops.gather_add(table, ops.hash(ids, seed) % rows))
         return _maxout_layernorm(ops, ops.xp.hstack(parts), *self._mix)
 
-    def _mixed(self, doc: Any) -> Any:
-        """``_embed`` for the doc's tokens. A token's row depends on its own features
-        only (each op works row by row), so a row is computed once per distinct token and
-        copied afterwards; new tokens are computed together, by the same ops."""
-        feats = doc.to_array(self._columns)
-        keys = [tuple(row) for row in feats.tolist()]
-        rows = self._rows
-        new = [i for i, k in enumerate(keys) if k not in rows]
-        if not new:
-            return self._store[[rows[k] for k in keys]]
-        fresh = self._embed(feats[new])
-        if len(rows) + len(new) > len(self._store):  # full: computed, not remembered
-            out = self._store[[rows.get(k, 0) for k in keys]]
-            out[new] = fresh
-            return out
-        for i, row in zip(new, fresh, strict=True):
-            if keys[i] not in rows:  # a token twice in one line is stored once
-                rows[keys[i]] = len(rows)
-                self._store[rows[keys[i]]] = row
-        return self._store[[rows[k] for k in keys]]
-
     def tensor(self, doc: Any) -> Any:
-        """The tok2vec output for ``doc`` (what ``Tok2Vec.predict([doc])[0]`` gives)."""
-        ops = self._ops
-        x = ops.flatten([self._mixed(doc)], pad=self._pad)
-        # Each layer sees n_w rows either side, so a row of padding that no later layer
-        # reads is not computed: the rows kept are the same rows, by the same ops.
+        """The tok2vec output for ``doc`` (what ``Tok2Vec.predict([doc])[0]`` gives).
+
+        Each op works row by row, so a token's embedding depends on its features only:
+        it is remembered, and only new tokens are computed, together, by the same ops.
+        An encoder row reads the n_w rows either side of it, so the padding rows that no
+        later layer reads are not computed. Equal bit for bit to the full forward."""
+        feats = doc.to_array(self._columns)
+        keys: list[Hashable | None] = [tuple(row) for row in feats.tolist()]
+        x, _ = self._embedded.through(keys, lambda new: self._embed(feats[new]))
+        x = self._ops.flatten([x], pad=self._pad)
         for n_w, mo, g, b in self._encoder:
-            y = _maxout_layernorm(ops, ops.seq2col(x, n_w)[n_w:-n_w], mo, g, b)
+            y = _maxout_layernorm(self._ops, self._ops.seq2col(x, n_w)[n_w:-n_w], mo, g, b)
             x = x[n_w:-n_w] + y
         trim = (len(x) - len(doc)) // 2
         return x[trim : trim + len(doc)]
