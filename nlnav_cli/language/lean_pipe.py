@@ -139,7 +139,8 @@ class LeanPipeline:
     def _split_ruler(self, nlp: Any) -> tuple[Any, Any]:
         from spacy.matcher import Matcher
 
-        one, multi = Matcher(nlp.vocab), Matcher(nlp.vocab)
+        # the ruler validated these patterns when it loaded them
+        one, multi = Matcher(nlp.vocab, validate=False), Matcher(nlp.vocab, validate=False)
         for attr_id in range(len(self._ruler.attrs)):
             key = str(attr_id)
             _, patterns = self._ruler.matcher.get(key)
