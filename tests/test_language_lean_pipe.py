@@ -110,3 +110,18 @@ def test_loading_without_the_rule_tokenizer_changes_nothing() -> None:
         assert [(t.prefix_, t.suffix_, t.shape_, t.is_stop) for t in got] == [
             (t.prefix_, t.suffix_, t.shape_, t.is_stop) for t in want
         ]
+
+
+def test_doc_toks_reads_what_the_tokens_say() -> None:
+    """``doc_toks`` reads the doc's arrays instead of making Token objects; heads included
+    (a hand-made parse, since the pipeline has no parser)."""
+    from nlnav_cli.language.nlp import Tok, doc_toks
+
+    nlp = get_nlp()
+    words = ["take", "the", "second", "left"]
+    docs = [LeanPipeline(nlp)(Doc(nlp.vocab, words=w)) for w in (words, ["gon", "na", "turn"])] + [
+        Doc(nlp.vocab, words=words, heads=[0, 3, 3, 0], deps=["ROOT", "det", "amod", "dobj"])
+    ]
+    for doc in docs:
+        want = tuple(Tok(t.text, t.lemma_.lower(), t.pos_, t.dep_, t.head.i) for t in doc)
+        assert doc_toks(doc) == want

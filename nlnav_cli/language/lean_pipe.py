@@ -178,7 +178,9 @@ class LeanPipeline:
     def _ruler_matches(self, doc: Any) -> list[tuple[int, int, int, int]]:
         """What ``AttributeRuler.match`` returns, the one-token part from memory."""
         strings = doc.vocab.strings
-        keys = [(t.orth, t.tag, t.dep) for t in doc]
+        from spacy.attrs import DEP, ORTH, TAG
+
+        keys = [tuple(k) for k in doc.to_array([ORTH, TAG, DEP]).tolist()]  # no Token objects
         seen = self._seen
         if any(k not in seen for k in keys):
             found: list[list[int]] = [[] for _ in keys]

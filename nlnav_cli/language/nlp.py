@@ -119,7 +119,23 @@ def analyse(words: tuple[str, ...]) -> tuple[Tok, ...]:
     from spacy.tokens import Doc
 
     doc = get_tagger()(Doc(get_nlp().vocab, words=list(words)))
-    return tuple(Tok(t.text, t.lemma_.lower(), t.pos_, t.dep_, t.head.i) for t in doc)
+    return doc_toks(doc)
+
+
+def doc_toks(doc: Any) -> tuple[Tok, ...]:
+    """``Tok(t.text, t.lemma_.lower(), t.pos_, t.dep_, t.head.i)`` for each token, read from
+    the doc's arrays: a spaCy ``Token`` object per token (two, with ``head``) cost as much
+    as the model's matrix products on a long line."""
+    from spacy.attrs import DEP, HEAD, LEMMA, ORTH, POS
+    from spacy.parts_of_speech import NAMES
+
+    strings = doc.vocab.strings
+    rows = doc.to_array([ORTH, LEMMA, POS, DEP]).tolist()  # hashes: unsigned 64 bits
+    heads = doc.to_array([HEAD]).astype("int64").tolist()  # offsets, stored wrapped
+    return tuple(
+        Tok(strings[orth], strings[lemma].lower(), NAMES[pos], strings[dep], i + head)
+        for i, ((orth, lemma, pos, dep), head) in enumerate(zip(rows, heads, strict=True))
+    )
 
 
 @lru_cache(maxsize=1)
