@@ -132,6 +132,7 @@ class LeanPipeline:
         self._ruler = nlp.get_pipe("attribute_ruler")
         self._one_token, self._multi = self._split_ruler(nlp)
         self._seen: dict[tuple[int, int, int], tuple[int, ...]] = {}
+        self._lemmas: dict[tuple[int, int, int], int] = {}  # (orth, pos, morph) -> lemma
         self._remember = remember
         width, dtype = self._mix[1].shape[0], self._mix[1].dtype
         self._embedded = _Rows(remember, width, dtype)
@@ -208,7 +209,31 @@ class LeanPipeline:
         scores = self._ops.affine(self._ops.flatten([x]), w, b)
         self._tagger.set_annotations([doc], [scores.argmax(axis=1)])
         self._ruler.set_annotations(doc, self._ruler_matches(doc))
-        return self._lemmatizer(doc)
+        return self._lemmatize(doc)
+
+    def _lemmatize(self, doc: Any) -> Any:
+        """What the rule lemmatizer does: the lemma of each token the ruler left without
+        one, which depends on (text, POS, morphology) only (the lemmatizer's own cache
+        key). Looked up in memory; a doc with a token not seen before goes through the
+        lemmatizer itself, and its lemmas are remembered."""
+        from spacy.attrs import LEMMA, MORPH, ORTH, POS
+
+        arr = doc.to_array([ORTH, POS, MORPH, LEMMA])
+        rows = arr.tolist()
+        lemmas = self._lemmas
+        todo = [i for i, r in enumerate(rows) if r[3] == 0]
+        if any(tuple(rows[i][:3]) not in lemmas for i in todo):
+            doc = self._lemmatizer(doc)
+            done = doc.to_array([LEMMA]).tolist()
+            if len(lemmas) < self._remember:
+                for i in todo:
+                    lemmas[tuple(rows[i][:3])] = done[i]
+            return doc
+        if todo:
+            for i in todo:
+                arr[i, 3] = lemmas[tuple(rows[i][:3])]
+            doc.from_array([LEMMA], arr[:, 3])
+        return doc
 
 
 def _layout_ok(nlp: Any) -> bool:
@@ -242,6 +267,9 @@ def _layout_ok(nlp: Any) -> bool:
         return False
     softmax = tagger.layers[1].layers[0]
     if softmax.attrs.get("softmax_normalize") or tagger.layers[1].attrs.get("pad") != 0:
+        return False
+    lemmatizer = nlp.get_pipe("lemmatizer")
+    if lemmatizer.mode != "rule" or lemmatizer.overwrite:
         return False
     return type(t2v.ops).__name__ == "NumpyOps"
 
