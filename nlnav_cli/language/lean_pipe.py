@@ -10,10 +10,13 @@ only, whose outcome depends on nothing but that token's text, tag and label.
 ``gather_add``, ``gemm``, ``maxout``, ``seq2col``) and the numpy reductions of the loaded
 ``en_core_web_sm``, in the order its layers call them, so the tensors are equal bit for
 bit (tests/test_language_lean_pipe.py checks the tags, POS, morphology, lemmas and
-tensors against ``nlp(doc)``). The tagger's, the attribute ruler's and the lemmatizer's
-own ``set_annotations`` / ``__call__`` write the results. The attribute ruler's one-token
-patterns are matched by the real Matcher, once per distinct (text, tag, label), and
-remembered; its multi-token patterns run on every doc as before.
+tensors against ``nlp(doc)``). The tagger's and the attribute ruler's own
+``set_annotations`` write the results. What depends on one token only is remembered
+per process (at most ``_MAX_REMEMBERED`` entries each): a token's embedding row (by its
+features), the ruler's one-token matches (found by the real Matcher, by text, tag and
+label) and its lemma (found by the real lemmatizer, by text, POS and morphology). The
+ruler's multi-token patterns run on every doc as before. The encoder's padding rows
+that no later layer reads are not computed.
 
 ``build`` returns None, and the caller keeps ``nlp(doc)``, for any pipeline whose layout
 is not exactly the one this file knows: another model version cannot change a result.
