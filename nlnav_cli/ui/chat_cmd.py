@@ -197,15 +197,12 @@ class Warmup:
 def run_chat(args: argparse.Namespace) -> int:
     started = time.perf_counter()
     interactive = sys.stdin.isatty() and sys.stdout.isatty() and not args.json
-    checking = args.startup_check or os.environ.get(STARTUP_ENV) == "1"
     warm = Warmup()
-    if not interactive and not checking:
-        warm.start()  # no prompt to draw first: the model loads while the session opens
     # Piped input starts fresh unless --kb is given: the same script, the same output anywhere.
     session = open_session(args, memory_only=not interactive and args.kb is None)
     if session is None:
         return 2
-    if checking:
+    if args.startup_check or os.environ.get(STARTUP_ENV) == "1":
         import nlnav_cli.ui.repl  # noqa: F401  (what the prompt needs besides the session)
 
         prompt_s = time.perf_counter() - started
