@@ -282,6 +282,12 @@ CASES = [
     ("the third door on the left... turn! in we go", [["count_doors_left", 3]]),
     ("go in front until almost the final and enter in the last door of the left",
      [["last_left", 1]]),
+    # the overview first, then the way: the way is what to do
+    ("The gym is the big room on the left past the crossing. So go straight over the "
+     "crossing and take the first door on the left.",
+     [["cross_junction"], ["count_doors_left", 1]]),
+    ("The staff room is the first door on the right. Go in there.",
+     [["count_doors_right", 1]]),  # the description was the way
     # the thesis's two failed sentences (chapter 4)
     ("go forward, ignore a left and then enter the next room on the left",
      [["count_doors_left", 2]]),

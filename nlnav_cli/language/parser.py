@@ -39,6 +39,7 @@ from nlnav_cli.language.route_tidy import (
     entered_list_end,
     labels_at_the_end,
     name_where_it_ends,
+    overview_first,
     share_list_side,
 )
 from nlnav_cli.language.to_rcl import frames_to_rcl
@@ -277,6 +278,7 @@ def parse_tokens(
     frames = entered_list_end(frames, continued)
     frames = door_to_leave_by(frames)
     frames = share_list_side(frames, where)
+    frames = overview_first(frames, where)
     marks = [(at, words, frames[at : at + len(got)]) for at, words, got in marks]
     frames = tidy_route(frames, where)
     frames = labels_at_the_end(frames)

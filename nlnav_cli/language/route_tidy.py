@@ -8,7 +8,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from nlnav_cli.language.frame import Frame
-from nlnav_cli.language.roles import ROUTE_ACTIONS
+from nlnav_cli.language.roles import DECISIONS, ROUTE_ACTIONS
 from nlnav_cli.rcl import SIDES
 
 
@@ -103,4 +103,46 @@ def enter_named_rooms(frames: list[Frame], known: frozenset[str]) -> list[Frame]
         if f.action == "goto" and f.loose and routed and f.destination not in known:
             f = replace(f, action="enter")
         out.append(f)
+    return out
+
+
+_NOT_A_NAME = frozenset({"the", "a", "an", "my", "your", "it", "that", "this", "there", "which"})
+_NOT_A_NAME |= {"you", "i", "he", "she", "they", "we", "its", "what", "where", "here", "one"}
+
+
+def _about_a_place(f: Frame) -> bool:
+    """ "The library is the big room on the right", "X-ray is on the right": a place by its
+    name said to be somewhere; not "it's the first door" (that picks the door)."""
+    words = list(f.words)
+    if "is" not in words and "are" not in words:
+        return False
+    at = words.index("is") if "is" in words else words.index("are")
+    subject = [w for w in words[:at] if w not in _NOT_A_NAME]
+    return 0 < len(subject) <= 3 and not any(w in ("go", "turn", "take") for w in words[:at])
+
+
+def _a_way(f: Frame) -> bool:
+    """A step that says which opening by itself: counted, from the end, or a crossing."""
+    counted = f.action == "count" and not f.loose and not f.refers
+    return counted or f.action in ("last", "end_turn", "cross")
+
+
+def overview_first(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]:
+    """A description of where the goal is, said before the way there ("The library is the
+    big room on the right past the crossing. So go straight up ..."), is the overview: the
+    way said in the later sentences is what to do."""
+    steps = [k for k, f in enumerate(frames) if f.action in DECISIONS | {"cross", "down_hall"}]
+    if not steps:
+        return frames
+    first_sentence = where[steps[0]][0]
+    said = [frames[k] for k in steps if where[k][0] == first_sentence]
+    if not all(_about_a_place(f) and (f.loose or f.action == "cross") for f in said):
+        return frames  # "the staff room is the first door on the right": that picks it
+    later = [frames[k] for k in steps if where[k][0] > first_sentence]
+    if not any(_a_way(f) for f in later):
+        return frames  # "... Go in there.": the description was the way
+    out = list(frames)
+    for k in steps:
+        if where[k][0] == first_sentence:
+            out[k] = replace(out[k], action="note")
     return out
