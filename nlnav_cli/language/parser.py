@@ -659,6 +659,9 @@ def _turns_with_it(got: list[Frame]) -> bool:
     return all(f.problem == "missing_side" and f.action == "turn" for f in got)
 
 
+_STEERS = frozenset({"VERB", "SIDE", "ORD", "NEXT", "LAST", "CARD"})
+
+
 def _unplaced(
     block: list[Sym], toks: tuple[Tok, ...], lex: Lexicon, stops: frozenset[str]
 ) -> list[str]:
@@ -671,6 +674,8 @@ def _unplaced(
         names_a_door = nxt[:1] == ["ENTR"] or nxt == ["OTHER", "ENTR"]
         if s.cls == "OTHER" and names_a_door:
             continue  # "not the kitchen door at the corner": which door, by its room's name
+        if s.cls == "ENTR" and not {t.cls for t in block} & _STEERS:
+            continue  # "either door, doesn't matter", "(the south door)": a door described
         if s.cls in _PLACEABLE or (s.cls == "OTHER" and toks[s.index].pos in CONTENT_POS):
             out.append(s.text)
     return out
