@@ -207,9 +207,15 @@ class KindEvidence:
 
         A side hallway's walls run on from the jambs, close by, so passing one always
         shows some of them; nothing at all on those lines is a room deeper than the
-        lidar's reach, seen through its door."""
+        lidar's reach, seen through its door. Mixed hits with more on the jamb lines than
+        behind the wall (and plenty of them) are a hallway with a door near its mouth: a
+        room shows walls on both jamb lines only if it is no wider than its door, while a
+        side hallway's doors show rooms beyond those lines (a ring's 0.9 m corner with a
+        door 0.45 m into it: 106 room hits beside 210)."""
         if self.hall < 6:
             return self.kind(width_m) or DOOR
+        if self.hall >= 16 and self.hall > self.room:
+            return self.kind(width_m) or HALL
         return self.kind(width_m) or (DOOR if width_m <= 1.3 else HALL)
 
 

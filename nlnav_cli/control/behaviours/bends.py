@@ -22,7 +22,8 @@ from nlnav_cli.control.turning import turn_by
 from nlnav_cli.sim.interfaces import Pose2D, wrap_angle
 
 MAX_BENDS = 8  # a hallway that keeps bending (a ring) ends after this many
-END_ZONE_M = 0.6  # an opening at the end reaches this close to the end wall
+END_ZONE_M = 0.6  # an opening at the end reaches this close to the end wall (inclusive:
+ZONE_TOL_M = 0.025  # jambs are measured to 1-2 cm, openings drawn to 5 cm; the oracle's >=)
 RING_YAW_RAD = math.radians(30.0)  # back on the start's line (odometry): this square to it...
 RING_LINE_M = 0.6  # ...and this near it
 
@@ -101,7 +102,8 @@ def bend_side(drv: Driver, counters: dict[str, SideCounter]) -> str | None:
     # its end: the bend is still the only way on (the oracle's rule too)
     end_s = drv.along(view)[0] + gap + drv.limits.half_length_m
     open_sides = [
-        side for side, op in ends.items() if op is not None and op.far_s > end_s - END_ZONE_M
+        side for side, op in ends.items()
+        if op is not None and op.far_s > end_s - END_ZONE_M - ZONE_TOL_M
     ]
     if len(open_sides) != 1:
         return None
