@@ -52,6 +52,9 @@ def new_counter(
         return counter  # the jambs beside are the door the robot stands in, not one to count
     far = drv.params.far_side_m
     wall = straight_wall(view.ax, view.ay, side, far, one_way=True, behind_too=after_s is None)
+    if wall is None and after_s is None:
+        # a wide opening beside the robot (up to 3 m) leaves no wall within 2 m ahead
+        wall = straight_wall(view.ax, view.ay, side, far, one_way=True, reach_m=3.2)
     if wall is None:
         return counter
     s, l_robot = drv.along(view)

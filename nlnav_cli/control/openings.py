@@ -260,8 +260,10 @@ def straight_wall(
     one_way: bool = False,
     *,
     behind_too: bool = True,
+    reach_m: float = 2.0,
 ) -> float | None:
-    """Distance to a straight wall along the axis on ``side``, seen 2 m fore and aft, or None.
+    """Distance to a straight wall along the axis on ``side``, seen ``reach_m`` fore and aft,
+    or None.
 
     The lateral distance most hits share (5 cm bins), if those hits lie on a line along
     the axis over at least 1.2 m: a hallway's side wall, not the walls of a room or of a
@@ -271,7 +273,7 @@ def straight_wall(
     """
     sign = 1.0 if side == "left" else -1.0
     lat = sign * ay
-    sel = (np.abs(ax) < 2.0) & (lat > 0.05) & (lat < far_m) & (behind_too | (ax > 0.0))
+    sel = (np.abs(ax) < reach_m) & (lat > 0.05) & (lat < far_m) & (behind_too | (ax > 0.0))
     if np.count_nonzero(sel) < 12:
         return None
     bins = np.round(lat[sel] / 0.05)
