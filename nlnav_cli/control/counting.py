@@ -280,7 +280,31 @@ def last_and_enter(
         gap = front_gap(view.bx, view.by, lim, p.guard_margin_m)
         return gap <= p.last_look_m and not way_on(view, gap + lim.half_length_m + 0.3, need)
 
-    follow(drv, stop_gap_m=p.stop_gap_m, max_m=p.max_forward_m, on_view=hook)
+    how = follow(drv, stop_gap_m=p.stop_gap_m, max_m=p.max_forward_m, on_view=hook)
+    doors = _last_read(drv, counter, side, n, seed, s_start)
+    if n > len(doors) and how == "hook":
+        # too few read from there (the hall beyond a room's doorway does not show from
+        # inside the room): drive on to the end and read again (the oracle's rule too)
+        def feed_only(view: View) -> bool:
+            if feed(drv, counter, view) is not None:
+                drv.counted = len(counter.openings)
+            return False
+
+        follow(drv, stop_gap_m=p.stop_gap_m, max_m=p.max_forward_m, on_view=feed_only)
+        doors = _last_read(drv, counter, side, n, seed, s_start)
+    if n > len(doors):
+        fields = {"ordinal": ordinal(n), "found": len(doors), "side": side}
+        raise CommandFailed(Failure("robot.last_not_found", fields))
+    counter.openings[:] = doors
+    enter(drv, counter, side, on_turn, index=len(doors) - n)
+
+
+def _last_read(
+    drv: Driver, counter: SideCounter, side: str, n: int, seed: bool, s_start: float
+) -> list[Opening]:
+    """The openings on ``side`` to choose the Nth from the end among: those counted, and
+    the rest read from here."""
+    p = drv.params
     view = drv.sense()
     ahead = front_gap(view.bx, view.by, drv.limits, p.guard_margin_m)
     end_x = min(ahead, p.last_look_m + 0.3) + drv.limits.half_length_m
@@ -295,13 +319,7 @@ def last_and_enter(
     # "the last door" means a door along the hallway, not the crossing at its very end
     # (that is down_hall_turn); the crossing counts only when nothing else would do.
     doors = [o for o in every if o.far_s < s + end_x - 0.1]
-    if n > len(doors):
-        doors = every
-    if n > len(doors):
-        fields = {"ordinal": ordinal(n), "found": len(doors), "side": side}
-        raise CommandFailed(Failure("robot.last_not_found", fields))
-    counter.openings[:] = doors
-    enter(drv, counter, side, on_turn, index=len(doors) - n)
+    return doors if n <= len(doors) else every
 
 
 def _overlap(a: Opening, b: Opening) -> bool:

@@ -274,18 +274,26 @@ class SymbolicExecutor:
         leg = self._count_leg()
         stop = r.stop_at(leg, p.last_look_m)
         first = self._with_beside(leg, side, [])
-        r.along(leg, stop)
+        doors = self._last_read(leg, side, n, stop, first)
+        end = r.stop_at(leg, p.stop_gap_m)
+        if n > len(doors) and end > stop + 0.05:
+            # too few from there: on to the end and read again (the controller's rule)
+            doors = self._last_read(leg, side, n, end, first)
+        if n > len(doors):
+            raise _Fail("robot.last_not_found", ordinal=ordinal(n), found=len(doors), side=side)
+        r.enter(leg, doors[len(doors) - n])
+
+    def _last_read(
+        self, leg: Leg, side: str, n: int, stop: float, first: list[Opening]
+    ) -> list[Opening]:
+        self.robot.along(leg, stop)
         # openings not passed yet are read from the scan where the robot stopped: only
         # those it can see (a room's doorway hides the hall beyond it)
         every = [o for o in leg.side(side) if o.confirm_m <= stop or self._sees(leg, o, stop)]
         if first:
             every = [first[0], *(o for o in every if o.near_m > first[0].far_m - 0.05)]
         doors = [o for o in every if o.far_m < leg.end_m - 0.1]
-        if n > len(doors):
-            doors = every
-        if n > len(doors):
-            raise _Fail("robot.last_not_found", ordinal=ordinal(n), found=len(doors), side=side)
-        r.enter(leg, doors[len(doors) - n])
+        return doors if n <= len(doors) else every
 
     def _pass(self, side: str, n: int) -> None:
         r, p = self.robot, self.robot.graph.params
