@@ -21,6 +21,7 @@ from nlnav_cli.control.contracts import Failure
 from nlnav_cli.control.drive import drive_to_s
 from nlnav_cli.control.driver import CommandFailed, Driver
 from nlnav_cli.control.geometry import FAR_M, base_points, to_axis, wall_direction
+from nlnav_cli.control.hall import WIDE_MAX_M
 from nlnav_cli.control.params import ControlParams
 from nlnav_cli.control.turning import turn_by
 from nlnav_cli.sim.interfaces import Pose2D, RobotLimits, Scan, wrap_angle
@@ -30,7 +31,6 @@ HALL_MAX_M = 2.6  # a wall nearer than this straight out of a door is a hallway'
 HALL_OPEN_M = 3.0  # a hallway runs on at least this far one way or the other...
 HALL_KEEPS = 0.75  # ...about as wide as where the robot stands (furniture narrows it a little)
 HALL_LONG_M = 6.0  # ...and is longer than this, end wall to end wall, where both are seen
-WIDE_MAX_M = 3.1  # a doorless opening out of a room is up to this wide (issue 10: 1.5-3 m)
 
 
 @dataclass(frozen=True)

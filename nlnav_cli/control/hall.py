@@ -113,17 +113,22 @@ class HallFollower:
         return Twist(-v if self.reverse else v, w)
 
 
+WIDE_MAX_M = 3.1  # a doorless opening is up to this wide (issue 10: 1.5-3 m)
+
+
 def door_across(view: View, lo_m: float, hi_m: float, p: ControlParams) -> bool:
     """True when the free gap ``lo..hi`` ahead is a doorway in a wall across the way.
 
     Narrower on both sides than the way beside the robot (over the last metre: not
-    the frame of a door it is passing through), door-sized, and with nothing
+    the frame of a door it is passing through), no wider than a doorless opening
+    (``WIDE_MAX_M``: a 1.75 m gap into a room across an L-bend's end is no way on for
+    a hallway drive either), and with nothing
     running on along its edges past the wall's face (a room behind it, wider than its
     door); a narrower hallway going on has its walls along those edges.
     """
     ax, ay = view.ax, view.ay
     right, left = -_beside(ax, -ay), _beside(ax, ay)
-    if not (lo_m > right + 0.08 and hi_m < left - 0.08 and hi_m - lo_m <= p.door_max_m + 0.1):
+    if not (lo_m > right + 0.08 and hi_m < left - 0.08 and hi_m - lo_m <= WIDE_MAX_M):
         return False
     edge = (ax > 0.2) & ((np.abs(ay - lo_m) < 0.25) | (np.abs(ay - hi_m) < 0.25))
     if not np.any(edge):
@@ -240,14 +245,17 @@ def way_on(view: View, reach_x_m: float, need_m: float, near_m: float = 0.5) -> 
     What closes the robot's own lane ahead is then furniture to steer past (a bench
     by the wall), not the end of the hallway: an end wall closes every lane. The lane
     must lie between the hallway's walls beside the robot: one reaching past a wall
-    line is a bend or a side hallway opening there, not a way past furniture.
+    line is a bend or a side hallway opening there, not a way past furniture. Out in a
+    crossing, with no wall beside, the walls are those of the hall behind (a door across
+    a T is no way past furniture either).
     """
     sel = (view.ax > 0.1) & (view.ax < reach_x_m)
     reach = 3.0
     here = (view.ax > -0.5) & (view.ax < 0.3)
-    ys = view.ay[here]
-    right = float(np.max(ys[ys < 0.0], initial=-reach))
-    left = float(np.min(ys[ys > 0.0], initial=reach))
+    back = (view.ax > -1.5) & (view.ax <= -0.5)  # out in a crossing: the hall it came up
+    ys, ys_back = view.ay[here], view.ay[back]
+    right = float(np.max(ys[ys < 0.0], initial=np.max(ys_back[ys_back < 0.0], initial=-reach)))
+    left = float(np.min(ys[ys > 0.0], initial=np.min(ys_back[ys_back > 0.0], initial=reach)))
     return any(
         hi - lo >= need_m
         and lo < near_m
