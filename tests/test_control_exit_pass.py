@@ -341,3 +341,23 @@ def test_exit_room_from_askew_poses_in_office_rooms(
     assert_allclose(out.pose.x_m, 1.55, atol=0.12)
     assert_allclose(out.pose.y_m, door_y_m, atol=0.15)
     assert_heading(out, 180.0, 5.0)
+
+
+ODOM_ERRORS = Faults(lidar_noise_m=0.01, odom_noise=0.02, odom_bias=0.02, wheel_slip=0.02)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", [1, 5])
+def test_exit_room_stages_square_to_a_door_beside_a_wall(seed: int) -> None:
+    # apartment study: a 0.8 m door 0.2 m off the robot's line, the west wall 1.2 m away.
+    # The stage drive aims a few degrees off that wall; a wall nudging the axis made it
+    # drive parallel to the wall, 0.18 m off the door's middle, and stop against the jamb
+    # still in the study (seeds 1 and 5 with these odometry errors)
+    sim = Simulator("apartment", "in_study", seed=seed, faults=ODOM_ERRORS)
+    try:
+        out = run(sim, "in_study", [["turn_around"], ["exit_room"]])
+    finally:
+        sim.close()
+    assert out.result.status == "Ready" and out.collisions == 0
+    assert_allclose(out.pose.x_m, 6.0, atol=0.06)  # the door's middle
+    assert out.pose.y_m > 4.85  # in the frame, past the study's wall line (4.8-4.9)

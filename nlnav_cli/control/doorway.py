@@ -308,7 +308,7 @@ def exit_room(drv: Driver, on_turn=None) -> None:
         q = drv.odom.pose
         if math.hypot(gx - q.x_m, gy - q.y_m) > 0.1:  # (nearer: no heading worth turning to)
             _face(drv, math.atan2(gy - q.y_m, gx - q.x_m), on_turn)
-            drive_to_s(drv, drv.along()[0] + math.hypot(gx - q.x_m, gy - q.y_m))
+            drive_to_s(drv, drv.along()[0] + math.hypot(gx - q.x_m, gy - q.y_m), align=False)
     _face(drv, math.atan2(ny, nx), on_turn)
     # a second look, nearer and square on: keep it if it is the same doorway
     view = drv.sense()

@@ -111,8 +111,11 @@ def move_forward(drv: Driver, metres: float | None) -> None:
         )
 
 
-def drive_to_s(drv: Driver, s_goal: float, tol_m: float = 0.012) -> None:
-    """Creep forward or back along the axis to ``s_goal`` (centring on a door)."""
+def drive_to_s(drv: Driver, s_goal: float, tol_m: float = 0.012, *, align: bool = True) -> None:
+    """Creep forward or back along the axis to ``s_goal`` (centring on a door).
+
+    Without ``align`` the side walls do not nudge the axis: a drive aimed at a spot a few
+    degrees off a wall (exit_room's stage in front of the door) keeps its heading."""
     p = drv.params
     for reverse in (False, True, False):
         err = s_goal - drv.along()[0]
@@ -120,7 +123,7 @@ def drive_to_s(drv: Driver, s_goal: float, tol_m: float = 0.012) -> None:
             break
         if (err < 0) != reverse:
             continue
-        fol = HallFollower(drv, reverse=reverse, lateral=False)  # short: just hold the axis
+        fol = HallFollower(drv, reverse=reverse, lateral=False, align=align)  # hold the axis
         fol.update(drv.sense())
         while True:
             err = s_goal - drv.along()[0]

@@ -39,10 +39,17 @@ class Steer:
 
 class HallFollower:
     def __init__(
-        self, drv: Driver, *, reverse: bool = False, lateral: bool = True, doorways: bool = True
+        self,
+        drv: Driver,
+        *,
+        reverse: bool = False,
+        lateral: bool = True,
+        doorways: bool = True,
+        align: bool = True,
     ) -> None:
         self.drv = drv
         self.reverse = reverse
+        self.align = align  # let side walls nudge the axis (not on a drive aimed across them)
         self.lateral = lateral  # steer toward the middle of the way, or only hold the axis
         self.doorways = doorways  # steer into a doorway in a wall across the way, or hold the line
         self.steer = Steer(drv.axis_yaw_rad + (math.pi if reverse else 0.0), FAR_M, drv.along()[0])
@@ -53,7 +60,7 @@ class HallFollower:
         self.last_view = view
         ax, ay = view.ax, view.ay
         # passive alignment: the wall direction on each side nudges the axis
-        for side, sign in (("left", 1.0), ("right", -1.0)):
+        for side, sign in (("left", 1.0), ("right", -1.0)) if self.align else ():
             lat = sign * ay[(np.abs(ax) < 0.4) & (sign * ay > 0.05)]
             if lat.size >= 5:
                 near = median(lat)
