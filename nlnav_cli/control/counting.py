@@ -19,6 +19,7 @@ from nlnav_cli.control.driver import CommandFailed, Driver, View
 from nlnav_cli.control.geometry import front_gap, side_distance
 from nlnav_cli.control.hall import way_on
 from nlnav_cli.control.openings import Opening, SideCounter, straight_wall
+from nlnav_cli.control.params import ControlParams
 from nlnav_cli.control.turning import turn_by
 from nlnav_cli.messages import ordinal
 
@@ -148,7 +149,7 @@ def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int
     turn_by(drv, math.pi / 2 if side == "left" else -math.pi / 2)
     if on_turn is not None:
         on_turn(False)
-    depth = float(np.clip(op.wall_m + p.enter_extra_m, 0.9, 1.6))
+    depth = float(np.clip(op.wall_m + p.enter_extra_m, 0.9, enter_cap_m(op.wall_m, p)))
     s0 = drv.along()[0]
     try:
         follow(drv, stop_gap_m=p.stop_gap_m, max_m=depth, doorway_ends=False)
@@ -156,6 +157,12 @@ def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int
         # something just inside (a box in the room): fine once the body is past the frame
         if exc.failure.key != "robot.blocked" or drv.along()[0] - s0 < op.wall_m + 0.3:
             raise
+
+
+def enter_cap_m(wall_m: float, p: ControlParams) -> float:
+    """The longest advance into an opening: ``enter_max_m``, or farther when the wall line
+    is far off (the robot across a wide hall from it), so it still ends inside."""
+    return max(p.enter_max_m, wall_m + p.enter_past_m)
 
 
 def _turn(drv: Driver, delta_rad: float, on_turn=None) -> None:

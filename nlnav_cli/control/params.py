@@ -55,6 +55,8 @@ class ControlParams:
     wall_band_m: float = 0.2  # points this close to the side wall line belong to the wall
     baseline_window_m: float = 1.5  # travel over which the wall line is estimated
     enter_extra_m: float = 0.75  # advance past the wall line by this much to be inside
+    enter_max_m: float = 1.6  # ...0.9 m to this far in all, but always enter_past_m past it
+    enter_past_m: float = 0.5  # (a robot across a 2.5 m hall is 1.85 m from the far wall)
     # leaving a room (exit_room) and passing openings (pass_left/right)
     door_min_m: float = 0.6  # a doorway's jambs are this far apart at least...
     door_max_m: float = 1.6  # ...and at most

@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from nlnav_cli.control.counting import enter_cap_m
 from nlnav_cli.control.doorway import HALL_MAX_M, WALL_HALF_M
 from nlnav_cli.eval.floor import heading_index, heading_yaw
 from nlnav_cli.eval.route_graph import Leg, Opening, RouteGraph
@@ -104,7 +105,7 @@ class GraphRobot:
         self.along(leg, op.near_m + min(op.width_m / 2.0, 0.9))
         self.h = (self.h + (1 if op.side == "left" else -1)) % 4
         self.entry = (self.h, self.x_m, self.y_m)  # the turn point, before the advance
-        depth = min(max(op.wall_m + p.enter_extra_m, 0.9), 1.6)
+        depth = min(max(op.wall_m + p.enter_extra_m, 0.9), enter_cap_m(op.wall_m, p))
         view = self.graph.floor.view(self.h)
         u, v = view.to_view(self.x_m, self.y_m)
         room = self.graph.lane_end(self.h, u, v, self.graph.limits.half_width_m + p.guard_margin_m)
