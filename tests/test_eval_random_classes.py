@@ -75,6 +75,31 @@ def test_a_side_hallway_with_rooms_seen_through_its_doors_is_a_hallway() -> None
     assert KindEvidence(room=30, hall=0).final_kind(1.0) == DOOR
 
 
+def test_a_narrow_side_hallway_with_a_door_by_its_mouth_is_a_hallway_once_passed() -> None:
+    # seed 141's ring corner: a 0.9 m hallway (a door's width) with a door 0.45 m into it
+    # shows 106 hits behind the wall lines beside 210 on them; by width it was a door, and
+    # go_down_hall stopped at the corner as at a junction
+    assert KindEvidence(room=106, hall=210).kind(0.9) is None
+    assert KindEvidence(room=106, hall=210).final_kind(0.9) == HALL
+    assert KindEvidence(room=10, hall=12).final_kind(0.9) == DOOR  # too few to tell: by width
+
+
+def test_the_oracle_enters_a_door_across_a_wide_hall_past_its_wall_line() -> None:
+    # seed 173: out of lounge_13 into a 2.5 m hall the robot stands 1.85 m from the far
+    # wall; an advance capped at 1.6 m left it in the hall
+    o = expected_outcome(
+        world(173), "in_lounge_13", [["exit_room"], ["turn_right"], ["down_hall_turn", "left"]]
+    )
+    assert o.final_region == "lab_9" and o.pose.y_m < 15.85 - 0.3
+
+
+def test_the_oracle_s_last_x_drives_on_when_nothing_shows_from_the_early_stop() -> None:
+    # seed 88: from inside bedroom_6 the hall beyond its doorway does not show; on at the
+    # end of the way the hall to the right is seen and taken (the controller's rule too)
+    o = expected_outcome(world(88), "in_bedroom_6", [["turn_around"], ["last_right", 1]])
+    assert o.failure is None and o.final_region == "hall_2"
+
+
 def test_the_oracle_keeps_the_robot_s_line_with_a_wall_across_in_lookahead() -> None:
     # office_17 is 2.25 m across (a "corridor" by width) but the door wall is 1 m ahead:
     # the follower steers by the gap ahead, not between the side walls
@@ -108,6 +133,13 @@ PHYSICS_CASES = (
     (186, "start", [["pass_left", 1], ["count_left", 1]]),  # the far jamb of the door beside
     (126, "hall_end", [["go_down_hall"]]),  # a bend whose far wall has a door at the corner
     (62, "in_lab_11", [["exit_room"], ["turn_left"], ["down_hall_turn", "left"]]),
+    (141, "start", [["go_down_hall"]]),  # a ring's 0.9 m corner with a door near its mouth
+    (155, "hall_end", [["go_down_hall"]]),  # an L-bend with a 1.75 m gap into a room ahead
+    (29, "in_bedroom_23", [["exit_room"], ["turn_right"], ["go_down_hall"]]),  # door 0.6 m
+    (124, "in_store_6", [["turn_around"], ["last_right", 1]]),  # last_X from inside a room
+    (242, "start", [["last_left", 1]]),  # a door across the T is no way past furniture
+    (45, "start", [["count_wide_left", 1]]),  # a 2.75 m opening beside the start
+    (173, "in_lounge_13", [["exit_room"], ["turn_right"], ["down_hall_turn", "left"]]),
 )
 
 
