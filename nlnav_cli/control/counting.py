@@ -53,9 +53,18 @@ def new_counter(
         return counter  # the jambs beside are the door the robot stands in, not one to count
     far = drv.params.far_side_m
     wall = straight_wall(view.ax, view.ay, side, far, one_way=True, behind_too=after_s is None)
+    extended = False
     if wall is None and after_s is None:
-        # a wide opening beside the robot (up to 3 m) leaves no wall within 2 m ahead
-        wall = straight_wall(view.ax, view.ay, side, far, one_way=True, reach_m=3.2)
+        # a wide opening beside the robot (up to 3 m) leaves no wall within 2 m ahead; in a
+        # hallway only (the other side's wall in reach, under corridor_max_m across): in a
+        # room, a wall seen 3 m off is no hallway's side
+        other = "right" if side == "left" else "left"
+        across = straight_wall(view.ax, view.ay, other, far, one_way=True)
+        if across is not None:
+            wall = straight_wall(view.ax, view.ay, side, far, one_way=True, reach_m=3.2)
+            if wall is not None and wall + across > drv.params.corridor_max_m:
+                wall = None
+            extended = wall is not None
     if wall is None:
         return counter
     s, l_robot = drv.along(view)
@@ -66,6 +75,8 @@ def new_counter(
     lane = (view.ax < 0.0) & (np.abs(view.ay) < drv.limits.half_width_m)
     rear = float(np.min(-view.ax[lane], initial=np.inf))
     past = -math.inf if after_s is None else after_s - 0.05
+    if extended:  # and the wall runs on behind right up to it (not a room's far side)
+        past = s - 0.6
     x_to = front + drv.limits.half_length_m
     beside = [
         op
