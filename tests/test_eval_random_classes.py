@@ -140,6 +140,7 @@ PHYSICS_CASES = (
     (242, "start", [["last_left", 1]]),  # a door across the T is no way past furniture
     (45, "start", [["count_wide_left", 1]]),  # a 2.75 m opening beside the start
     (173, "in_lounge_13", [["exit_room"], ["turn_right"], ["down_hall_turn", "left"]]),
+    (188, "in_kitchen_6", [["turn_around"], ["down_hall_turn", "right"]]),  # no wall seen
 )
 
 

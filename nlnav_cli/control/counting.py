@@ -172,7 +172,10 @@ def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int
 
 def enter_cap_m(wall_m: float, p: ControlParams) -> float:
     """The longest advance into an opening: ``enter_max_m``, or farther when the wall line
-    is far off (the robot across a wide hall from it), so it still ends inside."""
+    is far off (the robot across a wide hall from it), so it still ends inside. Not for a
+    side where no wall was seen (``far_side_m`` or more: the side distance stands in)."""
+    if wall_m >= p.far_side_m:
+        return p.enter_max_m
     return max(p.enter_max_m, wall_m + p.enter_past_m)
 
 
