@@ -19,6 +19,7 @@ from nlnav_cli.control.driver import CommandFailed, Driver, View
 from nlnav_cli.control.geometry import front_gap, side_distance
 from nlnav_cli.control.hall import way_on
 from nlnav_cli.control.openings import Opening, SideCounter, straight_wall
+from nlnav_cli.control.params import ControlParams
 from nlnav_cli.control.turning import turn_by
 from nlnav_cli.messages import ordinal
 
@@ -52,6 +53,18 @@ def new_counter(
         return counter  # the jambs beside are the door the robot stands in, not one to count
     far = drv.params.far_side_m
     wall = straight_wall(view.ax, view.ay, side, far, one_way=True, behind_too=after_s is None)
+    extended = False
+    if wall is None and after_s is None:
+        # a wide opening beside the robot (up to 3 m) leaves no wall within 2 m ahead; in a
+        # hallway only (the other side's wall in reach, under corridor_max_m across): in a
+        # room, a wall seen 3 m off is no hallway's side
+        other = "right" if side == "left" else "left"
+        across = straight_wall(view.ax, view.ay, other, far, one_way=True)
+        if across is not None:
+            wall = straight_wall(view.ax, view.ay, side, far, one_way=True, reach_m=3.2)
+            if wall is not None and wall + across > drv.params.corridor_max_m:
+                wall = None
+            extended = wall is not None
     if wall is None:
         return counter
     s, l_robot = drv.along(view)
@@ -62,6 +75,8 @@ def new_counter(
     lane = (view.ax < 0.0) & (np.abs(view.ay) < drv.limits.half_width_m)
     rear = float(np.min(-view.ax[lane], initial=np.inf))
     past = -math.inf if after_s is None else after_s - 0.05
+    if extended:  # and the wall runs on behind right up to it (not a room's far side)
+        past = s - 0.6
     x_to = front + drv.limits.half_length_m
     beside = [
         op
@@ -145,7 +160,7 @@ def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int
     turn_by(drv, math.pi / 2 if side == "left" else -math.pi / 2)
     if on_turn is not None:
         on_turn(False)
-    depth = float(np.clip(op.wall_m + p.enter_extra_m, 0.9, 1.6))
+    depth = float(np.clip(op.wall_m + p.enter_extra_m, 0.9, enter_cap_m(op.wall_m, p)))
     s0 = drv.along()[0]
     try:
         follow(drv, stop_gap_m=p.stop_gap_m, max_m=depth, doorway_ends=False)
@@ -153,6 +168,15 @@ def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int
         # something just inside (a box in the room): fine once the body is past the frame
         if exc.failure.key != "robot.blocked" or drv.along()[0] - s0 < op.wall_m + 0.3:
             raise
+
+
+def enter_cap_m(wall_m: float, p: ControlParams) -> float:
+    """The longest advance into an opening: ``enter_max_m``, or farther when the wall line
+    is far off (the robot across a wide hall from it), so it still ends inside. Not for a
+    side where no wall was seen (``far_side_m`` or more: the side distance stands in)."""
+    if wall_m >= p.far_side_m:
+        return p.enter_max_m
+    return max(p.enter_max_m, wall_m + p.enter_past_m)
 
 
 def _turn(drv: Driver, delta_rad: float, on_turn=None) -> None:
@@ -277,7 +301,31 @@ def last_and_enter(
         gap = front_gap(view.bx, view.by, lim, p.guard_margin_m)
         return gap <= p.last_look_m and not way_on(view, gap + lim.half_length_m + 0.3, need)
 
-    follow(drv, stop_gap_m=p.stop_gap_m, max_m=p.max_forward_m, on_view=hook)
+    how = follow(drv, stop_gap_m=p.stop_gap_m, max_m=p.max_forward_m, on_view=hook)
+    doors = _last_read(drv, counter, side, n, seed, s_start)
+    if n > len(doors) and how == "hook":
+        # too few read from there (the hall beyond a room's doorway does not show from
+        # inside the room): drive on to the end and read again (the oracle's rule too)
+        def feed_only(view: View) -> bool:
+            if feed(drv, counter, view) is not None:
+                drv.counted = len(counter.openings)
+            return False
+
+        follow(drv, stop_gap_m=p.stop_gap_m, max_m=p.max_forward_m, on_view=feed_only)
+        doors = _last_read(drv, counter, side, n, seed, s_start)
+    if n > len(doors):
+        fields = {"ordinal": ordinal(n), "found": len(doors), "side": side}
+        raise CommandFailed(Failure("robot.last_not_found", fields))
+    counter.openings[:] = doors
+    enter(drv, counter, side, on_turn, index=len(doors) - n)
+
+
+def _last_read(
+    drv: Driver, counter: SideCounter, side: str, n: int, seed: bool, s_start: float
+) -> list[Opening]:
+    """The openings on ``side`` to choose the Nth from the end among: those counted, and
+    the rest read from here."""
+    p = drv.params
     view = drv.sense()
     ahead = front_gap(view.bx, view.by, drv.limits, p.guard_margin_m)
     end_x = min(ahead, p.last_look_m + 0.3) + drv.limits.half_length_m
@@ -292,13 +340,7 @@ def last_and_enter(
     # "the last door" means a door along the hallway, not the crossing at its very end
     # (that is down_hall_turn); the crossing counts only when nothing else would do.
     doors = [o for o in every if o.far_s < s + end_x - 0.1]
-    if n > len(doors):
-        doors = every
-    if n > len(doors):
-        fields = {"ordinal": ordinal(n), "found": len(doors), "side": side}
-        raise CommandFailed(Failure("robot.last_not_found", fields))
-    counter.openings[:] = doors
-    enter(drv, counter, side, on_turn, index=len(doors) - n)
+    return doors if n <= len(doors) else every
 
 
 def _overlap(a: Opening, b: Opening) -> bool:

@@ -207,9 +207,15 @@ class KindEvidence:
 
         A side hallway's walls run on from the jambs, close by, so passing one always
         shows some of them; nothing at all on those lines is a room deeper than the
-        lidar's reach, seen through its door."""
+        lidar's reach, seen through its door. Mixed hits with more on the jamb lines than
+        behind the wall (and plenty of them) are a hallway with a door near its mouth: a
+        room shows walls on both jamb lines only if it is no wider than its door, while a
+        side hallway's doors show rooms beyond those lines (a ring's 0.9 m corner with a
+        door 0.45 m into it: 106 room hits beside 210)."""
         if self.hall < 6:
             return self.kind(width_m) or DOOR
+        if self.hall >= 16 and self.hall > self.room:
+            return self.kind(width_m) or HALL
         return self.kind(width_m) or (DOOR if width_m <= 1.3 else HALL)
 
 
@@ -254,8 +260,10 @@ def straight_wall(
     one_way: bool = False,
     *,
     behind_too: bool = True,
+    reach_m: float = 2.0,
 ) -> float | None:
-    """Distance to a straight wall along the axis on ``side``, seen 2 m fore and aft, or None.
+    """Distance to a straight wall along the axis on ``side``, seen ``reach_m`` fore and aft,
+    or None.
 
     The lateral distance most hits share (5 cm bins), if those hits lie on a line along
     the axis over at least 1.2 m: a hallway's side wall, not the walls of a room or of a
@@ -265,7 +273,7 @@ def straight_wall(
     """
     sign = 1.0 if side == "left" else -1.0
     lat = sign * ay
-    sel = (np.abs(ax) < 2.0) & (lat > 0.05) & (lat < far_m) & (behind_too | (ax > 0.0))
+    sel = (np.abs(ax) < reach_m) & (lat > 0.05) & (lat < far_m) & (behind_too | (ax > 0.0))
     if np.count_nonzero(sel) < 12:
         return None
     bins = np.round(lat[sel] / 0.05)
