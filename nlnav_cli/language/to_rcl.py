@@ -144,6 +144,19 @@ class _Route:
         self.driven = True
         self.reset_skips()
 
+    def last_before_end(self, side: str) -> None:
+        """ "almost to the end, the door on your right": the last opening on that side."""
+        self.pending = None
+        self.emit(f"last_{side}", 1)
+        self.driven = True
+        self.reset_skips()
+
+    def count_mentioned(self, side: str, kinds: tuple[str, ...] = ("wide",)) -> None:
+        """Enter the opening just mentioned on ``side``: a wide one (or a corridor) is the
+        next of its kind; any other is counted with what was passed before it."""
+        kind = self.mentioned_kind if self.mentioned_kind in kinds else None
+        self.count(side, 1 if kind else self.passed(side) + self.mentioned(side), kind)
+
     def end_turn(self, side: str) -> None:
         self.pending = None
         self.emit("down_hall_turn", side)
@@ -225,9 +238,7 @@ def _apply_one(route: _Route, f: Frame) -> None:
     elif a == "enter":
         sides = [k for k in ("left", "right") if route.mentions[k]]
         if len(sides) == 1 and not route.mentions[None]:  # "there is a big opening. Enter."
-            side = sides[0]
-            kind = route.mentioned_kind if route.mentioned_kind == "wide" else None
-            route.count(side, 1 if kind else route.passed(side) + route.mentioned(side), kind)
+            route.count_mentioned(sides[0])
         elif not route.just_entered() and route.pending is None:
             route.pending = "move"
         route.only_passing = False
@@ -235,8 +246,7 @@ def _apply_one(route: _Route, f: Frame) -> None:
         if route.pending == "bend":
             route.flush()  # "round the corner, then straight on to the end": the bend first
         following = route.pending == "follow" and f.destination in ("end", "near_end")
-        ends = {"end": "end", "near_end": "near_end"}
-        route.pending = ends.get(str(f.destination), "hall")
+        route.pending = f.destination if f.destination in ("end", "near_end") else "hall"
         if f.kind == "follow" or following:
             route.pending = "follow"
     elif a in ("skip", "mention") and f.kind == "hall" and route.crossed:
@@ -267,9 +277,7 @@ def _apply_one(route: _Route, f: Frame) -> None:
     elif a == "count" and f.refers and f.direction:
         side = f.direction
         if route.mentioned(side):  # "you'll see a big opening on the left. Enter there."
-            kind = route.mentioned_kind if route.mentioned_kind in ("wide", "hall") else None
-            n = route.passed(side) + route.mentioned(side)
-            route.count(side, 1 if kind else n, kind)  # a corridor or wide one: the next
+            route.count_mentioned(side, ("wide", "hall"))  # "a corridor on the right. Take it."
         elif not route.just_entered() and route.pending is None:
             route.pending = "move"  # "go in" with nothing mentioned: drive in
     elif a == "count" and f.direction:
@@ -354,10 +362,7 @@ def _count(route: _Route, f: Frame) -> None:
         route.count(side, 1, "wide")  # "to the far end, the wide opening on the right": by width
         return
     if route.pending == "near_end" and first:
-        route.pending = None  # "almost to the end, the door on your right": the last one
-        route.emit(f"last_{side}", 1)
-        route.driven = True
-        route.reset_skips()
+        route.last_before_end(side)  # "almost to the end, the door on your right"
         return
     at_end = route.pending == "end" and first
     down_hall = route.pending == "hall" and f.loose and f.kind not in ("door", "opening", "wide")
@@ -388,13 +393,9 @@ def _turn(route: _Route, f: Frame) -> None:
         return
     passed = route.passed(side) + route.mentioned(side)
     if route.mentioned(side):  # "you'll see a wide opening on your left. Turn left through it."
-        kind = route.mentioned_kind if route.mentioned_kind == "wide" else None
-        route.count(side, 1 if kind else passed, kind)
+        route.count_mentioned(side)
     elif route.pending == "near_end":
-        route.pending = None  # "go nearly to the end and turn right": the last right before it
-        route.emit(f"last_{side}", 1)
-        route.driven = True
-        route.reset_skips()
+        route.last_before_end(side)  # "go nearly to the end and turn right"
     elif route.pending in ("hall", "end", "bend"):
         route.end_turn(side)
     elif (
