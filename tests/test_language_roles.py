@@ -330,6 +330,7 @@ def test_a_landmark_named_but_unknown_is_never_dropped_silently() -> None:
          [["last_right", 1]], ("the gym", "the sauna")),
         ("the second door on the left after the sofa", [["count_doors_left", 2]],
          ("the sofa",)),  # furniture by the wall is no opening and no place
+        ("take the second left past the bench", [["count_left", 2]], ("the bench",)),
         ("go past the kitchen and the sofa on your right, then the next door on the right",
          [["count_doors_right", 2]], ("the kitchen",)),  # the list's side is the kitchen's
         ("walk past the gym and straight over the crossing, then the first door on your left",

@@ -94,13 +94,16 @@ def _without_where_it_turns(block: list[Sym]) -> list[Sym]:
 
 
 def _past_as_after(block: list[Sym]) -> list[Sym]:
-    """ "the wide opening on your right past the two doors": "past" after the opening it
-    places, with no verb before it, says where that opening is (after them), not a pass."""
+    """ "the wide opening on your right past the two doors", "take the second left past
+    the bench": "past" after the opening it places says where that opening is (after
+    them), not a pass; after "go" or "pass" it is one."""
     for k, s in enumerate(block):
-        if s.cls == "VERB":
-            return block
+        if s.cls == "VERB" and s.value in ("skip", "go"):
+            return block  # "go past the kitchen": a pass
         if s.cls == "PAST":
-            if any(t.cls == "ENTR" for t in block[:k]):
+            before = {t.cls for t in block[:k]}
+            placed = "ENTR" in before or "SIDE" in before and bool(before & {"ORD", "NEXT"})
+            if placed:  # "... the second left past the bench": counted after it
                 return [*block[:k], Sym("AFTER", s.text, s.text, s.index), *block[k + 1 :]]
             return block
     return block
@@ -220,10 +223,14 @@ def furniture_passed(block: list[Sym], lex: Lexicon) -> bool:
 
 
 def _furniture_named(block: list[Sym], lex: Lexicon) -> bool:
-    """The thing the block counts or points at is furniture ("the second bench")."""
-    nouns = [s for s in block if s.cls in _NOUNISH and s.value in ("NOUN", "PROPN", None)]
-    nouns = [s for s in nouns if s.cls != "OTHER" or s.text in lex.furniture_nouns]
-    return bool(nouns) and nouns[0].text in lex.furniture_nouns
+    """The thing the block counts or points at is furniture ("the second bench on your
+    right"), not a landmark it is counted from ("the second left past the bench")."""
+    for s in block:
+        if s.cls in ("PAST", "AFTER", "CTX") or s.cls == "VERB" and s.value == "skip":
+            return False
+        if s.cls in _NOUNISH and (s.cls != "OTHER" or s.value in ("NOUN", "PROPN")):
+            return s.text in lex.furniture_nouns
+    return False
 
 
 _WHERE_ELSE = frozenset({"opposite", "across", "beside", "near", "facing", "past", "after"})
