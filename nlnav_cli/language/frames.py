@@ -240,8 +240,10 @@ def _head_noun(rest: list[Sym], lex: Lexicon) -> Sym | None:
     """The last noun of the noun phrase that starts ``rest`` ("double doors" -> doors)."""
     head = None
     for t in rest[:4]:
-        nounish = t.cls in ("ENTR", "PATH", "JUNC") or t.cls == "OTHER" and t.value in (
-            "NOUN", "PROPN", "ADJ"
+        nounish = (
+            t.cls in ("ENTR", "PATH", "JUNC")
+            or t.cls == "OTHER"
+            and t.value in ("NOUN", "PROPN", "ADJ")
         )
         if nounish:
             head = t
@@ -310,8 +312,10 @@ def _junction_frames(block, classes, side, verb, dirs, info, base) -> list[Frame
         # was just crossed (parser: the same crossing)
         return [Frame("cross", "forward", destination="after", **base)]
     bare = "across" in texts and not classes & {"ENTR", "PATH"} and bool({"it", "straight"} & texts)
-    if across and not side and (
-        classes & {"PATH", "JUNC"} or verb == "cross" or "into" in texts or bare
+    if (
+        across
+        and not side
+        and (classes & {"PATH", "JUNC"} or verb == "cross" or "into" in texts or bare)
     ):  # "straight across, then the first left"; "go straight across it"
         return [Frame("cross", "forward", **base)]
     if "JUNC" not in classes:
@@ -337,7 +341,8 @@ def _door_ahead(block, classes, side, dirs, info, negated, lex) -> list[Frame] |
     texts = {s.text for s in block}
     words = [s.text for s in block]
     ahead_of_you = any(  # "in front of you" is ahead; "in front of the lobby" is across from it
-        s.cls == "DIR" and s.value == "forward"
+        s.cls == "DIR"
+        and s.value == "forward"
         and (words[k + 1 : k + 2] != ["of"] or words[k + 2 : k + 3] in (["you"], ["yourself"]))
         for k, s in enumerate(block)
     )

@@ -75,8 +75,11 @@ def _going_off(block: list[Sym]) -> bool:
     """ "there's a narrow corridor | going off to your right": where the corridor goes,
     said of it, with no step of its own."""
     first = _first(block)
-    return first is not None and first.text in _GOING_OFF and bool(_sides(block)) and not (
-        _classes(block) & {"ORD", "NEXT", "LAST", "CARD", "ENTR", "PATH"}
+    return (
+        first is not None
+        and first.text in _GOING_OFF
+        and bool(_sides(block))
+        and not (_classes(block) & {"ORD", "NEXT", "LAST", "CARD", "ENTR", "PATH"})
     )
 
 
@@ -145,8 +148,12 @@ def merge_blocks(blocks: Blocks) -> Blocks:
             side_pair = join != "then" and (
                 (_side_only(block) and _sideless_count(prev, strict=False))
                 or (_side_only(prev) and _sideless_count(block, strict=True))
-                or (_side_only(prev) and _sideless_end(block) and not _ended(out)
-                    and not _drives_to(block))
+                or (
+                    _side_only(prev)
+                    and _sideless_end(block)
+                    and not _ended(out)
+                    and not _drives_to(block)
+                )
             )  # "on the left, at the far end"; but "end, left, end, left" is two turns
             side_pair = side_pair or (_side_first(prev) and _sideless_openings(block))
             side_pair = side_pair or (_only_ahead(block) and "ENTR" in _classes(prev))

@@ -166,8 +166,11 @@ def parse_tokens(
         dangling = bool(block) and block[-1].text in _NOT
         got = block_frames(body, lex, known, side_hint=side_hint)
         where_it_is = _locates(block) or _how_far(block)
-        if got and where_it_is and all(f.action in ("move", "down_hall") for f in got) and any(
-            f.action in DECISIONS for f in frames[sentence_start:]
+        if (
+            got
+            and where_it_is
+            and all(f.action in ("move", "down_hall") for f in got)
+            and any(f.action in DECISIONS for f in frames[sentence_start:])
         ):
             got = [replace(f, action="note") for f in got]  # "first door on the right, just ahead"
         if not got and _points_at_it(block, lex) and frames and frames[-1].action == "mention":
@@ -203,8 +206,16 @@ def parse_tokens(
             got = [replace(f, action="note") for f in got]  # "... the one before it. Fourth door."
         elif got and decided and not joins_hall and _restates(block, got, decided[-1], lex):
             got = [replace(f, action="note") for f in got]  # "..., which is the last one"
-        elif got and earlier and not joins_hall and earlier[-1].action in ("count", "last") and (
-            _restates(block, got, earlier[-1], lex, True)  # "... door. The one before the last."
+        elif (
+            got
+            and earlier
+            and not joins_hall
+            and earlier[-1].action in ("count", "last")
+            and (
+                _restates(
+                    block, got, earlier[-1], lex, True
+                )  # "... door. The one before the last."
+            )
         ):
             got = [replace(f, action="note") for f in got]
         elif got and counted and _names_the_other(block, got, counted[-1]):
@@ -235,8 +246,11 @@ def parse_tokens(
             got = [replace(f, action="note") for f in got]
         if got and frames and _places_the_last(block, got, frames[-1], where[-1][0] == sentence):
             got = [replace(f, action="note") for f in got]  # "..., in the corner where it turns"
-        if got and got[0].action == "turn_around" and frames and _back_after_turn(
-            block, join, frames[-1], where[-1][0] == sentence
+        if (
+            got
+            and got[0].action == "turn_around"
+            and frames
+            and _back_after_turn(block, join, frames[-1], where[-1][0] == sentence)
         ):
             got = got[1:] or [replace(got[0], action="note")]  # "turn right, back towards X"
         if got and steps and steps[-1].action == "bend" and _turns_with_it(got):
@@ -266,8 +280,14 @@ def parse_tokens(
         listed = marked and join == "and" and not got and _only_nouns(block, toks)
         if listed:  # "past the kitchen and the bathroom": a second landmark of the same kind
             marks.append((marks[-1][0], " ".join(s.text for s in block), marks[-1][2]))
-        elif not got and asks and not asks_nothing and not labels_next and not (
-            _narration(block, lex) or placed and any(f.action in DECISIONS for f in frames)
+        elif (
+            not got
+            and asks
+            and not asks_nothing
+            and not labels_next
+            and not (
+                _narration(block, lex) or placed and any(f.action in DECISIONS for f in frames)
+            )
         ):
             unknown.extend(_unplaced(block, toks, lex, stops))
         marked = listed
@@ -342,7 +362,8 @@ def _all_courtesy(syms: tuple[Sym, ...], toks: tuple[Tok, ...], lex: Lexicon) ->
     nothing to ask; a word the lexicon does not know is allowed only as a vocative noun."""
     stops = stop_words()
     if any(s.cls in ROUTE_CLASSES for s in syms) or not any(
-        s.text in lex.courtesy_words for s in syms  # "thanks", not "do a little dance"
+        s.text in lex.courtesy_words
+        for s in syms  # "thanks", not "do a little dance"
     ):
         return False
     return all(
@@ -415,8 +436,11 @@ def _joins_the_hall(frames: list[Frame], decision: Frame) -> bool:
     after leaving a room is the way into the hallway, so what follows is a new decision."""
     k = next((i for i in range(len(frames) - 1, -1, -1) if frames[i] is decision), None)
     joining = decision.action == "turn" and decision.count is None
-    joining = joining or decision.action == "count" and decision.kind in (None, "hall") and (
-        (decision.count or 1) == 1 and (decision.loose or decision.relative or decision.bare)
+    joining = (
+        joining
+        or decision.action == "count"
+        and decision.kind in (None, "hall")
+        and ((decision.count or 1) == 1 and (decision.loose or decision.relative or decision.bare))
     )  # "go out, then right down the hall, and it's the first door on your right"
     if k is None or not joining:
         return False
@@ -508,8 +532,11 @@ def _not_that_one(got: list[Frame], prev: Frame) -> bool:
     words = set(got[0].words) if len(got) == 1 else set()
     pointed = bool(words & {"it", "that", "this", "there"})  # the opening just said, no other
     pointed = pointed and not words & {"all", "way", "end", "till", "miss", "door", "room"}
-    return pointed and got[0].action in ("skip", "note") and not got[0].count and (
-        got[0].direction is None
+    return (
+        pointed
+        and got[0].action in ("skip", "note")
+        and not got[0].count
+        and (got[0].direction is None)
     )
 
 

@@ -181,9 +181,7 @@ def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]
             again = where[k][1] in ("then", "and") or "again" in f.words
             if not again:  # "fourth door on the left. Second-last on that side.": one door
                 keep_new = last[1].bare and not f.bare
-                out[last[0] if keep_new else k] = replace(
-                    last[1] if keep_new else f, action="note"
-                )
+                out[last[0] if keep_new else k] = replace(last[1] if keep_new else f, action="note")
                 if keep_new:
                     last = (k, f)
                 continue

@@ -297,8 +297,12 @@ def _apply_one(route: _Route, f: Frame) -> None:
             route.pending = "bend"  # a turn said next is the bend's side, else round_bend
     elif a == "cross" and route.out and route.out[-1].name == "cross_junction" and route.crossed:
         pass  # "cross the hall and go into the corridor opposite": one crossing
-    elif a == "cross" and f.kind == "ahead" and route.pending is None and route.out and (
-        route.out[-1].name == "exit_room"
+    elif (
+        a == "cross"
+        and f.kind == "ahead"
+        and route.pending is None
+        and route.out
+        and (route.out[-1].name == "exit_room")
     ):
         pass  # "leave by the door in front of you": the door it has just gone out by
     elif a == "cross" and f.kind == "ahead" and route.in_room() and not route.driven:
@@ -460,8 +464,11 @@ def _measured(queue: list[Command]) -> list[Command]:
                 continue
             if c.arg is not None and abs(float(c.arg) - float(prev.arg)) <= 0.15 * float(prev.arg):
                 continue
-        if c.name == "move_forward" and prev is not None and prev.name == "exit_room" and (
-            c.arg is not None and float(c.arg) <= _EXIT_DEPTH_M
+        if (
+            c.name == "move_forward"
+            and prev is not None
+            and prev.name == "exit_room"
+            and (c.arg is not None and float(c.arg) <= _EXIT_DEPTH_M)
         ):
             continue  # "exit the room through the door (approx. 1.8 m)": how far the door is
         counted = c.name.startswith(("count_", "last_")) and prev is not None

@@ -102,7 +102,8 @@ def bend_side(drv: Driver, counters: dict[str, SideCounter]) -> str | None:
     # its end: the bend is still the only way on (the oracle's rule too)
     end_s = drv.along(view)[0] + gap + drv.limits.half_length_m
     open_sides = [
-        side for side, op in ends.items()
+        side
+        for side, op in ends.items()
         if op is not None and op.far_s > end_s - END_ZONE_M - ZONE_TOL_M
     ]
     if len(open_sides) != 1:
