@@ -44,6 +44,7 @@ def test_not_an_answer(line: str) -> None:
 
 def test_meta_commands_said_in_words() -> None:
     assert meta_of("Where are you?", W) == "where"
+    assert meta_of("thx. where r u now?", W) == "where"  # texting, after a thank-you
     assert meta_of("help", W) == "help" and meta_of("bye!", W) == "quit"
     assert meta_of("what places do you know", W) == "places"
     assert meta_of("exit the room", W) is None and meta_of("go to the help desk", W) is None

@@ -104,12 +104,6 @@ def apply_rewrites(words: list[str], rewrites: tuple[tuple[Phrase, Phrase], ...]
 
 
 _NUMBER_SIGNS = frozenset({"#", "number", "nr", "num"})  # "door #2", "room number 3"
-_SHORTENED = frozenset({"approx", "appr", "apprx", "ca", "abt", "est"})  # "approx. 10 m"
-
-
-def _abbreviation_dot(words: list[str], k: int) -> bool:
-    """The full stop of "approx. 10 m" shortens a word; it ends no sentence."""
-    return words[k] == "." and k > 0 and words[k - 1] in _SHORTENED and k + 1 < len(words)
 
 
 def _ordinal(n: int) -> str:
@@ -152,7 +146,6 @@ def normalize(
             continue
         words.extend(lex.contractions.get(w, w).split())
     words = [w[:-2] if w.endswith("'s") and len(w) > 2 else w for w in words]
-    words = [w for k, w in enumerate(words) if not _abbreviation_dot(words, k)]
     words = _numbers_said(words, lex)
     words = apply_rewrites(words, lex.rewrites)
     corrections: list[tuple[str, str]] = []
