@@ -295,6 +295,33 @@ CASES = [
      "room turn left and go down the hallway",
      [["turn_around"], ["count_right", 1], ["count_left", 1], ["count_left", 1],
       ["go_down_hall"]]),
+    # "then" says the next step: a door after a turning is another opening, not the turning
+    ("take the turning on the right, then it's the door on your right",
+     [["count_right", 1], ["count_doors_right", 1]]),
+    # out of a door a way must be chosen: "right up" is a side there, "all the way" elsewhere
+    ("get out, go right up the passage", [["exit_room"], ["count_halls_right", 1]]),
+    ("go right up the passage to the end", [["go_down_hall"]]),
+    ("come out, r in the long corridor", [["exit_room"], ["count_halls_right", 1]]),
+    # through a crossing, the doors after it are counted afresh; a corridor passed is counted
+    ("go straight over the intersection and take the fourth door on the left",
+     [["cross_junction"], ["count_doors_left", 4]]),
+    ("walk past the first corridor on the left and take the second left",
+     [["count_left", 2]]),
+    ("cross the junction, pass three doors on the left, the fourth door on the left after "
+     "the junction", [["cross_junction"], ["count_doors_left", 4]]),
+    # a side said of the wall is how to go, not a turn; the hall's end wall is where to turn
+    ("put your left shoulder against the wall and take the third opening on the left",
+     [["count_left", 3]]),
+    ("trail the right-hand wall until the second doorway on the right, go in",
+     [["count_doors_right", 2]]),
+    ("drive up to the wall and turn right", [["down_hall_turn", "right"]]),
+    # "let X go by" passes X; doors said in the plural are which ones count, not a step
+    ("let two doors on the left go by, then take the next left", [["count_left", 3]]),
+    ("the doors on your right are offices. the third one is mine", [["count_right", 3]]),
+    ("it's the big double doors on the left", [["count_doors_left", 1]]),
+    # "round it"/"round that" is the corner just named, not turning around
+    ("walk to the bend and round that to the left, then the first door on the right",
+     [["down_hall_turn", "left"], ["count_doors_right", 1]]),
 ]  # fmt: skip
 
 

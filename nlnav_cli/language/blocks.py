@@ -123,8 +123,13 @@ def _word_sym(tok: Tok, lex: Lexicon, index: int) -> Sym:
 
 def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
     out: list[Sym] = []
+    let_by: set[int] = set()  # the "pass" of "let the first door pass": said by "let"
     for i, tok in enumerate(toks):
         sym = number_sym(tok.text, i) or _word_sym(tok, lex, i)
+        if tok.text in lex.let_pass and (k := _passed_later(toks, i, lex)) is not None:
+            sym, _ = Sym("VERB", "skip", tok.text, i), let_by.add(k)  # "let X go by": pass X
+        elif i in let_by:
+            sym = Sym("FILL", tok.text, tok.text, i)
         if sym.cls == "CARD" and _list_marker(out, toks, i):
             sym = Sym("FILL", tok.text, tok.text, i)  # "1. turn around 2. take the ..."
         elif sym.cls == "CARD" and out and out[-1].text == "number":
@@ -186,6 +191,17 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
     return tuple(out)
 
 
+def _passed_later(toks: tuple[Tok, ...], i: int, lex: Lexicon) -> int | None:
+    """The index of "pass" closing the clause "let" opens ("let the door go by"), if any."""
+    for k in range(i + 1, min(len(toks), i + 8)):
+        w = toks[k].text
+        if w == "pass":
+            return k if k + 1 >= len(toks) or toks[k + 1].text in lex.separators else None
+        if w in lex.separators or w in lex.verbs:
+            return None
+    return None
+
+
 _DETERMINERS = frozenset({"the", "a", "an", "your", "ur", "this", "that", "my", "our"})
 
 
@@ -231,8 +247,20 @@ def _is_intensifier(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
     if nxt == "then":
         return False  # "turn right then left"
     if prev.text in _SIDE_BEFORE or prev.cls in ("VERB", "ORD", "NEXT", "INDEF", "CARD"):
+        if prev.text == "go" and _just_out(before[:-1]):
+            return False  # "leave, go right up the corridor": out of a door a way must be chosen
         return prev.text == "go" and nxt in ("up", "to")  # "go right up the hall"
     return True
+
+
+def _just_out(before: list[Sym]) -> bool:
+    """The last step said was leaving a room: nothing but separators and fillers since."""
+    for s in reversed(before):
+        if s.cls == "VERB":
+            return s.value == "exit"
+        if s.cls not in ("SEP", "FILL"):
+            return False
+    return False
 
 
 _JUST_AFTER = frozenset({"after", "past", "beyond", "before"})
@@ -243,7 +271,11 @@ def _into_a_hallway(toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:
     to stand is a room or a spot, "right in the corner"), said at the start of a clause."""
     if i > 0 and toks[i - 1].text not in (",", ".", ";", "then", "and"):
         return False
-    words = [t.text for t in toks[i + 1 : i + 5] if t.text not in ("the", "a", "this", "that")]
+    words = [
+        t.text
+        for t in toks[i + 1 : i + 6]
+        if t.text not in ("the", "a", "this", "that") and t.pos != "ADJ"  # "the big hall"
+    ]
     return len(words) >= 2 and words[0] in ("in", "into") and words[1] in lex.path_nouns
 
 

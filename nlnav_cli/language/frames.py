@@ -270,7 +270,7 @@ def _bend_frames(block, classes, side, verb, dirs, base, lex, known) -> list[Fra
     corner") is only where that door is."""
     texts = [s.text for s in block]
     said_round = bool(_ROUND & set(texts))
-    bendy_round = said_round and (verb == "follow" or "PATH" in classes or "it" in texts)
+    bendy_round = said_round and (verb == "follow" or "PATH" in classes or bool(IT & set(texts)))
     bendy_round = bendy_round and verb not in ("turn", "face", "return")
     if "BEND" not in classes and not bendy_round:
         return None
@@ -411,6 +411,8 @@ def block_frames(
     def bad(problem: str, action: str = "count") -> list[Frame]:
         return [Frame(action, side, count, None, problem=problem, **base)]
 
+    if side and _guided_by_a_wall(block, classes, lex):
+        return [Frame("note", side, **base)]  # "keep your right hand on the wall": how to go
     leaving = _leaving_part(block, verb)
     if tuple(t for t in texts if t not in LEAD_FILLERS) in _OUT_ALONE or _out_you_go(block):
         return [Frame("exit", **base)]  # "turn around, out, 2nd r", "out you go"
@@ -471,7 +473,9 @@ def block_frames(
     skip = verb == "skip" or "PAST" in classes
     if skip and not negated and _passes_a_hallway(block):
         n = info.get("plural_n") or count or 1  # "past the side corridor on the right": across it
-        return [Frame("cross", "forward", **base) for _ in range(min(n, lex.max_count))]
+        return [  # kind "passed": an ordinal said next counts the hallway passed too
+            Frame("cross", "forward", kind="passed", **base) for _ in range(min(n, lex.max_count))
+        ]
     if skip:
         n = info.get("plural_n") or count or (1 if (loose or has_entr or side) else 0)
         if texts and all(s.cls in ("VERB", "FILL", "ENTR") for s in block) and not has_entr:
@@ -516,6 +520,20 @@ def block_frames(
             return [Frame("note", side, **base)]  # "don't go left (it's a dead end)": no step
         if negated:
             return [Frame("skip", side, count or 1, relative=count is None, **base)]
+        entr = [k for k, s in enumerate(block) if s.cls == "ENTR"]
+        pair = any(k and block[k - 1].text in lex.multipliers for k in entr)  # "double doors"
+        pair = pair or bool(lex.wide_words & set(texts))  # "the big doors": one wide pair
+        pair = pair or any(block[k].text in ("turns", "exits") for k in entr)  # "turns right"
+        if (
+            entr
+            and not pair
+            and all(block[k].plural for k in entr)
+            and count is None
+            and not info.get("plural_n")
+            and not classes & {"ORD", "NEXT", "LAST", "CARD", "INDEF"}
+            and verb not in ("take", "enter", "go", "turn")
+        ):
+            return [Frame("note", side, **base)]  # "feel for the doorways on your right": how
         if counted or verb in ("take", "enter") or info.get("plural_n"):
             plural_side = info.get("plural_side", False)
             if info.get("plural_n") and not plural_side:
@@ -577,6 +595,20 @@ def block_frames(
     if verb == "take" and has_entr:
         return bad("missing_side")
     return []
+
+
+_WALLS = frozenset({"wall", "walls"})
+_PICKS = frozenset({"ENTR", "ORD", "CARD", "NEXT", "LAST", "JUNC", "BEND", "INDEF"})
+
+
+def _guided_by_a_wall(block: list[Sym], classes: set[str], lex: Lexicon) -> bool:
+    """ "keep your left hand on the wall", "follow the wall on your right": the side is the
+    wall's, to feel along, not a turn; the hall's end wall ("turn right at the wall") is not.
+    A block that also picks an opening is a step of its own."""
+    texts = {s.text for s in block}
+    if not texts & _WALLS or classes & _PICKS:
+        return False
+    return bool(texts & lex.wall_guides)
 
 
 def _approaching_end(block: list[Sym], lex: Lexicon) -> bool:

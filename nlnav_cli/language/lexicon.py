@@ -97,6 +97,8 @@ class Lexicon:
     courtesy_words: frozenset[str] = frozenset()
     approach_words: frozenset[str] = frozenset()
     position_nouns: frozenset[str] = frozenset()
+    wall_guides: frozenset[str] = frozenset()  # "keep your right hand on the wall": how to go
+    let_pass: frozenset[str] = frozenset()  # "let the first door go by": pass it
     typo_slots: tuple[dict[str, frozenset[str]], ...] = ()
 
     def known_word(self, word: str) -> bool:
@@ -189,6 +191,8 @@ def load_lexicon_file(path: Path) -> Lexicon:
         courtesy_words=frozenset(raw.get("courtesy_words", ())),
         approach_words=frozenset(raw.get("approach_words", ())),
         position_nouns=frozenset(raw.get("position_nouns", ())),
+        wall_guides=frozenset(raw.get("wall_guides", ())),
+        let_pass=frozenset(raw.get("let_pass", ())),
         typo_slots=tuple(
             {k: frozenset(v) for k, v in slot.items() if not k.startswith("_")}
             for slot in raw.get("typo_slots", ())

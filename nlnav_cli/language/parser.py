@@ -204,12 +204,15 @@ def parse_tokens(
             fixed_before = next((f.direction for f in got if f.action in DECISIONS), None)
         elif got and fixed_side and join in SENTENCE_JOINS and _confirms(block, got, fixed_side):
             got = [replace(f, action="note") for f in got]  # "... the one before it. Fourth door."
-        elif got and decided and not joins_hall and _restates(block, got, decided[-1], lex):
+        elif got and decided and not joins_hall and join != "then" and _restates(
+            block, got, decided[-1], lex
+        ):  # "then" says the next step ("take the turning, then it's the door on the left")
             got = [replace(f, action="note") for f in got]  # "..., which is the last one"
         elif (
             got
             and earlier
             and not joins_hall
+            and join != "then"
             and earlier[-1].action in ("count", "last")
             and (
                 _restates(
@@ -232,7 +235,7 @@ def parse_tokens(
             got = [Frame("save", destination=bare_name, words=tuple(s.text for s in block))]
         bare_name = _bare_name(block, got, lex)
         moved = [f for f in steps if not (f.action == "skip" and not f.count)]
-        if got and got[0].destination == "after" and moved and moved[-1].action == "cross":
+        if got and got[0].destination == "after" and _crossed_since_turn(moved):
             got = got[1:] or [replace(got[0], action="note")]  # "... across it. After the crossing"
         if got and got[0].action == "bend" and steps and _same_corner(block, got[0], steps[-1]):
             got = got[1:] or [replace(got[0], action="note")]  # "after the bend": the same one
@@ -668,6 +671,17 @@ def _unknown_verb(join: str, block: list[Sym], toks: tuple[Tok, ...], lex: Lexic
 _COPULA_SUBJECTS = frozenset({"it", "that", "this", "which", "there"})
 _COPULAS = frozenset({"is", "was", "will", "be"})
 _DECIDING = frozenset({"SIDE", "ORD", "NEXT", "LAST", "CARD", "VERB"})
+
+
+def _crossed_since_turn(steps: list[Frame]) -> bool:
+    """ "through the crossing, past two doors, the third door after the crossing": the
+    crossing said again is the one already crossed while the robot has only driven on."""
+    for f in reversed(steps):
+        if f.action == "cross":
+            return True
+        if f.action not in ("skip", "move", "down_hall"):
+            return False
+    return False
 
 
 def _describes(block: list[Sym], got: list[Frame]) -> bool:

@@ -78,6 +78,7 @@ class _Route:
         self.only_passing = False  # the pending drive was only implied by a pass
         self.last: Frame | None = None
         self.crossed = False  # the last step crossed a junction
+        self.passed_hall = False  # ... said as a hallway passed, not a crossing gone through
 
     def emit(self, name: str, arg: int | float | str | None = None) -> None:
         self.out.append(Command(name, arg))
@@ -316,6 +317,7 @@ def _apply_one(route: _Route, f: Frame) -> None:
             route.driven = True
             route.reset_skips()
             route.crossed = True
+            route.passed_hall = f.kind == "passed"
         elif route.pending is None:
             route.pending = "move"
     elif a == "last" and f.direction and f.count:
@@ -377,8 +379,8 @@ def _count(route: _Route, f: Frame) -> None:
         route.end_turn(side)
     else:
         route.pass_other(side, f.count, f.relative)
-        if route.crossed and f.count and f.count > 1 and not f.relative:
-            route.out.pop()  # "go across the hall, take the second right": counted from here
+        if route.crossed and route.passed_hall and f.count and f.count > 1 and not f.relative:
+            route.out.pop()  # "go past the first corridor on the right, take the second right"
         n = route.resolve(side, f.count, f.relative)
         kind = f.kind
         if kind is None and route.mentioned(side) and route.mentioned_kind == "door":
