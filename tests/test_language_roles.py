@@ -322,6 +322,19 @@ CASES = [
     # "round it"/"round that" is the corner just named, not turning around
     ("walk to the bend and round that to the left, then the first door on the right",
      [["down_hall_turn", "left"], ["count_doors_right", 1]]),
+    # "the next corner", "right again" is another corner, not the one just turned at
+    ("left at the bend, then left at the next bend, then the second door on the right",
+     [["down_hall_turn", "left"], ["down_hall_turn", "left"], ["count_doors_right", 2]]),
+    # "a couple of metres" is how far, not a count
+    ("a couple of metres ahead on your right there's a door. That's it.",
+     [["count_doors_right", 1]]),
+    ("to the bend, left. next bend, left. first door right",
+     [["down_hall_turn", "left"], ["down_hall_turn", "left"], ["count_doors_right", 1]]),
+    ("walk on to the next corner and round it to the left, the second door on your left",
+     [["down_hall_turn", "left"], ["count_doors_left", 2]]),
+    # the last of a list of passes that is then entered is the goal
+    ("on the right you pass one door, and the second door on the right, you go in",
+     [["count_doors_right", 2]]),
 ]  # fmt: skip
 
 

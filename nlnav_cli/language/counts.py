@@ -78,6 +78,8 @@ def count_info(block: list[Sym]) -> dict[str, Any]:
     info.update({"distance": None, "bad": None, "last": None, "after": None})
     for k, s in enumerate(block):
         nxt = block[k + 1] if k + 1 < len(block) else None
+        if nxt is not None and nxt.text == "of" and k + 2 < len(block):
+            nxt = block[k + 2]  # "a couple of metres": a distance too
         if s.cls in ("CARD", "NUM") and nxt is not None and nxt.cls == "UNIT":
             info["distance"] = float(s.value) * float(nxt.value)  # type: ignore[arg-type]
             continue

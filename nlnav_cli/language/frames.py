@@ -396,7 +396,7 @@ def block_frames(
     sides = [str(s.value) for s in block if s.cls == "SIDE"]
     side = sides[0] if sides else None
     one = any(s.text == "one" and s.cls == "ENTR" for s in block)
-    hintable = bool({"ORD", "NEXT", "LAST"} & classes or one) and "END" not in classes
+    hintable = bool({"ORD", "NEXT", "LAST"} & classes or one) and not classes & {"END", "BEND"}
     if side is None and side_hint and hintable:
         side = side_hint
     dirs = {str(s.value) for s in block if s.cls == "DIR"}

@@ -53,6 +53,8 @@ def _sideless_count(block: list[Sym], strict: bool) -> bool:
     classes = _classes(block)
     if "SIDE" in classes or ("VERB" in classes and (strict or "ORD" not in classes)):
         return False  # "take the 2nd. left" still pairs: an ordinal waiting for its side
+    if "BEND" in classes:
+        return False  # "left. Next corner, left.": the next corner is where, not an opening
     return bool(classes & (_ORDINAL if strict else _COUNTED))
 
 

@@ -238,6 +238,10 @@ def parse_tokens(
         if got and got[0].destination == "after" and _crossed_since_turn(moved):
             got = got[1:] or [replace(got[0], action="note")]  # "... across it. After the crossing"
         if got and got[0].action == "bend" and steps and _same_corner(block, got[0], steps[-1]):
+            last = steps[-1]  # "to the next corner, and round it to the right": its side
+            if last.action == "bend" and last.direction is None and got[0].direction:
+                k = max(j for j, f in enumerate(frames) if f is last)
+                frames[k] = replace(last, direction=got[0].direction)
             got = got[1:] or [replace(got[0], action="note")]  # "after the bend": the same one
         if got and frames and negated and _not_that_one(got, frames[-1]):
             last = frames[-1]  # "a little corridor on the right, don't go down it": passed
@@ -599,7 +603,13 @@ _AT_CORNER = frozenset({"after", "past", "beyond"})
 def _same_corner(block: list[Sym], bend: Frame, prev: Frame) -> bool:
     """ "turn left at the end. The first door on your left after the corner": the corner
     named as a place ("after the corner", no side) is the one just turned, or the one the
-    last count was counted round."""
+    last count was counted round. "the next corner", "right again" is another one."""
+    if "REPEAT" in {s.cls for s in block}:
+        return False
+    for k, s in enumerate(block[1:], 1):
+        said = block[k - 1]  # the word before the corner: "the next corner", "the 2nd bend"
+        if s.cls == "BEND" and (said.cls == "NEXT" or said.cls == "ORD" and said.value != 1):
+            return False
     if prev.action == "bend":
         return True
     placed = bend.direction is None and bool(_AT_CORNER & {s.text for s in block})

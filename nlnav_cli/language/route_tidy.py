@@ -60,10 +60,12 @@ def door_to_leave_by(frames: list[Frame]) -> list[Frame]:
 
 def entered_list_end(frames: list[Frame], continued: set[int]) -> list[Frame]:
     """ "you pass the first door on the left, and the second door on the left, ..., you
-    enter in it": the last item of a list of passes that "it" is entered is the goal."""
+    enter in it", "..., and the third door on the left, you enter": the last item of a
+    list of passes that is then entered is the goal."""
     out = list(frames)
     for k, f in enumerate(out):
-        if not (f.action == "count" and f.refers):
+        bare_enter = f.action == "enter" and f.direction is None and f.destination is None
+        if not (f.action == "count" and f.refers or bare_enter):
             continue
         before = [j for j in range(k) if out[j].action not in ("note", "move")]
         j = before[-1] if before else None
