@@ -335,6 +335,10 @@ CASES = [
     # the last of a list of passes that is then entered is the goal
     ("on the right you pass one door, and the second door on the right, you go in",
      [["count_doors_right", 2]]),
+    # "right across" is "just across"; "also" between a verb and its side is no join
+    ("go up the hall, right across the intersection, then the second door on your left",
+     [["cross_junction"], ["count_doors_left", 2]]),
+    ("go to the end. there turn also left.", [["down_hall_turn", "left"]]),
 ]  # fmt: skip
 
 

@@ -168,6 +168,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
         into_hall = _into_a_hallway(toks, i, lex)  # "R in hall", "right into the corridor"
         if discourse or (w == "right" and not into_hall and _is_intensifier(out, toks, i)):
             sym = Sym("FILL", w, w, i)
+        if w == "also" and prev is not None and prev.cls == "VERB":
+            sym = Sym("FILL", w, w, i)  # "there turn also right": a learner's adverb, no join
         if sym.cls == "MULT" and (nxt in lex.entrance_nouns or nxt in lex.door_nouns):
             sym = Sym("FILL", w, w, i)  # "the double doors": one wide door
         if w in ("cross", "crosses", "meet", "meets") and prev is not None and prev.cls == "PATH":
@@ -221,7 +223,7 @@ _INTENSIFIED = frozenset(
     | {"round", "around", "through", "where", "beyond", "close", "infront", "then"}
 )
 _ONLY_PLACES = frozenset({"in", "there", "here", "near", "next", "beside", "by", "opposite"})
-_ONLY_PLACES |= {"where"}  # "second door on your left, right where the hall turns": just where
+_ONLY_PLACES |= {"where", "across", "opposite"}  # "..., right where the hall turns": just where
 _SIDE_BEFORE = frozenset({"a", "the", "your", "ur", "to", "on", "hand", "hard", "sharp", "of"})
 _SIDE_BEFORE |= {"at", "in"}  # "turn at right", "the door at right after" (learners' English)
 _SIDE_BEFORE |= {"first", "second", "third", "next", "last", "another", "turn", "go", "take"}
