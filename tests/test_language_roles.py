@@ -339,6 +339,12 @@ CASES = [
     ("go up the hall, right across the intersection, then the second door on your left",
      [["cross_junction"], ["count_doors_left", 2]]),
     ("go to the end. there turn also left.", [["down_hall_turn", "left"]]),
+    # arriving in the hallway is where the next step starts, not a drive down it
+    ("leave the room. when you get into the corridor, turn left, then the second door on "
+     "your right", [["exit_room"], ["count_left", 1], ["count_doors_right", 2]]),
+    # a side said first places what is said next on that side: no turn of its own
+    ("go along the hall. a bit further, on your left-hand side, there is a wide opening. "
+     "go in", [["count_wide_left", 1]]),
 ]  # fmt: skip
 
 

@@ -158,6 +158,9 @@ def merge_blocks(blocks: Blocks) -> Blocks:
                 )
             )  # "on the left, at the far end"; but "end, left, end, left" is two turns
             side_pair = side_pair or (_side_first(prev) and _sideless_openings(block))
+            side_pair = side_pair or (  # "on your right-hand side, there is the first door on
+                _side_first(prev) and _sides(block) == _sides(prev)  # the right": where it is
+            )
             side_pair = side_pair or (_only_ahead(block) and "ENTR" in _classes(prev))
             side_pair = side_pair or (_going_off(block) and bool(_classes(prev) & {"PATH", "ENTR"}))
             located = (_locating(prev) or _doors_down(prev)) and not told
