@@ -345,6 +345,9 @@ CASES = [
     # a side said first places what is said next on that side: no turn of its own
     ("go along the hall. a bit further, on your left-hand side, there is a wide opening. "
      "go in", [["count_wide_left", 1]]),
+    # "after that corner": "that" before a place is "the", not "after that" = "then"
+    ("round the bend to the right. the door on your left right after that bend",
+     [["down_hall_turn", "right"], ["count_doors_left", 1]]),
 ]  # fmt: skip
 
 

@@ -134,6 +134,21 @@ def _numbers_said(words: list[str], lex: Lexicon) -> list[str]:
     return out
 
 
+_DEMONSTRATIVES = frozenset({"that", "this"})
+
+
+def _demonstratives(words: list[str], lex: Lexicon) -> list[str]:
+    """ "right after that corner": "that" before a place noun is "the", so no rewrite
+    reads "after that" as "then" there."""
+    places = lex.bend_nouns | lex.junction_nouns | lex.entrance_nouns | lex.path_nouns
+    places = places | lex.furniture_nouns
+    return [
+        "the" if w in _DEMONSTRATIVES and k and words[k - 1] in lex.after_words
+        and k + 1 < len(words) and words[k + 1] in places else w
+        for k, w in enumerate(words)
+    ]  # fmt: skip
+
+
 def normalize(
     text: str, lex: Lexicon, stop_words: frozenset[str], real_words: frozenset[str] = frozenset()
 ) -> Normalized:
@@ -147,6 +162,7 @@ def normalize(
         words.extend(lex.contractions.get(w, w).split())
     words = [w[:-2] if w.endswith("'s") and len(w) > 2 else w for w in words]
     words = _numbers_said(words, lex)
+    words = _demonstratives(words, lex)
     words = apply_rewrites(words, lex.rewrites)
     corrections: list[tuple[str, str]] = []
     fixed: list[str] = []
