@@ -120,6 +120,7 @@ def count_and_enter(
     enter(drv, counter, side, on_turn)
 
 
+DOOR_PLANE_M = 0.3  # the frame turned into: its wall line, a wall's thickness and a slice on
 WALK_BACK_M = 1.5  # an opening farther behind than this is walked back to, not reversed to
 
 
@@ -163,7 +164,11 @@ def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int
     depth = float(np.clip(op.wall_m + p.enter_extra_m, 0.9, enter_cap_m(op.wall_m, p)))
     s0 = drv.along()[0]
     try:
-        follow(drv, stop_gap_m=p.stop_gap_m, max_m=depth, doorway_ends=False)
+        # the landing: through the opening's own frame, but not on through a doorway across
+        # the way beyond it (a short hallway turned into that ends in a door: the robot
+        # stands in the hallway with that door ahead, as a person turning there does)
+        past = s0 + op.wall_m + DOOR_PLANE_M
+        follow(drv, stop_gap_m=p.stop_gap_m, max_m=depth, doorway_ends=False, doors_past_s=past)
     except CommandFailed as exc:
         # something just inside (a box in the room): fine once the body is past the frame
         if exc.failure.key != "robot.blocked" or drv.along()[0] - s0 < op.wall_m + 0.3:

@@ -25,6 +25,7 @@ def follow(
     on_view: ViewHook | None = None,
     speed_mps: float | None = None,
     doorway_ends: bool = True,
+    doors_past_s: float | None = None,
 ) -> str:
     """Follow the hallway until the hook says stop ('hook'), the front closes ('front'),
     or ``max_m`` is driven ('distance'). Raises robot.blocked for an obstacle ahead.
@@ -32,7 +33,10 @@ def follow(
     With ``doorway_ends`` a doorway straight across the hallway counts as its end
     (the front closes ``stop_gap_m`` before the door's plane), and the follower does not
     steer into a doorway in a wall across the way: it goes on through only if its line
-    does (as the route graph's lane)."""
+    does (as the route graph's lane). ``doors_past_s`` ends the way at a doorway across it
+    only beyond that point on the axis (the landing after a turn into an opening: the
+    doorway of that opening is driven through, one at the end of the hall beyond is not),
+    and the follower still steers into the doorway it goes through."""
     p = drv.params
     v = min(speed_mps or p.cruise_mps, drv.limits.max_linear_mps)
     fol = HallFollower(drv, doorways=not doorway_ends)
@@ -42,11 +46,11 @@ def follow(
     def update(view: View) -> None:
         fol.update(view)
         at_door[0] = False
-        if not doorway_ends:
+        if not doorway_ends and doors_past_s is None:
             return
         door_x = doorway_ahead(view, drv.limits.half_width_m, p.doorway_hall_max_m)
         s_view = drv.along(view)[0]
-        if door_x is not None:
+        if door_x is not None and (doors_past_s is None or s_view + door_x > doors_past_s):
             door_s[0] = min(door_s[0], s_view + door_x)
         to_door = door_s[0] - s_view - drv.limits.half_length_m
         if to_door < fol.steer.gap_m:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from nlnav_cli.control.counting import enter_cap_m
+from nlnav_cli.control.counting import DOOR_PLANE_M, enter_cap_m
 from nlnav_cli.control.doorway import HALL_MAX_M, WALL_HALF_M
 from nlnav_cli.eval.floor import heading_index, heading_yaw
 from nlnav_cli.eval.route_graph import Leg, Opening, RouteGraph
@@ -108,8 +108,14 @@ class GraphRobot:
         depth = min(max(op.wall_m + p.enter_extra_m, 0.9), enter_cap_m(op.wall_m, p))
         view = self.graph.floor.view(self.h)
         u, v = view.to_view(self.x_m, self.y_m)
-        room = self.graph.lane_end(self.h, u, v, self.graph.limits.half_width_m + p.guard_margin_m)
-        ahead = min(depth, room - u - self.graph.limits.half_length_m - p.stop_gap_m)
+        lim = self.graph.limits
+        room = self.graph.lane_end(self.h, u, v, lim.half_width_m + p.guard_margin_m)
+        # not on through a doorway across the way beyond the opening's own frame (a short
+        # hallway turned into that ends in a door), as the controller's landing
+        door = self.graph.leg(self.x_m, self.y_m, self.h).door_ahead_m
+        if door is not None and door > u + op.wall_m + DOOR_PLANE_M:
+            room = min(room, door)
+        ahead = min(depth, room - u - lim.half_length_m - p.stop_gap_m)
         self.go(*view.to_world(u + max(ahead, 0.0), v))
 
 

@@ -46,11 +46,12 @@ def cross_junction(drv: Driver) -> float | None:
     p = drv.params
     bx, by = base_points(drv.sense().scan, drv.limits)
     from_open = in_door_frame(bx, by) or not in_hallway(bx, by, p)
+    door_s = math.inf
     if from_open:
-        done, far_s = _cross_from_open(drv)
+        done, far_s, door_s = _cross_from_open(drv)
         if done:
             return far_s
-    return _cross_in_hall(drv)
+    return _cross_in_hall(drv, door_s)
 
 
 SIDES = ("left", "right")
@@ -65,10 +66,12 @@ class DoorAhead:
     (exit_room leaves it there), not one to go through.
     """
 
-    def __init__(self, drv: Driver, view: View, *, way_out: bool = False) -> None:
+    def __init__(
+        self, drv: Driver, view: View, *, way_out: bool = False, seen_s: float = math.inf
+    ) -> None:
         self.drv = drv
         self._from_s = drv.along(view)[0] + CLEAR_OF_FRAME_M
-        self._far_s = math.inf  # seen ahead by doorway_ahead
+        self._far_s = seen_s  # seen ahead by doorway_ahead (before, too: ``seen_s``)
         self._frame_s: list[float] = []  # sweeps taken standing in the frame
         self._frame_done = False
         self._way_out = way_out  # the first frame is the room's way out: passed, not entered
@@ -136,10 +139,12 @@ def _finish(drv: Driver, how: str, goal: float | None, door: DoorAhead, fail: st
     raise CommandFailed(Failure(fail))
 
 
-def _cross_in_hall(drv: Driver) -> float | None:
+def _cross_in_hall(drv: Driver, door_s: float = math.inf) -> float | None:
+    """``door_s``: a doorway ahead already seen (from a door frame at a hallway's head, it
+    may be too near to see from here: doorway_ahead looks 0.3 m on)."""
     p = drv.params
     counters = {side: SideCounter(side, p) for side in SIDES}
-    door = DoorAhead(drv, drv.sense())
+    door = DoorAhead(drv, drv.sense(), seen_s=door_s)
     far: list[float] = []  # the junction's far side, once seen (fixed)
     goal: list[float] = []
 
@@ -207,11 +212,12 @@ def _far_side(counters: dict[str, SideCounter], s: float) -> float | None:
     return max(op.far_s for op in across)
 
 
-def _cross_from_open(drv: Driver) -> tuple[bool, float | None]:
+def _cross_from_open(drv: Driver) -> tuple[bool, float | None, float]:
     """From an open spot (a door frame facing a cross hall, a junction): on until both sides
     close in, or into a doorway met first. (False, None) when the way ahead is a hallway from
     the start (a door at a hallway's head): no junction here, the hallway rule goes on from
-    there; else (True, where both sides closed in, or None through a doorway).
+    there, with the doorway seen ahead so far (its near face, inf: none); else (True, where
+    both sides closed in, or None through a doorway).
     """
     p = drv.params
     view0 = drv.sense()
@@ -236,8 +242,10 @@ def _cross_from_open(drv: Driver) -> tuple[bool, float | None]:
             look_s[0] = s + CLEAR_OF_FRAME_M
         if not first and s >= look_s[0]:
             first.append(not opened)
-            if not opened and not math.isfinite(door.plane_s):
-                return True  # the head of a hallway
+            if not opened:
+                # the head of a hallway (one ending in a doorway close by, too: a short one
+                # turned into at a corner): the hallway rule goes on from here
+                return True
         if opened:
             closed_s.clear()
         elif not closed_s:
@@ -247,8 +255,8 @@ def _cross_from_open(drv: Driver) -> tuple[bool, float | None]:
 
     how = _drive_to_door(drv, hook, door)
     if how is None:
-        return True, None
-    if how == "hook" and first == [True] and not math.isfinite(door.plane_s):
-        return False, None
+        return True, None, math.inf
+    if how == "hook" and first == [True]:
+        return False, None, door.plane_s
     _finish(drv, how, goal[0] if goal else None, door, "robot.no_way_across")
-    return True, _corner(closed_s[0] if closed_s else None, goal, how)
+    return True, _corner(closed_s[0] if closed_s else None, goal, how), math.inf
