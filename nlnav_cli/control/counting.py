@@ -168,11 +168,45 @@ def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int
         # the way beyond it (a short hallway turned into that ends in a door: the robot
         # stands in the hallway with that door ahead, as a person turning there does)
         past = s0 + op.wall_m + DOOR_PLANE_M
+        corner = corner_ahead(drv, drv.sense(), op.wall_m + DOOR_PLANE_M)
+        if corner is not None:  # nor into the corner where that hallway ends close by
+            depth = min(depth, max(corner - drv.limits.half_length_m - p.stop_gap_m, 0.0))
         follow(drv, stop_gap_m=p.stop_gap_m, max_m=depth, doorway_ends=False, doors_past_s=past)
     except CommandFailed as exc:
         # something just inside (a box in the room): fine once the body is past the frame
         if exc.failure.key != "robot.blocked" or drv.along()[0] - s0 < op.wall_m + 0.3:
             raise
+
+
+END_ZONE_M = 0.6  # an opening at the end reaches this close to the end wall (inclusive:
+ZONE_TOL_M = 0.025  # jambs are measured to 1-2 cm, openings drawn to 5 cm; the oracle's >=)
+CORNER_LOOK_M = 5.0  # an end wall farther ahead than this is no corner close by
+
+
+def corner_ahead(drv: Driver, view: View, from_x: float) -> float | None:
+    """Axis distance ahead to where a side opens at the end of the way (an L-bend, a T),
+    or None: an opening on either side, beyond ``from_x``, whose far side is the end wall
+    (within ``END_ZONE_M``, as ``bends.bend_side`` reads the end), with that side's wall
+    running along the way up to it (a hallway's side wall, ``straight_wall`` ahead only).
+
+    The landing after a turn into a short hallway stops before it, so the corner is still
+    ahead: "turn right, then round the corner" (the ring's kitchen)."""
+    p, lim = drv.params, drv.limits
+    end_x = front_gap(view.bx, view.by, lim, p.guard_margin_m) + lim.half_length_m
+    if end_x > CORNER_LOOK_M:
+        return None
+    s = drv.along(view)[0]
+    near: list[float] = []
+    for side in ("left", "right"):
+        wall = straight_wall(view.ax, view.ay, side, p.far_side_m, one_way=True, behind_too=False)
+        if wall is None:
+            continue
+        counter = SideCounter(side, p)
+        for op in side_gaps(drv, counter, side, view, end_x, wall):
+            at_end = op.far_s - s >= end_x - END_ZONE_M - ZONE_TOL_M
+            if at_end and op.near_s - s > max(from_x, -1.9):  # begins at a wall point ahead
+                near.append(op.near_s - s)
+    return min(near) if near else None
 
 
 def enter_cap_m(wall_m: float, p: ControlParams) -> float:

@@ -10,7 +10,13 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from nlnav_cli.control.counting import DOOR_PLANE_M, enter_cap_m
+from nlnav_cli.control.counting import (
+    CORNER_LOOK_M,
+    DOOR_PLANE_M,
+    END_ZONE_M,
+    ZONE_TOL_M,
+    enter_cap_m,
+)
 from nlnav_cli.control.doorway import HALL_MAX_M, WALL_HALF_M
 from nlnav_cli.eval.floor import heading_index, heading_yaw
 from nlnav_cli.eval.route_graph import Leg, Opening, RouteGraph
@@ -112,9 +118,15 @@ class GraphRobot:
         room = self.graph.lane_end(self.h, u, v, lim.half_width_m + p.guard_margin_m)
         # not on through a doorway across the way beyond the opening's own frame (a short
         # hallway turned into that ends in a door), as the controller's landing
-        door = self.graph.leg(self.x_m, self.y_m, self.h).door_ahead_m
+        ahead_leg = self.graph.leg(self.x_m, self.y_m, self.h)
+        door = ahead_leg.door_ahead_m
         if door is not None and door > u + op.wall_m + DOOR_PLANE_M:
             room = min(room, door)
+        # nor into the corner where it ends close by (a side opening reaching the end wall)
+        if ahead_leg.lane_end_m - u <= CORNER_LOOK_M:
+            end = ahead_leg.lane_end_m - END_ZONE_M - ZONE_TOL_M
+            corners = [o.near_m for o in ahead_leg.openings if o.far_m >= end]
+            room = min([room, *(c for c in corners if c > u + op.wall_m + DOOR_PLANE_M)])
         ahead = min(depth, room - u - lim.half_length_m - p.stop_gap_m)
         self.go(*view.to_world(u + max(ahead, 0.0), v))
 

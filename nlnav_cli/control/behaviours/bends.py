@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 
 from nlnav_cli.control.contracts import Failure
-from nlnav_cli.control.counting import end_opening, feed
+from nlnav_cli.control.counting import END_ZONE_M, ZONE_TOL_M, end_opening, feed
 from nlnav_cli.control.drive import drive_to_s, follow
 from nlnav_cli.control.driver import CommandFailed, Driver, View
 from nlnav_cli.control.geometry import front_gap
@@ -22,8 +22,6 @@ from nlnav_cli.control.turning import turn_by
 from nlnav_cli.sim.interfaces import Pose2D, wrap_angle
 
 MAX_BENDS = 8  # a hallway that keeps bending (a ring) ends after this many
-END_ZONE_M = 0.6  # an opening at the end reaches this close to the end wall (inclusive:
-ZONE_TOL_M = 0.025  # jambs are measured to 1-2 cm, openings drawn to 5 cm; the oracle's >=)
 RING_YAW_RAD = math.radians(30.0)  # back on the start's line (odometry): this square to it...
 RING_LINE_M = 0.6  # ...and this near it
 
