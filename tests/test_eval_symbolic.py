@@ -358,3 +358,33 @@ def test_the_door_at_the_corner_turned_on_the_spot_is_not_counted() -> None:
     q = [["turn_around"], ["exit_room"], ["count_right", 1], ["go_down_hall"], ["turn_left"]]
     out = expected_outcome("house", "in_C", [*q, ["count_doors_right", 1]])
     assert out.status is RobotState.READY and out.final_region == "A"
+
+
+def test_the_landing_stops_before_a_door_ending_the_hallway_turned_into() -> None:
+    # apartment: out of the study and right, the hall ends 1 m on in the master bedroom's
+    # door; the advance after the turn stops in the hall with that door still ahead (it
+    # used to drive on through it), so "the room at the end" is a crossing into it next
+    q = [["turn_around"], ["exit_room"], ["count_right", 1]]
+    out = _ok("apartment", "in_study", q, ("study", "hall"))
+    door_x = 7.0  # the master bedroom's door plane
+    assert out.pose.x_m <= door_x - HALF_LEN_M - 0.22 + TOL_M  # stop gap short of it
+    assert out.pose.x_m > 6.4  # still past the study door's frame
+    _ok("apartment", "in_study", [*q, ["cross_junction"]], ("study", "hall", "master_bedroom"))
+    # a count that turns into a room still drives through the room's own door
+    _ok("apartment", "start", [["down_hall_turn", "right"], ["count_right", 1]],
+        ("hall", "study"))  # fmt: skip
+
+
+def test_the_landing_stops_before_the_corner_ending_the_hallway_turned_into() -> None:
+    # ring: out of the kitchen and right (south), the east hall bends right 1.15 m on; the
+    # advance stops before the bend (it used to stand in the corner, where round_bend saw
+    # no bend ahead): "turn right, round the corner, first door on the right" is storage
+    q = [["turn_around"], ["exit_room"], ["count_right", 1]]
+    out = _ok("ring", "in_kitchen", q, ("kitchen", "east_hall"))
+    assert out.pose.y_m >= 1.5 + HALF_LEN_M + 0.22 - TOL_M  # the bend's near side is y 1.5
+    out = _ok("ring", "in_kitchen", [*q, ["round_bend"], ["count_right", 1]],
+              ("kitchen", "east_hall", "south_hall", "storage"))  # fmt: skip
+    # a long hallway turned into has no corner close by: the advance is the usual one
+    out = _ok("ring", "in_kitchen", [["turn_around"], ["exit_room"], ["count_left", 1]],
+              ("kitchen", "east_hall"))  # fmt: skip
+    assert out.pose.y_m == pytest.approx(2.65 + 1.2, abs=TOL_M)  # wall 0.45 + 0.75 on
