@@ -3,7 +3,8 @@
 They find openings with ``SideCounter`` while following the hallway (one the
 robot starts beside counts too: ``new_counter``), then share one way in:
 centre on the opening (its extent measured from the scan), turn 90 degrees
-toward it, advance past the door frame. count_doors/halls_X: behaviours/kinds.py.
+toward it, advance past the door frame (the landing: short of a doorway across the way
+or a corner that ends a short hallway beyond it). count_doors/halls_X: behaviours/kinds.py.
 """
 
 from __future__ import annotations

@@ -3,8 +3,9 @@
 Each command does what its behaviour in ``nlnav_cli/control`` does, on the
 legs of ``route_graph``: counts start where the robot stands, an opening is
 entered at near jamb + min(width/2, 0.9 m) with a 90 degree turn and an
-advance of wall + 0.75 m (0.9-1.6 m, yet at least wall + 0.5 m), ``down_hall_turn`` takes the last
-opening on that side within a metre of the end, ``last_*`` leaves out the
+advance of wall + 0.75 m (0.9-1.6 m, yet at least wall + 0.5 m; short of a doorway across
+the way or a corner ending it beyond the opening's frame: the landing), ``down_hall_turn``
+takes the last opening on that side within a metre of the end, ``last_*`` leaves out the
 opening whose far side is the end wall unless nothing else would do,
 ``pass_*`` stops 0.15 m past the far jamb, ``exit_room`` stops in the frame
 of the nearest way out facing out. Beyond today's controller (issue 10), as
