@@ -348,6 +348,15 @@ CASES = [
     # "after that corner": "that" before a place is "the", not "after that" = "then"
     ("round the bend to the right. the door on your left right after that bend",
      [["down_hall_turn", "right"], ["count_doors_left", 1]]),
+    # "Left turn." is "Left."; "the door at the end" (the end door) is the door ahead there
+    ("go out. Right turn. Walk to the bend. Left turn. Third door on your left.",
+     [["exit_room"], ["count_right", 1], ["down_hall_turn", "left"], ["count_doors_left", 3]]),
+    ("leave, left, end door", [["exit_room"], ["count_left", 1], ["cross_junction"]]),
+    ("go out, turn left, and it's the room right at the end",
+     [["exit_room"], ["count_left", 1], ["cross_junction"]]),
+    # which door to leave by, in a learner's words
+    ("exit from the door at your left, then go right",
+     [["turn_left"], ["exit_room"], ["count_right", 1]]),
 ]  # fmt: skip
 
 

@@ -146,6 +146,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
         if w in ("turn", "turns", "exit", "exits") and prev is not None:
             if prev.text in _BEFORE_NOUN or prev.cls in ("ORD", "CARD", "SIDE", "NEXT", "LAST"):
                 sym = Sym("ENTR", w, w, i, plural=w.endswith("s"))
+            if w == "turn" and prev.cls == "SIDE" and _said_alone(out[:-1]):
+                sym = Sym("FILL", w, w, i)  # "Left turn.": the side alone says it, as "Left."
         elif w in ("turn", "exit"):
             sym = Sym("VERB", lex.verbs[w], w, i)
         if w == "left" and nxt in _LEAVE_AFTER:
@@ -202,6 +204,12 @@ def _passed_later(toks: tuple[Tok, ...], i: int, lex: Lexicon) -> int | None:
         if w in lex.separators or w in lex.verbs:
             return None
     return None
+
+
+def _said_alone(before: list[Sym]) -> bool:
+    """Nothing that makes the side's turn an opening ("the", "second") just before it."""
+    prev = before[-1] if before else None
+    return prev is None or prev.cls == "SEP" or prev.text in ("then", "and")
 
 
 _DETERMINERS = frozenset({"the", "a", "an", "your", "ur", "this", "that", "my", "our"})

@@ -48,7 +48,7 @@ def _before(
 
 
 _OUT_OF = frozenset({"out", "of"})
-_BY_DOOR = frozenset({"by", "through", "via", "using", "thru"})
+_BY_DOOR = frozenset({"by", "through", "via", "using", "thru", "from"})  # "exit from the door"
 _OUT_ALONE = frozenset({("out",), ("out", "of", "here"), ("out", "of", "there")})
 
 
@@ -117,7 +117,7 @@ def _door_on_side(block: list[Sym]) -> bool:
             before = [t.text for t in block[max(0, k - 3) : k] if t.text not in ("your", "the")]
             doors = any(t.cls == "ENTR" for t in block[:k])
             named = k + 1 < len(block) and block[k + 1].cls == "ENTR"  # "the right-hand door"
-            return named or doors and before[-1:] == ["on"]
+            return named or doors and before[-1:] in (["on"], ["in"], ["at"], ["to"])
     return False
 
 
@@ -347,9 +347,10 @@ def _door_ahead(block, classes, side, dirs, info, negated, lex) -> list[Frame] |
         for k, s in enumerate(block)
     )
     doors = [s for s in block if s.cls == "ENTR" and s.text not in lex.place_nouns]
-    at_end = any(  # "the door at the (very) end", "the room at the end of the hall"
-        s.cls == "ENTR" and s.text in lex.door_nouns and words[k + 1 : k + 2] == ["at"]
-        and "END" in {t.cls for t in block[k + 1 : k + 5]}
+    at_end = any(  # "the door at the (very) end", "the room at the end of the hall",
+        s.cls == "ENTR" and s.text in lex.door_nouns  # "the door is right at the end",
+        and (_then_at(words, k + 1) and "END" in {t.cls for t in block[k + 1 : k + 7]}
+             or k > 0 and block[k - 1].cls == "END")  # "the end door"
         for k, s in enumerate(block)
     )  # fmt: skip
     facing = ahead_of_you or bool(_FACING & texts) or at_end
@@ -368,6 +369,16 @@ def _door_ahead(block, classes, side, dirs, info, negated, lex) -> list[Frame] |
     if "END" in classes:
         return [Frame("down_hall", "down", destination="end", **base), ahead]
     return [ahead]
+
+
+_ON_THE_WAY_TO_AT = frozenset({"is", "are", "right", "just", "there", "straight", "dead", "ahead"})
+
+
+def _then_at(words: list[str], k: int) -> bool:
+    """From ``k``, "at" after words that only stress it ("is right at", "dead ahead at")."""
+    while k < len(words) and words[k] in _ON_THE_WAY_TO_AT:
+        k += 1
+    return k < len(words) and words[k] == "at"
 
 
 def _valid_count(n: int | None, lex: Lexicon) -> bool:

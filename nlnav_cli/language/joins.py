@@ -48,6 +48,13 @@ def _side_only(block: list[Sym]) -> bool:
     return bool(_sides(block)) and all(s.cls in _SIDE_ONLY for s in block)
 
 
+def _placed(block: list[Sym]) -> bool:
+    """A side said with where it is ("on the left", "to your right"), not a bare turn."""
+    if any(s.cls == "ENTR" for s in block):
+        return True  # "the door of the right": a door on a side
+    return bool({"on", "at", "in", "to", "by", "of", "hand", "side"} & {s.text for s in block})
+
+
 def _sideless_count(block: list[Sym], strict: bool) -> bool:
     """A number with no side: "second door"; ``strict`` asks for an ordinal, not just a noun."""
     classes = _classes(block)
@@ -152,7 +159,8 @@ def merge_blocks(blocks: Blocks) -> Blocks:
                 or (_side_only(prev) and _sideless_count(block, strict=True))
                 or (
                     _side_only(prev)
-                    and _sideless_end(block)
+                    and _placed(prev)  # "on the left, at the far end"; "right, door at the end"
+                    and _sideless_end(block)  # turns right, then the door ahead at the end
                     and not _ended(out)
                     and not _drives_to(block)
                 )

@@ -700,8 +700,8 @@ def _describes(block: list[Sym], got: list[Frame]) -> bool:
     words = [s.text for s in block if s.text not in ("okay", "so", "and", "but", "now")]
     if len(words) < 2 or words[0] not in _COPULA_SUBJECTS or words[1] not in _COPULAS:
         return False
-    if any(f.action in ("save", "goto") for f in got):
-        return False
+    if any(f.action in ("save", "goto") or f.kind == "ahead" for f in got):
+        return False  # "it's the door at the end": which door, not what it is like
     return not any(s.cls in _DECIDING for s in block[2:])
 
 

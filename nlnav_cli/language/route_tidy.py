@@ -138,7 +138,7 @@ def overview_first(frames: list[Frame], where: list[tuple[int, str]]) -> list[Fr
         return frames
     first_sentence = where[steps[0]][0]
     said = [frames[k] for k in steps if where[k][0] == first_sentence]
-    if not all(_about_a_place(f) and (f.loose or f.action == "cross") for f in said):
+    if not all(_about_a_place(f) and (f.loose or f.action in ("cross", "down_hall")) for f in said):
         return frames  # "the staff room is the first door on the right": that picks it
     later = [frames[k] for k in steps if where[k][0] > first_sentence]
     if not any(_a_way(f) for f in later):
