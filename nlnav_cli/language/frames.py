@@ -117,7 +117,7 @@ def _door_on_side(block: list[Sym]) -> bool:
             before = [t.text for t in block[max(0, k - 3) : k] if t.text not in ("your", "the")]
             doors = any(t.cls == "ENTR" for t in block[:k])
             named = k + 1 < len(block) and block[k + 1].cls == "ENTR"  # "the right-hand door"
-            return named or doors and before[-1:] in (["on"], ["in"], ["at"], ["to"])
+            return named or doors and before[-1:] in (["on"], ["in"], ["at"])
     return False
 
 
