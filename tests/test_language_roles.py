@@ -357,6 +357,13 @@ CASES = [
     # which door to leave by, in a learner's words
     ("exit from the door at your left, then go right",
      [["turn_left"], ["exit_room"], ["count_right", 1]]),
+    # a title before a name is a person, its full stop ends no sentence; "dr" alone is a door
+    ("take these notes to Prof. Lindqvist", [["go_to_location", "lindqvist"]]),
+    ("this is Mrs. Adeyemi's office", [["save_location", "mrs adeyemi office"]]),
+    ("the 3rd dr on the right", [["count_doors_right", 3]]),
+    # thanks in other languages, laughter and a trailing "thanks" are courtesy, not a name
+    ("danke schoen! go to the lab", [["go_to_location", "lab"]]),
+    ("this is the library haha", [["save_location", "library"]]),
 ]  # fmt: skip
 
 

@@ -48,6 +48,8 @@ def place_name(
 
     Nouns in ``place_nouns`` ("the entrance", "the hall") are a name too."""
     said = [s.text for s in rest]
+    while len(said) > 1 and said[-1] in lex.courtesy_words:
+        said = said[:-1]  # "this is my room lol", "the kitchen thanks"
     words = _strip(said, lex.name_stopwords | LEAD_FILLERS)
     if not words or len(words) > 5:
         return None

@@ -134,6 +134,27 @@ def _numbers_said(words: list[str], lex: Lexicon) -> list[str]:
     return out
 
 
+_TITLES = {"mr": "mr", "mrs": "mrs", "ms": "ms", "dr": "doctor", "prof": "professor"}
+
+
+def _titles(words: list[str], lex: Lexicon) -> list[str]:
+    """ "Dr. Okafor", "Mr. Wang": a title before a name is a person, and its full stop
+    ends no sentence ("dr" alone stays the texter's "door": "2nd dr on the left")."""
+    out: list[str] = []
+    k = 0
+    while k < len(words):
+        w = words[k]
+        step = 2 if words[k + 1 : k + 2] == ["."] else 1
+        name = words[k + step] if k + step < len(words) else ""
+        if w in _TITLES and name.isalpha() and not lex.known_word(name):
+            out.append(_TITLES[w])
+            k += step
+            continue
+        out.append(w)
+        k += 1
+    return out
+
+
 _DEMONSTRATIVES = frozenset({"that", "this"})
 
 
@@ -163,6 +184,7 @@ def normalize(
     words = [w[:-2] if w.endswith("'s") and len(w) > 2 else w for w in words]
     words = _numbers_said(words, lex)
     words = _demonstratives(words, lex)
+    words = _titles(words, lex)
     words = apply_rewrites(words, lex.rewrites)
     corrections: list[tuple[str, str]] = []
     fixed: list[str] = []
