@@ -364,6 +364,12 @@ CASES = [
     # thanks in other languages, laughter and a trailing "thanks" are courtesy, not a name
     ("danke schoen! go to the lab", [["go_to_location", "lab"]]),
     ("this is the library haha", [["save_location", "library"]]),
+    # "then one on the right, then another on the left" is more of the list passed; the
+    # door "after that" (after that door) is counted from it, not "then"
+    ("you pass a door on the right, then one on the left, then another on the right. The "
+     "next door on your right is it", [["count_doors_right", 3]]),
+    ("pass two doors on the left. the next door after that, on the left, is the one",
+     [["count_doors_left", 3]]),
 ]  # fmt: skip
 
 

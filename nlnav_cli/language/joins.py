@@ -222,8 +222,10 @@ def _leading_after(blocks: Blocks) -> Blocks:
 
 def continues_skip(join: str, block: list[Sym], frames: list[Frame]) -> bool:
     """ "pass the first door on the left and the first on the right": both are passed."""
-    if join in ("then", ".", "!", "?", ";") or not frames or frames[-1].action != "skip":
+    if not frames or frames[-1].action != "skip" or join in (".", "!", "?", ";"):
         return False
+    if join == "then" and not _another_one(block):
+        return False  # "pass the first door, then take the next one": a new step
     if _NEGATION & set(frames[-1].words):
         return False  # "the first door on the left is not the one, the second one is"
     classes = _classes(block)
@@ -234,3 +236,13 @@ def continues_skip(join: str, block: list[Sym], frames: list[Frame]) -> bool:
     if join in (",", "and") and "OTHER" in classes and classes <= {"FILL", "OTHER"}:
         return True  # "pass the toilet, the pharmacy and ...": one more place passed
     return bool(classes & {"SIDE", "ENTR"})
+
+
+_ANOTHER = frozenset({"one", "another", "a", "an"})
+
+
+def _another_one(block: list[Sym]) -> bool:
+    """ "you pass a door on your left, then one on your right, then another on the left":
+    an indefinite opening said after "then" is one more of the list passed."""
+    first = _first(block)
+    return first is not None and first.text in _ANOTHER and bool(_sides(block))

@@ -159,15 +159,19 @@ _DEMONSTRATIVES = frozenset({"that", "this"})
 
 
 def _demonstratives(words: list[str], lex: Lexicon) -> list[str]:
-    """ "right after that corner": "that" before a place noun is "the", so no rewrite
-    reads "after that" as "then" there."""
+    """ "right after that corner": "that" before a place noun is "the", and after a door
+    noun it is that door, so no rewrite reads "after that" as "then" there."""
     places = lex.bend_nouns | lex.junction_nouns | lex.entrance_nouns | lex.path_nouns
     places = places | lex.furniture_nouns
-    return [
-        "the" if w in _DEMONSTRATIVES and k and words[k - 1] in lex.after_words
-        and k + 1 < len(words) and words[k + 1] in places else w
-        for k, w in enumerate(words)
-    ]  # fmt: skip
+    out = []
+    for k, w in enumerate(words):
+        after = w in _DEMONSTRATIVES and k and words[k - 1] in lex.after_words
+        if after and k + 1 < len(words) and words[k + 1] in places:
+            w = "the"
+        elif after and k > 1 and words[k - 2] in lex.entrance_nouns:
+            w = "it"  # "the next door after that is on your left": after that one
+        out.append(w)
+    return out
 
 
 def normalize(
