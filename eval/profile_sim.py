@@ -31,13 +31,15 @@ def main(argv: list[str] | None = None) -> int:
     if not args.no_floor:
         print(f"floor: bare pybullet steps of the house: {measure_sim_floor(5.0, 2):.0f}x")
     rtf, rtf_cpu, ratios = measure_sim(mapping=args.mapping)  # unprofiled, for the figures
-    print(f"sim_rtf {rtf:.1f}x wall, {rtf_cpu:.1f}x CPU; " + ", ".join(
-        f"{k} {v:.3f}" for k, v in ratios.items()
-    ))
+    print(
+        f"sim_rtf {rtf:.1f}x wall, {rtf_cpu:.1f}x CPU; "
+        + ", ".join(f"{k} {v:.3f}" for k, v in ratios.items())
+    )
     prof = cProfile.Profile()
     t0, c0 = time.perf_counter(), time.process_time()
     prof.runcall(measure_sim, mapping=args.mapping)
-    print(f"profiled run: {time.perf_counter() - t0:.1f} s wall, {time.process_time() - c0:.1f} s CPU")
+    wall_s, cpu_s = time.perf_counter() - t0, time.process_time() - c0
+    print(f"profiled run: {wall_s:.1f} s wall, {cpu_s:.1f} s CPU")
     buf = io.StringIO()
     pstats.Stats(prof, stream=buf).sort_stats(args.sort).print_stats(args.top)
     sys.stdout.write(buf.getvalue())

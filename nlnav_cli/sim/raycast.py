@@ -63,26 +63,28 @@ class PrismCaster:
         gap_x = np.maximum(np.maximum(all_boxes[:, 0] - x_m, x_m - all_boxes[:, 2]), 0.0)
         gap_y = np.maximum(np.maximum(all_boxes[:, 1] - y_m, y_m - all_boxes[:, 3]), 0.0)
         near = (gap_x * gap_x + gap_y * gap_y <= max_m * max_m) & (all_boxes[:, 4] > z_m)
-        boxes = all_boxes[near]
-        if len(boxes):
-            ddx = np.where(np.abs(dx) < _TINY, _TINY, dx)[:, None]
-            ddy = np.where(np.abs(dy) < _TINY, _TINY, dy)[:, None]
-            tx0 = (boxes[:, 0] - x_m) / ddx
-            tx1 = (boxes[:, 2] - x_m) / ddx
-            ty0 = (boxes[:, 1] - y_m) / ddy
-            ty1 = (boxes[:, 3] - y_m) / ddy
+        # One row per body, one column per beam: the minimum over bodies is then a reduction
+        # down the rows, which numpy does at full speed (across a short inner axis it crawls).
+        boxes = all_boxes[near].T[:, :, None]
+        if boxes.shape[1]:
+            ddx = np.where(np.abs(dx) < _TINY, _TINY, dx)
+            ddy = np.where(np.abs(dy) < _TINY, _TINY, dy)
+            tx0 = (boxes[0] - x_m) / ddx
+            tx1 = (boxes[2] - x_m) / ddx
+            ty0 = (boxes[1] - y_m) / ddy
+            ty1 = (boxes[3] - y_m) / ddy
             t_in = np.maximum(np.minimum(tx0, tx1), np.minimum(ty0, ty1))
             t_out = np.minimum(np.maximum(tx0, tx1), np.maximum(ty0, ty1))
             # entering in front of the origin; a ray starting inside a box hits it at once
-            t = np.where(t_in >= 0.0, t_in, 0.0)
-            t[t_out < np.maximum(t_in, 0.0)] = np.inf
-            best = np.minimum(best, t.min(axis=1))
-        cyls = all_cyls[all_cyls[:, 3] > z_m]
-        if len(cyls):
-            ox = x_m - cyls[:, 0]
-            oy = y_m - cyls[:, 1]
-            b = dx[:, None] * ox + dy[:, None] * oy
-            c = ox * ox + oy * oy - cyls[:, 2] ** 2
+            t = np.maximum(t_in, 0.0)
+            t[t_out < t] = np.inf
+            np.minimum(best, np.minimum.reduce(t, axis=0), out=best)
+        cyls = all_cyls[all_cyls[:, 3] > z_m].T[:, :, None]
+        if cyls.shape[1]:
+            ox = x_m - cyls[0]
+            oy = y_m - cyls[1]
+            b = dx * ox + dy * oy
+            c = ox * ox + oy * oy - cyls[2] ** 2
             disc = b * b - c
             with np.errstate(invalid="ignore"):
                 root = np.sqrt(disc)
@@ -90,6 +92,6 @@ class PrismCaster:
             t_far = -b + root
             t = np.where(c <= 0.0, 0.0, t_near)  # the origin inside: hit at once
             t[(disc < 0.0) | (t_far < 0.0)] = np.inf
-            best = np.minimum(best, t.min(axis=1))
+            np.minimum(best, np.minimum.reduce(t, axis=0), out=best)
         best[best > max_m] = np.inf
         return best
