@@ -8,11 +8,12 @@ the hallway's axis (``rel_yaw_rad`` = robot heading minus axis heading).
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
 
-from nlnav_cli.sim.interfaces import RobotLimits, Scan
+from nlnav_cli.sim.interfaces import RobotLimits, Scan, beam_angles
 
 FAR_M = 10.0  # stands in for "no return" in statistics
 
@@ -31,13 +32,27 @@ def median(values: np.ndarray) -> float:
     return float((part[k - 1] + part[k]) / 2.0)
 
 
+def beam_trig(scan: Scan) -> tuple[np.ndarray, np.ndarray]:
+    """cos and sin of every beam's direction (read-only), computed once per sweep layout."""
+    return _trig(len(scan.ranges_m), scan.angle_min_rad, scan.angle_increment_rad)
+
+
+@functools.lru_cache(maxsize=16)
+def _trig(n_beams: int, angle_min_rad: float, angle_increment_rad: float) -> tuple[np.ndarray, ...]:
+    a = beam_angles(n_beams, angle_min_rad, angle_increment_rad)
+    cos, sin = np.cos(a), np.sin(a)
+    cos.setflags(write=False)
+    sin.setflags(write=False)
+    return cos, sin
+
+
 def base_points(scan: Scan, limits: RobotLimits) -> tuple[np.ndarray, np.ndarray]:
     """Hit points (x, y) in the base frame; beams with no return are left out."""
     r = np.asarray(scan.ranges_m, dtype=float)
-    a = scan.angles_rad()
+    cos, sin = beam_trig(scan)
     ok = np.isfinite(r) & (r >= scan.range_min_m)
-    x = limits.lidar_offset_x_m + r[ok] * np.cos(a[ok])
-    y = limits.lidar_offset_y_m + r[ok] * np.sin(a[ok])
+    x = limits.lidar_offset_x_m + r[ok] * cos[ok]
+    y = limits.lidar_offset_y_m + r[ok] * sin[ok]
     return x, y
 
 

@@ -152,7 +152,7 @@ def _beside(ax: np.ndarray, lat: np.ndarray) -> float:
     sel = (ax > -1.0) & (ax < 0.25) & (lat > 0.05)
     near = np.full(13, FAR_M)
     np.minimum.at(near, ((ax[sel] + 1.0) / 0.1).astype(int).clip(0, 12), lat[sel])
-    return float(np.median(near))
+    return median(near)
 
 
 def obstacle_ahead(view: View, bumper_m: float, half_lane_m: float) -> bool:

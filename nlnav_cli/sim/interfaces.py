@@ -8,6 +8,7 @@ regions or the simulator's true pose.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Protocol
@@ -48,7 +49,17 @@ class Scan:
     range_max_m: float = 3.5
 
     def angles_rad(self) -> np.ndarray:
-        return self.angle_min_rad + np.arange(len(self.ranges_m)) * self.angle_increment_rad
+        """Every beam's direction (read-only: one array shared by every sweep of a lidar)."""
+        return beam_angles(len(self.ranges_m), self.angle_min_rad, self.angle_increment_rad)
+
+
+@functools.lru_cache(maxsize=16)
+def beam_angles(n_beams: int, angle_min_rad: float, angle_increment_rad: float) -> np.ndarray:
+    """The beam directions of a sweep layout, computed once per layout: the controller asks
+    for them several times a sweep."""
+    angles = angle_min_rad + np.arange(n_beams) * angle_increment_rad
+    angles.setflags(write=False)
+    return angles
 
 
 @dataclass(frozen=True)
