@@ -138,10 +138,13 @@ class OccupancyGrid:
         ray, a = ray[use], a_all[use]
         cos_a, sin_a = np.cos(a), np.sin(a)
         t = np.arange(0.0, float(ray.max()), res * self.params.free_step_cells)
-        inside = t[None, :] < ray[:, None]
-        fx = sensor.x_m + t[None, :] * cos_a[:, None]
-        fy = sensor.y_m + t[None, :] * sin_a[:, None]
-        frow, fcol = self.to_cell(fx[inside], fy[inside])
+        # the samples t < ray of every beam, beam by beam: only those are computed
+        counts = np.searchsorted(t, ray, side="left")
+        beam = np.repeat(np.arange(ray.size), counts)
+        at = t[np.arange(beam.size) - np.repeat(np.cumsum(counts) - counts, counts)]
+        fx = sensor.x_m + at * cos_a[beam]
+        fy = sensor.y_m + at * sin_a[beam]
+        frow, fcol = self.to_cell(fx, fy)
         hrow, hcol = self.to_cell(ex, ey)
         # work on the block the scan touched, not the whole (growing) map
         r0 = min(int(frow.min(initial=hrow.min())), int(hrow.min()))
@@ -208,9 +211,16 @@ def _no_return_clearance(
     """
     near = np.where(hit, r, np.inf)
     lim = near.copy()
-    for k in range(1, half_window + 1):
-        np.minimum(lim, np.roll(near, k), out=lim)
-        np.minimum(lim, np.roll(near, -k), out=lim)
+    n, h = near.size, half_window
+    if n >= h:  # the sweep wrapped around by h beams each way: slices instead of np.roll
+        ring = np.concatenate((near[n - h :], near, near[:h]))
+        for k in range(1, h + 1):
+            np.minimum(lim, ring[h - k : h - k + n], out=lim)  # np.roll(near, k)
+            np.minimum(lim, ring[h + k : h + k + n], out=lim)  # np.roll(near, -k)
+    else:
+        for k in range(1, h + 1):
+            np.minimum(lim, np.roll(near, k), out=lim)
+            np.minimum(lim, np.roll(near, -k), out=lim)
     no_return = np.isinf(r) & (r > 0)
     out = np.where(no_return, np.minimum(lim - 0.1, cap_m), 0.0)
     return np.where(np.isfinite(out), out, 0.0)

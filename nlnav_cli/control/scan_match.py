@@ -73,14 +73,24 @@ def likelihood_field(grid: OccupancyGrid, centre: Pose2D, half_m: float, p: Matc
     count = int(occ.sum())
     k = np.arange(1, p.field_radius_cells + 1)
     w = np.exp(-((k * res) ** 2) / (2 * p.sigma_m**2)).astype(np.float32)
-    g = occ.copy()
-    for i, wi in zip(k, w, strict=True):  # separable weighted max along columns, then rows
-        np.maximum(g[:, i:], occ[:, :-i] * wi, out=g[:, i:])
-        np.maximum(g[:, :-i], occ[:, i:] * wi, out=g[:, :-i])
-    f = g.copy()
-    for i, wi in zip(k, w, strict=True):
-        np.maximum(f[i:, :], g[:-i, :] * wi, out=f[i:, :])
-        np.maximum(f[:-i, :], g[i:, :] * wi, out=f[:-i, :])
+    f = np.zeros_like(occ)
+    rows, cols = np.flatnonzero(occ.any(axis=1)), np.flatnonzero(occ.any(axis=0))
+    if rows.size:
+        # the field is zero farther than the radius from every occupied cell: work on the
+        # box around them only (what it gives inside is what the whole window would give)
+        rad = p.field_radius_cells
+        ra, rb = max(int(rows[0]) - rad, 0), min(int(rows[-1]) + rad + 1, n)
+        ca, cb = max(int(cols[0]) - rad, 0), min(int(cols[-1]) + rad + 1, n)
+        box = occ[ra:rb, ca:cb]
+        g = box.copy()
+        for i, wi in zip(k, w, strict=True):  # separable weighted max along columns, then rows
+            np.maximum(g[:, i:], box[:, :-i] * wi, out=g[:, i:])
+            np.maximum(g[:, :-i], box[:, i:] * wi, out=g[:, :-i])
+        fb = g.copy()
+        for i, wi in zip(k, w, strict=True):
+            np.maximum(fb[i:, :], g[:-i, :] * wi, out=fb[i:, :])
+            np.maximum(fb[:-i, :], g[i:, :] * wi, out=fb[:-i, :])
+        f[ra:rb, ca:cb] = fb
     x0 = grid.origin_x_m + c0 * res
     y0 = grid.origin_y_m + r0 * res
     return Field(f, x0, y0, res, count)
@@ -93,20 +103,20 @@ def _lookup(field: Field, x: np.ndarray, y: np.ndarray) -> np.ndarray:
     return field.values[r, c]
 
 
-def _bilinear(field: Field, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, ...]:
-    """Value and gradient (per metre) of the field, interpolated between cell centres."""
+def _bilinear(field: Field, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """The field's value, interpolated between cell centres."""
     res = field.resolution_m
     n_r, n_c = field.values.shape
     u = np.clip((x - field.x0_m) / res - 0.5, 0.0, n_c - 1.001)
     v = np.clip((y - field.y0_m) / res - 0.5, 0.0, n_r - 1.001)
     c, r = u.astype(np.int64), v.astype(np.int64)
     fu, fv = u - c, v - r
-    m = field.values
-    m00, m01, m10, m11 = m[r, c], m[r, c + 1], m[r + 1, c], m[r + 1, c + 1]
-    val = (1 - fv) * ((1 - fu) * m00 + fu * m01) + fv * ((1 - fu) * m10 + fu * m11)
-    dx = ((1 - fv) * (m01 - m00) + fv * (m11 - m10)) / res
-    dy = ((1 - fu) * (m10 - m00) + fu * (m11 - m01)) / res
-    return val, dx, dy
+    # the four corners by flat index into the C-ordered values: one gather each
+    m = field.values.reshape(-1)
+    i00 = r * n_c + c
+    i10 = i00 + n_c
+    m00, m01, m10, m11 = m[i00], m[i00 + 1], m[i10], m[i10 + 1]
+    return (1 - fv) * ((1 - fu) * m00 + fu * m01) + fv * ((1 - fu) * m10 + fu * m11)
 
 
 def _search(
@@ -129,7 +139,7 @@ def _search(
     ct, st = np.cos(yaws)[:, None], np.sin(yaws)[:, None]
     wx = dx[None, :, None] + (ct * sx - st * sy)[:, None, :]  # (n_yaw, n_xy, n)
     wy = dy[None, :, None] + (st * sx + ct * sy)[:, None, :]
-    val = _bilinear(field, wx, wy)[0] if smooth else _lookup(field, wx, wy)
+    val = _bilinear(field, wx, wy) if smooth else _lookup(field, wx, wy)
     ex, ey = dx - predicted.x_m, dy - predicted.y_m
     eyaw = np.array([wrap_angle(a - predicted.yaw_rad) for a in yaws])
     prior = 0.5 * (
@@ -169,7 +179,7 @@ def match_scan(
         x, y, t = _search(field, sx, sy, (x, y, t), predicted, half_xy, step_xy, half_yaw,
                           step_yaw, smooth, p)  # fmt: skip
     c, s = math.cos(t), math.sin(t)
-    final = _bilinear(field, x + c * sx - s * sy, y + s * sx + c * sy)[0].mean()
+    final = _bilinear(field, x + c * sx - s * sy, y + s * sx + c * sy).mean()
     pose = Pose2D(float(x), float(y), wrap_angle(float(t)))
     if final < p.min_score:
         return MatchResult(predicted, float(final), False)
