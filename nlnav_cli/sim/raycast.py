@@ -11,6 +11,7 @@ lidar share one geometry; tests compare the result with pybullet's ``rayTestBatc
 
 from __future__ import annotations
 
+import math
 from collections.abc import Hashable
 
 import numpy as np
@@ -51,6 +52,20 @@ class PrismCaster:
                 np.array(list(self._cylinders.values()), dtype=np.float64).reshape(-1, 4),
             )
         return self._arrays
+
+    def clearance(self, x_m: float, y_m: float) -> float:
+        """Distance in the plane from (x, y) to the nearest prism's footprint (0 inside one,
+        inf with none): what the robot's body may travel before it could touch anything."""
+        boxes, cyls = self._built()
+        best = math.inf
+        if len(boxes):
+            gx = np.maximum(np.maximum(boxes[:, 0] - x_m, x_m - boxes[:, 2]), 0.0)
+            gy = np.maximum(np.maximum(boxes[:, 1] - y_m, y_m - boxes[:, 3]), 0.0)
+            best = math.sqrt(float(np.min(gx * gx + gy * gy)))
+        if len(cyls):
+            d = np.hypot(cyls[:, 0] - x_m, cyls[:, 1] - y_m) - cyls[:, 2]
+            best = min(best, max(float(np.min(d)), 0.0))
+        return best
 
     def cast(
         self, x_m: float, y_m: float, z_m: float, dx: np.ndarray, dy: np.ndarray, max_m: float

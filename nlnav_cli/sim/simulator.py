@@ -34,6 +34,10 @@ SCAN_EVERY = 4  # control periods per lidar sweep: 0.2 s, the LDS-01's 5 Hz
 MAX_TRAIL_POINTS = 20_000  # true trail for the display: ~2 MB at most, however long the session
 SETTLE_STEPS = round(0.2 * PHYSICS_HZ)  # physics steps (0.2 s) to settle on the wheels at start
 TOUCH_M = 0.001  # contact distance that counts as touching
+# Contact is only asked of the physics when the robot could be touching something: its body
+# lies within a centimetre of the footprint circle (a test pins that), so while the nearest
+# wall or obstacle is farther than that circle and this slack, it cannot be.
+CONTACT_SLACK_M = 0.03
 
 
 class Simulator:
@@ -106,10 +110,8 @@ class Simulator:
         cid = self._client
         for _ in range(self._substeps):
             if self._wheel_cmd != target:
-                self._wheel_cmd = tuple(
-                    t if abs(t - c) <= max_dw else c + math.copysign(max_dw, t - c)
-                    for c, t in zip(self._wheel_cmd, target, strict=True)
-                )
+                self._wheel_cmd = (_ramp(self._wheel_cmd[0], target[0], max_dw),
+                                   _ramp(self._wheel_cmd[1], target[1], max_dw))  # fmt: skip
                 self._drive_wheels(self._wheel_cmd)
             p.stepSimulation(physicsClientId=cid)
         self._steps += 1
@@ -178,6 +180,7 @@ class Simulator:
         self._steps = 0
         self._collisions = 0
         self._touching = False
+        self._free_m = 0.0  # look at the surroundings afresh at the first step
         self._true = self._read_pose()
         self._start = self._true
         self._trail: list[tuple[float, float]] = []
@@ -248,14 +251,22 @@ class Simulator:
         return states[0][0], states[1][0]
 
     def _after_step(self) -> None:
-        self._true = self._read_pose()
+        before = self._true
+        self._true = t = self._read_pose()
         left, right = self._wheel_angles()
         self._odom.update(left, right, self.time_s(), CONTROL_PERIOD_S)
         self._record()
-        contacts = p.getContactPoints(bodyA=self._robot, physicsClientId=self._client)
-        # Bullet also reports points a little apart (within its contact threshold): only
-        # points touching or pressed in are contact.
-        touching = any(c[2] != self._scene.plane and c[8] <= TOUCH_M for c in contacts)
+        self._free_m -= math.hypot(t.x_m - before.x_m, t.y_m - before.y_m)
+        if self._free_m <= 0.0:
+            reach = self._limits.footprint_radius_m + 0.01 + CONTACT_SLACK_M
+            self._free_m = self._scene.prisms.clearance(t.x_m, t.y_m) - reach
+        if self._free_m > 0.0:
+            touching = False  # nothing static within reach of the body
+        else:
+            contacts = p.getContactPoints(bodyA=self._robot, physicsClientId=self._client)
+            # Bullet also reports points a little apart (within its contact threshold): only
+            # points touching or pressed in are contact.
+            touching = any(c[2] != self._scene.plane and c[8] <= TOUCH_M for c in contacts)
         if touching and not self._touching:
             self._collisions += 1
         self._touching = touching
@@ -283,6 +294,13 @@ class Simulator:
             ranges = corrupt(ranges, f.lidar_noise_m, f.lidar_dropout, self._rng)
         ranges.setflags(write=False)
         return Scan(self.time_s(), ranges, range_min_m=RANGE_MIN_M, range_max_m=RANGE_MAX_M)
+
+
+def _ramp(current: float, target: float, max_step: float) -> float:
+    """One physics step of the motor controller's speed ramp toward ``target``."""
+    if abs(target - current) <= max_step:
+        return target
+    return current + math.copysign(max_step, target - current)
 
 
 def _clamp(value: float, limit: float) -> float:
