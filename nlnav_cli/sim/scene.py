@@ -27,9 +27,10 @@ GROUND_FRICTION = 1.0
 SOLVER_ITERATIONS = 30
 # A contact point is dropped once its bodies are this far apart. Bullet's default (2 cm) keeps
 # the points a rolling wheel has left behind: eight contact rows instead of four, each solved
-# 30 times a step, for nothing (points apart carry no force). Half a millimetre keeps the
-# point under each wheel and caster. (pybullet holds this one value for the whole process.)
-CONTACT_BREAKING_M = 0.0005
+# 30 times a step, for nothing (points apart carry no force). A millimetre keeps the point
+# under each wheel and caster; at 40 Hz half a millimetre loses a wheel's point when the wheels
+# reverse (0.6 deg of slip in such a turn). (pybullet holds this one value for the process.)
+CONTACT_BREAKING_M = 0.001
 CASTER_STIFFNESS = 3000.0  # N/m: soft casters share the load evenly, so the robot tracks straight
 CASTER_DAMPING = 80.0
 COMPOUND_MAX = 16  # pybullet's limit on shapes in one collision-shape array

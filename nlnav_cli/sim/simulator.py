@@ -25,11 +25,11 @@ from nlnav_cli.sim.scene import WORLD_GROUP, Scene
 from nlnav_cli.sim.world import World, WorldError, load_world
 
 CONTROL_PERIOD_S = 0.05
-# Three physics steps per control period. Measured with the contact settings of scene.py
-# (python -m nlnav_cli.eval.physics_check): at 60 Hz turns match odometry within 0.03 deg
-# and odometry ends the study paths within 0.5 cm of the truth; at 40 Hz wheels slip in
-# turns (0.6 deg a turn).
-PHYSICS_HZ = 60
+# Two physics steps per control period. Measured with the contact settings of scene.py
+# (python -m nlnav_cli.eval.physics_check): at 40 Hz turns match odometry within 0.04 deg
+# and odometry ends the study paths within 1.1 cm of the truth (60 Hz: 0.03 deg, 0.5 cm,
+# for half as much physics again); at 20 Hz wheels slip in turns (2 deg a turn).
+PHYSICS_HZ = 40
 SCAN_EVERY = 4  # control periods per lidar sweep: 0.2 s, the LDS-01's 5 Hz
 MAX_TRAIL_POINTS = 20_000  # true trail for the display: ~2 MB at most, however long the session
 SETTLE_STEPS = round(0.2 * PHYSICS_HZ)  # physics steps (0.2 s) to settle on the wheels at start
