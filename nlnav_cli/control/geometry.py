@@ -26,9 +26,11 @@ def median(values: np.ndarray) -> float:
     if n == 0:
         return math.nan
     k = n // 2
+    part = values.copy()  # np.partition's own first step, without its wrapper
     if n % 2:
-        return float(np.partition(values, k)[k])
-    part = np.partition(values, (k - 1, k))
+        part.partition(k)
+        return float(part[k])
+    part.partition((k - 1, k))
     return float((part[k - 1] + part[k]) / 2.0)
 
 
@@ -75,7 +77,7 @@ def side_distance(scan: Scan, side: str, half_window_deg: float, rel_yaw_rad: fl
     centre = sign * math.pi / 2 - rel_yaw_rad
     d = np.mod(a - centre + math.pi, 2.0 * math.pi) - math.pi
     sel = np.abs(d) <= math.radians(half_window_deg) + 1e-9
-    if not np.any(sel):
+    if not sel.any():
         return FAR_M
     rs = np.where(np.isfinite(r[sel]) & (r[sel] >= scan.range_min_m), r[sel], FAR_M)
     perp = rs * np.cos(d[sel])
@@ -86,7 +88,7 @@ def front_gap(x: np.ndarray, y: np.ndarray, limits: RobotLimits, margin_m: float
     """Free distance ahead of the bumper inside the swept rectangle (body width + margins)."""
     half = limits.half_width_m + margin_m
     sel = (x > limits.half_length_m - 0.02) & (np.abs(y) <= half)
-    if not np.any(sel):
+    if not sel.any():
         return FAR_M
     return float(np.min(x[sel]) - limits.half_length_m)
 
@@ -99,8 +101,8 @@ def wall_direction(
     Uses points within ``span_m`` fore and aft whose lateral distance is within
     0.25 m of the wall line ``near_m``; returns (angle, n points) or None.
     """
-    sign = 1.0 if side == "left" else -1.0
-    sel = (np.abs(ax) <= span_m) & (np.abs(sign * ay - near_m) <= 0.25) & (sign * ay > 0.05)
+    lat = ay if side == "left" else -ay  # sign * ay
+    sel = (np.abs(ax) <= span_m) & (np.abs(lat - near_m) <= 0.25) & (lat > 0.05)
     if np.count_nonzero(sel) < 12:
         return None
     px, py = ax[sel], ay[sel]
@@ -108,7 +110,9 @@ def wall_direction(
         slope, icpt = _line_fit(px, py)
         res = np.abs(py - (slope * px + icpt))
         k = int(0.75 * (res.size - 1))
-        keep = res <= np.partition(res, k)[k] + 0.01
+        cut = res.copy()
+        cut.partition(k)
+        keep = res <= cut[k] + 0.01
         if np.count_nonzero(keep) < 10:
             break
         px, py = px[keep], py[keep]

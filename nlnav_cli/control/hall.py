@@ -60,8 +60,9 @@ class HallFollower:
         self.last_view = view
         ax, ay = view.ax, view.ay
         # passive alignment: the wall direction on each side nudges the axis
-        for side, sign in (("left", 1.0), ("right", -1.0)) if self.align else ():
-            lat = sign * ay[(np.abs(ax) < 0.4) & (sign * ay > 0.05)]
+        close = np.abs(ax) < 0.4 if self.align else None
+        for side, side_ay in (("left", ay), ("right", -ay)) if self.align else ():
+            lat = side_ay[close & (side_ay > 0.05)]  # sign * ay on that side
             if lat.size >= 5:
                 near = median(lat)
                 if near < p.align_max_m:
@@ -138,7 +139,7 @@ def door_across(view: View, lo_m: float, hi_m: float, p: ControlParams) -> bool:
     if not (lo_m > right + 0.08 and hi_m < left - 0.08 and hi_m - lo_m <= WIDE_MAX_M):
         return False
     edge = (ax > 0.2) & ((np.abs(ay - lo_m) < 0.25) | (np.abs(ay - hi_m) < 0.25))
-    if not np.any(edge):
+    if not edge.any():
         return False
     face = float(np.min(ax[edge]))
     runs = (ax > face + 0.4) & (ax < face + 2.5)
@@ -166,7 +167,7 @@ def obstacle_ahead(view: View, bumper_m: float, half_lane_m: float) -> bool:
     if x.size < 3:
         return False
     lane = (x > bumper_m - 0.02) & (np.abs(y) <= half_lane_m)
-    if not np.any(lane):
+    if not lane.any():
         return False
     idx = np.nonzero(lane)[0]
     k = int(idx[np.argmin(x[idx])])  # the nearest point in the swept lane
@@ -207,14 +208,15 @@ def doorway_ahead(view: View, half_width_m: float, corridor_max_m: float) -> flo
     ax, ay = view.ax, view.ay
     here = (ax > -0.3) & (ax < 0.25) & (np.abs(ay) < 1.6)
     ys = ay[here]
-    lo0 = float(np.max(ys[ys < 0.0])) if np.any(ys < 0.0) else -1.6
-    hi0 = float(np.min(ys[ys > 0.0])) if np.any(ys > 0.0) else 1.6
+    neg, pos = ys[ys < 0.0], ys[ys > 0.0]
+    lo0 = float(neg.max()) if neg.size else -1.6
+    hi0 = float(pos.min()) if pos.size else 1.6
     if hi0 - lo0 > corridor_max_m:
         return None
     bin_m = 0.1
     reach = JAMB_OUT_M + ACROSS_M + 0.05
     sel = (ax > 0.3) & (ax < 2.5) & (ay > lo0 - reach) & (ay < hi0 + reach)
-    if not np.any(sel):
+    if not sel.any():
         return None
     bins = ((ax[sel] - 0.3) / bin_m).astype(int)
     y = ay[sel]
