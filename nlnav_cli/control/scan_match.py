@@ -98,8 +98,9 @@ def likelihood_field(grid: OccupancyGrid, centre: Pose2D, half_m: float, p: Matc
 
 def _lookup(field: Field, x: np.ndarray, y: np.ndarray) -> np.ndarray:
     n_r, n_c = field.values.shape
-    c = np.clip(((x - field.x0_m) / field.resolution_m).astype(np.int64), 0, n_c - 1)
-    r = np.clip(((y - field.y0_m) / field.resolution_m).astype(np.int64), 0, n_r - 1)
+    # np.minimum(np.maximum()) is np.clip without its Python wrapper (thousands of calls a run)
+    c = np.minimum(np.maximum(((x - field.x0_m) / field.resolution_m).astype(np.int64), 0), n_c - 1)
+    r = np.minimum(np.maximum(((y - field.y0_m) / field.resolution_m).astype(np.int64), 0), n_r - 1)
     return field.values[r, c]
 
 
@@ -107,8 +108,8 @@ def _bilinear(field: Field, x: np.ndarray, y: np.ndarray) -> np.ndarray:
     """The field's value, interpolated between cell centres."""
     res = field.resolution_m
     n_r, n_c = field.values.shape
-    u = np.clip((x - field.x0_m) / res - 0.5, 0.0, n_c - 1.001)
-    v = np.clip((y - field.y0_m) / res - 0.5, 0.0, n_r - 1.001)
+    u = np.minimum(np.maximum((x - field.x0_m) / res - 0.5, 0.0), n_c - 1.001)
+    v = np.minimum(np.maximum((y - field.y0_m) / res - 0.5, 0.0), n_r - 1.001)
     c, r = u.astype(np.int64), v.astype(np.int64)
     fu, fv = u - c, v - r
     # the four corners by flat index into the C-ordered values: one gather each
