@@ -128,15 +128,15 @@ class OccupancyGrid:
         if not hit.any():
             return
         clear = _no_return_clearance(r_all, hit, self.params.no_return_clear_m)
-        ex = sensor.x_m + r_all[hit] * np.cos(a_all[hit])
-        ey = sensor.y_m + r_all[hit] * np.sin(a_all[hit])
+        cos_all, sin_all = np.cos(a_all), np.sin(a_all)  # once for the hits and the rays
+        ex = sensor.x_m + r_all[hit] * cos_all[hit]
+        ey = sensor.y_m + r_all[hit] * sin_all[hit]
         reach = max(float(r_all[hit].max()), float(clear.max())) + 0.1
         self.ensure(sensor.x_m - reach, sensor.y_m - reach, sensor.x_m + reach, sensor.y_m + reach)
         res = self.resolution_m
         ray = np.where(hit, r_all - 0.75 * res, clear)  # free length of every beam
         use = ray > 0.0
-        ray, a = ray[use], a_all[use]
-        cos_a, sin_a = np.cos(a), np.sin(a)
+        ray, cos_a, sin_a = ray[use], cos_all[use], sin_all[use]
         t = np.arange(0.0, float(ray.max()), res * self.params.free_step_cells)
         # the samples t < ray of every beam, beam by beam: only those are computed
         counts = np.searchsorted(t, ray, side="left")
@@ -153,8 +153,10 @@ class OccupancyGrid:
         c1 = max(int(fcol.max(initial=hcol.max())), int(hcol.max())) + 1
         w = c1 - c0
         size = (r1 - r0) * w
-        miss = np.bincount((frow - r0) * w + (fcol - c0), minlength=size) > 0
-        hits = np.bincount((hrow - r0) * w + (hcol - c0), minlength=size) > 0
+        miss = np.zeros(size, dtype=bool)
+        miss[(frow - r0) * w + (fcol - c0)] = True
+        hits = np.zeros(size, dtype=bool)
+        hits[(hrow - r0) * w + (hcol - c0)] = True
         miss &= ~hits
         block = self.logodds[r0:r1, c0:c1]
         flat = block.reshape(-1)  # a copy unless the block spans whole rows; written back below
