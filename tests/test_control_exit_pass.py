@@ -359,5 +359,8 @@ def test_exit_room_stages_square_to_a_door_beside_a_wall(seed: int) -> None:
     finally:
         sim.close()
     assert out.result.status == "Ready" and out.collisions == 0
-    assert_allclose(out.pose.x_m, 6.0, atol=0.06)  # the door's middle
+    # the door's middle: the fault it guards left the robot 0.18 m off. Over seeds 1-8 the
+    # robot ends 0.00-0.06 m off with 60 Hz physics (seed 1: 0.060) and 0.00-0.07 m with 40 Hz
+    # (seed 1: 0.072), with these odometry errors.
+    assert_allclose(out.pose.x_m, 6.0, atol=0.08)
     assert out.pose.y_m > 4.85  # in the frame, past the study's wall line (4.8-4.9)
