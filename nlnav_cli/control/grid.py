@@ -128,20 +128,23 @@ class OccupancyGrid:
         if not hit.any():
             return
         clear = _no_return_clearance(r_all, hit, self.params.no_return_clear_m)
-        ex = sensor.x_m + r_all[hit] * np.cos(a_all[hit])
-        ey = sensor.y_m + r_all[hit] * np.sin(a_all[hit])
+        cos_all, sin_all = np.cos(a_all), np.sin(a_all)  # once for the hits and the rays
+        ex = sensor.x_m + r_all[hit] * cos_all[hit]
+        ey = sensor.y_m + r_all[hit] * sin_all[hit]
         reach = max(float(r_all[hit].max()), float(clear.max())) + 0.1
         self.ensure(sensor.x_m - reach, sensor.y_m - reach, sensor.x_m + reach, sensor.y_m + reach)
         res = self.resolution_m
         ray = np.where(hit, r_all - 0.75 * res, clear)  # free length of every beam
         use = ray > 0.0
-        ray, a = ray[use], a_all[use]
-        cos_a, sin_a = np.cos(a), np.sin(a)
+        ray, cos_a, sin_a = ray[use], cos_all[use], sin_all[use]
         t = np.arange(0.0, float(ray.max()), res * self.params.free_step_cells)
-        inside = t[None, :] < ray[:, None]
-        fx = sensor.x_m + t[None, :] * cos_a[:, None]
-        fy = sensor.y_m + t[None, :] * sin_a[:, None]
-        frow, fcol = self.to_cell(fx[inside], fy[inside])
+        # the samples t < ray of every beam, beam by beam: only those are computed
+        counts = np.searchsorted(t, ray, side="left")
+        beam = np.repeat(np.arange(ray.size), counts)
+        at = t[np.arange(beam.size) - np.repeat(np.cumsum(counts) - counts, counts)]
+        fx = sensor.x_m + at * cos_a[beam]
+        fy = sensor.y_m + at * sin_a[beam]
+        frow, fcol = self.to_cell(fx, fy)
         hrow, hcol = self.to_cell(ex, ey)
         # work on the block the scan touched, not the whole (growing) map
         r0 = min(int(frow.min(initial=hrow.min())), int(hrow.min()))
@@ -150,8 +153,10 @@ class OccupancyGrid:
         c1 = max(int(fcol.max(initial=hcol.max())), int(hcol.max())) + 1
         w = c1 - c0
         size = (r1 - r0) * w
-        miss = np.bincount((frow - r0) * w + (fcol - c0), minlength=size) > 0
-        hits = np.bincount((hrow - r0) * w + (hcol - c0), minlength=size) > 0
+        miss = np.zeros(size, dtype=bool)
+        miss[(frow - r0) * w + (fcol - c0)] = True
+        hits = np.zeros(size, dtype=bool)
+        hits[(hrow - r0) * w + (hcol - c0)] = True
         miss &= ~hits
         block = self.logodds[r0:r1, c0:c1]
         flat = block.reshape(-1)  # a copy unless the block spans whole rows; written back below
@@ -208,9 +213,16 @@ def _no_return_clearance(
     """
     near = np.where(hit, r, np.inf)
     lim = near.copy()
-    for k in range(1, half_window + 1):
-        np.minimum(lim, np.roll(near, k), out=lim)
-        np.minimum(lim, np.roll(near, -k), out=lim)
+    n, h = near.size, half_window
+    if n >= h:  # the sweep wrapped around by h beams each way: slices instead of np.roll
+        ring = np.concatenate((near[n - h :], near, near[:h]))
+        for k in range(1, h + 1):
+            np.minimum(lim, ring[h - k : h - k + n], out=lim)  # np.roll(near, k)
+            np.minimum(lim, ring[h + k : h + k + n], out=lim)  # np.roll(near, -k)
+    else:
+        for k in range(1, h + 1):
+            np.minimum(lim, np.roll(near, k), out=lim)
+            np.minimum(lim, np.roll(near, -k), out=lim)
     no_return = np.isinf(r) & (r > 0)
     out = np.where(no_return, np.minimum(lim - 0.1, cap_m), 0.0)
     return np.where(np.isfinite(out), out, 0.0)
