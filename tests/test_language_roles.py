@@ -370,6 +370,8 @@ CASES = [
      "next door on your right is it", [["count_doors_right", 3]]),
     ("pass two doors on the left. the next door after that, on the left, is the one",
      [["count_doors_left", 3]]),
+    # a wide opening said right after a bare turn is what the turn goes into
+    ("right. wide gap.", [["count_wide_right", 1]]),
 ]  # fmt: skip
 
 

@@ -181,6 +181,9 @@ def parse_tokens(
             counts = [j for j, f in enumerate(frames) if f.action in DECISIONS | {"mention"}]
             if counts and frames[counts[-1]].action in ("count", "mention"):
                 frames[counts[-1]] = replace(frames[counts[-1]], kind="wide")
+            elif frames[-1].action == "turn" and frames[-1].direction in SIDES:
+                turn = frames[-1]  # "Left. Big opening.": the turn is into the wide one
+                frames[-1] = replace(turn, action="count", count=1, relative=True, kind="wide")
         label = None if got else _label(block, lex)
         if label is not None:  # the goal's name: at the end it names where the route ends
             said = tuple(s.text for s in block)
