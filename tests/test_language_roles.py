@@ -372,6 +372,9 @@ CASES = [
      [["count_doors_left", 3]]),
     # a wide opening said right after a bare turn is what the turn goes into
     ("right. wide gap.", [["count_wide_right", 1]]),
+    # the answer said first, then the way to it with the same door: one decision
+    ("Third door on the left. Drive up the hall and go into the third door on your left.",
+     [["count_doors_left", 3]]),
 ]  # fmt: skip
 
 

@@ -166,16 +166,24 @@ def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]
         if f.problem == "missing_side" and f.action == "turn" and chosen:
             out[k] = replace(f, action="note", problem=None)  # "the last door on the left... turn!"
     last: tuple[int, Frame] | None = None
+    summary = False
     for k, f in enumerate(out):
         if f.problem or f.action not in _STEPS or f.kind == "label":
             continue  # a room's name said between ("... on the right. Staff room. The right.")
         if f.action in ("count", "last") and last is not None and _same(last[1], f):
-            again = where[k][1] in ("then", "and") or "again" in f.words or f.repeat > 1
+            joined = where[k][1] in ("then", "and") and not (summary and not f.bare)
+            again = joined or "again" in f.words or f.repeat > 1
             later = where[k][0] > where[last[0]][0]  # in a sentence of its own
             into_room = last[1].kind == "door"  # a second door needs a way out first
             into_room = into_room and f.kind in (None, last[1].kind)  # not "right. The door on"
             if not again and ((f.count or 1) > 1 or f.action == "last" or later and into_room):
-                out[k] = replace(f, action="note")  # said again, not a next step
+                if summary and not f.bare:
+                    # "Second door on the right. Go up and take the second door": the summary
+                    # said first is the note; the way there is said with the later one
+                    out[last[0]] = replace(last[1], action="note")
+                    last, summary = (k, f), False
+                else:
+                    out[k] = replace(f, action="note")  # said again, not a next step
                 continue
         if f.action in ("count", "last") and last is not None and _two_names(last[1], f):
             again = where[k][1] in ("then", "and") or "again" in f.words
@@ -193,6 +201,12 @@ def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]
         if affirms and last[1].action in ("count", "last") and last[1].direction == f.direction:
             out[k] = replace(f, action="note")  # "first door on the right. Right side."
             continue
+        drive = f.action in ("down_hall", "move") and f.destination in (None, "hallway")
+        if last is not None and summary and drive:
+            continue  # the summary said first, then "go up the corridor and take ..."
+        summary = f.action in ("count", "last") and f.bare and not any(
+            g.action in _STEPS for g in out[:k]
+        )  # a bare decision said first, before any step: what the rest explains
         last = (k, f) if f.action in DECISIONS else None
     for k, f in enumerate(out):  # "that's the last room on the left. Go up and take the fifth"
         before = [j for j in range(k) if out[j].action in DECISIONS | _MOVES_ON]
