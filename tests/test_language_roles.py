@@ -375,6 +375,11 @@ CASES = [
     # the answer said first, then the way to it with the same door: one decision
     ("Third door on the left. Drive up the hall and go into the third door on your left.",
      [["count_doors_left", 3]]),
+    # "don't cross" is no crossing; "where the other one crosses it" is the crossing
+    ("leave the room, don't cross into the office opposite, go left",
+     [["exit_room"], ["count_left", 1]]),
+    ("go up to where the other one crosses it and turn left there",
+     [["count_halls_left", 1]]),
 ]  # fmt: skip
 
 

@@ -174,7 +174,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("FILL", w, w, i)  # "there turn also right": a learner's adverb, no join
         if sym.cls == "MULT" and (nxt in lex.entrance_nouns or nxt in lex.door_nouns):
             sym = Sym("FILL", w, w, i)  # "the double doors": one wide door
-        if w in ("cross", "crosses", "meet", "meets") and prev is not None and prev.cls == "PATH":
+        crossing_one = prev is not None and (prev.cls == "PATH" or prev.text in ("one", "ones"))
+        if w in ("cross", "crosses", "meet", "meets") and crossing_one:
             sym = Sym("JUNC", w, w, i)  # "where the corridors cross": the crossing itself
         if w == "cross" and nxt in lex.path_nouns:
             sym = Sym("FILL", w, w, i)  # "the cross hallway": a hallway across, not a crossing

@@ -300,6 +300,8 @@ def _junction_frames(block, classes, side, verb, dirs, info, base) -> list[Frame
     "cross the hall", "go straight across into the corridor opposite" crosses it."""
     texts = set(s.text for s in block)
     words = [s.text for s in block]
+    if verb == "cross" and texts & {"not", "never", "dont"}:
+        return [Frame("note", **base)]  # "don't cross into the room opposite": no step
     placed = any(a == "across" and b == "from" for a, b in zip(words, words[1:], strict=False))
     placed = placed or "opposite" in texts and verb is None and words[-1] != "opposite"
     if placed and "JUNC" not in classes:
