@@ -10,6 +10,7 @@ or a corner that ends a short hallway beyond it). count_doors/halls_X: behaviour
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -19,10 +20,18 @@ from nlnav_cli.control.drive import drive_to_s, follow
 from nlnav_cli.control.driver import CommandFailed, Driver, View
 from nlnav_cli.control.geometry import front_gap, side_distance
 from nlnav_cli.control.hall import way_on
-from nlnav_cli.control.openings import Opening, SideCounter, straight_wall
+from nlnav_cli.control.openings import Opening, SideCounter, kind_hits, straight_wall
 from nlnav_cli.control.params import ControlParams
 from nlnav_cli.control.turning import turn_by
 from nlnav_cli.messages import ordinal
+
+
+@dataclass(frozen=True)
+class Turned:
+    """A turn made where a hallway ends: to which side, and where (odometry s on the new axis)."""
+
+    side: str
+    s: float
 
 
 def feed(drv: Driver, counter: SideCounter, view: View) -> Opening | None:
@@ -34,7 +43,11 @@ def feed(drv: Driver, counter: SideCounter, view: View) -> Opening | None:
 
 
 def new_counter(
-    drv: Driver, side: str, seed: bool = True, after_s: float | None = None
+    drv: Driver,
+    side: str,
+    seed: bool = True,
+    after_s: float | None = None,
+    turned: Turned | None = None,
 ) -> SideCounter:
     """A counter for ``side`` that already holds an opening the robot starts beside.
 
@@ -47,6 +60,10 @@ def new_counter(
     Just over a crossing (``after_s``: its far corner, from cross_junction) the wall
     need only run on ahead, and the opening must begin past that corner: "over the
     crossing, then the first door on the left" is the door right after it.
+    After a turn where a hallway ends (``turned``: down_hall_turn or round_bend; the landing
+    took the robot past the turn point) a door into a room on the far side of the corner
+    that spans the turn point counts first too (``corner_door``): a person who has turned
+    there counts the door right beside them, though the robot has passed it.
     """
     counter = SideCounter(side, drv.params)
     view = drv.sense()
@@ -85,6 +102,12 @@ def new_counter(
         if op.near_s <= s + 0.05 and op.far_s >= s - 0.1 and op.near_s - s > 0.15 - rear
         and op.near_s >= past
     ]
+    corner = None
+    if turned is not None and turned.side != side and after_s is None:
+        corner = corner_door(drv, counter, side, view, wall, turned.s, s - rear)
+    if corner is not None:
+        counter.seed(corner, s, l_robot)
+        beside = [op for op in beside if op.near_s > corner.far_s - 0.05]
     if beside:
         op = beside[-1]
         open_on = op.far_s >= s + x_to - 0.02  # runs on past the look: no far jamb seen yet
@@ -95,6 +118,45 @@ def new_counter(
     return counter
 
 
+def corner_door(
+    drv: Driver,
+    counter: SideCounter,
+    side: str,
+    view: View,
+    wall_m: float,
+    turn_s: float,
+    rear_s: float,
+) -> Opening | None:
+    """The door on ``side`` that spans the turn point ``turn_s`` just made where a hallway
+    ended, from this first sweep after the landing, or None.
+
+    The apartment's kitchen door is in the outer wall of its L-bend, from 0.15 m behind
+    the turn point to 0.65 m ahead of it: "turn left at the end, the first door on your
+    right" is that door. It must begin at or behind the turn point and end ahead of it,
+    begin past the wall behind (``rear_s``: an opening from there is the corner itself, or
+    the way the robot came), have its far jamb seen (no wider than a door), and show a
+    room through it (hits beyond the wall line past its jambs, more than on the lines
+    that continue them: a side hallway or the crossing's other arm is no door).
+    """
+    p = drv.params
+    s = drv.along(view)[0]
+    x_to = max(turn_s - s + p.door_max_m, 0.3)
+    for op in side_gaps(drv, counter, side, view, x_to, wall_m):
+        if op.far_s >= s + x_to - 0.02:  # runs on past the look: no far jamb seen
+            continue
+        if not (op.near_s <= turn_s + 0.05 and op.far_s >= turn_s + 0.1):
+            continue
+        if op.near_s - rear_s < 0.15 or op.far_s - op.near_s > p.door_max_m:
+            continue
+        room, hall = kind_hits(view.ax, view.ay, side, wall_m, op.near_s - s, op.far_s - s)
+        if room >= CORNER_ROOM_HITS and room > hall:
+            return op
+    return None
+
+
+CORNER_ROOM_HITS = 3  # hits seen through a corner door, past its jambs, in one sweep
+
+
 def count_and_enter(
     drv: Driver,
     side: str,
@@ -103,9 +165,10 @@ def count_and_enter(
     *,
     seed: bool = True,
     after_s: float | None = None,
+    turned: Turned | None = None,
 ) -> None:
     """Drive counting openings on ``side``; enter the Nth, or fail at the end of the hallway."""
-    counter = new_counter(drv, side, seed, after_s)
+    counter = new_counter(drv, side, seed, after_s, turned)
     drv.counted, drv.target = 0, n
 
     def hook(view: View) -> bool:
@@ -125,8 +188,9 @@ DOOR_PLANE_M = 0.3  # the frame turned into: its wall line, a wall's thickness a
 WALK_BACK_M = 1.5  # an opening farther behind than this is walked back to, not reversed to
 
 
-def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int = -1) -> None:
-    """Centre on the counter's opening ``index``, turn toward it and advance inside."""
+def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int = -1) -> float:
+    """Centre on the counter's opening ``index``, turn toward it and advance inside; returns
+    the turn point (odometry s along the new axis)."""
     p = drv.params
     op = counter.openings[index]
     if index == -1 and not math.isfinite(op.far_s):
@@ -177,6 +241,7 @@ def enter(drv: Driver, counter: SideCounter, side: str, on_turn=None, index: int
         # something just inside (a box in the room): fine once the body is past the frame
         if exc.failure.key != "robot.blocked" or drv.along()[0] - s0 < op.wall_m + 0.3:
             raise
+    return s0
 
 
 END_ZONE_M = 0.6  # an opening at the end reaches this close to the end wall (inclusive:
@@ -227,8 +292,9 @@ def _turn(drv: Driver, delta_rad: float, on_turn=None) -> None:
         on_turn(False)
 
 
-def down_hall_turn(drv: Driver, side: str, on_turn=None, *, seed: bool = True) -> None:
-    """Go to the end of the hallway, then turn into the opening there on ``side`` if any.
+def down_hall_turn(drv: Driver, side: str, on_turn=None, *, seed: bool = True) -> Turned:
+    """Go to the end of the hallway, then turn into the opening there on ``side`` if any;
+    returns the turn point (a count next counts the door abreast of it: ``new_counter``).
 
     Not with ``seed`` False into the room the robot just came out of (beside where it
     starts): near the end of a hallway that door is within reach of the end."""
@@ -245,7 +311,7 @@ def down_hall_turn(drv: Driver, side: str, on_turn=None, *, seed: bool = True) -
     if op is None:
         raise CommandFailed(Failure("robot.no_turn_at_end", {"side": side}))
     counter.openings.append(op)
-    enter(drv, counter, side, on_turn)
+    return Turned(side, enter(drv, counter, side, on_turn))
 
 
 def side_gaps(
@@ -322,10 +388,11 @@ def last_and_enter(
     *,
     seed: bool = True,
     after_s: float | None = None,
+    turned: Turned | None = None,
 ) -> None:
     """Drive to the end remembering openings on ``side``, go back to the Nth from the end, enter."""
     p = drv.params
-    counter = new_counter(drv, side, seed, after_s)
+    counter = new_counter(drv, side, seed, after_s, turned)
     drv.counted, drv.target = 0, None
     s_start = drv.along()[0]
 
@@ -389,7 +456,13 @@ def _overlap(a: Opening, b: Opening) -> bool:
 
 
 def pass_openings(
-    drv: Driver, side: str, n: int, *, seed: bool = True, after_s: float | None = None
+    drv: Driver,
+    side: str,
+    n: int,
+    *,
+    seed: bool = True,
+    after_s: float | None = None,
+    turned: Turned | None = None,
 ) -> None:
     """Drive on past N openings on ``side`` without turning; stop just past the Nth's far jamb.
 
@@ -397,7 +470,7 @@ def pass_openings(
     that a count started here does not see that opening again.
     """
     p = drv.params
-    counter = new_counter(drv, side, seed, after_s)
+    counter = new_counter(drv, side, seed, after_s, turned)
     drv.counted, drv.target = 0, n
 
     def goal() -> float | None:

@@ -27,6 +27,7 @@ from nlnav_cli.control.contracts import (
     Tracker,
 )
 from nlnav_cli.control.counting import (
+    Turned,
     count_and_enter,
     down_hall_turn,
     last_and_enter,
@@ -66,6 +67,7 @@ class Executor:
         self._left_room = False  # ...and it has at most turned since: the room is beside it
         self._followed = False  # the last drive followed a hall to its end (go_down_hall)
         self._at_corner = False  # ...and then turned on the spot there
+        self._turned: Turned | None = None  # down_hall_turn/round_bend: the door at its corner
         self._crossed_s: float | None = None  # cross_junction stopped past this far corner
         self.tracker.observe(self._drv.odom, self.io.scan())
 
@@ -151,8 +153,13 @@ class Executor:
             step_out_of_frame(self._drv)  # turn in the hallway, not in the frame
         at_corner, self._at_corner = self._at_corner, False
         seed = not left_room and not at_corner
-        failure = self._dispatch(cmd, saved, seed=seed, after_s=crossed)
+        turned, self._turned = self._turned, None
+        failure = self._dispatch(cmd, saved, seed=seed, after_s=crossed, turned=turned)
         still = cmd.name in ("save_location", "stop")
+        if failure is None and still:
+            self._turned = turned  # a count after the end turn still counts its corner door
+        elif failure is not None:
+            self._turned = None
         # turned on the spot where the hall it followed ends: the door beside is the corner's,
         # ahead of it as it came (people do not count it), not one along the new way
         on_spot = cmd.name in ("turn_left", "turn_right")
@@ -169,9 +176,16 @@ class Executor:
         return failure
 
     def _dispatch(
-        self, cmd: Command, saved: list[str], *, seed: bool, after_s: float | None = None
+        self,
+        cmd: Command,
+        saved: list[str],
+        *,
+        seed: bool,
+        after_s: float | None = None,
+        turned: Turned | None = None,
     ) -> Failure | None:
         drv, name, arg = self._drv, cmd.name, cmd.arg
+        after = {"seed": seed, "after_s": after_s, "turned": turned}
         if name == "stop":
             drv.halt()
         elif name == "move_forward":
@@ -184,28 +198,26 @@ class Executor:
             turn_by(drv, math.pi)
         elif name in ("count_left", "count_right"):
             side = name.split("_")[1]
-            count_and_enter(drv, side, int(arg), self._on_turn, seed=seed, after_s=after_s)
+            count_and_enter(drv, side, int(arg), self._on_turn, **after)
         elif name.startswith(("count_doors_", "count_halls_", "count_wide_")):
             kind = {"doors": DOOR, "halls": HALL, "wide": WIDE}[name.split("_")[1]]
             side = name.rsplit("_", 1)[1]
-            count_kind_and_enter(
-                drv, side, int(arg), kind, self._on_turn, seed=seed, after_s=after_s
-            )
+            count_kind_and_enter(drv, side, int(arg), kind, self._on_turn, **after)
         elif name == "cross_junction":
             self._crossed_s = cross_junction(drv)
         elif name in ("last_left", "last_right"):
             side = name.split("_")[1]
-            last_and_enter(drv, side, int(arg), self._on_turn, seed=seed, after_s=after_s)
+            last_and_enter(drv, side, int(arg), self._on_turn, **after)
         elif name in ("pass_left", "pass_right"):
-            pass_openings(drv, name.split("_")[1], int(arg), seed=seed, after_s=after_s)
+            pass_openings(drv, name.split("_")[1], int(arg), **after)
         elif name == "exit_room":
             exit_room(drv, self._on_turn)
         elif name == "go_down_hall":
             go_down_hall(drv, self._on_turn)
         elif name == "round_bend":
-            round_bend(drv, self._on_turn)
+            self._turned = round_bend(drv, self._on_turn)
         elif name == "down_hall_turn":
-            down_hall_turn(drv, str(arg), self._on_turn, seed=seed)
+            self._turned = down_hall_turn(drv, str(arg), self._on_turn, seed=seed)
         elif name == "save_location":
             if self.places is None:
                 return Failure("robot.no_places")

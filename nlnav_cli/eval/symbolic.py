@@ -97,6 +97,10 @@ class SymbolicExecutor:
         self._left_room = False  # the first count after exit_room does not count that room
         self._followed = False  # the last drive followed a hall to its end
         self._at_corner = False  # ...and then turned on the spot there: its door is not counted
+        # down_hall_turn/round_bend: the side turned to and the turn point (its corner door)
+        self._turned: tuple[str, int, float, float] | None = None
+        self._corner_at: tuple[str, int, float, float] | None = None  # ...for this command
+        self._turned_to = ""
         self._seed = True
         self.state = RobotState.READY
         self.current: Command | None = None
@@ -109,7 +113,12 @@ class SymbolicExecutor:
                 self._entry, self.robot.entry = self.robot.entry, None
                 left_room, self._left_room = self._left_room, False
                 at_corner, self._at_corner = self._at_corner, False
+                self._corner_at, self._turned = self._turned, None
                 self._one(cmd, saved, seed=not left_room and not at_corner)
+                if cmd.name in ("down_hall_turn", "round_bend") and self.robot.entry:
+                    self._turned = (self._turned_to, *self.robot.entry)
+                elif cmd.name in ("save_location", "stop"):
+                    self._turned = self._corner_at  # as the executor: still its corner
                 kept = cmd.name in ("save_location", "stop", "turn_left", "turn_right")
                 self._left_room = (
                     cmd.name == "exit_room" or left_room and (kept or cmd.name == "turn_around")
@@ -200,10 +209,37 @@ class SymbolicExecutor:
         r.enter(leg, seen[n - 1])
 
     def _with_beside(self, leg: Leg, side: str, ops: list[Opening]) -> list[Opening]:
-        beside = self._beside(leg, side)
-        if beside is None:
-            return ops
-        return [beside, *(o for o in ops if o.near_m > beside.far_m - 0.05)]
+        for first in (self._beside(leg, side), self._corner_door(leg, side)):
+            if first is not None:
+                ops = [first, *(o for o in ops if o.near_m > first.far_m - 0.05)]
+        return ops
+
+    def _corner_door(self, leg: Leg, side: str) -> Opening | None:
+        """After down_hall_turn or round_bend, the door into a room on ``side`` (not the
+        side turned to) that spans the turn point: it begins at or behind it, past the wall
+        behind, and ends ahead of it (``counting.corner_door``, from the first sweep after
+        the landing). The count leg starts at the turn point, so it is not on it."""
+        if self.today or not self._seed or self._corner_at is None:
+            return None
+        turned_to, h, x, y = self._corner_at
+        if turned_to == side or h != leg.h:
+            return None
+        g = self.robot.graph
+        view = g.floor.view(h)
+        u_t = view.to_view(x, y)[0]
+        here = g.floor.region_at(x, y)
+        for back in (0.6, 0.5, 0.4, 0.3, 0.2, 0.1):  # the free lane just behind the turn point
+            bx, by = view.to_world(u_t - back, leg.line_m)
+            if g.floor.is_free(bx, by) and g.floor.region_at(bx, by) == here:
+                break
+        else:
+            return None
+        behind = g.leg(bx, by, h, line_m=leg.line_m)
+        for o in behind.side(side):
+            spans = o.near_m <= u_t + 0.05 and o.far_m >= u_t + 0.1
+            if spans and o.kind == "door" and o.near_m > behind.start_m + 0.05:
+                return o
+        return None
 
     def _beside(self, leg: Leg, side: str) -> Opening | None:
         """The opening the robot stands abreast of, which the controller counts first
@@ -311,6 +347,7 @@ class SymbolicExecutor:
 
     def _end_turn(self, leg: Leg, side: str) -> None:
         r, p = self.robot, self.robot.graph.params
+        self._turned_to = side
         s = r.stop_at(leg, p.end_gap_m)
         r.along(leg, s)
         near = [o for o in leg.side(side) if o.far_m - s > -1.0 and o.near_m - s < 0.4]

@@ -14,7 +14,7 @@ import math
 import numpy as np
 
 from nlnav_cli.control.contracts import Failure
-from nlnav_cli.control.counting import enter, feed, new_counter
+from nlnav_cli.control.counting import Turned, enter, feed, new_counter
 from nlnav_cli.control.drive import follow
 from nlnav_cli.control.driver import CommandFailed, Driver, View
 from nlnav_cli.control.openings import DOOR, HALL, KindEvidence, SideCounter
@@ -39,6 +39,7 @@ def count_kind_and_enter(
     *,
     seed: bool = True,
     after_s: float | None = None,
+    turned: Turned | None = None,
 ) -> None:
     """As count_and_enter, but only openings of ``kind`` (DOOR, HALL or WIDE) count.
 
@@ -46,7 +47,7 @@ def count_kind_and_enter(
     scan shows through it (``SideCounter.kind``), usually before the robot is abreast
     of it. The robot stops at the Nth of the kind and enters it (back up if it went on).
     """
-    counter = new_counter(drv, side, seed, after_s)
+    counter = new_counter(drv, side, seed, after_s, turned)
     drv.counted, drv.target = 0, n
     p = drv.params
     chosen: list[int] = []

@@ -9,14 +9,15 @@ person must say which way, and none is a dead end.
 from __future__ import annotations
 
 from nlnav_cli.control.contracts import Failure
-from nlnav_cli.control.counting import end_opening, enter
+from nlnav_cli.control.counting import Turned, end_opening, enter
 from nlnav_cli.control.drive import follow
 from nlnav_cli.control.driver import CommandFailed, Driver, View
 from nlnav_cli.control.geometry import side_distance
 from nlnav_cli.control.openings import SideCounter
 
 
-def round_bend(drv: Driver, on_turn=None) -> None:
+def round_bend(drv: Driver, on_turn=None) -> Turned:
+    """Returns where it turned, as down_hall_turn."""
     p = drv.params
     counters = {side: SideCounter(side, p) for side in ("left", "right")}
 
@@ -37,4 +38,4 @@ def round_bend(drv: Driver, on_turn=None) -> None:
     op = found[side]
     assert op is not None
     counters[side].openings.append(op)
-    enter(drv, counters[side], side, on_turn)
+    return Turned(side, enter(drv, counters[side], side, on_turn))
