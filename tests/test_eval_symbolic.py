@@ -388,3 +388,37 @@ def test_the_landing_stops_before_the_corner_ending_the_hallway_turned_into() ->
     out = _ok("ring", "in_kitchen", [["turn_around"], ["exit_room"], ["count_left", 1]],
               ("kitchen", "east_hall"))  # fmt: skip
     assert out.pose.y_m == pytest.approx(2.65 + 1.2, abs=TOL_M)  # wall 0.45 + 0.75 on
+
+
+@pytest.mark.parametrize(
+    ("start", "queue", "regions"),
+    [
+        ("in_master", [["down_hall_turn", "left"], ["count_doors_right", 1]], "kitchen"),
+        ("in_master", [["down_hall_turn", "left"], ["count_right", 1]], "kitchen"),
+        ("in_master", [["down_hall_turn", "left"], ["count_doors_right", 2]], "bath"),
+        ("in_master", [["down_hall_turn", "left"], ["save_location", "x"],
+                       ["count_doors_right", 1]], "kitchen"),  # fmt: skip
+        ("in_master", [["down_hall_turn", "left"], ["last_right", 2]], "kitchen"),
+        ("in_master", [["down_hall_turn", "left"], ["count_left", 1]], "bedroom"),
+        ("in_living", [["count_right", 1], ["down_hall_turn", "left"],
+                       ["count_doors_right", 2]], "bath"),  # fmt: skip
+    ],
+)
+def test_the_door_spanning_the_corner_turned_at_the_end_counts_first(start, queue, regions) -> None:  # type: ignore[no-untyped-def]
+    # apartment: out of the room, to the end, left; the kitchen door (y 4.8-5.6) spans the
+    # turn point (y 5.45) on the right, and the landing leaves the robot past it (y 4.15):
+    # "the first door on your right (just after the corner)" is the kitchen, the bath next
+    out = expected_outcome("apartment", start, [["exit_room"], *queue])
+    assert out.status is RobotState.READY, out.failure
+    assert out.final_region == regions
+
+
+def test_what_spans_the_corner_turned_at_counts_only_if_it_is_a_door_beyond_it() -> None:
+    # the side turned to holds the way the robot came (not counted): the study, not the hall
+    _ok("apartment", "start", [["down_hall_turn", "right"], ["count_right", 1]], ("hall", "study"))
+    # the kitchen door is behind the corner there, on the side turned to: the living room
+    _ok("apartment", "start", [["down_hall_turn", "right"], ["count_doors_left", 1]],
+        ("hall", "living_room"))  # fmt: skip
+    # the door beside the robot after the landing still counts (issue 10 class 1): R2
+    _ok("office", "start", [["count_left", 2], ["turn_around"], ["down_hall_turn", "left"],
+        ["count_right", 1]], ("corridor", "L2", "corridor", "R2"))  # fmt: skip
