@@ -11,6 +11,7 @@ import json
 
 import pytest
 
+from nlnav_cli.eval.symbolic import expected_outcome
 from nlnav_cli.rcl import parse_queue
 from nlnav_cli.sim.faults import Faults
 from nlnav_cli.sim.simulator import Simulator
@@ -42,3 +43,16 @@ def test_the_landing_stops_before_the_door_or_the_bend_ending_a_short_hallway() 
         assert out.result.status == "Ready", out.result.message
         assert out.regions == ("kitchen", "east_hall", "south_hall", "storage")
         assert out.collisions == 0
+
+
+def test_the_door_spanning_the_corner_turned_at_the_end_counts_first() -> None:
+    # apartment: out of the master bedroom, to the end, left; the kitchen door spans the
+    # turn point on the right and the landing leaves the robot past it (corner_door)
+    with Simulator(load_world("apartment"), "in_master", seed=3, faults=FAULTS) as sim:
+        for n, goal in ((1, "kitchen"), (2, "bath")):
+            queue = [["exit_room"], ["down_hall_turn", "left"], ["count_doors_right", n]]
+            out = run_queue(parse_queue(json.dumps(queue)), sim, start="in_master")
+            assert out.result.status == "Ready", out.result.message
+            assert out.regions == ("master_bedroom", "hall", goal) and out.collisions == 0
+            oracle = expected_outcome("apartment", "in_master", queue)
+            assert oracle.final_region == out.final_region
