@@ -134,11 +134,15 @@ def corner_door(
     the turn point to 0.65 m ahead of it: "turn left at the end, the first door on your
     right" is that door. It must begin at or behind the turn point and end ahead of it,
     begin past the wall behind (``rear_s``: an opening from there is the corner itself, or
-    the way the robot came), have its far jamb seen (no wider than a door), and show a
+    the way the robot came) that closes the way within ``CORNER_BEHIND_M`` behind the turn
+    point (an L-bend's corner: where the way runs on behind, a T out of a room's door, the
+    door across is no corner's), have its far jamb seen (no wider than a door), and show a
     room through it (hits beyond the wall line past its jambs, more than on the lines
     that continue them: a side hallway or the crossing's other arm is no door).
     """
     p = drv.params
+    if turn_s - rear_s > CORNER_BEHIND_M:
+        return None  # the way runs on behind the turn point: a T or a crossing, no corner
     s = drv.along(view)[0]
     x_to = max(turn_s - s + p.door_max_m, 0.3)
     for op in side_gaps(drv, counter, side, view, x_to, wall_m):
@@ -155,6 +159,7 @@ def corner_door(
 
 
 CORNER_ROOM_HITS = 3  # hits seen through a corner door, past its jambs, in one sweep
+CORNER_BEHIND_M = 1.0  # at a corner the wall behind the turn point is within this (an L's end)
 
 
 def count_and_enter(

@@ -30,6 +30,7 @@ import numpy as np
 
 from nlnav_cli.control.behaviours.junction import INTO_M
 from nlnav_cli.control.contracts import Failure, PlaceBook, RobotState, RunResult
+from nlnav_cli.control.counting import CORNER_BEHIND_M
 from nlnav_cli.eval.exits import in_hallway, nearest_exit
 from nlnav_cli.eval.floor import heading_index
 from nlnav_cli.eval.goto import path_between
@@ -228,9 +229,15 @@ class SymbolicExecutor:
         view = g.floor.view(h)
         u_t = view.to_view(x, y)[0]
         here = g.floor.region_at(x, y)
-        for back in (0.6, 0.5, 0.4, 0.3, 0.2, 0.1):  # the free lane just behind the turn point
-            bx, by = view.to_world(u_t - back, leg.line_m)
-            if g.floor.is_free(bx, by) and g.floor.region_at(bx, by) == here:
+        # the wall behind the turn point closes the way within CORNER_BEHIND_M (an L's end,
+        # not a T's way on); the leg starts from the free lane just before it
+        backs = np.arange(0.05, CORNER_BEHIND_M + 0.01, 0.05)
+        free = [g.floor.is_free(*view.to_world(u_t - b, leg.line_m)) for b in backs]
+        if all(free):
+            return None
+        for back in reversed(backs[: free.index(False)]):
+            bx, by = view.to_world(u_t - float(back), leg.line_m)
+            if g.floor.region_at(bx, by) == here:
                 break
         else:
             return None
