@@ -119,9 +119,10 @@ CASES = [
      [["count_doors_left", 3]]),
     ("turn right, then lab 4 door is on your left", [["turn_right"], ["count_doors_left", 1]]),
     ("the first door on your right, just ahead", [["count_doors_right", 1]]),
-    # 6d. the door at the corner where the robot turned is not ahead of it
+    # 6d. a door spanning the corner turned at by down_hall_turn is counted first (issue 10),
+    # so skipping it passes one
     ("go to the end and turn left, skip the door at the corner, then the next door on the right",
-     [["down_hall_turn", "left"], ["count_doors_right", 1]]),
+     [["down_hall_turn", "left"], ["count_doors_right", 2]]),
     ("leave the room and turn right, and it's the first door on your right",
      [["exit_room"], ["count_right", 1], ["count_doors_right", 1]]),
     # 2d. corrections said on the fly

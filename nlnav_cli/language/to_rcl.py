@@ -192,7 +192,9 @@ class _Route:
         """The last step turned where the hall ends or bends, and nothing has driven since."""
         if self.pending is not None or not self.out:
             return False
-        turns = ("down_hall_turn", "round_bend", "turn_left", "turn_right", "count_halls_")
+        # after down_hall_turn or round_bend a door spanning the corner is counted first
+        # (RCL: "the door at the corner" is the first), so skipping it passes one
+        turns = ("turn_left", "turn_right", "count_halls_")
         return self.out[-1].name.startswith(turns)
 
     def just_entered(self) -> bool:
@@ -253,7 +255,7 @@ def _apply_one(route: _Route, f: Frame) -> None:
     elif a in ("skip", "mention") and f.kind == "hall" and route.crossed:
         route.crossed = False  # "cross the hall; you'll pass a hallway on your right": the same
     elif a == "skip" and f.destination == "corner" and route.turned_at_corner():
-        pass  # "left at the end; skip the door at the corner": it is where it turned, not ahead
+        pass  # "go down the hall, turn left; skip the door at the corner": not ahead of it
     elif a == "skip":
         if not f.count:  # "ignore it": what was mentioned is passed
             for k, v in route.mentions.items():
