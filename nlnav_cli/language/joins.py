@@ -159,16 +159,15 @@ def merge_blocks(blocks: Blocks) -> Blocks:
                 or (_side_only(prev) and _sideless_count(block, strict=True))
                 or (
                     _side_only(prev)
-                    and _placed(prev)  # "on the left, at the far end"; "right, door at the end"
-                    and _sideless_end(block)  # turns right, then the door ahead at the end
+                    and _placed(prev)  # "right, door at the end" turns, then goes in ahead
+                    and _sideless_end(block)
                     and not _ended(out)
                     and not _drives_to(block)
                 )
             )  # "on the left, at the far end"; but "end, left, end, left" is two turns
             side_pair = side_pair or (_side_first(prev) and _sideless_openings(block))
-            side_pair = side_pair or (  # "on your right-hand side, there is the first door on
-                _side_first(prev) and _sides(block) == _sides(prev)  # the right": where it is
-            )
+            # "on your right-hand side, there is the first door on the right": where it is
+            side_pair = side_pair or (_side_first(prev) and _sides(block) == _sides(prev))
             side_pair = side_pair or (_only_ahead(block) and "ENTR" in _classes(prev))
             side_pair = side_pair or (_going_off(block) and bool(_classes(prev) & {"PATH", "ENTR"}))
             located = (_locating(prev) or _doors_down(prev)) and not told

@@ -189,11 +189,11 @@ class _Route:
             self.reset_skips()
 
     def turned_at_corner(self) -> bool:
-        """The last step turned where the hall ends or bends, and nothing has driven since."""
+        """The last step turned on the spot or into a side hallway, and nothing has driven
+        since: a door at that corner is behind the robot, not ahead. After down_hall_turn or
+        round_bend a door spanning the corner is counted first, so skipping it passes one."""
         if self.pending is not None or not self.out:
             return False
-        # after down_hall_turn or round_bend a door spanning the corner is counted first
-        # (RCL: "the door at the corner" is the first), so skipping it passes one
         turns = ("turn_left", "turn_right", "count_halls_")
         return self.out[-1].name.startswith(turns)
 
