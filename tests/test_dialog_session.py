@@ -284,3 +284,10 @@ def test_the_map_is_saved_with_the_places_and_used_next_time(tmp_path: Path) -> 
         assert int(third.rig.grid().occupied().sum()) < saved_cells  # a new map
     finally:
         third.close()
+
+
+def test_small_talk_is_answered_and_never_drives(fresh: Session) -> None:
+    for line in ("how is your day going?", "who are you?", "what's your name?"):
+        r = fresh.handle(line)
+        assert r.reply == say("chat.small_talk") and r.rcl == () and r.question is None, line
+        assert r.status == "Ready" and r.truth["region"] == "entrance"

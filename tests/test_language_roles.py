@@ -381,6 +381,9 @@ CASES = [
      [["exit_room"], ["count_left", 1]]),
     ("go up to where the other one crosses it and turn left there",
      [["count_halls_left", 1]]),
+    # asking the way is going there
+    ("how do I get to the lab?", [["go_to_location", "lab"]]),
+    ("which way to the kitchen", [["go_to_location", "kitchen"]]),
 ]  # fmt: skip
 
 

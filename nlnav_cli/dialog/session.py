@@ -265,6 +265,8 @@ class Session:
                 return self._person_is_at(line, person, where, base)
         if not queue and self.pending is None and answer_of(text, self.words) is not None:
             return Plan(self.reply(line, Kind.ANSWER, say("chat.no_question"), **base))
+        if not queue and parsed.small_talk:
+            return Plan(self.reply(line, Kind.ANSWER, say("chat.small_talk"), **base))
         if not queue and parsed.courtesy:
             return Plan(self.reply(line, Kind.ANSWER, say("chat.courtesy"), **base))
         if not queue:

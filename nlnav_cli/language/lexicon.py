@@ -99,6 +99,7 @@ class Lexicon:
     position_nouns: frozenset[str] = frozenset()
     wall_guides: frozenset[str] = frozenset()  # "keep your right hand on the wall": how to go
     let_pass: frozenset[str] = frozenset()  # "let the first door go by": pass it
+    small_talk_openers: frozenset[str] = frozenset()  # "how is your day going?"
     typo_slots: tuple[dict[str, frozenset[str]], ...] = ()
 
     def known_word(self, word: str) -> bool:
@@ -193,6 +194,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         position_nouns=frozenset(raw.get("position_nouns", ())),
         wall_guides=frozenset(raw.get("wall_guides", ())),
         let_pass=frozenset(raw.get("let_pass", ())),
+        small_talk_openers=frozenset(raw.get("small_talk_openers", ())),
         typo_slots=tuple(
             {k: frozenset(v) for k, v in slot.items() if not k.startswith("_")}
             for slot in raw.get("typo_slots", ())

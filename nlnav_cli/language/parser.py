@@ -66,6 +66,7 @@ class ParseResult:
     courtesy: bool = False  # only thanks, greetings, sign-offs: nothing to do, nothing to ask
     persons: tuple[str, ...] = ()  # go-to destinations that are people ("Where is Miguel?")
     landmarks: tuple[str, ...] = ()  # unknown landmarks the route does not need: said back
+    small_talk: bool = False  # "how is your day going?": a question with nothing of a route
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -79,6 +80,7 @@ class ParseResult:
             "courtesy": self.courtesy,
             "persons": list(self.persons),
             "landmarks": list(self.landmarks),
+            "small_talk": self.small_talk,
         }
 
 
@@ -320,6 +322,9 @@ def parse_tokens(
     rcl = frames_to_rcl(frames, lex.max_commands, lex.route_rules)
     if not rcl:  # a name said with no way there is not a label of anything
         frames = [f for f in frames if not (f.kind == "label" and f.action == "note")]
+    small_talk = _small_talk(all_syms, frames, lex)
+    if small_talk:  # never drive on "how is your day going?"
+        rcl, frames, unknown = (), [], []
     courtesy = not rcl and _all_courtesy(all_syms, toks, lex)
     if not rcl and not unknown and not courtesy:  # nothing understood: say which words
         unknown = [
@@ -342,7 +347,26 @@ def parse_tokens(
         courtesy=courtesy,
         persons=_persons(frames, text, known),
         landmarks=tuple(dict.fromkeys(checks)),
+        small_talk=small_talk,
     )
+
+
+_ROUTE_CLASSES = frozenset({"SIDE", "ORD", "NEXT", "LAST", "ENTR", "PATH", "END", "JUNC"})
+_ROUTE_CLASSES |= {"BEND", "UNIT", "CARD", "START"}
+
+
+def _small_talk(syms: tuple[Sym, ...], frames: list[Frame], lex: Lexicon) -> bool:
+    """One question opened by a word of small talk ("how", "what", "who") with no side,
+    opening, hallway, number or place in it: asked of the robot, not a route."""
+    words = [s for s in syms if s.cls != "SEP" and s.text not in lex.courtesy_words]
+    ends = [s.text for s in syms if s.cls == "SEP"]
+    if not words or words[0].text not in lex.small_talk_openers or ends[-1:] != ["?"]:
+        return False
+    if sum(1 for t in ends if t in (".", "!", "?")) > 1:
+        return False  # "what now? go to the kitchen": more than the question
+    if any(f.action in ("goto", "save") or f.destination for f in frames):
+        return False  # "how do I get to the kitchen?", "what is this room? the lab"
+    return not any(s.cls in _ROUTE_CLASSES for s in syms)
 
 
 _SUBJECTS = frozenset({"he", "she", "they", "it", "him", "her", "them"})
