@@ -581,7 +581,7 @@ def block_frames(
         return [Frame("move", "forward", distance_m=d, **base)]
     if has_path and not verbs and not dirs and {"in", "inside", "once"} & set(texts):
         return [Frame("note", **base)]  # "once in the hallway, ...": where, not a drive
-    if has_path and not dirs and _arriving(block, verbs):
+    if has_path and not dirs and _arriving(block, verbs, lex):
         return [Frame("note", **base)]  # "upon reaching the hallway, ...": where, not a drive
     hall = has_path or "down" in dirs or verb == "follow"
     if hall and verb != "enter" and "through" not in dirs:
@@ -612,16 +612,13 @@ def block_frames(
     return []
 
 
-_ARRIVING = frozenset({"upon", "on", "once", "when", "as"})
-_REACHING = frozenset({"reaching", "entering", "getting", "coming", "arriving", "reach", "enter"})
-_REACHING |= {"go", "get", "come", "arrive", "are", "is"}  # "when you get (go) into the hall"
-
-
-def _arriving(block: list[Sym], verbs: list[str]) -> bool:
+def _arriving(block: list[Sym], verbs: list[str], lex: Lexicon) -> bool:
     """ "upon reaching the hallway", "when you get into the corridor": being there, said
     before what to do there. The end of a hallway ("when you reach the end") is a drive."""
     words = [s.text for s in block if s.text not in ("you", "the", "a", "into", "in", "to")]
-    if len(words) < 3 or words[0] not in _ARRIVING or words[1] not in _REACHING:
+    if len(words) < 3 or words[0] not in lex.arriving_openers:
+        return False
+    if words[1] not in lex.arriving_verbs:
         return False
     return all(s.cls in ("PATH", "FILL", "VERB", "CTX", "OTHER") for s in block) and len(verbs) <= 1
 

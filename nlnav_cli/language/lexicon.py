@@ -8,7 +8,7 @@ they can be matched against the token stream directly.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
@@ -100,6 +100,9 @@ class Lexicon:
     wall_guides: frozenset[str] = frozenset()  # "keep your right hand on the wall": how to go
     let_pass: frozenset[str] = frozenset()  # "let the first door go by": pass it
     small_talk_openers: frozenset[str] = frozenset()  # "how is your day going?"
+    titles: dict[str, str] = field(default_factory=dict)  # "Dr. Okafor": a person
+    arriving_openers: frozenset[str] = frozenset()  # "upon reaching the hallway"
+    arriving_verbs: frozenset[str] = frozenset()
     typo_slots: tuple[dict[str, frozenset[str]], ...] = ()
 
     def known_word(self, word: str) -> bool:
@@ -195,6 +198,9 @@ def load_lexicon_file(path: Path) -> Lexicon:
         wall_guides=frozenset(raw.get("wall_guides", ())),
         let_pass=frozenset(raw.get("let_pass", ())),
         small_talk_openers=frozenset(raw.get("small_talk_openers", ())),
+        titles=dict(raw.get("titles", {})),
+        arriving_openers=frozenset(raw.get("arriving_openers", ())),
+        arriving_verbs=frozenset(raw.get("arriving_verbs", ())),
         typo_slots=tuple(
             {k: frozenset(v) for k, v in slot.items() if not k.startswith("_")}
             for slot in raw.get("typo_slots", ())

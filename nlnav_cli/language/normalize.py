@@ -134,9 +134,6 @@ def _numbers_said(words: list[str], lex: Lexicon) -> list[str]:
     return out
 
 
-_TITLES = {"mr": "mr", "mrs": "mrs", "ms": "ms", "dr": "doctor", "prof": "professor"}
-
-
 def _titles(words: list[str], lex: Lexicon) -> list[str]:
     """ "Dr. Okafor", "Mr. Wang": a title before a name is a person, and its full stop
     ends no sentence ("dr" alone stays the texter's "door": "2nd dr on the left")."""
@@ -146,8 +143,8 @@ def _titles(words: list[str], lex: Lexicon) -> list[str]:
         w = words[k]
         step = 2 if words[k + 1 : k + 2] == ["."] else 1
         name = words[k + step] if k + step < len(words) else ""
-        if w in _TITLES and name.isalpha() and not lex.known_word(name):
-            out.append(_TITLES[w])
+        if w in lex.titles and name.isalpha() and not lex.known_word(name):
+            out.append(lex.titles[w])
             k += step
             continue
         out.append(w)
