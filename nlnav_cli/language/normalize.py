@@ -155,15 +155,21 @@ def _titles(words: list[str], lex: Lexicon) -> list[str]:
 _DEMONSTRATIVES = frozenset({"that", "this"})
 
 
+def _a_place_noun(w: str, lex: Lexicon) -> bool:
+    """A noun for a part of a building or a thing in it (looked up only when needed)."""
+    return any(
+        w in nouns
+        for nouns in (lex.bend_nouns, lex.junction_nouns, lex.entrance_nouns, lex.path_nouns)
+    ) or w in lex.furniture_nouns
+
+
 def _demonstratives(words: list[str], lex: Lexicon) -> list[str]:
     """ "right after that corner": "that" before a place noun is "the", and after a door
     noun it is that door, so no rewrite reads "after that" as "then" there."""
-    places = lex.bend_nouns | lex.junction_nouns | lex.entrance_nouns | lex.path_nouns
-    places = places | lex.furniture_nouns
     out = []
     for k, w in enumerate(words):
         after = w in _DEMONSTRATIVES and k and words[k - 1] in lex.after_words
-        if after and k + 1 < len(words) and words[k + 1] in places:
+        if after and k + 1 < len(words) and _a_place_noun(words[k + 1], lex):
             w = "the"
         elif after and k > 1 and words[k - 2] in lex.entrance_nouns:
             w = "it"  # "the next door after that is on your left": after that one
