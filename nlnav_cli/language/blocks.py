@@ -245,7 +245,8 @@ def _is_intensifier(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
     for a side. "turn right at the end" keeps its side."""
     nxt = toks[i + 1].text if i + 1 < len(toks) else ""
     after = toks[i + 2].text if i + 2 < len(toks) else ""
-    if nxt not in _INTENSIFIED and not (nxt == "to" and after in ("the", "end")):
+    down_to = nxt == "down" and after == "to"
+    if nxt not in _INTENSIFIED and not (nxt == "to" and after in ("the", "end")) and not down_to:
         return False
     prev = before[-1] if before else None
     if prev is None and nxt == "up":
@@ -254,14 +255,31 @@ def _is_intensifier(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
         far = nxt == "to" and i + 3 < len(toks) and toks[i + 3].text in ("top", "end", "bottom")
         if nxt in _JUST_AFTER and _side_said_later(toks, i + 2):
             return True  # "right after the crossing, the first door on your left": just after
+        if nxt in ("at", "up", "before", "by") and _door_just_placed(before):
+            return True  # "the second door on the left, right at the end": where that door is
         return nxt in _ONLY_PLACES or far  # "..., right to the top"; "right at the end": a side
     if nxt == "then":
         return False  # "turn right then left"
     if prev.text in _SIDE_BEFORE or prev.cls in ("VERB", "ORD", "NEXT", "INDEF", "CARD"):
         if prev.text == "go" and _just_out(before[:-1]):
             return False  # "leave, go right up the corridor": out of a door a way must be chosen
-        return prev.text == "go" and nxt in ("up", "to")  # "go right up the hall"
+        # "go right up the hall", "go right down to the end": all the way
+        return prev.text == "go" and (nxt in ("up", "to") or down_to)
     return True
+
+
+def _door_just_placed(before: list[Sym]) -> bool:
+    """The clause before the separator named a door on a side ("it's the second door on the
+    left, ..."): what follows places that door; "up the hall, right at the end" turns."""
+    k = len(before) - 1
+    while k >= 0 and before[k].cls == "SEP":
+        k -= 1
+    clause: list[Sym] = []
+    while k >= 0 and before[k].cls != "SEP":
+        clause.append(before[k])
+        k -= 1
+    classes = {s.cls for s in clause}
+    return "ENTR" in classes and "SIDE" in classes
 
 
 def _just_out(before: list[Sym]) -> bool:

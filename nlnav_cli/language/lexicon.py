@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
+from nlnav_cli.language.inflect import verb_forms
 from nlnav_cli.paths import DATA_DIR
 
 LEXICON_PATH = DATA_DIR / "lexicon.json"
@@ -130,6 +131,23 @@ class Lexicon:
         )
 
 
+def _inflected(
+    rewrites: list[tuple[Phrase, Phrase]], verbs: dict[str, str], irregular: dict[str, list[str]]
+) -> list[tuple[Phrase, Phrase]]:
+    """The rewrites led by a verb, also under the verb's -ing and past forms ("going out of
+    the kitchen" is "go out of"); a phrase the file spells out itself keeps its own rewrite."""
+    past = {k: tuple(v) for k, v in irregular.items() if not k.startswith("_")}
+    have = {src for src, _ in rewrites}
+    extra = [
+        ((form, *src[1:]), dst)
+        for src, dst in rewrites
+        if len(src) > 1 and src[0] in verbs
+        for form in sorted(verb_forms(src[0], past))
+        if (form, *src[1:]) not in have
+    ]
+    return sorted([*rewrites, *extra], key=lambda kv: len(kv[0]), reverse=True)
+
+
 def load_lexicon_file(path: Path) -> Lexicon:
     raw = json.loads(path.read_text(encoding="utf-8"))
     rewrites = sorted(
@@ -138,6 +156,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         reverse=True,
     )
     verbs = {k: v for k, v in raw["verbs"].items() if not k.startswith("_")}
+    rewrites = _inflected(rewrites, verbs, raw.get("irregular_past", {}))
     return Lexicon(
         max_chars=int(raw["max_chars"]),
         max_count=int(raw["max_count"]),

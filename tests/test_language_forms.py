@@ -1,0 +1,39 @@
+"""How a phrase is said, not which phrase: a lexicon phrase led by a verb is found in its -ing
+and past forms, and "right" after a door just placed says where that door is. The sentences
+are our own."""
+
+from __future__ import annotations
+
+import pytest
+
+from nlnav_cli.language.inflect import verb_forms
+from nlnav_cli.language.parser import parse
+from nlnav_cli.rcl import queue_to_json
+
+
+@pytest.mark.parametrize(
+    ("verb", "forms"),
+    [("go", {"going", "went", "gone"}), ("step", {"stepping", "stepped"}),
+     ("move", {"moving", "moved"}), ("carry", {"carrying", "carried"}),
+     ("head", {"heading", "headed"}), ("pass", {"passing", "passed"})],
+)  # fmt: skip
+def test_verb_forms(verb: str, forms: set[str]) -> None:
+    assert verb_forms(verb, {"go": ("went", "gone")}) == forms
+
+
+def test_the_third_person_is_no_form_of_a_command() -> None:
+    assert "turns" not in verb_forms("turn", {})  # "the hall turns round": the hall's
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("After turning round and going out of the study, take the second left.",
+      [["turn_around"], ["exit_room"], ["count_left", 2]]),
+     ("it's the third door on the right, right at the end of the corridor",
+      [["count_doors_right", 3]]),
+     ("go along the corridor, right at the end, then the first door on the left",
+      [["down_hall_turn", "right"], ["count_doors_left", 1]]),  # no door placed: a turn
+     ("go right down to the far end and stop", [["go_down_hall"], ["stop"]])],
+)  # fmt: skip
+def test_how_it_is_said(text: str, rcl: list) -> None:
+    assert queue_to_json(parse(text).rcl) == rcl
