@@ -1,6 +1,7 @@
 """How a phrase is said, not which phrase: a lexicon phrase led by a verb is found in its -ing
-and past forms, and "right" after a door just placed says where that door is. The sentences
-are our own."""
+and past forms; "right" after a door just placed says where that door is; a side restated in
+another word is one turn; a side spelt by ear is read in a side's slot. The sentences are our
+own."""
 
 from __future__ import annotations
 
@@ -33,7 +34,17 @@ def test_the_third_person_is_no_form_of_a_command() -> None:
       [["count_doors_right", 3]]),
      ("go along the corridor, right at the end, then the first door on the left",
       [["down_hall_turn", "right"], ["count_doors_left", 1]]),  # no door placed: a turn
-     ("go right down to the far end and stop", [["go_down_hall"], ["stop"]])],
+     ("go right down to the far end and stop", [["go_down_hall"], ["stop"]]),
+     # the same side in another word restates it: one turn
+     ("leave the room, then sharp right, starboard, and the second door on the left",
+      [["exit_room"], ["count_right", 1], ["count_doors_left", 2]]),
+     ("take the first left, port side, and go to the end", [["count_left", 1], ["go_down_hall"]]),
+     # a side spelt by ear, where only a side can stand
+     ("go out and turn write, it's the third door on your write",
+      [["exit_room"], ["count_right", 1], ["count_doors_right", 3]]),
+     # British ordinals
+     ("it's the next but one door on the left", [["count_doors_left", 2]]),
+     ("the last but one room on the right", [["last_right", 2]])],
 )  # fmt: skip
 def test_how_it_is_said(text: str, rcl: list) -> None:
     assert queue_to_json(parse(text).rcl) == rcl

@@ -170,6 +170,11 @@ def merge_blocks(blocks: Blocks) -> Blocks:
             side_pair = side_pair or (_side_first(prev) and _sides(block) == _sides(prev))
             side_pair = side_pair or (_only_ahead(block) and "ENTR" in _classes(prev))
             side_pair = side_pair or (_going_off(block) and bool(_classes(prev) & {"PATH", "ENTR"}))
+            if join != "then" and _same_side_other_word(prev, block):
+                side = next(s for s in block if s.cls == "SIDE")
+                said = Sym("FILL", side.text, side.text, side.index)
+                out[-1] = (out[-1][0], [*prev, *(said if s is side else s for s in block)])
+                continue  # "hard left, port": the sailor's word for the same side, one turn
             located = (_locating(prev) or _doors_down(prev)) and not told
             then_what = located and _then_what(block, prev)
             if side_pair or then_what:
@@ -179,6 +184,21 @@ def merge_blocks(blocks: Blocks) -> Blocks:
         told = False
         out.append((join, block))
     return _leading_after(out)
+
+
+_RESTATING = frozenset({"to", "on", "your", "the", "that", "is", "s", "side", "hand", "i", "mean"})
+
+
+def _same_side_other_word(prev: list[Sym], block: list[Sym]) -> bool:
+    """ "then hard left, port", "bear right round it, starboard", "on your left, to port":
+    a block of nothing but the same side in another word restates the side just said."""
+    said = [s for s in prev if s.cls == "SIDE"]
+    sides = [s for s in block if s.cls == "SIDE"]
+    if len(said) != 1 or len(sides) != 1 or said[0].value != sides[0].value:
+        return False
+    if said[0].text == sides[0].text:
+        return False  # "left, left": said twice in the same word may be two turns
+    return all(s.cls == "SIDE" or s.text in _RESTATING for s in block)
 
 
 def _pass_first(blocks: Blocks) -> Blocks:

@@ -75,10 +75,31 @@ def _swapped(word: str, lex: Lexicon) -> str:
     return hits[0] if len(hits) == 1 else word
 
 
+_PLACING = frozenset({"the", "to", "on", "at", "a"})  # "on the write", "to the write"
+
+
+def sound_alike(before: str, word: str, after: list[str], lex: Lexicon) -> str:
+    """A real word that sounds like a side, where only a side can stand: "turn write", "the
+    first door on your write". Spelling by ear is no slip of the keys, so edit distance
+    does not find it; "write it down" is left alone."""
+    target = lex.sound_alikes.get(word)
+    if target is None:
+        return word
+    nxt = after[0] if after else ""
+    for slot in lex.typo_slots:
+        if target in slot["targets"] and (
+            before in slot["before"] or before in _PLACING or nxt in slot["after"]
+        ):
+            return target
+    return word
+
+
 def slot_typo(before: str, word: str, after: list[str], lex: Lexicon) -> str:
     """A real word one slip from a side or an ordinal, where only that can stand: "turn
     tight", "on your lefty", "the forth one". Anywhere else ("a tight turn", "go forth")
     the word is left as it is."""
+    if word in lex.sound_alikes:
+        return sound_alike(before, word, after, lex)
     if len(word) < 4 or not word.isalpha() or lex.known_word(word):  # protection is the slot
         return word
     nxt = after[0] if after else ""
