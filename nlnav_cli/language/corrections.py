@@ -1,0 +1,110 @@
+"""A block that fixes, confirms or contrasts the decision said before it.
+
+"the third door - no, the one before it", "I mean right", "not the last one": the
+parser's loop asks these so a correction replaces a step instead of adding one.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from nlnav_cli.language.blocks import Sym
+from nlnav_cli.language.frame import Frame
+from nlnav_cli.language.lexicon import Lexicon
+from nlnav_cli.language.roles import DECISIONS, corrected_side
+from nlnav_cli.rcl import SIDES
+
+
+def confirms(block: list[Sym], got: list[Frame], side: str) -> bool:
+    """A verbless decision on the same side right after a correction says it again."""
+    if any(s.cls == "VERB" for s in block) or not all(f.action in DECISIONS for f in got):
+        return False
+    return all(f.direction == side for f in got)
+
+
+def differs(got: list[Frame], decision: Frame) -> bool:
+    """A correction that names another opening than the decision it follows."""
+    f = next((g for g in got if g.action in DECISIONS), None)
+    if f is None:
+        return False
+    return (f.action, f.direction, f.count) != (decision.action, decision.direction, decision.count)
+
+
+_REFERS = frozenset({"that", "it", "this", "last"})
+
+
+def one_before(block: list[Sym], got: list[Frame], decision: Frame) -> list[Frame]:
+    """ "the last door on the right - no, the one before that": one nearer than the
+    decision corrected (the 2nd from the end; the 2nd door after "the third")."""
+    words = [s.text for s in block]
+    k = words.index("before") if "before" in words else -1
+    if k < 0 or not _REFERS & set(words[k + 1 : k + 3]) or decision.direction not in SIDES:
+        return got
+    n = decision.count or 1
+    said = tuple(words)
+    if decision.action == "last":
+        return [Frame("last", decision.direction, n + 1, words=said)]
+    if decision.action == "count" and n > 1:
+        return [replace(decision, count=n - 1, relative=False, words=said)]
+    return got
+
+
+NEGATIONS = frozenset({"not", "never", "dont"})  # a block with one of these is negated
+
+
+def corrected(replaced: list[Frame], got: list[Frame]) -> list[Frame]:
+    """ "the third door on the left, I mean right": a correction that gives only a side
+    keeps the count it corrects."""
+    fixed = corrected_side(replaced, got)
+    return fixed if fixed is not None else got
+
+
+def contrasts(block: list[Sym], got: list[Frame]) -> bool:
+    """After a decision, a negated mention of another opening ("not the last one", "don't
+    go to the last one on the left") says which one is *not* meant: no step of its own.
+    Before any decision the same words pass openings ("don't take the first left, take
+    the second")."""
+    texts = {s.text for s in block}
+    words = [s.text for s in block if s.cls != "SEP"]
+    trailing_no = words[-1:] == ["no"]  # "the door at left no": a learner's "not the left one"
+    other = bool(texts & {"is", "are"}) and bool(texts & _OTHER_ROOM)  # "... is a different room"
+    if not texts & NEGATIONS and not trailing_no and not other:
+        return False
+    return all(f.action in ("skip", "last", "count", "note", "end_turn") for f in got)
+
+
+_OTHER_ROOM = frozenset({"different", "wrong", "another"})
+
+
+def names_the_other(block: list[Sym], got: list[Frame], decided: Frame) -> bool:
+    """After a door on one side is chosen, "the left one is music" names the door across:
+    which one it is *not*, no second step."""
+    if len(got) != 1 or got[0].action != "count" or got[0].count not in (None, 1):
+        return False
+    other = got[0].direction not in (None, decided.direction) and decided.action == "count"
+    texts = [s.text for s in block]
+    named = "is" in texts and any(s.cls == "OTHER" for s in block[texts.index("is") + 1 :])
+    across = "one" in texts[: texts.index("is")] if named else False  # "the left one", no noun
+    return other and named and across and not any(s.cls == "VERB" for s in block)
+
+
+def not_that_one(got: list[Frame], prev: Frame) -> bool:
+    """ "don't go down it", "don't take that one" right after an opening is placed: that
+    opening is passed, not entered."""
+    if prev.action != "count" or not prev.direction or prev.count not in (None, 1):
+        return False
+    words = set(got[0].words) if len(got) == 1 else set()
+    pointed = bool(words & {"it", "that", "this", "there"})  # the opening just said, no other
+    pointed = pointed and not words & {"all", "way", "end", "till", "miss", "door", "room"}
+    return (
+        pointed
+        and got[0].action in ("skip", "note")
+        and not got[0].count
+        and (got[0].direction is None)
+    )
+
+
+def corrects(block: list[Sym], lex: Lexicon) -> bool:
+    """ "I mean ...", "sorry, ...": this block replaces the one before."""
+    words = tuple(s.text for s in block)
+    return any(words[: len(p)] == p for p in lex.correction_prefixes)

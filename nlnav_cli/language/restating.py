@@ -1,0 +1,159 @@
+"""A block that says again a step already given, or only how it goes on.
+
+"take the second right, which is the one at the end", "round it to the right",
+"turn right at the second right": the same opening or corner twice must give one
+command, so the parser's loop turns such blocks into notes or merges them.
+"""
+
+from __future__ import annotations
+
+from nlnav_cli.language.blocks import Sym
+from nlnav_cli.language.frame import Frame
+from nlnav_cli.language.lexicon import Lexicon
+from nlnav_cli.language.roles import opens_restatement
+from nlnav_cli.rcl import SIDES
+
+_POSITION_ONLY = frozenset({"END", "FILL", "CTX", "SIDE", "PATH", "OTHER", "ENTR"})
+
+
+def joins_the_hall(frames: list[Frame], decision: Frame) -> bool:
+    """ "go out, turn right, and it's the first door on your right": a sideless turn right
+    after leaving a room is the way into the hallway, so what follows is a new decision."""
+    k = next((i for i in range(len(frames) - 1, -1, -1) if frames[i] is decision), None)
+    joining = decision.action == "turn" and decision.count is None
+    joining = (
+        joining
+        or decision.action == "count"
+        and decision.kind in (None, "hall")
+        and ((decision.count or 1) == 1 and (decision.loose or decision.relative or decision.bare))
+    )  # "go out, then right down the hall, and it's the first door on your right"
+    if k is None or not joining:
+        return False
+    before = [f for f in frames[:k] if f.action not in ("note", "mention")]
+    return bool(before) and before[-1].action == "exit"
+
+
+def restates(
+    block: list[Sym], got: list[Frame], decision: Frame, lex: Lexicon, opener_only: bool = False
+) -> bool:
+    """A verbless block after a decision in the same sentence that only describes it:
+    "take the second right, which is the one at the end", "the second door, near the end".
+
+    It restates when it opens with a restating marker, or says no more than where
+    the opening is (the end, the middle); a new side or count is a new step instead."""
+    if any(s.cls == "VERB" for s in block):
+        return False
+    sides = {f.direction for f in got if f.direction in SIDES}
+    if sides - {decision.direction}:
+        return False
+    doors = any(f.action in ("count", "last") and f.kind in ("door", "wide") for f in got)
+    if doors and (decision.action == "turn" or decision.kind == "hall"):
+        return False  # "turn right at the crossing, and it's the door on your right": a room
+    if opens_restatement(block, lex):
+        return True
+    if opener_only:
+        return False
+    if decision.action == "count" and "LAST" in {s.cls for s in block} and len(got) == 1:
+        return True  # "the fourth door on the right, one before the last": one door, twice
+    one = any(s.cls == "ENTR" and s.text in ("one", "ones") for s in block)
+    classes = {s.cls for s in block}
+    if one and classes & {"ORD", "LAST"} and not classes & {"NEXT", "REPEAT", "AFTER"}:
+        return True  # "the last door on the left, the fifth one"; "the next one" is another
+    classes = {s.cls for s in block}
+    where_door = decision.action in ("count", "last") and any(  # "the second door, near the end"
+        w in lex.entrance_nouns for w in decision.words
+    )
+    drives = {"to", "down", "till", "until"} & {s.text for s in block}  # "hallway to the end"
+    return where_door and not drives and "END" in classes and classes <= _POSITION_ONLY
+
+
+def places_the_last(block: list[Sym], got: list[Frame], prev: Frame, same: bool) -> bool:
+    """ "the kitchen door is in front of you, in the corner where the corridor turns
+    left": a clause that opens with "in"/"at" and says where the hall turns, right after
+    the opening it places, describes that opening."""
+    texts = [s.text for s in block if s.cls != "FILL" or s.text in ("in", "at")]
+    if not same or not texts or texts[0] not in ("in", "at", "where") or "where" not in texts:
+        return False  # "..., in the corner where it turns", "..., right where the hall turns"
+    placed = prev.action in ("cross", "count", "last")
+    return placed and all(f.action in ("bend", "end_turn") for f in got)
+
+
+def back_after_turn(block: list[Sym], join: str, prev: Frame, same_sentence: bool) -> bool:
+    """ "turn right, back down the hall towards the front door", "go left, heading back
+    to the entrance": after a turn to a side, "back" is where that way leads, no reversal."""
+    texts = {s.text for s in block}
+    if "back" not in texts or texts & {"around", "round", "turn", "about"}:
+        return False
+    sided = prev.action in ("turn", "count", "end_turn") and prev.direction in SIDES
+    return sided and same_sentence and join in (",", "and", "")
+
+
+_AT_CORNER = frozenset({"after", "past", "beyond"})
+
+
+def same_corner(block: list[Sym], bend: Frame, prev: Frame) -> bool:
+    """ "turn left at the end. The first door on your left after the corner": the corner
+    named as a place ("after the corner", no side) is the one just turned, or the one the
+    last count was counted round. "the next corner", "right again" is another one."""
+    if "REPEAT" in {s.cls for s in block}:
+        return False
+    for k, s in enumerate(block[1:], 1):
+        said = block[k - 1]  # the word before the corner: "the next corner", "the 2nd bend"
+        if s.cls == "BEND" and (said.cls == "NEXT" or said.cls == "ORD" and said.value != 1):
+            return False
+    if prev.action == "bend":
+        return True
+    placed = bend.direction is None and bool(_AT_CORNER & {s.text for s in block})
+    return placed and prev.action in ("end_turn", "count", "turn")
+
+
+def goes_there(block: list[Sym], got: list[Frame]) -> bool:
+    texts = {s.text for s in block}
+    return "there" in texts and all(f.action in ("move", "down_hall") for f in got)
+
+
+_COPULA_SUBJECTS = frozenset({"it", "that", "this", "which", "there"})
+_COPULAS = frozenset({"is", "was", "will", "be"})
+_DECIDING = frozenset({"SIDE", "ORD", "NEXT", "LAST", "CARD", "VERB"})
+
+
+def crossed_since_turn(steps: list[Frame]) -> bool:
+    """ "through the crossing, past two doors, the third door after the crossing": the
+    crossing said again is the one already crossed while the robot has only driven on."""
+    for f in reversed(steps):
+        if f.action == "cross":
+            return True
+        if f.action not in ("skip", "move", "down_hall"):
+            return False
+    return False
+
+
+def describes(block: list[Sym], got: list[Frame]) -> bool:
+    """ "it's a dead end", "that is a long hallway": a copula clause that says what a place
+    is like, with no side or count of its own, describes; it is not a step."""
+    words = [s.text for s in block if s.text not in ("okay", "so", "and", "but", "now")]
+    if len(words) < 2 or words[0] not in _COPULA_SUBJECTS or words[1] not in _COPULAS:
+        return False
+    if any(f.action in ("save", "goto") or f.kind == "ahead" for f in got):
+        return False  # "it's the door at the end": which door, not what it is like
+    return not any(s.cls in _DECIDING for s in block[2:])
+
+
+def turns_with_it(got: list[Frame]) -> bool:
+    """ "where the corridor turns, turn with it": a sideless turn right after a bend."""
+    return all(f.problem == "missing_side" and f.action == "turn" for f in got)
+
+
+_AT = frozenset({"at", "on", "into", "onto", "in"})
+
+
+def same_turn(join: str, block: list[Sym], prev: Frame, f: Frame) -> bool:
+    """A turn ("turn right", "make a right") and then, in the same clause and without a
+    verb of its own, the counted opening where it is made: "turn right at the second
+    right turn" is one command. Without "at"/"on" ("turn right 2nd right") they are two."""
+    if join != "" or any(s.cls == "VERB" for s in block) or not prev.words:
+        return False
+    turn = prev.action == "turn" or (prev.action == "count" and prev.loose and prev.count == 1)
+    if not turn or not (prev.words[-1] in _AT or block[0].text in _AT):
+        return False
+    return f.action == "count" and f.direction == prev.direction and not f.relative
