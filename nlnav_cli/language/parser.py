@@ -47,12 +47,13 @@ from nlnav_cli.language.corrections import (
     not_that_one,
     one_before,
 )
-from nlnav_cli.language.frames import Frame, block_frames, furniture_passed, said_wide
+from nlnav_cli.language.frames import Frame, block_frames
 from nlnav_cli.language.joins import PASS, continues_skip, merge_blocks
 from nlnav_cli.language.landmarks import landmark_places, landmarks_in, weigh_landmarks
 from nlnav_cli.language.lexicon import Lexicon, load_lexicon
 from nlnav_cli.language.nlp import Tok, analyse, real_words, stop_words
 from nlnav_cli.language.normalize import normalize
+from nlnav_cli.language.opening_kinds import furniture_passed, said_wide
 from nlnav_cli.language.parse_result import (
     ParseResult,
     all_courtesy,
