@@ -42,6 +42,15 @@ def test_the_third_person_is_no_form_of_a_command() -> None:
      # a side spelt by ear, where only a side can stand
      ("go out and turn write, it's the third door on your write",
       [["exit_room"], ["count_right", 1], ["count_doors_right", 3]]),
+     # round with a side is round a corner, not a U-turn
+     ("go to the end and round to the right, then the second door on your left",
+      [["down_hall_turn", "right"], ["count_doors_left", 2]]),
+     # out of a place, with no verb, leaves it
+     ("turn round, out of the bedroom, and left",
+      [["turn_around"], ["exit_room"], ["count_left", 1]]),
+     ("out into the corridor and take the first right", [["exit_room"], ["count_right", 1]]),
+     ("spin round and out of the study, go right down to the bend",
+      [["turn_around"], ["exit_room"], ["down_hall_turn", "right"]]),  # out of a door: a side
      # British ordinals
      ("it's the next but one door on the left", [["count_doors_left", 2]]),
      ("the last but one room on the right", [["last_right", 2]])],

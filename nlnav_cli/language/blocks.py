@@ -283,13 +283,24 @@ def _door_just_placed(before: list[Sym]) -> bool:
 
 
 def _just_out(before: list[Sym]) -> bool:
-    """The last step said was leaving a room: nothing but separators and fillers since."""
-    for s in reversed(before):
+    """The last step said was leaving a room: nothing but separators and fillers since
+    ("leave, go right up ..."), or the place left ("out of the kitchen, go right ...")."""
+    for k in range(len(before) - 1, -1, -1):
+        s = before[k]
         if s.cls == "VERB":
             return s.value == "exit"
+        if s.cls in ("OTHER", "ENTR", "PATH") and _left_out_of(before[:k]):
+            return True
         if s.cls not in ("SEP", "FILL"):
             return False
     return False
+
+
+def _left_out_of(before: list[Sym]) -> bool:
+    """ "out of the", "out into the": the words just before a place name that is left."""
+    texts = [s.text for s in before[-4:]]
+    k = texts.index("out") if "out" in texts else -1
+    return k >= 0 and texts[k + 1 : k + 2] in (["of"], ["into"])
 
 
 _JUST_AFTER = frozenset({"after", "past", "beyond", "before"})

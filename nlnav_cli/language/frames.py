@@ -82,6 +82,16 @@ def _before(
 _ROUND = frozenset({"around", "round"})
 
 
+def _round_to_a_side(texts: list[str], block: list[Sym]) -> bool:
+    """ "down the end and round to the left", "go round left": round with the way it goes
+    is round a corner; a U-turn has no side."""
+    for k, t in enumerate(texts):
+        if t in _ROUND:
+            rest = [s for s in block[k + 1 : k + 4] if s.text not in ("to", "the", "your")]
+            return bool(rest) and rest[0].cls == "SIDE"
+    return False
+
+
 def _bend_frames(block, classes, side, verb, dirs, base, lex, known) -> list[Frame] | None:
     """The hallway bending: "follow it round the corner to the left", "at the corner go
     right", "where the corridor turns left", "it bends right". Here "round" is not
@@ -90,6 +100,7 @@ def _bend_frames(block, classes, side, verb, dirs, base, lex, known) -> list[Fra
     texts = [s.text for s in block]
     said_round = bool(_ROUND & set(texts))
     bendy_round = said_round and (verb == "follow" or "PATH" in classes or bool(IT & set(texts)))
+    bendy_round = bendy_round or _round_to_a_side(texts, block)
     bendy_round = bendy_round and verb not in ("turn", "face", "return")
     if "BEND" not in classes and not bendy_round:
         return None

@@ -23,7 +23,7 @@ def leaving_part(block: list[Sym], verb: str | None) -> list[Sym] | None:
     elif "out" in texts:
         k = texts.index("out")
         after = block[k + 1 : k + 4]
-        if not any(s.cls == "ENTR" for s in after):
+        if not any(s.cls == "ENTR" for s in after) and not _out_of_a_place(block, k, verb):
             return None
         drop = {k}
     else:
@@ -34,7 +34,38 @@ def leaving_part(block: list[Sym], verb: str | None) -> list[Sym] | None:
             drop.add(k)
         if k > min(drop) and s.cls == "OTHER" and k > 0 and block[k - 1].cls == "ENTR":
             drop.add(k)  # "out of room B"
+        if k > min(drop) and _the_place_left(block, k, out_at):
+            drop.add(k)  # "out of the kitchen", "out into the hall"
     return [s for k, s in enumerate(block) if k not in drop]
+
+
+_INTO = frozenset({"into", "onto", "in"})
+
+
+def _out_of_a_place(block: list[Sym], k: int, verb: str | None) -> bool:
+    """ "turn round, out of the kitchen, and go right", "out into the hall and turn left":
+    with no other verb, "out of" a place or "out into" a hallway is leaving the room."""
+    if verb not in (None, "go"):
+        return False
+    nxt = [s for s in block[k + 1 : k + 5] if s.text not in ("the", "this", "that", "your")]
+    if len(nxt) < 2:
+        return False
+    if nxt[0].text == "of":
+        return nxt[1].cls in ("OTHER", "ENTR") and nxt[1].value in ("NOUN", "PROPN", nxt[1].value)
+    return nxt[0].text in _INTO and nxt[1].cls == "PATH"
+
+
+def _the_place_left(block: list[Sym], k: int, out_at: int) -> bool:
+    """The words that name where "out of"/"out into" leads, up to its noun."""
+    if out_at >= len(block) or k <= out_at or k > out_at + 4:
+        return False
+    between = [s.text for s in block[out_at + 1 : k]]
+    if not between or between[0] not in {"of", *_INTO}:
+        return False
+    if any(s.cls in ("OTHER", "ENTR", "PATH") for s in block[out_at + 1 : k]):
+        return False  # past the noun: "out of the kitchen on the left" keeps its side
+    s = block[k]
+    return s.text in _INTO or s.cls in ("FILL", "OTHER", "ENTR", "PATH")
 
 
 def door_on_side(block: list[Sym]) -> bool:
