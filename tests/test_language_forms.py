@@ -51,6 +51,12 @@ def test_the_third_person_is_no_form_of_a_command() -> None:
      ("out into the corridor and take the first right", [["exit_room"], ["count_right", 1]]),
      ("spin round and out of the study, go right down to the bend",
       [["turn_around"], ["exit_room"], ["down_hall_turn", "right"]]),  # out of a door: a side
+     # where along the hall the door just chosen is: no step of its own
+     ("take the third door on the right, at the top before the wall.", [["count_doors_right", 3]]),
+     ("the first door on your left, right at the start of the corridor",
+      [["count_doors_left", 1]]),
+     ("take the first door on the left. at the end, turn right",
+      [["count_doors_left", 1], ["down_hall_turn", "right"]]),  # where the next step is
      # British ordinals
      ("it's the next but one door on the left", [["count_doors_left", 2]]),
      ("the last but one room on the right", [["last_right", 2]])],

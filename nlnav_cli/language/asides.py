@@ -48,6 +48,21 @@ def locates(block: list[Sym]) -> bool:
     return bool(words) and words[0].text in _LOCATIVE and not any(s.cls in _DECIDES for s in block)
 
 
+_AT_PLACE = frozenset({"at", "up", "near", "by", "before", "towards", "toward"})
+
+
+def at_a_place(block: list[Sym], lex: Lexicon) -> bool:
+    """ "..., at the top before the wall", "right at the start of the passage": where along
+    the hall the opening just chosen is, with no verb, side or count of its own."""
+    words = [s for s in block if s.text not in LEAD_FILLERS and s.cls != "FILL" or s.cls == "DIR"]
+    if not words or words[0].text not in _AT_PLACE or any(s.cls in _DECIDES for s in block):
+        return False
+    texts = {s.text for s in block}
+    if texts & {"to", "till", "until"}:
+        return False  # "up to the top": a drive
+    return "END" in {s.cls for s in block} or bool(lex.position_nouns & texts)
+
+
 def apposition(block: list[Sym]) -> bool:
     """ "..., the big double door", "..., that room": the opening just chosen, named again."""
     if not any(s.cls == "ENTR" for s in block):

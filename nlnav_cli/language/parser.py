@@ -23,6 +23,7 @@ from nlnav_cli.language.answers import place_answer
 from nlnav_cli.language.asides import (
     SENTENCE_JOINS,
     apposition,
+    at_a_place,
     bare_name_said,
     explains_goto,
     how_far,
@@ -135,6 +136,17 @@ def parse_many(
     return out
 
 
+def _places_the_door(frames: list[Frame], blocks: list[tuple[str, list[Sym]]], k: int) -> bool:
+    """ "the second door on the left, at the top before the wall": said right after a door is
+    chosen and with no step after it in the sentence; "..., at the end | turn left" locates
+    the next step instead."""
+    if not frames or frames[-1].action not in ("count", "last"):
+        return False
+    if k + 1 >= len(blocks) or blocks[k + 1][0] in SENTENCE_JOINS:
+        return True
+    return not any(s.cls in ("VERB", "SIDE", "ORD", "NEXT", "LAST") for s in blocks[k + 1][1])
+
+
 def parse_tokens(
     text: str,
     toks: tuple[Tok, ...],
@@ -179,7 +191,8 @@ def parse_tokens(
         negated_before = negated
         dangling = bool(block) and block[-1].text in NEGATIONS
         got = block_frames(body, lex, known, side_hint=side_hint)
-        where_it_is = locates(block) or how_far(block)
+        placing = at_a_place(block, lex) and _places_the_door(frames, blocks, k)
+        where_it_is = locates(block) or how_far(block) or placing
         if (
             got
             and where_it_is
@@ -302,7 +315,7 @@ def parse_tokens(
         asks = not is_courtesy(block) or unknown_verb(join, block, toks, lex)
         steered = DECISIONS | {"bend", "cross", "down_hall"}  # "take the bend, not the door"
         asks = asks and not (negated and any(f.action in steered for f in frames))
-        placed = locates(block) or apposition(block)  # where or what the opening just chosen is
+        placed = locates(block) or apposition(block) or placing  # where or what the opening is
         listed = marked and join == "and" and not got and only_nouns(block, toks)
         if listed:  # "past the kitchen and the bathroom": a second landmark of the same kind
             marks.append((marks[-1][0], " ".join(s.text for s in block), marks[-1][2]))

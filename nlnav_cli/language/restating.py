@@ -64,7 +64,9 @@ def restates(
         w in lex.entrance_nouns for w in decision.words
     )
     drives = {"to", "down", "till", "until"} & {s.text for s in block}  # "hallway to the end"
-    return where_door and not drives and "END" in classes and classes <= _POSITION_ONLY
+    at_a_place = "END" in classes or bool(lex.position_nouns & {s.text for s in block})
+    up = {s.cls for s in block if s.text != "up" and s.cls != "START"}  # "..., up at the top"
+    return where_door and not drives and at_a_place and up <= _POSITION_ONLY
 
 
 def places_the_last(block: list[Sym], got: list[Frame], prev: Frame, same: bool) -> bool:
