@@ -164,6 +164,16 @@ def test_naming_another_place_while_waiting_names_that_place(fresh: Session) -> 
     assert "kitchen" in fresh.kb and fresh.pending is None
 
 
+def test_naming_the_persons_room_answers_where_they_are(fresh: Session) -> None:
+    """ "Where is Tom?" and then "this is Tom's room": Tom is here, the question is answered."""
+    assert fresh.handle("please take this cup to Mr. Lee").question == say(
+        "chat.where_is_person", person="Lee"
+    )
+    r = fresh.handle("great, this is Mr. Lee's office")
+    assert ("save_location", "lee") in r.rcl and "lee" in fresh.kb and fresh.pending is None
+    assert fresh.handle("that's the one, thanks").kind == Kind.ANSWER  # an acknowledgement
+
+
 def test_preview_mode_shows_the_queue_and_waits(fresh: Session) -> None:
     fresh.handle(":confirm on")
     try:

@@ -48,6 +48,10 @@ def test_meta_commands_said_in_words() -> None:
     assert meta_of("help", W) == "help" and meta_of("bye!", W) == "quit"
     assert meta_of("what places do you know", W) == "places"
     assert meta_of("exit the room", W) is None and meta_of("go to the help desk", W) is None
+    assert meta_of("Where are you now, buddy?", W) == "where"  # a short aside around it
+    assert meta_of("where you are now?", W) == "where"  # a learner's word order
+    assert meta_of("where are you, go to the lab", W) is None  # directions are no aside
+    assert meta_of("help, go left", W) is None  # only "where", which moves nothing
 
 
 def test_stop_words() -> None:

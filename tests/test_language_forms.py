@@ -63,3 +63,38 @@ def test_the_third_person_is_no_form_of_a_command() -> None:
 )  # fmt: skip
 def test_how_it_is_said(text: str, rcl: list) -> None:
     assert queue_to_json(parse(text).rcl) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl", "persons"),
+    [("Would you be so kind as to bring this letter to Frau Weber?",
+      [["go_to_location", "weber"]], ("weber",)),
+     ("your job is to deliver this box to the boss", [["go_to_location", "boss"]], ("boss",)),
+     ("bring this to Jin", [["go_to_location", "jin"]], ("jin",)),  # "jin" tagged a verb
+     ("Take the other letter to Mrs. Ito too.", [["go_to_location", "ito"]], ("ito",)),
+     ("go to Mrs. Ito", [["go_to_location", "ito"]], ("ito",)),  # as the errand named her
+     ("Now take it back to Grandpa's bedroom.", [["go_to_location", "grandpa bedroom"]], ()),
+     ("Go to Dr. Ruiz's office please", [["go_to_location", "doctor ruiz office"]], ())],
+)  # fmt: skip
+def test_errands_and_people(text: str, rcl: list, persons: tuple) -> None:
+    got = parse(text)
+    assert queue_to_json(got.rcl) == rcl and got.persons == persons
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("This corridor is the east wing.", [["save_location", "east wing"]]),
+     ("yes, this is the pantry", [["save_location", "pantry"]]),
+     ("This spot right here is the charging corner.", [["save_location", "charging corner"]]),
+     ("The name of this room is the archive.", [["save_location", "archive"]]),
+     ("Thanks, that's everything.", [])],
+)  # fmt: skip
+def test_naming(text: str, rcl: list) -> None:
+    assert queue_to_json(parse(text).rcl) == rcl
+
+
+def test_only_saying_it_got_there_is_an_acknowledgement() -> None:
+    for text in ("Great, that's the one.", "perfect, that is exactly the room", "yes that's it!"):
+        got = parse(text)
+        assert got.courtesy and not got.rcl and not got.unknown, text
+    assert parse("that is the kitchen").rcl  # a naming, not an acknowledgement

@@ -285,6 +285,8 @@ class Session:
             q = say("chat.ask_how")
             msg = f"{say('chat.unknown_place', place=place)} {q}"
             return Plan(self.reply(line, Kind.DIRECTIONS, msg, question=q, **base))
+        queue = self._their_room(queue)
+        base["rcl"] = tuple(tuple(c.to_json()) for c in queue)
         place = pending_place(self.pending)
         # The answer to the question is saved at the end, unless the person names a place
         # themselves: that names that place, and the question stays (after_run asks again).
@@ -308,6 +310,17 @@ class Session:
             words = quote_words(tuple(parsed.landmarks), self.words)
             aside = say("chat.landmarks_unused", words=words)
         return self.drive_plan(line, queue, place, plan=plan, aside=aside, **base)
+
+    def _their_room(self, queue: tuple[Command, ...]) -> tuple[Command, ...]:
+        """ "That's Tom's room" while asking "Where is Tom?": naming a place after the person
+        asked about says the person is there, so the question is answered too."""
+        person = self._person_asked()
+        saved = [str(c.arg) for c in queue if c.name == "save_location"]
+        if person is None or person in saved:
+            return queue
+        if any(set(person.split()) < set(name.split()) for name in saved):
+            return (*queue, Command("save_location", person))
+        return queue
 
     def _person_asked(self) -> str | None:
         """The person the pending question is about ("Where is Miguel?"), if it is one."""

@@ -122,9 +122,29 @@ def answer_of(line: str, words: DialogWords) -> Answer | None:
     return None
 
 
+_PIECES = re.compile(r"[,;.!?]+")
+_ASIDE_WORDS = 2  # "where are you now, agent?", "are you lost? where are you"
+_WITH_ASIDES = frozenset({"where"})  # a question that moves nothing; "help, go left" is no help
+
+
 def meta_of(line: str, words: DialogWords) -> str | None:
-    """The meta-command a whole line means ("where are you?" -> "where"), else None."""
-    key = _key(line)
+    """The meta-command a whole line means ("where are you?" -> "where"), else None.
+
+    A line of a few pieces means "where" too when one piece asks it and every other is a
+    short aside ("where are you now, agent?"); a longer piece may be directions."""
+    said = _meta_phrase(_key(line), words)
+    if said is not None:
+        return said
+    pieces = [_key(p) for p in _PIECES.split(line) if _key(p)]
+    found = [m for m in (_meta_phrase(p, words) for p in pieces) if m is not None]
+    asides = [p for p in pieces if _meta_phrase(p, words) is None]
+    short = all(len(p.split()) <= _ASIDE_WORDS for p in asides)
+    if len(set(found)) == 1 and found[0] in _WITH_ASIDES and short:
+        return found[0]
+    return None
+
+
+def _meta_phrase(key: str, words: DialogWords) -> str | None:
     return words.meta_phrases.get(key) or words.meta_phrases.get(
         " ".join(w for w in key.split() if w not in words.filler)
     )

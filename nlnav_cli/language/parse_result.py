@@ -88,6 +88,27 @@ def all_courtesy(syms: tuple[Sym, ...], toks: tuple[Tok, ...], lex: Lexicon) -> 
     )
 
 
+_AFFIRMING = frozenset({"yes", "yeah", "yep", "yup", "exactly", "indeed", "right", "ok", "okay"})
+
+
+def all_confirming(
+    blocks: list[tuple[str, list[Sym]]], toks: tuple[Tok, ...], lex: Lexicon
+) -> bool:
+    """ "Great, that's the one.", "Perfect, that is exactly the room.": a whole message
+    that only says the robot got there is an acknowledgement, like thanks; "that is the
+    kitchen" names the place instead (a naming, not this)."""
+    confirmed = False
+    for _, block in blocks:
+        words = [s.text for s in block if s.text not in _AFFIRMING and s.cls != "SEP"]
+        if not words:
+            continue
+        if tuple(words) in lex.confirm_phrases:
+            confirmed = True
+        elif not all_courtesy(tuple(block), toks, lex):
+            return False
+    return confirmed
+
+
 def persons_named(frames: list[Frame], text: str, known: frozenset[str]) -> tuple[str, ...]:
     """Go-to destinations that are people: said as one ("my husband Frank") or written
     with a capital and no article ("take this pen to Miguel")."""

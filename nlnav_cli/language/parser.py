@@ -57,6 +57,7 @@ from nlnav_cli.language.normalize import normalize
 from nlnav_cli.language.opening_kinds import furniture_passed, said_wide
 from nlnav_cli.language.parse_result import (
     ParseResult,
+    all_confirming,
     all_courtesy,
     is_small_talk,
     persons_named,
@@ -352,7 +353,10 @@ def parse_tokens(
     small_talk = is_small_talk(all_syms, frames, lex)
     if small_talk:  # never drive on "how is your day going?"
         rcl, frames, unknown = (), [], []
-    courtesy = not rcl and all_courtesy(all_syms, toks, lex)
+    courtesy = not rcl and (
+        all_courtesy(all_syms, toks, lex)
+        or all_confirming(split_blocks_with_joins(all_syms), toks, lex)
+    )
     if not rcl and not unknown and not courtesy:  # nothing understood: say which words
         unknown = [
             w
