@@ -1,5 +1,5 @@
 from __future__ import annotations
 
-from nlnav_cli.cli import main
+from nlnav_cli.cli import run
 
-raise SystemExit(main())
+raise SystemExit(run())
