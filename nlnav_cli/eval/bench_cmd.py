@@ -167,17 +167,23 @@ model.load()
 
 def _process_s(
     argv: list[str], stdin: str | None = None, repeats: int = 3, env: dict[str, str] | None = None
-) -> float:
-    """Best of N wall times of a whole process (launch to exit), after one run not counted."""
-    best = math.inf
+) -> tuple[float, float]:
+    """Best of N wall times of a whole process (launch to exit), after one run not counted,
+    and the best of its CPU times (user + system, from the children's rusage): CPU time
+    moves far less with the machine's load than wall time does."""
+    best = best_cpu = math.inf
     for i in range(repeats + 1):
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.perf_counter()
         subprocess.run(
             argv, input=stdin, capture_output=True, text=True, check=False, timeout=120, env=env
         )
+        wall = time.perf_counter() - t0
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
         if i:
-            best = min(best, time.perf_counter() - t0)
-    return best
+            best, best_cpu = min(best, wall), min(best_cpu, cpu)
+    return best, best_cpu
 
 
 def warm_env(cache_dir: str) -> dict[str, str]:
@@ -197,14 +203,20 @@ def measure_processes() -> dict[str, float]:
     py = sys.executable
     with tempfile.TemporaryDirectory(prefix="nlnav-pyc-") as cache:
         env = warm_env(cache)
-        floor = _process_s([py, "-c", SPACY_FLOOR], env=env)
-        parse = _process_s([py, "-m", "nlnav_cli", "parse", "take the second left"], env=env)
-        first = _process_s([py, "-m", "nlnav_cli"], stdin="moonwalk\n", env=env)
+        floor, floor_cpu = _process_s([py, "-c", SPACY_FLOOR], env=env)
+        parse, parse_cpu = _process_s(
+            [py, "-m", "nlnav_cli", "parse", "take the second left"], env=env
+        )
+        first, first_cpu = _process_s([py, "-m", "nlnav_cli"], stdin="moonwalk\n", env=env)
     return {
         "spacy_load_floor_s": floor,
         "parse_process_s": parse,
         "parse_process_vs_floor": parse / floor,
         "first_answer_s": first,
+        "first_answer_vs_floor": first / floor,
+        "spacy_load_floor_cpu_s": floor_cpu,
+        "parse_process_cpu_s": parse_cpu,
+        "first_answer_cpu_s": first_cpu,
     }
 
 
@@ -353,6 +365,10 @@ LABELS = {
     "parse_process_s": ("nlnav parse TEXT, whole process", "s"),
     "parse_process_vs_floor": ("nlnav parse / bare spaCy load", "x"),
     "first_answer_s": ("printf 'moonwalk\\n' | nlnav, whole process", "s"),
+    "first_answer_vs_floor": ("first answer / bare spaCy load", "x"),
+    "spacy_load_floor_cpu_s": ("floor: bare spaCy load, CPU time", "s"),
+    "parse_process_cpu_s": ("nlnav parse TEXT, CPU time", "s"),
+    "first_answer_cpu_s": ("first answer, CPU time", "s"),
     "sim_floor_rtf": ("floor: bare pybullet steps of the house", "x"),
     "sim_rtf": ("simulated / wall time, 3 study paths", "x"),
     "sim_rtf_vs_floor": ("sim_rtf / its floor", ""),
