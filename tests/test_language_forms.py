@@ -57,6 +57,13 @@ def test_the_third_person_is_no_form_of_a_command() -> None:
       [["count_doors_left", 1]]),
      ("take the first door on the left. at the end, turn right",
       [["count_doors_left", 1], ["down_hall_turn", "right"]]),  # where the next step is
+     # the hall's own way, said with a pronoun for it, is a bend
+     ("follow the corridor, it goes to the right, then the first door on your left",
+      [["down_hall_turn", "right"], ["count_doors_left", 1]]),
+     ("go along the hall, he turns to the left, and go until the end",
+      [["down_hall_turn", "left"], ["go_down_hall"]]),
+     ("in the hall go left, first door on the right",
+      [["turn_left"], ["count_doors_right", 1]]),  # an order, not the hall's way
      # British ordinals
      ("it's the next but one door on the left", [["count_doors_left", 2]]),
      ("the last but one room on the right", [["last_right", 2]])],

@@ -185,6 +185,9 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("END", "end", w, i)  # "where the hall stops at a wall": its end
         if w in ("turns", "turn") and subject and not placed:
             sym = Sym("BEND", "verb", w, i)  # "the hall turns left", "where it turns"
+        pronoun = prev is not None and prev.text in _IT_SUBJECTS
+        if w in _GOES and subject and (pronoun or w != "go") and _side_soon(toks, i + 1):
+            sym = Sym("BEND", "verb", w, i)  # "follow the hall, it goes to the left"
         if sym.cls == "VERB" and w.endswith("ing") and _modifies_a_noun(out, toks, i):
             sym = Sym("OTHER", "NOUN", w, i)  # "the waiting area", "your dining room": a name
         if w == "step" and _list_marker(out, toks, i + 1):
@@ -225,6 +228,15 @@ def _modifies_a_noun(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
 
 _PLACED_IN = frozenset({"in", "into", "at", "on"})  # "in the hall turn right": you turn there
 _BEND_SUBJECTS = frozenset({"it", "hall", "hallway", "corridor", "passage", "which", "that"})
+_BEND_SUBJECTS |= {"he", "she"}  # "the corridor, he turns left": a learner's gendered noun
+_GOES = frozenset({"go", "goes", "went", "runs", "heads", "leads", "swings", "veers"})
+_IT_SUBJECTS = frozenset({"it", "he", "she", "which", "that"})  # "in the hall go right" turns
+
+
+def _side_soon(toks: tuple[Tok, ...], i: int) -> bool:
+    """A side right after the verb ("it goes left", "it goes to the left"), nothing else."""
+    rest = [t.text for t in toks[i : i + 4] if t.text not in ("to", "the", "round", "around")]
+    return bool(rest) and rest[0] in ("left", "right")  # "goes off to the right": a branch
 # After "right", these make it "all the way" / "just": "right at the end", "right there".
 _INTENSIFIED = frozenset(
     {"there", "here", "near", "at", "by", "before", "after", "next", "across", "opposite"}
