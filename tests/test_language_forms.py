@@ -64,6 +64,10 @@ def test_the_third_person_is_no_form_of_a_command() -> None:
       [["down_hall_turn", "left"], ["go_down_hall"]]),
      ("in the hall go left, first door on the right",
       [["turn_left"], ["count_doors_right", 1]]),  # an order, not the hall's way
+     # "one of the doors" is any one of them, no count
+     ("turn round and go out through one of the doors, then turn left",
+      [["turn_around"], ["exit_room"], ["count_left", 1]]),
+     ("go two doors down and it's on the right", [["count_doors_right", 2]]),
      # British ordinals
      ("it's the next but one door on the left", [["count_doors_left", 2]]),
      ("the last but one room on the right", [["last_right", 2]])],
