@@ -159,9 +159,10 @@ def _beside(ax: np.ndarray, lat: np.ndarray) -> float:
 def obstacle_ahead(view: View, bumper_m: float, half_lane_m: float) -> bool:
     """True when what stops the robot is an obstacle, not the end of the hallway.
 
-    The hits are chained in scan order (neighbours closer than 0.15 m belong to
-    one surface). An end wall, even seen at a slant, is a long chain joined to
-    the side walls; an obstacle is a short one: under 0.9 m across.
+    The hits are chained in scan order (a hit closer than 0.15 m to one of the next
+    ``CHAIN_SKIP`` hits belongs to the same surface: a beam or two thrown off by lidar noise
+    does not cut an end wall in pieces). An end wall, even seen at a slant, is a long chain
+    joined to the side walls; an obstacle is a short one: under 0.9 m across.
     """
     x, y = view.bx, view.by
     if x.size < 3:
@@ -171,23 +172,35 @@ def obstacle_ahead(view: View, bumper_m: float, half_lane_m: float) -> bool:
         return False
     idx = np.nonzero(lane)[0]
     k = int(idx[np.argmin(x[idx])])  # the nearest point in the swept lane
-    step = np.hypot(np.diff(x, append=x[:1]), np.diff(y, append=y[:1]))  # i -> i+1 (wraps)
     n = x.size
-    lo = hi = k
-    for _ in range(n):  # walk back while joined
-        prev = (lo - 1) % n
-        if step[prev] >= 0.15 or prev == hi:
-            break
-        lo = prev
-    for _ in range(n):  # walk forward while joined
-        if step[hi] >= 0.15 or (hi + 1) % n == lo:
-            break
-        hi = (hi + 1) % n
-    members = np.arange(lo, lo + ((hi - lo) % n) + 1) % n
-    span = float(np.hypot(np.ptp(x[members]), np.ptp(y[members])))
+    skip = min(CHAIN_SKIP, n - 1)
+
+    def joined(i: int, sign: int) -> int | None:
+        """The farthest of the next ``skip`` hits (scan order ``sign``) joined to hit i."""
+        for d in range(skip, 0, -1):
+            j = (i + sign * d) % n
+            if math.hypot(x[j] - x[i], y[j] - y[i]) < 0.15:
+                return j
+        return None
+
+    members = {k}
+    for sign in (-1, 1):  # walk back, then forward, while joined
+        i = k
+        while len(members) < n:
+            j = joined(i, sign)
+            if j is None or j in members:
+                break
+            members.add(j)  # not the beams skipped: a stray one may reach far behind
+            i = j
+    sel = np.fromiter(members, dtype=int)
+    span = float(np.hypot(np.ptp(x[sel]), np.ptp(y[sel])))
     return span < 0.9
 
 
+CHAIN_SKIP = 3  # hits of one surface may have up to two noisy beams between them
+
+
+BESIDE_AHEAD_M = 0.1  # beside the robot: up to just past the bumper (waffle_pi: 0.077 m)
 JAMB_OUT_M = 0.2  # a door's jamb this far past the hallway's wall line (a wall's thickness)
 ACROSS_M = 0.25  # ...with the wall across running on past the jamb at least this far
 
@@ -206,7 +219,9 @@ def doorway_ahead(view: View, half_width_m: float, corridor_max_m: float) -> flo
     checked while the robot is in a hallway (both walls within ``corridor_max_m``).
     """
     ax, ay = view.ax, view.ay
-    here = (ax > -0.3) & (ax < 0.25) & (np.abs(ay) < 1.6)
+    # the hallway's width beside the body, not up to a wall across just ahead: close to a
+    # room's door, that wall's face (0.3 m off, lidar noise 0.05 m) would read as a 1 m hall
+    here = (ax > -0.3) & (ax < BESIDE_AHEAD_M) & (np.abs(ay) < 1.6)
     ys = ay[here]
     neg, pos = ys[ys < 0.0], ys[ys > 0.0]
     lo0 = float(neg.max()) if neg.size else -1.6
