@@ -67,8 +67,19 @@ def new_counter(
     """
     counter = SideCounter(side, drv.params)
     view = drv.sense()
-    if not seed or in_door_frame(view.bx, view.by):
+    if in_door_frame(view.bx, view.by):
+        counter.from_s = drv.along(view)[0] - OUT_OF_DOOR_M
         return counter  # the jambs beside are the door the robot stands in, not one to count
+    if not seed:
+        # out of a doorless opening wider than a door, the jambs are too far off for the side
+        # beams to show them, as they do from a door's frame: the jamb is the baseline, so the
+        # hallway running on beyond it counts, as it does out of a door ("out, first right")
+        jamb = jamb_beside(view.ax, view.ay, side, drv.params.far_side_m)
+        if jamb is not None:
+            s, l_robot = drv.along(view)
+            counter.baseline(s, jamb, l_robot)
+            counter.from_s = s - OUT_OF_DOOR_M
+        return counter
     far = drv.params.far_side_m
     wall = straight_wall(view.ax, view.ay, side, far, one_way=True, behind_too=after_s is None)
     extended = False
@@ -116,6 +127,27 @@ def new_counter(
         counter.seed(op, s, l_robot)
         counter.pending_far = open_on  # found as the robot drives on (pass_X stops past it)
     return counter
+
+
+OUT_OF_DOOR_M = 0.4  # facing out of a doorway: the room behind ends this close behind
+JAMB_FACE_M = 0.25  # a jamb's end face is a wall thick along the axis (0.1 m), with slack
+
+
+def jamb_beside(ax: np.ndarray, ay: np.ndarray, side: str, far_m: float) -> float | None:
+    """Lateral distance to a jamb abreast of the robot on ``side`` (within ``far_m``), or None.
+
+    The nearest hits beside the body (from just behind it to just ahead), if they lie on a
+    short face along the axis: the end of the wall the robot has just come through, not a
+    wall that runs along the way."""
+    lat = (1.0 if side == "left" else -1.0) * ay
+    sel = (ax > -0.35) & (ax < 0.1) & (lat > 0.05) & (lat < far_m)
+    if np.count_nonzero(sel) < 3:
+        return None
+    d = float(np.min(lat[sel]))
+    face = (lat > 0.05) & (lat < d + 0.05) & (np.abs(ax) < 1.0)
+    if np.count_nonzero(face & sel) < 3 or float(np.ptp(ax[face])) > JAMB_FACE_M:
+        return None
+    return d
 
 
 def corner_door(
@@ -445,7 +477,10 @@ def _last_read(
     seen_to = max((o.far_s for o in counter.openings if math.isfinite(o.far_s)), default=-math.inf)
     gaps = side_gaps(drv, counter, side, view, end_x)
     later = [o for o in gaps if o.near_s > seen_to - 0.1 and o.far_s > s - 0.3]
-    if not seed:  # not the room just left, beside where the robot started
+    # facing out of a doorway, the room just left is behind it (not a way on: "out, the last
+    # on the left" is along the hallway); else not the room beside where the robot started
+    later = [o for o in later if o.near_s >= counter.from_s]
+    if not seed and not math.isfinite(counter.from_s):
         later = [o for o in later if not o.near_s - 0.1 <= s_start <= o.far_s + 0.1]
     counted = [o for o in counter.openings if not any(_overlap(o, g) for g in later)]
     every = counted + later

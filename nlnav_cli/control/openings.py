@@ -66,6 +66,9 @@ class SideCounter:
         self.evidence: list[KindEvidence] = []  # per opening, what was seen through it
         self.pending_far = False  # the last opening's far jamb is not seen yet
         self.threshold_m = math.inf
+        # facing out of a doorway (standing in it, or just out of a wide one): what opens
+        # before this point on the axis is the room behind it, not along the way
+        self.from_s = -math.inf
 
     def wall_distance(self, s: float, l_robot: float) -> float | None:
         """Distance from the robot to the side wall line (robust over the recent window).
@@ -133,6 +136,11 @@ class SideCounter:
         self.pending_far = not math.isfinite(far_x)
         self._look_through(s, l_robot, ax, ay, first=len(self.openings) - 1)
         return op
+
+    def baseline(self, s: float, wall_m: float, l_robot: float) -> None:
+        """Start with ``wall_m`` as the side's wall line, armed: what opens beyond it counts."""
+        self._add_wall(s, wall_m, l_robot)
+        self.armed = True
 
     def seed(self, op: Opening, s: float, l_robot: float) -> None:
         """Start with ``op`` counted (the robot is beside it); its wall is the baseline."""
