@@ -161,8 +161,9 @@ def obstacle_ahead(view: View, bumper_m: float, half_lane_m: float) -> bool:
 
     The hits are chained in scan order (a hit closer than 0.15 m to one of the next
     ``CHAIN_SKIP`` hits belongs to the same surface: a beam or two thrown off by lidar noise
-    does not cut an end wall in pieces). An end wall, even seen at a slant, is a long chain
-    joined to the side walls; an obstacle is a short one: under 0.9 m across.
+    does not cut an end wall in pieces), from each of the nearest few hits in the swept lane
+    (the very nearest may be a stray beam itself). An end wall, even seen at a slant, is a
+    long chain joined to the side walls; an obstacle is a short one: under 0.9 m across.
     """
     x, y = view.bx, view.by
     if x.size < 3:
@@ -171,7 +172,6 @@ def obstacle_ahead(view: View, bumper_m: float, half_lane_m: float) -> bool:
     if not lane.any():
         return False
     idx = np.nonzero(lane)[0]
-    k = int(idx[np.argmin(x[idx])])  # the nearest point in the swept lane
     n = x.size
     skip = min(CHAIN_SKIP, n - 1)
 
@@ -183,21 +183,26 @@ def obstacle_ahead(view: View, bumper_m: float, half_lane_m: float) -> bool:
                 return j
         return None
 
-    members = {k}
-    for sign in (-1, 1):  # walk back, then forward, while joined
-        i = k
-        while len(members) < n:
-            j = joined(i, sign)
-            if j is None or j in members:
-                break
-            members.add(j)  # not the beams skipped: a stray one may reach far behind
-            i = j
-    sel = np.fromiter(members, dtype=int)
-    span = float(np.hypot(np.ptp(x[sel]), np.ptp(y[sel])))
-    return span < 0.9
+    def span(k: int) -> float:
+        members = {k}
+        for sign in (-1, 1):  # walk back, then forward, while joined
+            i = k
+            while len(members) < n:
+                j = joined(i, sign)
+                if j is None or j in members:
+                    break
+                members.add(j)  # not the beams skipped: a stray one may reach far behind
+                i = j
+        sel = np.fromiter(members, dtype=int)
+        return float(np.hypot(np.ptp(x[sel]), np.ptp(y[sel])))
+
+    # from the nearest few hits in the swept lane: the very nearest may be a stray beam
+    nearest = idx[np.argsort(x[idx])[:CHAIN_STARTS]]
+    return max(span(int(k)) for k in nearest) < 0.9
 
 
 CHAIN_SKIP = 3  # hits of one surface may have up to two noisy beams between them
+CHAIN_STARTS = 3  # chains are walked from this many of the nearest hits in the lane
 
 
 BESIDE_AHEAD_M = 0.1  # beside the robot: up to just past the bumper (waffle_pi: 0.077 m)
