@@ -67,18 +67,18 @@ def new_counter(
     """
     counter = SideCounter(side, drv.params)
     view = drv.sense()
-    if in_door_frame(view.bx, view.by):
-        counter.from_s = drv.along(view)[0] - OUT_OF_DOOR_M
-        return counter  # the jambs beside are the door the robot stands in, not one to count
-    if not seed:
-        # out of a doorless opening wider than a door, the jambs are too far off for the side
-        # beams to show them, as they do from a door's frame: the jamb is the baseline, so the
-        # hallway running on beyond it counts, as it does out of a door ("out, first right")
+    in_frame = in_door_frame(view.bx, view.by)
+    if in_frame or not seed:
+        # the jambs beside are the door the robot stands in (or the room's it just left), not
+        # one to count, but the first wall: the hallway running on beyond counts ("out, first
+        # right"). The side beams show them only from deep in a narrow door's frame: not from
+        # its edge, nor out of a doorless opening wider than a door, so they are read here.
         jamb = jamb_beside(view.ax, view.ay, side, drv.params.far_side_m)
         if jamb is not None:
             s, l_robot = drv.along(view)
             counter.baseline(s, jamb, l_robot)
-            counter.from_s = s - OUT_OF_DOOR_M
+        if in_frame or jamb is not None:
+            counter.from_s = drv.along(view)[0] - OUT_OF_DOOR_M
         return counter
     far = drv.params.far_side_m
     wall = straight_wall(view.ax, view.ay, side, far, one_way=True, behind_too=after_s is None)
