@@ -94,6 +94,11 @@ def new_counter(
             if wall is not None and wall + across > drv.params.corridor_max_m:
                 wall = None
             extended = wall is not None
+    if wall is None and after_s is None and _at_end(drv, view):
+        # put at a hallway's end (go_down_hall), where it turns to this side: the side's wall
+        # runs on behind only, and the opening beside reaches the end wall ("to the end, then
+        # the first right" is the bend's way, as the oracle's opening beside)
+        wall = straight_wall(-view.ax, view.ay, side, far, behind_too=False)
     if wall is None:
         return counter
     s, l_robot = drv.along(view)
@@ -148,6 +153,15 @@ def jamb_beside(ax: np.ndarray, ay: np.ndarray, side: str, far_m: float) -> floa
     if np.count_nonzero(face & sel) < 3 or float(np.ptp(ax[face])) > JAMB_FACE_M:
         return None
     return d
+
+
+def _at_end(drv: Driver, view: View) -> bool:
+    """The robot stands where go_down_hall stops: the end wall ``end_gap_m`` ahead."""
+    gap = front_gap(view.bx, view.by, drv.limits, drv.params.guard_margin_m)
+    return gap <= drv.params.end_gap_m + AT_END_TOL_M
+
+
+AT_END_TOL_M = 0.1  # (go_down_hall stops within a centimetre or two of end_gap_m)
 
 
 def corner_door(

@@ -31,6 +31,7 @@ import numpy as np
 from nlnav_cli.control.behaviours.junction import INTO_M
 from nlnav_cli.control.contracts import Failure, PlaceBook, RobotState, RunResult
 from nlnav_cli.control.counting import CORNER_BEHIND_M
+from nlnav_cli.control.drive import SHORT_TOLERANCE_M
 from nlnav_cli.eval.exits import in_hallway, nearest_exit
 from nlnav_cli.eval.floor import heading_index
 from nlnav_cli.eval.goto import path_between
@@ -142,7 +143,6 @@ class SymbolicExecutor:
     def _one(self, cmd: Command, saved: list[str], seed: bool = True) -> None:
         r, name, arg = self.robot, cmd.name, cmd.arg
         self._seed = seed
-        p = r.graph.params
         if name == "stop":
             return
         if name == "cross_junction" and self.today:
@@ -154,9 +154,7 @@ class SymbolicExecutor:
                 r.step_out()
             r.h = (r.h + {"turn_left": 1, "turn_right": -1, "turn_around": 2}[name]) % 4
         elif name == "move_forward":
-            leg = r.leg()
-            dist = min(float(arg) if arg else p.default_forward_m, p.max_forward_m)
-            r.along(leg, min(leg.start_m + dist, r.stop_at(leg, p.stop_gap_m, doorway_ends=False)))
+            self._forward(float(arg) if arg else None)
         elif name.startswith("count_"):
             kind = {"doors": ("door", "wide"), "halls": ("hall",), "wide": ("wide",)}.get(
                 name.split("_")[1]
@@ -192,6 +190,23 @@ class SymbolicExecutor:
             self._go_to(str(arg))
         else:
             raise _Fail("robot.unknown_command", name=name)
+
+    def _forward(self, asked: float | None) -> None:
+        """The controller's ``drive.move_forward``: the distance asked, or up to what is ahead,
+        failing as it does when a wall stops it short (without a distance: not moving at all)."""
+        r, p = self.robot, self.robot.graph.params
+        leg = r.leg()
+        dist = min(asked if asked is not None else p.default_forward_m, p.max_forward_m)
+        wall = r.stop_at(leg, p.stop_gap_m, doorway_ends=False)
+        r.along(leg, min(leg.start_m + dist, wall))
+        driven = min(dist, wall - leg.start_m)
+        short_of = dist - SHORT_TOLERANCE_M if asked is not None else SHORT_TOLERANCE_M
+        if wall < leg.start_m + dist and driven < short_of:
+            if driven < SHORT_TOLERANCE_M:
+                raise _Fail("robot.no_room_ahead")
+            raise _Fail("robot.stopped_short", driven_m=driven)
+        if asked is not None and asked > p.max_forward_m + SHORT_TOLERANCE_M:
+            raise _Fail("robot.stopped_at_cap", driven_m=driven, max_m=p.max_forward_m)
 
     def _count(
         self, side: str, n: int, kinds: tuple[str, ...] | None, noun: str = "opening"
