@@ -3,7 +3,8 @@
 Out of a door's frame the jambs beside are the first wall the counter sees, so "out, first
 right" turns into the hallway running on; out of a doorless opening wider than a door the
 jamb is read from the first sweep (``counting.jamb_beside``). "Out, the last on the left"
-is along the hallway, not back into the room behind the doorway.
+is along the hallway, not back into the room behind the doorway, and so is "out, to the end,
+right". At a hallway's end the opening beside counts with the side wall behind only.
 """
 
 from __future__ import annotations
@@ -30,7 +31,18 @@ FAULTS = Faults(lidar_noise_m=0.01, odom_noise=0.02)
         # the living room's 2 m opening: the hall runs on both ways from it
         ("apartment", "in_living", [["exit_room"], ["count_right", 1]], (2.1, 2.7)),
         ("apartment", "in_living", [["exit_room"], ["last_left", 1]], (5.3, 5.9)),
-        # the study's door: the last on the left is the hall toward the bend, not the study
+        ("apartment", "in_living", [["exit_room"], ["down_hall_turn", "right"]], (2.1, 2.7)),
+        # the clinic's x-ray door, from the frame's edge into a 2.4 m hall
+        ("clinic", "in_xray", [["exit_room"], ["count_right", 1]], (16.7, 17.3)),
+        # at the end of the apartment's hall, the bend's way is the first right
+        ("apartment", "start", [["go_down_hall"], ["count_right", 1]], (1.6, 2.1)),
+        # the study's door: the last on the left, the end's right, are the hall, not the study
+        (
+            "apartment",
+            "in_study",
+            [["turn_around"], ["exit_room"], ["down_hall_turn", "right"]],
+            (6.4, 6.9),
+        ),
         ("apartment", "in_study", [["turn_around"], ["exit_room"], ["last_left", 1]], (4.5, 5.1)),
     ],
 )

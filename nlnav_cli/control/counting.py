@@ -149,10 +149,19 @@ def jamb_beside(ax: np.ndarray, ay: np.ndarray, side: str, far_m: float) -> floa
     if np.count_nonzero(sel) < 3:
         return None
     d = float(np.min(lat[sel]))
-    face = (lat > 0.05) & (lat < d + 0.05) & (np.abs(ax) < 1.0)
+    face = (lat > 0.05) & (lat < d + 0.05) & (np.abs(ax) < 0.5)  # (a hall's far wall: 0.6+)
     if np.count_nonzero(face & sel) < 3 or float(np.ptp(ax[face])) > JAMB_FACE_M:
         return None
     return d
+
+
+def facing_out_s(drv: Driver, view: View, side: str) -> float | None:
+    """Where the room behind ends on the axis when the robot faces out of a doorway (stands
+    in its frame, or has a jamb abreast on ``side``: just out of a wide one), else None."""
+    far = drv.params.far_side_m
+    if in_door_frame(view.bx, view.by) or jamb_beside(view.ax, view.ay, side, far) is not None:
+        return drv.along(view)[0] - OUT_OF_DOOR_M
+    return None
 
 
 def _at_end(drv: Driver, view: View) -> bool:
@@ -352,13 +361,17 @@ def down_hall_turn(drv: Driver, side: str, on_turn=None, *, seed: bool = True) -
     p = drv.params
     counter = SideCounter(side, p)
     s_start = drv.along()[0]
+    from_s = facing_out_s(drv, drv.sense(), side)
 
     def hook(view: View) -> bool:
         feed(drv, counter, view)
         return False
 
     follow(drv, stop_gap_m=p.end_gap_m, max_m=p.max_forward_m, on_view=hook)
-    op = end_opening(drv, counter, side, None if seed else s_start)
+    # facing out of a doorway, the room just left is behind it, and the hallway running on
+    # from its jamb is the way to turn into; else not the room beside where it started
+    not_at = None if seed or from_s is not None else s_start
+    op = end_opening(drv, counter, side, not_at, from_s)
     if op is None:
         raise CommandFailed(Failure("robot.no_turn_at_end", {"side": side}))
     counter.openings.append(op)
@@ -398,10 +411,15 @@ def side_gaps(
 
 
 def end_opening(
-    drv: Driver, counter: SideCounter, side: str, not_at_s: float | None = None
+    drv: Driver,
+    counter: SideCounter,
+    side: str,
+    not_at_s: float | None = None,
+    from_s: float | None = None,
 ) -> Opening | None:
     """The opening on ``side`` beside the robot at the end of the hallway, from the scan
-    (not one spanning ``not_at_s``: the room just left)."""
+    (not one spanning ``not_at_s``: the room just left; none beginning before ``from_s``:
+    the room behind the doorway the robot came out of, facing out)."""
     p = drv.params
     view = drv.sense()
     s = drv.along(view)[0]
@@ -411,6 +429,8 @@ def end_opening(
     near = [o for o in gaps if o.far_s - s > -1.0 and o.near_s - s < 0.4]
     if not_at_s is not None:
         near = [o for o in near if not o.near_s - 0.1 <= not_at_s <= o.far_s + 0.1]
+    if from_s is not None:
+        near = [o for o in near if o.near_s >= from_s]
     return near[-1] if near else None
 
 
