@@ -67,8 +67,19 @@ def new_counter(
     """
     counter = SideCounter(side, drv.params)
     view = drv.sense()
-    if not seed or in_door_frame(view.bx, view.by):
-        return counter  # the jambs beside are the door the robot stands in, not one to count
+    in_frame = in_door_frame(view.bx, view.by)
+    if in_frame or not seed:
+        # the jambs beside are the door the robot stands in (or the room's it just left), not
+        # one to count, but the first wall: the hallway running on beyond counts ("out, first
+        # right"). The side beams show them only from deep in a narrow door's frame: not from
+        # its edge, nor out of a doorless opening wider than a door, so they are read here.
+        jamb = jamb_beside(view.ax, view.ay, side, drv.params.far_side_m)
+        if jamb is not None:
+            s, l_robot = drv.along(view)
+            counter.baseline(s, jamb, l_robot)
+        if in_frame or jamb is not None:
+            counter.from_s = drv.along(view)[0] - OUT_OF_DOOR_M
+        return counter
     far = drv.params.far_side_m
     wall = straight_wall(view.ax, view.ay, side, far, one_way=True, behind_too=after_s is None)
     extended = False
@@ -83,6 +94,11 @@ def new_counter(
             if wall is not None and wall + across > drv.params.corridor_max_m:
                 wall = None
             extended = wall is not None
+    if wall is None and after_s is None and _at_end(drv, view):
+        # put at a hallway's end (go_down_hall), where it turns to this side: the side's wall
+        # runs on behind only, and the opening beside reaches the end wall ("to the end, then
+        # the first right" is the bend's way, as the oracle's opening beside)
+        wall = straight_wall(-view.ax, view.ay, side, far, behind_too=False)
     if wall is None:
         return counter
     s, l_robot = drv.along(view)
@@ -116,6 +132,45 @@ def new_counter(
         counter.seed(op, s, l_robot)
         counter.pending_far = open_on  # found as the robot drives on (pass_X stops past it)
     return counter
+
+
+OUT_OF_DOOR_M = 0.4  # facing out of a doorway: the room behind ends this close behind
+JAMB_FACE_M = 0.25  # a jamb's end face is a wall thick along the axis (0.1 m), with slack
+
+
+def jamb_beside(ax: np.ndarray, ay: np.ndarray, side: str, far_m: float) -> float | None:
+    """Lateral distance to a jamb abreast of the robot on ``side`` (within ``far_m``), or None.
+
+    The nearest hits beside the body (from just behind it to just ahead), if they lie on a
+    short face along the axis: the end of the wall the robot has just come through, not a
+    wall that runs along the way."""
+    lat = (1.0 if side == "left" else -1.0) * ay
+    sel = (ax > -0.35) & (ax < 0.1) & (lat > 0.05) & (lat < far_m)
+    if np.count_nonzero(sel) < 3:
+        return None
+    d = float(np.min(lat[sel]))
+    face = (lat > 0.05) & (lat < d + 0.05) & (np.abs(ax) < 0.5)  # (a hall's far wall: 0.6+)
+    if np.count_nonzero(face & sel) < 3 or float(np.ptp(ax[face])) > JAMB_FACE_M:
+        return None
+    return d
+
+
+def facing_out_s(drv: Driver, view: View, side: str) -> float | None:
+    """Where the room behind ends on the axis when the robot faces out of a doorway (stands
+    in its frame, or has a jamb abreast on ``side``: just out of a wide one), else None."""
+    far = drv.params.far_side_m
+    if in_door_frame(view.bx, view.by) or jamb_beside(view.ax, view.ay, side, far) is not None:
+        return drv.along(view)[0] - OUT_OF_DOOR_M
+    return None
+
+
+def _at_end(drv: Driver, view: View) -> bool:
+    """The robot stands where go_down_hall stops: the end wall ``end_gap_m`` ahead."""
+    gap = front_gap(view.bx, view.by, drv.limits, drv.params.guard_margin_m)
+    return gap <= drv.params.end_gap_m + AT_END_TOL_M
+
+
+AT_END_TOL_M = 0.1  # (go_down_hall stops within a centimetre or two of end_gap_m)
 
 
 def corner_door(
@@ -306,13 +361,17 @@ def down_hall_turn(drv: Driver, side: str, on_turn=None, *, seed: bool = True) -
     p = drv.params
     counter = SideCounter(side, p)
     s_start = drv.along()[0]
+    from_s = facing_out_s(drv, drv.sense(), side)
 
     def hook(view: View) -> bool:
         feed(drv, counter, view)
         return False
 
     follow(drv, stop_gap_m=p.end_gap_m, max_m=p.max_forward_m, on_view=hook)
-    op = end_opening(drv, counter, side, None if seed else s_start)
+    # facing out of a doorway, the room just left is behind it, and the hallway running on
+    # from its jamb is the way to turn into; else not the room beside where it started
+    not_at = None if seed or from_s is not None else s_start
+    op = end_opening(drv, counter, side, not_at, from_s)
     if op is None:
         raise CommandFailed(Failure("robot.no_turn_at_end", {"side": side}))
     counter.openings.append(op)
@@ -352,10 +411,15 @@ def side_gaps(
 
 
 def end_opening(
-    drv: Driver, counter: SideCounter, side: str, not_at_s: float | None = None
+    drv: Driver,
+    counter: SideCounter,
+    side: str,
+    not_at_s: float | None = None,
+    from_s: float | None = None,
 ) -> Opening | None:
     """The opening on ``side`` beside the robot at the end of the hallway, from the scan
-    (not one spanning ``not_at_s``: the room just left)."""
+    (not one spanning ``not_at_s``: the room just left; none beginning before ``from_s``:
+    the room behind the doorway the robot came out of, facing out)."""
     p = drv.params
     view = drv.sense()
     s = drv.along(view)[0]
@@ -365,6 +429,8 @@ def end_opening(
     near = [o for o in gaps if o.far_s - s > -1.0 and o.near_s - s < 0.4]
     if not_at_s is not None:
         near = [o for o in near if not o.near_s - 0.1 <= not_at_s <= o.far_s + 0.1]
+    if from_s is not None:
+        near = [o for o in near if o.near_s >= from_s]
     return near[-1] if near else None
 
 
@@ -445,7 +511,10 @@ def _last_read(
     seen_to = max((o.far_s for o in counter.openings if math.isfinite(o.far_s)), default=-math.inf)
     gaps = side_gaps(drv, counter, side, view, end_x)
     later = [o for o in gaps if o.near_s > seen_to - 0.1 and o.far_s > s - 0.3]
-    if not seed:  # not the room just left, beside where the robot started
+    # facing out of a doorway, the room just left is behind it (not a way on: "out, the last
+    # on the left" is along the hallway); else not the room beside where the robot started
+    later = [o for o in later if o.near_s >= counter.from_s]
+    if not seed and not math.isfinite(counter.from_s):
         later = [o for o in later if not o.near_s - 0.1 <= s_start <= o.far_s + 0.1]
     counted = [o for o in counter.openings if not any(_overlap(o, g) for g in later)]
     every = counted + later
