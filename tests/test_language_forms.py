@@ -68,6 +68,14 @@ def test_the_third_person_is_no_form_of_a_command() -> None:
      ("turn round and go out through one of the doors, then turn left",
       [["turn_around"], ["exit_room"], ["count_left", 1]]),
      ("go two doors down and it's on the right", [["count_doors_right", 2]]),
+     # a distance said of the door just chosen places it; it is no drive past it
+     ("the library is the second door on your right, about eight metres along",
+      [["count_doors_right", 2]]),
+     ("take the first right, then go forward 3 metres",
+      [["count_right", 1], ["move_forward", 3.0]]),
+     ("drive to the end of the corridor, roughly 12 m. turn left",
+      [["down_hall_turn", "left"]]),  # how far the end is
+     ("the big open bit on your left", [["count_wide_left", 1]]),
      # British ordinals
      ("it's the next but one door on the left", [["count_doors_left", 2]]),
      ("the last but one room on the right", [["last_right", 2]])],

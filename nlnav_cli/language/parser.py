@@ -137,6 +137,21 @@ def parse_many(
     return out
 
 
+def _how_far_the_door_is(block: list[Sym], got: list[Frame], frames: list[Frame]) -> bool:
+    """ "the double doors on your right, about six metres along", "Enter the third one, at
+    about ten metres": a distance with no verb of its own, right after a door is chosen,
+    says where that door is; the count finds it, a drive of that length would overshoot."""
+    if not frames:
+        return False
+    to_the_end = frames[-1].action == "down_hall" and frames[-1].destination == "end"
+    door = frames[-1].action in ("count", "last") and frames[-1].kind != "hall"
+    if not (door or to_the_end):  # "to the end of the hall, approximately 5.4 m": how far
+        return False
+    if any(s.cls == "VERB" for s in block) or "UNIT" not in {s.cls for s in block}:
+        return False
+    return all(f.action == "move" and f.distance_m is not None for f in got)
+
+
 def _places_the_door(frames: list[Frame], blocks: list[tuple[str, list[Sym]]], k: int) -> bool:
     """ "the second door on the left, at the top before the wall": said right after a door is
     chosen and with no step after it in the sentence; "..., at the end | turn left" locates
@@ -201,6 +216,8 @@ def parse_tokens(
             and any(f.action in DECISIONS for f in frames[sentence_start:])
         ):
             got = [replace(f, action="note") for f in got]  # "first door on the right, just ahead"
+        elif got and _how_far_the_door_is(block, got, frames):
+            got = [replace(f, action="note") for f in got]  # "..., about six metres along"
         if not got and points_at_it(block, lex) and frames and frames[-1].action == "mention":
             # "there's a door on your right. That's it.": the one just described
             frames[-1] = replace(frames[-1], action="count", count=None, relative=True)
