@@ -76,6 +76,13 @@ def test_the_third_person_is_no_form_of_a_command() -> None:
      ("drive to the end of the corridor, roughly 12 m. turn left",
       [["down_hall_turn", "left"]]),  # how far the end is
      ("the big open bit on your left", [["count_wide_left", 1]]),
+     # the opening on the other wall, said with "across from" or "facing", places the door
+     ("the lab is the second door on your left, across from a door on the right",
+      [["count_doors_left", 2]]),
+     ("go into the door on the right, the one facing the corridor on the left",
+      [["count_doors_right", 1]]),
+     ("take the first door on the left, then the door opposite on the right",
+      [["count_doors_left", 1], ["count_doors_right", 1]]),  # "then": the next step
      # British ordinals
      ("it's the next but one door on the left", [["count_doors_left", 2]]),
      ("the last but one room on the right", [["last_right", 2]])],

@@ -152,6 +152,23 @@ def _how_far_the_door_is(block: list[Sym], got: list[Frame], frames: list[Frame]
     return all(f.action == "move" and f.distance_m is not None for f in got)
 
 
+_FACING = frozenset({"opposite", "across", "facing"})
+
+
+def _faces_the_door(block: list[Sym], got: list[Frame], frames: list[Frame]) -> bool:
+    """ "the music room's door is on your left, across from another door on the right", "the
+    one facing a door on the right": the opening on the other wall, said after "across
+    from", "facing" or "opposite", places the door just chosen; it is not counted."""
+    last = next((f for f in reversed(frames) if f.action != "note"), None)  # not "the one"
+    if last is None or last.action not in ("count", "last") or last.direction is None:
+        return False
+    at = next((k for k, s in enumerate(block) if s.text in _FACING), None)
+    if at is None or not any(s.cls == "SIDE" for s in block[at:]):
+        return False
+    other = {f.direction for f in got} == {"right" if last.direction == "left" else "left"}
+    return other and all(f.action in ("count", "last") for f in got)
+
+
 def _places_the_door(frames: list[Frame], blocks: list[tuple[str, list[Sym]]], k: int) -> bool:
     """ "the second door on the left, at the top before the wall": said right after a door is
     chosen and with no step after it in the sentence; "..., at the end | turn left" locates
@@ -218,6 +235,8 @@ def parse_tokens(
             got = [replace(f, action="note") for f in got]  # "first door on the right, just ahead"
         elif got and _how_far_the_door_is(block, got, frames):
             got = [replace(f, action="note") for f in got]  # "..., about six metres along"
+        elif got and join != "then" and _faces_the_door(block, got, frames):
+            got = [replace(f, action="note") for f in got]  # "..., across from a door on the right"
         if not got and points_at_it(block, lex) and frames and frames[-1].action == "mention":
             # "there's a door on your right. That's it.": the one just described
             frames[-1] = replace(frames[-1], action="count", count=None, relative=True)
