@@ -83,6 +83,10 @@ def test_the_third_person_is_no_form_of_a_command() -> None:
       [["count_doors_right", 1]]),
      ("take the first door on the left, then the door opposite on the right",
       [["count_doors_left", 1], ["count_doors_right", 1]]),  # "then": the next step
+     # a learner's "leave" of a counted door leaves it behind
+     ("leave the first door on your right, enter the second door on the right",
+      [["count_doors_right", 2]]),
+     ("leave the room and turn left", [["exit_room"], ["count_left", 1]]),
      # British ordinals
      ("it's the next but one door on the left", [["count_doors_left", 2]]),
      ("the last but one room on the right", [["last_right", 2]])],

@@ -170,6 +170,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
         into_hall = _into_a_hallway(toks, i, lex)  # "R in hall", "right into the corridor"
         if discourse or (w == "right" and not into_hall and _is_intensifier(out, toks, i)):
             sym = Sym("FILL", w, w, i)
+        if sym.cls == "VERB" and sym.value == "exit" and _leaves_a_counted_door(toks, i, lex):
+            sym = Sym("VERB", "skip", w, i)  # "leave the first door on the left": pass it by
         if w == "also" and prev is not None and prev.cls == "VERB":
             sym = Sym("FILL", w, w, i)  # "there turn also right": a learner's adverb, no join
         if sym.cls == "MULT" and (nxt in lex.entrance_nouns or nxt in lex.door_nouns):
@@ -197,6 +199,16 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("FILL", w, w, i)
         out.append(sym)
     return tuple(out)
+
+
+def _leaves_a_counted_door(toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:
+    """ "leave the first door on left side, enter the second": a learner's "leave" of a
+    counted door, which is a door left behind; "leave the room" goes out of it."""
+    nxt = [t.text for t in toks[i + 1 : i + 4]]
+    if toks[i].text not in ("leave", "leaving") or nxt[:1] != ["the"] or len(nxt) < 3:
+        return False
+    door = nxt[1] in lex.ordinals and (nxt[2] in lex.entrance_nouns or nxt[2] in lex.door_nouns)
+    return door and any(t.text in ("left", "right") for t in toks[i + 4 : i + 8])  # on a side
 
 
 def _passed_later(toks: tuple[Tok, ...], i: int, lex: Lexicon) -> int | None:
