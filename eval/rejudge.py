@@ -1,0 +1,39 @@
+"""Judge the RCL queues of an earlier parse-only run with this tree's oracle.
+
+Usage: ``python eval/rejudge.py CORPUS RUN.json``, where RUN.json is
+``nlnav eval CORPUS --parse-only --json`` of any commit (a worktree of an older one, say).
+Why: when the oracle changes, an old commit's score mixes two things, its parser and its
+oracle; this keeps the parser's queues and questions and asks today's oracle about them.
+Prints the total and how many of the run's passes fail now. Only totals are printed, so a
+sealed corpus stays unread.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from nlnav_cli.eval.corpus import load_corpus
+from nlnav_cli.eval.parse_only import judge_on_graph
+
+
+def main(corpus: str, run: str) -> int:
+    loaded = load_corpus(corpus)
+    rows = loaded[0] if isinstance(loaded, tuple) else loaded
+    cases = {c.id: c for c in rows if hasattr(c, "id")}
+    items = json.loads(Path(run).read_text(encoding="utf-8"))["items"]
+    ok = lost = 0
+    for x in items:
+        if x["status"] == "Question":
+            continue  # asked before driving: a miss under any oracle
+        parsed = {"rcl": x["rcl"], "frames": x["frames"], "understood": True, "unknown": []}
+        now = judge_on_graph(cases[x["id"]], parsed).ok
+        ok += now
+        lost += x["ok"] and not now
+    print(f"{ok}/{len(items)} under this tree's oracle; {lost} of the run's passes fail now")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(*sys.argv[1:3]) if len(sys.argv) == 3 else print(__doc__) or 2)
