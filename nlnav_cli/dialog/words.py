@@ -123,7 +123,7 @@ def answer_of(line: str, words: DialogWords) -> Answer | None:
 
 
 _PIECES = re.compile(r"[,;.!?]+")
-_ASIDE_WORDS = 2  # "where are you now, agent?", "are you lost? where are you"
+_ASIDE_WORDS = 2  # "where are you now, agent?", "thanks! where r u?"
 _WITH_ASIDES = frozenset({"where"})  # a question that moves nothing; "help, go left" is no help
 
 
