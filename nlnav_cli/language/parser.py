@@ -63,6 +63,7 @@ from nlnav_cli.language.parse_result import (
     persons_named,
     problem_note,
 )
+from nlnav_cli.language.placing import faces_the_door, how_far_the_door_is, places_the_door
 from nlnav_cli.language.restating import (
     back_after_turn,
     crossed_since_turn,
@@ -137,49 +138,6 @@ def parse_many(
     return out
 
 
-def _how_far_the_door_is(block: list[Sym], got: list[Frame], frames: list[Frame]) -> bool:
-    """ "the double doors on your right, about six metres along", "Enter the third one, at
-    about ten metres": a distance with no verb of its own, right after a door is chosen,
-    says where that door is; the count finds it, a drive of that length would overshoot."""
-    if not frames:
-        return False
-    to_the_end = frames[-1].action == "down_hall" and frames[-1].destination == "end"
-    door = frames[-1].action in ("count", "last") and frames[-1].kind != "hall"
-    if not (door or to_the_end):  # "to the end of the hall, approximately 5.4 m": how far
-        return False
-    if any(s.cls == "VERB" for s in block) or "UNIT" not in {s.cls for s in block}:
-        return False
-    return all(f.action == "move" and f.distance_m is not None for f in got)
-
-
-_FACING = frozenset({"opposite", "across", "facing"})
-
-
-def _faces_the_door(block: list[Sym], got: list[Frame], frames: list[Frame]) -> bool:
-    """ "the music room's door is on your left, across from another door on the right", "the
-    one facing a door on the right": the opening on the other wall, said after "across
-    from", "facing" or "opposite", places the door just chosen; it is not counted."""
-    last = next((f for f in reversed(frames) if f.action != "note"), None)  # not "the one"
-    if last is None or last.action not in ("count", "last") or last.direction is None:
-        return False
-    at = next((k for k, s in enumerate(block) if s.text in _FACING), None)
-    if at is None or not any(s.cls == "SIDE" for s in block[at:]):
-        return False
-    other = {f.direction for f in got} == {"right" if last.direction == "left" else "left"}
-    return other and all(f.action in ("count", "last") for f in got)
-
-
-def _places_the_door(frames: list[Frame], blocks: list[tuple[str, list[Sym]]], k: int) -> bool:
-    """ "the second door on the left, at the top before the wall": said right after a door is
-    chosen and with no step after it in the sentence; "..., at the end | turn left" locates
-    the next step instead."""
-    if not frames or frames[-1].action not in ("count", "last"):
-        return False
-    if k + 1 >= len(blocks) or blocks[k + 1][0] in SENTENCE_JOINS:
-        return True
-    return not any(s.cls in ("VERB", "SIDE", "ORD", "NEXT", "LAST") for s in blocks[k + 1][1])
-
-
 def parse_tokens(
     text: str,
     toks: tuple[Tok, ...],
@@ -224,7 +182,7 @@ def parse_tokens(
         negated_before = negated
         dangling = bool(block) and block[-1].text in NEGATIONS
         got = block_frames(body, lex, known, side_hint=side_hint)
-        placing = at_a_place(block, lex) and _places_the_door(frames, blocks, k)
+        placing = at_a_place(block, lex) and places_the_door(frames, blocks, k)
         where_it_is = locates(block) or how_far(block) or placing
         if (
             got
@@ -233,9 +191,9 @@ def parse_tokens(
             and any(f.action in DECISIONS for f in frames[sentence_start:])
         ):
             got = [replace(f, action="note") for f in got]  # "first door on the right, just ahead"
-        elif got and _how_far_the_door_is(block, got, frames):
+        elif got and how_far_the_door_is(block, got, frames):
             got = [replace(f, action="note") for f in got]  # "..., about six metres along"
-        elif got and join != "then" and _faces_the_door(block, got, frames):
+        elif got and join != "then" and faces_the_door(block, got, frames):
             got = [replace(f, action="note") for f in got]  # "..., across from a door on the right"
         if not got and points_at_it(block, lex) and frames and frames[-1].action == "mention":
             # "there's a door on your right. That's it.": the one just described

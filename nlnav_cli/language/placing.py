@@ -1,0 +1,53 @@
+"""What is said right after a door is chosen about where that door is: "..., at the top
+before the wall", "..., about six metres along", "..., across from another door on the
+right". Such a clause places the door; it is no step of its own, so its frames become notes.
+"""
+
+from __future__ import annotations
+
+from nlnav_cli.language.asides import SENTENCE_JOINS
+from nlnav_cli.language.blocks import Sym
+from nlnav_cli.language.frame import Frame
+
+
+def how_far_the_door_is(block: list[Sym], got: list[Frame], frames: list[Frame]) -> bool:
+    """ "the double doors on your right, about six metres along", "Enter the third one, at
+    about ten metres": a distance with no verb of its own, right after a door is chosen,
+    says where that door is; the count finds it, a drive of that length would overshoot."""
+    if not frames:
+        return False
+    to_the_end = frames[-1].action == "down_hall" and frames[-1].destination == "end"
+    door = frames[-1].action in ("count", "last") and frames[-1].kind != "hall"
+    if not (door or to_the_end):  # "to the end of the hall, approximately 5.4 m": how far
+        return False
+    if any(s.cls == "VERB" for s in block) or "UNIT" not in {s.cls for s in block}:
+        return False
+    return all(f.action == "move" and f.distance_m is not None for f in got)
+
+
+_FACING = frozenset({"opposite", "across", "facing"})
+
+
+def faces_the_door(block: list[Sym], got: list[Frame], frames: list[Frame]) -> bool:
+    """ "the music room's door is on your left, across from another door on the right", "the
+    one facing a door on the right": the opening on the other wall, said after "across
+    from", "facing" or "opposite", places the door just chosen; it is not counted."""
+    last = next((f for f in reversed(frames) if f.action != "note"), None)  # not "the one"
+    if last is None or last.action not in ("count", "last") or last.direction is None:
+        return False
+    at = next((k for k, s in enumerate(block) if s.text in _FACING), None)
+    if at is None or not any(s.cls == "SIDE" for s in block[at:]):
+        return False
+    other = {f.direction for f in got} == {"right" if last.direction == "left" else "left"}
+    return other and all(f.action in ("count", "last") for f in got)
+
+
+def places_the_door(frames: list[Frame], blocks: list[tuple[str, list[Sym]]], k: int) -> bool:
+    """ "the second door on the left, at the top before the wall": said right after a door is
+    chosen and with no step after it in the sentence; "..., at the end | turn left" locates
+    the next step instead."""
+    if not frames or frames[-1].action not in ("count", "last"):
+        return False
+    if k + 1 >= len(blocks) or blocks[k + 1][0] in SENTENCE_JOINS:
+        return True
+    return not any(s.cls in ("VERB", "SIDE", "ORD", "NEXT", "LAST") for s in blocks[k + 1][1])
