@@ -447,7 +447,8 @@ def test_people_are_told_from_places() -> None:
 @pytest.mark.parametrize(
     ("answer", "place"),
     [("The kitchen", "kitchen"), ("he's in the kitchen", "kitchen"),
-     ("Miguel is at the reception", "reception"), ("the second door on the left", None)],
+     ("Miguel is at the reception", "reception"), ("the second door on the left", None),
+     ("she's inside the lab", "lab"), ("he is usually near the kitchen", "kitchen")],
 )  # fmt: skip
 def test_a_short_answer_names_a_place(answer: str, place: str | None) -> None:
     assert place_answer(answer, person="miguel") == place

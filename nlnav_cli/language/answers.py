@@ -15,11 +15,10 @@ from nlnav_cli.language.roles import ROUTE_CLASSES
 
 _SUBJECTS = frozenset({"he", "she", "they", "it", "him", "her", "them"})
 _COPULA = frozenset({"is", "are", "was", "be", "should", "will", "probably", "usually"})
-# The words skipped before the place. In the one-module parser a second, later ``_AT``
-# (the prepositions of ``same_turn``) shadowed the intended {"in", "at", "inside", "by",
-# "near", "over", "the", "a", "an"}, so this is the set that was in effect; kept as is so
-# the split changes nothing (widening it is a behaviour change, left for its own commit).
-_AT = frozenset({"at", "on", "into", "onto", "in"})
+# The words skipped before the place: "she's inside the lab", "he is near the kitchen" (the
+# robot goes to the place named). In the one-module parser a later ``_AT`` shadowed this
+# set and only at/on/into/onto/in were skipped; "over" stays out ("over there" is no place).
+_AT = frozenset({"at", "on", "into", "onto", "in", "inside", "by", "near"})
 
 
 def place_answer(text: str, *, person: str = "", lexicon: Lexicon | None = None) -> str | None:
