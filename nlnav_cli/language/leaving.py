@@ -51,7 +51,7 @@ def _out_of_a_place(block: list[Sym], k: int, verb: str | None) -> bool:
     if len(nxt) < 2:
         return False
     if nxt[0].text == "of":
-        return nxt[1].cls in ("OTHER", "ENTR") and nxt[1].value in ("NOUN", "PROPN", nxt[1].value)
+        return nxt[1].cls in ("OTHER", "ENTR")  # "out of the kitchen", "out of room B"
     return nxt[0].text in _INTO and nxt[1].cls == "PATH"
 
 
