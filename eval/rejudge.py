@@ -19,9 +19,8 @@ from nlnav_cli.eval.parse_only import judge_on_graph
 
 
 def main(corpus: str, run: str) -> int:
-    loaded = load_corpus(corpus)
-    rows = loaded[0] if isinstance(loaded, tuple) else loaded
-    cases = {c.id: c for c in rows if hasattr(c, "id")}
+    rows, _ = load_corpus(Path(corpus))  # a bad line was reported by the run being judged
+    cases = {c.id: c for c in rows}
     items = json.loads(Path(run).read_text(encoding="utf-8"))["items"]
     ok = lost = 0
     for x in items:

@@ -135,10 +135,9 @@ def meta_of(line: str, words: DialogWords) -> str | None:
     said = _meta_phrase(_key(line), words)
     if said is not None:
         return said
-    pieces = [_key(p) for p in _PIECES.split(line) if _key(p)]
-    found = [m for m in (_meta_phrase(p, words) for p in pieces) if m is not None]
-    asides = [p for p in pieces if _meta_phrase(p, words) is None]
-    short = all(len(p.split()) <= _ASIDE_WORDS for p in asides)
+    pieces = [(key, _meta_phrase(key, words)) for key in map(_key, _PIECES.split(line)) if key]
+    found = [m for _, m in pieces if m is not None]
+    short = all(len(key.split()) <= _ASIDE_WORDS for key, m in pieces if m is None)
     if len(set(found)) == 1 and found[0] in _WITH_ASIDES and short:
         return found[0]
     return None

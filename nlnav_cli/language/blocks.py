@@ -377,14 +377,15 @@ def _list_marker(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
 
 
 _STEP_FILLERS = frozenset({"out", "in", "inside", "outside"})  # "Out, right, ...": a step
-_AFFIRM = frozenset({"yeah", "yes", "yep", "yup", "ok", "okay", "exactly", "is", "that"})
+_AGREEING = frozenset({"is", "that"})  # "that is right.", besides the lexicon's affirmations
 
 
 def _is_discourse_right(before: list[Sym], toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:
     """ "Right, go forward and ...", "yeah right.": agreement, not a side. Only before any
     step: "Out, right, follow it" and "Exit room. Right. Follow hallway." turn right."""
     ends = i + 1 >= len(toks) or toks[i + 1].text in (".", "!", ",", "?")
-    if before and before[-1].text in _AFFIRM and ends:
+    agrees = before and (before[-1].text in _AGREEING or before[-1].text in lex.affirmations)
+    if agrees and before[-1].text != "right" and ends:
         return True
     if any(s.cls not in ("FILL", "SEP") or s.text in _STEP_FILLERS for s in before):
         return False

@@ -107,6 +107,7 @@ class Lexicon:
     typo_slots: tuple[dict[str, frozenset[str]], ...] = ()
     sound_alikes: dict[str, str] = field(default_factory=dict)
     personal_places: frozenset[str] = frozenset()
+    affirmations: frozenset[str] = frozenset()
 
     def known_word(self, word: str) -> bool:
         """True when the word already has a meaning here (never typo-correct it)."""
@@ -223,6 +224,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         arriving_openers=frozenset(raw.get("arriving_openers", ())),
         arriving_verbs=frozenset(raw.get("arriving_verbs", ())),
         personal_places=frozenset(raw.get("personal_places", ())),
+        affirmations=frozenset(raw.get("affirmations", ())),
         sound_alikes={k: v for k, v in raw.get("sound_alikes", {}).items() if k[0] != "_"},
         typo_slots=tuple(
             {k: frozenset(v) for k, v in slot.items() if not k.startswith("_")}

@@ -100,7 +100,6 @@ def _owned(said: list[str], words: list[str], rest: list[Sym]) -> str | None:
     return None
 
 
-_AFFIRM = frozenset({"yes", "yeah", "yep", "yup", "ok", "alright", "right", "great", "perfect"})
 _THIS = frozenset({"this", "place", "room", "spot"})
 
 
@@ -124,7 +123,7 @@ def named_frame(block: list[Sym], lex: Lexicon, known: frozenset[str]) -> Frame 
     while lead < len(block) and (  # "kindly take this to Priya", "yes this is the laundry"
         block[lead].text in LEAD_FILLERS
         or block[lead].text in lex.courtesy_words
-        or block[lead].text in _AFFIRM
+        or block[lead].text in lex.affirmations
     ):
         lead += 1
     body = [s for s in block[lead:] if s.text not in _HEDGES]  # "could you maybe go to"

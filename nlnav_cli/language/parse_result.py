@@ -88,9 +88,6 @@ def all_courtesy(syms: tuple[Sym, ...], toks: tuple[Tok, ...], lex: Lexicon) -> 
     )
 
 
-_AFFIRMING = frozenset({"yes", "yeah", "yep", "yup", "exactly", "indeed", "right", "ok", "okay"})
-
-
 def all_confirming(
     blocks: list[tuple[str, list[Sym]]], toks: tuple[Tok, ...], lex: Lexicon
 ) -> bool:
@@ -99,7 +96,7 @@ def all_confirming(
     kitchen" names the place instead (a naming, not this)."""
     confirmed = False
     for _, block in blocks:
-        words = [s.text for s in block if s.text not in _AFFIRMING and s.cls != "SEP"]
+        words = [s.text for s in block if s.text not in lex.affirmations and s.cls != "SEP"]
         if not words:
             continue
         if tuple(words) in lex.confirm_phrases:
