@@ -41,10 +41,30 @@ def test_the_third_person_is_no_form_of_a_command() -> None:
      ("take the first left, port side, and go to the end", [["count_left", 1], ["go_down_hall"]]),
      # a side spelt by ear, where only a side can stand
      ("go out and turn write, it's the third door on your write",
-      [["exit_room"], ["count_right", 1], ["count_doors_right", 3]]),
+      [["exit_room"], ["turn_right"], ["count_doors_right", 3]]),
      # round with a side is round a corner, not a U-turn
      ("go to the end and round to the right, then the second door on your left",
       [["down_hall_turn", "right"], ["count_doors_left", 2]]),
+     # a message that opens with "Right," and a way to go says "okay", not a side
+     ("Right, lad, along the passage and into the second door on your right",
+      [["count_doors_right", 2]]),
+     ("Right, everybody, we go to the end and turn left", [["down_hall_turn", "left"]]),
+     ("Right, then the first door on the left", [["count_right", 1], ["count_doors_left", 1]]),
+     # round to the door and out of it, said after turning round, is that same turn
+     ("turn round and head back out through the door behind you, then go left",
+      [["turn_around"], ["exit_room"], ["turn_left"]]),
+     ("spin around, go back out the door and take the second right",
+      [["turn_around"], ["exit_room"], ["count_right", 2]]),
+     # a turn right after leaving a room is made in the hallway
+     ("leave the room and go right, then the third door on the left",
+      [["exit_room"], ["turn_right"], ["count_doors_left", 3]]),
+     # a drive to a place with its length said after: the place decides; along a hall, the
+     # length says how far
+     ("head up to the junction, roughly 12 metres, and go left", [["count_halls_left", 1]]),
+     ("walk down the corridor, about 4 m, and turn right", [["move_forward", 4.0], ["turn_right"]]),
+     # a hallway "that crosses" is a crossing
+     ("keep going till you meet a hallway that crosses this one, then turn right",
+      [["count_halls_right", 1]]),
      # out of a place, with no verb, leaves it
      ("turn round, out of the bedroom, and left",
       [["turn_around"], ["exit_room"], ["count_left", 1]]),
@@ -66,7 +86,7 @@ def test_the_third_person_is_no_form_of_a_command() -> None:
       [["turn_left"], ["count_doors_right", 1]]),  # an order, not the hall's way
      # "one of the doors" is any one of them, no count
      ("turn round and go out through one of the doors, then turn left",
-      [["turn_around"], ["exit_room"], ["count_left", 1]]),
+      [["turn_around"], ["exit_room"], ["turn_left"]]),
      ("go two doors down and it's on the right", [["count_doors_right", 2]]),
      # a distance said of the door just chosen places it; it is no drive past it
      ("the library is the second door on your right, about eight metres along",
@@ -86,7 +106,7 @@ def test_the_third_person_is_no_form_of_a_command() -> None:
      # a learner's "leave" of a counted door leaves it behind
      ("leave the first door on your right, enter the second door on the right",
       [["count_doors_right", 2]]),
-     ("leave the room and turn left", [["exit_room"], ["count_left", 1]]),
+     ("leave the room and turn left", [["exit_room"], ["turn_left"]]),
      # British ordinals
      ("it's the next but one door on the left", [["count_doors_left", 2]]),
      ("the last but one room on the right", [["last_right", 2]])],

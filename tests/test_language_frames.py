@@ -91,7 +91,7 @@ def test_left_after_you_have_is_leaving_the_room() -> None:
     assert [s.cls for s in syms if s.text == "left"] == ["VERB"]
     assert kind_blind(queue_to_json(parse_tokens("", seq, LEX).rcl)) == [
         ["exit_room"],
-        ["count_right", 1],
+        ["turn_right"],
     ]
 
 

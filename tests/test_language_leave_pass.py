@@ -28,18 +28,18 @@ def rcl(text: str) -> list:
             "turn around, out, 2nd r, 1st l",
             [["turn_around"], ["exit_room"], ["count_right", 2], ["count_left", 1]],
         ),
-        ("leave the room and turn right", [["exit_room"], ["count_right", 1]]),
+        ("leave the room and turn right", [["exit_room"], ["turn_right"]]),
         ("exit the room to the right", [["exit_room"], ["count_right", 1]]),
         ("exit to your left", [["exit_room"], ["count_left", 1]]),
         ("take a right out of the room", [["exit_room"], ["count_right", 1]]),
-        ("once you have left the room, turn right", [["exit_room"], ["count_right", 1]]),
+        ("once you have left the room, turn right", [["exit_room"], ["turn_right"]]),
         (
             "turn around, leave the room and take the second right, then the first left",
             [["turn_around"], ["exit_room"], ["count_right", 2], ["count_left", 1]],
         ),
         (
             "go to the kitchen, then leave the room and turn left",
-            [["go_to_location", "kitchen"], ["exit_room"], ["count_left", 1]],
+            [["go_to_location", "kitchen"], ["exit_room"], ["turn_left"]],
         ),
     ],
 )

@@ -124,7 +124,7 @@ CASES = [
     ("go to the end and turn left, skip the door at the corner, then the next door on the right",
      [["down_hall_turn", "left"], ["count_doors_right", 2]]),
     ("leave the room and turn right, and it's the first door on your right",
-     [["exit_room"], ["count_right", 1], ["count_doors_right", 1]]),
+     [["exit_room"], ["turn_right"], ["count_doors_right", 1]]),
     # 2d. corrections said on the fly
     ("the second door on the right - left! sorry. the second door on the left.",
      [["count_doors_left", 2]]),
@@ -139,7 +139,7 @@ CASES = [
     ("the den is the first door on the right, across from office 2", [["count_doors_right", 1]]),
     ("the lobby is the door on your left", [["count_doors_left", 1]]),
     ("turn right out of the room and go straight down the hall, to the exit. stop there.",
-     [["exit_room"], ["count_right", 1], ["go_down_hall"], ["stop"]]),
+     [["exit_room"], ["turn_right"], ["go_down_hall"], ["stop"]]),
     ("take the second left, the big double door", [["count_left", 2]]),
     # 3. negation and skipping
     ("don't take the first right, take the second", [["count_right", 2]]),
@@ -147,7 +147,7 @@ CASES = [
     ("don't go to the end and turn left; take the second door on the left",
      [["count_doors_left", 2]]),
     ("leave the room. don't turn left out of the door, turn right",
-     [["exit_room"], ["count_right", 1]]),
+     [["exit_room"], ["turn_right"]]),
     ("go to the end, and at the end don't go into the room in front of you; turn left",
      [["down_hall_turn", "left"]]),
     ("go out, then right down the hall, and it's the first door on your right",
@@ -217,7 +217,7 @@ CASES = [
     ("the big opening on the right past the two doors", [["count_wide_right", 1]]),
     # which door to leave by, then where to turn
     ("leave through the door on your left, then go right",
-     [["turn_left"], ["exit_room"], ["count_right", 1]]),
+     [["turn_left"], ["exit_room"], ["turn_right"]]),
     ("out the left-hand door, right in the corridor",
      [["turn_left"], ["exit_room"], ["count_halls_right", 1]]),
     # what is there, said with the side first, describes; the next step picks from it
@@ -226,7 +226,7 @@ CASES = [
      "space. Go in.", [["down_hall_turn", "right"], ["count_wide_left", 1]]),
     # after a turn to a side, "back" says where that way leads; alone it turns round
     ("leave the room, go left, back towards the stairs, then the first door on your right",
-     [["exit_room"], ["count_left", 1], ["count_doors_right", 1]]),
+     [["exit_room"], ["turn_left"], ["count_doors_right", 1]]),
     ("go back down the hall", [["turn_around"], ["go_down_hall"]]),
     # where the hall bends or ends places the door, no step and no question
     ("take the third door on the right, just before the corridor bends",
@@ -268,7 +268,7 @@ CASES = [
     ("take the first door on the left, you cannot miss it", [["count_doors_left", 1]]),
     # "in the hall turn right" turns the robot; "where the hall turns" places a door
     ("leave the room. In the hall turn right. Then the first door on the left",
-     [["exit_room"], ["count_right", 1], ["count_doors_left", 1]]),
+     [["exit_room"], ["turn_right"], ["count_doors_left", 1]]),
     ("Up the corridor. Third door on your right, right where the corridor turns.",
      [["count_doors_right", 3]]),
     # which of a room's doors to leave by, said first
@@ -342,7 +342,7 @@ CASES = [
     ("go to the end. there turn also left.", [["down_hall_turn", "left"]]),
     # arriving in the hallway is where the next step starts, not a drive down it
     ("leave the room. when you get into the corridor, turn left, then the second door on "
-     "your right", [["exit_room"], ["count_left", 1], ["count_doors_right", 2]]),
+     "your right", [["exit_room"], ["turn_left"], ["count_doors_right", 2]]),
     # a side said first places what is said next on that side: no turn of its own
     ("go along the hall. a bit further, on your left-hand side, there is a wide opening. "
      "go in", [["count_wide_left", 1]]),
@@ -354,10 +354,10 @@ CASES = [
      [["exit_room"], ["count_right", 1], ["down_hall_turn", "left"], ["count_doors_left", 3]]),
     ("leave, left, end door", [["exit_room"], ["count_left", 1], ["cross_junction"]]),
     ("go out, turn left, and it's the room right at the end",
-     [["exit_room"], ["count_left", 1], ["cross_junction"]]),
+     [["exit_room"], ["turn_left"], ["cross_junction"]]),
     # which door to leave by, in a learner's words
     ("exit from the door at your left, then go right",
-     [["turn_left"], ["exit_room"], ["count_right", 1]]),
+     [["turn_left"], ["exit_room"], ["turn_right"]]),
     # a title before a name is a person, its full stop ends no sentence; "dr" alone is a door
     ("take these notes to Prof. Lindqvist", [["go_to_location", "lindqvist"]]),
     ("this is Mrs. Adeyemi's office", [["save_location", "mrs adeyemi office"]]),
@@ -378,7 +378,7 @@ CASES = [
      [["count_doors_left", 3]]),
     # "don't cross" is no crossing; "where the other one crosses it" is the crossing
     ("leave the room, don't cross into the office opposite, go left",
-     [["exit_room"], ["count_left", 1]]),
+     [["exit_room"], ["turn_left"]]),
     ("go up to where the other one crosses it and turn left there",
      [["count_halls_left", 1]]),
     # asking the way is going there

@@ -177,6 +177,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
         if sym.cls == "MULT" and (nxt in lex.entrance_nouns or nxt in lex.door_nouns):
             sym = Sym("FILL", w, w, i)  # "the double doors": one wide door
         crossing_one = prev is not None and (prev.cls == "PATH" or prev.text in ("one", "ones"))
+        relative = prev is not None and prev.text in ("that", "which") and len(out) > 1
+        crossing_one = crossing_one or relative and out[-2].cls == "PATH"  # "a hall that crosses"
         if w in ("cross", "crosses", "meet", "meets") and crossing_one:
             sym = Sym("JUNC", w, w, i)  # "where the corridors cross": the crossing itself
         if w == "cross" and nxt in lex.path_nouns:
@@ -398,10 +400,25 @@ def _is_discourse_right(before: list[Sym], toks: tuple[Tok, ...], i: int, lex: L
             if tok.text in lex.verbs:
                 return True
             continue
-        if tok.text in lex.directions:
+        if tok.text in lex.courtesy_words or tok.text in lex.person_words:
+            continue  # "Right, son, up the corridor": whom it is said to
+        if lex.directions.get(tok.text) in ("left", "right"):
             return False  # "right, then left": two sides
-        return tok.text in lex.verbs or tok.base in lex.verbs
+        if tok.text in lex.verbs or tok.base in lex.verbs:
+            return True
+        # "Right, up the corridor ...", "Right, the door you want is ...": the message opens
+        # with "right" as "okay" unless what follows is a count or an opening of its own
+        comma = toks[i + 1].text == ","  # "Right. At the end, left.": a side of its own
+        return comma and not before and not _counts_on(tok.text, lex)
     return False
+
+
+def _counts_on(word: str, lex: Lexicon) -> bool:
+    """A word that makes "Right, X" a side and its opening ("Right, second door")."""
+    counts = lex.ordinals.keys() | lex.cardinals.keys() | lex.next_words | lex.last_words
+    nouns = lex.door_nouns | lex.opening_nouns | lex.path_nouns | lex.junction_nouns
+    nouns = nouns | lex.wide_words | lex.entrance_nouns | lex.end_words | lex.bend_nouns
+    return word in counts or word in nouns or word.isdigit() or word in lex.repeat_words
 
 
 def _is_sequence_word(before: list[Sym], toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:

@@ -23,7 +23,8 @@ class Frame:
     distance_m: float | None = None
     problem: str | None = None
     kind: str | None = None  # of the counted opening: "door", "hall", "wide" (picked
-    # by its width, count_wide_*), "opening" (named, any kind)
+    # by its width, count_wide_*), "opening" (named, any kind); a turn_around "leaving"
+    # (said with the way out: "go back out the door")
     used: frozenset[int] = field(default_factory=frozenset)
 
     def to_json(self) -> dict[str, Any]:

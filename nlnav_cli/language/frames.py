@@ -219,6 +219,10 @@ def block_frames(
     if ("around" in dirs or back) and negated and not has_path:
         return [Frame("note", **base)]  # "not the one behind you", "don't turn back"
     if "around" in dirs or back or (verb == "return" and not side):
+        if leaving is not None and not side and not has_path:
+            # "go back out the door", "exit through the door behind you": round to the door
+            # and out of it; said after "turn around" it is the same turn (to_rcl)
+            return [Frame("turn_around", "around", kind="leaving", **base), Frame("exit", **base)]
         out = [Frame("turn_around", "around", **base)]
         if has_path or "down" in dirs:
             out.append(Frame("down_hall", "down", destination="hallway", **base))

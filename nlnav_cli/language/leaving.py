@@ -22,7 +22,7 @@ def leaving_part(block: list[Sym], verb: str | None) -> list[Sym] | None:
         drop = {k for k, s in enumerate(block) if s.cls == "VERB" and s.value == "exit"}
     elif "out" in texts:
         k = texts.index("out")
-        after = block[k + 1 : k + 4]
+        after = block[k + 1 : k + 5]  # "out through the wide opening"
         if not any(s.cls == "ENTR" for s in after) and not _out_of_a_place(block, k, verb):
             return None
         drop = {k}

@@ -31,6 +31,7 @@ class RouteRules:
 
     in_place_turn_first: bool = True
     in_place_turn_after_measured_drive: bool = True
+    in_place_turn_after_exit: bool = True
     final_drive_in_hall: str = "go_down_hall"  # or "move_forward"
     hall_then_loose_turn: str = "down_hall_turn"  # or "count"
     exit_room: str = "first"  # or "never"

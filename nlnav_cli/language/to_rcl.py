@@ -18,8 +18,9 @@ Rules (what a person means, not what the words say one by one):
 * A turn with a side and no count ("turn left", "go right", a bare "left")
   is an in-place 90 degree turn only when it is the first thing to do and
   no drive is pending (Table 3.2: "turn right" alone; "turn left and go
-  down the hall" at a junction), or right after a measured drive ("go
-  forward 2 meters and turn left"). Anywhere later in a route, including
+  down the hall" at a junction), right after a measured drive ("go
+  forward 2 meters and turn left"), or right after leaving a room.
+  Anywhere later in a route, including
   right after "turn around" (facing a door, "turn around, go right" means
   out and to the right), it means the next opening on that side:
   [count_left, 1] plus any openings passed.
@@ -36,8 +37,11 @@ Rules (what a person means, not what the words say one by one):
 * Leaving the room ("leave the room", "go out the door") before anything has
   driven (or right after a go_to_location) is [exit_room]: the robot stands
   in a room and first drives up into its doorway; what follows counts from
-  there, so a bare "turn right" after it is [count_right, 1] (rule
-  ``exit_room``). Later in a route it is a drive the next count absorbs.
+  there (rule ``exit_room``). Later in a route it is a drive the next count
+  absorbs. "turn right" right after it is [turn_right], made in the hallway
+  outside the frame (rule ``in_place_turn_after_exit``): the hall it turns
+  into may bend at once, where [count_right, 1] would look for an opening.
+  A bare "right" (no verb) after it still counts: [count_right, 1].
 """
 
 from __future__ import annotations
@@ -56,6 +60,7 @@ _AFTER_ENTERING |= {"count_wide_left", "count_wide_right"}
 _DRIVES = _AFTER_ENTERING | {"go_down_hall", "move_forward", "pass_left", "pass_right"}
 _DRIVES |= {"exit_room", "cross_junction"}
 _OTHER = {"left": "right", "right": "left"}
+_LANDMARKS = frozenset({"junction", "end", "near_end", "bend"})  # pending drives to a place
 _NEGATIONS = frozenset({"not", "never", "dont"})  # "take the second left, not the first"
 _EXIT_DEPTH_M = 3.0  # a distance said with leaving a room, up to this, is the way to its door
 
@@ -98,6 +103,9 @@ class _Route:
         if self.pending:
             self.driven = True
         self.pending = None
+
+    def just_turned_around(self) -> bool:
+        return self.pending is None and bool(self.out) and self.out[-1].name == "turn_around"
 
     def reset_skips(self) -> None:
         self.skips = {"left": 0, "right": 0, None: 0}
@@ -215,12 +223,18 @@ def _apply_one(route: _Route, f: Frame) -> None:
     if a == "stop":
         route.flush()
         route.emit("stop")
+    elif a == "turn_around" and f.kind == "leaving" and route.just_turned_around():
+        pass  # "turn around and go back out the door": the way out is the turn just made
     elif a == "turn_around":
         route.flush()
         route.emit("turn_around")
         route.reset_skips()
+    elif a == "move" and f.distance_m is not None and f.bare and route.pending in _LANDMARKS:
+        pass  # "drive to the crossing, about nine metres": the place, not its distance, decides
     elif a == "move":
         if f.distance_m is not None:
+            if f.bare and route.pending in ("hall", "move"):
+                route.pending = None  # "go down the hall, about 3 m": how far it goes
             route.flush()
             route.emit("move_forward", f.distance_m)
             route.driven = False  # a measured drive ends where a turn is made in place
@@ -424,6 +438,8 @@ def _may_turn_in_place(route: _Route) -> bool:
         return route.rules.in_place_turn_first
     last = route.out[-1]
     measured = last.name == "move_forward" and last.arg is not None
+    if last.name == "exit_room":
+        return route.rules.in_place_turn_after_exit
     return measured and route.rules.in_place_turn_after_measured_drive
 
 
