@@ -37,7 +37,7 @@ def test_the_third_person_is_no_form_of_a_command() -> None:
      ("go right down to the far end and stop", [["go_down_hall"], ["stop"]]),
      # the same side in another word restates it: one turn
      ("leave the room, then sharp right, starboard, and the second door on the left",
-      [["exit_room"], ["count_right", 1], ["count_doors_left", 2]]),
+      [["exit_room"], ["turn_right"], ["count_doors_left", 2]]),
      ("take the first left, port side, and go to the end", [["count_left", 1], ["go_down_hall"]]),
      # a side spelt by ear, where only a side can stand
      ("go out and turn write, it's the third door on your write",
@@ -62,12 +62,15 @@ def test_the_third_person_is_no_form_of_a_command() -> None:
      # length says how far
      ("head up to the junction, roughly 12 metres, and go left", [["count_halls_left", 1]]),
      ("walk down the corridor, about 4 m, and turn right", [["move_forward", 4.0], ["turn_right"]]),
+     # where the door just chosen is, by a corner, is no step round it
+     ("at the end go left; the bathroom is the second door on your right, just after the bend",
+      [["down_hall_turn", "left"], ["count_doors_right", 2]]),
      # a hallway "that crosses" is a crossing
      ("keep going till you meet a hallway that crosses this one, then turn right",
       [["count_halls_right", 1]]),
      # out of a place, with no verb, leaves it
      ("turn round, out of the bedroom, and left",
-      [["turn_around"], ["exit_room"], ["count_left", 1]]),
+      [["turn_around"], ["exit_room"], ["turn_left"]]),
      ("out into the corridor and take the first right", [["exit_room"], ["count_right", 1]]),
      ("spin round and out of the study, go right down to the bend",
       [["turn_around"], ["exit_room"], ["down_hall_turn", "right"]]),  # out of a door: a side

@@ -29,8 +29,8 @@ def rcl(text: str) -> list:
             [["turn_around"], ["exit_room"], ["count_right", 2], ["count_left", 1]],
         ),
         ("leave the room and turn right", [["exit_room"], ["turn_right"]]),
-        ("exit the room to the right", [["exit_room"], ["count_right", 1]]),
-        ("exit to your left", [["exit_room"], ["count_left", 1]]),
+        ("exit the room to the right", [["exit_room"], ["turn_right"]]),
+        ("exit to your left", [["exit_room"], ["turn_left"]]),
         ("take a right out of the room", [["exit_room"], ["count_right", 1]]),
         ("once you have left the room, turn right", [["exit_room"], ["turn_right"]]),
         (

@@ -71,7 +71,7 @@ CASES = [
     ("go to the crossing. turn left there.", [["count_halls_left", 1]]),
     ("the first door on the left, that is the lab. enter.",
      [["count_doors_left", 1], ["save_location", "lab"]]),
-    ("turn yourself and go out of the room, then right", [["exit_room"], ["count_right", 1]]),
+    ("turn yourself and go out of the room, then right", [["exit_room"], ["turn_right"]]),
     # courtesy and hedges before a go-to or an errand are not part of it
     ("yo go to the kitchen", [["go_to_location", "kitchen"]]),
     ("hello! kindly take this tiffin to the kitchen.", [["go_to_location", "kitchen"]]),
@@ -111,7 +111,7 @@ CASES = [
     ("go past the little corridor on your left, then take the next door on the left",
      [["cross_junction"], ["count_doors_left", 1]]),
     ("out you go, then left, it's the last door on the right",
-     [["exit_room"], ["count_left", 1], ["last_right", 1]]),
+     [["exit_room"], ["turn_left"], ["last_right", 1]]),
     # 2c. the goal's name said after the way, a number in it, "both"
     ("take the second right. Music room.", [["count_right", 2], ["save_location", "music room"]]),
     ("Music room. Take the second right.", [["count_right", 2]]),
@@ -273,9 +273,9 @@ CASES = [
      [["count_doors_right", 3]]),
     # which of a room's doors to leave by, said first
     ("Use the door on your left, go out. Then right.",
-     [["turn_left"], ["exit_room"], ["count_right", 1]]),
+     [["turn_left"], ["exit_room"], ["turn_right"]]),
     # Scots spellings; "where the hall stops" is its end, no stop
-    ("oot the door, left, doon tae the end", [["exit_room"], ["count_left", 1], ["go_down_hall"]]),
+    ("oot the door, left, doon tae the end", [["exit_room"], ["turn_left"], ["go_down_hall"]]),
     ("go up past one door on the left; at the end, where the hall stops, there is another "
      "door on the left. That second one is it.", [["count_doors_left", 2]]),
     # a door named twice in one breath; a lone "turn!" after it; "the final" as the end
@@ -351,8 +351,8 @@ CASES = [
      [["down_hall_turn", "right"], ["count_doors_left", 1]]),
     # "Left turn." is "Left."; "the door at the end" (the end door) is the door ahead there
     ("go out. Right turn. Walk to the bend. Left turn. Third door on your left.",
-     [["exit_room"], ["count_right", 1], ["down_hall_turn", "left"], ["count_doors_left", 3]]),
-    ("leave, left, end door", [["exit_room"], ["count_left", 1], ["cross_junction"]]),
+     [["exit_room"], ["turn_right"], ["down_hall_turn", "left"], ["count_doors_left", 3]]),
+    ("leave, left, end door", [["exit_room"], ["turn_left"], ["cross_junction"]]),
     ("go out, turn left, and it's the room right at the end",
      [["exit_room"], ["turn_left"], ["cross_junction"]]),
     # which door to leave by, in a learner's words

@@ -49,12 +49,15 @@ def locates(block: list[Sym]) -> bool:
 
 
 _AT_PLACE = frozenset({"at", "up", "near", "by", "before", "towards", "toward"})
+_BY_A_BEND = frozenset({"BEND", "PAST", "AFTER"})
 
 
 def at_a_place(block: list[Sym], lex: Lexicon) -> bool:
     """ "..., at the top before the wall", "right at the start of the passage": where along
     the hall the opening just chosen is, with no verb, side or count of its own."""
     words = [s for s in block if s.text not in LEAD_FILLERS and s.cls != "FILL" or s.cls == "DIR"]
+    if words and words[-1].cls == "BEND" and all(s.cls in _BY_A_BEND for s in words):
+        return True  # "..., right after the corner", "just past the bend": where it is
     if not words or words[0].text not in _AT_PLACE or any(s.cls in _DECIDES for s in block):
         return False
     texts = {s.text for s in block}

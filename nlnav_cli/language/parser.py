@@ -187,7 +187,7 @@ def parse_tokens(
         if (
             got
             and where_it_is
-            and all(f.action in ("move", "down_hall") for f in got)
+            and all(f.action in _WHERE_ACTIONS or placing and f.action == "bend" for f in got)
             and any(f.action in DECISIONS for f in frames[sentence_start:])
         ):
             got = [replace(f, action="note") for f in got]  # "first door on the right, just ahead"
@@ -380,4 +380,5 @@ def parse_tokens(
 
 _DASHES = frozenset({"-", "\u2014", "\u2013"})  # a dash before a bare side: a side corrected
 _NOT_SYM = Sym("OTHER", "PART", "not", -1)
+_WHERE_ACTIONS = ("move", "down_hall")  # frames a clause that only places a door may give
 _INSTEAD = frozenset({"instead", "rather", "but"})

@@ -41,7 +41,7 @@ Rules (what a person means, not what the words say one by one):
   absorbs. "turn right" right after it is [turn_right], made in the hallway
   outside the frame (rule ``in_place_turn_after_exit``): the hall it turns
   into may bend at once, where [count_right, 1] would look for an opening.
-  A bare "right" (no verb) after it still counts: [count_right, 1].
+  A bare "right" ("out the door, right") is the same turn.
 """
 
 from __future__ import annotations
@@ -103,6 +103,9 @@ class _Route:
         if self.pending:
             self.driven = True
         self.pending = None
+
+    def just_out(self) -> bool:
+        return bool(self.out) and self.out[-1].name == "exit_room"
 
     def just_turned_around(self) -> bool:
         return self.pending is None and bool(self.out) and self.out[-1].name == "turn_around"
@@ -423,7 +426,7 @@ def _turn(route: _Route, f: Frame) -> None:
     elif (
         route.pending is None
         and not passed
-        and not (f.bare and not route.solo)
+        and not (f.bare and not route.solo and not route.just_out())
         and _may_turn_in_place(route)
     ):
         route.emit(f"turn_{side}")
