@@ -65,6 +65,11 @@ def test_the_third_person_is_no_form_of_a_command() -> None:
      # where the door just chosen is, by a corner, is no step round it
      ("at the end go left; the bathroom is the second door on your right, just after the bend",
       [["down_hall_turn", "left"], ["count_doors_right", 2]]),
+     # the doors a side hallway comes after place it; they are no count of their own
+     ("take the passage on your left, the one after the third door on the left",
+      [["count_halls_left", 1]]),
+     ("go over the junction; the library is the first door on the right, just after you cross",
+      [["cross_junction"], ["count_doors_right", 1]]),
      # a hallway "that crosses" is a crossing
      ("keep going till you meet a hallway that crosses this one, then turn right",
       [["count_halls_right", 1]]),

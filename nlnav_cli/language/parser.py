@@ -63,7 +63,12 @@ from nlnav_cli.language.parse_result import (
     persons_named,
     problem_note,
 )
-from nlnav_cli.language.placing import faces_the_door, how_far_the_door_is, places_the_door
+from nlnav_cli.language.placing import (
+    faces_the_door,
+    how_far_the_door_is,
+    places_the_door,
+    what_it_comes_after,
+)
 from nlnav_cli.language.restating import (
     back_after_turn,
     crossed_since_turn,
@@ -195,6 +200,8 @@ def parse_tokens(
             got = [replace(f, action="note") for f in got]  # "..., about six metres along"
         elif got and join != "then" and faces_the_door(block, got, frames):
             got = [replace(f, action="note") for f in got]  # "..., across from a door on the right"
+        elif got and join not in ("then", "and") and what_it_comes_after(block, got, frames):
+            got = [replace(f, action="note") for f in got]  # "the corridor, after the 2nd door"
         if not got and points_at_it(block, lex) and frames and frames[-1].action == "mention":
             # "there's a door on your right. That's it.": the one just described
             frames[-1] = replace(frames[-1], action="count", count=None, relative=True)

@@ -51,3 +51,23 @@ def places_the_door(frames: list[Frame], blocks: list[tuple[str, list[Sym]]], k:
     if k + 1 >= len(blocks) or blocks[k + 1][0] in SENTENCE_JOINS:
         return True
     return not any(s.cls in ("VERB", "SIDE", "ORD", "NEXT", "LAST") for s in blocks[k + 1][1])
+
+
+_PLACING_WORDS = frozenset({"it", "its", "one", "which", "that", "comes", "is", "just", "right"})
+
+
+def what_it_comes_after(block: list[Sym], got: list[Frame], frames: list[Frame]) -> bool:
+    """Said right after an opening is chosen, what it comes after places it: "take the side
+    corridor on the right, (the one | it comes) after the second door on the right"; "the
+    first door on your left, immediately after you cross". Not a count or crossing of its
+    own: the doors are the ones the hallway is counted past, the crossing is behind."""
+    last = next((f for f in reversed(frames) if f.action != "note"), None)
+    if last is None or last.action not in ("count", "last"):
+        return False
+    words = [s for s in block if s.cls not in ("FILL", "SEP") and s.text not in _PLACING_WORDS]
+    if not words or words[0].cls != "AFTER":
+        return False
+    if all(f.action == "cross" for f in got):
+        return last.kind != "hall"  # "the first door on the left, just after the crossing"
+    same_side = all(f.action == "count" and f.direction == last.direction for f in got)
+    return same_side and last.kind == "hall"
