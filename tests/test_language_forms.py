@@ -70,6 +70,13 @@ def test_the_third_person_is_no_form_of_a_command() -> None:
       [["count_halls_left", 1]]),
      ("go over the junction; the library is the first door on the right, just after you cross",
       [["cross_junction"], ["count_doors_right", 1]]),
+     # doors passed on each side: so many on each; a hallway counts hallways only
+     ("walk on past three doors on each side, then the next door on the right",
+      [["count_doors_right", 4]]),
+     ("drive past all the doors on both sides to the end, then go right",
+      [["down_hall_turn", "right"]]),
+     ("go past two doors on the left and take the first hallway on the left",
+      [["count_halls_left", 1]]),
      # a hallway "that crosses" is a crossing
      ("keep going till you meet a hallway that crosses this one, then turn right",
       [["count_halls_right", 1]]),

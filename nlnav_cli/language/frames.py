@@ -245,6 +245,8 @@ def block_frames(
         corner = "BEND" in classes and "ENTR" in classes  # "skip the door at the corner"
         where = "corner" if corner else None
         kind = opening_kind(block, lex)
+        if on_both_sides(texts):
+            return _both_sides_passed(block, kind, base)
         return [Frame("skip", side, n, where, relative=not ordinal, kind=kind, **base)]
     if info["last"] is not None:
         if side is None:
@@ -356,3 +358,22 @@ def block_frames(
     if verb == "take" and has_entr:
         return bad("missing_side")
     return []
+
+
+_BOTH = frozenset({"each", "both", "either"})
+
+
+def on_both_sides(texts: list[str]) -> bool:
+    pairs = zip(texts, texts[1:], strict=False)
+    return any(a in _BOTH and b in ("side", "sides") for a, b in pairs)
+
+
+def _both_sides_passed(block: list[Sym], kind: str | None, base: dict) -> list[Frame]:
+    """ "past two doors on each side", "past all the doors on both sides to the end": so many
+    on each side (a number said before the doors), or only what the robot drives past."""
+    n = next((int(s.value) for s in block if s.cls == "CARD" and s.text not in _BOTH), 0)
+    out = [Frame("skip", side, n, relative=True, kind=kind, **base) for side in ("left", "right")]
+    texts = {s.text for s in block}
+    if "END" in {s.cls for s in block} and texts & {"to", "till", "until"}:
+        out.append(Frame("down_hall", "down", destination="end", **base))  # "... to the end"
+    return out

@@ -74,6 +74,7 @@ class _Route:
         self.pending: str | None = None  # "move", "hall", "end", "near_end" or "bend"
         self.driven = False
         self.skips: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
+        self.skip_kinds: set[str | None] = set()  # of the openings passed since the last count
         self.mentions: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
         self.mentioned_kind: str | None = None  # of the opening mentioned last
         self.passed_upto: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
@@ -110,7 +111,11 @@ class _Route:
     def just_turned_around(self) -> bool:
         return self.pending is None and bool(self.out) and self.out[-1].name == "turn_around"
 
+    def passed_doors_only(self) -> bool:
+        return self.skip_kinds == {"door"} and not any(self.mentions.values())
+
     def reset_skips(self) -> None:
+        self.skip_kinds = set()
         self.skips = {"left": 0, "right": 0, None: 0}
         self.mentions = {"left": 0, "right": 0, None: 0}
         self.passed_upto = {"left": 0, "right": 0, None: 0}
@@ -274,6 +279,7 @@ def _apply_one(route: _Route, f: Frame) -> None:
     elif a == "skip" and f.destination == "corner" and route.turned_at_corner():
         pass  # "go down the hall, turn left; skip the door at the corner": not ahead of it
     elif a == "skip":
+        route.skip_kinds.add(f.kind)
         if not f.count:  # "ignore it": what was mentioned is passed
             for k, v in route.mentions.items():
                 route.skips[k] += v
@@ -404,7 +410,9 @@ def _count(route: _Route, f: Frame) -> None:
         kind = f.kind
         if kind is None and route.mentioned(side) and route.mentioned_kind == "door":
             kind = "door"  # "there are four doors on your left; you want the third one"
-        if f.kind == "wide":  # the openings passed are doors: the wide one is found by width
+        if f.kind == "wide" or f.kind == "hall" and route.passed_doors_only():
+            # the openings passed are doors: the wide one is found by width, a hallway
+            # (count_halls_*) counts hallways only
             n = f.count if f.count and not f.relative else 1
         route.count(side, n, kind)
 
