@@ -77,6 +77,12 @@ def test_the_third_person_is_no_form_of_a_command() -> None:
       [["down_hall_turn", "right"]]),
      ("go past two doors on the left and take the first hallway on the left",
       [["count_halls_left", 1]]),
+     # "not that one" after an opening is said: it is passed, and "turn right" after the
+     # door chosen on the right is the turn into it
+     ("a door on your left... that's not it. the next door on the left, in you go",
+      [["count_doors_left", 2]]),
+     ("door on the right, nope, not that one. next door on the right! turn right!",
+      [["count_doors_right", 2]]),
      # a hallway "that crosses" is a crossing
      ("keep going till you meet a hallway that crosses this one, then turn right",
       [["count_halls_right", 1]]),

@@ -88,6 +88,16 @@ def names_the_other(block: list[Sym], got: list[Frame], decided: Frame) -> bool:
     return other and named and across and not any(s.cls == "VERB" for s in block)
 
 
+_REJECTING = frozenset({"not", "nope", "no", "it", "that", "this", "is", "one", "s"})
+
+
+def rejects_it(block: list[Sym]) -> bool:
+    """ "that's not it", "nope, not this": the opening just said is not the one, in no more
+    words than that (the block gives no frame of its own)."""
+    texts = {s.text for s in block if s.cls != "SEP"}
+    return bool(texts) and texts <= _REJECTING and bool(texts & {"it", "that", "this"})
+
+
 def not_that_one(got: list[Frame], prev: Frame) -> bool:
     """ "don't go down it", "don't take that one" right after an opening is placed: that
     opening is passed, not entered."""
@@ -100,7 +110,7 @@ def not_that_one(got: list[Frame], prev: Frame) -> bool:
         pointed
         and got[0].action in ("skip", "note")
         and not got[0].count
-        and (got[0].direction is None)
+        and got[0].direction in (None, prev.direction)  # "nope, not that one" (its side known)
     )
 
 

@@ -47,6 +47,7 @@ from nlnav_cli.language.corrections import (
     names_the_other,
     not_that_one,
     one_before,
+    rejects_it,
 )
 from nlnav_cli.language.frames import Frame, block_frames
 from nlnav_cli.language.joins import PASS, continues_skip, merge_blocks
@@ -277,6 +278,8 @@ def parse_tokens(
                 k = max(j for j, f in enumerate(frames) if f is last)
                 frames[k] = replace(last, direction=got[0].direction)
             got = got[1:] or [replace(got[0], action="note")]  # "after the bend": the same one
+        if not got and negated and frames and rejects_it(block):
+            got = [Frame("note", words=tuple(s.text for s in block))]  # "that's not it"
         if got and frames and negated and not_that_one(got, frames[-1]):
             last = frames[-1]  # "a little corridor on the right, don't go down it": passed
             frames[-1] = (

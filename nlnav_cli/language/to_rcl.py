@@ -424,6 +424,8 @@ def _turn(route: _Route, f: Frame) -> None:
     side = str(f.direction)
     if _after_following(route, f) or _at_junction(route, f):
         return
+    if route.pending is None and route.out and route.out[-1].name == f"count_doors_{side}":
+        return  # "the next door on the right. Turn right!": the turn into that door
     passed = route.passed(side) + route.mentioned(side)
     if route.mentioned(side):  # "you'll see a wide opening on your left. Turn left through it."
         route.count_mentioned(side)
