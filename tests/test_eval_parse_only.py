@@ -79,9 +79,11 @@ def test_compare_physics_reports_agreement_on_the_cases_physics_passes(
     assert a["agreement_on_physics_passes"] == pytest.approx(2 / 3, abs=1e-4)
     assert a["same_verdict"] == 2 and a["same_outcome"] == 2
     assert sorted(d["id"] for d in a["disagreements"]) == ["o-1", "p1-3"]
+    assert a["graph_only_ok"] == 1  # o-1: the graph passes what "physics" failed
     assert main(args) == 0
     text = capsys.readouterr().out
     assert "agreement with physics: 2/3" in text and "sentences/s" in text
+    assert "the graph passes 1 that physics fails" in text
 
 
 def test_compare_physics_with_an_unusable_file_exits_2(

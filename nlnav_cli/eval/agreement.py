@@ -25,6 +25,10 @@ class Disagreement:
     physics: str  # "ok" or the physics reason, with where it ended
     graph: str
 
+    @property
+    def physics_failed(self) -> bool:
+        return not self.physics.startswith("ok:")
+
     def to_json(self) -> dict[str, Any]:
         return {"id": self.id, "text": self.text, "rcl": self.rcl, "physics": self.physics,
                 "graph": self.graph}  # fmt: skip
@@ -40,6 +44,11 @@ class Agreement:
     disagreements: tuple[Disagreement, ...]  # verdicts that differ
 
     @property
+    def graph_only(self) -> int:
+        """Cases the graph passes and physics fails: the parse-only figure's overcount."""
+        return sum(d.physics_failed for d in self.disagreements)
+
+    @property
     def on_physics_passes(self) -> float:
         return self.both_ok / self.physics_ok if self.physics_ok else 1.0
 
@@ -48,6 +57,7 @@ class Agreement:
             "matched": self.matched,
             "physics_ok": self.physics_ok,
             "both_ok": self.both_ok,
+            "graph_only_ok": self.graph_only,
             "agreement_on_physics_passes": round(self.on_physics_passes, 4),
             "same_verdict": self.same_verdict,
             "same_outcome": self.same_outcome,

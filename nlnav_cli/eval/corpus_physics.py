@@ -9,11 +9,30 @@ judges (``judge.verdict``; a case the chat would ask about first is a Question).
 
     python -m nlnav_cli.eval.corpus_physics eval/*.jsonl --cache /tmp/q.jsonl --out /tmp
     nlnav eval eval/office.jsonl --compare-physics /tmp/office.physics.json
+
+Large corpora (the independent rounds have 400-600 distinct queues each, about
+10 s of wall clock apiece on a shared machine) can be sampled: ``--limit N``
+drives at most N new queues, taken in the order of the sha256 of (world, start,
+queue), so nobody chooses them, every corpus is sampled alike and a later run
+with a larger limit extends the same sample. A case whose queue was not driven
+is left out of the file (``--compare-physics`` matches cases by id), so the
+agreement is measured on the driven sample only; the summary says how many.
+With ``--agree`` it also judges every parse on the route graph and prints, per
+corpus, what ``--compare-physics`` prints (the cases physics passes, how many of
+them the graph passes too, and the cases only the graph passes), and each
+distinct queue whose outcome differs once, with how many cases it carries:
+
+    python -m nlnav_cli.eval.corpus_physics eval/independent/round*/directions_test.jsonl \
+        --cache /tmp/q.jsonl --out /tmp/phys --limit 300 --agree
+
+Corpora with the same file name (``round3/directions_test.jsonl``, ...) are
+written as ``PARENT_NAME.physics.json``.
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import sys
 from collections.abc import Sequence
@@ -29,12 +48,24 @@ def _key(world: str, start: str, rcl: Any) -> str:
     return json.dumps([world, start, rcl])
 
 
+def _order(key: str) -> str:
+    return hashlib.sha256(key.encode("utf-8")).hexdigest()
+
+
+def out_name(path: Path, paths: Sequence[Path]) -> str:
+    """``STEM.physics.json``, or ``PARENT_STEM.physics.json`` when two corpora share a stem."""
+    same = sum(p.stem == path.stem for p in paths) > 1
+    return f"{path.parent.name}_{path.stem}.physics.json" if same else f"{path.stem}.physics.json"
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("corpora", nargs="+", type=Path)
     ap.add_argument("--cache", type=Path, required=True, help="physics outcomes (JSON lines)")
     ap.add_argument("--out", type=Path, required=True, help="folder for NAME.physics.json")
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--agree", action="store_true", help="judge on the graph too and compare")
+    ap.add_argument("--limit", type=int, help="drive at most N new queues (sha256 order)")
     args = ap.parse_args(argv)
     from nlnav_cli.language.parser import parse_many
 
@@ -56,9 +87,13 @@ def main(argv: Sequence[str] | None = None) -> int:
                 if k not in done:
                     todo[k] = {"id": k, "world": c.world, "start": c.start, "queue": p["rcl"]}
     print(f"{len(todo)} distinct queues to drive, {len(done)} cached", file=sys.stderr)
-    if todo:
+    drive = sorted(todo.values(), key=lambda r: _order(r["id"]))
+    if args.limit is not None:
+        drive = drive[: max(args.limit, 0)]
+        print(f"driving {len(drive)} of them (--limit)", file=sys.stderr)
+    if drive:
         with args.cache.open("a", encoding="utf-8") as fh:
-            for rec in run_physics(list(todo.values()), args.jobs, save=None, each=fh):
+            for rec in run_physics(drive, args.jobs, save=None, each=fh):
                 done[rec["id"]] = rec
     for path, cases, parsed in per_corpus:
         items = []
@@ -68,7 +103,9 @@ def main(argv: Sequence[str] | None = None) -> int:
                 items.append({"id": c.id, "ok": False, "reason": q, "status": "Question",
                               "final_region": None, "regions": []})  # fmt: skip
                 continue
-            ph = done[_key(c.world, c.start, p["rcl"])]
+            ph = done.get(_key(c.world, c.start, p["rcl"]))
+            if ph is None:
+                continue  # not driven (--limit)
             reason = verdict(
                 goal=c.goal,
                 path=c.path,
@@ -81,11 +118,47 @@ def main(argv: Sequence[str] | None = None) -> int:
             items.append({"id": c.id, "ok": reason is None, "reason": reason,
                           "status": ph["status"], "final_region": ph["final_region"],
                           "regions": ph["regions"]})  # fmt: skip
-        out = args.out / f"{path.stem}.physics.json"
+        out = args.out / out_name(path, args.corpora)
         out.write_text(json.dumps({"corpus": str(path), "items": items}), encoding="utf-8")
         ok = sum(i["ok"] for i in items)
-        print(f"{path}: physics {ok}/{len(items)} ok -> {out}")
+        print(f"{path}: physics {ok}/{len(items)} ok ({len(items)} of {len(cases)} cases judged)"
+              f" -> {out}")  # fmt: skip
+        if args.agree:
+            _agree(cases, parsed, {i["id"]: i for i in items}, done)
     return 0
+
+
+def _agree(
+    cases: Sequence[Any],
+    parsed: Sequence[dict[str, Any]],
+    physics: dict[str, dict[str, Any]],
+    done: dict[str, dict[str, Any]],
+) -> None:
+    """Both directions of disagreement on the judged cases, then each differing queue once."""
+    from nlnav_cli.eval.agreement import compare
+    from nlnav_cli.eval.parse_only import judge_on_graph
+
+    judged = [(c, p) for c, p in zip(cases, parsed, strict=True) if c.id in physics]
+    graph = [judge_on_graph(c, p) for c, p in judged]
+    a = compare(graph, physics)
+    print(f"  graph passes {a.both_ok}/{a.physics_ok} of the cases physics passes "
+          f"({100.0 * a.on_physics_passes:.1f}%), and {a.graph_only} physics fails; "
+          f"same outcome {a.same_outcome}/{a.matched}")  # fmt: skip
+    by_queue: dict[str, list[str]] = {}
+    for (c, p), g in zip(judged, graph, strict=True):
+        ph = physics[c.id]
+        same = (ph["status"], ph["final_region"], list(ph["regions"])) == (
+            g.status, g.final_region, list(g.regions))  # fmt: skip
+        if not same:
+            by_queue.setdefault(_key(c.world, c.start, p["rcl"]), []).append(c.id)
+    for k, ids in sorted(by_queue.items(), key=lambda kv: -len(kv[1])):
+        ph = done[k]
+        world, start, rcl = json.loads(k)
+        g = next(r for (c, _), r in zip(judged, graph, strict=True) if c.id == ids[0])
+        print(f"  {len(ids)} case(s) {world} {start} {json.dumps(rcl)}\n"
+              f"    physics {ph['status']} {ph['final_region']} {ph['regions']} {ph['message']}\n"
+              f"    graph   {g.status} {g.final_region} {list(g.regions)} "
+              f"{g.reason or ''}")  # fmt: skip
 
 
 if __name__ == "__main__":

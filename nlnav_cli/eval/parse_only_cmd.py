@@ -71,7 +71,8 @@ def _print_agreement(out: Console, a: Agreement) -> None:
     out.print(
         Text(
             f"\nagreement with physics: {a.both_ok}/{a.physics_ok} of the cases physics passes "
-            f"({100.0 * a.on_physics_passes:.1f}%); same verdict {a.same_verdict}/{a.matched}; "
+            f"({100.0 * a.on_physics_passes:.1f}%); the graph passes {a.graph_only} that physics "
+            f"fails; same verdict {a.same_verdict}/{a.matched}; "
             f"same outcome (status, room, path) {a.same_outcome}/{a.matched}",
             style="bold",
         )
