@@ -83,7 +83,7 @@ def test_compare_physics_reports_agreement_on_the_cases_physics_passes(
     assert main(args) == 0
     text = capsys.readouterr().out
     assert "agreement with physics: 2/3" in text and "sentences/s" in text
-    assert "the graph passes 1 that physics fails" in text
+    assert "the graph passes 1 that physics fails" in " ".join(text.split())
 
 
 def test_compare_physics_with_an_unusable_file_exits_2(
