@@ -314,6 +314,29 @@ def test_a_door_just_past_a_corner_counts_from_the_turn() -> None:
            today=True)  # fmt: skip
 
 
+@pytest.mark.parametrize(
+    ("world", "start", "queue", "region"),
+    [
+        ("house", "start", [["move_forward", 2.4], ["down_hall_turn", "left"], ["count_left", 1]],
+         "B"),
+        ("house", "start", [["last_left", 1], ["count_left", 1]], "B"),
+        ("clinic", "start", [["down_hall_turn", "left"], ["last_left", 1]], "staff_room"),
+        ("clinic", "start", [["count_right", 1], ["count_doors_right", 1]], "toilet"),
+    ],
+)  # fmt: skip
+def test_a_count_after_turning_into_a_room_does_not_count_the_room_itself(
+    world: str, start: str, queue: list[list[object]], region: str
+) -> None:
+    """Counting from the turn (above) is for a turn into a hallway. Into a room, the room
+    widening past its own doorway is no opening, and the counter sees no hallway's wall:
+    physics finds nothing to count there (the corpora's queues, on dbabd34), nor does the
+    oracle now."""
+    out = expected_outcome(world, start, queue)
+    assert out.status is RobotState.ERROR and out.final_region == region
+    assert out.failure is not None and out.failure.key in ("robot.count_not_found",
+                                                           "robot.last_not_found")  # fmt: skip
+
+
 @pytest.mark.parametrize("world", ["house", "office", CROSS, TEE, ELL])
 def test_every_generated_queue_ends_on_free_floor_with_a_known_outcome(world: str) -> None:
     """The oracle's sample of queues (every command, both sides) never crashes, and every

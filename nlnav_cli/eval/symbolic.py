@@ -325,6 +325,10 @@ class SymbolicExecutor:
         here = r.leg()
         if self.today or self._entry is None or self._entry[0] != r.h:
             return here
+        if not r.graph.is_hall(self._here()):
+            # the turn went into a room: the counter sees no hallway's wall there, and the
+            # room widening past its own doorway is no opening to count (physics: none found)
+            return here
         h, x, y = self._entry
         return r.graph.leg(x, y, h, line_m=here.line_m)
 
