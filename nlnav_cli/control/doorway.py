@@ -94,6 +94,11 @@ def in_hallway(bx: np.ndarray, by: np.ndarray, params: ControlParams) -> bool:
             continue
         if not all(_runs_on(ax, sign * ay, d) for sign, d in zip((1.0, -1.0), near, strict=True)):
             continue
+        askew = [
+            (f[0], sign) for f, sign in zip(fits, (1.0, -1.0), strict=True) if abs(f[0]) > ASKEW_RAD
+        ]  # type: ignore[index]
+        if not all(_runs_on_square(bx, by, deg, a, sign) for a, sign in askew):
+            continue
         # the lane is read square to the walls as fitted, not at the 5 degree step: 10
         # degrees askew, a narrow room's doorway lets a slanted lane out to the hall beyond
         ax, ay = to_axis(bx, by, math.radians(deg) - 0.5 * (fits[0][0] + fits[1][0]))  # type: ignore[index]
@@ -116,6 +121,19 @@ def _width_on(ax: np.ndarray, ay: np.ndarray) -> float:
     lo = float(np.max(ys[ys < 0.0], initial=-FAR_M))
     hi = float(np.min(ys[ys > 0.0], initial=FAR_M))
     return hi - lo
+
+
+ASKEW_RAD = math.radians(2.5)  # half the 5 degree step: a wall fitted this far off it
+
+
+def _runs_on_square(bx: np.ndarray, by: np.ndarray, deg: int, fit_rad: float, sign: float) -> bool:
+    """``_runs_on`` read square to the wall as fitted too, not only along the 5 degree step: a
+    table's 1 m face seen 5 degrees askew let the strip about its line take in hits of the
+    table's side faces, and a meeting room with its table read as a hallway (no exit_room)."""
+    ax, ay = to_axis(bx, by, math.radians(deg) - fit_rad)
+    lat = sign * ay
+    near = lat[(np.abs(ax) < 1.2) & (lat > 0.05)]
+    return near.size >= 12 and _runs_on(ax, lat, _wall_line(near))
 
 
 def _runs_on(ax: np.ndarray, lat: np.ndarray, wall_m: float) -> bool:
@@ -161,7 +179,8 @@ def find_doorway(
     """The nearest doorway in the sweep (base frame), or None.
 
     Jambs ``door_min_m``..``door_max_m`` apart (or ``max_width_m``: a wide doorless
-    opening is looked for only when no door is seen).
+    opening is looked for only when no door is seen; its wall goes on in line on both
+    sides, so a chord from a table's corner to a jamb across the room is none).
     """
     p = params
     widest = p.door_max_m if max_width_m is None else max_width_m
@@ -196,6 +215,8 @@ def find_doorway(
             # room's corner (a door up to 0.2 m from it: that wall turns toward the robot)
             if "line" not in beside or any(b_ is None for b_ in beside):
                 continue
+            if max_width_m is not None and beside != ["line", "line"]:
+                continue  # a wide opening is a gap in one wall: a table's corner is no jamb
             dist = math.hypot(*door.centre)
             if best is None or dist < best[0]:
                 best = (dist, door)
@@ -271,6 +292,39 @@ def _any_doorway(scan: Scan, limits: RobotLimits, p: ControlParams) -> Doorway |
     return wide if math.hypot(*wide.centre) < math.hypot(*door.centre) - 0.3 else door
 
 
+JAMB_LOOK_M = 1.6  # a lone jamb is looked at again from this far: the other is then in reach
+JAMB_CLEAR_M = 0.3  # the jamb is this far inside the lidar's reach: a wall going on is seen
+
+
+def lone_jamb(scan: Scan, limits: RobotLimits) -> tuple[float, float] | None:
+    """The nearest jamb (base frame) whose doorway runs on out of the lidar's reach, or None.
+
+    A door farther off than the lidar reaches (a big room, the robot in its middle) shows
+    its near jamb only: a wall beside it on one side, and on the other no return at all
+    for the next beams, though a wall going on from a point that near would have been
+    seen. ``find_doorway`` needs both jambs, so exit_room looks again from nearer.
+    """
+    r = np.asarray(scan.ranges_m, dtype=float)
+    n = r.size
+    ok = np.isfinite(r) & (r >= scan.range_min_m) & (r < scan.range_max_m - 0.05)
+    rr = np.where(ok, r, FAR_M)
+    th = scan.angles_rad()
+    x = limits.lidar_offset_x_m + rr * np.cos(th)
+    y = limits.lidar_offset_y_m + rr * np.sin(th)
+    best: tuple[float, float, float] | None = None
+    for step in (1, -1):  # the doorway counter-clockwise of the jamb, or clockwise
+        out = ~np.roll(ok, -step) & ~np.roll(ok, -2 * step)
+        near_in = ok & (rr < scan.range_max_m - JAMB_CLEAR_M)
+        for a in np.nonzero(near_in & out)[0]:
+            wall = (a - step * (1 + np.arange(60))) % n
+            d = np.hypot(x[wall] - x[a], y[wall] - y[a])
+            if np.count_nonzero(ok[wall] & (d > 0.2) & (d < 0.6)) < 3:
+                continue
+            if best is None or rr[a] < best[0]:
+                best = (float(rr[a]), float(x[a]), float(y[a]))
+    return None if best is None else (best[1], best[2])
+
+
 def exit_room(drv: Driver, on_turn=None) -> None:
     """Face the room's doorway, drive up square to it and stop in its frame, facing out."""
     p = drv.params
@@ -282,6 +336,16 @@ def exit_room(drv: Driver, on_turn=None) -> None:
     if in_hallway(bx, by, p):
         raise CommandFailed(Failure("robot.no_exit"))
     door = _any_doorway(view.scan, drv.limits, p)
+    jamb = lone_jamb(view.scan, drv.limits) if door is None else None
+    if jamb is not None:
+        # a doorway farther than the lidar reaches shows one jamb: on toward it, look again
+        q = drv.odom.pose
+        c, s = math.cos(q.yaw_rad), math.sin(q.yaw_rad)
+        _face(drv, math.atan2(s * jamb[0] + c * jamb[1], c * jamb[0] - s * jamb[1]), on_turn)
+        step = min(math.hypot(*jamb) - JAMB_LOOK_M, 2.0)
+        drive_to_s(drv, drv.along()[0] + max(step, 0.0))
+        view = drv.sense()
+        door = _any_doorway(view.scan, drv.limits, p)
     if door is None:
         # a far corner of a room bigger than the lidar's reach: one step toward the middle
         mx, my = _middle(view.scan, drv.limits)
