@@ -52,6 +52,10 @@ def _order(key: str) -> str:
     return hashlib.sha256(key.encode("utf-8")).hexdigest()
 
 
+def _outcome(rec: dict[str, Any]) -> tuple[Any, ...]:
+    return rec["status"], rec["final_region"], list(rec["regions"]), rec["collisions"]
+
+
 def out_name(path: Path, paths: Sequence[Path]) -> str:
     """``STEM.physics.json``, or ``PARENT_STEM.physics.json`` when two corpora share a stem."""
     same = sum(p.stem == path.stem for p in paths) > 1
@@ -66,6 +70,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--agree", action="store_true", help="judge on the graph too and compare")
     ap.add_argument("--limit", type=int, help="drive at most N new queues (sha256 order)")
+    ap.add_argument("--redrive", action="append", default=[], metavar="WORLD:START",
+                    help="drive the cached queues from this start again (a controller change "
+                         "acts there); the new outcomes replace the cached ones")  # fmt: skip
+    ap.add_argument("--recheck", type=int, default=0, metavar="N",
+                    help="drive the first N other cached queues (sha256 order) again and say "
+                         "how many changed: the check that a change acts nowhere else")  # fmt: skip
     args = ap.parse_args(argv)
     from nlnav_cli.language.parser import parse_many
 
@@ -91,10 +101,26 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.limit is not None:
         drive = drive[: max(args.limit, 0)]
         print(f"driving {len(drive)} of them (--limit)", file=sys.stderr)
+    wanted = {tuple(w.split(":", 1)) for w in args.redrive}
+    cached = sorted(done.values(), key=lambda r: _order(r["id"]))
+    again = [r for r in cached if (r["world"], r["start"]) in wanted]
+    check = [r for r in cached if (r["world"], r["start"]) not in wanted][: args.recheck]
+    before = {r["id"]: r for r in again + check}
+    drive += [{k: r[k] for k in ("id", "world", "start", "queue")} for r in again + check]
+    if again or check:
+        print(f"driving {len(again)} cached queues again (--redrive), {len(check)} to check "
+              "(--recheck)", file=sys.stderr)  # fmt: skip
     if drive:
         with args.cache.open("a", encoding="utf-8") as fh:
             for rec in run_physics(drive, args.jobs, save=None, each=fh):
-                done[rec["id"]] = rec
+                done[rec["id"]] = rec  # (a later line of the cache wins when it is read)
+        changed = [k for k, r in before.items() if _outcome(r) != _outcome(done[k])]
+        moved = [k for k in changed if k in {r["id"] for r in check}]
+        if before:
+            print(f"{len(changed)} of {len(before)} queues driven again changed; of the "
+                  f"{len(check)} checked, {len(moved)}", file=sys.stderr)  # fmt: skip
+            for k in moved:
+                print(f"  changed: {k}", file=sys.stderr)
     for path, cases, parsed in per_corpus:
         items = []
         for c, p in zip(cases, parsed, strict=True):
