@@ -83,6 +83,10 @@ def test_the_third_person_is_no_form_of_a_command() -> None:
       [["count_doors_left", 2]]),
      ("door on the right, nope, not that one. next door on the right! turn right!",
       [["count_doors_right", 2]]),
+     ("it's the fourth door on the right, the one that comes just after the third on the left",
+      [["count_doors_right", 4]]),
+     ("take the second right, after enter in the first door of the left",
+      [["count_right", 2], ["count_doors_left", 1]]),  # a learner's "afterwards": a step
      # a hallway "that crosses" is a crossing
      ("keep going till you meet a hallway that crosses this one, then turn right",
       [["count_halls_right", 1]]),

@@ -65,9 +65,17 @@ def what_it_comes_after(block: list[Sym], got: list[Frame], frames: list[Frame])
     if last is None or last.action not in ("count", "last"):
         return False
     words = [s for s in block if s.cls not in ("FILL", "SEP") and s.text not in _PLACING_WORDS]
-    if not words or words[0].cls != "AFTER":
-        return False
+    if not words or words[0].cls != "AFTER" or any(_a_step(s) for s in words):
+        return False  # "..., after enter the first door on the left": afterwards, a step
     if all(f.action == "cross" for f in got):
         return last.kind != "hall"  # "the first door on the left, just after the crossing"
     same_side = all(f.action == "count" and f.direction == last.direction for f in got)
-    return same_side and last.kind == "hall"
+    other = {"left": "right", "right": "left"}.get(str(last.direction))
+    across = all(f.action == "count" and f.direction == other for f in got)
+    return same_side and last.kind == "hall" or across  # "..., just after the 3rd on the left"
+
+
+def _a_step(s: Sym) -> bool:
+    """A verb after "after" that is a step of its own ("after, enter the door"), not the
+    crossing that places the door ("after you cross")."""
+    return s.cls == "VERB" and s.value != "cross"
