@@ -16,7 +16,7 @@ from typing import Any
 
 from nlnav_cli.control.contracts import Progress, ProgressFn, RobotState
 from nlnav_cli.control.grid import OccupancyGrid
-from nlnav_cli.dialog import busy, meta, outcome
+from nlnav_cli.dialog import aliases, busy, meta, outcome
 from nlnav_cli.dialog.describe import describe_plan
 from nlnav_cli.dialog.kb import KbNotice, KnowledgeBase, default_kb_path
 from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, Pending, pending_place
@@ -32,6 +32,7 @@ from nlnav_cli.dialog.words import (
     quote_words,
 )
 from nlnav_cli.dialog.words import place_phrase as _phrase
+from nlnav_cli.language.lexicon import load_lexicon
 from nlnav_cli.language.parser import parse, place_answer
 from nlnav_cli.messages import say
 from nlnav_cli.rcl import Command
@@ -258,6 +259,13 @@ class Session:
             "understood": bool(parsed.understood),
             "unknown": tuple(parsed.unknown),
         }
+        asked = self.pending.place if isinstance(self.pending, AwaitingPlace) else None
+        where = place_answer(text, person=asked) if asked is not None else None
+        known = aliases.resolve(where, self.kb.names(), self._titles()) if where else None
+        if asked is not None and known is not None and known != asked:
+            # "it's the room you started in", "she's in the kitchen": a short answer that
+            # names a place the robot knows answers the question, whatever else it parsed as
+            return self._person_is_at(line, asked, known, base)
         person = self._person_asked()
         if person is not None and not queue:
             where = place_answer(text, person=person)
@@ -272,6 +280,8 @@ class Session:
         if not queue:
             said = outcome.not_understood(self, parsed)
             return Plan(self.reply(line, Kind.DIRECTIONS, **said, **base))
+        queue = self._known_names(queue)
+        base["rcl"] = tuple(tuple(c.to_json()) for c in queue)
         missing = [
             str(c.arg) for c in queue if c.name == "go_to_location" and str(c.arg) not in self.kb
         ]
@@ -290,8 +300,12 @@ class Session:
         place = pending_place(self.pending)
         # The answer to the question is saved at the end, unless the person names a place
         # themselves: that names that place, and the question stays (after_run asks again).
-        if place is not None and not any(c.name == "save_location" for c in queue):
+        saves = [str(c.arg) for c in queue if c.name == "save_location"]
+        if place is not None and not saves:
             queue = (*queue, Command("save_location", place))
+            base["rcl"] = tuple(tuple(c.to_json()) for c in queue)
+        elif place is not None and place not in saves and self._same_place(place, saves):
+            queue = (*queue, Command("save_location", place))  # "the front entrance": "entrance"
             base["rcl"] = tuple(tuple(c.to_json()) for c in queue)
         for saved in [str(c.arg) for c in queue if c.name == "save_location"]:
             for who in self.found_at.pop(saved, ()):  # "Miguel is in the kitchen": there too
@@ -310,6 +324,26 @@ class Session:
             words = quote_words(tuple(parsed.landmarks), self.words)
             aside = say("chat.landmarks_unused", words=words)
         return self.drive_plan(line, queue, place, plan=plan, aside=aside, **base)
+
+    def _known_names(self, queue: tuple[Command, ...]) -> tuple[Command, ...]:
+        """A go-to name said another way than it was saved ("the playroom" for "kids
+        playroom", "Anna" for "Anna's office") goes to the one known place it means."""
+        known = self.kb.names()
+        out = []
+        for c in queue:
+            if c.name == "go_to_location" and str(c.arg) not in self.kb:
+                hit = aliases.resolve(str(c.arg), known, self._titles())
+                c = Command("go_to_location", hit) if hit is not None else c
+            out.append(c)
+        return tuple(out)
+
+    def _same_place(self, place: str, saved: list[str]) -> bool:
+        """The answer named the place asked about in other words ("the entrance" for "the
+        front entrance"): it answers the question too."""
+        return any(aliases.resolve(place, [name], self._titles(), loose=True) for name in saved)
+
+    def _titles(self) -> frozenset[str]:
+        return load_lexicon().person_words
 
     def _their_room(self, queue: tuple[Command, ...]) -> tuple[Command, ...]:
         """ "That's Tom's room" while asking "Where is Tom?": naming a place after the person

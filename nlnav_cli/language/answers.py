@@ -21,15 +21,36 @@ _COPULA = frozenset({"is", "are", "was", "be", "should", "will", "probably", "us
 _AT = frozenset({"at", "on", "into", "onto", "in", "inside", "by", "near"})
 
 
+_OWNERS = frozenset({"my", "our", "his", "her", "their", "oh", "ah", "well"})
+_STARTED = frozenset({"start", "started", "starting", "began", "begun", "begin"})
+# What may stand around "where you started" in an answer that names the start and no more:
+# a kind of place, a relative clause's words, "back".
+_AROUND_START = frozenset({"the", "a", "room", "place", "spot", "one", "back", "to", "where"})
+_AROUND_START |= {"you", "u", "we", "in", "from", "at", "that", "which", "did", "have", "it", "is"}
+
+
+def _said_start(words: list[str]) -> bool:
+    """The rest of an answer is only "the room where you started" in some wording."""
+    return bool(_STARTED & set(words)) and all(w in _STARTED or w in _AROUND_START for w in words)
+
+
 def place_answer(text: str, *, person: str = "", lexicon: Lexicon | None = None) -> str | None:
     """The place a short answer names: "the kitchen", "he's in the kitchen", "Miguel is at
     the reception" -> "kitchen" / "reception"; None when the line says more than a place."""
     lex = lexicon or load_lexicon()
     words = list(normalize(text, lex, stop_words(), real_words()).words)
     words = [w for w in words if w not in (".", "!", ",") and w not in LEAD_FILLERS]
-    names = set(person.split()) | _SUBJECTS
-    while words and (words[0] in names or words[0] in _COPULA or words[0] in _AT):
+    names = set(person.split()) | _SUBJECTS | _OWNERS
+    while words and (
+        words[0] in names
+        or words[0] in _COPULA
+        or words[0] in _AT
+        or words[0] in lex.affirmations
+        or words[0] in lex.courtesy_words
+    ):
         words = words[1:]
+    if _said_start(words):
+        return "start"  # "it's the room you started in", "she's back where you started"
     if not words or len(words) > 4:
         return None
     syms = symbolize(analyse(tuple(words)), lex)

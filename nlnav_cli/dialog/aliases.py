@@ -1,0 +1,70 @@
+"""Which known place a name means when it is not said the same way twice.
+
+People name a place once ("this is the kids playroom", "this is Anna's office") and ask
+for it later in other words ("go to the playroom", "take this to Anna", "the room of
+Diego"). A name said again resolves to the one known place whose words it shares: the
+same words in another order ("the room of Diego" is "diego room"), a person's title
+dropped ("Señora Rivera" is "rivera"), or one name holding all the other's words when
+what is left over is only a kind of place ("study room" is "study") or when just one
+known name holds them ("playroom" is "kids playroom"). Numbers must agree ("office 2" is
+never "office"), and when two known places fit, none is chosen: the robot asks.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+# What a leftover word may be when a name is longer than the known one: a kind of place,
+# or words said around a name ("the pooja room only", "the kitchen then").
+_KIND_WORDS = frozenset(
+    {"room", "rooms", "office", "place", "area", "spot", "one", "only", "then", "btw", "too"}
+)
+_ARTICLES = frozenset({"the", "a", "an", "of", "s"})
+_NUMBER_WORDS = frozenset(
+    {"one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"}
+)
+
+
+def _words(name: str, titles: frozenset[str]) -> tuple[str, ...]:
+    """The words of a name, in order, without articles, "'s" or a person's title."""
+    text = name.lower().replace("\u2019", "'").replace("'s", " ").replace("'", " ")
+    words = [w for w in text.split() if w not in _ARTICLES]
+    while len(words) > 1 and words[0] in titles:
+        words = words[1:]  # "senora rivera", "mama ngozi", "dr osei"
+    return tuple(words)
+
+
+def _numbers(words: Iterable[str]) -> frozenset[str]:
+    return frozenset(w for w in words if any(c.isdigit() for c in w) or w in _NUMBER_WORDS)
+
+
+def resolve(
+    name: str, known: Iterable[str], titles: frozenset[str] = frozenset(), *, loose: bool = False
+) -> str | None:
+    """The known name ``name`` means, itself when it is known, or None (ask).
+
+    ``loose``: the context already says it is the same place (the answer to "where is the
+    front porch?" names "the porch"), so any leftover word is allowed."""
+    names = list(known)
+    low = {n.lower(): n for n in names}
+    if name.lower() in low:
+        return low[name.lower()]
+    said = _words(name, titles)
+    if not said:
+        return None
+    mine = set(said)
+    same = [n for n in names if set(_words(n, titles)) == mine]
+    if len(same) == 1:
+        return same[0]  # "room of diego" / "diego room", "senora rivera" / "rivera"
+    if same:
+        return None
+    holds = []
+    for n in names:
+        theirs = set(_words(n, titles))
+        if not theirs or _numbers(theirs) != _numbers(mine):
+            continue
+        if mine < theirs or (theirs < mine and (loose or mine - theirs <= _KIND_WORDS)):
+            holds.append(n)
+    if len(holds) == 1:
+        return holds[0]
+    return None
