@@ -1,5 +1,6 @@
 """Multi-turn mechanisms of the dialog, on the route-graph rig (fast): names said again in
-other words, short answers to the robot's own question. Sentences written for these tests."""
+other words, short answers to the robot's own question, lines that only name the place,
+errands. Sentences written for these tests, none from the eval corpora."""
 
 from __future__ import annotations
 
@@ -8,10 +9,13 @@ from collections.abc import Iterator
 import pytest
 
 from nlnav_cli.dialog.aliases import resolve
+from nlnav_cli.dialog.naming import naming_of
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.eval.graph_rig import GraphRig
 from nlnav_cli.language.answers import place_answer
 from nlnav_cli.language.lexicon import load_lexicon
+from nlnav_cli.language.parser import parse
+from nlnav_cli.rcl import Command
 
 
 def _session(world: str = "house", start: str = "start") -> Session:
@@ -117,3 +121,96 @@ def test_an_answer_in_other_words_answers_the_question(house: Session) -> None:
     r = house.handle("go up the hall and in the first door on the left, that is the porch")
     assert r.question is None and r.truth["region"] == "A"
     assert "front porch" in house.kb and "porch" in house.kb
+
+
+# -- naming the place the robot is in, however it is said --------------------------------
+
+
+@pytest.mark.parametrize(
+    ("line", "names"),
+    [
+        ("this room's the pantry", ("pantry",)),
+        ("this one's the sewing room, by the way", ("sewing room",)),
+        ("This'll be the nursery.", ("nursery",)),
+        ("Is pantry.", ("pantry",)),
+        ("we'll call it the boot room", ("boot room",)),
+        ("let's call this spot the landing", ("landing",)),
+        ("Label this room 'hq'.", ("hq",)),
+        ("Record this as the cellar.", ("cellar",)),
+        ("name: cellar", ("cellar",)),
+        ("name this: boot room", ("boot room",)),
+        ("This nook I call the reading corner.", ("reading corner",)),
+        ("Okay, you're in the pantry now. Don't forget it.", ("pantry",)),
+        ("Right, this is the nursery, our pride and joy.", ("nursery",)),
+        ("This is la cucina, the kitchen.", ("la cucina", "kitchen")),
+        ("Hmm, wait, I got muddled: this room is the cellar, not the pantry.", ("cellar",)),
+        ("This is the attic. No, sorry, it is the loft.", ("loft",)),
+        ("That's where the cat sleeps. Call this spot the cat corner.", ("cat corner",)),
+        ("This is the snug. Commit it to memory.", ("snug",)),
+        ("boot room. remember it.", ("boot room",)),
+        ("this is the den lol", ("den",)),
+    ],
+)
+def test_a_line_that_only_names_the_place(line: str, names: tuple[str, ...]) -> None:
+    found = naming_of(line, load_lexicon())
+    assert found is not None and found.names == names
+
+
+@pytest.mark.parametrize(
+    "line",
+    [
+        "go in the first door on the left. That's the pantry.",  # a route: the parser's
+        "it is the second door on the left",
+        "this is weird",
+        "that is where you want to be",
+        "My pantry.",  # a name alone names the place only on arrival
+        "remember the kitchen",
+        "moonwalk",
+    ],
+)
+def test_not_only_a_naming(line: str) -> None:
+    assert naming_of(line, load_lexicon()) is None
+
+
+def test_a_name_said_alone_on_arrival(house: Session) -> None:
+    house.handle("go up the hall and in the second door on the left")
+    r = house.handle("My sewing room.")
+    assert r.rcl == (("save_location", "sewing room"),) and r.question is None
+    assert house.handle("moonwalk").question is not None  # not a name: it did not just arrive
+
+
+def test_a_known_name_said_alone_on_arrival_goes_there(house: Session) -> None:
+    house.handle("this is the coat corner")
+    house.handle("go in the first door on the left")
+    r = house.handle("coat corner")
+    assert r.truth["region"] == "entrance" and r.question is None
+
+
+def test_the_asides_of_a_naming_line_never_move_the_robot(house: Session) -> None:
+    house.handle("go in the first door on the left")
+    before = house.truth()["region"]
+    for line in (
+        "Right, you are in the sewing room. Remember that.",
+        "That's where I keep the wool. Call this spot the yarn corner.",
+        "Oh no, I mixed it up: this room is the snug, not the sewing room.",
+    ):
+        r = house.handle(line)
+        assert r.question is None and r.truth["region"] == before, line
+        assert all(c[0] == "save_location" for c in r.rcl), line
+
+
+# -- errands ------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("line", "place"),
+    [
+        ("could you pop this scarf over to the laundry?", "laundry"),
+        ("run these papers over to the study for me", "study"),
+        ("please convey this letter to the library", "library"),
+        ("get me my slippers from the bedroom", "bedroom"),
+        ("pop this over to Mrs Ito in the sewing room", "sewing room"),  # where she is
+    ],
+)
+def test_an_errand_goes_to_its_place(line: str, place: str) -> None:
+    assert parse(line).rcl == (Command("go_to_location", place),)

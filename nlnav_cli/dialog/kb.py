@@ -137,8 +137,10 @@ def remove_stray_temporaries(path: Path) -> int:
     with contextlib.suppress(OSError):
         for entry in os.scandir(path.parent):
             name = entry.name
-            if name.startswith(f".{path.name}.") and name.endswith(".tmp") and entry.is_file(
-                follow_symlinks=False
+            if (
+                name.startswith(f".{path.name}.")
+                and name.endswith(".tmp")
+                and entry.is_file(follow_symlinks=False)
             ):
                 with contextlib.suppress(OSError):
                     os.unlink(entry.path)

@@ -19,6 +19,7 @@ from nlnav_cli.control.grid import OccupancyGrid
 from nlnav_cli.dialog import aliases, busy, meta, outcome
 from nlnav_cli.dialog.describe import describe_plan
 from nlnav_cli.dialog.kb import KbNotice, KnowledgeBase, default_kb_path
+from nlnav_cli.dialog.naming import naming_of, naming_parse
 from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, Pending, pending_place
 from nlnav_cli.dialog.reply import Kind, Plan, Reply
 from nlnav_cli.dialog.rig import Rig, grid_from_json
@@ -74,6 +75,7 @@ class Session:
         self._memory_only = memory_only
         self.rig = rig or Rig(world, start, robot, seed, faults or Faults(), lambda: self.pace)
         self.moved = False  # driven since the session (or :reset) began
+        self._arrived = False  # the last line drove the robot where the person sent it
         self.kb = self._open_kb(Path(kb_path) if kb_path is not None else None)
         self.rig.new_executor(self.kb, self._stored_grid())  # built when first needed
         # a first snapshot for the display (the toolbar's simulator region); before the
@@ -218,6 +220,7 @@ class Session:
             return Plan(self.reply(line, Kind.INVALID, msg, question=msg))
         name, body = self._meta_name(text)
         if name is not None:
+            self._arrived = False
             return _as_plan(meta.run_meta(self, line, body))
         pending = self.pending
         answer = answer_of(text, self.words)
@@ -252,6 +255,15 @@ class Session:
 
     def _directions(self, line: str, text: str) -> Plan:
         parsed = parse(text, known_places=self.kb.names())
+        arrived, self._arrived = self._arrived, False
+        naming = naming_of(
+            text,
+            load_lexicon(),
+            bare_name_ok=arrived and self.pending is None,
+            is_known=lambda name: self._resolve(name) is not None,
+        )
+        if naming is not None:  # "this room's the study": only a name, whatever else it says
+            parsed = naming_parse(parsed, naming)
         queue = tuple(parsed.rcl)
         base = {
             "frames": _frames(parsed),
@@ -336,6 +348,9 @@ class Session:
                 c = Command("go_to_location", hit) if hit is not None else c
             out.append(c)
         return tuple(out)
+
+    def _resolve(self, name: str) -> str | None:
+        return aliases.resolve(name, self.kb.names(), self._titles())
 
     def _same_place(self, place: str, saved: list[str]) -> bool:
         """The answer named the place asked about in other words ("the entrance" for "the
@@ -438,6 +453,11 @@ class Session:
         finally:
             self._driving = False
         said = outcome.after_run(self, queue, result, plan.place, text=line)
+        self._arrived = (
+            result.status is RobotState.READY
+            and not result.cancelled
+            and any(c.name not in ("save_location", "stop") for c in queue)
+        )
         if plan.rest and result.status is RobotState.READY and not result.cancelled:
             said = outcome.next_step(self, said, plan.rest, plan.place)
         fields = dict(plan.fields)

@@ -56,6 +56,8 @@ def place_name(
     said = [s.text for s in rest]
     while len(said) > 1 and (said[-1] in lex.courtesy_words or said[-1] in _ALSO):
         said = said[:-1]  # "this is my room lol", "the kitchen thanks", "to Mr. Okafor too"
+    if len(said) > 2 and said[-2] == "for" and said[-1] in _ALL_PRONOUNS:
+        said = said[:-2]  # "to the staff room for me": for whom, not where
     words = _strip(said, lex.name_stopwords | LEAD_FILLERS)
     if not words or len(words) > 5:
         return None
@@ -203,8 +205,8 @@ def _from_the_errand_verb(body: list[Sym], lex: Lexicon) -> list[Sym]:
     """The block from its errand verb on: what comes before it ("please help me take ...",
     "your mission is to deliver ...") frames the errand when it says nothing of a route."""
     for k, s in enumerate(body[: _PREAMBLE_MAX + 1]):
-        if s.text in lex.errand_verbs and (s.cls == "VERB" or s.value == "VERB"):
-            return body[k:]
+        if s.text in lex.errand_verbs and (s.cls == "VERB" or s.value == "VERB" or k == 0):
+            return body[k:]  # "get me the paper from ...": the tagger's "get" a filler
         if s.cls in _ROUTE or s.cls == "VERB":
             return []
     return []
@@ -228,5 +230,13 @@ def _errand(body: list[Sym], lex: Lexicon) -> tuple[str, str | None] | None:
     if person:
         names = [w for w in words if w not in lex.person_words and w not in lex.name_stopwords]
         rest = [s for s in rest if s.text in names] or rest
+    at = next((k for k, s in enumerate(rest) if k > 0 and s.text in _LOCATED), None)
+    if at is not None:  # "to Mr Brown in classroom 2": the errand goes to where he is
+        there = place_name(rest[at + 1 :], lex, lex.goto_place_nouns)
+        if there and there != "start":
+            return there, None
     name = place_name(rest, lex, any_tag=True)
     return (name, "person" if person else None) if name else None
+
+
+_LOCATED = frozenset({"in", "at", "inside"})

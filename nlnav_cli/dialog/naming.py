@@ -1,0 +1,296 @@
+"""A line that only names the place the robot is in, however it is said.
+
+"this room's the study", "this one's the laundry", "This'll be the lounge", "call it the
+radiator room", "log this as server room", "name: server room", "this place I call the
+corner", "my office. remember.", "Right, you're in the office. Remember that." A person
+naming the room they stand in says nothing of a route, so the other sentences of such a
+line are asides ("That's where I keep my pipe", "don't tell anyone", "commit it to
+memory"): they never move the robot. A line with a route in any sentence is the parser's
+("go in the first door on the left, that's the mailroom").
+
+Each sentence is read by its shape, not by its words: something pointing at the place
+(this, that, here, it, "this room", "this one") and a link ("is", a dropped "'s", "will
+be"); a naming verb with what it names ("call this spot", "log this as"); or "you are in"
+a place. What follows is the name; ", the bedroom" after it is the same place in other
+words, ", not the kitchen" a name taken back.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+
+from nlnav_cli.language.blocks import Sym, symbolize
+from nlnav_cli.language.frame import Frame
+from nlnav_cli.language.lexicon import Lexicon
+from nlnav_cli.language.names import LEAD_FILLERS, place_name
+from nlnav_cli.language.nlp import analyse, real_words, stop_words
+from nlnav_cli.language.normalize import normalize
+from nlnav_cli.language.parse_result import ParseResult
+from nlnav_cli.language.roles import ROUTE_CLASSES
+from nlnav_cli.rcl import Command
+
+# What makes a sentence a step: a movement, a side, a count, an end; not a place's noun.
+_ROUTE_WORDS = ROUTE_CLASSES - {"ENTR", "PATH", "START", "BEND", "JUNC"}
+
+_POINTERS = frozenset({"this", "that", "here", "it"})
+_POINTED_KINDS = frozenset({"one", "place", "spot", "location", "area", "bit", "corner"})
+_LINKS = frozenset({"is", "be", "will", "would", "must", "shall", "can", "should", "could"})
+# Naming verbs that take the name straight after what they name ("call this the den");
+# remembering verbs need "as" ("remember this as the den"): "remember the kitchen" is not.
+_NAMING_VERBS = frozenset({"call", "name", "designate", "label", "dub", "christen", "title"})
+_MEMORY_VERBS = frozenset({"remember", "save", "store", "log", "mark", "note", "record"})
+_MEMORY_VERBS |= {"memorise", "memorize", "commit", "keep", "tag"}
+_SUBJECTS = frozenset({"i", "we", "you", "he", "she", "they", "that", "it", "there", "this"})
+_SUBJECTS |= {"here", "everyone", "nobody", "someone"}
+_LEAD = frozenset({"actually", "oh", "ah", "oops", "no", "sorry", "so", "and", "ok", "yes"})
+_LEAD |= {"okay", "well", "right", "hmm", "um", "uh", "alright", "good", "great", "now", "wait"}
+_ASKS = frozenset({"please", "let", "us", "we", "will", "i", "you", "can", "could", "shall"})
+_END = frozenset({".", "!", "?", ";"})
+_STATES = frozenset({"are", "were", "have", "had", "can", "will", "should", "must", "did"})
+_ONWARD = frozenset({"now", "next", "then", "to", "back", "and"})  # "now the lab": go there
+_TAKEN_BACK = frozenset({"no", "actually", "sorry", "oops", "wait", "mean", "rather"})
+
+
+@dataclass(frozen=True)
+class Naming:
+    """What a naming line says: the place's names (the first is the main one)."""
+
+    names: tuple[str, ...]
+
+
+def _sentences(syms: list[Sym]) -> list[tuple[list[Sym], str]]:
+    """The sentences, each with the mark that ends it ("?" for a question)."""
+    out: list[tuple[list[Sym], str]] = [([], "")]
+    for s in syms:
+        if s.cls == "SEP" and s.text in _END:
+            out[-1] = (out[-1][0], s.text)
+            out.append(([], ""))
+        else:
+            out[-1][0].append(s)
+    return [(body, end) for body, end in out if body]
+
+
+def _clauses(sentence: list[Sym]) -> list[list[Sym]]:
+    out: list[list[Sym]] = [[]]
+    for s in sentence:
+        if s.cls == "SEP":
+            out.append([])
+        else:
+            out[-1].append(s)
+    return [c for c in out if c]
+
+
+def _lead_off(syms: list[Sym], lex: Lexicon) -> list[Sym]:
+    k = 0
+    while k < len(syms) and (
+        syms[k].text in _LEAD
+        or syms[k].text in LEAD_FILLERS
+        or syms[k].text in lex.courtesy_words
+        or syms[k].text in lex.affirmations
+    ):
+        k += 1
+    return syms[k:]
+
+
+def _name(rest: list[Sym], lex: Lexicon, explicit: bool) -> str | None:
+    """The name in ``rest``; ``explicit``: a naming verb says a name comes, any words."""
+    if not rest or any(s.text in ("where", "what", "how", "not") for s in rest[:1]):
+        return None
+    name = place_name(rest, lex, lex.place_nouns, any_tag=explicit)  # "this is weird": none
+    if name is None and explicit:
+        words = [s.text for s in rest if s.text not in ("the", "a", "an", "as")]
+        name = " ".join(words) if 0 < len(words) <= 4 else None
+    return None if name == "start" else name
+
+
+def _pointed(clause: list[Sym], lex: Lexicon) -> str | None:
+    """ "this room is the study", "this one the laundry", "this'll be the lounge", "it is
+    the storage room", "this place I call the corner", "you are in the office"."""
+    words = [s.text for s in clause]
+    k = 0
+    if words[:1] == ["this'll"]:
+        k = 1
+    elif words[:1] and words[0] in _POINTERS:
+        k = 1
+        if k < len(clause) and (clause[k].cls in ("ENTR", "PATH") or words[k] in _POINTED_KINDS):
+            k += 1  # "this room", "this one"
+        for j in (k, k + 1):  # "this place I call the corner", "this nook we call the den"
+            if words[j : j + 2] in (["i", "call"], ["we", "call"]):
+                return _name(clause[j + 2 :], lex, True)
+    elif words[:2] in (["you", "are"], ["we", "are"]):
+        k = 2
+        if k < len(words) and words[k] == "now":
+            k += 1
+        if k < len(words) and words[k] in ("in", "at", "inside"):
+            return _name(clause[k + 1 :], lex, False)
+        return None
+    elif words[:1] == ["is"]:
+        return _name(clause[1:], lex, False) if len(clause) <= 4 else None  # "Is library."
+    else:
+        return None
+    linked = False
+    while k < len(words) and words[k] in _LINKS:
+        k, linked = k + 1, True
+    if not linked and words[k : k + 1] != ["the"]:
+        return None  # "this room the study" (a dropped "'s") but not "this way"
+    return _name(clause[k:], lex, False)
+
+
+def _verbed(clause: list[Sym], lex: Lexicon) -> str | None:
+    """ "call this spot reception", "we'll call it the den", "log this as server room"."""
+    words = [s.text for s in clause]
+    k = 0
+    while k < len(words) - 1 and words[k] in _ASKS:
+        k += 1
+    verb = words[k] if k < len(words) else ""
+    if verb not in _NAMING_VERBS and verb not in _MEMORY_VERBS:
+        return None
+    k += 1
+    if k < len(words) and words[k] in _POINTERS:
+        k += 1
+        if k < len(clause) and (clause[k].cls in ("ENTR", "PATH") or words[k] in _POINTED_KINDS):
+            k += 1
+    elif verb in _MEMORY_VERBS:
+        return None
+    if k < len(words) and words[k] == "as":
+        k += 1
+    elif verb in _MEMORY_VERBS:
+        return None  # "remember that", "commit it to memory": no name
+    return _name(clause[k:], lex, True)
+
+
+def _is_memory_request(clause: list[Sym]) -> bool:
+    """ "remember.", "remember it please", "commit it to memory", "store this name"."""
+    words = [s.text for s in clause if s.text not in ("please", "do", "you", "can", "could")]
+    if not words or words[0] not in _MEMORY_VERBS:
+        return False
+    rest = set(words[1:])
+    return rest <= {"it", "that", "this", "name", "to", "memory", "the", "one", "place", "room"}
+
+
+def _only_memory(body: list[Sym]) -> bool:
+    clauses = _clauses(body)
+    return bool(clauses) and all(_is_memory_request(c) for c in clauses)
+
+
+def _names_in(sentence: list[Sym], lex: Lexicon) -> tuple[str, ...] | None:
+    """The names one sentence gives the place here, or None when it names nothing: the
+    first clause that names (asides before it: "oops, I mixed it up: this room is ..."),
+    then ", the bedroom" clauses after it, the same place in other words."""
+    clauses = _clauses(sentence)
+    if len(clauses) >= 2 and [s.text for s in _lead_off(clauses[0], lex)] in (
+        ["name"],
+        ["name", "this"],
+    ):  # "name: server room", "name this: design room"
+        named = _name(clauses[1], lex, True)
+        return (named,) if named else None
+    for k, clause in enumerate(clauses):
+        body = _lead_off(clause, lex)
+        if not body:
+            continue
+        name = _pointed(body, lex) or _verbed(body, lex)
+        if name is None:
+            if _is_aside(body, lex):
+                continue
+            return None
+        names = [name]
+        for after in clauses[k + 1 :]:
+            said = [s.text for s in after]
+            if said[:1] == ["the"] and 1 < len(said) <= 4:  # ", the bedroom": the same place
+                other = place_name(after, lex, lex.place_nouns)
+                if other and other != "start":
+                    names.append(other)
+        return tuple(dict.fromkeys(names))
+    return None
+
+
+def _is_aside(sentence: list[Sym], lex: Lexicon) -> bool:
+    """A sentence that says nothing of a route: no route word at all, a statement with a
+    subject ("that's where I keep my pipe", "you're at the start of the corridor"), or a
+    request to remember."""
+    body = _lead_off(sentence, lex)
+    if not body:
+        return True
+    if _only_memory(body):
+        return True
+    if not any(s.cls in _ROUTE_WORDS for s in body):
+        return True  # "a lovely room", "kids room": a noun of a place is no step
+    said = [s.text for s in body]
+    if said[0] == "you":  # "you are at the start of it" says where; "you go left" is a route
+        return len(said) > 1 and said[1] in _STATES
+    return said[0] in _SUBJECTS
+
+
+_WHOSE = frozenset({"my", "our", "his", "her", "their", "your", "the"})
+
+
+def _looks_named(body: list[Sym]) -> bool:
+    """ "my office", "the lab", "room 4": a name said alone has the shape of one ("moonwalk"
+    said alone may be a step the robot does not know)."""
+    return body[0].text in _WHOSE or any(
+        s.cls in ("ENTR", "PATH") or any(c.isdigit() for c in s.text) for s in body
+    )
+
+
+def naming_of(
+    text: str,
+    lex: Lexicon,
+    *,
+    bare_name_ok: bool = False,
+    is_known: Callable[[str], bool] = lambda name: False,
+) -> Naming | None:
+    """The names a line gives the robot's place when that is all it does, else None.
+
+    ``bare_name_ok``: the robot has just arrived where the person sent it, so a line that
+    is only a name ("My office.") names the place too, unless the name is one it knows
+    (``is_known``: then it is where to go), is asked ("all quiet in there?") or comes
+    after "now" or "next" ("Now the x-ray room": the next errand)."""
+    words = normalize(text, lex, stop_words(), real_words()).words
+    if not words:
+        return None
+    syms = list(symbolize(analyse(tuple(words)), lex))
+    sentences = _sentences(syms)
+    names: list[str] = []
+    bare: list[str] = []
+    memory = False
+    bare_shaped = False
+    for sentence, end in sentences:
+        found = _names_in(sentence, lex)
+        if found:
+            lead = {s.text for s in sentence[: len(sentence) - len(_lead_off(sentence, lex))]}
+            if names and lead & _TAKEN_BACK:
+                names = []  # "This room is the sauna. No, joke, it is the storage room."
+            names.extend(found)
+            continue
+        body = _lead_off(sentence, lex)
+        if body and _only_memory(body):
+            memory = True
+            continue
+        if not _is_aside(sentence, lex):
+            return None  # a route in it: the parser reads the line
+        named = place_name(body, lex, lex.place_nouns) if 0 < len(body) <= 4 else None
+        onward = sentence[0].text in _ONWARD
+        if named and named != "start" and end != "?" and not onward and not is_known(named):
+            bare.append(named)
+            bare_shaped = _looks_named(body)
+    if not names and len(bare) == 1 and (memory or (bare_name_ok and bare_shaped)):
+        names = bare  # "kids room. remember.", "My office." on arrival
+    return Naming(tuple(dict.fromkeys(names))) if names else None
+
+
+def naming_parse(parsed: ParseResult, naming: Naming) -> ParseResult:
+    """The parse of a naming line: its names saved, nothing else done or asked."""
+    frames = tuple(Frame("save", destination=n, words=tuple(n.split())) for n in naming.names)
+    return replace(
+        parsed,
+        frames=frames,
+        rcl=tuple(Command("save_location", n) for n in naming.names),
+        understood=True,
+        unknown=(),
+        notes=(),
+        courtesy=False,
+        persons=(),
+        landmarks=(),
+        small_talk=False,
+    )
