@@ -11,6 +11,7 @@ import pytest
 from nlnav_cli.dialog.aliases import resolve
 from nlnav_cli.dialog.naming import naming_of
 from nlnav_cli.dialog.session import Session
+from nlnav_cli.dialog.words import default_words, meta_of
 from nlnav_cli.eval.graph_rig import GraphRig
 from nlnav_cli.language.answers import place_answer
 from nlnav_cli.language.lexicon import load_lexicon
@@ -214,3 +215,45 @@ def test_the_asides_of_a_naming_line_never_move_the_robot(house: Session) -> Non
 )
 def test_an_errand_goes_to_its_place(line: str, place: str) -> None:
     assert parse(line).rcl == (Command("go_to_location", place),)
+
+
+# -- small talk, sign-offs and "where are you" ---------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "line",
+    [
+        "Is the oven still on?",
+        "is the cat asleep",
+        "Did you like it? Oh well, you are only a robot.",
+        "That's it from me.",
+        "Hello again, how is your battery holding up?",
+        "Everything tidy in there?",
+        "Much obliged, ttyl",
+    ],
+)
+def test_chat_neither_moves_nor_asks(house: Session, line: str) -> None:
+    r = house.handle(line)
+    assert r.rcl == () and r.question is None and r.truth["region"] == "entrance", line
+
+
+@pytest.mark.parametrize("line", ["do a little jig", "moonwalk", "can you go left?"])
+def test_an_order_is_not_chat(house: Session, line: str) -> None:
+    r = house.handle(line)
+    assert r.rcl or r.question is not None, line
+
+
+@pytest.mark.parametrize(
+    "line",
+    [
+        "Lovely. And where are you now, if I may ask?",
+        "are you stuck? where are you",
+        "which room are you in now?",
+    ],
+)
+def test_where_are_you_beside_short_asides(line: str) -> None:
+    assert meta_of(line, default_words()) == "where"
+
+
+def test_a_step_beside_where_are_you_is_no_aside() -> None:
+    assert meta_of("where are you? go left", default_words()) is None

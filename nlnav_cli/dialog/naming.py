@@ -125,16 +125,27 @@ def _pointed(clause: list[Sym], lex: Lexicon) -> str | None:
         if k < len(words) and words[k] in ("in", "at", "inside"):
             return _name(clause[k + 1 :], lex, False)
         return None
-    elif words[:1] == ["is"]:
-        return _name(clause[1:], lex, False) if len(clause) <= 4 else None  # "Is library."
+    elif words[:1] == ["is"]:  # "Is library.", not "is the cat asleep"
+        return _name(clause[1:], lex, False) if len(clause) <= 4 and _nouny(clause) else None
     else:
         return None
+    weak = words[0] in ("that", "it")  # "that's plenty for today": not every "that is" names
     linked = False
     while k < len(words) and words[k] in _LINKS:
         k, linked = k + 1, True
     if not linked and words[k : k + 1] != ["the"]:
         return None  # "this room the study" (a dropped "'s") but not "this way"
+    if weak and not (words[k : k + 1] and words[k] in _WHOSE or _nouny(clause[k:])):
+        return None
     return _name(clause[k:], lex, False)
+
+
+def _nouny(syms: list[Sym]) -> bool:
+    """Ends in a noun, as a place's name does ("library", "Anna's office")."""
+    last = syms[-1] if syms else None
+    return last is not None and (
+        last.cls in ("ENTR", "PATH") or (last.cls == "OTHER" and last.value in ("NOUN", "PROPN"))
+    )
 
 
 def _verbed(clause: list[Sym], lex: Lexicon) -> str | None:

@@ -14,6 +14,7 @@ from enum import StrEnum
 from functools import lru_cache
 from pathlib import Path
 
+from nlnav_cli.language.lexicon import load_lexicon
 from nlnav_cli.messages import say
 from nlnav_cli.paths import DATA_DIR
 
@@ -123,7 +124,7 @@ def answer_of(line: str, words: DialogWords) -> Answer | None:
 
 
 _PIECES = re.compile(r"[,;.!?]+")
-_ASIDE_WORDS = 2  # "where are you now, agent?", "thanks! where r u?"
+_ASIDE_WORDS = 4  # "where are you now, agent?", "thanks! where r u?", "may I ask"
 _WITH_ASIDES = frozenset({"where"})  # a question that moves nothing; "help, go left" is no help
 
 
@@ -137,15 +138,31 @@ def meta_of(line: str, words: DialogWords) -> str | None:
         return said
     pieces = [(key, _meta_phrase(key, words)) for key in map(_key, _PIECES.split(line)) if key]
     found = [m for _, m in pieces if m is not None]
-    short = all(len(key.split()) <= _ASIDE_WORDS for key, m in pieces if m is None)
+    short = all(_is_aside(key) for key, m in pieces if m is None)
     if len(set(found)) == 1 and found[0] in _WITH_ASIDES and short:
         return found[0]
     return None
 
 
+def _is_aside(key: str) -> bool:
+    """A short piece beside a question that moves nothing: "may I ask", "are you lost",
+    "agent"; a piece with a step word in it ("then go left") is no aside."""
+    said = key.split()
+    if len(said) > _ASIDE_WORDS:
+        return False
+    lex = load_lexicon()
+    steps = set(lex.verbs) | set(lex.directions) | set(lex.ordinals) | set(lex.cardinals)
+    return not any(w in steps for w in said)
+
+
 def _meta_phrase(key: str, words: DialogWords) -> str | None:
-    return words.meta_phrases.get(key) or words.meta_phrases.get(
-        " ".join(w for w in key.split() if w not in words.filler)
+    said = key.split()
+    while said and said[0] in words.filler:
+        said = said[1:]  # "and where are you now": "you" is filler too, only the lead goes
+    return (
+        words.meta_phrases.get(key)
+        or words.meta_phrases.get(" ".join(said))
+        or words.meta_phrases.get(" ".join(w for w in said if w not in words.filler))
     )
 
 

@@ -56,17 +56,83 @@ _ROUTE_CLASSES = frozenset({"SIDE", "ORD", "NEXT", "LAST", "ENTR", "PATH", "END"
 _ROUTE_CLASSES |= {"BEND", "UNIT", "CARD", "START"}
 
 
+# Words that make a sentence a step: a movement, a side, a count, an end, a distance.
+_STEP_CLASSES = frozenset({"VERB", "SIDE", "DIR", "ORD", "NEXT", "LAST", "END", "UNIT", "NUM"})
+_STEP_CLASSES |= {"BADNUM", "PAST", "REPEAT", "MULT", "CARD"}
+_AUXILIARIES = frozenset({"is", "are", "am", "was", "were", "do", "does", "did", "have", "has"})
+_AUXILIARIES |= {"can", "could", "will", "would", "shall", "should", "may", "might"}
+_SUBJECTS = frozenset({"i", "we", "you", "your", "he", "she", "they", "it", "that", "this"})
+_SUBJECTS |= {"there", "everything", "all", "nothing"}
+# After an auxiliary, who or what is asked about ("is the kettle on", "did you see it"); "do a
+# little dance" is an order, not a question.
+_ASKED_OF = frozenset({"you", "u", "it", "the", "this", "that", "there", "he", "she", "we", "i"})
+_ASKED_OF |= {"they", "everything", "anyone", "everyone", "my", "your"}
+_INTERJECTIONS = frozenset({"oh", "ah", "well", "so", "please", "and", "but", "hmm", "um"})
+_DISCOURSE = frozenset({"never", "mind", "nevermind", "anyway", "whatever", "no", "matter"})
+
+
+def _sentences(syms: tuple[Sym, ...]) -> list[tuple[list[Sym], str]]:
+    out: list[tuple[list[Sym], str]] = [([], "")]
+    for s in syms:
+        if s.cls == "SEP" and s.text in (".", "!", "?"):
+            out[-1] = (out[-1][0], s.text)
+            out.append(([], ""))
+        elif s.cls != "SEP":
+            out[-1][0].append(s)
+    return [(words, end) for words, end in out if words]
+
+
+def _is_chat(syms: tuple[Sym, ...], lex: Lexicon) -> bool:
+    """ "All quiet in there?", "is the kettle on", "Have you found it? Never mind, you
+    cannot see.", "That's all for now.": no word of a step anywhere, and every sentence
+    asks something (a question mark, or an auxiliary or question word first) or says
+    something of someone (a subject first). Nothing to do, nothing worth asking about."""
+    if any(s.cls in _STEP_CLASSES for s in syms):
+        return False
+    sentences = _sentences(syms)
+    asked = False
+    for words, end in sentences:
+        said = [s.text for s in words if s.text not in lex.courtesy_words]
+        said = [w for w in said if w not in lex.affirmations]
+        while said and said[0] in _INTERJECTIONS:
+            said = said[1:]  # "oh, you cannot see", "well, it is late"
+        if not said or set(said) <= _DISCOURSE:
+            continue  # "never mind", "anyway"
+        inverted = said[0] in _AUXILIARIES and said[1:2] and said[1] in _ASKED_OF
+        question = end == "?" or inverted or said[0] in lex.small_talk_openers
+        if not (question or said[0] in _SUBJECTS):
+            return False
+        asked = asked or question or len(said) > 1
+    return asked
+
+
 def is_small_talk(syms: tuple[Sym, ...], frames: list[Frame], lex: Lexicon) -> bool:
     """One question opened by a word of small talk ("how", "what", "who") with no side,
-    opening, hallway, number or place in it: asked of the robot, not a route."""
+    opening, hallway, number or place in it, after any greeting ("hi there, how's your day
+    going?"): asked of the robot, not a route. Or a line of chat with no step in it."""
+    if any(
+        f.action in ("goto", "save") or f.destination and f.action != "down_hall" for f in frames
+    ):
+        return False  # "how do I get to the kitchen?", "what is this room? the lab"
+    if _is_chat(syms, lex):
+        return True
+    pieces: list[list[Sym]] = [[]]
+    for s in syms:
+        if s.cls == "SEP" and s.text == ",":
+            pieces.append([])
+        else:
+            pieces[-1].append(s)
+    while len(pieces) > 1 and all(
+        s.text in lex.courtesy_words or s.cls == "FILL" or s.text == "again" for s in pieces[0]
+    ):
+        pieces = pieces[1:]  # "hi there, ...", "oh hello, ...", "hello again, ..."
+    syms = tuple(s for piece in pieces for s in piece)
     words = [s for s in syms if s.cls != "SEP" and s.text not in lex.courtesy_words]
     ends = [s.text for s in syms if s.cls == "SEP"]
     if not words or words[0].text not in lex.small_talk_openers or ends[-1:] != ["?"]:
         return False
     if sum(1 for t in ends if t in (".", "!", "?")) > 1:
         return False  # "what now? go to the kitchen": more than the question
-    if any(f.action in ("goto", "save") or f.destination for f in frames):
-        return False  # "how do I get to the kitchen?", "what is this room? the lab"
     return not any(s.cls in _ROUTE_CLASSES for s in syms)
 
 
