@@ -257,3 +257,56 @@ def test_where_are_you_beside_short_asides(line: str) -> None:
 
 def test_a_step_beside_where_are_you_is_no_aside() -> None:
     assert meta_of("where are you? go left", default_words()) is None
+
+
+# -- going back to a known place, however the line is decorated --------------------------
+
+
+def _named_house() -> Session:
+    s = _session()
+    s.handle("go up the hall and in the first door on the left")
+    s.handle("this is the sewing room")
+    s.handle("go back to where you started")
+    return s
+
+
+@pytest.mark.parametrize(
+    "line",
+    [
+        "no, actually go to the sewing room again",
+        "back 2 the sewing room",
+        "hmm no, I meant the sewing room. go back there",
+        "Please go once more to the sewing room.",
+    ],
+)
+def test_a_line_that_only_sends_the_robot_to_a_known_place(line: str) -> None:
+    s = _named_house()
+    try:
+        r = s.handle(line)
+        assert r.rcl == (("go_to_location", "sewing room"),) and r.question is None, line
+        assert r.truth["region"] == "A"
+    finally:
+        s.close()
+
+
+def test_where_it_started_said_in_a_line_of_going() -> None:
+    s = _named_house()
+    try:
+        s.handle("go to the sewing room")
+        r = s.handle("could you carry my scarf back to the porch, where you started?")
+        assert r.rcl == (("go_to_location", "start"),) and r.truth["region"] == "entrance"
+        s.handle("go to the sewing room")
+        r = s.handle("Where did we begin, do you recall? Go back there.")
+        assert r.rcl == (("go_to_location", "start"),)
+    finally:
+        s.close()
+
+
+def test_a_route_beside_a_known_place_is_the_parsers() -> None:
+    s = _named_house()
+    try:
+        r = s.handle("go past the sewing room and take the second door on the left")
+        assert ("go_to_location", "sewing room") not in r.rcl
+        assert resolve("room", ["sewing room"], TITLES) is None  # "the room" is no name
+    finally:
+        s.close()

@@ -53,6 +53,8 @@ def resolve(
     if not said:
         return None
     mine = set(said)
+    if mine <= _KIND_WORDS:
+        return None  # "the room", "that one": no name at all
     same = [n for n in names if set(_words(n, titles)) == mine]
     if len(same) == 1:
         return same[0]  # "room of diego" / "diego room", "senora rivera" / "rivera"

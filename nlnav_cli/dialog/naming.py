@@ -305,3 +305,20 @@ def naming_parse(parsed: ParseResult, naming: Naming) -> ParseResult:
         landmarks=(),
         small_talk=False,
     )
+
+
+def going_parse(parsed: ParseResult, place: str) -> ParseResult:
+    """The parse of a line that only sends the robot to a known place (dialog/going.py)."""
+    frame = Frame("goto", destination=place, words=tuple(place.split()))
+    return replace(
+        parsed,
+        frames=(frame,),
+        rcl=(Command("go_to_location", place),),
+        understood=True,
+        unknown=(),
+        notes=(),
+        courtesy=False,
+        persons=(),
+        landmarks=(),
+        small_talk=False,
+    )

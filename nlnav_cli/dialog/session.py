@@ -18,8 +18,9 @@ from nlnav_cli.control.contracts import Progress, ProgressFn, RobotState
 from nlnav_cli.control.grid import OccupancyGrid
 from nlnav_cli.dialog import aliases, busy, meta, outcome
 from nlnav_cli.dialog.describe import describe_plan
+from nlnav_cli.dialog.going import going_to
 from nlnav_cli.dialog.kb import KbNotice, KnowledgeBase, default_kb_path
-from nlnav_cli.dialog.naming import naming_of, naming_parse
+from nlnav_cli.dialog.naming import going_parse, naming_of, naming_parse
 from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, Pending, pending_place
 from nlnav_cli.dialog.reply import Kind, Plan, Reply
 from nlnav_cli.dialog.rig import Rig, grid_from_json
@@ -264,6 +265,10 @@ class Session:
         )
         if naming is not None:  # "this room's the study": only a name, whatever else it says
             parsed = naming_parse(parsed, naming)
+        elif not self._goes_to_known(parsed.rcl):
+            there = going_to(text, load_lexicon(), self._resolve)
+            if there is not None:  # "no, actually go to the front door again"
+                parsed = going_parse(parsed, there)
         queue = tuple(parsed.rcl)
         base = {
             "frames": _frames(parsed),
@@ -348,6 +353,9 @@ class Session:
                 c = Command("go_to_location", hit) if hit is not None else c
             out.append(c)
         return tuple(out)
+
+    def _goes_to_known(self, queue: tuple[Command, ...]) -> bool:
+        return any(c.name == "go_to_location" and self._resolve(str(c.arg)) for c in queue)
 
     def _resolve(self, name: str) -> str | None:
         return aliases.resolve(name, self.kb.names(), self._titles())

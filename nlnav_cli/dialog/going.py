@@ -1,0 +1,99 @@
+"""A line that only sends the robot back to a place it knows, however it is decorated.
+
+"no, actually go to the front door again", "wait no, I meant the printer room. go back
+there", "take my coat back to the entrance, where you started", "Where did you start
+from? Go back there", "Go to the corner" (a place the person named "the corner"). The
+parser reads such lines word by word and may find a step in "again", "back" or "front";
+a person hears one destination. The line qualifies only when, once the known places it
+mentions are set aside, nothing of a route is left in it (no side, count, end, distance):
+then the destination is the known place said with the verb of going, or the start, or
+the place a "there" in it points back to.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from nlnav_cli.language.blocks import Sym, symbolize
+from nlnav_cli.language.lexicon import Lexicon
+from nlnav_cli.language.nlp import analyse, real_words, stop_words
+from nlnav_cli.language.normalize import normalize
+
+# What a line of going may hold besides the place: the verb, "back", "again", the start.
+_STEP_CLASSES = frozenset({"SIDE", "ORD", "NEXT", "LAST", "END", "UNIT", "NUM", "BADNUM"})
+_STEP_CLASSES |= {"PAST", "MULT", "JUNC", "BEND", "DIR", "CARD"}
+_ARTICLES = frozenset({"the", "a", "an", "my", "our", "your"})
+_BACK_TO = frozenset({"there", "back", "it"})  # "go back there": the place said before
+_END = frozenset({".", "!", "?", ";"})
+_BEGAN = frozenset({"began", "begin", "begun", "started", "starting"})
+
+
+def _mentions(syms: list[Sym], resolve: Callable[[str], str | None]) -> list[tuple[int, int, str]]:
+    """(first, last, known name) for each run of words that names a known place."""
+    out: list[tuple[int, int, str]] = []
+    k = 0
+    while k < len(syms):
+        hit = None
+        before = syms[k - 1] if k > 0 else None
+        if before is not None and before.cls == "OTHER":
+            k += 1  # inside a longer name ("the art room"): not the known "room" of another
+            continue
+        for n in (4, 3, 2, 1):
+            words = [s.text for s in syms[k : k + n] if s.cls != "SEP"]
+            if len(words) < n or words[0] in _ARTICLES or syms[k].cls in ("ENTR", "PATH"):
+                continue
+            name = resolve(" ".join(words)) if words[-1] not in _ARTICLES else None
+            if name is not None and name != "start":
+                hit = (k, k + n - 1, name)
+                break
+        if hit is not None:
+            out.append(hit)
+            k = hit[1] + 1
+        else:
+            k += 1
+    return out
+
+
+def _started(s: Sym) -> bool:
+    """ "where you started", "where did we begin": the start, however it is said."""
+    return s.cls == "START" or s.text in _BEGAN
+
+
+def going_to(text: str, lex: Lexicon, resolve: Callable[[str], str | None]) -> str | None:
+    """The known place (or "start") a line only sends the robot to, else None."""
+    words = normalize(text, lex, stop_words(), real_words()).words
+    if not words:
+        return None
+    syms = list(symbolize(analyse(tuple(words)), lex))
+    mentions = _mentions(syms, resolve)
+    inside = {j for first, last, _ in mentions for j in range(first, last + 1)}
+    rest = [(j, s) for j, s in enumerate(syms) if j not in inside]
+    for j, s in rest:
+        said_next = j + 1 in inside or (j + 2 in inside and syms[j + 1].text in _ARTICLES)
+        texting_to = s.text == "2" and said_next  # "back 2 the front door"
+        front = s.text == "front" and j + 1 in inside  # "the front door" unknown, start said
+        back = s.cls == "DIR" and s.value == "back"
+        if s.cls in _STEP_CLASSES and not (back or texting_to or front):
+            return None
+    verbs = [j for j, s in rest if s.cls == "VERB" or (s.cls == "DIR" and s.value == "back")]
+    if not verbs:
+        return None
+    sentence_of = []
+    n = 0
+    for s in syms:
+        sentence_of.append(n)
+        if s.cls == "SEP" and s.text in _END:
+            n += 1
+    said = sentence_of[verbs[-1]]
+    here = [m for m in mentions if sentence_of[m[0]] == said]
+    if here:
+        return here[-1][2]  # "go to the front door again"
+    if any(_started(s) and sentence_of[j] == said for j, s in rest):
+        return "start"  # "take my coat back to the entrance, where you started"
+    if any(s.text in _BACK_TO and sentence_of[j] == said for j, s in rest):
+        before = [m for m in mentions if sentence_of[m[0]] < said]
+        if before:
+            return before[-1][2]  # "I meant the printer room. go back there"
+        if any(_started(s) and sentence_of[j] < said for j, s in rest):
+            return "start"  # "Where did you start from? Go back there."
+    return None
