@@ -16,9 +16,11 @@ from typing import Any
 
 from nlnav_cli.control.contracts import Progress, ProgressFn, RobotState
 from nlnav_cli.control.grid import OccupancyGrid
-from nlnav_cli.dialog import busy, meta, outcome
+from nlnav_cli.dialog import aliases, busy, meta, outcome
 from nlnav_cli.dialog.describe import describe_plan
+from nlnav_cli.dialog.going import going_to
 from nlnav_cli.dialog.kb import KbNotice, KnowledgeBase, default_kb_path
+from nlnav_cli.dialog.naming import going_parse, naming_of, naming_parse
 from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, Pending, pending_place
 from nlnav_cli.dialog.reply import Kind, Plan, Reply
 from nlnav_cli.dialog.rig import Rig, grid_from_json
@@ -32,6 +34,7 @@ from nlnav_cli.dialog.words import (
     quote_words,
 )
 from nlnav_cli.dialog.words import place_phrase as _phrase
+from nlnav_cli.language.lexicon import load_lexicon
 from nlnav_cli.language.parser import parse, place_answer
 from nlnav_cli.messages import say
 from nlnav_cli.rcl import Command
@@ -73,6 +76,7 @@ class Session:
         self._memory_only = memory_only
         self.rig = rig or Rig(world, start, robot, seed, faults or Faults(), lambda: self.pace)
         self.moved = False  # driven since the session (or :reset) began
+        self._arrived = False  # the last line drove the robot where the person sent it
         self.kb = self._open_kb(Path(kb_path) if kb_path is not None else None)
         self.rig.new_executor(self.kb, self._stored_grid())  # built when first needed
         # a first snapshot for the display (the toolbar's simulator region); before the
@@ -217,6 +221,7 @@ class Session:
             return Plan(self.reply(line, Kind.INVALID, msg, question=msg))
         name, body = self._meta_name(text)
         if name is not None:
+            self._arrived = False
             return _as_plan(meta.run_meta(self, line, body))
         pending = self.pending
         answer = answer_of(text, self.words)
@@ -251,6 +256,19 @@ class Session:
 
     def _directions(self, line: str, text: str) -> Plan:
         parsed = parse(text, known_places=self.kb.names())
+        arrived, self._arrived = self._arrived, False
+        naming = naming_of(
+            text,
+            load_lexicon(),
+            bare_name_ok=arrived and self.pending is None,
+            is_known=lambda name: self._resolve(name) is not None,
+        )
+        if naming is not None:  # "this room's the study": only a name, whatever else it says
+            parsed = naming_parse(parsed, naming)
+        elif not self._goes_to_known(parsed.rcl):
+            there = going_to(text, load_lexicon(), self._resolve)
+            if there is not None:  # "no, actually go to the front door again"
+                parsed = going_parse(parsed, there)
         queue = tuple(parsed.rcl)
         base = {
             "frames": _frames(parsed),
@@ -258,6 +276,13 @@ class Session:
             "understood": bool(parsed.understood),
             "unknown": tuple(parsed.unknown),
         }
+        asked = self.pending.place if isinstance(self.pending, AwaitingPlace) else None
+        where = place_answer(text, person=asked) if asked is not None else None
+        known = aliases.resolve(where, self.kb.names(), self._titles()) if where else None
+        if asked is not None and known is not None and known != asked:
+            # "it's the room you started in", "she's in the kitchen": a short answer that
+            # names a place the robot knows answers the question, whatever else it parsed as
+            return self._person_is_at(line, asked, known, base)
         person = self._person_asked()
         if person is not None and not queue:
             where = place_answer(text, person=person)
@@ -272,6 +297,8 @@ class Session:
         if not queue:
             said = outcome.not_understood(self, parsed)
             return Plan(self.reply(line, Kind.DIRECTIONS, **said, **base))
+        queue = self._known_names(queue)
+        base["rcl"] = tuple(tuple(c.to_json()) for c in queue)
         missing = [
             str(c.arg) for c in queue if c.name == "go_to_location" and str(c.arg) not in self.kb
         ]
@@ -290,8 +317,12 @@ class Session:
         place = pending_place(self.pending)
         # The answer to the question is saved at the end, unless the person names a place
         # themselves: that names that place, and the question stays (after_run asks again).
-        if place is not None and not any(c.name == "save_location" for c in queue):
+        saves = [str(c.arg) for c in queue if c.name == "save_location"]
+        if place is not None and not saves:
             queue = (*queue, Command("save_location", place))
+            base["rcl"] = tuple(tuple(c.to_json()) for c in queue)
+        elif place is not None and place not in saves and self._same_place(place, saves):
+            queue = (*queue, Command("save_location", place))  # "the front entrance": "entrance"
             base["rcl"] = tuple(tuple(c.to_json()) for c in queue)
         for saved in [str(c.arg) for c in queue if c.name == "save_location"]:
             for who in self.found_at.pop(saved, ()):  # "Miguel is in the kitchen": there too
@@ -310,6 +341,32 @@ class Session:
             words = quote_words(tuple(parsed.landmarks), self.words)
             aside = say("chat.landmarks_unused", words=words)
         return self.drive_plan(line, queue, place, plan=plan, aside=aside, **base)
+
+    def _known_names(self, queue: tuple[Command, ...]) -> tuple[Command, ...]:
+        """A go-to name said another way than it was saved ("the playroom" for "kids
+        playroom", "Anna" for "Anna's office") goes to the one known place it means."""
+        known = self.kb.names()
+        out = []
+        for c in queue:
+            if c.name == "go_to_location" and str(c.arg) not in self.kb:
+                hit = aliases.resolve(str(c.arg), known, self._titles())
+                c = Command("go_to_location", hit) if hit is not None else c
+            out.append(c)
+        return tuple(out)
+
+    def _goes_to_known(self, queue: tuple[Command, ...]) -> bool:
+        return any(c.name == "go_to_location" and self._resolve(str(c.arg)) for c in queue)
+
+    def _resolve(self, name: str) -> str | None:
+        return aliases.resolve(name, self.kb.names(), self._titles())
+
+    def _same_place(self, place: str, saved: list[str]) -> bool:
+        """The answer named the place asked about in other words ("the entrance" for "the
+        front entrance"): it answers the question too."""
+        return any(aliases.resolve(place, [name], self._titles(), loose=True) for name in saved)
+
+    def _titles(self) -> frozenset[str]:
+        return load_lexicon().person_words
 
     def _their_room(self, queue: tuple[Command, ...]) -> tuple[Command, ...]:
         """ "That's Tom's room" while asking "Where is Tom?": naming a place after the person
@@ -404,6 +461,11 @@ class Session:
         finally:
             self._driving = False
         said = outcome.after_run(self, queue, result, plan.place, text=line)
+        self._arrived = (
+            result.status is RobotState.READY
+            and not result.cancelled
+            and any(c.name not in ("save_location", "stop") for c in queue)
+        )
         if plan.rest and result.status is RobotState.READY and not result.cancelled:
             said = outcome.next_step(self, said, plan.rest, plan.place)
         fields = dict(plan.fields)
