@@ -29,7 +29,8 @@ Rules (what a person means, not what the words say one by one):
   next count on either side. Passes on the other side do not change it. An
   explicit ordinal larger than what was passed is counted from where the
   robot stands ("pass the first door and take the second"); otherwise it is
-  counted after them ("skip one, take the first after it").
+  counted after them ("skip one, take the first after it"). Doors passed add
+  nothing to a count of hallways ([count_halls_right, N] counts hallways only).
 * When the only openings passed before a "next"/"first" count are on the
   other side ("go past the first door on the right, then the next left"),
   they are driven past with [pass_right, N] and the count starts there
@@ -42,6 +43,12 @@ Rules (what a person means, not what the words say one by one):
   outside the frame (rule ``in_place_turn_after_exit``): the hall it turns
   into may bend at once, where [count_right, 1] would look for an opening.
   A bare "right" ("out the door, right") is the same turn.
+* "turn around and go back out the door": the way out said after the turn is
+  that same turn, one [turn_around]. "to the crossing, about nine metres":
+  a length said after a drive to a place leaves the place to decide; after
+  "down the hall" it says how far ([move_forward, 3.0]).
+* "the next door on the right. Turn right!": a turn right after the door on
+  that side is chosen is the turn into it, no second command.
 """
 
 from __future__ import annotations
