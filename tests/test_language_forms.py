@@ -7,8 +7,8 @@ from __future__ import annotations
 
 import pytest
 
-from nlnav_cli.language.inflect import verb_forms
 from nlnav_cli.language.parser import parse
+from nlnav_cli.language.text.inflect import verb_forms
 from nlnav_cli.rcl import queue_to_json
 
 

@@ -6,11 +6,11 @@ from __future__ import annotations
 import pytest
 from rcl_compare import kind_blind
 
-from nlnav_cli.language.blocks import split_blocks, symbolize
-from nlnav_cli.language.frames import Frame
-from nlnav_cli.language.lexicon import RouteRules, load_lexicon
-from nlnav_cli.language.nlp import Tok, analyse
+from nlnav_cli.language.clauses.blocks import split_blocks, symbolize
+from nlnav_cli.language.clauses.frames import Frame
 from nlnav_cli.language.parser import parse, parse_tokens
+from nlnav_cli.language.text.lexicon import RouteRules, load_lexicon
+from nlnav_cli.language.text.nlp import Tok, analyse
 from nlnav_cli.language.to_rcl import frames_to_rcl
 from nlnav_cli.rcl import queue_to_json
 

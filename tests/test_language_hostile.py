@@ -6,8 +6,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from nlnav_cli.language.lexicon import load_lexicon
 from nlnav_cli.language.parser import ParseResult, parse
+from nlnav_cli.language.text.lexicon import load_lexicon
 from nlnav_cli.rcl import SPEC, validate
 
 LEX = load_lexicon()

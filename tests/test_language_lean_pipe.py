@@ -15,10 +15,10 @@ import pytest
 import spacy
 from spacy.tokens import Doc
 
-from nlnav_cli.language.lean_pipe import LeanPipeline, build
-from nlnav_cli.language.lexicon import load_lexicon
-from nlnav_cli.language.nlp import get_nlp, get_tagger, real_words, stop_words
-from nlnav_cli.language.normalize import normalize
+from nlnav_cli.language.text.lean_pipe import LeanPipeline, build
+from nlnav_cli.language.text.lexicon import load_lexicon
+from nlnav_cli.language.text.nlp import get_nlp, get_tagger, real_words, stop_words
+from nlnav_cli.language.text.normalize import normalize
 
 ROOT = Path(__file__).resolve().parent.parent
 CORPORA = [ROOT / "tests" / "corpus" / "directions.jsonl", *sorted((ROOT / "eval").glob("*.jsonl"))]
@@ -91,7 +91,7 @@ def test_an_unknown_layout_is_left_to_spacy() -> None:
 def test_loading_without_the_rule_tokenizer_changes_nothing() -> None:
     """``get_nlp`` puts ``WordsOnly`` in place of spaCy's tokenizer, which is never run.
     The standard load must give the same strings (``real_words``) and the same tags."""
-    from nlnav_cli.language import nlp as nlp_module
+    from nlnav_cli.language.text import nlp as nlp_module
 
     try:
         import en_core_web_sm as model  # type: ignore[import-not-found]
@@ -115,7 +115,7 @@ def test_loading_without_the_rule_tokenizer_changes_nothing() -> None:
 def test_doc_toks_reads_what_the_tokens_say() -> None:
     """``doc_toks`` reads the doc's arrays instead of making Token objects; heads included
     (a hand-made parse, since the pipeline has no parser)."""
-    from nlnav_cli.language.nlp import Tok, doc_toks
+    from nlnav_cli.language.text.nlp import Tok, doc_toks
 
     nlp = get_nlp()
     words = ["take", "the", "second", "left"]

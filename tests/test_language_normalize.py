@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import pytest
 
-from nlnav_cli.language.blocks import number_sym
-from nlnav_cli.language.lexicon import load_lexicon
-from nlnav_cli.language.nlp import stop_words
-from nlnav_cli.language.normalize import normalize
-from nlnav_cli.language.typos import correct_word, osa_distance
+from nlnav_cli.language.clauses.blocks import number_sym
+from nlnav_cli.language.text.lexicon import load_lexicon
+from nlnav_cli.language.text.nlp import stop_words
+from nlnav_cli.language.text.normalize import normalize
+from nlnav_cli.language.text.typos import correct_word, osa_distance
 
 LEX = load_lexicon()
 

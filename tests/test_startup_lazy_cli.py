@@ -14,7 +14,7 @@ CHECK = textwrap.dedent(
     assert defer()
     import spacy
     assert "typer" not in sys.modules and "spacy.cli.download" not in sys.modules
-    from nlnav_cli.language.nlp import analyse
+    from nlnav_cli.language.text.nlp import analyse
     toks = analyse(("take", "the", "second", "left"))
     assert [t.pos for t in toks][:2] == ["VERB", "DET"], toks
     assert "typer" not in sys.modules  # loading and running the model never needed it

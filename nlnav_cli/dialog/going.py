@@ -14,10 +14,10 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from nlnav_cli.language.blocks import Sym, symbolize
-from nlnav_cli.language.lexicon import Lexicon
-from nlnav_cli.language.nlp import analyse, real_words, stop_words
-from nlnav_cli.language.normalize import normalize
+from nlnav_cli.language.clauses.blocks import Sym, symbolize
+from nlnav_cli.language.text.lexicon import Lexicon
+from nlnav_cli.language.text.nlp import analyse, real_words, stop_words
+from nlnav_cli.language.text.normalize import normalize
 
 # What a line of going may hold besides the place: the verb, "back", "again", the start.
 _STEP_CLASSES = frozenset({"SIDE", "ORD", "NEXT", "LAST", "END", "UNIT", "NUM", "BADNUM"})

@@ -20,14 +20,14 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
-from nlnav_cli.language.blocks import Sym, symbolize
-from nlnav_cli.language.frame import Frame
-from nlnav_cli.language.lexicon import Lexicon
+from nlnav_cli.language.clauses.blocks import Sym, symbolize
+from nlnav_cli.language.clauses.frame import Frame
+from nlnav_cli.language.discourse.roles import ROUTE_CLASSES
 from nlnav_cli.language.names import LEAD_FILLERS, place_name
-from nlnav_cli.language.nlp import analyse, real_words, stop_words
-from nlnav_cli.language.normalize import normalize
 from nlnav_cli.language.parse_result import ParseResult
-from nlnav_cli.language.roles import ROUTE_CLASSES
+from nlnav_cli.language.text.lexicon import Lexicon
+from nlnav_cli.language.text.nlp import analyse, real_words, stop_words
+from nlnav_cli.language.text.normalize import normalize
 from nlnav_cli.rcl import Command
 
 # What makes a sentence a step: a movement, a side, a count, an end; not a place's noun.

@@ -34,8 +34,8 @@ from nlnav_cli.dialog.words import (
     quote_words,
 )
 from nlnav_cli.dialog.words import place_phrase as _phrase
-from nlnav_cli.language.lexicon import load_lexicon
 from nlnav_cli.language.parser import parse, place_answer
+from nlnav_cli.language.text.lexicon import load_lexicon
 from nlnav_cli.messages import say
 from nlnav_cli.rcl import Command
 from nlnav_cli.sim.faults import Faults

@@ -14,7 +14,7 @@ from enum import StrEnum
 from functools import lru_cache
 from pathlib import Path
 
-from nlnav_cli.language.lexicon import load_lexicon
+from nlnav_cli.language.text.lexicon import load_lexicon
 from nlnav_cli.messages import say
 from nlnav_cli.paths import DATA_DIR
 

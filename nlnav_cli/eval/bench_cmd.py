@@ -89,8 +89,8 @@ def corpus_cases(folder: Path) -> list[Case]:
 
 
 def measure_language(texts: list[str]) -> dict[str, float]:
-    from nlnav_cli.language.nlp import get_nlp
     from nlnav_cli.language.parser import parse
+    from nlnav_cli.language.text.nlp import get_nlp
 
     t0 = time.perf_counter()
     get_nlp()

@@ -67,7 +67,7 @@ _runners: dict[int, CaseRunner] = {}
 
 
 def _init_worker() -> None:
-    from nlnav_cli.language.nlp import warm_up
+    from nlnav_cli.language.text.nlp import warm_up
 
     warm_up()
 

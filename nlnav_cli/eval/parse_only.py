@@ -103,8 +103,8 @@ def _chunk(cases: Sequence[Case], robot: str, today: bool) -> Chunk:
 
 
 def _warm(robot: str) -> None:
-    from nlnav_cli.language.nlp import warm_up
     from nlnav_cli.language.parser import parse_many
+    from nlnav_cli.language.text.nlp import warm_up
     from nlnav_cli.sim.world import shipped_worlds
 
     warm_up()

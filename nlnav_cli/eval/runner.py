@@ -80,7 +80,7 @@ class CaseRunner:
         self._worlds: dict[str, Any] = {}
 
     def warm_up(self) -> None:
-        from nlnav_cli.language.nlp import warm_up
+        from nlnav_cli.language.text.nlp import warm_up
 
         warm_up()
 

@@ -6,10 +6,10 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from nlnav_cli.language.blocks import Sym
-from nlnav_cli.language.frame import Frame
-from nlnav_cli.language.lexicon import Lexicon, Phrase
-from nlnav_cli.language.phrase_index import by_first_word
+from nlnav_cli.language.clauses.blocks import Sym
+from nlnav_cli.language.clauses.frame import Frame
+from nlnav_cli.language.text.lexicon import Lexicon, Phrase
+from nlnav_cli.language.text.phrase_index import by_first_word
 
 _NOT_NAMES = frozenset({"ADJ", "ADV", "VERB", "AUX", "PRON", "INTJ", "CCONJ", "SCONJ", "PART"})
 _KINDS = frozenset({"ENTR", "PATH", "FILL", "CTX", "JUNC", "BEND"})  # "the crossing": no name

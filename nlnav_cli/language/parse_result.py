@@ -11,11 +11,11 @@ import re
 from dataclasses import dataclass
 from typing import Any
 
-from nlnav_cli.language.blocks import Sym
-from nlnav_cli.language.frame import Frame
-from nlnav_cli.language.lexicon import Lexicon
-from nlnav_cli.language.nlp import Tok, stop_words
-from nlnav_cli.language.roles import ROUTE_CLASSES
+from nlnav_cli.language.clauses.blocks import Sym
+from nlnav_cli.language.clauses.frame import Frame
+from nlnav_cli.language.discourse.roles import ROUTE_CLASSES
+from nlnav_cli.language.text.lexicon import Lexicon
+from nlnav_cli.language.text.nlp import Tok, stop_words
 from nlnav_cli.messages import ordinal, say
 from nlnav_cli.rcl import Command, queue_to_json
 

@@ -19,8 +19,12 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import replace
 
-from nlnav_cli.language.answers import place_answer
-from nlnav_cli.language.asides import (
+from nlnav_cli.language.clauses.blocks import Sym, split_blocks_with_joins, symbolize
+from nlnav_cli.language.clauses.frames import Frame, block_frames
+from nlnav_cli.language.clauses.joins import PASS, continues_skip, merge_blocks
+from nlnav_cli.language.clauses.opening_kinds import furniture_passed, said_wide
+from nlnav_cli.language.discourse.answers import place_answer
+from nlnav_cli.language.discourse.asides import (
     SENTENCE_JOINS,
     apposition,
     at_a_place,
@@ -36,8 +40,7 @@ from nlnav_cli.language.asides import (
     unknown_verb,
     unplaced_words,
 )
-from nlnav_cli.language.blocks import Sym, split_blocks_with_joins, symbolize
-from nlnav_cli.language.corrections import (
+from nlnav_cli.language.discourse.corrections import (
     NEGATIONS,
     confirms,
     contrasts,
@@ -49,28 +52,14 @@ from nlnav_cli.language.corrections import (
     one_before,
     rejects_it,
 )
-from nlnav_cli.language.frames import Frame, block_frames
-from nlnav_cli.language.joins import PASS, continues_skip, merge_blocks
-from nlnav_cli.language.landmarks import landmark_places, landmarks_in, weigh_landmarks
-from nlnav_cli.language.lexicon import Lexicon, load_lexicon
-from nlnav_cli.language.nlp import Tok, analyse, real_words, stop_words
-from nlnav_cli.language.normalize import normalize
-from nlnav_cli.language.opening_kinds import furniture_passed, said_wide
-from nlnav_cli.language.parse_result import (
-    ParseResult,
-    all_confirming,
-    all_courtesy,
-    is_small_talk,
-    persons_named,
-    problem_note,
-)
-from nlnav_cli.language.placing import (
+from nlnav_cli.language.discourse.landmarks import landmark_places, landmarks_in, weigh_landmarks
+from nlnav_cli.language.discourse.placing import (
     faces_the_door,
     how_far_the_door_is,
     places_the_door,
     what_it_comes_after,
 )
-from nlnav_cli.language.restating import (
+from nlnav_cli.language.discourse.restating import (
     back_after_turn,
     crossed_since_turn,
     describes,
@@ -82,12 +71,20 @@ from nlnav_cli.language.restating import (
     same_turn,
     turns_with_it,
 )
-from nlnav_cli.language.roles import (
+from nlnav_cli.language.discourse.roles import (
     DECISIONS,
     corrected_side,
     drop_guards,
     is_courtesy,
     tidy_route,
+)
+from nlnav_cli.language.parse_result import (
+    ParseResult,
+    all_confirming,
+    all_courtesy,
+    is_small_talk,
+    persons_named,
+    problem_note,
 )
 from nlnav_cli.language.route_tidy import (
     door_to_leave_by,
@@ -98,6 +95,9 @@ from nlnav_cli.language.route_tidy import (
     overview_first,
     share_list_side,
 )
+from nlnav_cli.language.text.lexicon import Lexicon, load_lexicon
+from nlnav_cli.language.text.nlp import Tok, analyse, real_words, stop_words
+from nlnav_cli.language.text.normalize import normalize
 from nlnav_cli.language.to_rcl import frames_to_rcl
 from nlnav_cli.messages import say
 from nlnav_cli.rcl import SIDES
@@ -127,7 +127,7 @@ def parse_many(
     same per-sentence code. Same results as calling ``parse`` on each, several times faster."""
     from spacy.tokens import Doc
 
-    from nlnav_cli.language.nlp import get_nlp
+    from nlnav_cli.language.text.nlp import get_nlp
 
     lex = lexicon or load_lexicon()
     known = frozenset(p.lower() for p in known_places)

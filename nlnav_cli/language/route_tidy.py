@@ -7,8 +7,8 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from nlnav_cli.language.frame import Frame
-from nlnav_cli.language.roles import DECISIONS, ROUTE_ACTIONS
+from nlnav_cli.language.clauses.frame import Frame
+from nlnav_cli.language.discourse.roles import DECISIONS, ROUTE_ACTIONS
 from nlnav_cli.rcl import SIDES
 
 

@@ -56,8 +56,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import replace
 
-from nlnav_cli.language.frames import Frame
-from nlnav_cli.language.lexicon import RouteRules
+from nlnav_cli.language.clauses.frames import Frame
+from nlnav_cli.language.text.lexicon import RouteRules
 from nlnav_cli.rcl import Command
 
 _AFTER_ENTERING = frozenset({"count_left", "count_right", "last_left", "last_right"})

@@ -177,7 +177,7 @@ class Warmup:
 
     def _load(self) -> None:
         try:
-            from nlnav_cli.language.nlp import warm_up
+            from nlnav_cli.language.text.nlp import warm_up
 
             warm_up()
         except BaseException as exc:  # the parser raises it again when first used

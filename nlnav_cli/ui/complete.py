@@ -38,7 +38,7 @@ _COMPLETION_CLASSES = (
 def lexicon_words(lexicon: Any = None) -> list[str]:
     """Single real words of the parser's lexicon, for completion: never a typo the parser
     corrects ('hallwy'), a contraction ('hafta') or filler ('kinda')."""
-    from nlnav_cli.language.lexicon import load_lexicon
+    from nlnav_cli.language.text.lexicon import load_lexicon
 
     lex = lexicon or load_lexicon()
     not_words: set[str] = set(getattr(lex, "abbreviations", {})) | set(

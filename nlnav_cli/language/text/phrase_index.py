@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from nlnav_cli.language.lexicon import Phrase
+from nlnav_cli.language.text.lexicon import Phrase
 
 _INDEX: dict[int, tuple[object, dict[str, tuple[Phrase, ...]] | None]] = {}
 

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
-from nlnav_cli.language.inflect import verb_forms
+from nlnav_cli.language.text.inflect import verb_forms
 from nlnav_cli.paths import DATA_DIR
 
 LEXICON_PATH = DATA_DIR / "lexicon.json"

@@ -9,7 +9,7 @@ as "lab" or "den" survive untouched.
 
 from __future__ import annotations
 
-from nlnav_cli.language.lexicon import Lexicon
+from nlnav_cli.language.text.lexicon import Lexicon
 
 
 def osa_distance(a: str, b: str, limit: int) -> int:

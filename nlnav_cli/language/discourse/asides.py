@@ -7,12 +7,12 @@ are worth a question when nothing could be made of it.
 
 from __future__ import annotations
 
-from nlnav_cli.language.blocks import Sym
-from nlnav_cli.language.frame import Frame
-from nlnav_cli.language.lexicon import Lexicon
+from nlnav_cli.language.clauses.blocks import Sym
+from nlnav_cli.language.clauses.frame import Frame
+from nlnav_cli.language.discourse.roles import ROUTE_ACTIONS, ROUTE_CLASSES
 from nlnav_cli.language.names import LEAD_FILLERS, place_name
-from nlnav_cli.language.nlp import Tok
-from nlnav_cli.language.roles import ROUTE_ACTIONS, ROUTE_CLASSES
+from nlnav_cli.language.text.lexicon import Lexicon
+from nlnav_cli.language.text.nlp import Tok
 
 # spaCy tags of words that carry meaning; anything else (determiners,
 # prepositions, pronouns, particles, punctuation) is never "not understood".

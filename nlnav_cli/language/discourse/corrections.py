@@ -8,10 +8,10 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from nlnav_cli.language.blocks import Sym
-from nlnav_cli.language.frame import Frame
-from nlnav_cli.language.lexicon import Lexicon
-from nlnav_cli.language.roles import DECISIONS, corrected_side
+from nlnav_cli.language.clauses.blocks import Sym
+from nlnav_cli.language.clauses.frame import Frame
+from nlnav_cli.language.discourse.roles import DECISIONS, corrected_side
+from nlnav_cli.language.text.lexicon import Lexicon
 from nlnav_cli.rcl import SIDES
 
 

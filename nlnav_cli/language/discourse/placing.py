@@ -5,9 +5,9 @@ right". Such a clause places the door; it is no step of its own, so its frames b
 
 from __future__ import annotations
 
-from nlnav_cli.language.asides import SENTENCE_JOINS
-from nlnav_cli.language.blocks import Sym
-from nlnav_cli.language.frame import Frame
+from nlnav_cli.language.clauses.blocks import Sym
+from nlnav_cli.language.clauses.frame import Frame
+from nlnav_cli.language.discourse.asides import SENTENCE_JOINS
 
 
 def how_far_the_door_is(block: list[Sym], got: list[Frame], frames: list[Frame]) -> bool:

@@ -6,9 +6,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from nlnav_cli.language.blocks import Sym
-from nlnav_cli.language.lexicon import Phrase
+from nlnav_cli.language.clauses.blocks import Sym
 from nlnav_cli.language.names import IT, LEAD_FILLERS, match_prefix
+from nlnav_cli.language.text.lexicon import Phrase
 
 
 def starts_with(block: list[Sym], prefixes: tuple[Phrase, ...]) -> bool:

@@ -22,11 +22,11 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from nlnav_cli.language.blocks import Sym
-from nlnav_cli.language.frame import Frame
-from nlnav_cli.language.lexicon import Lexicon, Phrase
+from nlnav_cli.language.clauses.blocks import Sym
+from nlnav_cli.language.clauses.frame import Frame
 from nlnav_cli.language.names import LEAD_FILLERS
-from nlnav_cli.language.phrase_index import by_first_word
+from nlnav_cli.language.text.lexicon import Lexicon, Phrase
+from nlnav_cli.language.text.phrase_index import by_first_word
 
 SENTENCE_ENDS = frozenset({".", "!", "?", ";"})
 # Word classes that say something about the route: a sentence without any is courtesy.

@@ -7,10 +7,10 @@ command, so the parser's loop turns such blocks into notes or merges them.
 
 from __future__ import annotations
 
-from nlnav_cli.language.blocks import Sym
-from nlnav_cli.language.frame import Frame
-from nlnav_cli.language.lexicon import Lexicon
-from nlnav_cli.language.roles import opens_restatement
+from nlnav_cli.language.clauses.blocks import Sym
+from nlnav_cli.language.clauses.frame import Frame
+from nlnav_cli.language.discourse.roles import opens_restatement
+from nlnav_cli.language.text.lexicon import Lexicon
 from nlnav_cli.rcl import SIDES
 
 _POSITION_ONLY = frozenset({"END", "FILL", "CTX", "SIDE", "PATH", "OTHER", "ENTR"})

@@ -12,8 +12,8 @@ keeps passing until a new verb or "then".
 
 from __future__ import annotations
 
-from nlnav_cli.language.blocks import Sym
-from nlnav_cli.language.frames import Frame
+from nlnav_cli.language.clauses.blocks import Sym
+from nlnav_cli.language.clauses.frames import Frame
 
 Blocks = list[tuple[str, list[Sym]]]
 

@@ -14,8 +14,8 @@ import re
 import unicodedata
 from dataclasses import dataclass
 
-from nlnav_cli.language.lexicon import Lexicon, Phrase
-from nlnav_cli.language.typos import correct_word, slot_typo
+from nlnav_cli.language.text.lexicon import Lexicon, Phrase
+from nlnav_cli.language.text.typos import correct_word, slot_typo
 
 _TOKEN = re.compile(
     r"(?<![\w.])-\d+(?:\.\d+)?(?:st|nd|rd|th)?"  # a negative number

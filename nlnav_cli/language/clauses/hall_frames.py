@@ -7,10 +7,10 @@ on through it; a count said after a crossing crosses it first.
 
 from __future__ import annotations
 
-from nlnav_cli.language.blocks import Sym
-from nlnav_cli.language.frame import Frame
+from nlnav_cli.language.clauses.blocks import Sym
+from nlnav_cli.language.clauses.frame import Frame
+from nlnav_cli.language.clauses.opening_kinds import NOUNISH
 from nlnav_cli.language.names import IT
-from nlnav_cli.language.opening_kinds import NOUNISH
 
 
 def passes_a_hallway(block: list[Sym]) -> bool:

@@ -101,7 +101,7 @@ def get_nlp() -> Any:
 def get_tagger() -> Any:
     """What tags one doc: the model's lean runner (same results, bit for bit; see
     ``lean_pipe``), or the pipeline itself when its layout is not the known one."""
-    from nlnav_cli.language.lean_pipe import build
+    from nlnav_cli.language.text.lean_pipe import build
 
     nlp = get_nlp()
     return build(nlp) or nlp

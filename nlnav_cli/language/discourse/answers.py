@@ -6,12 +6,12 @@ when the line says more than that (then it is parsed as directions).
 
 from __future__ import annotations
 
-from nlnav_cli.language.blocks import symbolize
-from nlnav_cli.language.lexicon import Lexicon, load_lexicon
+from nlnav_cli.language.clauses.blocks import symbolize
+from nlnav_cli.language.discourse.roles import ROUTE_CLASSES
 from nlnav_cli.language.names import LEAD_FILLERS, place_name
-from nlnav_cli.language.nlp import analyse, real_words, stop_words
-from nlnav_cli.language.normalize import normalize
-from nlnav_cli.language.roles import ROUTE_CLASSES
+from nlnav_cli.language.text.lexicon import Lexicon, load_lexicon
+from nlnav_cli.language.text.nlp import analyse, real_words, stop_words
+from nlnav_cli.language.text.normalize import normalize
 
 _SUBJECTS = frozenset({"he", "she", "they", "it", "him", "her", "them"})
 _COPULA = frozenset({"is", "are", "was", "be", "should", "will", "probably", "usually"})

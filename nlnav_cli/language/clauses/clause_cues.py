@@ -8,8 +8,8 @@ is not the end: none of these is a turn or a drive of the robot's.
 
 from __future__ import annotations
 
-from nlnav_cli.language.blocks import Sym
-from nlnav_cli.language.lexicon import Lexicon
+from nlnav_cli.language.clauses.blocks import Sym
+from nlnav_cli.language.text.lexicon import Lexicon
 
 
 def without_where_it_turns(block: list[Sym]) -> list[Sym]:

@@ -20,8 +20,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from nlnav_cli.language.lexicon import Lexicon
-from nlnav_cli.language.nlp import Tok
+from nlnav_cli.language.text.lexicon import Lexicon
+from nlnav_cli.language.text.nlp import Tok
 
 COUNT_CLASSES = frozenset({"ORD", "CARD", "INDEF", "NEXT", "LAST", "NUM", "BADNUM"})
 CONTENT_CLASSES = frozenset(

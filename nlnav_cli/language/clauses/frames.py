@@ -22,8 +22,8 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
-from nlnav_cli.language.blocks import Sym
-from nlnav_cli.language.clause_cues import (
+from nlnav_cli.language.clauses.blocks import Sym
+from nlnav_cli.language.clauses.clause_cues import (
     approaching_end,
     arriving,
     guided_by_a_wall,
@@ -31,29 +31,29 @@ from nlnav_cli.language.clause_cues import (
     placed_on_a_side,
     without_where_it_turns,
 )
-from nlnav_cli.language.counts import SHORT, count_info, drives_until, from_end, starts_with
-from nlnav_cli.language.frame import Frame
-from nlnav_cli.language.hall_frames import (
+from nlnav_cli.language.clauses.counts import SHORT, count_info, drives_until, from_end, starts_with
+from nlnav_cli.language.clauses.frame import Frame
+from nlnav_cli.language.clauses.hall_frames import (
     after_a_crossing,
     door_ahead,
     junction_frames,
     passes_a_hallway,
 )
-from nlnav_cli.language.leaving import (
+from nlnav_cli.language.clauses.leaving import (
     BY_DOOR,
     OUT_ALONE,
     door_on_side,
     leaving_part,
     out_you_go,
 )
-from nlnav_cli.language.lexicon import Lexicon
-from nlnav_cli.language.names import IT, LEAD_FILLERS, named_frame
-from nlnav_cli.language.opening_kinds import (
+from nlnav_cli.language.clauses.opening_kinds import (
     furniture_named,
     furniture_passed,
     is_wide,
     opening_kind,
 )
+from nlnav_cli.language.names import IT, LEAD_FILLERS, named_frame
+from nlnav_cli.language.text.lexicon import Lexicon
 
 __all__ = ["Frame", "block_frames"]
 

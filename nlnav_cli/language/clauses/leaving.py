@@ -6,7 +6,7 @@ said with the door ("out the door on your right") says which door, not where to 
 
 from __future__ import annotations
 
-from nlnav_cli.language.blocks import Sym
+from nlnav_cli.language.clauses.blocks import Sym
 
 _OUT_OF = frozenset({"out", "of"})
 BY_DOOR = frozenset({"by", "through", "via", "using", "thru", "from"})  # "exit from the door"

@@ -7,11 +7,11 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from nlnav_cli.language.blocks import Sym
-from nlnav_cli.language.frame import Frame
-from nlnav_cli.language.lexicon import Lexicon
-from nlnav_cli.language.nlp import Tok
-from nlnav_cli.language.roles import DECISIONS, ROUTE_ACTIONS
+from nlnav_cli.language.clauses.blocks import Sym
+from nlnav_cli.language.clauses.frame import Frame
+from nlnav_cli.language.discourse.roles import DECISIONS, ROUTE_ACTIONS
+from nlnav_cli.language.text.lexicon import Lexicon
+from nlnav_cli.language.text.nlp import Tok
 
 _LANDMARK_AT = frozenset({"after", "past", "before", "beyond", "by", "opposite"})
 

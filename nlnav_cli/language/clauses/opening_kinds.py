@@ -7,8 +7,8 @@ builders and the parser ask this to count the right openings.
 
 from __future__ import annotations
 
-from nlnav_cli.language.blocks import Sym
-from nlnav_cli.language.lexicon import Lexicon
+from nlnav_cli.language.clauses.blocks import Sym
+from nlnav_cli.language.text.lexicon import Lexicon
 
 NOUNISH = frozenset({"ENTR", "PATH", "JUNC", "OTHER"})
 

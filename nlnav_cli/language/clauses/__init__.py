@@ -1,0 +1,1 @@
+"""One clause at a time: symbols, command blocks, counts and the frames they give."""

@@ -1,0 +1,1 @@
+"""What a clause does among the others: roles, asides, restating, corrections, placing."""

@@ -1,0 +1,1 @@
+"""Words before parsing: the lexicon, normalising and typos, the spaCy pipeline."""
