@@ -293,27 +293,21 @@ def naming_of(
 def naming_parse(parsed: ParseResult, naming: Naming) -> ParseResult:
     """The parse of a naming line: its names saved, nothing else done or asked."""
     frames = tuple(Frame("save", destination=n, words=tuple(n.split())) for n in naming.names)
-    return replace(
-        parsed,
-        frames=frames,
-        rcl=tuple(Command("save_location", n) for n in naming.names),
-        understood=True,
-        unknown=(),
-        notes=(),
-        courtesy=False,
-        persons=(),
-        landmarks=(),
-        small_talk=False,
-    )
+    return _only(parsed, frames, tuple(Command("save_location", n) for n in naming.names))
 
 
 def going_parse(parsed: ParseResult, place: str) -> ParseResult:
     """The parse of a line that only sends the robot to a known place (dialog/going.py)."""
     frame = Frame("goto", destination=place, words=tuple(place.split()))
+    return _only(parsed, (frame,), (Command("go_to_location", place),))
+
+
+def _only(parsed: ParseResult, frames: tuple[Frame, ...], rcl: tuple[Command, ...]) -> ParseResult:
+    """``parsed`` saying these frames and this queue and nothing else: no question, no aside."""
     return replace(
         parsed,
-        frames=(frame,),
-        rcl=(Command("go_to_location", place),),
+        frames=frames,
+        rcl=rcl,
         understood=True,
         unknown=(),
         notes=(),
