@@ -237,6 +237,8 @@ def parse_tokens(
             fixed_before = next((f.direction for f in got if f.action in DECISIONS), None)
         elif got and fixed_side and join in SENTENCE_JOINS and confirms(block, got, fixed_side):
             got = [replace(f, action="note") for f in got]  # "... the one before it. Fourth door."
+        elif got and decided and join != "then" and points_at_it(block, lex):
+            got = [replace(f, action="note") for f in got]  # "..., that one lah": the one said
         elif (
             got
             and decided
@@ -282,11 +284,15 @@ def parse_tokens(
             got = [Frame("note", words=tuple(s.text for s in block))]  # "that's not it"
         if got and frames and negated and not_that_one(got, frames[-1]):
             last = frames[-1]  # "a little corridor on the right, don't go down it": passed
-            frames[-1] = (
-                replace(last, action="cross", direction="forward")
-                if last.kind == "hall"
-                else replace(last, action="skip", relative=True)
-            )
+            chosen = [f for f in frames[:-1] if f.action in ("count", "last") and f.count]
+            if chosen and chosen[-1].kind == "door" and last.kind != "hall":
+                frames[-1] = replace(last, action="note")  # "..., go in. The right one, don't."
+            else:
+                frames[-1] = (
+                    replace(last, action="cross", direction="forward")
+                    if last.kind == "hall"
+                    else replace(last, action="skip", relative=True)
+                )
             got = [replace(f, action="note") for f in got]
         if got and frames and places_the_last(block, got, frames[-1], where[-1][0] == sentence):
             got = [replace(f, action="note") for f in got]  # "..., in the corner where it turns"

@@ -130,10 +130,10 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym, _ = Sym("VERB", "skip", tok.text, i), let_by.add(k)  # "let X go by": pass X
         elif i in let_by:
             sym = Sym("FILL", tok.text, tok.text, i)
-        if sym.cls == "CARD" and _list_marker(out, toks, i):
-            sym = Sym("FILL", tok.text, tok.text, i)  # "1. turn around 2. take the ..."
-        elif sym.cls == "CARD" and out and out[-1].text == "number":
+        if sym.cls == "CARD" and out and out[-1].text == "number":
             sym = Sym("ORD", sym.value, tok.text, i)  # "door number four": the fourth
+        elif sym.cls == "CARD" and _list_marker(out, toks, i, lex):
+            sym = Sym("FILL", tok.text, tok.text, i)  # "1. turn around 2. take the ..."
         elif sym.cls == "CARD" and _counting_aloud(out, sym):
             sym = Sym("FILL", tok.text, tok.text, i)  # "one, two, three, four!"
             for k in range(len(out) - 1, max(-1, len(out) - 4), -1):
@@ -194,7 +194,7 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("BEND", "verb", w, i)  # "follow the hall, it goes to the left"
         if sym.cls == "VERB" and w.endswith("ing") and _modifies_a_noun(out, toks, i):
             sym = Sym("OTHER", "NOUN", w, i)  # "the waiting area", "your dining room": a name
-        if w == "step" and _list_marker(out, toks, i + 1):
+        if w == "step" and _list_marker(out, toks, i + 1, lex):
             sym = Sym("FILL", w, w, i)  # "step 2: take the ..."
         sequence = w in ("first", "next") and _is_sequence_word(out, toks, i, lex)
         if sym.cls in ("ORD", "NEXT") and sequence:
@@ -369,11 +369,14 @@ _NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
 _NUMBER_WORDS |= {"3": 3, "4": 4, "5": 5, "6": 6, "seven": 7, "eight": 8}
 
 
-def _list_marker(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
-    """A step number: "2." or "2)" before the next instruction."""
+def _list_marker(before: list[Sym], toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:
+    """A step number: "2." or "2)" before the next instruction; after a door noun it is
+    that door's count ("right door three.")."""
     nxt = toks[i + 1].text if i + 1 < len(toks) else ""
     if nxt not in (".", ")", ":"):
         return False
+    if i and toks[i - 1].text in lex.entrance_nouns:
+        return False  # "right door three.": the door's count, said last
     after = toks[i + 2].text if i + 2 < len(toks) else ""
     return after not in ("", ".", ",") and not after.isdigit()
 

@@ -59,6 +59,9 @@ def _after(block: list[Sym], k: int) -> bool:
     return j >= 0 and block[j].cls == "AFTER"
 
 
+_NAMED_BY_NUMBER = frozenset({"room", "rooms", "office", "exam"})  # "room two" names it
+
+
 def _names_number(block: list[Sym], k: int) -> bool:
     """A number right after a noun ("exam 2", "classroom 3 door", "room 12") names the
     room: after a word the lexicon does not know (the model may tag "classroom" a verb)
@@ -66,6 +69,8 @@ def _names_number(block: list[Sym], k: int) -> bool:
     prev = block[k - 1] if k else None
     if prev is None or prev.cls not in ("OTHER", "ENTR") or prev.value in ("DET", "NUM"):
         return False
+    if prev.cls == "ENTR" and block[k].text.isalpha() and prev.text not in _NAMED_BY_NUMBER:
+        return False  # "right side door two", "left door, four": the count, said last
     nxt = block[k + 1] if k + 1 < len(block) else None
     return nxt is None or nxt.cls not in ("PATH", "SIDE", "UNIT") and not (
         nxt.cls == "ENTR" and nxt.plural

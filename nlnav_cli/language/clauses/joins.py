@@ -75,6 +75,19 @@ def _doors_down(block: list[Sym]) -> bool:
     return counted and not _sides(block) and "skip" not in _verbs(block)
 
 
+def _number_only(block: list[Sym]) -> bool:
+    """A block that is only a number: "left door, four, enter"."""
+    said = [s for s in block if s.cls != "FILL"]
+    return len(said) == 1 and said[0].cls in ("ORD", "CARD")
+
+
+def _uncounted_door(block: list[Sym]) -> bool:
+    """A door on a side, said last and with no count yet: the number said next is its count."""
+    said = [s for s in block if s.cls != "FILL"]
+    classes = _classes(block)
+    return bool(said) and said[-1].cls == "ENTR" and "SIDE" in classes and not classes & _NUMBERS
+
+
 def _sideless_end(block: list[Sym]) -> bool:
     classes = _classes(block)
     return "END" in classes and "SIDE" not in classes and "VERB" not in classes
@@ -173,6 +186,7 @@ def merge_blocks(blocks: Blocks) -> Blocks:
             side_pair = side_pair or (_side_first(prev) and _sides(block) == _sides(prev))
             side_pair = side_pair or (_only_ahead(block) and "ENTR" in _classes(prev))
             side_pair = side_pair or (_going_off(block) and bool(_classes(prev) & {"PATH", "ENTR"}))
+            side_pair = side_pair or (join == "," and _number_only(block) and _uncounted_door(prev))
             if join != "then" and _same_side_other_word(prev, block):
                 side = next(s for s in block if s.cls == "SIDE")
                 said = Sym("FILL", side.text, side.text, side.index)

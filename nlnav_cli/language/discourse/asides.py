@@ -25,8 +25,15 @@ _DECIDES = frozenset({"VERB", "SIDE", "ORD", "NEXT", "LAST"})
 
 
 def points_at_it(block: list[Sym], lex: Lexicon) -> bool:
-    """The whole block is a confirmation formula ("that's it", "that's the one")."""
-    words = tuple(s.text for s in block if s.text not in LEAD_FILLERS and s.cls != "SEP")
+    """The whole block is a confirmation formula ("that's it", "that's the one"), perhaps
+    with a particle or a term of address after it ("that one lah", "that's it, bab") or with
+    its subject said before it ("the next door on the left ... is the one")."""
+    said = [s for s in block if s.text not in LEAD_FILLERS and s.cls != "SEP"]
+    while said and (said[-1].cls == "OTHER" or said[-1].text in lex.courtesy_words):
+        said.pop()
+    words = tuple(s.text for s in said)
+    if words[:1] == ("is",):
+        words = ("that", *words)
     return any(words == p for p in lex.confirm_phrases)
 
 

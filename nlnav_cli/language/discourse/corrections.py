@@ -98,6 +98,9 @@ def rejects_it(block: list[Sym]) -> bool:
     return bool(texts) and texts <= _REJECTING and bool(texts & {"it", "that", "this"})
 
 
+_BARE_REFUSAL = NEGATIONS | {"do", "take", "enter", "go", "in", "inside", "into", "use", "choose"}
+
+
 def not_that_one(got: list[Frame], prev: Frame) -> bool:
     """ "don't go down it", "don't take that one" right after an opening is placed: that
     opening is passed, not entered."""
@@ -106,6 +109,7 @@ def not_that_one(got: list[Frame], prev: Frame) -> bool:
     words = set(got[0].words) if len(got) == 1 else set()
     pointed = bool(words & {"it", "that", "this", "there"})  # the opening just said, no other
     pointed = pointed and not words & {"all", "way", "end", "till", "miss", "door", "room"}
+    pointed = pointed or bool(words) and words <= _BARE_REFUSAL  # "..., don't take."
     return (
         pointed
         and got[0].action in ("skip", "note")

@@ -107,6 +107,9 @@ class Lexicon:
     arriving_verbs: frozenset[str] = frozenset()
     typo_slots: tuple[dict[str, frozenset[str]], ...] = ()
     sound_alikes: dict[str, str] = field(default_factory=dict)
+    dialect_spellings: dict[str, str] = field(default_factory=dict)  # "de door": the door
+    r_less_endings: dict[str, tuple[str, ...]] = field(default_factory=dict)  # "doah": door
+    elided_articles: tuple[str, ...] = ()  # "t'end": the end
     personal_places: frozenset[str] = frozenset()
     affirmations: frozenset[str] = frozenset()
 
@@ -168,6 +171,9 @@ def load_lexicon_file(path: Path) -> Lexicon:
         rewrites=tuple(rewrites),
         contractions=dict(raw["contractions"]),
         abbreviations=dict(raw["abbreviations"]),
+        dialect_spellings={
+            k: v for k, v in raw.get("dialect_spellings", {}).items() if k[0] != "_"
+        },
         verbs=verbs,
         directions=dict(raw["directions"]),
         plural_sides=frozenset(raw["plural_sides"]),
@@ -227,6 +233,10 @@ def load_lexicon_file(path: Path) -> Lexicon:
         personal_places=frozenset(raw.get("personal_places", ())),
         affirmations=frozenset(raw.get("affirmations", ())),
         sound_alikes={k: v for k, v in raw.get("sound_alikes", {}).items() if k[0] != "_"},
+        r_less_endings={
+            k: tuple(v) for k, v in raw.get("r_less_endings", {}).items() if k[0] != "_"
+        },
+        elided_articles=tuple(raw.get("elided_articles", ())),
         typo_slots=tuple(
             {k: frozenset(v) for k, v in slot.items() if not k.startswith("_")}
             for slot in raw.get("typo_slots", ())

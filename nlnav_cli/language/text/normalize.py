@@ -15,7 +15,7 @@ import unicodedata
 from dataclasses import dataclass
 
 from nlnav_cli.language.text.lexicon import Lexicon, Phrase
-from nlnav_cli.language.text.typos import correct_word, slot_typo
+from nlnav_cli.language.text.typos import correct_word, r_less, slot_typo
 
 _TOKEN = re.compile(
     r"(?<![\w.])-\d+(?:\.\d+)?(?:st|nd|rd|th)?"  # a negative number
@@ -187,6 +187,10 @@ def normalize(
         w = w.strip("'")
         if not w:
             continue
+        article = next((a for a in lex.elided_articles if w.startswith(a)), "")
+        if article and w[len(article) :].isalpha() and len(w) > len(article) + 1:
+            words.append("the")  # "t'end", "th'corner": the article, elided
+            w = w[len(article) :]
         words.extend(lex.contractions.get(w, w).split())
     words = [w[:-2] if w.endswith("'s") and len(w) > 2 else w for w in words]
     words = _numbers_said(words, lex)
@@ -197,12 +201,37 @@ def normalize(
     fixed: list[str] = []
     for k, w in enumerate(words):
         new = lex.abbreviations.get(w)
+        if new is None and w in lex.dialect_spellings:
+            new = lex.dialect_spellings[w]  # "den turn left", "the yin before"; "the den" is a room
+            if fixed and fixed[-1] in _DETERMINERS and new in _NO_NOUNS:
+                new = None
         if new is None:
-            new = correct_word(w, lex, stop_words, real_words)
+            new = r_less(w, lex, real_words)
+            if new == w:
+                new = correct_word(w, lex, stop_words, real_words)
             if new == w:
                 new = slot_typo(fixed[-1] if fixed else "", w, words[k + 1 : k + 2], lex)
             if new != w:
                 corrections.append((w, new))
         fixed.extend(new.split())
-    words = apply_rewrites(fixed, lex.rewrites)
+    words = apply_rewrites(_no_before_a_verb(fixed, lex), lex.rewrites)
     return Normalized(tuple(words), truncated, tuple(corrections))
+
+
+_DETERMINERS = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their"})
+_NO_NOUNS = _DETERMINERS | {"then", "there", "them", "that", "before", "you", "yourself"}
+_JOINING = frozenset({"and", "but", "then", "just"})
+
+
+def _no_before_a_verb(words: list[str], lex: Lexicon) -> list[str]:
+    """ "no go the right one", "no take the first": a learner's and a pidgin's "do not";
+    "no, go left" (a comma between) is an answer, not this."""
+    out: list[str] = []
+    for k, w in enumerate(words):
+        nxt = words[k + 1] if k + 1 < len(words) else ""
+        starts = not out or not out[-1].isalpha() or out[-1] in _JOINING
+        if w == "no" and nxt in lex.verbs and starts:
+            out.extend(("do", "not"))
+        else:
+            out.append(w)
+    return out

@@ -109,3 +109,18 @@ def slot_typo(before: str, word: str, after: list[str], lex: Lexicon) -> str:
             if len(hits) == 1:
                 return hits[0]
     return word
+
+
+def r_less(word: str, lex: Lexicon, real_words: frozenset[str]) -> str:
+    """The lexicon word an r-less spelling stands for ("doah" door, "theah" there): spelt
+    as said, so edit distance is no guide; tried only on a word nobody knows."""
+    if len(word) < 4 or word in real_words or lex.known_word(word):
+        return word
+    for ending, replacements in lex.r_less_endings.items():
+        if word.endswith(ending):
+            stem = word[: -len(ending)]
+            for r in replacements:
+                said = lex.dialect_spellings.get(stem + r, stem + r)  # "deah": "dere", there
+                if lex.known_word(said):
+                    return said
+    return word

@@ -1,0 +1,70 @@
+"""English as it is spoken and spelt: regional spellings read as the standard word, and a
+door's number said after it ("door three") as its count. The sentences are our own."""
+
+from __future__ import annotations
+
+import pytest
+
+from nlnav_cli.language.parser import parse
+from nlnav_cli.language.text.lexicon import load_lexicon
+from nlnav_cli.language.text.nlp import real_words, stop_words
+from nlnav_cli.language.text.normalize import normalize
+from nlnav_cli.rcl import queue_to_json
+
+
+def _words(text: str) -> str:
+    return " ".join(normalize(text, load_lexicon(), stop_words(), real_words()).words)
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [("go to t'end", "go to the end"),  # an elided article
+     ("past th'kitchen", "past the kitchen"),
+     ("the doah on your left", "the door on your left"),  # r-less spellings
+     ("go aftah the cornah", "go after the corner"),
+     ("go in deah", "go in there"),  # r-less and th-stopped at once
+     ("den de door on thi right", "then the door on your right"),
+     ("out of the den, den left", "out of the den , then left")],  # "the den" is a room
+)  # fmt: skip
+def test_spelt_as_said(text: str, words: str) -> None:
+    assert _words(text) == words
+
+
+@pytest.mark.parametrize("word", ["yeah", "sarah", "lah"])
+def test_an_ah_ending_is_only_tried_on_a_word_nobody_knows(word: str) -> None:
+    assert _words(f"go {word}") == f"go {word}"
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("down the corridor, right side door three, go in", [["count_doors_right", 3]]),
+     ("left door, two, enter", [["count_doors_left", 2]]),
+     ("go on. left side door number five. in.", [["count_doors_left", 5]]),
+     ("take the first doah on ya right, right theah", [["count_doors_right", 1]]),
+     ("up t'corridor, second door on t'right", [["count_doors_right", 2]]),
+     # a room's number still names it; a step's number still numbers it
+     ("1. leave the room 2. take the first left", [["exit_room"], ["count_left", 1]]),
+     ("go out of the room, left, two metres to the corner",
+      [["exit_room"], ["turn_left"], ["round_bend"]])],  # no "4th on the left"
+)  # fmt: skip
+def test_numbers_and_spellings_in_directions(text: str, rcl: list) -> None:
+    assert queue_to_json(parse(text).rcl) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [  # "that one", "is the one" with a particle or its subject before it: the door said
+     ("the second door on your left, across from the stairs, that one lah",
+      [["count_doors_left", 2]]),
+     ("the third door on the right, facing the big double doors on your left, is the one",
+      [["count_doors_right", 3]]),
+     # "no" before a verb is "do not"; "no, go left" answers
+     ("take the door on your right. no take the left one.", [["count_doors_right", 1]]),
+     ("no, go left", [["turn_left"]]),
+     # a door on the other side, refused with a bare "don't take": no step
+     ("go a bit, door on left side, go inside. right side door is also there, don't take.",
+      [["count_doors_left", 1]]),
+     ("there's a door on your left, don't take it, take the next one", [["count_left", 2]])],
+)  # fmt: skip
+def test_what_is_pointed_at_or_refused(text: str, rcl: list) -> None:
+    assert queue_to_json(parse(text).rcl) == rcl
