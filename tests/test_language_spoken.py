@@ -68,3 +68,23 @@ def test_numbers_and_spellings_in_directions(text: str, rcl: list) -> None:
 )  # fmt: skip
 def test_what_is_pointed_at_or_refused(text: str, rcl: list) -> None:
     assert queue_to_json(parse(text).rcl) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [  # the building's second hallway, gone into: no count of hallways on a side
+     ("walk up to the top and turn left into the second corridor, then round the bend",
+      [["down_hall_turn", "left"], ["round_bend"]]),
+     ("turn into the second passage on the right", [["count_halls_right", 2]]),
+     # a telegram's STOP is its full stop; one STOP is a stop
+     ("FORWARD STOP THIRD DOOR RIGHT STOP ENTER STOP", [["count_doors_right", 3]]),
+     ("go down the hall and STOP", [["go_down_hall"], ["stop"]]),
+     # either side will do: the first one said
+     ("at the end turn right or left, it's all the same", [["down_hall_turn", "right"]]),
+     # "right" after a verb of going is "all the way"; after leaving a room it is a side
+     ("roll right up to the top an' go left", [["down_hall_turn", "left"]]),
+     ("leave the room, drive right up the corridor",
+      [["exit_room"], ["count_halls_right", 1]])],
+)  # fmt: skip
+def test_names_telegrams_and_either_side(text: str, rcl: list) -> None:
+    assert queue_to_json(parse(text).rcl) == rcl

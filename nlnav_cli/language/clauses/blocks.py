@@ -199,8 +199,26 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
         sequence = w in ("first", "next") and _is_sequence_word(out, toks, i, lex)
         if sym.cls in ("ORD", "NEXT") and sequence:
             sym = Sym("FILL", w, w, i)
+        if sym.cls == "ORD" and sym.value == 2 and _names_the_other_hall(toks, i, lex):
+            sym = Sym("FILL", w, w, i)  # "turn right into the second hallway": the other one
         out.append(sym)
     return tuple(out)
+
+
+_INTO = frozenset({"into", "onto", "along", "up", "down", "through"})
+
+
+def _names_the_other_hall(toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:
+    """ "turn right into the second hallway", "along a second passage": a hallway gone into
+    or along, with no side of its own, is the second of the building, not the second one on
+    a side to count; "take the second corridor on the right" counts."""
+    before = [t.text for t in toks[max(0, i - 2) : i]]
+    if before[-1:] in (["the"], ["a"]):
+        before = before[:-1]
+    nxt = toks[i + 1].text if i + 1 < len(toks) else ""
+    if not before or before[-1] not in _INTO or nxt not in lex.path_nouns or nxt.endswith("s"):
+        return False
+    return not any(t.text in ("left", "right") for t in toks[i + 2 : i + 5])
 
 
 def _leaves_a_counted_door(toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:
@@ -287,10 +305,11 @@ def _is_intensifier(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
     if nxt == "then":
         return False  # "turn right then left"
     if prev.text in _SIDE_BEFORE or prev.cls in ("VERB", "ORD", "NEXT", "INDEF", "CARD"):
-        if prev.text == "go" and _just_out(before[:-1]):
+        going = prev.cls == "VERB" and prev.value == "go"  # "go", "drive", "walk", "roll"
+        if going and _just_out(before[:-1]):
             return False  # "leave, go right up the corridor": out of a door a way must be chosen
-        # "go right up the hall", "go right down to the end": all the way
-        return prev.text == "go" and (nxt in ("up", "to") or down_to)
+        # "go right up the hall", "drive right down to the end": all the way
+        return going and (nxt in ("up", "to") or down_to)
     return True
 
 
@@ -323,7 +342,11 @@ def _just_out(before: list[Sym]) -> bool:
 
 
 def _left_out_of(before: list[Sym]) -> bool:
-    """ "out of the", "out into the": the words just before a place name that is left."""
+    """ "out of the", "out into the", "leave the": the words just before a place name that
+    is left."""
+    said = [s for s in before[-4:] if s.cls != "FILL" or s.text in ("out", "of", "into")]
+    if said and said[-1].cls == "VERB" and said[-1].value == "exit":
+        return True  # "leave the room, head right up ...": a way out of the door
     texts = [s.text for s in before[-4:]]
     k = texts.index("out") if "out" in texts else -1
     return k >= 0 and texts[k + 1 : k + 2] in (["of"], ["into"])

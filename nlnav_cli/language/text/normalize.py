@@ -44,8 +44,13 @@ class Normalized:
 _WORD_HYPHEN = re.compile(r"(?<=[^\W\d_])-(?=[^\W\d_])")  # "second-to-last", "x-ray"
 
 
+_TELEGRAM_STOP = re.compile(r"\bSTOP\b")
+
+
 def clean_characters(text: str) -> str:
     text = unicodedata.normalize("NFKC", text)
+    if len(_TELEGRAM_STOP.findall(text)) >= 2:
+        text = _TELEGRAM_STOP.sub(" . ", text)  # "UP HALL STOP RIGHT STOP": a telegram's full stop
     text = _WORD_HYPHEN.sub(" ", text)  # a hyphen inside a word joins it; a dash between splits
     text = text.replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
     out = []
@@ -184,6 +189,9 @@ def normalize(
     text = clean_characters(text[: lex.max_chars])
     words: list[str] = []
     for w in tokenize(text):
+        if w == "'" and words and words[-1] + w in lex.abbreviations:
+            words[-1] += w  # "an'": "and"; "goin'" and "'ere" just lose the mark
+            continue
         w = w.strip("'")
         if not w:
             continue
