@@ -88,3 +88,26 @@ def test_what_is_pointed_at_or_refused(text: str, rcl: list) -> None:
 )  # fmt: skip
 def test_names_telegrams_and_either_side(text: str, rcl: list) -> None:
     assert queue_to_json(parse(text).rcl) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [  # an engineer's angles: clockwise is right, counterclockwise left
+     ("rotate 90 degrees counterclockwise and drive to the end", [["turn_left"], ["go_down_hall"]]),
+     ("drive to the end, rotate 90 degrees clockwise", [["down_hall_turn", "right"]]),
+     # the turn into an opening just placed on that side is no second count
+     ("the big opening is on your right. rotate 90 degrees clockwise and enter.",
+      [["count_wide_right", 1]]),
+     # where the door is: at the corner; a verb of resting ends the route
+     ("turn left at the end, then the first door on the right, immediately at the corner",
+      [["down_hall_turn", "left"], ["count_doors_right", 1]]),
+     ("the second door on the left. go in and rest.", [["count_doors_left", 2], ["stop"]]),
+     ("go down the hall, not towards the rest of the house", [["go_down_hall"]]),
+     # a thing passed with the doors is seen, not asked about
+     ("pass the first door on the left and the bench, then the next door on the left",
+      [["count_doors_left", 2]])],
+)  # fmt: skip
+def test_angles_resting_and_things_passed(text: str, rcl: list) -> None:
+    r = parse(text)
+    assert queue_to_json(r.rcl) == rcl
+    assert not r.unknown

@@ -22,7 +22,7 @@ from dataclasses import replace
 from nlnav_cli.language.clauses.blocks import Sym, split_blocks_with_joins, symbolize
 from nlnav_cli.language.clauses.frames import Frame, block_frames
 from nlnav_cli.language.clauses.joins import PASS, continues_skip, merge_blocks
-from nlnav_cli.language.clauses.opening_kinds import furniture_passed, said_wide
+from nlnav_cli.language.clauses.opening_kinds import furniture_named, furniture_passed, said_wide
 from nlnav_cli.language.discourse.answers import place_answer
 from nlnav_cli.language.discourse.asides import (
     SENTENCE_JOINS,
@@ -328,8 +328,11 @@ def parse_tokens(
         asks = asks and not (negated and any(f.action in steered for f in frames))
         placed = locates(block) or apposition(block) or placing  # where or what the opening is
         listed = marked and join == "and" and not got and only_nouns(block, toks)
+        thing_too = not got and only_nouns(block, toks) and furniture_named(block, lex)
         if listed:  # "past the kitchen and the bathroom": a second landmark of the same kind
             marks.append((marks[-1][0], " ".join(s.text for s in block), marks[-1][2]))
+        elif thing_too:  # "pass the first door on the right and the plant": seen, no step
+            marks.append((len(frames), " ".join(s.text for s in block), []))
         elif (
             not got
             and asks

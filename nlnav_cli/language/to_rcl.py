@@ -48,7 +48,8 @@ Rules (what a person means, not what the words say one by one):
   a length said after a drive to a place leaves the place to decide; after
   "down the hall" it says how far ([move_forward, 3.0]).
 * "the next door on the right. Turn right!": a turn right after the door on
-  that side is chosen is the turn into it, no second command.
+  that side (or the wide opening) is chosen is the turn into it, no second
+  command.
 """
 
 from __future__ import annotations
@@ -431,8 +432,10 @@ def _turn(route: _Route, f: Frame) -> None:
     side = str(f.direction)
     if _after_following(route, f) or _at_junction(route, f):
         return
-    if route.pending is None and route.out and route.out[-1].name == f"count_doors_{side}":
-        return  # "the next door on the right. Turn right!": the turn into that door
+    last = next((c.name for c in reversed(route.out) if c.name != "save_location"), "")
+    if route.pending is None and last in (f"count_doors_{side}", f"count_wide_{side}"):
+        return  # "the next door on the right. Turn right!", "... wide opening on your left.
+        # Rotate left and enter": the turn into that opening
     passed = route.passed(side) + route.mentioned(side)
     if route.mentioned(side):  # "you'll see a wide opening on your left. Turn left through it."
         route.count_mentioned(side)

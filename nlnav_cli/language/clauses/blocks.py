@@ -192,6 +192,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
         pronoun = prev is not None and prev.text in _IT_SUBJECTS
         if w in _GOES and subject and (pronoun or w != "go") and _side_soon(toks, i + 1):
             sym = Sym("BEND", "verb", w, i)  # "follow the hall, it goes to the left"
+        if sym.cls == "VERB" and sym.value == "stop" and prev is not None and prev.text in _DET:
+            sym = Sym("OTHER", "NOUN", w, i)  # "the rest of the flat", "a park": a noun
         if sym.cls == "VERB" and w.endswith("ing") and _modifies_a_noun(out, toks, i):
             sym = Sym("OTHER", "NOUN", w, i)  # "the waiting area", "your dining room": a name
         if w == "step" and _list_marker(out, toks, i + 1, lex):
@@ -205,6 +207,7 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
     return tuple(out)
 
 
+_DET = frozenset({"the", "a", "an", "your", "my", "our", "this", "that"})
 _INTO = frozenset({"into", "onto", "along", "up", "down", "through"})
 
 

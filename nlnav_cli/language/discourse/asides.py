@@ -63,8 +63,10 @@ def at_a_place(block: list[Sym], lex: Lexicon) -> bool:
     """ "..., at the top before the wall", "right at the start of the passage": where along
     the hall the opening just chosen is, with no verb, side or count of its own."""
     words = [s for s in block if s.text not in LEAD_FILLERS and s.cls != "FILL" or s.cls == "DIR"]
-    if words and words[-1].cls == "BEND" and all(s.cls in _BY_A_BEND for s in words):
-        return True  # "..., right after the corner", "just past the bend": where it is
+    if words and words[-1].cls == "BEND" and all(
+        s.cls in _BY_A_BEND or s.text in _AT_PLACE for s in words
+    ):
+        return True  # "..., right after the corner", "immediately at the corner": where it is
     if not words or words[0].text not in _AT_PLACE or any(s.cls in _DECIDES for s in block):
         return False
     texts = {s.text for s in block}
