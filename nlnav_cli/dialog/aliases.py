@@ -14,6 +14,9 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+from nlnav_cli.dialog.kb import KnowledgeBase
+from nlnav_cli.rcl import Command
+
 # What a leftover word may be when a name is longer than the known one: a kind of place,
 # or words said around a name ("the pooja room only", "the kitchen then").
 _KIND_WORDS = frozenset(
@@ -70,3 +73,24 @@ def resolve(
     if len(holds) == 1:
         return holds[0]
     return None
+
+
+def known_names(
+    queue: tuple[Command, ...], kb: KnowledgeBase, titles: frozenset[str]
+) -> tuple[Command, ...]:
+    """A go-to name said another way than it was saved ("the playroom" for "kids
+    playroom", "Anna" for "Anna's office") goes to the one known place it means."""
+    known = kb.names()
+    out = []
+    for c in queue:
+        if c.name == "go_to_location" and str(c.arg) not in kb:
+            hit = resolve(str(c.arg), known, titles)
+            c = Command("go_to_location", hit) if hit is not None else c
+        out.append(c)
+    return tuple(out)
+
+
+def same_place(place: str, saved: list[str], titles: frozenset[str]) -> bool:
+    """The answer named the place asked about in other words ("the entrance" for "the
+    front entrance"): it answers the question too."""
+    return any(resolve(place, [name], titles, loose=True) for name in saved)

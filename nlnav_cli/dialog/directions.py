@@ -1,0 +1,149 @@
+"""A line of directions: parse it, read it as the dialog hears it, then act or ask.
+
+The parser gives frames and a queue. The dialog reads the line again as a person would:
+a line that only names the place here (naming.py), or only sends the robot to a known
+place (going.py), an answer to its own question, chat, thanks. Then it asks about a
+place it does not know, asks before a queue it only partly understood, or drives.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from nlnav_cli.dialog import aliases, outcome
+from nlnav_cli.dialog.describe import describe_plan
+from nlnav_cli.dialog.driving import drive_plan, rcl_json
+from nlnav_cli.dialog.going import going_to
+from nlnav_cli.dialog.naming import going_parse, naming_of, naming_parse
+from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, pending_place
+from nlnav_cli.dialog.persons import person_asked, person_is_at, their_room
+from nlnav_cli.dialog.reply import Kind, Plan
+from nlnav_cli.dialog.words import answer_of, quote_words
+from nlnav_cli.language.parser import parse, place_answer
+from nlnav_cli.language.text.lexicon import load_lexicon
+from nlnav_cli.messages import say
+from nlnav_cli.rcl import Command
+
+if TYPE_CHECKING:
+    from nlnav_cli.dialog.session import Session
+
+
+def directions(session: Session, line: str, text: str) -> Plan:
+    """The plan for a line that is neither a meta-command nor a yes/no answer."""
+    lex = load_lexicon()
+    titles = lex.person_words
+    kb = session.kb
+
+    def resolve(name: str) -> str | None:
+        return aliases.resolve(name, kb.names(), titles)
+
+    parsed = parse(text, known_places=kb.names())
+    arrived, session.arrived = session.arrived, False
+    naming = naming_of(
+        text,
+        lex,
+        bare_name_ok=arrived and session.pending is None,
+        is_known=lambda name: resolve(name) is not None,
+    )
+    if naming is not None:  # "this room's the study": only a name, whatever else it says
+        parsed = naming_parse(parsed, naming)
+    elif not any(c.name == "go_to_location" and resolve(str(c.arg)) for c in parsed.rcl):
+        there = going_to(text, lex, resolve)
+        if there is not None:  # "no, actually go to the front door again"
+            parsed = going_parse(parsed, there)
+    queue = tuple(parsed.rcl)
+    base = {
+        "frames": frames_json(parsed),
+        "rcl": rcl_json(queue),
+        "understood": bool(parsed.understood),
+        "unknown": tuple(parsed.unknown),
+    }
+    pending = session.pending
+    asked = pending.place if isinstance(pending, AwaitingPlace) else None
+    where = place_answer(text, person=asked) if asked is not None else None
+    known = aliases.resolve(where, kb.names(), titles) if where else None
+    if asked is not None and known is not None and known != asked:
+        # "it's the room you started in", "she's in the kitchen": a short answer that
+        # names a place the robot knows answers the question, whatever else it parsed as
+        return person_is_at(session, line, asked, known, base)
+    person = person_asked(session)
+    if person is not None and not queue:
+        where = place_answer(text, person=person)
+        if where is not None:
+            return person_is_at(session, line, person, where, base)
+    if not queue:
+        return _no_queue(session, line, text, parsed, base)
+    queue = aliases.known_names(queue, kb, titles)
+    base["rcl"] = rcl_json(queue)
+    missing = [str(c.arg) for c in queue if c.name == "go_to_location" and str(c.arg) not in kb]
+    if missing:
+        return _ask_where(session, line, missing[0], parsed, base)
+    queue = their_room(session, queue)
+    place = pending_place(session.pending)
+    queue = _with_saves(session, queue, place, titles)
+    base["rcl"] = rcl_json(queue)
+    plan = describe_plan(queue, session.words)
+    if parsed.unknown or not parsed.understood:
+        session.pending = AwaitingConfirm(queue, place)
+        said = outcome.confirm(session, parsed, plan)
+        return Plan(session.reply(line, Kind.DIRECTIONS, **said, **base))
+    if session.confirm:
+        session.pending = AwaitingConfirm(queue, place)
+        return Plan(session.reply(line, Kind.DIRECTIONS, **outcome.preview(plan), **base))
+    aside = ""
+    if parsed.landmarks:  # "past the plant": said back, the rest of the route decides
+        words = quote_words(tuple(parsed.landmarks), session.words)
+        aside = say("chat.landmarks_unused", words=words)
+    return drive_plan(session, line, queue, place, plan=plan, aside=aside, **base)
+
+
+def _no_queue(session: Session, line: str, text: str, parsed: Any, base: dict[str, Any]) -> Plan:
+    """Nothing to run: a yes/no with no question, chat, thanks, or words it did not get."""
+    if session.pending is None and answer_of(text, session.words) is not None:
+        return Plan(session.reply(line, Kind.ANSWER, say("chat.no_question"), **base))
+    if parsed.small_talk:
+        return Plan(session.reply(line, Kind.ANSWER, say("chat.small_talk"), **base))
+    if parsed.courtesy:
+        return Plan(session.reply(line, Kind.ANSWER, say("chat.courtesy"), **base))
+    said = outcome.not_understood(session, parsed)
+    return Plan(session.reply(line, Kind.DIRECTIONS, **said, **base))
+
+
+def _ask_where(session: Session, line: str, place: str, parsed: Any, base: dict[str, Any]) -> Plan:
+    """ "I don't know where the study is", or "Where is Miguel?" for a person."""
+    session.pending = AwaitingPlace(place)
+    if place in parsed.persons:  # "take this pen to Miguel": "Where is Miguel?"
+        session.persons.add(place)
+        q = say("chat.where_is_person", person=place.title())
+        return Plan(session.reply(line, Kind.DIRECTIONS, q, question=q, **base))
+    q = say("chat.ask_how")
+    msg = f"{say('chat.unknown_place', place=session.place_phrase(place))} {q}"
+    return Plan(session.reply(line, Kind.DIRECTIONS, msg, question=q, **base))
+
+
+def _with_saves(
+    session: Session, queue: tuple[Command, ...], place: str | None, titles: frozenset[str]
+) -> tuple[Command, ...]:
+    """The queue with the saves it answers: the place asked about, saved at the end unless
+    the person names a place themselves (that names that place, and the question stays:
+    after_run asks again), and the people said to be at a place it saves."""
+    saves = [str(c.arg) for c in queue if c.name == "save_location"]
+    if place is not None and not saves:
+        queue = (*queue, Command("save_location", place))
+    elif place is not None and place not in saves and aliases.same_place(place, saves, titles):
+        queue = (*queue, Command("save_location", place))  # "the front entrance": "entrance"
+    for saved in [str(c.arg) for c in queue if c.name == "save_location"]:
+        for who in session.found_at.pop(saved, ()):  # "Miguel is in the kitchen": there too
+            queue = (*queue, Command("save_location", who))
+    return queue
+
+
+def frames_json(parsed: Any) -> tuple[dict[str, Any], ...]:
+    """The frames as JSON, with ``repeat`` when a block is said more than once ('two rights')."""
+    out = []
+    for frame, obj in zip(parsed.to_json()["frames"], parsed.frames, strict=False):
+        row = dict(frame)
+        if int(getattr(obj, "repeat", 1) or 1) > 1:
+            row["repeat"] = int(obj.repeat)
+        out.append(row)
+    return tuple(out)
