@@ -31,6 +31,7 @@ def house() -> Iterator[Session]:
 
 
 TITLES = load_lexicon().person_words
+WORDS = default_words()
 
 
 @pytest.mark.parametrize(
@@ -48,7 +49,7 @@ TITLES = load_lexicon().person_words
 def test_a_name_said_another_way_means_the_one_known_place(
     said: str, known: list[str], means: str
 ) -> None:
-    assert resolve(said, known, TITLES) == means
+    assert resolve(said, known, TITLES, WORDS.aliases) == means
 
 
 @pytest.mark.parametrize(
@@ -62,7 +63,7 @@ def test_a_name_said_another_way_means_the_one_known_place(
     ],
 )
 def test_no_guess_when_the_name_fits_none_or_two(said: str, known: list[str]) -> None:
-    assert resolve(said, known, TITLES) is None
+    assert resolve(said, known, TITLES, WORDS.aliases) is None
 
 
 def test_going_to_a_place_by_part_of_its_name(house: Session) -> None:
@@ -153,7 +154,7 @@ def test_an_answer_in_other_words_answers_the_question(house: Session) -> None:
     ],
 )
 def test_a_line_that_only_names_the_place(line: str, names: tuple[str, ...]) -> None:
-    found = naming_of(line, load_lexicon())
+    found = naming_of(line, load_lexicon(), WORDS.naming)
     assert found is not None and found.names == names
 
 
@@ -170,7 +171,7 @@ def test_a_line_that_only_names_the_place(line: str, names: tuple[str, ...]) -> 
     ],
 )
 def test_not_only_a_naming(line: str) -> None:
-    assert naming_of(line, load_lexicon()) is None
+    assert naming_of(line, load_lexicon(), WORDS.naming) is None
 
 
 def test_a_name_said_alone_on_arrival(house: Session) -> None:
@@ -307,6 +308,6 @@ def test_a_route_beside_a_known_place_is_the_parsers() -> None:
     try:
         r = s.handle("go past the sewing room and take the second door on the left")
         assert ("go_to_location", "sewing room") not in r.rcl
-        assert resolve("room", ["sewing room"], TITLES) is None  # "the room" is no name
+        assert resolve("room", ["sewing room"], TITLES, WORDS.aliases) is None  # no name
     finally:
         s.close()

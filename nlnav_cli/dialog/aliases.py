@@ -15,34 +15,30 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from nlnav_cli.dialog.kb import KnowledgeBase
+from nlnav_cli.dialog.wordsets import AliasWords
 from nlnav_cli.rcl import Command
 
-# What a leftover word may be when a name is longer than the known one: a kind of place,
-# or words said around a name ("the pooja room only", "the kitchen then").
-_KIND_WORDS = frozenset(
-    {"room", "rooms", "office", "place", "area", "spot", "one", "only", "then", "btw", "too"}
-)
-_ARTICLES = frozenset({"the", "a", "an", "of", "s"})
-_NUMBER_WORDS = frozenset(
-    {"one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"}
-)
 
-
-def _words(name: str, titles: frozenset[str]) -> tuple[str, ...]:
+def _words(name: str, titles: frozenset[str], aw: AliasWords) -> tuple[str, ...]:
     """The words of a name, in order, without articles, "'s" or a person's title."""
     text = name.lower().replace("\u2019", "'").replace("'s", " ").replace("'", " ")
-    words = [w for w in text.split() if w not in _ARTICLES]
+    words = [w for w in text.split() if w not in aw.ignored]
     while len(words) > 1 and words[0] in titles:
         words = words[1:]  # "senora rivera", "mama ngozi", "dr osei"
     return tuple(words)
 
 
-def _numbers(words: Iterable[str]) -> frozenset[str]:
-    return frozenset(w for w in words if any(c.isdigit() for c in w) or w in _NUMBER_WORDS)
+def _numbers(words: Iterable[str], aw: AliasWords) -> frozenset[str]:
+    return frozenset(w for w in words if any(c.isdigit() for c in w) or w in aw.number_words)
 
 
 def resolve(
-    name: str, known: Iterable[str], titles: frozenset[str] = frozenset(), *, loose: bool = False
+    name: str,
+    known: Iterable[str],
+    titles: frozenset[str],
+    aw: AliasWords,
+    *,
+    loose: bool = False,
 ) -> str | None:
     """The known name ``name`` means, itself when it is known, or None (ask).
 
@@ -52,23 +48,23 @@ def resolve(
     low = {n.lower(): n for n in names}
     if name.lower() in low:
         return low[name.lower()]
-    said = _words(name, titles)
+    said = _words(name, titles, aw)
     if not said:
         return None
     mine = set(said)
-    if mine <= _KIND_WORDS:
+    if mine <= aw.kind_words:
         return None  # "the room", "that one": no name at all
-    same = [n for n in names if set(_words(n, titles)) == mine]
+    same = [n for n in names if set(_words(n, titles, aw)) == mine]
     if len(same) == 1:
         return same[0]  # "room of diego" / "diego room", "senora rivera" / "rivera"
     if same:
         return None
     holds = []
     for n in names:
-        theirs = set(_words(n, titles))
-        if not theirs or _numbers(theirs) != _numbers(mine):
+        theirs = set(_words(n, titles, aw))
+        if not theirs or _numbers(theirs, aw) != _numbers(mine, aw):
             continue
-        if mine < theirs or (theirs < mine and (loose or mine - theirs <= _KIND_WORDS)):
+        if mine < theirs or (theirs < mine and (loose or mine - theirs <= aw.kind_words)):
             holds.append(n)
     if len(holds) == 1:
         return holds[0]
@@ -76,7 +72,7 @@ def resolve(
 
 
 def known_names(
-    queue: tuple[Command, ...], kb: KnowledgeBase, titles: frozenset[str]
+    queue: tuple[Command, ...], kb: KnowledgeBase, titles: frozenset[str], aw: AliasWords
 ) -> tuple[Command, ...]:
     """A go-to name said another way than it was saved ("the playroom" for "kids
     playroom", "Anna" for "Anna's office") goes to the one known place it means."""
@@ -84,13 +80,13 @@ def known_names(
     out = []
     for c in queue:
         if c.name == "go_to_location" and str(c.arg) not in kb:
-            hit = resolve(str(c.arg), known, titles)
+            hit = resolve(str(c.arg), known, titles, aw)
             c = Command("go_to_location", hit) if hit is not None else c
         out.append(c)
     return tuple(out)
 
 
-def same_place(place: str, saved: list[str], titles: frozenset[str]) -> bool:
+def same_place(place: str, saved: list[str], titles: frozenset[str], aw: AliasWords) -> bool:
     """The answer named the place asked about in other words ("the entrance" for "the
     front entrance"): it answers the question too."""
-    return any(resolve(place, [name], titles, loose=True) for name in saved)
+    return any(resolve(place, [name], titles, aw, loose=True) for name in saved)

@@ -19,6 +19,7 @@ from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, pending_pla
 from nlnav_cli.dialog.persons import person_asked, person_is_at, their_room
 from nlnav_cli.dialog.reply import Kind, Plan
 from nlnav_cli.dialog.words import answer_of, quote_words
+from nlnav_cli.dialog.wordsets import AliasWords
 from nlnav_cli.language.parser import parse, place_answer
 from nlnav_cli.language.text.lexicon import load_lexicon
 from nlnav_cli.messages import say
@@ -31,24 +32,26 @@ if TYPE_CHECKING:
 def directions(session: Session, line: str, text: str) -> Plan:
     """The plan for a line that is neither a meta-command nor a yes/no answer."""
     lex = load_lexicon()
-    titles = lex.person_words
+    words = session.words
+    titles, aw = lex.person_words, words.aliases
     kb = session.kb
 
     def resolve(name: str) -> str | None:
-        return aliases.resolve(name, kb.names(), titles)
+        return aliases.resolve(name, kb.names(), titles, aw)
 
     parsed = parse(text, known_places=kb.names())
     arrived, session.arrived = session.arrived, False
     naming = naming_of(
         text,
         lex,
+        words.naming,
         bare_name_ok=arrived and session.pending is None,
         is_known=lambda name: resolve(name) is not None,
     )
     if naming is not None:  # "this room's the study": only a name, whatever else it says
         parsed = naming_parse(parsed, naming)
     elif not any(c.name == "go_to_location" and resolve(str(c.arg)) for c in parsed.rcl):
-        there = going_to(text, lex, resolve)
+        there = going_to(text, lex, words.going, resolve)
         if there is not None:  # "no, actually go to the front door again"
             parsed = going_parse(parsed, there)
     queue = tuple(parsed.rcl)
@@ -61,7 +64,7 @@ def directions(session: Session, line: str, text: str) -> Plan:
     pending = session.pending
     asked = pending.place if isinstance(pending, AwaitingPlace) else None
     where = place_answer(text, person=asked) if asked is not None else None
-    known = aliases.resolve(where, kb.names(), titles) if where else None
+    known = resolve(where) if where else None
     if asked is not None and known is not None and known != asked:
         # "it's the room you started in", "she's in the kitchen": a short answer that
         # names a place the robot knows answers the question, whatever else it parsed as
@@ -73,14 +76,14 @@ def directions(session: Session, line: str, text: str) -> Plan:
             return person_is_at(session, line, person, where, base)
     if not queue:
         return _no_queue(session, line, text, parsed, base)
-    queue = aliases.known_names(queue, kb, titles)
+    queue = aliases.known_names(queue, kb, titles, aw)
     base["rcl"] = rcl_json(queue)
     missing = [str(c.arg) for c in queue if c.name == "go_to_location" and str(c.arg) not in kb]
     if missing:
         return _ask_where(session, line, missing[0], parsed, base)
     queue = their_room(session, queue)
     place = pending_place(session.pending)
-    queue = _with_saves(session, queue, place, titles)
+    queue = _with_saves(session, queue, place, titles, aw)
     base["rcl"] = rcl_json(queue)
     plan = describe_plan(queue, session.words)
     if parsed.unknown or not parsed.understood:
@@ -92,8 +95,8 @@ def directions(session: Session, line: str, text: str) -> Plan:
         return Plan(session.reply(line, Kind.DIRECTIONS, **outcome.preview(plan), **base))
     aside = ""
     if parsed.landmarks:  # "past the plant": said back, the rest of the route decides
-        words = quote_words(tuple(parsed.landmarks), session.words)
-        aside = say("chat.landmarks_unused", words=words)
+        quoted = quote_words(tuple(parsed.landmarks), words)
+        aside = say("chat.landmarks_unused", words=quoted)
     return drive_plan(session, line, queue, place, plan=plan, aside=aside, **base)
 
 
@@ -122,7 +125,11 @@ def _ask_where(session: Session, line: str, place: str, parsed: Any, base: dict[
 
 
 def _with_saves(
-    session: Session, queue: tuple[Command, ...], place: str | None, titles: frozenset[str]
+    session: Session,
+    queue: tuple[Command, ...],
+    place: str | None,
+    titles: frozenset[str],
+    aw: AliasWords,
 ) -> tuple[Command, ...]:
     """The queue with the saves it answers: the place asked about, saved at the end unless
     the person names a place themselves (that names that place, and the question stays:
@@ -130,7 +137,7 @@ def _with_saves(
     saves = [str(c.arg) for c in queue if c.name == "save_location"]
     if place is not None and not saves:
         queue = (*queue, Command("save_location", place))
-    elif place is not None and place not in saves and aliases.same_place(place, saves, titles):
+    elif place is not None and place not in saves and aliases.same_place(place, saves, titles, aw):
         queue = (*queue, Command("save_location", place))  # "the front entrance": "entrance"
     for saved in [str(c.arg) for c in queue if c.name == "save_location"]:
         for who in session.found_at.pop(saved, ()):  # "Miguel is in the kitchen": there too

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from nlnav_cli.dialog.wordsets import GoingWords
 from nlnav_cli.language.clauses.blocks import Sym, symbolize
 from nlnav_cli.language.text.lexicon import Lexicon
 from nlnav_cli.language.text.nlp import analyse, real_words, stop_words
@@ -22,13 +23,12 @@ from nlnav_cli.language.text.normalize import normalize
 # What a line of going may hold besides the place: the verb, "back", "again", the start.
 _STEP_CLASSES = frozenset({"SIDE", "ORD", "NEXT", "LAST", "END", "UNIT", "NUM", "BADNUM"})
 _STEP_CLASSES |= {"PAST", "MULT", "JUNC", "BEND", "DIR", "CARD"}
-_ARTICLES = frozenset({"the", "a", "an", "my", "our", "your"})
-_BACK_TO = frozenset({"there", "back", "it"})  # "go back there": the place said before
 _END = frozenset({".", "!", "?", ";"})
-_BEGAN = frozenset({"began", "begin", "begun", "started", "starting"})
 
 
-def _mentions(syms: list[Sym], resolve: Callable[[str], str | None]) -> list[tuple[int, int, str]]:
+def _mentions(
+    syms: list[Sym], resolve: Callable[[str], str | None], gw: GoingWords
+) -> list[tuple[int, int, str]]:
     """(first, last, known name) for each run of words that names a known place."""
     out: list[tuple[int, int, str]] = []
     k = 0
@@ -40,9 +40,9 @@ def _mentions(syms: list[Sym], resolve: Callable[[str], str | None]) -> list[tup
             continue
         for n in (4, 3, 2, 1):
             words = [s.text for s in syms[k : k + n] if s.cls != "SEP"]
-            if len(words) < n or words[0] in _ARTICLES or syms[k].cls in ("ENTR", "PATH"):
+            if len(words) < n or words[0] in gw.articles or syms[k].cls in ("ENTR", "PATH"):
                 continue
-            name = resolve(" ".join(words)) if words[-1] not in _ARTICLES else None
+            name = resolve(" ".join(words)) if words[-1] not in gw.articles else None
             if name is not None and name != "start":
                 hit = (k, k + n - 1, name)
                 break
@@ -54,22 +54,24 @@ def _mentions(syms: list[Sym], resolve: Callable[[str], str | None]) -> list[tup
     return out
 
 
-def _started(s: Sym) -> bool:
+def _started(s: Sym, gw: GoingWords) -> bool:
     """ "where you started", "where did we begin": the start, however it is said."""
-    return s.cls == "START" or s.text in _BEGAN
+    return s.cls == "START" or s.text in gw.began
 
 
-def going_to(text: str, lex: Lexicon, resolve: Callable[[str], str | None]) -> str | None:
+def going_to(
+    text: str, lex: Lexicon, gw: GoingWords, resolve: Callable[[str], str | None]
+) -> str | None:
     """The known place (or "start") a line only sends the robot to, else None."""
     words = normalize(text, lex, stop_words(), real_words()).words
     if not words:
         return None
     syms = list(symbolize(analyse(tuple(words)), lex))
-    mentions = _mentions(syms, resolve)
+    mentions = _mentions(syms, resolve, gw)
     inside = {j for first, last, _ in mentions for j in range(first, last + 1)}
     rest = [(j, s) for j, s in enumerate(syms) if j not in inside]
     for j, s in rest:
-        said_next = j + 1 in inside or (j + 2 in inside and syms[j + 1].text in _ARTICLES)
+        said_next = j + 1 in inside or (j + 2 in inside and syms[j + 1].text in gw.articles)
         texting_to = s.text == "2" and said_next  # "back 2 the front door"
         front = s.text == "front" and j + 1 in inside  # "the front door" unknown, start said
         back = s.cls == "DIR" and s.value == "back"
@@ -88,12 +90,12 @@ def going_to(text: str, lex: Lexicon, resolve: Callable[[str], str | None]) -> s
     here = [m for m in mentions if sentence_of[m[0]] == said]
     if here:
         return here[-1][2]  # "go to the front door again"
-    if any(_started(s) and sentence_of[j] == said for j, s in rest):
+    if any(_started(s, gw) and sentence_of[j] == said for j, s in rest):
         return "start"  # "take my coat back to the entrance, where you started"
-    if any(s.text in _BACK_TO and sentence_of[j] == said for j, s in rest):
+    if any(s.text in gw.back_to and sentence_of[j] == said for j, s in rest):
         before = [m for m in mentions if sentence_of[m[0]] < said]
         if before:
             return before[-1][2]  # "I meant the printer room. go back there"
-        if any(_started(s) and sentence_of[j] < said for j, s in rest):
+        if any(_started(s, gw) and sentence_of[j] < said for j, s in rest):
             return "start"  # "Where did you start from? Go back there."
     return None

@@ -20,6 +20,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
+from nlnav_cli.dialog.wordsets import NamingWords
 from nlnav_cli.language.clauses.blocks import Sym, symbolize
 from nlnav_cli.language.clauses.frame import Frame
 from nlnav_cli.language.discourse.roles import ROUTE_CLASSES
@@ -33,23 +34,7 @@ from nlnav_cli.rcl import Command
 # What makes a sentence a step: a movement, a side, a count, an end; not a place's noun.
 _ROUTE_WORDS = ROUTE_CLASSES - {"ENTR", "PATH", "START", "BEND", "JUNC"}
 
-_POINTERS = frozenset({"this", "that", "here", "it"})
-_POINTED_KINDS = frozenset({"one", "place", "spot", "location", "area", "bit", "corner"})
-_LINKS = frozenset({"is", "be", "will", "would", "must", "shall", "can", "should", "could"})
-# Naming verbs that take the name straight after what they name ("call this the den");
-# remembering verbs need "as" ("remember this as the den"): "remember the kitchen" is not.
-_NAMING_VERBS = frozenset({"call", "name", "designate", "label", "dub", "christen", "title"})
-_MEMORY_VERBS = frozenset({"remember", "save", "store", "log", "mark", "note", "record"})
-_MEMORY_VERBS |= {"memorise", "memorize", "commit", "keep", "tag"}
-_SUBJECTS = frozenset({"i", "we", "you", "he", "she", "they", "that", "it", "there", "this"})
-_SUBJECTS |= {"here", "everyone", "nobody", "someone"}
-_LEAD = frozenset({"actually", "oh", "ah", "oops", "no", "sorry", "so", "and", "ok", "yes"})
-_LEAD |= {"okay", "well", "right", "hmm", "um", "uh", "alright", "good", "great", "now", "wait"}
-_ASKS = frozenset({"please", "let", "us", "we", "will", "i", "you", "can", "could", "shall"})
 _END = frozenset({".", "!", "?", ";"})
-_STATES = frozenset({"are", "were", "have", "had", "can", "will", "should", "must", "did"})
-_ONWARD = frozenset({"now", "next", "then", "to", "back", "and"})  # "now the lab": go there
-_TAKEN_BACK = frozenset({"no", "actually", "sorry", "oops", "wait", "mean", "rather"})
 
 
 @dataclass(frozen=True)
@@ -81,10 +66,10 @@ def _clauses(sentence: list[Sym]) -> list[list[Sym]]:
     return [c for c in out if c]
 
 
-def _lead_off(syms: list[Sym], lex: Lexicon) -> list[Sym]:
+def _lead_off(syms: list[Sym], lex: Lexicon, nw: NamingWords) -> list[Sym]:
     k = 0
     while k < len(syms) and (
-        syms[k].text in _LEAD
+        syms[k].text in nw.lead
         or syms[k].text in LEAD_FILLERS
         or syms[k].text in lex.courtesy_words
         or syms[k].text in lex.affirmations
@@ -93,9 +78,9 @@ def _lead_off(syms: list[Sym], lex: Lexicon) -> list[Sym]:
     return syms[k:]
 
 
-def _name(rest: list[Sym], lex: Lexicon, explicit: bool) -> str | None:
+def _name(rest: list[Sym], lex: Lexicon, nw: NamingWords, explicit: bool) -> str | None:
     """The name in ``rest``; ``explicit``: a naming verb says a name comes, any words."""
-    if not rest or any(s.text in ("where", "what", "how", "not") for s in rest[:1]):
+    if not rest or rest[0].text in nw.not_a_name:
         return None
     name = place_name(rest, lex, lex.place_nouns, any_tag=explicit)  # "this is weird": none
     if name is None and explicit:
@@ -104,40 +89,40 @@ def _name(rest: list[Sym], lex: Lexicon, explicit: bool) -> str | None:
     return None if name == "start" else name
 
 
-def _pointed(clause: list[Sym], lex: Lexicon) -> str | None:
+def _pointed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
     """ "this room is the study", "this one the laundry", "this'll be the lounge", "it is
     the storage room", "this place I call the corner", "you are in the office"."""
     words = [s.text for s in clause]
     k = 0
     if words[:1] == ["this'll"]:
         k = 1
-    elif words[:1] and words[0] in _POINTERS:
+    elif words[:1] and words[0] in nw.pointers:
         k = 1
-        if k < len(clause) and (clause[k].cls in ("ENTR", "PATH") or words[k] in _POINTED_KINDS):
+        if k < len(clause) and (clause[k].cls in ("ENTR", "PATH") or words[k] in nw.pointed_kinds):
             k += 1  # "this room", "this one"
         for j in (k, k + 1):  # "this place I call the corner", "this nook we call the den"
             if words[j : j + 2] in (["i", "call"], ["we", "call"]):
-                return _name(clause[j + 2 :], lex, True)
+                return _name(clause[j + 2 :], lex, nw, True)
     elif words[:2] in (["you", "are"], ["we", "are"]):
         k = 2
         if k < len(words) and words[k] == "now":
             k += 1
         if k < len(words) and words[k] in ("in", "at", "inside"):
-            return _name(clause[k + 1 :], lex, False)
+            return _name(clause[k + 1 :], lex, nw, False)
         return None
     elif words[:1] == ["is"]:  # "Is library.", not "is the cat asleep"
-        return _name(clause[1:], lex, False) if len(clause) <= 4 and _nouny(clause) else None
+        return _name(clause[1:], lex, nw, False) if len(clause) <= 4 and _nouny(clause) else None
     else:
         return None
     weak = words[0] in ("that", "it")  # "that's plenty for today": not every "that is" names
     linked = False
-    while k < len(words) and words[k] in _LINKS:
+    while k < len(words) and words[k] in nw.links:
         k, linked = k + 1, True
     if not linked and words[k : k + 1] != ["the"]:
         return None  # "this room the study" (a dropped "'s") but not "this way"
-    if weak and not (words[k : k + 1] and words[k] in _WHOSE or _nouny(clause[k:])):
+    if weak and not (words[k : k + 1] and words[k] in nw.whose or _nouny(clause[k:])):
         return None
-    return _name(clause[k:], lex, False)
+    return _name(clause[k:], lex, nw, False)
 
 
 def _nouny(syms: list[Sym]) -> bool:
@@ -148,61 +133,60 @@ def _nouny(syms: list[Sym]) -> bool:
     )
 
 
-def _verbed(clause: list[Sym], lex: Lexicon) -> str | None:
+def _verbed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
     """ "call this spot reception", "we'll call it the den", "log this as server room"."""
     words = [s.text for s in clause]
     k = 0
-    while k < len(words) - 1 and words[k] in _ASKS:
+    while k < len(words) - 1 and words[k] in nw.asks:
         k += 1
     verb = words[k] if k < len(words) else ""
-    if verb not in _NAMING_VERBS and verb not in _MEMORY_VERBS:
+    if verb not in nw.naming_verbs and verb not in nw.memory_verbs:
         return None
     k += 1
-    if k < len(words) and words[k] in _POINTERS:
+    if k < len(words) and words[k] in nw.pointers:
         k += 1
-        if k < len(clause) and (clause[k].cls in ("ENTR", "PATH") or words[k] in _POINTED_KINDS):
+        if k < len(clause) and (clause[k].cls in ("ENTR", "PATH") or words[k] in nw.pointed_kinds):
             k += 1
-    elif verb in _MEMORY_VERBS:
+    elif verb in nw.memory_verbs:
         return None
     if k < len(words) and words[k] == "as":
         k += 1
-    elif verb in _MEMORY_VERBS:
+    elif verb in nw.memory_verbs:
         return None  # "remember that", "commit it to memory": no name
-    return _name(clause[k:], lex, True)
+    return _name(clause[k:], lex, nw, True)
 
 
-def _is_memory_request(clause: list[Sym]) -> bool:
+def _is_memory_request(clause: list[Sym], nw: NamingWords) -> bool:
     """ "remember.", "remember it please", "commit it to memory", "store this name"."""
-    words = [s.text for s in clause if s.text not in ("please", "do", "you", "can", "could")]
-    if not words or words[0] not in _MEMORY_VERBS:
+    words = [s.text for s in clause if s.text not in nw.memory_fillers]
+    if not words or words[0] not in nw.memory_verbs:
         return False
-    rest = set(words[1:])
-    return rest <= {"it", "that", "this", "name", "to", "memory", "the", "one", "place", "room"}
+    return set(words[1:]) <= nw.memory_objects
 
 
-def _only_memory(body: list[Sym]) -> bool:
+def _only_memory(body: list[Sym], nw: NamingWords) -> bool:
     clauses = _clauses(body)
-    return bool(clauses) and all(_is_memory_request(c) for c in clauses)
+    return bool(clauses) and all(_is_memory_request(c, nw) for c in clauses)
 
 
-def _names_in(sentence: list[Sym], lex: Lexicon) -> tuple[str, ...] | None:
+def _names_in(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> tuple[str, ...] | None:
     """The names one sentence gives the place here, or None when it names nothing: the
     first clause that names (asides before it: "oops, I mixed it up: this room is ..."),
     then ", the bedroom" clauses after it, the same place in other words."""
     clauses = _clauses(sentence)
-    if len(clauses) >= 2 and [s.text for s in _lead_off(clauses[0], lex)] in (
+    if len(clauses) >= 2 and [s.text for s in _lead_off(clauses[0], lex, nw)] in (
         ["name"],
         ["name", "this"],
     ):  # "name: server room", "name this: design room"
-        named = _name(clauses[1], lex, True)
+        named = _name(clauses[1], lex, nw, True)
         return (named,) if named else None
     for k, clause in enumerate(clauses):
-        body = _lead_off(clause, lex)
+        body = _lead_off(clause, lex, nw)
         if not body:
             continue
-        name = _pointed(body, lex) or _verbed(body, lex)
+        name = _pointed(body, lex, nw) or _verbed(body, lex, nw)
         if name is None:
-            if _is_aside(body, lex):
+            if _is_aside(body, lex, nw):
                 continue
             return None
         names = [name]
@@ -216,30 +200,27 @@ def _names_in(sentence: list[Sym], lex: Lexicon) -> tuple[str, ...] | None:
     return None
 
 
-def _is_aside(sentence: list[Sym], lex: Lexicon) -> bool:
+def _is_aside(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> bool:
     """A sentence that says nothing of a route: no route word at all, a statement with a
     subject ("that's where I keep my pipe", "you're at the start of the corridor"), or a
     request to remember."""
-    body = _lead_off(sentence, lex)
+    body = _lead_off(sentence, lex, nw)
     if not body:
         return True
-    if _only_memory(body):
+    if _only_memory(body, nw):
         return True
     if not any(s.cls in _ROUTE_WORDS for s in body):
         return True  # "a lovely room", "kids room": a noun of a place is no step
     said = [s.text for s in body]
     if said[0] == "you":  # "you are at the start of it" says where; "you go left" is a route
-        return len(said) > 1 and said[1] in _STATES
-    return said[0] in _SUBJECTS
+        return len(said) > 1 and said[1] in nw.states
+    return said[0] in nw.subjects
 
 
-_WHOSE = frozenset({"my", "our", "his", "her", "their", "your", "the"})
-
-
-def _looks_named(body: list[Sym]) -> bool:
+def _looks_named(body: list[Sym], nw: NamingWords) -> bool:
     """ "my office", "the lab", "room 4": a name said alone has the shape of one ("moonwalk"
     said alone may be a step the robot does not know)."""
-    return body[0].text in _WHOSE or any(
+    return body[0].text in nw.whose or any(
         s.cls in ("ENTR", "PATH") or any(c.isdigit() for c in s.text) for s in body
     )
 
@@ -247,6 +228,7 @@ def _looks_named(body: list[Sym]) -> bool:
 def naming_of(
     text: str,
     lex: Lexicon,
+    nw: NamingWords,
     *,
     bare_name_ok: bool = False,
     is_known: Callable[[str], bool] = lambda name: False,
@@ -267,24 +249,24 @@ def naming_of(
     memory = False
     bare_shaped = False
     for sentence, end in sentences:
-        found = _names_in(sentence, lex)
+        found = _names_in(sentence, lex, nw)
         if found:
-            lead = {s.text for s in sentence[: len(sentence) - len(_lead_off(sentence, lex))]}
-            if names and lead & _TAKEN_BACK:
+            lead = {s.text for s in sentence[: len(sentence) - len(_lead_off(sentence, lex, nw))]}
+            if names and lead & nw.taken_back:
                 names = []  # "This room is the sauna. No, joke, it is the storage room."
             names.extend(found)
             continue
-        body = _lead_off(sentence, lex)
-        if body and _only_memory(body):
+        body = _lead_off(sentence, lex, nw)
+        if body and _only_memory(body, nw):
             memory = True
             continue
-        if not _is_aside(sentence, lex):
+        if not _is_aside(sentence, lex, nw):
             return None  # a route in it: the parser reads the line
         named = place_name(body, lex, lex.place_nouns) if 0 < len(body) <= 4 else None
-        onward = sentence[0].text in _ONWARD
+        onward = sentence[0].text in nw.onward
         if named and named != "start" and end != "?" and not onward and not is_known(named):
             bare.append(named)
-            bare_shaped = _looks_named(body)
+            bare_shaped = _looks_named(body, nw)
     if not names and len(bare) == 1 and (memory or (bare_name_ok and bare_shaped)):
         names = bare  # "kids room. remember.", "My office." on arrival
     return Naming(tuple(dict.fromkeys(names))) if names else None

@@ -14,6 +14,13 @@ from enum import StrEnum
 from functools import lru_cache
 from pathlib import Path
 
+from nlnav_cli.dialog.wordsets import (
+    AliasWords,
+    AsideWords,
+    GoingWords,
+    NamingWords,
+    from_section,
+)
 from nlnav_cli.language.text.lexicon import load_lexicon
 from nlnav_cli.messages import say
 from nlnav_cli.paths import DATA_DIR
@@ -42,6 +49,10 @@ class DialogWords:
     near_place_m: float
     at_place_m: float
     meta_phrases: dict[str, str]  # whole line -> meta-command name ("where am i" -> "where")
+    naming: NamingWords  # how a line that names the place here is read (naming.py)
+    going: GoingWords  # a line that only sends the robot to a known place (going.py)
+    aliases: AliasWords  # a name said another way (aliases.py)
+    asides: AsideWords  # "where are you now, agent?"
     opening_nouns: tuple[str, ...] = ()  # "door", "room": how the person named an opening
     help_examples: tuple[tuple[str, tuple[str, ...]], ...] = ()  # (kind, sentences) for :help
 
@@ -65,6 +76,10 @@ def load_words(path: Path | None = None) -> DialogWords:
         meta_phrases={
             phrase: name for name, phrases in raw["meta_phrases"].items() for phrase in phrases
         },
+        naming=from_section(NamingWords, raw["naming"]),
+        going=from_section(GoingWords, raw["going"]),
+        aliases=from_section(AliasWords, raw["aliases"]),
+        asides=from_section(AsideWords, raw["asides"]),
         opening_nouns=tuple(raw["failures"]["opening_nouns"]),
         help_examples=tuple(
             (str(kind), tuple(str(x) for x in sentences))
@@ -124,8 +139,6 @@ def answer_of(line: str, words: DialogWords) -> Answer | None:
 
 
 _PIECES = re.compile(r"[,;.!?]+")
-_ASIDE_WORDS = 4  # "where are you now, agent?", "thanks! where r u?", "may I ask"
-_WITH_ASIDES = frozenset({"where"})  # a question that moves nothing; "help, go left" is no help
 
 
 def meta_of(line: str, words: DialogWords) -> str | None:
@@ -138,17 +151,17 @@ def meta_of(line: str, words: DialogWords) -> str | None:
         return said
     pieces = [(key, _meta_phrase(key, words)) for key in map(_key, _PIECES.split(line)) if key]
     found = [m for _, m in pieces if m is not None]
-    short = all(_is_aside(key) for key, m in pieces if m is None)
-    if len(set(found)) == 1 and found[0] in _WITH_ASIDES and short:
+    short = all(_is_aside(key, words.asides) for key, m in pieces if m is None)
+    if len(set(found)) == 1 and found[0] in words.asides.meta_with_asides and short:
         return found[0]
     return None
 
 
-def _is_aside(key: str) -> bool:
+def _is_aside(key: str, asides: AsideWords) -> bool:
     """A short piece beside a question that moves nothing: "may I ask", "are you lost",
     "agent"; a piece with a step word in it ("then go left") is no aside."""
     said = key.split()
-    if len(said) > _ASIDE_WORDS:
+    if len(said) > asides.max_words:
         return False
     lex = load_lexicon()
     steps = set(lex.verbs) | set(lex.directions) | set(lex.ordinals) | set(lex.cardinals)

@@ -1,0 +1,69 @@
+"""The word lists the dialog's readers use (naming.py, going.py, aliases.py), as data.
+
+Each section of data/dialog.toml becomes one frozen value with a frozenset per list; the
+session loads them once (words.default_words) and hands them to each reader, so a test
+can pass its own and nothing reads a module global.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+from typing import Any, TypeVar
+
+T = TypeVar("T")
+
+
+def from_section(cls: type[T], raw: dict[str, Any]) -> T:
+    """``cls`` filled from one toml section: every list a frozenset, other values as they are."""
+    values = {}
+    for f in fields(cls):  # type: ignore[arg-type]
+        value = raw[f.name]
+        values[f.name] = frozenset(str(w) for w in value) if isinstance(value, list) else value
+    return cls(**values)
+
+
+@dataclass(frozen=True)
+class NamingWords:
+    """The roles of a naming line's words (see the [naming] section of dialog.toml)."""
+
+    pointers: frozenset[str]
+    pointed_kinds: frozenset[str]
+    links: frozenset[str]
+    naming_verbs: frozenset[str]
+    memory_verbs: frozenset[str]
+    memory_objects: frozenset[str]
+    memory_fillers: frozenset[str]
+    subjects: frozenset[str]
+    states: frozenset[str]
+    lead: frozenset[str]
+    asks: frozenset[str]
+    onward: frozenset[str]
+    taken_back: frozenset[str]
+    whose: frozenset[str]
+    not_a_name: frozenset[str]
+
+
+@dataclass(frozen=True)
+class GoingWords:
+    """What a line of going may hold besides the place ([going])."""
+
+    articles: frozenset[str]
+    back_to: frozenset[str]
+    began: frozenset[str]
+
+
+@dataclass(frozen=True)
+class AliasWords:
+    """What may be left over when a name is said another way ([aliases])."""
+
+    kind_words: frozenset[str]
+    ignored: frozenset[str]
+    number_words: frozenset[str]
+
+
+@dataclass(frozen=True)
+class AsideWords:
+    """How long an aside beside "where are you" may be ([asides])."""
+
+    max_words: int
+    meta_with_asides: frozenset[str]
