@@ -2,7 +2,8 @@
 
 People name a place once ("this is the kids playroom", "this is Anna's office") and ask
 for it later in other words ("go to the playroom", "take this to Anna", "the room of
-Diego"). A name said again resolves to the one known place whose words it shares: the
+Diego"). The start has names of its own ("your point of departure", "base"). A name said
+again resolves to the one known place whose words it shares: the
 same words in another order ("the room of Diego" is "diego room"), a person's title
 dropped ("Señora Rivera" is "rivera"), or one name holding all the other's words when
 what is left over is only a kind of place ("study room" is "study") or when just one
@@ -51,6 +52,8 @@ def resolve(
     said = _words(name, titles, aw)
     if not said:
         return None
+    if "start" in low and (set(said) & aw.start_words or " ".join(said) in aw.start_names):
+        return low["start"]  # "your point of departure", "return to base"
     mine = set(said)
     if mine <= aw.kind_words:
         return None  # "the room", "that one": no name at all

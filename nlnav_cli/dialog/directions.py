@@ -14,10 +14,19 @@ from nlnav_cli.dialog import aliases, outcome
 from nlnav_cli.dialog.describe import describe_plan
 from nlnav_cli.dialog.driving import drive_plan, rcl_json
 from nlnav_cli.dialog.going import going_to
-from nlnav_cli.dialog.naming import going_parse, naming_of, naming_parse
+from nlnav_cli.dialog.kb import KbNotice
+from nlnav_cli.dialog.naming import (
+    chat_parse,
+    going_parse,
+    is_closing,
+    naming_of,
+    naming_parse,
+    taken_back_of,
+)
 from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, pending_place
 from nlnav_cli.dialog.persons import person_asked, person_is_at, their_room
 from nlnav_cli.dialog.reply import Kind, Plan
+from nlnav_cli.dialog.taken_back import forget_here
 from nlnav_cli.dialog.words import answer_of, quote_words
 from nlnav_cli.dialog.wordsets import AliasWords
 from nlnav_cli.language.parser import parse, place_answer
@@ -31,6 +40,13 @@ if TYPE_CHECKING:
 
 def directions(session: Session, line: str, text: str) -> Plan:
     """The plan for a line that is neither a meta-command nor a yes/no answer."""
+    told: list[KbNotice] = []
+    plan = _read(session, line, text, told)
+    session.kb.notices.extend(told)  # "I've forgotten the kitchen": said with the outcome
+    return plan
+
+
+def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     lex = load_lexicon()
     words = session.words
     titles, aw = lex.person_words, words.aliases
@@ -48,8 +64,18 @@ def directions(session: Session, line: str, text: str) -> Plan:
         bare_name_ok=arrived and session.pending is None,
         is_known=lambda name: resolve(name) is not None,
     )
+    taken_back = taken_back_of(text, lex, words.naming)
+    if taken_back:  # "sorry, that's not the kitchen, it's the pantry"
+        told.extend(forget_here(session, taken_back, resolve))
+        if naming is None:
+            session.kb.notices.extend(told)
+            told.clear()
+            msg = say("chat.not_that_place", place=session.place_phrase(taken_back[0]))
+            return Plan(session.reply(line, Kind.ANSWER, msg, **_empty_base(parsed)))
     if naming is not None:  # "this room's the study": only a name, whatever else it says
         parsed = naming_parse(parsed, naming)
+    elif is_closing(text, lex, words.naming):  # "That's plenty for today.": no place's name
+        parsed = chat_parse(parsed)
     elif not any(c.name == "go_to_location" and resolve(str(c.arg)) for c in parsed.rcl):
         there = going_to(text, lex, words.going, resolve)
         if there is not None:  # "no, actually go to the front door again"
@@ -98,6 +124,10 @@ def directions(session: Session, line: str, text: str) -> Plan:
         quoted = quote_words(tuple(parsed.landmarks), words)
         aside = say("chat.landmarks_unused", words=quoted)
     return drive_plan(session, line, queue, place, plan=plan, aside=aside, **base)
+
+
+def _empty_base(parsed: Any) -> dict[str, Any]:
+    return {"frames": (), "rcl": (), "understood": True, "unknown": ()}
 
 
 def _no_queue(session: Session, line: str, text: str, parsed: Any, base: dict[str, Any]) -> Plan:

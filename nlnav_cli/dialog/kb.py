@@ -259,6 +259,17 @@ class KnowledgeBase:
         self.flush()
 
     # -- the rest ----------------------------------------------------------------------
+    def forget(self, name: str) -> bool:
+        """Drop a place the person saved (a name taken back); the file forgets it too.
+        Built-in places (the start) are never forgotten."""
+        key = place_key(name)
+        if key not in self._places:
+            return False
+        del self._places[key]
+        self._dirty.add(key)  # written as gone: the merge keeps no file copy of it
+        self.flush()
+        return True
+
     def set_builtin(self, name: str, pose: Pose2D) -> None:
         """A place every session knows (the start pose), unless the person saves its name."""
         self._builtin[place_key(name)] = (name, pose)

@@ -122,7 +122,68 @@ def _pointed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
         return None  # "this room the study" (a dropped "'s") but not "this way"
     if weak and not (words[k : k + 1] and words[k] in nw.whose or _nouny(clause[k:])):
         return None
+    if _is_phrase(words[k:], nw):
+        return None
     return _name(clause[k:], lex, nw, False)
+
+
+def _is_phrase(said: list[str], nw: NamingWords) -> bool:
+    """ "plenty for today", "me sorted for the morning": what follows "that's" is a phrase,
+    not a name, when it holds a preposition or a pronoun and no article or owner leads it
+    ("the office for my team" is a name)."""
+    return bool(said) and said[0] not in nw.whose and any(w in nw.phrase_words for w in said)
+
+
+def taken_back_of(text: str, lex: Lexicon, nw: NamingWords) -> tuple[str, ...]:
+    """The names a line of asides takes back from the place here: "sorry, that's not the
+    kitchen, it's the pantry", "this is the pantry, not the kitchen", "no, it isn't the den".
+    A line with a route in it takes back nothing ("go to the pantry, not the kitchen")."""
+    words = normalize(text, lex, stop_words(), real_words()).words
+    if not words:
+        return ()
+    sentences = _sentences(list(symbolize(analyse(tuple(words)), lex)))
+    if not all(_is_aside(body, lex, nw) for body, _ in sentences):
+        return ()
+    out: list[str] = []
+    for body, _ in sentences:
+        for clause in _clauses(body):
+            syms = _lead_off(clause, lex, nw)
+            said = [s.text for s in syms]
+            k = 0
+            if said[:1] and said[0] in nw.pointers:
+                k = 1
+                if k < len(said) and (
+                    syms[k].cls in ("ENTR", "PATH") or said[k] in nw.pointed_kinds
+                ):
+                    k += 1  # "this room isn't the den"
+                while k < len(said) and said[k] in nw.links:
+                    k += 1
+            if k < len(said) and said[k] in nw.negations:
+                name = _name(syms[k + 1 :], lex, nw, False)
+                if name:
+                    out.append(name)
+    return tuple(dict.fromkeys(out))
+
+
+def is_closing(text: str, lex: Lexicon, nw: NamingWords) -> bool:
+    """ "That's plenty for today.", "Thanks. That's me sorted for the morning.": a line of
+    asides in which "that's" says how things stand, not what the place is called."""
+    words = normalize(text, lex, stop_words(), real_words()).words
+    if not words:
+        return False
+    sentences = _sentences(list(symbolize(analyse(tuple(words)), lex)))
+    if not sentences or not all(_is_aside(body, lex, nw) for body, _ in sentences):
+        return False
+    for body, _ in sentences:
+        for clause in _clauses(body):
+            said = [s.text for s in _lead_off(clause, lex, nw)]
+            if said[:1] and said[0] in nw.pointers:
+                k = 1
+                while k < len(said) and said[k] in nw.links:
+                    k += 1
+                if k > 1 and _is_phrase(said[k:], nw):
+                    return True
+    return False
 
 
 def _nouny(syms: list[Sym]) -> bool:
@@ -282,6 +343,11 @@ def going_parse(parsed: ParseResult, place: str) -> ParseResult:
     """The parse of a line that only sends the robot to a known place (dialog/going.py)."""
     frame = Frame("goto", destination=place, words=tuple(place.split()))
     return _only(parsed, (frame,), (Command("go_to_location", place),))
+
+
+def chat_parse(parsed: ParseResult) -> ParseResult:
+    """The parse of a line that is only chat ("That's plenty for today."): nothing to do."""
+    return replace(_only(parsed, (), ()), small_talk=True)
 
 
 def _only(parsed: ParseResult, frames: tuple[Frame, ...], rcl: tuple[Command, ...]) -> ParseResult:

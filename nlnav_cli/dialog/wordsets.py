@@ -40,6 +40,8 @@ class NamingWords:
     onward: frozenset[str]
     taken_back: frozenset[str]
     whose: frozenset[str]
+    phrase_words: frozenset[str]
+    negations: frozenset[str]
     not_a_name: frozenset[str]
 
 
@@ -59,6 +61,8 @@ class AliasWords:
     kind_words: frozenset[str]
     ignored: frozenset[str]
     number_words: frozenset[str]
+    start_words: frozenset[str]  # "your point of departure" is the start
+    start_names: frozenset[str]  # "base", "square one"
 
 
 @dataclass(frozen=True)
