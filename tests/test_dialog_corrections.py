@@ -129,3 +129,95 @@ def test_a_name_taken_back_elsewhere_keeps_the_place(house: Session) -> None:
     assert r.rcl == ()
     r = house.handle("go to the start, not the kitchen")
     assert "kitchen" in house.kb.names()
+
+
+def _knows_person_at_first_left(s: Session, person: str) -> None:
+    s.handle(f"take this book to {person}")
+    s.handle("second door on the left")
+    assert person.lower().split()[-1] in " ".join(s.kb.names())
+    s.handle("go back to the start")
+
+
+@pytest.mark.parametrize(
+    "said",
+    [
+        "another one for Dr. Ruiz",
+        "One more for Dr Ruiz please.",
+        "And bring this last one to Dr. Ruiz too",
+        "Now carry the next one to Dr. Ruiz as well",
+    ],
+)
+def test_an_errand_with_no_verb_or_a_step_in_the_thing(house: Session, said: str) -> None:
+    _knows_person_at_first_left(house, "Dr. Ruiz")
+    r = house.handle(said)
+    assert r.rcl == (("go_to_location", "ruiz"),), r.reply
+
+
+def test_a_thing_for_a_person_named_with_a_capital_asks_for_them(house: Session) -> None:
+    r = house.handle("Hi, parcel for Lena. Can you take it to her?")
+    assert r.rcl == (("go_to_location", "lena"),)
+    assert r.question == "Where is Lena?"
+    r = house.handle("Envelope for Dr. Ruiz")
+    assert r.rcl == (("go_to_location", "ruiz"),)
+
+
+@pytest.mark.parametrize(
+    "said", ["time for lunch", "that's all for now", "this one is for me", "go left to the end"]
+)
+def test_no_errand_without_a_name_for_someone(house: Session, said: str) -> None:
+    r = house.handle(said)
+    assert ("go_to_location", "lunch") not in r.rcl
+    assert not any(c[0] == "go_to_location" for c in r.rcl), r.rcl
+
+
+@pytest.mark.parametrize(
+    ("person", "saved"),
+    [
+        ("This is the room of my daughter, Ines", "ines"),
+        ("So this is the study of my husband, Carlos.", "carlos"),
+    ],
+)
+def test_a_person_said_beside_whose_room_it_is(house: Session, person: str, saved: str) -> None:
+    house.handle("enter the first door on the left")
+    r = house.handle(person)
+    assert ("save_location", saved) in r.rcl
+    house.handle("go back to the start")
+    r = house.handle(f"take this jacket to {saved.title()}")
+    assert r.rcl == (("go_to_location", saved),)
+    r = house.handle(f"go back to the start. Now go to the room of {saved.title()}")
+    assert ("go_to_location", saved) in r.rcl
+
+
+def test_a_name_after_a_name_nobody_owns_is_not_a_person(house: Session) -> None:
+    house.handle("enter the first door on the left")
+    r = house.handle("this is the study, Diego")
+    assert ("save_location", "diego") not in r.rcl
+
+
+@pytest.mark.parametrize(
+    "answer",
+    [
+        "She's in the room right next door. Leave this room, turn right and it's the first "
+        "door on the right.",
+        "Lena is in the guest room. Go out of the room, turn right, first door on the right.",
+        "shes in the back room. leave the room, turn right, first door on the right",
+    ],
+)
+def test_where_a_person_is_then_the_way_there(answer: str) -> None:
+    s = _session()
+    try:
+        s.handle("go down the hall")  # anywhere; the way is checked, not the world
+        s.handle("enter the first door on the left")
+        s.handle("take this pen to Lena")
+        r = s.handle(answer)
+        assert r.rcl[:3] == (("exit_room",), ("turn_right",), ("count_doors_right", 1)), r.reply
+        assert ("save_location", "lena") in r.rcl
+        assert not r.unknown and r.question is None, r.reply
+    finally:
+        s.close()
+
+
+def test_a_person_in_a_counted_room_is_the_route_itself(house: Session) -> None:
+    house.handle("take this pen to Lena")
+    r = house.handle("She is in the second room on the left. Go up the hall.")
+    assert ("count_doors_left", 2) in r.rcl, r.rcl

@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, Any
 from nlnav_cli.dialog import aliases, outcome
 from nlnav_cli.dialog.describe import describe_plan
 from nlnav_cli.dialog.driving import drive_plan, rcl_json
+from nlnav_cli.dialog.errands import errand_line
 from nlnav_cli.dialog.going import going_to
 from nlnav_cli.dialog.kb import KbNotice
 from nlnav_cli.dialog.naming import (
@@ -24,7 +25,13 @@ from nlnav_cli.dialog.naming import (
     taken_back_of,
 )
 from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, pending_place
-from nlnav_cli.dialog.persons import person_asked, person_is_at, their_room
+from nlnav_cli.dialog.persons import (
+    described,
+    is_counted,
+    person_asked,
+    person_is_at,
+    their_room,
+)
 from nlnav_cli.dialog.reply import Kind, Plan
 from nlnav_cli.dialog.taken_back import forget_here
 from nlnav_cli.dialog.words import answer_of, quote_words
@@ -56,6 +63,17 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         return aliases.resolve(name, kb.names(), titles, aw)
 
     parsed = parse(text, known_places=kb.names())
+    person = person_asked(session)
+    said = described(text, person, lex, words.persons, titles) if person else None
+    if said is not None and said[1].strip():
+        # "He's in the back room. Up the hall, ...": the way there follows where he is. A
+        # place said with a side or a count ("in the third room on the left") is a route
+        # itself, kept unless the whole line is not understood.
+        counted = is_counted(said[0], lex)
+        if not counted or parsed.unknown or not parsed.understood:
+            way = parse(said[1], known_places=kb.names())
+            if way.rcl and way.understood and not way.unknown:
+                parsed, text = way, said[1]
     arrived, session.arrived = session.arrived, False
     naming = naming_of(
         text,
@@ -71,15 +89,20 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
             session.kb.notices.extend(told)
             told.clear()
             msg = say("chat.not_that_place", place=session.place_phrase(taken_back[0]))
-            return Plan(session.reply(line, Kind.ANSWER, msg, **_empty_base(parsed)))
+            return Plan(session.reply(line, Kind.ANSWER, msg, **_empty_base()))
     if naming is not None:  # "this room's the study": only a name, whatever else it says
         parsed = naming_parse(parsed, naming)
     elif is_closing(text, lex, words.naming):  # "That's plenty for today.": no place's name
         parsed = chat_parse(parsed)
     elif not any(c.name == "go_to_location" and resolve(str(c.arg)) for c in parsed.rcl):
         there = going_to(text, lex, words.going, resolve)
+        errand = errand_line(text, lex, words.errands, words.naming) if there is None else None
         if there is not None:  # "no, actually go to the front door again"
             parsed = going_parse(parsed, there)
+        elif errand is not None:  # "another one for Dr. Osei": "take this to Dr. Osei"
+            again = parse(errand, known_places=kb.names())
+            if [c.name for c in again.rcl] == ["go_to_location"]:
+                parsed = again
     queue = tuple(parsed.rcl)
     base = {
         "frames": frames_json(parsed),
@@ -95,7 +118,6 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         # "it's the room you started in", "she's in the kitchen": a short answer that
         # names a place the robot knows answers the question, whatever else it parsed as
         return person_is_at(session, line, asked, known, base)
-    person = person_asked(session)
     if person is not None and not queue:
         where = place_answer(text, person=person)
         if where is not None:
@@ -126,7 +148,7 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     return drive_plan(session, line, queue, place, plan=plan, aside=aside, **base)
 
 
-def _empty_base(parsed: Any) -> dict[str, Any]:
+def _empty_base() -> dict[str, Any]:
     return {"frames": (), "rcl": (), "understood": True, "unknown": ()}
 
 

@@ -217,6 +217,18 @@ def _verbed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
     return _name(clause[k:], lex, nw, True)
 
 
+def _owner_named(name: str, after: list[Sym], nw: NamingWords) -> bool:
+    """ "the room of my son, Diego", "my boss's office, Señora Rivera": after a name that
+    says whose the place is, a short name alone is that person's, so the place is theirs."""
+    owned = any(w in nw.whose - {"the"} for w in name.split())
+    return (
+        owned
+        and 0 < len(after) <= 3
+        and after[0].text not in nw.whose
+        and all(s.cls == "OTHER" and s.value in ("PROPN", "NOUN") for s in after)
+    )
+
+
 def _is_memory_request(clause: list[Sym], nw: NamingWords) -> bool:
     """ "remember.", "remember it please", "commit it to memory", "store this name"."""
     words = [s.text for s in clause if s.text not in nw.memory_fillers]
@@ -257,8 +269,24 @@ def _names_in(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> tuple[str, 
                 other = place_name(after, lex, lex.place_nouns)
                 if other and other != "start":
                     names.append(other)
+            elif _owner_named(name, after, nw):  # "the room of my son, Diego": Diego's too
+                names.append(" ".join(said))
         return tuple(dict.fromkeys(names))
     return None
+
+
+def clauses_of(text: str, lex: Lexicon) -> list[list[Sym]]:
+    """Every clause of every sentence of ``text``, as symbols."""
+    words = normalize(text, lex, stop_words(), real_words()).words
+    if not words:
+        return []
+    sentences = _sentences(list(symbolize(analyse(tuple(words)), lex)))
+    return [c for body, _ in sentences for c in _clauses(body)]
+
+
+def is_route_free(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> bool:
+    """Says nothing of a route (see _is_aside)."""
+    return _is_aside(clause, lex, nw)
 
 
 def _is_aside(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> bool:

@@ -17,8 +17,10 @@ from pathlib import Path
 from nlnav_cli.dialog.wordsets import (
     AliasWords,
     AsideWords,
+    ErrandWords,
     GoingWords,
     NamingWords,
+    PersonWords,
     from_section,
 )
 from nlnav_cli.language.text.lexicon import load_lexicon
@@ -53,6 +55,8 @@ class DialogWords:
     going: GoingWords  # a line that only sends the robot to a known place (going.py)
     aliases: AliasWords  # a name said another way (aliases.py)
     asides: AsideWords  # "where are you now, agent?"
+    errands: ErrandWords  # "another one for Dr. Osei" (errands.py)
+    persons: PersonWords  # "She's in the second exam room. Turn around, ..." (persons.py)
     opening_nouns: tuple[str, ...] = ()  # "door", "room": how the person named an opening
     help_examples: tuple[tuple[str, tuple[str, ...]], ...] = ()  # (kind, sentences) for :help
 
@@ -80,6 +84,8 @@ def load_words(path: Path | None = None) -> DialogWords:
         going=from_section(GoingWords, raw["going"]),
         aliases=from_section(AliasWords, raw["aliases"]),
         asides=from_section(AsideWords, raw["asides"]),
+        errands=from_section(ErrandWords, raw["errands"]),
+        persons=from_section(PersonWords, raw["persons"]),
         opening_nouns=tuple(raw["failures"]["opening_nouns"]),
         help_examples=tuple(
             (str(kind), tuple(str(x) for x in sentences))

@@ -71,3 +71,21 @@ class AsideWords:
 
     max_words: int
     meta_with_asides: frozenset[str]
+
+
+@dataclass(frozen=True)
+class ErrandWords:
+    """An errand said without its verb ([errands])."""
+
+    carry_words: frozenset[str]
+    markers: frozenset[str]
+    pronouns: frozenset[str]
+
+
+@dataclass(frozen=True)
+class PersonWords:
+    """Where a person is, said before the way there ([persons])."""
+
+    subjects: frozenset[str]
+    links: frozenset[str]
+    at: frozenset[str]

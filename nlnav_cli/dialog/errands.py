@@ -1,0 +1,75 @@
+"""An errand said without its verb, or with a carried thing the parser reads as a step.
+
+"another one for Dr. Osei", "Another box, this one's for Tom", "Got another one for Tom
+Reyes", "And bring this last one to Priya too". A person hears "take this to" a name: the
+thing carried ("another one", "this last one", "the next box") says nothing of the route.
+The line qualifies when one clause starts with an errand verb or a word that points at
+what is carried, and "for" or "to" then names a place or a person, and no other word of
+the line is a step. It is read again as "take this to NAME", so the parser's own errand
+reading (a place to go, or a person to ask about) decides the rest.
+"""
+
+from __future__ import annotations
+
+import re
+
+from nlnav_cli.dialog.naming import clauses_of, is_route_free
+from nlnav_cli.dialog.wordsets import ErrandWords, NamingWords
+from nlnav_cli.language.clauses.blocks import Sym
+from nlnav_cli.language.names import place_name
+from nlnav_cli.language.text.lexicon import Lexicon
+
+# Words of the carried thing that the parser would read as a step ("this last one").
+_THING_CLASSES = frozenset({"LAST", "NEXT", "ORD", "OTHER", "FILL", "CARD", "NUM", "INDEF", "ENTR"})
+
+
+def errand_line(text: str, lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> str | None:
+    """ "take this to NAME" for an errand said another way, else None."""
+    found = None
+    cased = {w.lower(): w for w in re.findall(r"[\w']+", text)[::-1]}  # first said wins
+    for clause in clauses_of(text, lex):
+        target = _target(clause, lex, ew, nw, cased)
+        if target == _SAID_BEFORE:
+            continue  # "can you take it to her": the person named in this line
+        if target is not None and found is None:
+            found = target
+        elif not is_route_free(clause, lex, nw):
+            return None  # a route beside it: the parser reads the line
+    return f"take this to {found}" if found else None
+
+
+_SAID_BEFORE = "\0"
+
+
+def _target(
+    clause: list[Sym], lex: Lexicon, ew: ErrandWords, nw: NamingWords, cased: dict[str, str]
+) -> str | None:
+    said = [s.text for s in clause]
+    k = 0
+    while k < len(said) and said[k] in nw.lead:
+        k += 1
+    if k >= len(said):
+        return None
+    to = next((j for j in range(k + 1, len(said)) if said[j] in ew.markers), None)
+    if to is None or to + 1 >= len(said):
+        return None
+    if said[to + 1 :] and set(said[to + 1 :]) <= ew.pronouns:
+        return _SAID_BEFORE if said[k] in lex.errand_verbs | ew.carry_words | nw.asks else None
+    named = any(_capital(w, cased) or w in lex.person_words for w in said[to + 1 :])
+    thing = clause[k].cls == "OTHER" and said[to] == "for" and named
+    if not (said[k] in lex.errand_verbs or said[k] in ew.carry_words or thing):
+        return None  # "parcel for Priya": a thing for someone named
+    if said[to + 1] in nw.phrase_words:
+        return None  # "that's all for now", "this one is for me"
+    if any(s.cls not in _THING_CLASSES for s in clause[k + 1 : to]):
+        return None  # "go left to the kitchen": a step (or a verb) before "to"
+    rest = clause[to + 1 :]
+    name = place_name(rest, lex, any_tag=True)
+    if name is None or name == "start":
+        return None
+    return " ".join(cased.get(s.text, s.text) for s in rest)  # "Tom" as said: a person
+
+
+def _capital(word: str, cased: dict[str, str]) -> bool:
+    said = cased.get(word, word)
+    return said[:1].isupper()
