@@ -221,3 +221,67 @@ def test_a_person_in_a_counted_room_is_the_route_itself(house: Session) -> None:
     house.handle("take this pen to Lena")
     r = house.handle("She is in the second room on the left. Go up the hall.")
     assert ("count_doors_left", 2) in r.rcl, r.rcl
+
+
+@pytest.mark.parametrize(
+    "said",
+    [
+        "Thanks a lot. Very tidy driving.",
+        "Cheers, comrade. Long shift.",
+        "Goodnight, little robot.",
+        "Thank you, the visitors loved it.",
+    ],
+)
+def test_thanks_beside_unknown_words_is_courtesy(house: Session, said: str) -> None:
+    r = house.handle(said)
+    assert r.rcl == () and r.question is None, r.reply
+
+
+@pytest.mark.parametrize("said", ["thanks, now moonwalk", "cheers. then go left"])
+def test_thanks_beside_a_step_is_not_only_courtesy(house: Session, said: str) -> None:
+    r = house.handle(said)
+    assert r.question is not None or r.rcl, r.reply
+
+
+@pytest.mark.parametrize(
+    "said",
+    [
+        "Where are you now? Asking for my notes.",
+        "Where've you ended up? I can't hear you any more.",
+        "Where are you?? The kids hid my phone and I can't see round corners.",
+    ],
+)
+def test_where_are_you_beside_remarks(house: Session, said: str) -> None:
+    assert house.meta_name(said) == "where"
+
+
+@pytest.mark.parametrize(
+    "said",
+    [
+        "Where are you? Go left.",
+        "Where are you? I need you in the kitchen.",
+        "Where are you? I want you to go to the study.",
+    ],
+)
+def test_where_are_you_beside_an_order_is_not_only_where(house: Session, said: str) -> None:
+    assert house.meta_name(said) is None
+
+
+@pytest.mark.parametrize(
+    "said",
+    [
+        "and lastly where you started",
+        "Now come back to the front door, where you started.",
+        "ok come back to me, I'm by the front entrance where you started",
+    ],
+)
+def test_the_start_said_alone_or_beside_a_name_of_it(house: Session, said: str) -> None:
+    house.handle("enter the first door on the left")
+    r = house.handle(said)
+    assert r.rcl == (("go_to_location", "start"),), r.reply
+
+
+def test_where_you_started_asked_is_not_an_order(house: Session) -> None:
+    house.handle("enter the first door on the left")
+    r = house.handle("where you started?")
+    assert ("go_to_location", "start") not in r.rcl

@@ -11,6 +11,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any
 
 from nlnav_cli.dialog import aliases, outcome
+from nlnav_cli.dialog.chat import is_thanks
 from nlnav_cli.dialog.describe import describe_plan
 from nlnav_cli.dialog.driving import drive_plan, rcl_json
 from nlnav_cli.dialog.errands import errand_line
@@ -158,7 +159,8 @@ def _no_queue(session: Session, line: str, text: str, parsed: Any, base: dict[st
         return Plan(session.reply(line, Kind.ANSWER, say("chat.no_question"), **base))
     if parsed.small_talk:
         return Plan(session.reply(line, Kind.ANSWER, say("chat.small_talk"), **base))
-    if parsed.courtesy:
+    words = session.words
+    if parsed.courtesy or is_thanks(text, load_lexicon(), words.chat, words.naming):
         return Plan(session.reply(line, Kind.ANSWER, say("chat.courtesy"), **base))
     said = outcome.not_understood(session, parsed)
     return Plan(session.reply(line, Kind.DIRECTIONS, **said, **base))

@@ -73,13 +73,19 @@ def going_to(
     for j, s in rest:
         said_next = j + 1 in inside or (j + 2 in inside and syms[j + 1].text in gw.articles)
         texting_to = s.text == "2" and said_next  # "back 2 the front door"
-        front = s.text == "front" and j + 1 in inside  # "the front door" unknown, start said
+        # "the front door": a name, when a known place or a noun follows "front"
+        noun = j + 1 < len(syms) and syms[j + 1].cls in ("ENTR", "PATH")
+        front = s.text == "front" and (j + 1 in inside or noun)
         back = s.cls == "DIR" and s.value == "back"
         if s.cls in _STEP_CLASSES and not (back or texting_to or front):
             return None
     verbs = [j for j, s in rest if s.cls == "VERB" or (s.cls == "DIR" and s.value == "back")]
     if not verbs:
-        return None
+        # "and finally where you started": the start said alone, nothing else but filler
+        alone = all(s.cls in ("FILL", "SEP", "START") or _started(s, gw) for _, s in rest)
+        started = any(_started(s, gw) for _, s in rest)
+        asked = any(s.text == "?" for s in syms)  # "where you started?" is asked, not sent
+        return "start" if alone and started and not mentions and not asked else None
     sentence_of = []
     n = 0
     for s in syms:

@@ -13,10 +13,12 @@ from dataclasses import dataclass
 from enum import StrEnum
 from functools import lru_cache
 from pathlib import Path
+from typing import Any
 
 from nlnav_cli.dialog.wordsets import (
     AliasWords,
     AsideWords,
+    ChatWords,
     ErrandWords,
     GoingWords,
     NamingWords,
@@ -57,6 +59,7 @@ class DialogWords:
     asides: AsideWords  # "where are you now, agent?"
     errands: ErrandWords  # "another one for Dr. Osei" (errands.py)
     persons: PersonWords  # "She's in the second exam room. Turn around, ..." (persons.py)
+    chat: ChatWords  # "Thank you. Most efficient." (chat.py)
     opening_nouns: tuple[str, ...] = ()  # "door", "room": how the person named an opening
     help_examples: tuple[tuple[str, tuple[str, ...]], ...] = ()  # (kind, sentences) for :help
 
@@ -86,6 +89,7 @@ def load_words(path: Path | None = None) -> DialogWords:
         asides=from_section(AsideWords, raw["asides"]),
         errands=from_section(ErrandWords, raw["errands"]),
         persons=from_section(PersonWords, raw["persons"]),
+        chat=from_section(ChatWords, raw["chat"]),
         opening_nouns=tuple(raw["failures"]["opening_nouns"]),
         help_examples=tuple(
             (str(kind), tuple(str(x) for x in sentences))
@@ -160,7 +164,56 @@ def meta_of(line: str, words: DialogWords) -> str | None:
     short = all(_is_aside(key, words.asides) for key, m in pieces if m is None)
     if len(set(found)) == 1 and found[0] in words.asides.meta_with_asides and short:
         return found[0]
-    return None
+    return _beside_remarks(line, words)
+
+
+_SENTENCES = re.compile(r"(?<=[.!?])\s+")
+
+
+def _beside_remarks(line: str, words: DialogWords) -> str | None:
+    """ "Where are you now? Need it for the app.", "Where've you ended up? I can't see you
+    from here.": one sentence asks, every other one is a remark that says no step (a
+    statement with a subject may name a corner: "I can't see round corners")."""
+    from nlnav_cli.dialog.naming import clauses_of, is_route_free  # reads the line's shape
+
+    sentences = [s for s in _SENTENCES.split(line.strip()) if _key(s)]
+    if len(sentences) < 2:
+        return None
+    asked = [meta_of(s, words) for s in sentences]
+    found = {m for m in asked if m is not None}
+    if len(found) != 1 or not found <= words.asides.meta_with_asides:
+        return None
+    lex = load_lexicon()
+    places = lex.place_nouns | lex.goto_place_nouns
+    others = [s for s, m in zip(sentences, asked, strict=True) if m is None]
+    for clause in (c for s in others for c in clauses_of(s, lex)):
+        if (
+            not is_route_free(clause, lex, words.naming)
+            or (
+                clause[0].text not in words.naming.subjects  # "I can't see round corners"
+                and any(s.cls in _STEPS or s.text in places for s in clause)
+            )
+            or _sends_to(clause)
+        ):
+            return None  # "Where are you? Go left.", "... I need you in the kitchen"
+    return found.pop()
+
+
+def _sends_to(clause: list[Any]) -> bool:
+    """ "in the kitchen", "to Anna's office": a place said with where to be in it."""
+    for k, s in enumerate(clause[:-1]):
+        if s.text in _TO_PLACE:
+            after = [t for t in clause[k + 1 : k + 4] if t.text not in ("the", "a", "my", "your")]
+            if after and after[0].cls == "OTHER" and after[0].value in ("NOUN", "PROPN"):
+                return True
+    return False
+
+
+_TO_PLACE = frozenset({"in", "into", "to", "at", "inside"})
+
+
+# What a remark beside "where are you?" never holds: a step, or a place to be sent to.
+_STEPS = frozenset({"VERB", "SIDE", "ORD", "NEXT", "LAST", "END", "DIR", "UNIT", "CARD", "NUM"})
 
 
 def _is_aside(key: str, asides: AsideWords) -> bool:

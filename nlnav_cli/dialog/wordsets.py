@@ -89,3 +89,10 @@ class PersonWords:
     subjects: frozenset[str]
     links: frozenset[str]
     at: frozenset[str]
+
+
+@dataclass(frozen=True)
+class ChatWords:
+    """Thanks and sign-offs ([chat])."""
+
+    thanks_words: frozenset[str]
