@@ -285,3 +285,27 @@ def test_where_you_started_asked_is_not_an_order(house: Session) -> None:
     house.handle("enter the first door on the left")
     r = house.handle("where you started?")
     assert ("go_to_location", "start") not in r.rcl
+
+
+@pytest.mark.parametrize(
+    ("said", "place"),
+    [
+        ("Go check the office.", "office"),
+        ("ok, go and inspect the boiler room", "boiler room"),
+        ("go fetch me my slippers from the bedroom", "bedroom"),
+        ("Could you go to the lab? Sorry to trouble you.", "lab"),
+        ("Hello again. Please go to the sewing room. Sorry for the mess.", "sewing room"),
+    ],
+)
+def test_going_to_a_place_beside_asides_asks_the_way(house: Session, said: str, place: str) -> None:
+    r = house.handle(said)
+    assert r.rcl == (("go_to_location", place),), r.reply
+    assert r.question is not None
+
+
+@pytest.mark.parametrize(
+    "said", ["go left and check the office", "Go to the lab. Then turn left.", "go check"]
+)
+def test_going_to_a_place_beside_a_step_is_the_parsers(house: Session, said: str) -> None:
+    r = house.handle(said)
+    assert r.rcl != (("go_to_location", "office"),) and r.rcl != (("go_to_location", "lab"),)

@@ -14,8 +14,8 @@ from nlnav_cli.dialog import aliases, outcome
 from nlnav_cli.dialog.chat import is_thanks
 from nlnav_cli.dialog.describe import describe_plan
 from nlnav_cli.dialog.driving import drive_plan, rcl_json
-from nlnav_cli.dialog.errands import errand_line
-from nlnav_cli.dialog.going import going_to
+from nlnav_cli.dialog.errands import errand_line, visit_line
+from nlnav_cli.dialog.going import going_sentence, going_to
 from nlnav_cli.dialog.kb import KbNotice
 from nlnav_cli.dialog.naming import (
     chat_parse,
@@ -100,10 +100,18 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         errand = errand_line(text, lex, words.errands, words.naming) if there is None else None
         if there is not None:  # "no, actually go to the front door again"
             parsed = going_parse(parsed, there)
-        elif errand is not None:  # "another one for Dr. Osei": "take this to Dr. Osei"
-            again = parse(errand, known_places=kb.names())
-            if [c.name for c in again.rcl] == ["go_to_location"]:
+        else:  # "another one for Dr. Osei": "take this to Dr. Osei"; "go check the lab"
+            said = errand or visit_line(text, lex, words.errands, words.naming)
+            again = parse(said, known_places=kb.names()) if said else None
+            if again is not None and [c.name for c in again.rcl] == ["go_to_location"]:
                 parsed = again
+            elif not any(c.name == "go_to_location" for c in parsed.rcl):
+                one = going_sentence(
+                    text, lex, words.naming, lambda s: parse(s, known_places=kb.names())
+                )
+                parsed = (
+                    one if one is not None else parsed
+                )  # "Go to my room. Sorry to trouble you."
     queue = tuple(parsed.rcl)
     base = {
         "frames": frames_json(parsed),

@@ -73,3 +73,35 @@ def _target(
 def _capital(word: str, cased: dict[str, str]) -> bool:
     said = cased.get(word, word)
     return said[:1].isupper()
+
+
+def visit_line(text: str, lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> str | None:
+    """ "go check the lab" -> "go to the lab"; "go get me a drink from the kitchen" -> "get
+    me a drink from the kitchen": "go (and)" before a verb of looking or an errand is the
+    purpose of going, not a step. Only when no other clause of the line says a step."""
+    found = None
+    going = False  # "go, and inspect the boiler room": the verb in the next clause
+    for clause in clauses_of(text, lex):
+        said = [s.text for s in clause]
+        k = 0
+        while k < len(said) and (said[k] in nw.lead or said[k] in nw.asks):
+            k += 1
+        if said[k:] in ([w] for w in ew.go_verbs):
+            going = True
+            continue
+        if going or (k < len(said) and said[k] in ew.go_verbs):
+            j = k if going else k + 1 + (said[k + 1 : k + 2] == ["and"])
+            going = False
+            verb = said[j] if j < len(said) else ""
+            rest = clause[j + 1 :]
+            if found is None and verb in ew.visit_verbs and rest:
+                name = place_name(rest, lex, lex.goto_place_nouns)
+                if name and name != "start":
+                    found = "go to " + " ".join(s.text for s in rest)
+                    continue
+            if found is None and verb in lex.errand_verbs and rest:
+                found = " ".join(said[j:])
+                continue
+        if not is_route_free(clause, lex, nw):
+            return None
+    return None if going else found

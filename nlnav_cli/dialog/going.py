@@ -12,10 +12,13 @@ the place a "there" in it points back to.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 
-from nlnav_cli.dialog.wordsets import GoingWords
+from nlnav_cli.dialog.naming import clauses_of, is_route_free
+from nlnav_cli.dialog.wordsets import GoingWords, NamingWords
 from nlnav_cli.language.clauses.blocks import Sym, symbolize
+from nlnav_cli.language.parse_result import ParseResult
 from nlnav_cli.language.text.lexicon import Lexicon
 from nlnav_cli.language.text.nlp import analyse, real_words, stop_words
 from nlnav_cli.language.text.normalize import normalize
@@ -105,3 +108,30 @@ def going_to(
         if any(_started(s, gw) and sentence_of[j] < said for j, s in rest):
             return "start"  # "Where did you start from? Go back there."
     return None
+
+
+_SENTENCE_END = re.compile(r"(?<=[.!?])\s+")
+
+
+def going_sentence(
+    text: str, lex: Lexicon, nw: NamingWords, parse_one: Callable[[str], ParseResult]
+) -> ParseResult | None:
+    """ "Please go to my room. Sorry to trouble you.": one sentence sends the robot to a
+    place, and every other sentence says nothing of a route; that sentence's parse is the
+    line's (the parser may read a step into an aside: "trouble" as "travel"). A sentence
+    the parser finds nothing to do in ("Hello again.") is an aside too."""
+    sentences = [s for s in _SENTENCE_END.split(text.strip()) if s.strip()]
+    if len(sentences) < 2:
+        return None
+    found = None
+    for sentence in sentences:
+        clauses = clauses_of(sentence, lex)
+        if all(is_route_free(c, lex, nw) for c in clauses):
+            continue
+        one = parse_one(sentence)
+        if not one.rcl:
+            continue  # "Hello again.": nothing to do in it either
+        if found is not None or [c.name for c in one.rcl] != ["go_to_location"]:
+            return None
+        found = one
+    return found

@@ -80,6 +80,8 @@ class ErrandWords:
     carry_words: frozenset[str]
     markers: frozenset[str]
     pronouns: frozenset[str]
+    go_verbs: frozenset[str]
+    visit_verbs: frozenset[str]
 
 
 @dataclass(frozen=True)
