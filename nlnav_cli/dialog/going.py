@@ -12,9 +12,13 @@ the place a "there" in it points back to.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 
+from nlnav_cli.dialog.naming import clauses_of, is_route_free
+from nlnav_cli.dialog.wordsets import GoingWords, NamingWords
 from nlnav_cli.language.clauses.blocks import Sym, symbolize
+from nlnav_cli.language.parse_result import ParseResult
 from nlnav_cli.language.text.lexicon import Lexicon
 from nlnav_cli.language.text.nlp import analyse, real_words, stop_words
 from nlnav_cli.language.text.normalize import normalize
@@ -22,13 +26,12 @@ from nlnav_cli.language.text.normalize import normalize
 # What a line of going may hold besides the place: the verb, "back", "again", the start.
 _STEP_CLASSES = frozenset({"SIDE", "ORD", "NEXT", "LAST", "END", "UNIT", "NUM", "BADNUM"})
 _STEP_CLASSES |= {"PAST", "MULT", "JUNC", "BEND", "DIR", "CARD"}
-_ARTICLES = frozenset({"the", "a", "an", "my", "our", "your"})
-_BACK_TO = frozenset({"there", "back", "it"})  # "go back there": the place said before
 _END = frozenset({".", "!", "?", ";"})
-_BEGAN = frozenset({"began", "begin", "begun", "started", "starting"})
 
 
-def _mentions(syms: list[Sym], resolve: Callable[[str], str | None]) -> list[tuple[int, int, str]]:
+def _mentions(
+    syms: list[Sym], resolve: Callable[[str], str | None], gw: GoingWords
+) -> list[tuple[int, int, str]]:
     """(first, last, known name) for each run of words that names a known place."""
     out: list[tuple[int, int, str]] = []
     k = 0
@@ -40,9 +43,9 @@ def _mentions(syms: list[Sym], resolve: Callable[[str], str | None]) -> list[tup
             continue
         for n in (4, 3, 2, 1):
             words = [s.text for s in syms[k : k + n] if s.cls != "SEP"]
-            if len(words) < n or words[0] in _ARTICLES or syms[k].cls in ("ENTR", "PATH"):
+            if len(words) < n or words[0] in gw.articles or syms[k].cls in ("ENTR", "PATH"):
                 continue
-            name = resolve(" ".join(words)) if words[-1] not in _ARTICLES else None
+            name = resolve(" ".join(words)) if words[-1] not in gw.articles else None
             if name is not None and name != "start":
                 hit = (k, k + n - 1, name)
                 break
@@ -54,30 +57,38 @@ def _mentions(syms: list[Sym], resolve: Callable[[str], str | None]) -> list[tup
     return out
 
 
-def _started(s: Sym) -> bool:
+def _started(s: Sym, gw: GoingWords) -> bool:
     """ "where you started", "where did we begin": the start, however it is said."""
-    return s.cls == "START" or s.text in _BEGAN
+    return s.cls == "START" or s.text in gw.began
 
 
-def going_to(text: str, lex: Lexicon, resolve: Callable[[str], str | None]) -> str | None:
+def going_to(
+    text: str, lex: Lexicon, gw: GoingWords, resolve: Callable[[str], str | None]
+) -> str | None:
     """The known place (or "start") a line only sends the robot to, else None."""
     words = normalize(text, lex, stop_words(), real_words()).words
     if not words:
         return None
     syms = list(symbolize(analyse(tuple(words)), lex))
-    mentions = _mentions(syms, resolve)
+    mentions = _mentions(syms, resolve, gw)
     inside = {j for first, last, _ in mentions for j in range(first, last + 1)}
     rest = [(j, s) for j, s in enumerate(syms) if j not in inside]
     for j, s in rest:
-        said_next = j + 1 in inside or (j + 2 in inside and syms[j + 1].text in _ARTICLES)
+        said_next = j + 1 in inside or (j + 2 in inside and syms[j + 1].text in gw.articles)
         texting_to = s.text == "2" and said_next  # "back 2 the front door"
-        front = s.text == "front" and j + 1 in inside  # "the front door" unknown, start said
+        # "the front door": a name, when a known place or a noun follows "front"
+        noun = j + 1 < len(syms) and syms[j + 1].cls in ("ENTR", "PATH")
+        front = s.text == "front" and (j + 1 in inside or noun)
         back = s.cls == "DIR" and s.value == "back"
         if s.cls in _STEP_CLASSES and not (back or texting_to or front):
             return None
     verbs = [j for j, s in rest if s.cls == "VERB" or (s.cls == "DIR" and s.value == "back")]
     if not verbs:
-        return None
+        # "and finally where you started": the start said alone, nothing else but filler
+        alone = all(s.cls in ("FILL", "SEP", "START") or _started(s, gw) for _, s in rest)
+        started = any(_started(s, gw) for _, s in rest)
+        asked = any(s.text == "?" for s in syms)  # "where you started?" is asked, not sent
+        return "start" if alone and started and not mentions and not asked else None
     sentence_of = []
     n = 0
     for s in syms:
@@ -88,12 +99,39 @@ def going_to(text: str, lex: Lexicon, resolve: Callable[[str], str | None]) -> s
     here = [m for m in mentions if sentence_of[m[0]] == said]
     if here:
         return here[-1][2]  # "go to the front door again"
-    if any(_started(s) and sentence_of[j] == said for j, s in rest):
+    if any(_started(s, gw) and sentence_of[j] == said for j, s in rest):
         return "start"  # "take my coat back to the entrance, where you started"
-    if any(s.text in _BACK_TO and sentence_of[j] == said for j, s in rest):
+    if any(s.text in gw.back_to and sentence_of[j] == said for j, s in rest):
         before = [m for m in mentions if sentence_of[m[0]] < said]
         if before:
             return before[-1][2]  # "I meant the printer room. go back there"
-        if any(_started(s) and sentence_of[j] < said for j, s in rest):
+        if any(_started(s, gw) and sentence_of[j] < said for j, s in rest):
             return "start"  # "Where did you start from? Go back there."
     return None
+
+
+_SENTENCE_END = re.compile(r"(?<=[.!?])\s+")
+
+
+def going_sentence(
+    text: str, lex: Lexicon, nw: NamingWords, parse_one: Callable[[str], ParseResult]
+) -> ParseResult | None:
+    """ "Please go to my room. Sorry to trouble you.": one sentence sends the robot to a
+    place, and every other sentence says nothing of a route; that sentence's parse is the
+    line's (the parser may read a step into an aside: "trouble" as "travel"). A sentence
+    the parser finds nothing to do in ("Hello again.") is an aside too."""
+    sentences = [s for s in _SENTENCE_END.split(text.strip()) if s.strip()]
+    if len(sentences) < 2:
+        return None
+    found = None
+    for sentence in sentences:
+        clauses = clauses_of(sentence, lex)
+        if all(is_route_free(c, lex, nw) for c in clauses):
+            continue
+        one = parse_one(sentence)
+        if not one.rcl:
+            continue  # "Hello again.": nothing to do in it either
+        if found is not None or [c.name for c in one.rcl] != ["go_to_location"]:
+            return None
+        found = one
+    return found

@@ -13,7 +13,18 @@ from dataclasses import dataclass
 from enum import StrEnum
 from functools import lru_cache
 from pathlib import Path
+from typing import Any
 
+from nlnav_cli.dialog.wordsets import (
+    AliasWords,
+    AsideWords,
+    ChatWords,
+    ErrandWords,
+    GoingWords,
+    NamingWords,
+    PersonWords,
+    from_section,
+)
 from nlnav_cli.language.text.lexicon import load_lexicon
 from nlnav_cli.messages import say
 from nlnav_cli.paths import DATA_DIR
@@ -42,6 +53,13 @@ class DialogWords:
     near_place_m: float
     at_place_m: float
     meta_phrases: dict[str, str]  # whole line -> meta-command name ("where am i" -> "where")
+    naming: NamingWords  # how a line that names the place here is read (naming.py)
+    going: GoingWords  # a line that only sends the robot to a known place (going.py)
+    aliases: AliasWords  # a name said another way (aliases.py)
+    asides: AsideWords  # "where are you now, agent?"
+    errands: ErrandWords  # "another one for Dr. Osei" (errands.py)
+    persons: PersonWords  # "She's in the second exam room. Turn around, ..." (persons.py)
+    chat: ChatWords  # "Thank you. Most efficient." (chat.py)
     opening_nouns: tuple[str, ...] = ()  # "door", "room": how the person named an opening
     help_examples: tuple[tuple[str, tuple[str, ...]], ...] = ()  # (kind, sentences) for :help
 
@@ -65,6 +83,13 @@ def load_words(path: Path | None = None) -> DialogWords:
         meta_phrases={
             phrase: name for name, phrases in raw["meta_phrases"].items() for phrase in phrases
         },
+        naming=from_section(NamingWords, raw["naming"]),
+        going=from_section(GoingWords, raw["going"]),
+        aliases=from_section(AliasWords, raw["aliases"]),
+        asides=from_section(AsideWords, raw["asides"]),
+        errands=from_section(ErrandWords, raw["errands"]),
+        persons=from_section(PersonWords, raw["persons"]),
+        chat=from_section(ChatWords, raw["chat"]),
         opening_nouns=tuple(raw["failures"]["opening_nouns"]),
         help_examples=tuple(
             (str(kind), tuple(str(x) for x in sentences))
@@ -124,8 +149,6 @@ def answer_of(line: str, words: DialogWords) -> Answer | None:
 
 
 _PIECES = re.compile(r"[,;.!?]+")
-_ASIDE_WORDS = 4  # "where are you now, agent?", "thanks! where r u?", "may I ask"
-_WITH_ASIDES = frozenset({"where"})  # a question that moves nothing; "help, go left" is no help
 
 
 def meta_of(line: str, words: DialogWords) -> str | None:
@@ -138,17 +161,66 @@ def meta_of(line: str, words: DialogWords) -> str | None:
         return said
     pieces = [(key, _meta_phrase(key, words)) for key in map(_key, _PIECES.split(line)) if key]
     found = [m for _, m in pieces if m is not None]
-    short = all(_is_aside(key) for key, m in pieces if m is None)
-    if len(set(found)) == 1 and found[0] in _WITH_ASIDES and short:
+    short = all(_is_aside(key, words.asides) for key, m in pieces if m is None)
+    if len(set(found)) == 1 and found[0] in words.asides.meta_with_asides and short:
         return found[0]
-    return None
+    return _beside_remarks(line, words)
 
 
-def _is_aside(key: str) -> bool:
+_SENTENCES = re.compile(r"(?<=[.!?])\s+")
+
+
+def _beside_remarks(line: str, words: DialogWords) -> str | None:
+    """ "Where are you now? Need it for the app.", "Where've you ended up? I can't see you
+    from here.": one sentence asks, every other one is a remark that says no step (a
+    statement with a subject may name a corner: "I can't see round corners")."""
+    from nlnav_cli.dialog.naming import clauses_of, is_route_free  # reads the line's shape
+
+    sentences = [s for s in _SENTENCES.split(line.strip()) if _key(s)]
+    if len(sentences) < 2:
+        return None
+    asked = [meta_of(s, words) for s in sentences]
+    found = {m for m in asked if m is not None}
+    if len(found) != 1 or not found <= words.asides.meta_with_asides:
+        return None
+    lex = load_lexicon()
+    places = lex.place_nouns | lex.goto_place_nouns
+    others = [s for s, m in zip(sentences, asked, strict=True) if m is None]
+    for clause in (c for s in others for c in clauses_of(s, lex)):
+        if (
+            not is_route_free(clause, lex, words.naming)
+            or (
+                clause[0].text not in words.naming.subjects  # "I can't see round corners"
+                and any(s.cls in _STEPS or s.text in places for s in clause)
+            )
+            or _sends_to(clause)
+        ):
+            return None  # "Where are you? Go left.", "... I need you in the kitchen"
+    return found.pop()
+
+
+def _sends_to(clause: list[Any]) -> bool:
+    """ "in the kitchen", "to Anna's office": a place said with where to be in it."""
+    for k, s in enumerate(clause[:-1]):
+        if s.text in _TO_PLACE:
+            after = [t for t in clause[k + 1 : k + 4] if t.text not in ("the", "a", "my", "your")]
+            if after and after[0].cls == "OTHER" and after[0].value in ("NOUN", "PROPN"):
+                return True
+    return False
+
+
+_TO_PLACE = frozenset({"in", "into", "to", "at", "inside"})
+
+
+# What a remark beside "where are you?" never holds: a step, or a place to be sent to.
+_STEPS = frozenset({"VERB", "SIDE", "ORD", "NEXT", "LAST", "END", "DIR", "UNIT", "CARD", "NUM"})
+
+
+def _is_aside(key: str, asides: AsideWords) -> bool:
     """A short piece beside a question that moves nothing: "may I ask", "are you lost",
     "agent"; a piece with a step word in it ("then go left") is no aside."""
     said = key.split()
-    if len(said) > _ASIDE_WORDS:
+    if len(said) > asides.max_words:
         return False
     lex = load_lexicon()
     steps = set(lex.verbs) | set(lex.directions) | set(lex.ordinals) | set(lex.cardinals)
