@@ -102,6 +102,9 @@ def new_counter(
     if wall is None:
         return counter
     s, l_robot = drv.along(view)
+    side_m = side_distance(view.scan, side, drv.params.side_half_window_deg, view.rel_yaw_rad)
+    if side_m < wall - drv.params.wall_band_m:  # beside something against the wall (a bench)
+        counter.prime(s, l_robot, wall, view.ax, view.ay)
     front = min(front_gap(view.bx, view.by, drv.limits, drv.params.guard_margin_m), 1.0)
     # an opening that starts at the end wall behind is the corner the hallway turns at
     # (a loop's corner), not a door beside the robot; just over a crossing, nor is the

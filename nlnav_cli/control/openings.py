@@ -142,6 +142,24 @@ class SideCounter:
         self._add_wall(s, wall_m, l_robot)
         self.armed = True
 
+    def prime(
+        self, s: float, l_robot: float, wall_m: float, ax: np.ndarray, ay: np.ndarray
+    ) -> None:
+        """Start with the wall line read from this sweep's hits on it (``wall_m`` off), armed.
+
+        Where the robot starts beside something that stands against the wall (the
+        clinic's bench, 0.55 m in front of it), the first side distance is that thing's
+        face: as the only sample it would be the baseline, and the wall behind it would
+        then read as one long opening. The hits on the wall line along the window are
+        what the counter would have sampled driving up to here, so they are the baseline.
+        """
+        lat = self.sign * ay
+        on = (np.abs(lat - wall_m) < 0.08) & (np.abs(ax) < self.p.baseline_window_m)
+        order = np.argsort(ax[on])
+        for x, d in zip(ax[on][order], lat[on][order], strict=True):
+            self._walls.append((s + float(x), l_robot, float(d)))
+        self.armed = True
+
     def seed(self, op: Opening, s: float, l_robot: float) -> None:
         """Start with ``op`` counted (the robot is beside it); its wall is the baseline."""
         self._add_wall(s, op.wall_m, l_robot)

@@ -113,13 +113,13 @@ def bend_side(drv: Driver, counters: dict[str, SideCounter]) -> str | None:
         # its far side is the end wall: a door in that wall lets beams past the corner, but
         # the side hallway's far wall runs on from the end wall's line
         op = Opening(op.near_s, end_s, op.wall_m, op.threshold_m)
-    if _kind_here(drv, counters[side], side, op, view) != HALL:
+    if kind_here(drv, counters[side], side, op, view) != HALL:
         return None
     counters[side].openings.append(op)
     return side
 
 
-def _kind_here(drv: Driver, counter: SideCounter, side: str, op: Opening, view: View) -> str:
+def kind_here(drv: Driver, counter: SideCounter, side: str, op: Opening, view: View) -> str:
     """The end opening's kind: what the counter saw through it on the way, and this sweep."""
     s = drv.along(view)[0]
     seen = KindEvidence()

@@ -3,17 +3,20 @@
 "Follow the hall round the bend" says no side: a person sees which way the hall
 goes on. So does the robot: at the end of the straight it looks for the opening
 on each side; a bend has exactly one. Two open sides is a junction, where the
-person must say which way, and none is a dead end.
+person must say which way, and none is a dead end. The one way on must be a hallway
+(its walls run on from the corner, ``bends.bend_side``'s reading): a door at a dead
+end, or a room's far end seen from inside the room, is no bend.
 """
 
 from __future__ import annotations
 
+from nlnav_cli.control.behaviours.bends import kind_here
 from nlnav_cli.control.contracts import Failure
 from nlnav_cli.control.counting import Turned, end_opening, enter
 from nlnav_cli.control.drive import follow
 from nlnav_cli.control.driver import CommandFailed, Driver, View
 from nlnav_cli.control.geometry import side_distance
-from nlnav_cli.control.openings import SideCounter
+from nlnav_cli.control.openings import HALL, SideCounter
 
 
 def round_bend(drv: Driver, on_turn=None) -> Turned:
@@ -37,5 +40,7 @@ def round_bend(drv: Driver, on_turn=None) -> Turned:
     side = open_sides[0]
     op = found[side]
     assert op is not None
+    if kind_here(drv, counters[side], side, op, drv.sense()) != HALL:
+        raise CommandFailed(Failure("robot.no_bend"))
     counters[side].openings.append(op)
     return Turned(side, enter(drv, counters[side], side, on_turn))
