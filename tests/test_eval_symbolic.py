@@ -445,3 +445,30 @@ def test_what_spans_the_corner_turned_at_counts_only_if_it_is_a_door_beyond_it()
     # the door beside the robot after the landing still counts (issue 10 class 1): R2
     _ok("office", "start", [["count_left", 2], ["turn_around"], ["down_hall_turn", "left"],
         ["count_right", 1]], ("corridor", "L2", "corridor", "R2"))  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    "world, queue, regions",
+    [
+        ("office", [["go_down_hall"], ["stop"], ["count_halls_right", 1], ["go_down_hall"]],
+         ("corridor", "north_hall")),
+        ("school", [["go_down_hall"], ["stop"], ["count_right", 1], ["count_doors_left", 1]],
+         ("main_south", "cross_hall", "main_north", "north_hall", "classroom_6")),
+    ],
+)  # fmt: skip
+def test_at_a_ts_end_the_hall_across_beside_counts_first(world, queue, regions) -> None:  # type: ignore[no-untyped-def]
+    """go_down_hall stops in the hall across a T (another region); the counter's straight
+    wall runs on behind along the hall it came up, so the arm beside counts first (physics
+    did so on rounds 7 and 8; the oracle looked back only within the region it stood in)."""
+    _ok(world, "start", queue, regions)
+
+
+def test_move_forward_steers_into_the_door_in_the_wall_ahead() -> None:
+    """The follower centres on the free gap ahead that holds its line: a door in the wall
+    across (apartment: the bath's 0.8 m door, the robot 0.21 m from its edge; physics
+    ends in the bath, round 8). A line that misses the door stops at the wall."""
+    _ok("apartment", "start", [["move_forward", 1.0], ["turn_left"], ["move_forward"]],
+        ("hall", "bath"))  # fmt: skip
+    out = _ok("apartment", "start", [["move_forward", 0.4], ["turn_left"], ["move_forward"]],
+              ("hall",))  # fmt: skip
+    assert out.pose.x_m > 0.0  # short of the wall, in the hall

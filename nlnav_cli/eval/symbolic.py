@@ -47,6 +47,7 @@ from nlnav_cli.sim.world import World
 MAX_BENDS = 12
 DOOR_IS_OPPOSITE_M = 0.3  # as the controller: a doorway this near the junction's far side
 INSIDE_M = 0.3  # ...and through it once this far past its plane (behaviours/junction.py)
+DOOR_THICK_M = 0.15  # a door in the world file is its wall's thickness (0.1 m) deep
 OPEN_M = 1.4  # both sides farther than this at the start: a room, as the controller reads it
 _NOUNS = {"doors": "door", "halls": "hallway", "wide": "wide opening"}  # as kinds.NOUNS says
 _DRIVES = frozenset(
@@ -198,6 +199,11 @@ class SymbolicExecutor:
         leg = r.leg()
         dist = min(asked if asked is not None else p.default_forward_m, p.max_forward_m)
         wall = r.stop_at(leg, p.stop_gap_m, doorway_ends=False)
+        if wall < leg.start_m + dist and not self.today:
+            door_line = self._door_across(leg)
+            if door_line is not None:
+                leg = r.graph.leg(r.x_m, r.y_m, leg.h, line_m=door_line)
+                wall = r.stop_at(leg, p.stop_gap_m, doorway_ends=False)
         r.along(leg, min(leg.start_m + dist, wall))
         driven = min(dist, wall - leg.start_m)
         short_of = dist - SHORT_TOLERANCE_M if asked is not None else SHORT_TOLERANCE_M
@@ -207,6 +213,25 @@ class SymbolicExecutor:
             raise _Fail("robot.stopped_short", driven_m=driven)
         if asked is not None and asked > p.max_forward_m + SHORT_TOLERANCE_M:
             raise _Fail("robot.stopped_at_cap", driven_m=driven, max_m=p.max_forward_m)
+
+    def _door_across(self, leg: Leg) -> float | None:
+        """The line move_forward's follower takes into a doorway in the wall that ends its
+        lane, or None: ``hall.HallFollower`` centres on the free gap ahead that holds the
+        robot's line, and in the wall ahead that gap is the door's (if the robot fits)."""
+        g, p = self.robot.graph, self.robot.graph.params
+        need = g.limits.half_width_m + p.side_clearance_m
+        view = g.floor.view(leg.h)
+        for x0, y0, x1, y1 in g.world.doors:
+            us, vs = zip(*(view.to_view(x, y) for x in (x0, x1) for y in (y0, y1)), strict=True)
+            lo, hi = min(vs), max(vs)
+            if max(us) - min(us) > DOOR_THICK_M or abs(min(us) - leg.lane_end_m) > DOOR_THICK_M:
+                continue  # not a door in the wall across the way that ends the lane
+            if not lo <= leg.line_m <= hi or hi - lo < 2.0 * need:
+                continue  # the line misses it (the follower keeps its line), or too narrow
+            if hi - lo <= p.corridor_max_m:
+                return 0.5 * (lo + hi)
+            return min(max(leg.line_m, lo + need + 0.1), hi - need - 0.1)
+        return None
 
     def _count(
         self, side: str, n: int, kinds: tuple[str, ...] | None, noun: str = "opening"
@@ -279,7 +304,11 @@ class SymbolicExecutor:
         here = g.floor.region_at(r.x_m, r.y_m)
         for back in (2.0, 1.5, 1.0, 0.6, 0.4, 0.3, 0.2):  # (an end wall may be near behind)
             x, y = view.to_world(u0 - back, leg.line_m)
-            if g.floor.is_free(x, y) and g.floor.region_at(x, y) == here:
+            there = g.floor.region_at(x, y)
+            # the way behind: this region, or the hallway that ran into this one (at a T's
+            # end the robot stands in the hall across, and the straight wall the counter
+            # reads runs on behind it along the hall it came up)
+            if g.floor.is_free(x, y) and (there == here or g.is_hall(here) and g.is_hall(there)):
                 break
         else:
             return None
