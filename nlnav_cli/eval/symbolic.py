@@ -299,6 +299,22 @@ class SymbolicExecutor:
             return None
         if g.floor.in_door(r.x_m, r.y_m):
             return None
+        u0 = g.floor.view(leg.h).to_view(r.x_m, r.y_m)[0]
+        behind = self._leg_behind(leg)
+        if behind is None:
+            return None
+        for o in behind.side(side):
+            abreast = o.near_m <= u0 + 0.05 and o.far_m >= u0 - 0.1
+            if abreast:
+                return o
+        return None
+
+    def _leg_behind(self, leg: Leg) -> Leg | None:
+        """The same line driven from up to 2 m behind the robot, or None: what the scan shows
+        beside and just behind it (``side_gaps`` reads 2 m back), which a leg from here lacks.
+        """
+        r = self.robot
+        g = r.graph
         view = g.floor.view(leg.h)
         u0 = view.to_view(r.x_m, r.y_m)[0]
         here = g.floor.region_at(r.x_m, r.y_m)
@@ -309,14 +325,7 @@ class SymbolicExecutor:
             # end the robot stands in the hall across, and the straight wall the counter
             # reads runs on behind it along the hall it came up)
             if g.floor.is_free(x, y) and (there == here or g.is_hall(here) and g.is_hall(there)):
-                break
-        else:
-            return None
-        behind = g.leg(x, y, leg.h, line_m=leg.line_m)
-        for o in behind.side(side):
-            abreast = o.near_m <= u0 + 0.05 and o.far_m >= u0 - 0.1
-            if abreast:
-                return o
+                return g.leg(x, y, leg.h, line_m=leg.line_m)
         return None
 
     def _jamb_ahead(self) -> bool:
@@ -408,6 +417,11 @@ class SymbolicExecutor:
         near = [o for o in leg.side(side) if o.far_m - s > -1.0 and o.near_m - s < 0.4]
         if not near:
             near = self._open_beside(leg, side, s)
+        behind = self._leg_behind(leg) if not near and s - leg.start_m < 1.0 else None
+        if behind is not None:
+            # already at the end (go_down_hall stopped here): ``end_opening`` reads the scan
+            # up to a metre back, so a door ending just before the end wall is the turn
+            near = [o for o in behind.side(side) if o.far_m - s > -1.0 and o.near_m - s < 0.4]
         if not near:
             raise _Fail("robot.no_turn_at_end", side=side)
         r.enter(leg, near[-1])
