@@ -478,5 +478,5 @@ def test_down_hall_turn_from_the_end_takes_the_door_just_before_it() -> None:
     """Stopped at the side corridor's end by go_down_hall, the turn reads the scan up to a
     metre back (``counting.end_opening``): the storage door ends 0.4 m before the end wall
     (physics enters it, round 8); the leg from where the robot stands has no openings."""
-    _ok("clinic", "start", [["count_halls_right", 1], ["go_down_hall"], ["down_hall_turn", "right"]],
-        ("hall", "side_hall", "storage"))  # fmt: skip
+    q = [["count_halls_right", 1], ["go_down_hall"], ["down_hall_turn", "right"]]
+    _ok("clinic", "start", q, ("hall", "side_hall", "storage"))
