@@ -480,3 +480,15 @@ def test_down_hall_turn_from_the_end_takes_the_door_just_before_it() -> None:
     (physics enters it, round 8); the leg from where the robot stands has no openings."""
     q = [["count_halls_right", 1], ["go_down_hall"], ["down_hall_turn", "right"]]
     _ok("clinic", "start", q, ("hall", "side_hall", "storage"))
+
+
+def test_go_down_hall_into_a_room_stops_at_a_free_standing_table() -> None:
+    """The floor raster has walls only; the guard stops at furniture in the lane, and a
+    surface under 0.9 m across standing free is an obstacle (``hall.obstacle_ahead``):
+    physics says robot.blocked at the apartment's kitchen table (dev set, round 4)."""
+    out = _fails("apartment", "start", [["count_doors_left", 2], ["go_down_hall"]],
+                 "robot.blocked")  # fmt: skip
+    assert out.final_region == "kitchen"
+    assert abs(out.pose.x_m - (-2.7 + HALF_LEN_M + 0.35)) < TOL_M  # end_gap_m short of its face
+    # a hallway's bench against the wall is beside the lane, not in it
+    _ok("clinic", "start", [["go_down_hall"]], ("hall",))

@@ -47,6 +47,8 @@ from nlnav_cli.sim.world import World
 MAX_BENDS = 12
 DOOR_IS_OPPOSITE_M = 0.3  # as the controller: a doorway this near the junction's far side
 INSIDE_M = 0.3  # ...and through it once this far past its plane (behaviours/junction.py)
+OBSTACLE_MAX_M = 0.9  # hall.obstacle_ahead: a surface narrower than this is an obstacle...
+JOIN_M = 0.15  # ...unless it is this near a wall (one chain of hits with it)
 DOOR_THICK_M = 0.15  # a door in the world file is its wall's thickness (0.1 m) deep
 OPEN_M = 1.4  # both sides farther than this at the start: a room, as the controller reads it
 _NOUNS = {"doors": "door", "halls": "hallway", "wide": "wide opening"}  # as kinds.NOUNS says
@@ -309,6 +311,33 @@ class SymbolicExecutor:
                 return o
         return None
 
+    def _furniture_ahead(self, leg: Leg) -> tuple[float | None, bool]:
+        """The face (view metres along) of the nearest furniture in the lane before the way
+        ends, and whether the guard reads it as an obstacle (``hall.obstacle_ahead``: a
+        surface under 0.9 m across, not joined to a wall within 0.15 m; follow() stops with
+        robot.blocked there), or (None, False). The floor raster has walls only."""
+        g = self.robot.graph
+        view = g.floor.view(leg.h)
+        half = g.limits.half_width_m + g.params.guard_margin_m
+        best: tuple[float, float, float, float] | None = None
+        for f in g.world.furniture:
+            u, v = view.to_view(f.x_m, f.y_m)
+            r = 0.5 * f.size_m
+            if u - r <= leg.start_m or u - r >= leg.end_m or abs(v - leg.line_m) >= r + half:
+                continue  # behind, past the end, or beside the lane
+            if best is None or u - r < best[0]:
+                best = (u - r, f.x_m, f.y_m, f.size_m)
+        if best is None:
+            return None, False
+        face, x, y, size = best
+        r = 0.5 * size
+        ring = np.linspace(0.0, 2.0 * math.pi, 24, endpoint=False)
+        free = all(
+            g.floor.is_free(x + (r + JOIN_M) * math.cos(a), y + (r + JOIN_M) * math.sin(a))
+            for a in ring
+        )
+        return face, free and size < OBSTACLE_MAX_M
+
     def _leg_behind(self, leg: Leg) -> Leg | None:
         """The same line driven from up to 2 m behind the robot, or None: what the scan shows
         beside and just behind it (``side_gaps`` reads 2 m back), which a leg from here lacks.
@@ -453,7 +482,14 @@ class SymbolicExecutor:
             seen.add(key)
             bend = leg.end.startswith("bend_") and r.graph.is_hall(self._here())
             if not bend or self.today:
-                r.along(leg, r.stop_at(leg, r.graph.params.end_gap_m))
+                end = r.stop_at(leg, r.graph.params.end_gap_m)
+                face, obstacle = self._furniture_ahead(leg) if not self.today else (None, False)
+                if face is not None:  # the guard stops before it, as before an end wall
+                    gap = r.graph.limits.half_length_m + r.graph.params.end_gap_m
+                    end = min(end, max(face - gap, leg.start_m))
+                r.along(leg, end)
+                if obstacle:
+                    raise _Fail("robot.blocked")
                 return
             self._end_turn(leg, leg.end.removeprefix("bend_"))
         raise _Fail("robot.too_long")
