@@ -446,7 +446,8 @@ class SymbolicExecutor:
         near = [o for o in leg.side(side) if o.far_m - s > -1.0 and o.near_m - s < 0.4]
         if not near:
             near = self._open_beside(leg, side, s)
-        behind = self._leg_behind(leg) if not near and s - leg.start_m < 1.0 else None
+        at_end = self._followed and s - leg.start_m < 1.0  # go_down_hall stopped here
+        behind = self._leg_behind(leg) if not near and at_end else None
         if behind is not None:
             # already at the end (go_down_hall stopped here): ``end_opening`` reads the scan
             # up to a metre back, so a door ending just before the end wall is the turn
