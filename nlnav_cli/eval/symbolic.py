@@ -47,6 +47,9 @@ from nlnav_cli.sim.world import World
 MAX_BENDS = 12
 DOOR_IS_OPPOSITE_M = 0.3  # as the controller: a doorway this near the junction's far side
 INSIDE_M = 0.3  # ...and through it once this far past its plane (behaviours/junction.py)
+OBSTACLE_MAX_M = 0.9  # hall.obstacle_ahead: a surface narrower than this is an obstacle...
+JOIN_M = 0.15  # ...unless it is this near a wall (one chain of hits with it)
+DOOR_THICK_M = 0.15  # a door in the world file is its wall's thickness (0.1 m) deep
 OPEN_M = 1.4  # both sides farther than this at the start: a room, as the controller reads it
 _NOUNS = {"doors": "door", "halls": "hallway", "wide": "wide opening"}  # as kinds.NOUNS says
 _DRIVES = frozenset(
@@ -198,6 +201,11 @@ class SymbolicExecutor:
         leg = r.leg()
         dist = min(asked if asked is not None else p.default_forward_m, p.max_forward_m)
         wall = r.stop_at(leg, p.stop_gap_m, doorway_ends=False)
+        if wall < leg.start_m + dist and not self.today:
+            door_line = self._door_across(leg)
+            if door_line is not None:
+                leg = r.graph.leg(r.x_m, r.y_m, leg.h, line_m=door_line)
+                wall = r.stop_at(leg, p.stop_gap_m, doorway_ends=False)
         r.along(leg, min(leg.start_m + dist, wall))
         driven = min(dist, wall - leg.start_m)
         short_of = dist - SHORT_TOLERANCE_M if asked is not None else SHORT_TOLERANCE_M
@@ -207,6 +215,25 @@ class SymbolicExecutor:
             raise _Fail("robot.stopped_short", driven_m=driven)
         if asked is not None and asked > p.max_forward_m + SHORT_TOLERANCE_M:
             raise _Fail("robot.stopped_at_cap", driven_m=driven, max_m=p.max_forward_m)
+
+    def _door_across(self, leg: Leg) -> float | None:
+        """The line move_forward's follower takes into a doorway in the wall that ends its
+        lane, or None: ``hall.HallFollower`` centres on the free gap ahead that holds the
+        robot's line, and in the wall ahead that gap is the door's (if the robot fits)."""
+        g, p = self.robot.graph, self.robot.graph.params
+        need = g.limits.half_width_m + p.side_clearance_m
+        view = g.floor.view(leg.h)
+        for x0, y0, x1, y1 in g.world.doors:
+            us, vs = zip(*(view.to_view(x, y) for x in (x0, x1) for y in (y0, y1)), strict=True)
+            lo, hi = min(vs), max(vs)
+            if max(us) - min(us) > DOOR_THICK_M or abs(min(us) - leg.lane_end_m) > DOOR_THICK_M:
+                continue  # not a door in the wall across the way that ends the lane
+            if not lo <= leg.line_m <= hi or hi - lo < 2.0 * need:
+                continue  # the line misses it (the follower keeps its line), or too narrow
+            if hi - lo <= p.corridor_max_m:
+                return 0.5 * (lo + hi)
+            return min(max(leg.line_m, lo + need + 0.1), hi - need - 0.1)
+        return None
 
     def _count(
         self, side: str, n: int, kinds: tuple[str, ...] | None, noun: str = "opening"
@@ -274,20 +301,60 @@ class SymbolicExecutor:
             return None
         if g.floor.in_door(r.x_m, r.y_m):
             return None
+        u0 = g.floor.view(leg.h).to_view(r.x_m, r.y_m)[0]
+        behind = self._leg_behind(leg)
+        if behind is None:
+            return None
+        for o in behind.side(side):
+            abreast = o.near_m <= u0 + 0.05 and o.far_m >= u0 - 0.1
+            if abreast:
+                return o
+        return None
+
+    def _furniture_ahead(self, leg: Leg) -> tuple[float | None, bool]:
+        """The face (view metres along) of the nearest furniture in the lane before the way
+        ends, and whether the guard reads it as an obstacle (``hall.obstacle_ahead``: a
+        surface under 0.9 m across, not joined to a wall within 0.15 m; follow() stops with
+        robot.blocked there), or (None, False). The floor raster has walls only."""
+        g = self.robot.graph
+        view = g.floor.view(leg.h)
+        half = g.limits.half_width_m + g.params.guard_margin_m
+        best: tuple[float, float, float, float] | None = None
+        for f in g.world.furniture:
+            u, v = view.to_view(f.x_m, f.y_m)
+            r = 0.5 * f.size_m
+            if u - r <= leg.start_m or u - r >= leg.end_m or abs(v - leg.line_m) >= r + half:
+                continue  # behind, past the end, or beside the lane
+            if best is None or u - r < best[0]:
+                best = (u - r, f.x_m, f.y_m, f.size_m)
+        if best is None:
+            return None, False
+        face, x, y, size = best
+        r = 0.5 * size
+        ring = np.linspace(0.0, 2.0 * math.pi, 24, endpoint=False)
+        free = all(
+            g.floor.is_free(x + (r + JOIN_M) * math.cos(a), y + (r + JOIN_M) * math.sin(a))
+            for a in ring
+        )
+        return face, free and size < OBSTACLE_MAX_M
+
+    def _leg_behind(self, leg: Leg) -> Leg | None:
+        """The same line driven from up to 2 m behind the robot, or None: what the scan shows
+        beside and just behind it (``side_gaps`` reads 2 m back), which a leg from here lacks.
+        """
+        r = self.robot
+        g = r.graph
         view = g.floor.view(leg.h)
         u0 = view.to_view(r.x_m, r.y_m)[0]
         here = g.floor.region_at(r.x_m, r.y_m)
         for back in (2.0, 1.5, 1.0, 0.6, 0.4, 0.3, 0.2):  # (an end wall may be near behind)
             x, y = view.to_world(u0 - back, leg.line_m)
-            if g.floor.is_free(x, y) and g.floor.region_at(x, y) == here:
-                break
-        else:
-            return None
-        behind = g.leg(x, y, leg.h, line_m=leg.line_m)
-        for o in behind.side(side):
-            abreast = o.near_m <= u0 + 0.05 and o.far_m >= u0 - 0.1
-            if abreast:
-                return o
+            there = g.floor.region_at(x, y)
+            # the way behind: this region, or the hallway that ran into this one (at a T's
+            # end the robot stands in the hall across, and the straight wall the counter
+            # reads runs on behind it along the hall it came up)
+            if g.floor.is_free(x, y) and (there == here or g.is_hall(here) and g.is_hall(there)):
+                return g.leg(x, y, leg.h, line_m=leg.line_m)
         return None
 
     def _jamb_ahead(self) -> bool:
@@ -379,6 +446,12 @@ class SymbolicExecutor:
         near = [o for o in leg.side(side) if o.far_m - s > -1.0 and o.near_m - s < 0.4]
         if not near:
             near = self._open_beside(leg, side, s)
+        at_end = self._followed and s - leg.start_m < 1.0  # go_down_hall stopped here
+        behind = self._leg_behind(leg) if not near and at_end else None
+        if behind is not None:
+            # already at the end (go_down_hall stopped here): ``end_opening`` reads the scan
+            # up to a metre back, so a door ending just before the end wall is the turn
+            near = [o for o in behind.side(side) if o.far_m - s > -1.0 and o.near_m - s < 0.4]
         if not near:
             raise _Fail("robot.no_turn_at_end", side=side)
         r.enter(leg, near[-1])
@@ -410,7 +483,14 @@ class SymbolicExecutor:
             seen.add(key)
             bend = leg.end.startswith("bend_") and r.graph.is_hall(self._here())
             if not bend or self.today:
-                r.along(leg, r.stop_at(leg, r.graph.params.end_gap_m))
+                end = r.stop_at(leg, r.graph.params.end_gap_m)
+                face, obstacle = self._furniture_ahead(leg) if not self.today else (None, False)
+                if face is not None:  # the guard stops before it, as before an end wall
+                    gap = r.graph.limits.half_length_m + r.graph.params.end_gap_m
+                    end = min(end, max(face - gap, leg.start_m))
+                r.along(leg, end)
+                if obstacle:
+                    raise _Fail("robot.blocked")
                 return
             self._end_turn(leg, leg.end.removeprefix("bend_"))
         raise _Fail("robot.too_long")
