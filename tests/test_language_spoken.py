@@ -111,3 +111,20 @@ def test_angles_resting_and_things_passed(text: str, rcl: list) -> None:
     r = parse(text)
     assert queue_to_json(r.rcl) == rcl
     assert not r.unknown
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [  # how far the door is, said after going in: no drive on
+     ("go ahead, third door on the right, go in. about seven metres.", [["count_doors_right", 3]]),
+     ("the second door on the left is yours. it's halfway up, roughly six metres.",
+      [["count_doors_left", 2]]),
+     # a door said with no number, then with one: the number says which
+     ("a bit further, the door on your right there, the fourth door on the right",
+      [["count_doors_right", 4]]),
+     ("take the next door on the left, the second one", [["count_doors_left", 1]]),
+     ("take a right, follow the hall round the corner, the office is the first door on the right",
+      [["count_right", 1], ["round_bend"], ["count_doors_right", 1]])],
+)  # fmt: skip
+def test_a_door_said_again(text: str, rcl: list) -> None:
+    assert queue_to_json(parse(text).rcl) == rcl

@@ -65,6 +65,7 @@ from nlnav_cli.language.discourse.restating import (
     describes,
     goes_there,
     joins_the_hall,
+    names_its_number,
     places_the_last,
     restates,
     same_corner,
@@ -237,6 +238,17 @@ def parse_tokens(
             fixed_before = next((f.direction for f in got if f.action in DECISIONS), None)
         elif got and fixed_side and join in SENTENCE_JOINS and confirms(block, got, fixed_side):
             got = [replace(f, action="note") for f in got]  # "... the one before it. Fourth door."
+        elif (
+            got
+            and decided
+            and join == ","
+            and [f for f in frames if f.action != "note"][-1] is decided[-1]
+            and names_its_number(got, decided[-1])
+        ):
+            k = max(j for j, f in enumerate(frames) if f is decided[-1])  # "..., the second one"
+            frames[k] = replace(decided[-1], count=got[0].count, loose=False, relative=False,
+                                kind=decided[-1].kind or got[0].kind)  # fmt: skip
+            got = [replace(f, action="note") for f in got]
         elif got and decided and join != "then" and points_at_it(block, lex):
             got = [replace(f, action="note") for f in got]  # "..., that one lah": the one said
         elif (

@@ -14,15 +14,21 @@ def how_far_the_door_is(block: list[Sym], got: list[Frame], frames: list[Frame])
     """ "the double doors on your right, about six metres along", "Enter the third one, at
     about ten metres": a distance with no verb of its own, right after a door is chosen,
     says where that door is; the count finds it, a drive of that length would overshoot."""
-    if not frames:
+    said = [f for f in frames if f.action not in ("note", "enter") and not _goes_in(f)]
+    if not said:  # "..., enter. Three metres only.": the door's distance, not a drive on
         return False
-    to_the_end = frames[-1].action == "down_hall" and frames[-1].destination == "end"
-    door = frames[-1].action in ("count", "last") and frames[-1].kind != "hall"
+    to_the_end = said[-1].action == "down_hall" and said[-1].destination == "end"
+    door = said[-1].action in ("count", "last") and said[-1].kind != "hall"
     if not (door or to_the_end):  # "to the end of the hall, approximately 5.4 m": how far
         return False
     if any(s.cls == "VERB" for s in block) or "UNIT" not in {s.cls for s in block}:
         return False
     return all(f.action == "move" and f.distance_m is not None for f in got)
+
+
+def _goes_in(f: Frame) -> bool:
+    """ "go in", "enter" after a door is chosen: the count with no number of its own."""
+    return f.action == "count" and f.count is None and f.kind is None
 
 
 _FACING = frozenset({"opposite", "across", "facing"})

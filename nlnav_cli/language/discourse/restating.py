@@ -159,3 +159,22 @@ def same_turn(join: str, block: list[Sym], prev: Frame, f: Frame) -> bool:
     if not turn or not (prev.words[-1] in _AT or block[0].text in _AT):
         return False
     return f.action == "count" and f.direction == prev.direction and not f.relative
+
+
+def names_its_number(got: list[Frame], decided: Frame) -> bool:
+    """ "the door on your left there, the second door on the left": the door said with no
+    number, then again with one on the same side; the number says which, one decision."""
+    if len(got) != 1 or decided.action != "count" or not decided.loose:
+        return False
+    if {"next", "another", "other"} & set(decided.words):
+        return False  # "the next door, the second on the left": counted from there
+    new = got[0]
+    same_kind = new.kind in (None, decided.kind) or decided.kind is None
+    return (
+        new.action == "count"
+        and new.direction == decided.direction
+        and bool(new.count)
+        and not new.loose
+        and not new.relative
+        and same_kind
+    )
