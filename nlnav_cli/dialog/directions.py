@@ -17,14 +17,7 @@ from nlnav_cli.dialog.driving import drive_plan, rcl_json
 from nlnav_cli.dialog.errands import errand_line, visit_line
 from nlnav_cli.dialog.going import going_sentence, going_to
 from nlnav_cli.dialog.kb import KbNotice
-from nlnav_cli.dialog.naming import (
-    chat_parse,
-    going_parse,
-    is_closing,
-    naming_of,
-    naming_parse,
-    taken_back_of,
-)
+from nlnav_cli.dialog.naming import is_closing, naming_of, taken_back_of
 from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, pending_place
 from nlnav_cli.dialog.persons import (
     described,
@@ -33,6 +26,7 @@ from nlnav_cli.dialog.persons import (
     person_is_at,
     their_room,
 )
+from nlnav_cli.dialog.reparse import chat_parse, going_parse, naming_parse
 from nlnav_cli.dialog.reply import Kind, Plan
 from nlnav_cli.dialog.taken_back import forget_here
 from nlnav_cli.dialog.words import answer_of, quote_words

@@ -18,52 +18,23 @@ words, ", not the kitchen" a name taken back.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
+from nlnav_cli.dialog.sentences import sentences_of, split_clauses, symbols_of
 from nlnav_cli.dialog.wordsets import NamingWords
-from nlnav_cli.language.clauses.blocks import Sym, symbolize
-from nlnav_cli.language.clauses.frame import Frame
+from nlnav_cli.language.clauses.blocks import Sym
 from nlnav_cli.language.discourse.roles import ROUTE_CLASSES
 from nlnav_cli.language.names import LEAD_FILLERS, place_name
-from nlnav_cli.language.parse_result import ParseResult
 from nlnav_cli.language.text.lexicon import Lexicon
-from nlnav_cli.language.text.nlp import analyse, real_words, stop_words
-from nlnav_cli.language.text.normalize import normalize
-from nlnav_cli.rcl import Command
 
 # What makes a sentence a step: a movement, a side, a count, an end; not a place's noun.
 _ROUTE_WORDS = ROUTE_CLASSES - {"ENTR", "PATH", "START", "BEND", "JUNC"}
-
-_END = frozenset({".", "!", "?", ";"})
-
 
 @dataclass(frozen=True)
 class Naming:
     """What a naming line says: the place's names (the first is the main one)."""
 
     names: tuple[str, ...]
-
-
-def _sentences(syms: list[Sym]) -> list[tuple[list[Sym], str]]:
-    """The sentences, each with the mark that ends it ("?" for a question)."""
-    out: list[tuple[list[Sym], str]] = [([], "")]
-    for s in syms:
-        if s.cls == "SEP" and s.text in _END:
-            out[-1] = (out[-1][0], s.text)
-            out.append(([], ""))
-        else:
-            out[-1][0].append(s)
-    return [(body, end) for body, end in out if body]
-
-
-def _clauses(sentence: list[Sym]) -> list[list[Sym]]:
-    out: list[list[Sym]] = [[]]
-    for s in sentence:
-        if s.cls == "SEP":
-            out.append([])
-        else:
-            out[-1].append(s)
-    return [c for c in out if c]
 
 
 def _lead_off(syms: list[Sym], lex: Lexicon, nw: NamingWords) -> list[Sym]:
@@ -138,15 +109,14 @@ def taken_back_of(text: str, lex: Lexicon, nw: NamingWords) -> tuple[str, ...]:
     """The names a line of asides takes back from the place here: "sorry, that's not the
     kitchen, it's the pantry", "this is the pantry, not the kitchen", "no, it isn't the den".
     A line with a route in it takes back nothing ("go to the pantry, not the kitchen")."""
-    words = normalize(text, lex, stop_words(), real_words()).words
-    if not words:
+    sentences = sentences_of(symbols_of(text, lex))
+    if not sentences:
         return ()
-    sentences = _sentences(list(symbolize(analyse(tuple(words)), lex)))
     if not all(_is_aside(body, lex, nw) for body, _ in sentences):
         return ()
     out: list[str] = []
     for body, _ in sentences:
-        for clause in _clauses(body):
+        for clause in split_clauses(body):
             syms = _lead_off(clause, lex, nw)
             said = [s.text for s in syms]
             k = 0
@@ -168,14 +138,13 @@ def taken_back_of(text: str, lex: Lexicon, nw: NamingWords) -> tuple[str, ...]:
 def is_closing(text: str, lex: Lexicon, nw: NamingWords) -> bool:
     """ "That's plenty for today.", "Thanks. That's me sorted for the morning.": a line of
     asides in which "that's" says how things stand, not what the place is called."""
-    words = normalize(text, lex, stop_words(), real_words()).words
-    if not words:
+    sentences = sentences_of(symbols_of(text, lex))
+    if not sentences:
         return False
-    sentences = _sentences(list(symbolize(analyse(tuple(words)), lex)))
     if not sentences or not all(_is_aside(body, lex, nw) for body, _ in sentences):
         return False
     for body, _ in sentences:
-        for clause in _clauses(body):
+        for clause in split_clauses(body):
             said = [s.text for s in _lead_off(clause, lex, nw)]
             if said[:1] and said[0] in nw.pointers:
                 k = 1
@@ -238,7 +207,7 @@ def _is_memory_request(clause: list[Sym], nw: NamingWords) -> bool:
 
 
 def _only_memory(body: list[Sym], nw: NamingWords) -> bool:
-    clauses = _clauses(body)
+    clauses = split_clauses(body)
     return bool(clauses) and all(_is_memory_request(c, nw) for c in clauses)
 
 
@@ -246,7 +215,7 @@ def _names_in(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> tuple[str, 
     """The names one sentence gives the place here, or None when it names nothing: the
     first clause that names (asides before it: "oops, I mixed it up: this room is ..."),
     then ", the bedroom" clauses after it, the same place in other words."""
-    clauses = _clauses(sentence)
+    clauses = split_clauses(sentence)
     if len(clauses) >= 2 and [s.text for s in _lead_off(clauses[0], lex, nw)] in (
         ["name"],
         ["name", "this"],
@@ -273,15 +242,6 @@ def _names_in(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> tuple[str, 
                 names.append(" ".join(said))
         return tuple(dict.fromkeys(names))
     return None
-
-
-def clauses_of(text: str, lex: Lexicon) -> list[list[Sym]]:
-    """Every clause of every sentence of ``text``, as symbols."""
-    words = normalize(text, lex, stop_words(), real_words()).words
-    if not words:
-        return []
-    sentences = _sentences(list(symbolize(analyse(tuple(words)), lex)))
-    return [c for body, _ in sentences for c in _clauses(body)]
 
 
 def is_route_free(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> bool:
@@ -328,11 +288,10 @@ def naming_of(
     is only a name ("My office.") names the place too, unless the name is one it knows
     (``is_known``: then it is where to go), is asked ("all quiet in there?") or comes
     after "now" or "next" ("Now the x-ray room": the next errand)."""
-    words = normalize(text, lex, stop_words(), real_words()).words
-    if not words:
+    syms = symbols_of(text, lex)
+    if not syms:
         return None
-    syms = list(symbolize(analyse(tuple(words)), lex))
-    sentences = _sentences(syms)
+    sentences = sentences_of(syms)
     names: list[str] = []
     bare: list[str] = []
     memory = False
@@ -359,36 +318,3 @@ def naming_of(
     if not names and len(bare) == 1 and (memory or (bare_name_ok and bare_shaped)):
         names = bare  # "kids room. remember.", "My office." on arrival
     return Naming(tuple(dict.fromkeys(names))) if names else None
-
-
-def naming_parse(parsed: ParseResult, naming: Naming) -> ParseResult:
-    """The parse of a naming line: its names saved, nothing else done or asked."""
-    frames = tuple(Frame("save", destination=n, words=tuple(n.split())) for n in naming.names)
-    return _only(parsed, frames, tuple(Command("save_location", n) for n in naming.names))
-
-
-def going_parse(parsed: ParseResult, place: str) -> ParseResult:
-    """The parse of a line that only sends the robot to a known place (dialog/going.py)."""
-    frame = Frame("goto", destination=place, words=tuple(place.split()))
-    return _only(parsed, (frame,), (Command("go_to_location", place),))
-
-
-def chat_parse(parsed: ParseResult) -> ParseResult:
-    """The parse of a line that is only chat ("That's plenty for today."): nothing to do."""
-    return replace(_only(parsed, (), ()), small_talk=True)
-
-
-def _only(parsed: ParseResult, frames: tuple[Frame, ...], rcl: tuple[Command, ...]) -> ParseResult:
-    """``parsed`` saying these frames and this queue and nothing else: no question, no aside."""
-    return replace(
-        parsed,
-        frames=frames,
-        rcl=rcl,
-        understood=True,
-        unknown=(),
-        notes=(),
-        courtesy=False,
-        persons=(),
-        landmarks=(),
-        small_talk=False,
-    )
