@@ -79,6 +79,7 @@ def test_what_is_pointed_at_or_refused(text: str, rcl: list) -> None:
      # a telegram's STOP is its full stop; one STOP is a stop
      ("FORWARD STOP THIRD DOOR RIGHT STOP ENTER STOP", [["count_doors_right", 3]]),
      ("go down the hall and STOP", [["go_down_hall"], ["stop"]]),
+     ("STOP! STOP!", [["stop"], ["stop"]]),  # a shout, not a telegram
      # either side will do: the first one said
      ("at the end turn right or left, it's all the same", [["down_hall_turn", "right"]]),
      # "right" after a verb of going is "all the way"; after leaving a room it is a side

@@ -45,12 +45,14 @@ _WORD_HYPHEN = re.compile(r"(?<=[^\W\d_])-(?=[^\W\d_])")  # "second-to-last", "x
 
 
 _TELEGRAM_STOP = re.compile(r"\bSTOP\b")
+_LETTER = re.compile(r"[^\W\d_]")
 
 
 def clean_characters(text: str) -> str:
     text = unicodedata.normalize("NFKC", text)
-    if len(_TELEGRAM_STOP.findall(text)) >= 2:
-        text = _TELEGRAM_STOP.sub(" . ", text)  # "UP HALL STOP RIGHT STOP": a telegram's full stop
+    rest = _TELEGRAM_STOP.sub("", text)  # "UP HALL STOP RIGHT STOP": a telegram's full stop;
+    if len(_TELEGRAM_STOP.findall(text)) >= 2 and _LETTER.search(rest):  # "STOP! STOP!" stops
+        text = _TELEGRAM_STOP.sub(" . ", text)
     text = _WORD_HYPHEN.sub(" ", text)  # a hyphen inside a word joins it; a dash between splits
     text = text.replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
     out = []
