@@ -59,7 +59,7 @@ def _after(block: list[Sym], k: int) -> bool:
     return j >= 0 and block[j].cls == "AFTER"
 
 
-_NAMED_BY_NUMBER = frozenset({"room", "rooms", "office", "exam"})  # "room two" names it
+_NAMED_BY_NUMBER = frozenset({"room", "rooms"})  # "room two" names it; "door two" counts
 
 
 def _names_number(block: list[Sym], k: int) -> bool:

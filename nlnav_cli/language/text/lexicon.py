@@ -171,9 +171,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         rewrites=tuple(rewrites),
         contractions=dict(raw["contractions"]),
         abbreviations=dict(raw["abbreviations"]),
-        dialect_spellings={
-            k: v for k, v in raw.get("dialect_spellings", {}).items() if k[0] != "_"
-        },
+        dialect_spellings=_entries(raw, "dialect_spellings"),
         verbs=verbs,
         directions=dict(raw["directions"]),
         plural_sides=frozenset(raw["plural_sides"]),
@@ -232,10 +230,8 @@ def load_lexicon_file(path: Path) -> Lexicon:
         arriving_verbs=frozenset(raw.get("arriving_verbs", ())),
         personal_places=frozenset(raw.get("personal_places", ())),
         affirmations=frozenset(raw.get("affirmations", ())),
-        sound_alikes={k: v for k, v in raw.get("sound_alikes", {}).items() if k[0] != "_"},
-        r_less_endings={
-            k: tuple(v) for k, v in raw.get("r_less_endings", {}).items() if k[0] != "_"
-        },
+        sound_alikes=_entries(raw, "sound_alikes"),
+        r_less_endings={k: tuple(v) for k, v in _entries(raw, "r_less_endings").items()},
         elided_articles=tuple(raw.get("elided_articles", ())),
         typo_slots=tuple(
             {k: frozenset(v) for k, v in slot.items() if not k.startswith("_")}
@@ -245,6 +241,11 @@ def load_lexicon_file(path: Path) -> Lexicon:
             **{k: v for k, v in raw.get("route_rules", {}).items() if not k.startswith("_")}
         ),
     )
+
+
+def _entries(raw: dict, key: str) -> dict:
+    """A section of word -> meaning, without its "_about" notes."""
+    return {k: v for k, v in raw.get(key, {}).items() if not k.startswith("_")}
 
 
 @lru_cache(maxsize=4)
