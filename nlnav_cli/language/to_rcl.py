@@ -68,6 +68,7 @@ _AFTER_ENTERING |= {"count_wide_left", "count_wide_right"}
 _DRIVES = _AFTER_ENTERING | {"go_down_hall", "move_forward", "pass_left", "pass_right"}
 _DRIVES |= {"exit_room", "cross_junction"}
 _OTHER = {"left": "right", "right": "left"}
+_INTO_IT = frozenset({"go", "through", "in", "inside", "it", "there", "on", "and", "then"})
 _LANDMARKS = frozenset({"junction", "end", "near_end", "bend"})  # pending drives to a place
 _NEGATIONS = frozenset({"not", "never", "dont"})  # "take the second left, not the first"
 _EXIT_DEPTH_M = 3.0  # a distance said with leaving a room, up to this, is the way to its door
@@ -256,6 +257,8 @@ def _apply_one(route: _Route, f: Frame) -> None:
             route.driven = False  # a measured drive ends where a turn is made in place
         elif f.kind == "junction":
             route.pending = "junction"  # "go to the crossing, then turn left": turn there
+        elif route.pending is None and _goes_on_in(route, f):
+            pass  # "the first door on your left. Turn left and go through": the same door
         elif route.pending is None and not (f.direction is None and route.just_entered()):
             route.pending = "move"
             route.short = f.loose
@@ -436,6 +439,11 @@ def _turn(route: _Route, f: Frame) -> None:
     if route.pending is None and last in (f"count_doors_{side}", f"count_wide_{side}"):
         return  # "the next door on the right. Turn right!", "... wide opening on your left.
         # Rotate left and enter": the turn into that opening
+    again = "again" in f.words  # "left at the first opening, then left again": another turn
+    if route.pending is None and last == f"count_{side}" and not again and _names_an_opening(
+        route.last, side
+    ):
+        return  # "First opening on your left, about 2 m. Turn left and enter": the same one
     passed = route.passed(side) + route.mentioned(side)
     if route.mentioned(side):  # "you'll see a wide opening on your left. Turn left through it."
         route.count_mentioned(side)
@@ -454,6 +462,23 @@ def _turn(route: _Route, f: Frame) -> None:
     else:
         route.pass_other(side, None, True)
         route.count(side, route.resolve(side, None, True))
+
+
+def _goes_on_in(route: _Route, f: Frame) -> bool:
+    """ "go through", "go in" right after a door is chosen is going into it, no drive on."""
+    done = [c.name for c in route.out if c.name != "save_location"]
+    into_door = bool(done) and done[-1].startswith(("count_", "last_")) and "halls" not in done[-1]
+    words = set(f.words)
+    return into_door and bool(words & {"through", "in", "inside"}) and words <= _INTO_IT
+
+
+def _names_an_opening(chosen: Frame | None, side: str) -> bool:
+    """A door or opening said with no verb ("first opening on your left"): the target, so
+    a turn to its side said next is how to go into it, not a second count. "take the first
+    left, turn left" has a verb: two turns."""
+    if chosen is None or chosen.action != "count" or chosen.direction != side:
+        return False
+    return chosen.bare and chosen.kind in ("door", "wide", "opening")
 
 
 def _may_turn_in_place(route: _Route) -> bool:

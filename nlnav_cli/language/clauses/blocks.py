@@ -28,6 +28,7 @@ CONTENT_CLASSES = frozenset(
     {"SIDE", "DIR", "ORD", "CARD", "INDEF", "NEXT", "LAST", "ENTR", "PATH", "END", "NUM", "BADNUM"}
 )
 _BEFORE_NOUN = frozenset({"the", "a", "an", "another", "this", "that", "next", "last", "sharp"})
+_BEFORE_NOUN |= {"your", "ur", "my", "our"}  # "the first door on your left is your exit"
 _LEAVE_BEFORE = frozenset({"have", "has", "had", "you", "we", "i", "once", "after", "just"})
 _LEAVE_AFTER = frozenset({"the", "this", "that", "it", "room", "here", "there"})
 _TURNING = frozenset({"turn", "go", "take", "keep", "bear", "veer"})
@@ -196,6 +197,10 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("OTHER", "NOUN", w, i)  # "the rest of the flat", "a park": a noun
         if sym.cls == "VERB" and w.endswith("ing") and _modifies_a_noun(out, toks, i):
             sym = Sym("OTHER", "NOUN", w, i)  # "the waiting area", "your dining room": a name
+        after_door = prev is not None and prev.cls == "ENTR" and prev.text in lex.door_nouns
+        each_other = nxt in ("each", "one")  # "two doors facing each other": two doors
+        if sym.cls == "VERB" and w.endswith("ing") and after_door and not each_other:
+            sym = Sym("FILL", w, w, i)  # "the door facing you": the door's place, no new step
         if w == "step" and _list_marker(out, toks, i + 1, lex):
             sym = Sym("FILL", w, w, i)  # "step 2: take the ..."
         sequence = w in ("first", "next") and _is_sequence_word(out, toks, i, lex)

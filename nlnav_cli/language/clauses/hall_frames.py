@@ -84,7 +84,7 @@ def door_ahead(block, classes, side, dirs, info, negated, lex) -> list[Frame] | 
     ahead_of_you = any(  # "in front of you" is ahead; "in front of the lobby" is across from it
         s.cls == "DIR"
         and s.value == "forward"
-        and (words[k + 1 : k + 2] != ["of"] or words[k + 2 : k + 3] in (["you"], ["yourself"]))
+        and (words[k + 1 : k + 2] != ["of"] or _of_you(block, k + 2))
         for k, s in enumerate(block)
     )
     doors = [s for s in block if s.cls == "ENTR" and s.text not in lex.place_nouns]
@@ -110,6 +110,14 @@ def door_ahead(block, classes, side, dirs, info, negated, lex) -> list[Frame] | 
     if "END" in classes:
         return [Frame("down_hall", "down", destination="end", **base), ahead]
     return [ahead]
+
+
+def _of_you(block: list[Sym], k: int) -> bool:
+    """ "in front of you", and "in front of yer" (spelt "your") with no noun after it."""
+    said = block[k].text if k < len(block) else ""
+    if said in ("you", "yourself"):
+        return True
+    return said == "your" and (k + 1 >= len(block) or block[k + 1].cls in ("CTX", "FILL"))
 
 
 _ON_THE_WAY_TO_AT = frozenset({"is", "are", "right", "just", "there", "straight", "dead", "ahead"})

@@ -167,7 +167,8 @@ def _then_what(block: list[Sym], where: list[Sym]) -> bool:
 def merge_blocks(blocks: Blocks) -> Blocks:
     out: Blocks = []
     told = False  # the block before already says what to do where it places
-    for join, block in _pass_first(blocks):
+    ordered = _pass_first(blocks)
+    for k, (join, block) in enumerate(ordered):
         if out:
             prev = out[-1][1]
             side_pair = join != "then" and (
@@ -179,6 +180,7 @@ def merge_blocks(blocks: Blocks) -> Blocks:
                     and _sideless_end(block)
                     and not _ended(out)
                     and not _drives_to(block)
+                    and not _places_the_next(join, ordered[k + 1 : k + 2])
                 )
             )  # "on the left, at the far end"; but "end, left, end, left" is two turns
             side_pair = side_pair or (_side_first(prev) and _sideless_openings(block))
@@ -201,6 +203,15 @@ def merge_blocks(blocks: Blocks) -> Blocks:
         told = False
         out.append((join, block))
     return _leading_after(out)
+
+
+def _places_the_next(join: str, after: Blocks) -> bool:
+    """ "... the door on your left. At the end, turn left": a new sentence opening with
+    where, then a comma and an order, places that order, not the sentence before."""
+    if join not in (".", "!", ";") or not after:
+        return False
+    nxt_join, nxt = after[0]
+    return nxt_join == "," and bool(nxt) and nxt[0].cls == "VERB"
 
 
 _RESTATING = frozenset({"to", "on", "your", "the", "that", "is", "s", "side", "hand", "i", "mean"})

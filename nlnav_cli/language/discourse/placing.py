@@ -23,7 +23,7 @@ def how_far_the_door_is(block: list[Sym], got: list[Frame], frames: list[Frame])
         return False
     if any(s.cls == "VERB" for s in block) or "UNIT" not in {s.cls for s in block}:
         return False
-    return all(f.action == "move" and f.distance_m is not None for f in got)
+    return all(f.action == "move" for f in got)  # "..., a few metres on": vague, still where
 
 
 def _goes_in(f: Frame) -> bool:

@@ -112,9 +112,20 @@ def slot_typo(before: str, word: str, after: list[str], lex: Lexicon) -> str:
 
 
 def r_less(word: str, lex: Lexicon, real_words: frozenset[str]) -> str:
-    """The lexicon word an r-less spelling stands for ("doah" door, "theah" there): spelt
-    as said, so edit distance is no guide; tried only on a word nobody knows."""
-    if len(word) < 4 or word in real_words or lex.known_word(word):
+    """The lexicon word an r-less spelling ("doah" door, "theah" there) or a regional
+    vowel ("aht" out, "roond" round) stands for: spelt as said, so edit distance is no
+    guide; tried only on a word nobody knows."""
+    if len(word) < 3 or word in real_words or lex.known_word(word):
+        return word
+    for spelt, replacements in lex.vowel_spellings.items():  # "aht": out, "roond": round
+        at = word.find(spelt)
+        while at >= 0:
+            for r in replacements:
+                said = word[:at] + r + word[at + len(spelt) :]
+                if lex.known_word(said):
+                    return said
+            at = word.find(spelt, at + 1)
+    if len(word) < 4:
         return word
     for ending, replacements in lex.r_less_endings.items():
         if word.endswith(ending):
