@@ -82,3 +82,44 @@ def test_vowels_spelt_as_said(text: str, words: str) -> None:
 @pytest.mark.parametrize("word", ["book", "shah", "noon"])
 def test_a_vowel_spelling_is_only_tried_on_a_word_nobody_knows(word: str) -> None:
     assert _words(f"go {word}") == f"go {word}"
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("The first door on your right, leave it. The second door on the right, go in.",
+      [["count_doors_right", 2]]),
+     ("down the hall, a door on the left, skip that one, the next door on the left is it",
+      [["count_doors_left", 2]]),
+     ("the first door on the left, take it", [["count_doors_left", 1]])],
+)  # fmt: skip
+def test_a_door_said_and_then_let_go_by_is_passed(text: str, rcl: list) -> None:
+    assert _rcl(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("go on through the crossing to the end of the hall and turn left",
+      [["cross_junction"], ["down_hall_turn", "left"]]),
+     ("up the hall past the first door on the left and go in the second one, right at the top",
+      [["count_left", 2]]),
+     ("tek the second left", [["count_left", 2]]),
+     ("third door on the right, na dat one", [["count_doors_right", 3]])],
+)  # fmt: skip
+def test_crossings_ends_and_where_a_door_is(text: str, rcl: list) -> None:
+    assert _rcl(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("up the hall, the kitchen is the room on your right at the end", [["last_right", 1]]),
+     ("go past the first door on the left and turn left into the second left door at the end",
+      [["count_doors_left", 2]]),
+     ("go to the end and turn left at the end", [["down_hall_turn", "left"]]),
+     ("turn left into the wide doors, the only door on your left", [["count_doors_left", 1]]),
+     ("take right, and the office is the door on your right hand side only",
+      [["count_right", 1], ["count_doors_right", 1]]),
+     ("head down the hall. lounge is the big opening on ya right near the end",
+      [["count_wide_right", 1]])],
+)  # fmt: skip
+def test_a_door_placed_at_the_end_or_said_again(text: str, rcl: list) -> None:
+    assert _rcl(text) == rcl

@@ -50,6 +50,7 @@ from nlnav_cli.language.discourse.corrections import (
     names_the_other,
     not_that_one,
     one_before,
+    passes_it,
     rejects_it,
 )
 from nlnav_cli.language.discourse.landmarks import landmark_places, landmarks_in, weigh_landmarks
@@ -305,6 +306,10 @@ def parse_tokens(
                     if last.kind == "hall"
                     else replace(last, action="skip", relative=True)
                 )
+            got = [replace(f, action="note") for f in got]
+        if got and frames and not negated and passes_it(block, frames[-1]):
+            last = frames[-1]  # "the first door on your left, leave it": passed, not taken
+            frames[-1] = replace(last, action="skip")
             got = [replace(f, action="note") for f in got]
         if got and frames and places_the_last(block, got, frames[-1], where[-1][0] == sentence):
             got = [replace(f, action="note") for f in got]  # "..., in the corner where it turns"

@@ -195,6 +195,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("BEND", "verb", w, i)  # "follow the hall, it goes to the left"
         if sym.cls == "VERB" and sym.value == "stop" and prev is not None and prev.text in _DET:
             sym = Sym("OTHER", "NOUN", w, i)  # "the rest of the flat", "a park": a noun
+        if sym.cls == "VERB" and w.endswith("ing") and _names_the_subject(out, toks, i):
+            sym = Sym("OTHER", "NOUN", w, i)  # "waiting area is the big opening": a name
         if sym.cls == "VERB" and w.endswith("ing") and _modifies_a_noun(out, toks, i):
             sym = Sym("OTHER", "NOUN", w, i)  # "the waiting area", "your dining room": a name
         after_door = prev is not None and prev.cls == "ENTR" and prev.text in lex.door_nouns
@@ -257,6 +259,14 @@ def _said_alone(before: list[Sym]) -> bool:
 
 
 _DETERMINERS = frozenset({"the", "a", "an", "your", "ur", "this", "that", "my", "our"})
+
+
+def _names_the_subject(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
+    """A clause opening with an -ing form, a noun and "is": "waiting area is on the right"."""
+    opens = not before or before[-1].cls == "SEP"
+    if not opens or i + 2 >= len(toks):
+        return False
+    return toks[i + 1].pos == "NOUN" and toks[i + 2].text in ("is", "are")
 
 
 def _modifies_a_noun(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
@@ -332,7 +342,9 @@ def _door_just_placed(before: list[Sym]) -> bool:
         clause.append(before[k])
         k -= 1
     classes = {s.cls for s in clause}
-    return "ENTR" in classes and "SIDE" in classes
+    passed = "PAST" in classes or any(s.cls == "VERB" and s.value == "skip" for s in clause)
+    counted = bool(classes & {"ORD", "LAST"}) and not passed  # "go in the second one, right at"
+    return "ENTR" in classes and ("SIDE" in classes or counted)
 
 
 def _just_out(before: list[Sym]) -> bool:

@@ -125,6 +125,21 @@ def _bend_frames(block, classes, side, verb, dirs, base, lex, known) -> list[Fra
     return [Frame("bend", side, **base)]
 
 
+def _door_placed_at_the_end(block: list[Sym], lex: Lexicon) -> bool:
+    """A door said with its side, then "at the end": "the door on your left at the end",
+    "the second left door at the end of the hall". The end places the door; "turn left at
+    the end" (no door before the end) turns there."""
+    end = next(k for k, s in enumerate(block) if s.cls == "END")
+    doors = [k for k, s in enumerate(block[:end]) if s.cls == "ENTR" and s.text in lex.door_nouns]
+    sides = [k for k, s in enumerate(block[:end]) if s.cls == "SIDE"]
+    if not doors or not sides or block[end - 1].text != "the" or "at" not in (
+        s.text for s in block[max(0, end - 3) : end]
+    ):
+        return False
+    turned = any(s.cls == "VERB" and s.value == "turn" for s in block[: sides[0]])
+    return not turned or doors[0] < sides[0]  # "turn left into the door at the end": no door
+
+
 def _valid_count(n: int | None, lex: Lexicon) -> bool:
     return n is None or 1 <= n <= lex.max_count
 
@@ -264,6 +279,11 @@ def block_frames(
         return [Frame("count", side, count or 1, relative=not explicit, loose=not explicit,
                       kind="wide", **base)]  # fmt: skip
     if "END" in classes:
+        door_at_end = side and not negated and _door_placed_at_the_end(block, lex)
+        if door_at_end and count is not None:  # "the second left door at the end": the count
+            return [Frame("count", side, count, kind="door", **base)]
+        if door_at_end:  # "it's the door on your left right at the end": the last one there
+            return [Frame("last", side, 1, **base)]
         if side:
             return [Frame("end_turn", side, destination="end", **base)]
         course = "follow" if verb == "follow" else None

@@ -58,7 +58,8 @@ def junction_frames(block, classes, side, verb, dirs, info, base) -> list[Frame]
         and not side
         and (classes & {"PATH", "JUNC"} or verb == "cross" or "into" in texts or bare)
     ):  # "straight across, then the first left"; "go straight across it"
-        return [Frame("cross", "forward", **base)]
+        on_to_end = _on_to_the_end(block)  # "through the intersection to the end of it"
+        return [Frame("cross", "forward", **base), *on_to_end]
     if "JUNC" not in classes:
         return None
     if side and not classes & {"ENTR", "LAST"}:
@@ -69,6 +70,19 @@ def junction_frames(block, classes, side, verb, dirs, info, base) -> list[Frame]
     if not side:
         return [Frame("move", "forward", kind="junction", **base)]  # "go to the crossing"
     return None
+
+
+def _on_to_the_end(block: list[Sym]) -> list[Frame]:
+    """After the crossing in the same block, "to/till the end (of the corridor)": the drive
+    goes on to the end."""
+    junc = next((k for k, s in enumerate(block) if s.cls == "JUNC"), None)
+    if junc is None:
+        return []
+    after = block[junc + 1 :]
+    ends = [k for k, s in enumerate(after) if s.cls == "END"]
+    if not ends or not {"to", "till", "until"} & {s.text for s in after[: ends[0]]}:
+        return []
+    return [Frame("down_hall", "down", destination="end", words=tuple(s.text for s in after))]
 
 
 _FACING = frozenset({"facing"})  # "opposite the lobby" says where a door is, not that it is ahead

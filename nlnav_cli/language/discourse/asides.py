@@ -31,6 +31,8 @@ def points_at_it(block: list[Sym], lex: Lexicon) -> bool:
     said = [s for s in block if s.text not in LEAD_FILLERS and s.cls != "SEP"]
     while said and (said[-1].cls == "OTHER" or said[-1].text in lex.courtesy_words):
         said.pop()
+    while said and said[0].cls == "OTHER" and said[0].value in ("ADP", "INTJ", "PART"):
+        said.pop(0)  # "na dat one": a pidgin's copula, a particle, before the formula
     words = tuple(s.text for s in said)
     if words[:1] == ("is",):
         words = ("that", *words)

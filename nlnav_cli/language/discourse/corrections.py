@@ -118,6 +118,22 @@ def not_that_one(got: list[Frame], prev: Frame) -> bool:
     )
 
 
+_IT = frozenset({"it", "that", "this", "one", "by"})
+
+
+def passes_it(block: list[Sym], prev: Frame) -> bool:
+    """ "the first door on your left, leave it", "one door on the right, pass it!": a door
+    just said and then let go by with a pronoun is passed, the same as "don't take it"."""
+    if prev.action != "count" or not prev.direction or prev.kind not in ("door", "opening"):
+        return False
+    said = [s for s in block if s.cls not in ("SEP", "OTHER") and s.text not in ("just", "please")]
+    if not said or said[0].cls != "VERB":
+        return False
+    letting_go = said[0].value == "skip" or said[0].text == "leave"
+    rest = {s.text for s in said[1:]}
+    return letting_go and bool(rest) and rest <= _IT and bool(rest & {"it", "that", "this"})
+
+
 def corrects(block: list[Sym], lex: Lexicon) -> bool:
     """ "I mean ...", "sorry, ...": this block replaces the one before."""
     words = tuple(s.text for s in block)

@@ -51,6 +51,14 @@ def restates(
         return False  # "turn right at the crossing, and it's the door on your right": a room
     if opens_restatement(block, lex):
         return True
+    only = "only" in {s.text for s in block} and all(f.count in (None, 1) for f in got)
+    # a door's step: one said to be a door, or "enter there" at one just mentioned (no
+    # count of its own); "take right" is a corner, and the only door after it a new step
+    door = decision.action in ("count", "last") and (
+        decision.kind in ("door", "wide") or decision.count is None
+    )
+    if only and door and sides == {decision.direction}:
+        return True  # "the big double doors, the only door on your right": that one again
     if opener_only:
         return False
     if decision.action == "count" and "LAST" in {s.cls for s in block} and len(got) == 1:

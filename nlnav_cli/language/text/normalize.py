@@ -224,13 +224,25 @@ def normalize(
             if new != w:
                 corrections.append((w, new))
         fixed.extend(new.split())
-    words = apply_rewrites(_no_before_a_verb(fixed, lex), lex.rewrites)
+    words = apply_rewrites(_no_before_a_verb(_your_side(fixed), lex), lex.rewrites)
     return Normalized(tuple(words), truncated, tuple(corrections))
 
 
 _DETERMINERS = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their"})
 _NO_NOUNS = _DETERMINERS | {"then", "there", "them", "that", "before", "you", "yourself"}
 _JOINING = frozenset({"and", "but", "then", "just"})
+
+
+_PLACING = frozenset({"on", "to", "at", "by", "in"})
+
+
+def _your_side(words: list[str]) -> list[str]:
+    """ "on ya right", "to yu left": "ya"/"yu"/"u" read as "you" is "your" before a side."""
+    out = list(words)
+    for k in range(1, len(out) - 1):
+        if out[k] == "you" and out[k - 1] in _PLACING and out[k + 1] in ("left", "right"):
+            out[k] = "your"
+    return out
 
 
 def _no_before_a_verb(words: list[str], lex: Lexicon) -> list[str]:
