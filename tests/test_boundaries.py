@@ -104,7 +104,7 @@ def test_the_robot_port_exposes_only_the_runtime_interface() -> None:
 
 
 def test_pacing_forwards_nothing_beyond_the_interface() -> None:
-    from nlnav_cli.dialog.pacing import PacedIO
+    from nlnav_cli.dialog.robot.pacing import PacedIO
 
     assert not hasattr(PacedIO, "__getattr__")
     public = {n for n in vars(PacedIO) if not n.startswith("_")}

@@ -8,8 +8,8 @@ from collections.abc import Iterator
 
 import pytest
 
-from nlnav_cli.dialog.aliases import resolve
-from nlnav_cli.dialog.naming import naming_of
+from nlnav_cli.dialog.places.aliases import resolve
+from nlnav_cli.dialog.readers.naming import naming_of
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import default_words, meta_of
 from nlnav_cli.eval.graph_rig import GraphRig

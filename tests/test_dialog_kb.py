@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 from numpy.testing import assert_allclose
 
-from nlnav_cli.dialog.kb import (
+from nlnav_cli.dialog.places.kb import (
     KbError,
     KnowledgeBase,
     atomic_write_json,
@@ -156,7 +156,7 @@ def test_a_place_saved_before_a_crash_is_still_there(tmp_path: Path) -> None:
     path = tmp_path / "kb.json"
     code = (
         "import os\n"
-        "from nlnav_cli.dialog.kb import KnowledgeBase\n"
+        "from nlnav_cli.dialog.places.kb import KnowledgeBase\n"
         "from nlnav_cli.sim.interfaces import Pose2D\n"
         f"kb = KnowledgeBase('house', 'start', __import__('pathlib').Path({str(path)!r}))\n"
         "kb.save('kitchen', Pose2D(1.0, 2.0, 0.5))\n"

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from nlnav_cli.dialog.kb import KbError, KnowledgeBase, check_existing, read_places_file
+from nlnav_cli.dialog.places.kb import KbError, KnowledgeBase, check_existing, read_places_file
 from nlnav_cli.sim.interfaces import Pose2D
 
 P = Pose2D(1.0, 2.0, 0.5)
@@ -101,7 +101,7 @@ def test_a_stray_temporary_from_a_killed_save_is_removed(tmp_path: Path) -> None
 SAVER = """
 import sys, time
 from pathlib import Path
-from nlnav_cli.dialog.kb import KnowledgeBase
+from nlnav_cli.dialog.places.kb import KnowledgeBase
 from nlnav_cli.sim.interfaces import Pose2D
 path, tag, start_at = Path(sys.argv[1]), sys.argv[2], float(sys.argv[3])
 kb = KnowledgeBase("house", "start", path)
@@ -151,7 +151,7 @@ def test_the_most_recent_save_of_a_name_wins(tmp_path: Path) -> None:
 
 
 def test_a_save_waits_for_the_lock_but_not_forever(tmp_path: Path) -> None:
-    from nlnav_cli.dialog.kb import folder_lock
+    from nlnav_cli.dialog.places.kb import folder_lock
 
     busy = pytest.raises(KbError, match="another nlnav session")
     with folder_lock(tmp_path), busy, folder_lock(tmp_path, wait_s=0.2):  # another is saving

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from nlnav_cli.dialog.kb import atomic_write_text
+from nlnav_cli.dialog.places.kb import atomic_write_text
 from nlnav_cli.ui.chat_cmd import replay
 from nlnav_cli.ui.transcript import normalise
 

@@ -205,7 +205,7 @@ def test_piped_mode_starts_fresh_unless_kb_is_given_and_says_what_it_remembers(
 ) -> None:
     """A README example gives the same output on every machine: saved places stay out of
     piped mode unless --kb names them, and then it says what came back and from where."""
-    from nlnav_cli.dialog.kb import KnowledgeBase
+    from nlnav_cli.dialog.places.kb import KnowledgeBase
     from nlnav_cli.sim.interfaces import Pose2D
 
     saved = tmp_path / "nlnav" / "places" / "house.json"  # the per-world default file

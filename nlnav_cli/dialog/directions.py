@@ -10,25 +10,26 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from nlnav_cli.dialog import aliases, outcome
-from nlnav_cli.dialog.chat import is_thanks
+from nlnav_cli.dialog import outcome
 from nlnav_cli.dialog.describe import describe_plan
-from nlnav_cli.dialog.driving import drive_plan, rcl_json
-from nlnav_cli.dialog.errands import errand_line, visit_line
-from nlnav_cli.dialog.going import going_sentence, going_to
-from nlnav_cli.dialog.kb import KbNotice
-from nlnav_cli.dialog.naming import is_closing, naming_of, taken_back_of
 from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, pending_place
-from nlnav_cli.dialog.persons import (
+from nlnav_cli.dialog.places import aliases
+from nlnav_cli.dialog.places.kb import KbNotice
+from nlnav_cli.dialog.places.taken_back import forget_here
+from nlnav_cli.dialog.readers.chat import is_thanks
+from nlnav_cli.dialog.readers.errands import errand_line, visit_line
+from nlnav_cli.dialog.readers.going import going_sentence, going_to
+from nlnav_cli.dialog.readers.naming import is_closing, naming_of, taken_back_of
+from nlnav_cli.dialog.readers.persons import (
     described,
     is_counted,
     person_asked,
     person_is_at,
     their_room,
 )
-from nlnav_cli.dialog.reparse import chat_parse, going_parse, naming_parse
+from nlnav_cli.dialog.readers.reparse import chat_parse, going_parse, naming_parse
 from nlnav_cli.dialog.reply import Kind, Plan
-from nlnav_cli.dialog.taken_back import forget_here
+from nlnav_cli.dialog.robot.driving import drive_plan, rcl_json
 from nlnav_cli.dialog.words import answer_of, quote_words
 from nlnav_cli.dialog.wordsets import AliasWords
 from nlnav_cli.language.parser import parse, place_answer

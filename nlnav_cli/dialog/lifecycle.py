@@ -11,8 +11,8 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from nlnav_cli.control.grid import OccupancyGrid
-from nlnav_cli.dialog.kb import KbNotice, KnowledgeBase, default_kb_path
-from nlnav_cli.dialog.rig import Rig, grid_from_json
+from nlnav_cli.dialog.places.kb import KbNotice, KnowledgeBase, default_kb_path
+from nlnav_cli.dialog.robot.rig import Rig, grid_from_json
 from nlnav_cli.sim.interfaces import Pose2D
 
 if TYPE_CHECKING:

@@ -7,9 +7,9 @@ from typing import TYPE_CHECKING
 
 from nlnav_cli.dialog import meta
 from nlnav_cli.dialog.directions import directions
-from nlnav_cli.dialog.driving import drive_plan
 from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace
 from nlnav_cli.dialog.reply import Kind, Plan, Reply
+from nlnav_cli.dialog.robot.driving import drive_plan
 from nlnav_cli.dialog.words import Answer, answer_of, clean_line
 from nlnav_cli.messages import say
 

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from nlnav_cli.dialog.kb import KbError
+from nlnav_cli.dialog.places.kb import KbError
 from nlnav_cli.dialog.reply import Kind, Plan, Reply
 from nlnav_cli.dialog.words import DialogWords, default_words
 from nlnav_cli.messages import say

@@ -5,8 +5,8 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any
 
 from nlnav_cli.control.contracts import Failure, RobotState, RunResult
-from nlnav_cli.dialog.kb import place_key
 from nlnav_cli.dialog.pending import AwaitingPlace
+from nlnav_cli.dialog.places.kb import place_key
 from nlnav_cli.dialog.words import opening_noun, quote_words
 from nlnav_cli.messages import say
 from nlnav_cli.rcl import Command

@@ -13,12 +13,13 @@ from pathlib import Path
 from typing import Any
 
 from nlnav_cli.control.contracts import Progress, ProgressFn, RobotState
-from nlnav_cli.dialog import busy, driving, lifecycle, meta
+from nlnav_cli.dialog import lifecycle, meta
 from nlnav_cli.dialog.lifecycle import START_PLACE
 from nlnav_cli.dialog.lines import plan_line
 from nlnav_cli.dialog.pending import Pending
 from nlnav_cli.dialog.reply import Kind, Plan, Reply
-from nlnav_cli.dialog.rig import Rig
+from nlnav_cli.dialog.robot import busy, driving
+from nlnav_cli.dialog.robot.rig import Rig
 from nlnav_cli.dialog.words import DialogWords, clean_line, default_words, meta_of
 from nlnav_cli.dialog.words import place_phrase as _phrase
 from nlnav_cli.messages import say
@@ -176,7 +177,7 @@ class Session:
             ).reply
 
     def during_run(self, line: str) -> Reply:
-        """A line typed while the robot drives (see dialog/busy.py)."""
+        """A line typed while the robot drives (see dialog/robot/busy.py)."""
         return busy.during_run(self, line)
 
     def meta_parts(self, text: str) -> tuple[str | None, str]:

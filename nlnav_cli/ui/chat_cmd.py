@@ -344,7 +344,7 @@ def run_file(args: argparse.Namespace) -> int:
         return 2
     expected, actual = result
     if args.update:
-        from nlnav_cli.dialog.kb import atomic_write_text
+        from nlnav_cli.dialog.places.kb import atomic_write_text
 
         atomic_write_text(path, actual, like=os.stat(path))  # keep the transcript's mode
         print(f"rewrote {path}")

@@ -12,9 +12,9 @@ import re
 from typing import TYPE_CHECKING, Any
 
 from nlnav_cli.dialog.describe import describe_plan
-from nlnav_cli.dialog.driving import drive_plan, rcl_json
 from nlnav_cli.dialog.pending import AwaitingPlace, pending_place
 from nlnav_cli.dialog.reply import Kind, Plan
+from nlnav_cli.dialog.robot.driving import drive_plan, rcl_json
 from nlnav_cli.dialog.wordsets import PersonWords
 from nlnav_cli.language.clauses.blocks import symbolize
 from nlnav_cli.language.text.lexicon import Lexicon

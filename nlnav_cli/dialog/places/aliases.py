@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from nlnav_cli.dialog.kb import KnowledgeBase
+from nlnav_cli.dialog.places.kb import KnowledgeBase
 from nlnav_cli.dialog.wordsets import AliasWords
 from nlnav_cli.rcl import Command
 

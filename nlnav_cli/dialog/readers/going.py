@@ -15,8 +15,8 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 
-from nlnav_cli.dialog.naming import is_route_free
-from nlnav_cli.dialog.sentences import clauses_of
+from nlnav_cli.dialog.readers.naming import is_route_free
+from nlnav_cli.dialog.readers.sentences import clauses_of
 from nlnav_cli.dialog.wordsets import GoingWords, NamingWords
 from nlnav_cli.language.clauses.blocks import Sym, symbolize
 from nlnav_cli.language.parse_result import ParseResult

@@ -13,7 +13,7 @@ import math
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
-from nlnav_cli.dialog.kb import KbNotice
+from nlnav_cli.dialog.places.kb import KbNotice
 
 if TYPE_CHECKING:
     from nlnav_cli.dialog.session import Session

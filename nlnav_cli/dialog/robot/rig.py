@@ -26,7 +26,7 @@ from nlnav_cli.sim.world import World, load_world
 
 if TYPE_CHECKING:
     from nlnav_cli.control.executor import Executor
-    from nlnav_cli.dialog.pacing import PacedIO
+    from nlnav_cli.dialog.robot.pacing import PacedIO
     from nlnav_cli.sim.simulator import Simulator
 
 
@@ -96,7 +96,7 @@ class Rig:
     def _build(self) -> Simulator:
         with self._lock:
             if self._sim is None:
-                from nlnav_cli.dialog.pacing import PacedIO
+                from nlnav_cli.dialog.robot.pacing import PacedIO
                 from nlnav_cli.sim.simulator import Simulator
 
                 sim = Simulator(

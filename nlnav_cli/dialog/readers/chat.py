@@ -7,8 +7,8 @@ that the robot does not know. Asking "could you say it another way?" would be od
 
 from __future__ import annotations
 
-from nlnav_cli.dialog.naming import is_route_free
-from nlnav_cli.dialog.sentences import clauses_of
+from nlnav_cli.dialog.readers.naming import is_route_free
+from nlnav_cli.dialog.readers.sentences import clauses_of
 from nlnav_cli.dialog.wordsets import ChatWords, NamingWords
 from nlnav_cli.language.clauses.blocks import Sym
 from nlnav_cli.language.text.lexicon import Lexicon

@@ -20,7 +20,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from nlnav_cli.dialog.sentences import sentences_of, split_clauses, symbols_of
+from nlnav_cli.dialog.readers.sentences import sentences_of, split_clauses, symbols_of
 from nlnav_cli.dialog.wordsets import NamingWords
 from nlnav_cli.language.clauses.blocks import Sym
 from nlnav_cli.language.discourse.roles import ROUTE_CLASSES
