@@ -43,6 +43,9 @@ class NamingWords:
     phrase_words: frozenset[str]
     negations: frozenset[str]
     not_a_name: frozenset[str]
+    name_participles: frozenset[str]
+    places_by: frozenset[str]
+    framing_ends: frozenset[str]
 
 
 @dataclass(frozen=True)

@@ -69,8 +69,9 @@ def _pointed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
         k = 1
     elif words[:1] and words[0] in nw.pointers:
         k = 1
-        if k < len(clause) and (clause[k].cls in ("ENTR", "PATH") or words[k] in nw.pointed_kinds):
-            k += 1  # "this room", "this one"
+        if _kind_said(clause, k, nw, nw.links | nw.places_by | {"the"}):
+            k += 1  # "this room", "this one", "this compartment is"
+            k = _past_where(clause, k, nw)  # "this spot by the front door is"
         for j in (k, k + 1):  # "this place I call the corner", "this nook we call the den"
             if words[j : j + 2] in (["i", "call"], ["we", "call"]):
                 return _name(clause[j + 2 :], lex, nw, True)
@@ -87,8 +88,13 @@ def _pointed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
         return None
     weak = words[0] in ("that", "it")  # "that's plenty for today": not every "that is" names
     linked = False
-    while k < len(words) and words[k] in nw.links:
+    while k < len(words) and (
+        words[k] in nw.links or (linked and words[k : k + 2] == ["to", "be"])
+    ):
         k, linked = k + 1, True
+    if linked and k < len(words) and words[k] in nw.name_participles:
+        k += 2 if words[k + 1 : k + 2] == ["as"] else 1  # "is to be known as the chambers"
+        return _name(clause[k:], lex, nw, True)
     if not linked and words[k : k + 1] != ["the"]:
         return None  # "this room the study" (a dropped "'s") but not "this way"
     if weak and not (words[k : k + 1] and words[k] in nw.whose or _nouny(clause[k:])):
@@ -96,6 +102,47 @@ def _pointed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
     if _is_phrase(words[k:], nw):
         return None
     return _name(clause[k:], lex, nw, False)
+
+
+def _kind_said(clause: list[Sym], k: int, nw: NamingWords, before: frozenset[str]) -> bool:
+    """ "this room", "this one", "this compartment is": the kind of place pointed at. Any
+    noun may be one ("compartment", "cabin") where what follows it carries on the naming
+    (a link, "as", where it is); "call this kitchen" is a name, not a kind."""
+    if k >= len(clause):
+        return False
+    if clause[k].cls in ("ENTR", "PATH") or clause[k].text in nw.pointed_kinds:
+        return True
+    nxt = clause[k + 1].text if k + 1 < len(clause) else ""
+    return clause[k].cls == "OTHER" and clause[k].value == "NOUN" and nxt in before
+
+
+_WHERE_MAX = 6  # "by the door at the end of the hall"
+
+
+def _past_where(clause: list[Sym], k: int, nw: NamingWords) -> int:
+    """Past a phrase that says where the place pointed at is, when a link follows it:
+    "this spot by the front door is", "this room at the end is". No step may be in it."""
+    if k >= len(clause) or clause[k].text not in nw.places_by:
+        return k
+    for j in range(k + 1, min(len(clause), k + 1 + _WHERE_MAX)):
+        if clause[j].cls == "VERB":
+            return k
+        if clause[j].text in nw.links:
+            return j
+    return k
+
+
+def _framed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
+    """ "let the record show that this room is the chambers", "I think that this is the
+    den": a framing that ends in "that" before what points at the place, with nothing of
+    a route in it, leaves the naming after it."""
+    words = [s.text for s in clause]
+    for j in range(1, len(words) - 1):
+        if words[j] in nw.framing_ends and words[j + 1] in nw.pointers:
+            if _is_aside(clause[:j], lex, nw):
+                return _pointed(clause[j + 1 :], lex, nw)
+            return None
+    return None
 
 
 def _is_phrase(said: list[str], nw: NamingWords) -> bool:
@@ -175,8 +222,8 @@ def _verbed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
     k += 1
     if k < len(words) and words[k] in nw.pointers:
         k += 1
-        if k < len(clause) and (clause[k].cls in ("ENTR", "PATH") or words[k] in nw.pointed_kinds):
-            k += 1
+        if _kind_said(clause, k, nw, frozenset({"as", "the", "a"})):
+            k += 1  # "log this compartment as the torpedo room"
     elif verb in nw.memory_verbs:
         return None
     if k < len(words) and words[k] == "as":
@@ -226,7 +273,7 @@ def _names_in(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> tuple[str, 
         body = _lead_off(clause, lex, nw)
         if not body:
             continue
-        name = _pointed(body, lex, nw) or _verbed(body, lex, nw)
+        name = _pointed(body, lex, nw) or _verbed(body, lex, nw) or _framed(body, lex, nw)
         if name is None:
             if _is_aside(body, lex, nw):
                 continue
