@@ -172,9 +172,12 @@ def all_confirming(
     return confirmed
 
 
-def persons_named(frames: list[Frame], text: str, known: frozenset[str]) -> tuple[str, ...]:
+def persons_named(
+    frames: list[Frame], text: str, known: frozenset[str], lex: Lexicon | None = None
+) -> tuple[str, ...]:
     """Go-to destinations that are people: said as one ("my husband Frank") or written
-    with a capital and no article ("take this pen to Miguel")."""
+    with a capital and no article ("take this pen to Miguel", "to Tom Reyes": a first
+    and last name, each with its capital, when the last is no noun of a place)."""
     out = []
     for f in frames:
         name = f.destination
@@ -185,9 +188,22 @@ def persons_named(frames: list[Frame], text: str, known: frozenset[str]) -> tupl
             for m in re.finditer(rf"\b{re.escape(name.title())}\b", text)
         )  # capitalised, and not only because it starts a sentence
         article = re.search(rf"\bthe {re.escape(name)}\b", text, re.IGNORECASE) is not None
-        if f.kind == "person" or (capital and " " not in name and not article):
+        named = " " not in name or (lex is not None and _full_name(name, lex))
+        if f.kind == "person" or (capital and named and not article):
             out.append(name)
     return tuple(dict.fromkeys(out))
+
+
+def _full_name(name: str, lex: Lexicon) -> bool:
+    """ "tom reyes", "amara singh": two or three words, none a noun of a place or a number,
+    so "Conference Room B" and "Kitchen Annex" written with capitals stay places."""
+    words = name.split()
+    places = lex.entrance_nouns | lex.path_nouns | lex.place_nouns | lex.goto_place_nouns
+    places = places | lex.personal_places | lex.furniture_nouns
+    return len(words) <= 3 and all(
+        w not in places and w.isalpha() and len(w) > 1 and w not in lex.cardinals
+        for w in words
+    )
 
 
 def problem_note(f: Frame) -> str:

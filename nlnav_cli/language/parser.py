@@ -403,7 +403,7 @@ def parse_tokens(
         unknown=tuple(dict.fromkeys(unknown)),
         notes=tuple(notes),
         courtesy=courtesy,
-        persons=persons_named(frames, text, known),
+        persons=persons_named(frames, text, known, lex),
         landmarks=tuple(dict.fromkeys(checks)),
         small_talk=small_talk,
     )
