@@ -21,6 +21,7 @@ from nlnav_cli.dialog.readers.errands import errand_line, visit_line
 from nlnav_cli.dialog.readers.going import going_sentence, going_to
 from nlnav_cli.dialog.readers.naming import is_closing, naming_of, taken_back_of
 from nlnav_cli.dialog.readers.persons import (
+    a_place,
     described,
     is_counted,
     person_asked,
@@ -60,16 +61,24 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
 
     parsed = parse(text, known_places=kb.names())
     person = person_asked(session)
-    said = described(text, person, lex, words.persons, titles) if person else None
-    if said is not None and said[1].strip():
+    located = described(text, person, lex, words.persons, titles) if person else None
+    if located is not None and located[1].strip():
         # "He's in the back room. Up the hall, ...": the way there follows where he is. A
         # place said with a side or a count ("in the third room on the left") is a route
         # itself, kept unless the whole line is not understood.
-        counted = is_counted(said[0], lex)
+        counted = is_counted(located[0], lex)
         if not counted or parsed.unknown or not parsed.understood:
-            way = parse(said[1], known_places=kb.names())
+            way = parse(located[1], known_places=kb.names())
             if way.rcl and way.understood and not way.unknown:
-                parsed, text = way, said[1]
+                parsed, text = way, located[1]
+    elif person is not None and located is not None and a_place(located[0], lex):
+        # "She is sitting in the puja room.", "The navigator is in the torpedo room.": only
+        # where the person asked about is, however it is said; the short answer's own
+        # reading wins where it names the start or a known place ("in my bedroom")
+        short = place_answer(text, person=person)
+        known_short = short is not None and (short == "start" or resolve(short) is not None)
+        where = short if known_short and short is not None else located[0]
+        return person_is_at(session, line, person, resolve(where) or where, _empty_base())
     arrived, session.arrived = session.arrived, False
     naming = naming_of(
         text,
@@ -124,7 +133,7 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         return person_is_at(session, line, asked, known, base)
     if person is not None and not queue:
         where = place_answer(text, person=person)
-        if where is not None:
+        if where is not None and not is_thanks(text, lex, words.chat, words.naming):
             return person_is_at(session, line, person, where, base)
     if not queue:
         return _no_queue(session, line, text, parsed, base)

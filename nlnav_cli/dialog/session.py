@@ -136,6 +136,9 @@ class Session:
         return meta.memory_notice(self)
 
     def place_phrase(self, name: str) -> str:
+        """ "the kitchen", but a person asked about by name: "where Miguel is"."""
+        if name in self.persons:
+            return name.title()
         return _phrase(name, self.words)
 
     def stop(self) -> None:

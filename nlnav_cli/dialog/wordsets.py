@@ -85,6 +85,7 @@ class ErrandWords:
     pronouns: frozenset[str]
     go_verbs: frozenset[str]
     visit_verbs: frozenset[str]
+    determiners: frozenset[str]
 
 
 @dataclass(frozen=True)

@@ -28,15 +28,51 @@ def errand_line(text: str, lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> st
     """ "take this to NAME" for an errand said another way, else None."""
     found = None
     cased = {w.lower(): w for w in re.findall(r"[\w']+", text)[::-1]}  # first said wins
-    for clause in clauses_of(text, lex):
+    clauses = clauses_of(text, lex)
+    for k, clause in enumerate(clauses):
         target = _target(clause, lex, ew, nw, cased)
         if target == _SAID_BEFORE:
             continue  # "can you take it to her": the person named in this line
         if target is not None and found is None:
-            found = target
+            after = clauses[k + 1] if k + 1 < len(clauses) else []
+            found = _person_named(target, after, lex, cased) or target
         elif not is_route_free(clause, lex, nw):
             return None  # a route beside it: the parser reads the line
     return f"take this to {found}" if found else None
+
+
+_NAME_MAX = 3  # "Lieutenant Sam Okafor"
+
+
+def _person_named(target: str, after: list[Sym], lex: Lexicon, cased: dict[str, str]) -> str | None:
+    """The person an errand goes to when the target says who they are and then their name:
+    "my buddy Dwayne", "my student, Hugo", "the clerk, Mrs. Abernathy". The name is said
+    with capitals after a noun that is no place's ("the kitchen, Tom" is no apposition)."""
+    words = target.split()
+    j = len(words)
+    while j > 0 and words[j - 1][:1].isupper():
+        j -= 1
+    if 0 < j < len(words) and len(words) - j <= _NAME_MAX and _role(words[j - 1], lex):
+        return " ".join(words[j:])  # "my buddy Dwayne"
+    said = [s.text for s in after]
+    if not said or len(said) > _NAME_MAX or not _role(words[-1].lower(), lex):
+        return None
+    if not _capital(said[-1], cased) or not all(
+        _capital(w, cased) or w in lex.person_words for w in said
+    ):
+        return None
+    return " ".join(cased.get(w, w) for w in said)  # "to my student, Hugo"
+
+
+def _role(word: str, lex: Lexicon) -> bool:
+    """A word that may say who a person is ("buddy", "clerk", "owner"), not a place's noun
+    or a word of the name's own."""
+    places = lex.entrance_nouns | lex.path_nouns | lex.place_nouns | lex.goto_place_nouns
+    places = places | lex.personal_places | lex.furniture_nouns
+    return word.isalpha() and word.islower() and word not in places and word not in _NO_ROLE
+
+
+_NO_ROLE = frozenset({"the", "a", "an", "my", "our", "your", "his", "her", "their", "to"})
 
 
 _SAID_BEFORE = "\0"
@@ -47,8 +83,9 @@ def _target(
 ) -> str | None:
     said = [s.text for s in clause]
     k = 0
-    while k < len(said) and said[k] in nw.lead:
-        k += 1
+    lead = nw.lead | nw.asks | lex.courtesy_words
+    while k < len(said) and said[k] in lead:
+        k += 1  # "now", "kindly", "please", "could you"
     if k >= len(said):
         return None
     to = next((j for j in range(k + 1, len(said)) if said[j] in ew.markers), None)
@@ -62,8 +99,11 @@ def _target(
         return None  # "parcel for Priya": a thing for someone named
     if said[to + 1] in nw.phrase_words:
         return None  # "that's all for now", "this one is for me"
-    if any(s.cls not in _THING_CLASSES for s in clause[k + 1 : to]):
-        return None  # "go left to the kitchen": a step (or a verb) before "to"
+    if any(
+        s.cls not in _THING_CLASSES and not (s.cls == "VERB" and said[j - 1] in ew.determiners)
+        for j, s in enumerate(clause[k + 1 : to], start=k + 1)
+    ):
+        return None  # "go left to the kitchen": a step before "to"; "this pop" is a thing
     rest = clause[to + 1 :]
     name = place_name(rest, lex, any_tag=True)
     if name is None or name == "start":

@@ -16,7 +16,8 @@ from nlnav_cli.dialog.pending import AwaitingPlace, pending_place
 from nlnav_cli.dialog.reply import Kind, Plan
 from nlnav_cli.dialog.robot.driving import drive_plan, rcl_json
 from nlnav_cli.dialog.wordsets import PersonWords
-from nlnav_cli.language.clauses.blocks import symbolize
+from nlnav_cli.language.clauses.blocks import Sym, symbolize
+from nlnav_cli.language.names import place_name
 from nlnav_cli.language.text.lexicon import Lexicon
 from nlnav_cli.language.text.nlp import analyse, real_words, stop_words
 from nlnav_cli.language.text.normalize import normalize
@@ -35,29 +36,81 @@ def described(
 ) -> tuple[str, str] | None:
     """(where the person is, the rest of the line) when the line starts by saying where
     the person asked about is: "He's in the room right next door. Leave this room, ...",
-    "Anna is in the first examination room. Leave by the door on your right, ..."."""
-    first, *rest = _SENTENCE_END.split(text.strip(), maxsplit=1)
+    "Anna is in the first examination room. Leave by the door on your right, ...", "She is
+    sitting in the puja room.", "The navigator is in the torpedo room." (the rest empty)."""
+    first, rest = _first_sentence(text.strip(), titles)
     words = list(normalize(first, lex, stop_words(), real_words()).words)
     while words and words[-1] in (".", "!", "?", ";"):
         words.pop()
+    syms = list(symbolize(analyse(tuple(words)), lex)) if words else []
+    k = _who(syms, person, lex, pw, titles)
+    if k is None:
+        return None
+    while k < len(words) and words[k] in pw.links:
+        k += 1
+    k = _past_doing(syms, k, pw)
+    if k >= len(words) or words[k] not in pw.at or k + 1 >= len(words):
+        return None
+    where = [w for w in words[k + 1 :] if w not in (",", ":")]
+    while where and where[0] == "the":
+        where = where[1:]  # "in a meeting" keeps its article: no place's name
+    return (" ".join(where), rest) if where else None
+
+
+def _first_sentence(text: str, titles: frozenset[str]) -> tuple[str, str]:
+    """The first sentence and the rest; "Mrs. Abernathy is ..." does not end at "Mrs."."""
+    for m in _SENTENCE_END.finditer(text):
+        before = text[: m.start()].rstrip(".!?;").split()
+        if not before or before[-1].lower() not in titles:
+            return text[: m.start()], text[m.end() :]
+    return text, ""
+
+
+_OWNERS = frozenset({"the", "my", "our", "his", "her", "their", "your"})
+_ROLE_MAX = 2  # "my mother in law", "the head nurse"
+
+
+def _who(
+    syms: list[Sym], person: str, lex: Lexicon, pw: PersonWords, titles: frozenset[str]
+) -> int | None:
+    """Where the subject ends when it is the person asked about: their name (after any
+    title), "he"/"she", or who they are ("the navigator", "her ladyship", "my mum"), a
+    noun or two that is no place's ("the kitchen is at the end" is no person)."""
+    words = [s.text for s in syms]
     name = [w for w in person.lower().split() if w not in titles]
     k = 0
     while k < len(words) and words[k] in titles:
         k += 1
-    if words[k : k + len(name)] == name:
-        k += len(name)
-    elif k < len(words) and words[k] in pw.subjects:
-        k += 1
-    else:
-        return None
-    while k < len(words) and words[k] in pw.links:
-        k += 1
-    if k >= len(words) or words[k] not in pw.at or k + 1 >= len(words):
-        return None
-    where = [w for w in words[k + 1 :] if w not in (",", ":")]
-    while where and where[0] in ("the", "a", "an"):
-        where = where[1:]
-    return (" ".join(where), rest[0] if rest else "") if where else None
+    if name and words[k : k + len(name)] == name:
+        return k + len(name)
+    if k < len(words) and words[k] in pw.subjects:
+        return k + 1
+    k = 1 if words[:1] and words[0] in _OWNERS else 0
+    j = k
+    places = lex.place_nouns | lex.goto_place_nouns | lex.personal_places | lex.furniture_nouns
+    while j < len(syms) and j - k < _ROLE_MAX and syms[j].cls == "OTHER" and (
+        syms[j].value in ("NOUN", "PROPN") and words[j] not in places
+    ):
+        j += 1
+    return j if j > k and j < len(words) and words[j] in pw.links else None
+
+
+_DOING_MAX = 3  # "is taking tea in", "is just sitting in"
+
+
+def _past_doing(syms: list[Sym], k: int, pw: PersonWords) -> int:
+    """Past what the person is doing there, up to "in"/"at": "is sitting in", "is taking
+    tea in", "'s dahn in", "is up in". No step may be in it: a verb only as "-ing" after
+    the link ("is waiting at"), a direction only right before "in"."""
+    j = k
+    while j < len(syms) and j - k < _DOING_MAX and syms[j].text not in pw.at:
+        s = syms[j]
+        nxt = syms[j + 1].text if j + 1 < len(syms) else ""
+        doing = s.cls in ("OTHER", "FILL") or (s.cls == "VERB" and s.text.endswith("ing"))
+        if not (doing or (s.cls == "DIR" and nxt in pw.at)):
+            return k
+        j += 1
+    return j if j < len(syms) and syms[j].text in pw.at else k
 
 
 _COUNTED = frozenset({"SIDE", "ORD", "LAST", "NEXT", "CARD", "NUM", "MULT"})
@@ -68,6 +121,14 @@ def is_counted(where: str, lex: Lexicon) -> bool:
     it, with a side or a count; "the back room", "the big hallway" are not."""
     words = normalize(where, lex, stop_words(), real_words()).words
     return any(s.cls in _COUNTED for s in symbolize(analyse(tuple(words)), lex))
+
+
+def a_place(where: str, lex: Lexicon) -> bool:
+    """ "the puja room", "the break area": a place's name, not a route ("the third room on
+    the left") nor a state ("in a bad mood" is said with no article of a place)."""
+    words = normalize(where, lex, stop_words(), real_words()).words
+    syms = list(symbolize(analyse(tuple(words)), lex)) if words else []
+    return bool(syms) and not is_counted(where, lex) and place_name(syms, lex) is not None
 
 
 def person_asked(session: Session) -> str | None:
