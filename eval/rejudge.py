@@ -15,8 +15,8 @@ import json
 import sys
 from pathlib import Path
 
-from nlnav_cli.eval.corpus import load_corpus
-from nlnav_cli.eval.parse_only import judge_on_graph
+from nlnav_cli.eval.cases.corpus import load_corpus
+from nlnav_cli.eval.graph.parse_only import judge_on_graph
 
 
 def main(corpus: str, run: str, out: str | None = None) -> int:

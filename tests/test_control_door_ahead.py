@@ -11,7 +11,7 @@ import json
 
 import pytest
 
-from nlnav_cli.eval.symbolic import expected_outcome
+from nlnav_cli.eval.graph.symbolic import expected_outcome
 from nlnav_cli.rcl import parse_queue
 from nlnav_cli.sim.faults import Faults
 from nlnav_cli.sim.simulator import Simulator

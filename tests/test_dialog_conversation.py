@@ -12,7 +12,7 @@ from nlnav_cli.dialog.aliases import resolve
 from nlnav_cli.dialog.naming import naming_of
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import default_words, meta_of
-from nlnav_cli.eval.graph_rig import GraphRig
+from nlnav_cli.eval.graph.graph_rig import GraphRig
 from nlnav_cli.language.discourse.answers import place_answer
 from nlnav_cli.language.parser import parse
 from nlnav_cli.language.text.lexicon import load_lexicon

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from nlnav_cli.dialog.session import Session
-from nlnav_cli.eval.graph_rig import GraphRig
+from nlnav_cli.eval.graph.graph_rig import GraphRig
 
 
 def _session(world: str = "house", kb_path: Path | None = None) -> Session:

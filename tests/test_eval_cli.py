@@ -10,10 +10,10 @@ import pytest
 
 from nlnav_cli.cli import main
 from nlnav_cli.eval.bench_cmd import percentile
-from nlnav_cli.eval.plot import plot_groups, plotting_available
-from nlnav_cli.eval.report import Tally, summarize, to_json
-from nlnav_cli.eval.runner import CaseResult
-from nlnav_cli.eval.startup import time_to_prompt
+from nlnav_cli.eval.physics.runner import CaseResult
+from nlnav_cli.eval.reporting.plot import plot_groups, plotting_available
+from nlnav_cli.eval.reporting.report import Tally, summarize, to_json
+from nlnav_cli.eval.reporting.startup import time_to_prompt
 from nlnav_cli.eval.study import study_paths
 from nlnav_cli.rcl import Command
 

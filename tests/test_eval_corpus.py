@@ -7,10 +7,10 @@ from pathlib import Path
 
 import pytest
 
-from nlnav_cli.eval.corpus import WorldFacts, default_group, load_corpus, parse_corpus
-from nlnav_cli.eval.judge import collapse, question_for, verdict
-from nlnav_cli.eval.report import below, summarize
-from nlnav_cli.eval.runner import CaseResult, case_seed
+from nlnav_cli.eval.cases.corpus import WorldFacts, default_group, load_corpus, parse_corpus
+from nlnav_cli.eval.cases.judge import collapse, question_for, verdict
+from nlnav_cli.eval.physics.runner import CaseResult, case_seed
+from nlnav_cli.eval.reporting.report import below, summarize
 
 ROOT = Path(__file__).resolve().parents[1]
 HOUSE = WorldFacts(

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from nlnav_cli.eval import corpus_physics
+from nlnav_cli.eval.physics import corpus_physics
 from nlnav_cli.language.parser import parse
 
 CASES = [

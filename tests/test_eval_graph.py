@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from nlnav_cli.eval.route_graph import KINDS, Leg, Opening, RouteGraph, graph_for
+from nlnav_cli.eval.graph.route_graph import KINDS, Leg, Opening, RouteGraph, graph_for
 from nlnav_cli.sim.world import shipped_worlds
 
 WORLDS = Path(__file__).parent / "worlds"
@@ -136,7 +136,7 @@ def test_every_leg_of_every_world_is_well_formed(world: str) -> None:
 
 
 def test_what_turning_into_each_opening_leads_to() -> None:
-    from nlnav_cli.eval.symbolic import turn_into
+    from nlnav_cli.eval.graph.symbolic import turn_into
 
     g = graph_for("house")
     leg = g.leg(0.6, 0.6, 1)

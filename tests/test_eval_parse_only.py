@@ -9,8 +9,8 @@ from types import SimpleNamespace
 import pytest
 
 from nlnav_cli.cli import main
+from nlnav_cli.eval.cases.dialogs import Turn
 from nlnav_cli.eval.dialog_run import score_turn
-from nlnav_cli.eval.dialogs import Turn
 from nlnav_cli.language.parser import parse, parse_many
 
 DIALOGS = Path(__file__).parent / "data" / "dialogs_small.jsonl"
@@ -145,7 +145,7 @@ def test_corpus_physics_drives_each_distinct_queue_once(
 ) -> None:
     """Physics itself is stubbed here: the point is the bookkeeping (one drive per distinct
     queue, a cache that resumes, verdicts as the study runner gives them)."""
-    from nlnav_cli.eval import corpus_physics
+    from nlnav_cli.eval.physics import corpus_physics
 
     driven: list[str] = []
 

@@ -15,10 +15,10 @@ from nlnav_cli.control.doorway import find_doorway, in_hallway
 from nlnav_cli.control.geometry import base_points
 from nlnav_cli.control.openings import DOOR, HALL, KindEvidence
 from nlnav_cli.control.params import ControlParams
-from nlnav_cli.eval import exits
-from nlnav_cli.eval.random_worlds import agrees, reaches, run_cases
-from nlnav_cli.eval.route_graph import graph_for
-from nlnav_cli.eval.symbolic import expected_outcome
+from nlnav_cli.eval.graph import exits
+from nlnav_cli.eval.graph.route_graph import graph_for
+from nlnav_cli.eval.graph.symbolic import expected_outcome
+from nlnav_cli.eval.physics.random_worlds import agrees, reaches, run_cases
 from nlnav_cli.sim.faults import Faults
 from nlnav_cli.sim.interfaces import Twist
 from nlnav_cli.sim.simulator import Simulator

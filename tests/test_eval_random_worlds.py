@@ -10,9 +10,16 @@ import functools
 
 import pytest
 
-from nlnav_cli.eval.random_worlds import BODIES, agrees, catalogue, planned, reaches, run_world
-from nlnav_cli.eval.route_graph import graph_for
-from nlnav_cli.eval.symbolic import expected_outcome
+from nlnav_cli.eval.graph.route_graph import graph_for
+from nlnav_cli.eval.graph.symbolic import expected_outcome
+from nlnav_cli.eval.physics.random_worlds import (
+    BODIES,
+    agrees,
+    catalogue,
+    planned,
+    reaches,
+    run_world,
+)
 from nlnav_cli.sim.world import World, parse_world
 from nlnav_cli.sim.worldgen import generate
 
@@ -108,7 +115,7 @@ def test_physics_reaches_the_oracle_s_region_on_a_small_sample() -> None:
     by_seed: dict[int, list[tuple[str, list[list[object]]]]] = {}
     for seed, pose, queue in PHYSICS_CASES:
         by_seed.setdefault(seed, []).append((pose, queue))
-    from nlnav_cli.eval import random_worlds
+    from nlnav_cli.eval.physics import random_worlds
     from nlnav_cli.sim.faults import Faults
 
     for seed, cases in by_seed.items():

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from nlnav_cli.control.contracts import RobotState
-from nlnav_cli.eval.symbolic import DictPlaces, expected_outcome
+from nlnav_cli.eval.graph.symbolic import DictPlaces, expected_outcome
 from nlnav_cli.sim.robots import robot_limits
 
 WORLDS = Path(__file__).parent / "worlds"
@@ -129,7 +129,7 @@ space den 1.9 2.0 5.0 5.0
 door 1.8 2.5 1.9 4.15
 pose start 0.9 0.5 90
 """
-    from nlnav_cli.eval.route_graph import RouteGraph
+    from nlnav_cli.eval.graph.route_graph import RouteGraph
     from nlnav_cli.sim.world import parse_world
 
     w = parse_world(text, "corner")
@@ -341,8 +341,8 @@ def test_a_count_after_turning_into_a_room_does_not_count_the_room_itself(
 def test_every_generated_queue_ends_on_free_floor_with_a_known_outcome(world: str) -> None:
     """The oracle's sample of queues (every command, both sides) never crashes, and every
     run ends Ready or with a catalogue failure, the robot on free floor."""
-    from nlnav_cli.eval.rcl_agreement import generated_cases
-    from nlnav_cli.eval.route_graph import graph_for
+    from nlnav_cli.eval.graph.route_graph import graph_for
+    from nlnav_cli.eval.physics.rcl_agreement import generated_cases
     from nlnav_cli.messages import say
 
     g = graph_for(world)

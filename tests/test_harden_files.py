@@ -13,7 +13,7 @@ from typing import Any
 import pytest
 
 from nlnav_cli.dialog.kb import KbError, KnowledgeBase, read_places_file
-from nlnav_cli.eval.corpus import load_corpus, parse_corpus
+from nlnav_cli.eval.cases.corpus import load_corpus, parse_corpus
 from nlnav_cli.files import FileRefused, read_bytes
 from nlnav_cli.safe_text import clean
 from nlnav_cli.sim.world import WorldError, load_world

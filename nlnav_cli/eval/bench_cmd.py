@@ -24,8 +24,8 @@ from typing import Any
 from rich.console import Console
 from rich.table import Table
 
-from nlnav_cli.eval.corpus import Case, load_corpus
-from nlnav_cli.eval.startup import time_to_prompt
+from nlnav_cli.eval.cases.corpus import Case, load_corpus
+from nlnav_cli.eval.reporting.startup import time_to_prompt
 from nlnav_cli.paths import PACKAGE_DIR
 
 EVAL_SLICE_STRIDE = 8  # every 8th case of each corpus file: a fixed, mixed slice
@@ -250,7 +250,7 @@ def mapping_available() -> bool:
 
 
 def measure_eval(cases: list[Case], jobs: int) -> dict[str, float]:
-    from nlnav_cli.eval.runner import RunConfig, run_cases
+    from nlnav_cli.eval.physics.runner import RunConfig, run_cases
 
     chosen = cases[::EVAL_SLICE_STRIDE]
     t0 = time.perf_counter()
@@ -324,7 +324,7 @@ def measure_memory(cases: list[Case], drives: int) -> dict[str, float]:
     transcript and of eval --jobs 2 over the eval slice; growth over ``drives`` drives."""
     import tempfile
 
-    from nlnav_cli.eval import memory
+    from nlnav_cli.eval.reporting import memory
 
     transcript = PACKAGE_DIR.parent / "transcripts" / "study_paths.txt"
     fig = {"mem_chat_peak_mb": memory.chat_peak_mb(sys.executable, transcript)}

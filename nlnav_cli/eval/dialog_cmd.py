@@ -11,8 +11,8 @@ from rich.console import Console
 from rich.table import Table
 from rich.text import Text
 
+from nlnav_cli.eval.cases.dialogs import load_dialogs
 from nlnav_cli.eval.dialog_run import DialogResult, run_dialogs
-from nlnav_cli.eval.dialogs import load_dialogs
 from nlnav_cli.messages import say
 
 

@@ -15,7 +15,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from nlnav_cli.eval.dialogs import Dialog, Turn
+from nlnav_cli.eval.cases.dialogs import Dialog, Turn
 
 MOVED_M = 0.05  # the robot moved if it ended this far from where the turn began
 TURNED_RAD = math.radians(20.0)
@@ -79,7 +79,7 @@ def score_turn(turn: Turn, before: dict[str, Any], after: dict[str, Any], reply:
 
 def run_dialog(dialog: Dialog, *, physics: bool = False, robot: str = "waffle_pi") -> DialogResult:
     from nlnav_cli.dialog.session import Session
-    from nlnav_cli.eval.graph_rig import GraphRig
+    from nlnav_cli.eval.graph.graph_rig import GraphRig
 
     t0 = time.perf_counter()
     rig = None if physics else GraphRig(dialog.world, dialog.start, robot)

@@ -18,9 +18,9 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
 from nlnav_cli.cli_common import add_fault_arguments, add_robot_arguments, faults_from_args
-from nlnav_cli.eval.corpus import load_corpus
-from nlnav_cli.eval.report import TEXT_MAX_CHARS, below, render, summarize, to_json
-from nlnav_cli.eval.runner import CaseResult, RunConfig, run_cases
+from nlnav_cli.eval.cases.corpus import load_corpus
+from nlnav_cli.eval.physics.runner import CaseResult, RunConfig, run_cases
+from nlnav_cli.eval.reporting.report import TEXT_MAX_CHARS, below, render, summarize, to_json
 from nlnav_cli.messages import say
 from nlnav_cli.safe_text import clean
 
@@ -79,7 +79,7 @@ def register(subparsers: Any) -> None:
         help="for a dialog corpus: drive the simulated robot too (slow); default: the graph",
     )
     p.set_defaults(func=run)
-    from nlnav_cli.eval import faults_table
+    from nlnav_cli.eval.physics import faults_table
 
     faults_table.register(subparsers)
 
@@ -103,12 +103,12 @@ def run(args: argparse.Namespace) -> int:
     if args.max_sim_s <= 0:
         return _bad("--max-sim-s must be above 0")
     if args.plot is not None:
-        from nlnav_cli.eval.plot import plotting_available
+        from nlnav_cli.eval.reporting.plot import plotting_available
 
         if not plotting_available():
             return _bad(say("eval.no_plot"))
     path = str(args.file)
-    from nlnav_cli.eval.dialogs import is_dialog_file
+    from nlnav_cli.eval.cases.dialogs import is_dialog_file
 
     if is_dialog_file(args.file):
         from nlnav_cli.eval.dialog_cmd import run_dialogs_cmd
@@ -165,7 +165,7 @@ def run(args: argparse.Namespace) -> int:
     else:
         render(out, results, summary, path)
     if args.plot is not None:
-        from nlnav_cli.eval.plot import plot_groups
+        from nlnav_cli.eval.reporting.plot import plot_groups
 
         plot_groups(summary, args.plot, title=Path(path).name)
         print(say("eval.plot_saved", path=args.plot), file=sys.stderr)

@@ -10,10 +10,10 @@ from collections.abc import Sequence
 from rich.console import Console
 from rich.text import Text
 
-from nlnav_cli.eval.agreement import Agreement, compare, load_physics
-from nlnav_cli.eval.corpus import Case, CorpusError
-from nlnav_cli.eval.parse_only import Throughput, run_parse_only
-from nlnav_cli.eval.report import below, render, summarize, to_json
+from nlnav_cli.eval.cases.corpus import Case, CorpusError
+from nlnav_cli.eval.graph.parse_only import Throughput, run_parse_only
+from nlnav_cli.eval.physics.agreement import Agreement, compare, load_physics
+from nlnav_cli.eval.reporting.report import below, render, summarize, to_json
 from nlnav_cli.messages import say
 
 

@@ -109,7 +109,7 @@ def cases() -> list[Case]:
 
 def _run_cases(setting: str, seed: int) -> tuple[int, int, list[str]]:
     from nlnav_cli.control.executor import Executor
-    from nlnav_cli.eval.judge import collapse
+    from nlnav_cli.eval.cases.judge import collapse
     from nlnav_cli.rcl import command_from_json
     from nlnav_cli.sim.simulator import Simulator
 
@@ -362,7 +362,7 @@ def world_tasks() -> list[dict[str, Any]]:
 
 def _run_world_task(task: dict[str, Any]) -> tuple[bool, str]:
     from nlnav_cli.control.executor import Executor
-    from nlnav_cli.eval.judge import collapse
+    from nlnav_cli.eval.cases.judge import collapse
     from nlnav_cli.rcl import RclError, command_from_json
     from nlnav_cli.sim.simulator import Simulator
 

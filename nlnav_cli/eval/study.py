@@ -12,7 +12,7 @@ import time
 from dataclasses import dataclass
 from typing import Any
 
-from nlnav_cli.eval.judge import collapse, verdict
+from nlnav_cli.eval.cases.judge import collapse, verdict
 from nlnav_cli.paths import DATA_DIR
 from nlnav_cli.rcl import Command, command_from_json
 from nlnav_cli.sim.interfaces import wrap_angle

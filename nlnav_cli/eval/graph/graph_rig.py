@@ -13,8 +13,8 @@ from collections.abc import Iterable
 from typing import Any
 
 from nlnav_cli.control.contracts import Failure, PlaceBook, RobotState, RunResult
-from nlnav_cli.eval.route_graph import graph_for
-from nlnav_cli.eval.symbolic import GraphRobot, Outcome, SymbolicExecutor
+from nlnav_cli.eval.graph.route_graph import graph_for
+from nlnav_cli.eval.graph.symbolic import GraphRobot, Outcome, SymbolicExecutor
 from nlnav_cli.rcl import Command
 from nlnav_cli.sim.faults import Faults
 from nlnav_cli.sim.interfaces import Pose2D

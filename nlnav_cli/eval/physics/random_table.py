@@ -14,7 +14,7 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
-from nlnav_cli.eval.random_worlds import MAX_SIM_S, agrees, reaches, run_campaign
+from nlnav_cli.eval.physics.random_worlds import MAX_SIM_S, agrees, reaches, run_campaign
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -114,14 +114,14 @@ def failure_lines(s: dict[str, Any]) -> list[str]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from nlnav_cli.eval.faults_table import LEVELS
+    from nlnav_cli.eval.physics.faults_table import LEVELS
 
     if args.load is not None:
         text = args.load.read_text(encoding="utf-8")
         rows = [json.loads(line) for line in text.splitlines() if line.strip()]
         note = f"Loaded from {args.load}."
         if args.rejudge:
-            from nlnav_cli.eval.random_worlds import rejudge
+            from nlnav_cli.eval.physics.random_worlds import rejudge
 
             rows = rejudge(rows)
             note += " Oracle asked again."

@@ -14,7 +14,7 @@ from collections import deque
 import numpy as np
 
 from nlnav_cli.control.params import ControlParams
-from nlnav_cli.eval.floor import RES_M
+from nlnav_cli.eval.graph.floor import RES_M
 
 LIDAR_RANGE_M = 3.5
 SWEEP_M = 0.05  # distance driven between two lidar sweeps at cruise speed (0.26 m/s, 5 Hz)

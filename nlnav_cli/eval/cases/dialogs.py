@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from nlnav_cli.eval.corpus import CorpusError, WorldLookup, json_lines, world_lookup_from_sim
+from nlnav_cli.eval.cases.corpus import CorpusError, WorldLookup, json_lines, world_lookup_from_sim
 from nlnav_cli.files import MAX_CORPUS_BYTES, read_text
 
 SPECIAL = ("ask", "stay")

@@ -24,8 +24,8 @@ import numpy as np
 
 from nlnav_cli.control.hall import ACROSS_M, JAMB_OUT_M
 from nlnav_cli.control.params import ControlParams
-from nlnav_cli.eval.floor import RES_M, Floor, FloorView, build_floor
-from nlnav_cli.eval.side_counter import LIDAR_RANGE_M, SWEEP_M, count_openings
+from nlnav_cli.eval.graph.floor import RES_M, Floor, FloorView, build_floor
+from nlnav_cli.eval.graph.side_counter import LIDAR_RANGE_M, SWEEP_M, count_openings
 from nlnav_cli.sim.interfaces import RobotLimits
 from nlnav_cli.sim.robots import robot_limits
 from nlnav_cli.sim.world import World, load_world
@@ -291,7 +291,7 @@ class RouteGraph:
 
     def rooms(self) -> dict[str, list[tuple[str, float]]]:
         """Each room (a region that is not a hallway) and its ways out: (kind, width_m)."""
-        from nlnav_cli.eval.exits import room_exits
+        from nlnav_cli.eval.graph.exits import room_exits
 
         return {
             r: [(e.kind, e.width_m) for e in room_exits(self, r)]

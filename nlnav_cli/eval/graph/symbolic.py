@@ -32,13 +32,13 @@ from nlnav_cli.control.behaviours.junction import INTO_M
 from nlnav_cli.control.contracts import Failure, PlaceBook, RobotState, RunResult
 from nlnav_cli.control.counting import CORNER_BEHIND_M
 from nlnav_cli.control.drive import SHORT_TOLERANCE_M
-from nlnav_cli.eval.exits import in_hallway, nearest_exit
-from nlnav_cli.eval.floor import heading_index
-from nlnav_cli.eval.goto import path_between
-from nlnav_cli.eval.graph_robot import GraphRobot, Landing, turn_into  # noqa: F401 (API)
-from nlnav_cli.eval.places import MemoryPlaces
-from nlnav_cli.eval.route_graph import Leg, Opening, graph_for
-from nlnav_cli.eval.side_counter import LIDAR_RANGE_M
+from nlnav_cli.eval.cases.places import MemoryPlaces
+from nlnav_cli.eval.graph.exits import in_hallway, nearest_exit
+from nlnav_cli.eval.graph.floor import heading_index
+from nlnav_cli.eval.graph.goto import path_between
+from nlnav_cli.eval.graph.graph_robot import GraphRobot, Landing, turn_into  # noqa: F401 (API)
+from nlnav_cli.eval.graph.route_graph import Leg, Opening, graph_for
+from nlnav_cli.eval.graph.side_counter import LIDAR_RANGE_M
 from nlnav_cli.messages import ordinal
 from nlnav_cli.rcl import Command, command_from_json
 from nlnav_cli.sim.interfaces import Pose2D

@@ -15,11 +15,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from nlnav_cli.control.doorway import HALL_KEEPS, HALL_LONG_M, HALL_OPEN_M
-from nlnav_cli.eval.floor import RES_M
-from nlnav_cli.eval.side_counter import LIDAR_RANGE_M
+from nlnav_cli.eval.graph.floor import RES_M
+from nlnav_cli.eval.graph.side_counter import LIDAR_RANGE_M
 
 if TYPE_CHECKING:
-    from nlnav_cli.eval.route_graph import RouteGraph
+    from nlnav_cli.eval.graph.route_graph import RouteGraph
 
 
 @dataclass(frozen=True)

@@ -18,8 +18,8 @@ from nlnav_cli.control.counting import (
     enter_cap_m,
 )
 from nlnav_cli.control.doorway import HALL_MAX_M, WALL_HALF_M
-from nlnav_cli.eval.floor import heading_index, heading_yaw
-from nlnav_cli.eval.route_graph import Leg, Opening, RouteGraph
+from nlnav_cli.eval.graph.floor import heading_index, heading_yaw
+from nlnav_cli.eval.graph.route_graph import Leg, Opening, RouteGraph
 from nlnav_cli.sim.interfaces import Pose2D
 
 

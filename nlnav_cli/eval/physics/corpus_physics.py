@@ -7,7 +7,7 @@ once (kept in a JSON-lines cache, so a stopped run resumes), and writes for
 each corpus the file ``--compare-physics`` reads, judged as the study runner
 judges (``judge.verdict``; a case the chat would ask about first is a Question).
 
-    python -m nlnav_cli.eval.corpus_physics eval/*.jsonl --cache /tmp/q.jsonl --out /tmp
+    python -m nlnav_cli.eval.physics.corpus_physics eval/*.jsonl --cache /tmp/q.jsonl --out /tmp
     nlnav eval eval/office.jsonl --compare-physics /tmp/office.physics.json
 
 Large corpora (the independent rounds have 400-600 distinct queues each, about
@@ -22,7 +22,7 @@ corpus, what ``--compare-physics`` prints (the cases physics passes, how many of
 them the graph passes too, and the cases only the graph passes), and each
 distinct queue whose outcome differs once, with how many cases it carries:
 
-    python -m nlnav_cli.eval.corpus_physics eval/independent/round*/directions_test.jsonl \
+    python -m nlnav_cli.eval.physics.corpus_physics eval/independent/round*/directions_test.jsonl \
         --cache /tmp/q.jsonl --out /tmp/phys --limit 300 --agree
 
 Corpora with the same file name (``round3/directions_test.jsonl``, ...) are
@@ -39,9 +39,9 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from nlnav_cli.eval.corpus import load_corpus
-from nlnav_cli.eval.judge import question_for, verdict
-from nlnav_cli.eval.rcl_agreement import run_physics
+from nlnav_cli.eval.cases.corpus import load_corpus
+from nlnav_cli.eval.cases.judge import question_for, verdict
+from nlnav_cli.eval.physics.rcl_agreement import run_physics
 
 
 def _key(world: str, start: str, rcl: Any) -> str:
@@ -161,8 +161,8 @@ def _agree(
     done: dict[str, dict[str, Any]],
 ) -> None:
     """Both directions of disagreement on the judged cases, then each differing queue once."""
-    from nlnav_cli.eval.agreement import compare
-    from nlnav_cli.eval.parse_only import judge_on_graph
+    from nlnav_cli.eval.graph.parse_only import judge_on_graph
+    from nlnav_cli.eval.physics.agreement import compare
 
     judged = [(c, p) for c, p in zip(cases, parsed, strict=True) if c.id in physics]
     graph = [judge_on_graph(c, p) for c, p in judged]

@@ -18,9 +18,9 @@ from typing import Any
 
 import numpy as np
 
-from nlnav_cli.eval.corpus import Case
-from nlnav_cli.eval.judge import collapse, question_for, verdict
-from nlnav_cli.eval.places import MemoryPlaces
+from nlnav_cli.eval.cases.corpus import Case
+from nlnav_cli.eval.cases.judge import collapse, question_for, verdict
+from nlnav_cli.eval.cases.places import MemoryPlaces
 from nlnav_cli.messages import say
 from nlnav_cli.sim.faults import Faults
 

@@ -1,4 +1,4 @@
-"""How honest the physics is at its speed settings: ``python -m nlnav_cli.eval.physics_check``.
+"""How honest the physics is at its speed settings: ``-m nlnav_cli.eval.physics.physics_check``.
 
 The step rate and the contact settings of ``sim/`` trade precision for speed; this
 prints the figures the choice was made on, from the truth side: drift of a straight

@@ -8,7 +8,7 @@ from __future__ import annotations
 import importlib.util
 from pathlib import Path
 
-from nlnav_cli.eval.report import Summary
+from nlnav_cli.eval.reporting.report import Summary
 
 
 def plotting_available() -> bool:

@@ -14,10 +14,10 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from nlnav_cli.eval.corpus import Case
-from nlnav_cli.eval.judge import question_for, verdict
-from nlnav_cli.eval.runner import CaseResult
-from nlnav_cli.eval.symbolic import expected_outcome
+from nlnav_cli.eval.cases.corpus import Case
+from nlnav_cli.eval.cases.judge import question_for, verdict
+from nlnav_cli.eval.graph.symbolic import expected_outcome
+from nlnav_cli.eval.physics.runner import CaseResult
 from nlnav_cli.messages import say
 
 

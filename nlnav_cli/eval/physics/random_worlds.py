@@ -22,7 +22,7 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import Any
 
-from nlnav_cli.eval.rcl_agreement import BODIES, FROM_ROOM
+from nlnav_cli.eval.physics.rcl_agreement import BODIES, FROM_ROOM
 from nlnav_cli.sim.faults import Faults
 
 PREFIX_NAMES = ("turn_around", "exit+left", "exit+right")
@@ -51,7 +51,7 @@ def skeleton_kind(text: str) -> str:
 
 def catalogue(world: Any) -> list[Planned]:
     """Every (pose, prefix, body) of a loaded world, in a fixed order."""
-    from nlnav_cli.eval.route_graph import graph_for
+    from nlnav_cli.eval.graph.route_graph import graph_for
 
     g = graph_for(world)
     out: list[Planned] = []
@@ -99,9 +99,9 @@ def run_cases(
 ) -> list[dict[str, Any]]:
     """(pose, queue) runs on one generated world, in order: one Simulator, reset to each pose."""
     from nlnav_cli.control.executor import Executor
-    from nlnav_cli.eval.judge import collapse
-    from nlnav_cli.eval.places import MemoryPlaces
-    from nlnav_cli.eval.symbolic import expected_outcome
+    from nlnav_cli.eval.cases.judge import collapse
+    from nlnav_cli.eval.cases.places import MemoryPlaces
+    from nlnav_cli.eval.graph.symbolic import expected_outcome
     from nlnav_cli.rcl import command_from_json
     from nlnav_cli.sim.simulator import Simulator
     from nlnav_cli.sim.world import parse_world
@@ -143,7 +143,7 @@ def run_cases(
 
 def rejudge(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
     """Saved runs with the oracle's side computed again (physics as saved)."""
-    from nlnav_cli.eval.symbolic import expected_outcome
+    from nlnav_cli.eval.graph.symbolic import expected_outcome
     from nlnav_cli.sim.world import parse_world
 
     worlds: dict[int, Any] = {}

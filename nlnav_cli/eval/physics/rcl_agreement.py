@@ -1,8 +1,8 @@
 """Generated RCL cases run both ways: physics and the route graph, and how often they agree.
 
-    python -m nlnav_cli.eval.rcl_agreement --jobs 2 --save /tmp/rcl_physics.jsonl
-    python -m nlnav_cli.eval.rcl_agreement --load /tmp/rcl_physics.jsonl  # graph side only
-    python -m nlnav_cli.eval.rcl_agreement --jobs 1 --only cross_junction --world apartment
+    python -m nlnav_cli.eval.physics.rcl_agreement --jobs 2 --save /tmp/rcl_physics.jsonl
+    python -m nlnav_cli.eval.physics.rcl_agreement --load /tmp/rcl_physics.jsonl  # graph side only
+    python -m nlnav_cli.eval.physics.rcl_agreement --jobs 1 --only cross_junction --world apartment
 
 Every named pose of each world gets the same queues: each command with small
 counts on both sides, after the moves that get a robot out of where it stands
@@ -22,7 +22,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from nlnav_cli.eval.judge import collapse
+from nlnav_cli.eval.cases.judge import collapse
 
 BODIES: tuple[tuple[list[Any], ...], ...] = (
     (["count_left", 1],), (["count_left", 2],), (["count_right", 1],), (["count_right", 2],),
@@ -38,7 +38,7 @@ FROM_ROOM = ([["turn_around"]], [["exit_room"], ["turn_left"]], [["exit_room"], 
 
 
 def generated_cases(world: str) -> list[dict[str, Any]]:
-    from nlnav_cli.eval.route_graph import graph_for
+    from nlnav_cli.eval.graph.route_graph import graph_for
 
     g = graph_for(world)
     out = []
@@ -60,7 +60,7 @@ def _physics(case: dict[str, Any]) -> dict[str, Any]:
     """One queue on the simulator, as the study runner drives it (a fresh executor with an
     empty place book, one simulator per world reset to the start; no faults: no random draw)."""
     from nlnav_cli.control.executor import Executor
-    from nlnav_cli.eval.places import MemoryPlaces
+    from nlnav_cli.eval.cases.places import MemoryPlaces
     from nlnav_cli.rcl import command_from_json
     from nlnav_cli.sim.simulator import Simulator
 
@@ -116,7 +116,7 @@ def interleaved(cases: list[dict[str, Any]]) -> list[dict[str, Any]]:
 
 
 def graph_side(case: dict[str, Any], today: bool) -> dict[str, Any]:
-    from nlnav_cli.eval.symbolic import expected_outcome
+    from nlnav_cli.eval.graph.symbolic import expected_outcome
 
     o = expected_outcome(case["world"], case["start"], case["queue"], today=today)
     return {"status": str(o.status), "final_region": o.final_region, "regions": list(o.regions),

@@ -13,10 +13,10 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from nlnav_cli.eval.floor import RES_M
+from nlnav_cli.eval.graph.floor import RES_M
 
 if TYPE_CHECKING:
-    from nlnav_cli.eval.route_graph import RouteGraph
+    from nlnav_cli.eval.graph.route_graph import RouteGraph
 
 COARSE = 4  # raster cells per search cell (10 cm)
 

@@ -16,8 +16,8 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-from nlnav_cli.eval.corpus import Case, load_corpus
-from nlnav_cli.eval.runner import CaseRunner, RunConfig
+from nlnav_cli.eval.cases.corpus import Case, load_corpus
+from nlnav_cli.eval.physics.runner import CaseRunner, RunConfig
 from nlnav_cli.paths import PACKAGE_DIR
 from nlnav_cli.sim.faults import Faults
 
@@ -142,14 +142,14 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--corpus", type=Path, default=PACKAGE_DIR.parent / "eval")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     p.add_argument("--no-corpus", action="store_true", help="only the RCL study paths")
-    from nlnav_cli.eval import random_table
+    from nlnav_cli.eval.physics import random_table
 
     random_table.add_arguments(p)
 
 
 def run(args: argparse.Namespace) -> int:
     if args.random is not None or args.load is not None:
-        from nlnav_cli.eval import random_table
+        from nlnav_cli.eval.physics import random_table
 
         return random_table.run(args)
     if args.seeds < 1 or args.stride < 1 or args.jobs < 1:
@@ -181,7 +181,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m nlnav_cli.eval.faults_table")
+    p = argparse.ArgumentParser(prog="python -m nlnav_cli.eval.physics.faults_table")
     add_arguments(p)
     return run(p.parse_args(argv))
 
