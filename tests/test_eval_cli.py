@@ -10,7 +10,7 @@ import pytest
 
 from nlnav_cli.cli import main
 from nlnav_cli.eval.bench_cmd import percentile
-from nlnav_cli.eval.physics.runner import CaseResult
+from nlnav_cli.eval.cases.result import CaseResult
 from nlnav_cli.eval.reporting.plot import plot_groups, plotting_available
 from nlnav_cli.eval.reporting.report import Tally, summarize, to_json
 from nlnav_cli.eval.reporting.startup import time_to_prompt

@@ -9,7 +9,8 @@ import pytest
 
 from nlnav_cli.eval.cases.corpus import WorldFacts, default_group, load_corpus, parse_corpus
 from nlnav_cli.eval.cases.judge import collapse, question_for, verdict
-from nlnav_cli.eval.physics.runner import CaseResult, case_seed
+from nlnav_cli.eval.cases.result import CaseResult
+from nlnav_cli.eval.physics.runner import case_seed
 from nlnav_cli.eval.reporting.report import below, summarize
 
 ROOT = Path(__file__).resolve().parents[1]

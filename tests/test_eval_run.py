@@ -15,7 +15,8 @@ import pytest
 
 from nlnav_cli.cli import main
 from nlnav_cli.eval.cases.corpus import load_corpus
-from nlnav_cli.eval.physics.runner import CaseResult, RunConfig, run_cases
+from nlnav_cli.eval.cases.result import CaseResult
+from nlnav_cli.eval.physics.runner import RunConfig, run_cases
 from nlnav_cli.eval.reporting.report import summarize
 from nlnav_cli.language.parser import parse_many
 from nlnav_cli.rcl import queue_to_json

@@ -19,7 +19,8 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 
 from nlnav_cli.cli_common import add_fault_arguments, add_robot_arguments, faults_from_args
 from nlnav_cli.eval.cases.corpus import load_corpus
-from nlnav_cli.eval.physics.runner import CaseResult, RunConfig, run_cases
+from nlnav_cli.eval.cases.result import CaseResult
+from nlnav_cli.eval.physics.runner import RunConfig, run_cases
 from nlnav_cli.eval.reporting.report import TEXT_MAX_CHARS, below, render, summarize, to_json
 from nlnav_cli.messages import say
 from nlnav_cli.safe_text import clean

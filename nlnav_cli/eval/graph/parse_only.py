@@ -16,8 +16,8 @@ from dataclasses import dataclass
 
 from nlnav_cli.eval.cases.corpus import Case
 from nlnav_cli.eval.cases.judge import question_for, verdict
+from nlnav_cli.eval.cases.result import CaseResult
 from nlnav_cli.eval.graph.symbolic import expected_outcome
-from nlnav_cli.eval.physics.runner import CaseResult
 from nlnav_cli.messages import say
 
 

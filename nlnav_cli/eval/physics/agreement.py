@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from nlnav_cli.eval.physics.runner import CaseResult
+from nlnav_cli.eval.cases.result import CaseResult
 
 
 @dataclass(frozen=True)

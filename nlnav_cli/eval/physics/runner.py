@@ -21,6 +21,7 @@ import numpy as np
 from nlnav_cli.eval.cases.corpus import Case
 from nlnav_cli.eval.cases.judge import collapse, question_for, verdict
 from nlnav_cli.eval.cases.places import MemoryPlaces
+from nlnav_cli.eval.cases.result import CaseResult
 from nlnav_cli.messages import say
 from nlnav_cli.sim.faults import Faults
 
@@ -31,39 +32,6 @@ class RunConfig:
     seed: int = 0
     faults: Faults = field(default_factory=Faults)
     max_sim_s: float = 900.0  # a case still driving after this long is stopped and failed
-
-
-@dataclass(frozen=True)
-class CaseResult:
-    id: str
-    group: str
-    text: str
-    ok: bool
-    reason: str | None
-    final_region: str | None
-    regions: tuple[str, ...]
-    status: str  # Ready, Error, or "Question" when the chat would have asked first
-    rcl: tuple[tuple[Any, ...], ...]
-    frames: tuple[dict[str, Any], ...]
-    collisions: int
-    sim_time_s: float
-    wall_time_s: float
-
-    def to_json(self) -> dict[str, Any]:
-        return {
-            "id": self.id,
-            "group": self.group,
-            "text": self.text,
-            "ok": self.ok,
-            "reason": self.reason,
-            "final_region": self.final_region,
-            "regions": list(self.regions),
-            "status": self.status,
-            "rcl": [list(c) for c in self.rcl],
-            "frames": list(self.frames),
-            "collisions": self.collisions,
-            "sim_time_s": round(self.sim_time_s, 3),
-        }
 
 
 def case_seed(run_seed: int, index: int) -> int:

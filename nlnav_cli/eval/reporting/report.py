@@ -12,7 +12,7 @@ from rich.table import Table
 from rich.text import Text
 
 from nlnav_cli.eval.cases.corpus import CorpusError
-from nlnav_cli.eval.physics.runner import CaseResult
+from nlnav_cli.eval.cases.result import CaseResult
 from nlnav_cli.safe_text import clean
 
 # The table shows a case, not a file: a 100 KB direction is cut, with its length said.
