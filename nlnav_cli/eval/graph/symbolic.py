@@ -17,6 +17,9 @@ corner), or through the doorway straight ahead when the hallway ends in one
 first (into the room, ``enter_extra_m`` past the wall line, as a count enters),
 and a wide doorless opening is a way out of a room.
 
+What the scan would show around the robot beyond the legs (a doorway across the lane,
+furniture, the line behind it) is read in ``surroundings.py``.
+
 ``expected_outcome(world, start, queue)`` is the oracle for generated worlds.
 """
 
@@ -26,11 +29,8 @@ import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
-import numpy as np
-
 from nlnav_cli.control.behaviours.junction import INTO_M
 from nlnav_cli.control.contracts import Failure, PlaceBook, RobotState, RunResult
-from nlnav_cli.control.counting import CORNER_BEHIND_M
 from nlnav_cli.control.drive import SHORT_TOLERANCE_M
 from nlnav_cli.eval.cases.places import MemoryPlaces
 from nlnav_cli.eval.graph.exits import in_hallway, nearest_exit
@@ -38,7 +38,17 @@ from nlnav_cli.eval.graph.floor import heading_index
 from nlnav_cli.eval.graph.goto import path_between
 from nlnav_cli.eval.graph.graph_robot import GraphRobot, Landing, turn_into  # noqa: F401 (API)
 from nlnav_cli.eval.graph.route_graph import Leg, Opening, graph_for
-from nlnav_cli.eval.graph.side_counter import LIDAR_RANGE_M
+from nlnav_cli.eval.graph.surroundings import (
+    abreast,
+    corner_door,
+    door_across,
+    door_ahead,
+    furniture_ahead,
+    jamb_ahead,
+    leg_behind,
+    open_beside,
+    sees,
+)
 from nlnav_cli.messages import ordinal
 from nlnav_cli.rcl import Command, command_from_json
 from nlnav_cli.sim.interfaces import Pose2D
@@ -47,10 +57,6 @@ from nlnav_cli.sim.world import World
 MAX_BENDS = 12
 DOOR_IS_OPPOSITE_M = 0.3  # as the controller: a doorway this near the junction's far side
 INSIDE_M = 0.3  # ...and through it once this far past its plane (behaviours/junction.py)
-OBSTACLE_MAX_M = 0.9  # hall.obstacle_ahead: a surface narrower than this is an obstacle...
-JOIN_M = 0.15  # ...unless it is this near a wall (one chain of hits with it)
-DOOR_THICK_M = 0.15  # a door in the world file is its wall's thickness (0.1 m) deep
-OPEN_M = 1.4  # both sides farther than this at the start: a room, as the controller reads it
 _NOUNS = {"doors": "door", "halls": "hallway", "wide": "wide opening"}  # as kinds.NOUNS says
 _DRIVES = frozenset(
     {"move_forward", "count_left", "count_right", "count_doors_left", "count_doors_right",
@@ -150,7 +156,7 @@ class SymbolicExecutor:
             return
         if name == "cross_junction" and self.today:
             raise _Fail("robot.unknown_command", name=name)
-        if name in _DRIVES and self._jamb_ahead():
+        if name in _DRIVES and jamb_ahead(self.robot):
             raise _Fail("robot.blocked")
         if name in ("turn_left", "turn_right", "turn_around"):
             if name != "turn_around" and not self.today and r.graph.floor.in_door(r.x_m, r.y_m):
@@ -202,7 +208,7 @@ class SymbolicExecutor:
         dist = min(asked if asked is not None else p.default_forward_m, p.max_forward_m)
         wall = r.stop_at(leg, p.stop_gap_m, doorway_ends=False)
         if wall < leg.start_m + dist and not self.today:
-            door_line = self._door_across(leg)
+            door_line = door_across(self.robot, leg)
             if door_line is not None:
                 leg = r.graph.leg(r.x_m, r.y_m, leg.h, line_m=door_line)
                 wall = r.stop_at(leg, p.stop_gap_m, doorway_ends=False)
@@ -215,25 +221,6 @@ class SymbolicExecutor:
             raise _Fail("robot.stopped_short", driven_m=driven)
         if asked is not None and asked > p.max_forward_m + SHORT_TOLERANCE_M:
             raise _Fail("robot.stopped_at_cap", driven_m=driven, max_m=p.max_forward_m)
-
-    def _door_across(self, leg: Leg) -> float | None:
-        """The line move_forward's follower takes into a doorway in the wall that ends its
-        lane, or None: ``hall.HallFollower`` centres on the free gap ahead that holds the
-        robot's line, and in the wall ahead that gap is the door's (if the robot fits)."""
-        g, p = self.robot.graph, self.robot.graph.params
-        need = g.limits.half_width_m + p.side_clearance_m
-        view = g.floor.view(leg.h)
-        for x0, y0, x1, y1 in g.world.doors:
-            us, vs = zip(*(view.to_view(x, y) for x in (x0, x1) for y in (y0, y1)), strict=True)
-            lo, hi = min(vs), max(vs)
-            if max(us) - min(us) > DOOR_THICK_M or abs(min(us) - leg.lane_end_m) > DOOR_THICK_M:
-                continue  # not a door in the wall across the way that ends the lane
-            if not lo <= leg.line_m <= hi or hi - lo < 2.0 * need:
-                continue  # the line misses it (the follower keeps its line), or too narrow
-            if hi - lo <= p.corridor_max_m:
-                return 0.5 * (lo + hi)
-            return min(max(leg.line_m, lo + need + 0.1), hi - need - 0.1)
-        return None
 
     def _count(
         self, side: str, n: int, kinds: tuple[str, ...] | None, noun: str = "opening"
@@ -258,132 +245,20 @@ class SymbolicExecutor:
         return ops
 
     def _corner_door(self, leg: Leg, side: str) -> Opening | None:
-        """After down_hall_turn or round_bend, the door into a room on ``side`` (not the
-        side turned to) that spans the turn point: it begins at or behind it, past the wall
-        behind, and ends ahead of it (``counting.corner_door``, from the first sweep after
-        the landing). The count leg starts at the turn point, so it is not on it."""
+        """After down_hall_turn or round_bend, the door on the other side spanning the turn
+        point; the count leg starts at the turn point, so it is not on it."""
         if self.today or not self._seed or self._corner_at is None:
             return None
-        turned_to, h, x, y = self._corner_at
-        if turned_to == side or h != leg.h:
-            return None
-        g = self.robot.graph
-        view = g.floor.view(h)
-        u_t = view.to_view(x, y)[0]
-        here = g.floor.region_at(x, y)
-        # the wall behind the turn point closes the way within CORNER_BEHIND_M (an L's end,
-        # not a T's way on); the leg starts from the free lane just before it
-        backs = np.arange(0.05, CORNER_BEHIND_M + 0.01, 0.05)
-        free = [g.floor.is_free(*view.to_world(u_t - b, leg.line_m)) for b in backs]
-        if all(free):
-            return None
-        for back in reversed(backs[: free.index(False)]):
-            bx, by = view.to_world(u_t - float(back), leg.line_m)
-            if g.floor.region_at(bx, by) == here:
-                break
-        else:
-            return None
-        behind = g.leg(bx, by, h, line_m=leg.line_m)
-        for o in behind.side(side):
-            spans = o.near_m <= u_t + 0.05 and o.far_m >= u_t + 0.1
-            if spans and o.kind == "door" and o.near_m > behind.start_m + 0.05:
-                return o
-        return None
+        return corner_door(self.robot, leg, side, self._corner_at)
 
     def _beside(self, leg: Leg, side: str) -> Opening | None:
         """The opening the robot stands abreast of, which the controller counts first
         (``counting.new_counter``, or its first sweep reads the jamb beside as the wall).
         Not after a turn (the count runs from the turn point), in a door frame, or on
         the first count after exit_room (that is the room just left)."""
-        r = self.robot
-        g = r.graph
-        if self.today or not self._seed or leg.start_m != r.leg().start_m:
+        if self.today or not self._seed or leg.start_m != self.robot.leg().start_m:
             return None
-        if g.floor.in_door(r.x_m, r.y_m):
-            return None
-        u0 = g.floor.view(leg.h).to_view(r.x_m, r.y_m)[0]
-        behind = self._leg_behind(leg)
-        if behind is None:
-            return None
-        for o in behind.side(side):
-            abreast = o.near_m <= u0 + 0.05 and o.far_m >= u0 - 0.1
-            if abreast:
-                return o
-        return None
-
-    def _furniture_ahead(self, leg: Leg) -> tuple[float | None, bool]:
-        """The face (view metres along) of the nearest furniture in the lane before the way
-        ends, and whether the guard reads it as an obstacle (``hall.obstacle_ahead``: a
-        surface under 0.9 m across, not joined to a wall within 0.15 m; follow() stops with
-        robot.blocked there), or (None, False). The floor raster has walls only."""
-        g = self.robot.graph
-        view = g.floor.view(leg.h)
-        half = g.limits.half_width_m + g.params.guard_margin_m
-        best: tuple[float, float, float, float] | None = None
-        for f in g.world.furniture:
-            u, v = view.to_view(f.x_m, f.y_m)
-            r = 0.5 * f.size_m
-            if u - r <= leg.start_m or u - r >= leg.end_m or abs(v - leg.line_m) >= r + half:
-                continue  # behind, past the end, or beside the lane
-            if best is None or u - r < best[0]:
-                best = (u - r, f.x_m, f.y_m, f.size_m)
-        if best is None:
-            return None, False
-        face, x, y, size = best
-        r = 0.5 * size
-        ring = np.linspace(0.0, 2.0 * math.pi, 24, endpoint=False)
-        free = all(
-            g.floor.is_free(x + (r + JOIN_M) * math.cos(a), y + (r + JOIN_M) * math.sin(a))
-            for a in ring
-        )
-        return face, free and size < OBSTACLE_MAX_M
-
-    def _leg_behind(self, leg: Leg) -> Leg | None:
-        """The same line driven from up to 2 m behind the robot, or None: what the scan shows
-        beside and just behind it (``side_gaps`` reads 2 m back), which a leg from here lacks.
-        """
-        r = self.robot
-        g = r.graph
-        view = g.floor.view(leg.h)
-        u0 = view.to_view(r.x_m, r.y_m)[0]
-        here = g.floor.region_at(r.x_m, r.y_m)
-        for back in (2.0, 1.5, 1.0, 0.6, 0.4, 0.3, 0.2):  # (an end wall may be near behind)
-            x, y = view.to_world(u0 - back, leg.line_m)
-            there = g.floor.region_at(x, y)
-            # the way behind: this region, or the hallway that ran into this one (at a T's
-            # end the robot stands in the hall across, and the straight wall the counter
-            # reads runs on behind it along the hall it came up)
-            if g.floor.is_free(x, y) and (there == here or g.is_hall(here) and g.is_hall(there)):
-                return g.leg(x, y, leg.h, line_m=leg.line_m)
-        return None
-
-    def _jamb_ahead(self) -> bool:
-        """Standing in a door frame facing along the wall: the jamb is right ahead, and the
-        controller's guard takes a jamb seen end-on (a short surface) for an obstacle."""
-        r = self.robot
-        for x0, y0, x1, y1 in r.graph.world.doors:
-            if x0 <= r.x_m <= x1 and y0 <= r.y_m <= y1:
-                along_y = (x1 - x0) < (y1 - y0)  # a door in a wall running north-south
-                return along_y == (r.h % 2 == 1)  # facing along that wall
-        return False
-
-    def _sees(self, leg: Leg, op: Opening, at_m: float) -> bool:
-        """The controller's ``side_gaps`` from where it stopped: beams must pass the side's
-        wall line (the side distance there, at most 3 m) by half a metre in the gap."""
-        r = self.robot
-        sign = 1.0 if op.side == "left" else -1.0
-        view = r.graph.floor.view(leg.h)
-        _, dl, dr = view.depths(at_m, at_m + 0.03, leg.line_m, LIDAR_RANGE_M)
-        here = (dl if op.side == "left" else dr)[:1]
-        wall = min(float(here[0]) if here.size else 3.0, 3.0)
-        u0 = r.graph.floor.view(leg.h).to_view(r.x_m, r.y_m)[0]
-        for a in np.linspace(op.near_m + 0.05, op.far_m - 0.05, 5):
-            # a beam that crosses the wall line (wall + 0.15) at a goes on to wall + 0.5
-            k = (wall + 0.5) / (wall + 0.15)
-            end = view.to_world(u0 + k * (a - u0), leg.line_m + sign * (wall + 0.5))
-            if r.graph.floor.visible((r.x_m, r.y_m), end, LIDAR_RANGE_M):
-                return True
-        return False
+        return abreast(self.robot, leg, side)
 
     def _count_leg(self) -> Leg:
         """The leg a count runs on: from where the robot stands, or (the contract) from the
@@ -419,7 +294,7 @@ class SymbolicExecutor:
         self.robot.along(leg, stop)
         # openings not passed yet are read from the scan where the robot stopped: only
         # those it can see (a room's doorway hides the hall beyond it)
-        every = [o for o in leg.side(side) if o.confirm_m <= stop or self._sees(leg, o, stop)]
+        every = [o for o in leg.side(side) if o.confirm_m <= stop or sees(self.robot, leg, o, stop)]
         if first:
             every = [first[0], *(o for o in every if o.near_m > first[0].far_m - 0.05)]
         doors = [o for o in every if o.far_m < leg.end_m - 0.1]
@@ -445,9 +320,9 @@ class SymbolicExecutor:
         r.along(leg, s)
         near = [o for o in leg.side(side) if o.far_m - s > -1.0 and o.near_m - s < 0.4]
         if not near:
-            near = self._open_beside(leg, side, s)
+            near = open_beside(r, leg, side, s)
         at_end = self._followed and s - leg.start_m < 1.0  # go_down_hall stopped here
-        behind = self._leg_behind(leg) if not near and at_end else None
+        behind = leg_behind(r, leg) if not near and at_end else None
         if behind is not None:
             # already at the end (go_down_hall stopped here): ``end_opening`` reads the scan
             # up to a metre back, so a door ending just before the end wall is the turn
@@ -455,19 +330,6 @@ class SymbolicExecutor:
         if not near:
             raise _Fail("robot.no_turn_at_end", side=side)
         r.enter(leg, near[-1])
-
-    def _open_beside(self, leg: Leg, side: str, s: float) -> list[Opening]:
-        """At the end, a side open all the way from where the drive began (no wall was seen
-        before it, so nothing was counted): the controller turns into it as it is open."""
-        r = self.robot
-        u, dl, dr = r.graph.floor.view(leg.h).depths(leg.start_m, s + 0.05, leg.line_m, 3.0)
-        d, other = (dl, dr) if side == "left" else (dr, dl)
-        if not d.size or float(d.min()) <= OPEN_M or float(other[-1]) > OPEN_M:
-            return []  # not open, or not a hallway (a room is open on every side)
-        if not r.graph.is_hall(self._here()):
-            return []
-        wall = min(float(d.min()), 1.0)
-        return [Opening(side, s - 0.5, s + 0.5, wall, s, "hall", None, False)]
 
     def _down_hall(self) -> None:
         """To the end of the hallway, and on round its bends (one way on, to one side)."""
@@ -484,7 +346,7 @@ class SymbolicExecutor:
             bend = leg.end.startswith("bend_") and r.graph.is_hall(self._here())
             if not bend or self.today:
                 end = r.stop_at(leg, r.graph.params.end_gap_m)
-                face, obstacle = self._furniture_ahead(leg) if not self.today else (None, False)
+                face, obstacle = furniture_ahead(r, leg) if not self.today else (None, False)
                 if face is not None:  # the guard stops before it, as before an end wall
                     gap = r.graph.limits.half_length_m + r.graph.params.end_gap_m
                     end = min(end, max(face - gap, leg.start_m))
@@ -502,7 +364,7 @@ class SymbolicExecutor:
         leg = r.leg()
         halls = [o for o in leg.openings if o.kind == "hall" and o.far_m > leg.start_m + 0.3]
         far = max((o.far_m for o in halls if o.near_m < halls[0].far_m), default=math.inf)
-        door = self._door_ahead(leg)
+        door = door_ahead(r, leg)
         if door is not None and door[0] < far + DOOR_IS_OPPOSITE_M:
             self._through(leg, *door)
             return
@@ -517,31 +379,6 @@ class SymbolicExecutor:
         # a count next counts from the far corner: "over the crossing, then the first door on
         # the left" is a door just past it, which the robot may stop beside
         self.robot.entry = (leg.h, *r.graph.floor.view(leg.h).to_world(far, leg.line_m))
-
-    def _door_ahead(self, leg: Leg) -> tuple[float, float] | None:
-        """(near face, middle across) of the doorway the follower drives into on ``leg``: the
-        controller's ``doorway_ahead`` (a narrow hall ends in it), or a door in the wall that
-        closes the lane with the line through it (``in_door_frame`` as the robot gets there);
-        not the frame the robot starts in."""
-        r, g = self.robot, self.robot.graph
-        p, view = g.params, g.floor.view(leg.h)
-        fit = 2.0 * (g.limits.half_width_m + p.guard_margin_m)
-        found: list[tuple[float, float]] = []
-        for x0, y0, x1, y1 in g.world.doors:
-            (ua, va), (ub, vb) = view.to_view(x0, y0), view.to_view(x1, y1)
-            u0, u1, v0, v1 = min(ua, ub), max(ua, ub), min(va, vb), max(va, vb)
-            width = v1 - v0  # a door, not a wide opening: the jambs are beside the robot in it
-            across = u1 - u0 < width and fit <= width <= p.door_max_m and v0 < leg.line_m < v1
-            if across and leg.start_m + 0.1 < u0 <= leg.lane_end_m + 0.05:
-                found.append((u0, 0.5 * (v0 + v1)))
-        found.sort()
-        _, dl, dr = view.depths(leg.start_m, leg.start_m + 0.03, leg.line_m, LIDAR_RANGE_M)
-        room = dl.size and min(dl[0], dr[0]) > OPEN_M and not g.floor.in_door(r.x_m, r.y_m)
-        if room and found:
-            found.pop(0)  # open on both sides (a room): its own door is the way out, passed
-        if leg.door_ahead_m is not None:
-            found.append((leg.door_ahead_m, leg.line_m))
-        return min(found) if found else None
 
     def _through(self, leg: Leg, plane_m: float, mid_m: float) -> None:
         """Into the doorway's gap (the follower centres in it) and on inside as a count
