@@ -59,6 +59,7 @@ def test_checker_catches_a_forbidden_import(tmp_path: Path) -> None:
         "import nlnav_cli.sim.world\n"
         "from nlnav_cli.sim import world\n"
         "from nlnav_cli.language.parser import parse\n"
+        "from nlnav_cli.eval.graph.route_graph import graph_for\n"
         "from nlnav_cli.sim.interfaces import Scan\n"
     )
     found = violations(bad)
@@ -66,6 +67,7 @@ def test_checker_catches_a_forbidden_import(tmp_path: Path) -> None:
     assert "nlnav_cli.sim.world" in found
     assert "nlnav_cli.sim" in found  # `from nlnav_cli.sim import world` names the package
     assert "nlnav_cli.language.parser" in found
+    assert "nlnav_cli.eval.graph.route_graph" in found  # the oracle's world knowledge
     assert not any(name.startswith("nlnav_cli.sim.interfaces") for name in found)
 
 
