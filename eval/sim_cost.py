@@ -147,7 +147,7 @@ def _record(mapping: bool, path: str) -> dict[str, int]:
 
 def _child(part: str, mapping: bool, path: str) -> None:
     import nlnav_cli.control.executor  # noqa: F401  (every child pays the same imports)
-    import nlnav_cli.control.slam  # noqa: F401
+    import nlnav_cli.control.mapping.slam  # noqa: F401
     from nlnav_cli.eval.bench_cmd import measure_sim
     from nlnav_cli.sim.bullet import p
     from nlnav_cli.sim.simulator import Simulator

@@ -51,7 +51,7 @@ def main(argv: list[str] | None = None) -> int:
         for sp in study_paths():
             tracker = None
             if args.mapping:
-                from nlnav_cli.control.slam import MappingTracker
+                from nlnav_cli.control.mapping.slam import MappingTracker
 
                 tracker = MappingTracker(sim.limits)
             run = run_path(sim, sp, tracker=tracker)

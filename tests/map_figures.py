@@ -17,8 +17,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from map_measure import map_coverage, pose_error  # noqa: E402
 
 from nlnav_cli.control.executor import Executor  # noqa: E402
-from nlnav_cli.control.navigate import PlannerNavigator  # noqa: E402
-from nlnav_cli.control.slam import MappingTracker  # noqa: E402
+from nlnav_cli.control.mapping.slam import MappingTracker  # noqa: E402
+from nlnav_cli.control.navigation.navigate import PlannerNavigator  # noqa: E402
 from nlnav_cli.eval.study import study_paths  # noqa: E402
 from nlnav_cli.sim.faults import Faults  # noqa: E402
 from nlnav_cli.sim.simulator import Simulator  # noqa: E402

@@ -9,8 +9,8 @@ import math
 
 import numpy as np
 
-from nlnav_cli.control.grid import OccupancyGrid
-from nlnav_cli.control.slam import compose, inverse
+from nlnav_cli.control.mapping.grid import OccupancyGrid
+from nlnav_cli.control.mapping.slam import compose, inverse
 from nlnav_cli.sim.interfaces import Pose2D, wrap_angle
 from nlnav_cli.sim.world import World
 

@@ -12,15 +12,26 @@ FORBIDDEN_LAYERS = ("nlnav_cli.dialog", "nlnav_cli.ui", "nlnav_cli.eval", "nlnav
 EXEMPT: set[str] = set()  # no exceptions: `nlnav rcl` (the wiring) lives in nlnav_cli/ui/
 
 
+def module_name(path: Path) -> str:
+    """The dotted name of a file in the checkout (a file elsewhere is named by its stem)."""
+    if not path.is_relative_to(CONTROL.parent.parent):
+        return path.stem
+    parts = path.relative_to(CONTROL.parent.parent).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
 def imported_modules(path: Path) -> list[str]:
     tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
     names: list[str] = []
+    package = module_name(path).split(".")
+    if path.name != "__init__.py":
+        package = package[:-1]
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             names.extend(alias.name for alias in node.names)
         elif isinstance(node, ast.ImportFrom):
             if node.level:  # relative import inside nlnav_cli.control
-                base = "nlnav_cli.control"
+                base = ".".join(package[: len(package) - node.level + 1])
                 mod = f"{base}.{node.module}" if node.module else base
                 names.append(mod)
                 names.extend(f"{mod}.{alias.name}" for alias in node.names if not node.module)
@@ -74,9 +85,102 @@ def test_there_are_control_modules_to_check() -> None:
     assert {"executor.py", "counting.py", "turning.py"} <= names
 
 
+# The control layer's own order: a module imports control modules of its own package or of a
+# lower rank only. Sensing reads one sweep; mapping tracks the pose and the grid; motion
+# drives on both; navigation and the behaviours are built on motion; the executor runs it all.
+RANK = {
+    "contracts": 0,
+    "params": 0,
+    "sensing": 1,
+    "mapping": 1,
+    "motion": 2,
+    "navigation": 3,
+    "behaviours": 3,
+    "executor": 4,
+}
+
+
+def control_unit(module: str) -> str | None:
+    """The top-level module or subpackage of nlnav_cli.control that `module` lies in."""
+    parts = module.split(".")
+    if parts[:2] != ["nlnav_cli", "control"] or len(parts) < 3:
+        return None
+    return parts[2]
+
+
+def control_imports(path: Path) -> set[str]:
+    """The control modules (files) that `path` imports."""
+    found = set()
+    for name in imported_modules(path):
+        parts = name.split(".")
+        while parts and not ((CONTROL.parent.parent / Path(*parts)).with_suffix(".py").is_file()):
+            parts = parts[:-1]
+        if parts and control_unit(".".join(parts)) is not None:
+            found.add(".".join(parts))
+    return found
+
+
+def upward_imports(graph: dict[str, set[str]]) -> list[str]:
+    """Imports that go to another unit of the same or a higher rank."""
+    bad = []
+    for module, targets in sorted(graph.items()):
+        own = control_unit(module)
+        for name in sorted(targets):
+            unit = control_unit(name)
+            if own is not None and unit != own and RANK[unit] >= RANK[own]:
+                bad.append(f"{module} -> {name}")
+    return bad
+
+
+def find_cycle(graph: dict[str, set[str]]) -> list[str] | None:
+    done: set[str] = set()
+
+    def visit(node: str, trail: list[str]) -> list[str] | None:
+        if node in trail:
+            return [*trail, node]
+        if node in done:
+            return None
+        for nxt in sorted(graph.get(node, ())):
+            if cycle := visit(nxt, [*trail, node]):
+                return cycle
+        done.add(node)
+        return None
+
+    for node in sorted(graph):
+        if cycle := visit(node, []):
+            return cycle
+    return None
+
+
+CONTROL_GRAPH = {module_name(p): control_imports(p) for p in CONTROL_FILES}
+
+
+def test_every_control_unit_has_a_rank() -> None:
+    units = {control_unit(m) for m in CONTROL_GRAPH} - {None}
+    assert units == set(RANK)
+
+
+def test_control_imports_flow_down_the_layers() -> None:
+    assert upward_imports(CONTROL_GRAPH) == []
+
+
+def test_no_import_cycle_inside_control() -> None:
+    assert find_cycle(CONTROL_GRAPH) is None
+
+
+def test_the_layer_checks_catch_a_cycle_and_an_upward_import() -> None:
+    c = "nlnav_cli.control."
+    assert c + "sensing.geometry" in CONTROL_GRAPH[c + "motion.driver"]  # the graph is read
+    bad = {c + "sensing.geometry": {c + "motion.driver"}, c + "motion.driver": set()}
+    assert upward_imports(bad) == [f"{c}sensing.geometry -> {c}motion.driver"]
+    loop = {c + "motion.a": {c + "motion.b"}, c + "motion.b": {c + "motion.a"}}
+    assert upward_imports(loop) == []
+    assert find_cycle(loop) == [c + "motion.a", c + "motion.b", c + "motion.a"]
+
+
 def test_no_command_line_front_end_lives_in_control() -> None:
     """Front ends (argparse, printing) wire the simulator to the controller: they live in ui."""
-    for path in sorted(CONTROL.glob("*.py")):
+    for path in CONTROL_FILES:
         names = imported_modules(path)
         assert "argparse" not in names, path.name
         assert not path.name.endswith("_cmd.py"), path.name

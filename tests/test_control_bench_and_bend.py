@@ -17,9 +17,9 @@ import math
 import numpy as np
 import pytest
 
-from nlnav_cli.control.geometry import base_points, side_distance
-from nlnav_cli.control.openings import SideCounter, straight_wall
 from nlnav_cli.control.params import ControlParams
+from nlnav_cli.control.sensing.geometry import base_points, side_distance
+from nlnav_cli.control.sensing.openings import SideCounter, straight_wall
 from nlnav_cli.eval.judge import collapse
 from nlnav_cli.eval.symbolic import expected_outcome
 from nlnav_cli.rcl import parse_queue

@@ -82,7 +82,7 @@ def test_go_to_without_a_navigator_says_it_is_not_available(sim: Simulator) -> N
 
 
 def test_go_to_an_unknown_place_names_it(sim: Simulator) -> None:
-    navigate = pytest.importorskip("nlnav_cli.control.navigate")
+    navigate = pytest.importorskip("nlnav_cli.control.navigation.navigate")
     sim.reset("start")
     ex = Executor(sim, places=MemoryPlaces(), navigator=navigate.PlannerNavigator())
     result = ex.run([Command("go_to_location", "kitchen")])

@@ -14,11 +14,11 @@ import pytest
 from numpy.testing import assert_allclose
 from test_control_geometry import LIMITS, cast, corridor
 
+from nlnav_cli.control.behaviours.doorway import WIDE_MAX_M, find_doorway, in_door_frame, in_hallway
 from nlnav_cli.control.contracts import Progress, RobotState
-from nlnav_cli.control.doorway import WIDE_MAX_M, find_doorway, in_door_frame, in_hallway
 from nlnav_cli.control.executor import Executor
-from nlnav_cli.control.geometry import base_points
 from nlnav_cli.control.params import ControlParams
+from nlnav_cli.control.sensing.geometry import base_points
 from nlnav_cli.messages import say
 from nlnav_cli.rcl import parse_queue
 from nlnav_cli.sim.faults import Faults

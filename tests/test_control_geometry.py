@@ -12,8 +12,10 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from nlnav_cli.control.driver import View
-from nlnav_cli.control.geometry import (
+from nlnav_cli.control.motion.driver import View
+from nlnav_cli.control.motion.hall import doorway_ahead, free_gaps, obstacle_ahead
+from nlnav_cli.control.params import ControlParams
+from nlnav_cli.control.sensing.geometry import (
     FAR_M,
     base_points,
     front_gap,
@@ -21,9 +23,7 @@ from nlnav_cli.control.geometry import (
     to_axis,
     wall_direction,
 )
-from nlnav_cli.control.hall import doorway_ahead, free_gaps, obstacle_ahead
-from nlnav_cli.control.openings import SideCounter, opening_span
-from nlnav_cli.control.params import ControlParams
+from nlnav_cli.control.sensing.openings import SideCounter, opening_span
 from nlnav_cli.sim.interfaces import Pose2D, RobotLimits, Scan
 
 LIMITS = RobotLimits(
@@ -264,7 +264,7 @@ def test_a_doorway_flush_with_the_side_that_opens_at_the_end_is_found() -> None:
 def test_median_is_numpys_bit_for_bit() -> None:
     """geometry.median replaces np.median on the controller's hot path: same float, odd and
     even sizes, ties, one element; nan for none."""
-    from nlnav_cli.control.geometry import median
+    from nlnav_cli.control.sensing.geometry import median
 
     rng = np.random.default_rng(7)
     for n in [1, 2, 3, 4, 5, 36, 37, 360, *rng.integers(1, 400, size=200).tolist()]:

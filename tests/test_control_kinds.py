@@ -13,9 +13,9 @@ import numpy as np
 import pytest
 from test_control_geometry import LIMITS, Seg, cast
 
-from nlnav_cli.control.geometry import base_points, side_distance
-from nlnav_cli.control.openings import DOOR, HALL, SideCounter
 from nlnav_cli.control.params import ControlParams
+from nlnav_cli.control.sensing.geometry import base_points, side_distance
+from nlnav_cli.control.sensing.openings import DOOR, HALL, SideCounter
 
 
 def with_left(opening: list[Seg], a: float, b: float) -> list[Seg]:
@@ -91,7 +91,7 @@ def test_a_straight_side_wall_is_found_beside_a_door_but_not_in_a_door_frame() -
     from test_control_exit_pass import room
     from test_control_geometry import corridor
 
-    from nlnav_cli.control.openings import straight_wall
+    from nlnav_cli.control.sensing.openings import straight_wall
 
     def wall(segs: list[Seg], **pose: float) -> float | None:
         x, y = base_points(cast(segs, **pose), LIMITS)

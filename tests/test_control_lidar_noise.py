@@ -11,8 +11,8 @@ import math
 import numpy as np
 from test_control_geometry import LIMITS, Seg, cast, corridor, view_of
 
-from nlnav_cli.control.counting import jamb_beside
-from nlnav_cli.control.hall import doorway_ahead, obstacle_ahead
+from nlnav_cli.control.behaviours.counting import jamb_beside
+from nlnav_cli.control.motion.hall import doorway_ahead, obstacle_ahead
 from nlnav_cli.sim.interfaces import Scan
 
 DRAWS = 200

@@ -16,9 +16,9 @@ import math
 
 import pytest
 
-from nlnav_cli.control.doorway import WIDE_MAX_M, find_doorway, in_hallway, lone_jamb
-from nlnav_cli.control.geometry import base_points
+from nlnav_cli.control.behaviours.doorway import WIDE_MAX_M, find_doorway, in_hallway, lone_jamb
 from nlnav_cli.control.params import ControlParams
+from nlnav_cli.control.sensing.geometry import base_points
 from nlnav_cli.eval.judge import collapse
 from nlnav_cli.eval.symbolic import expected_outcome
 from nlnav_cli.rcl import parse_queue

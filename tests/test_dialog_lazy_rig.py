@@ -78,7 +78,7 @@ def test_the_first_scan_and_the_map_are_the_eager_ones() -> None:
         lazy.handle("moonwalk")
         with Simulator("house") as sim:
             from nlnav_cli.control.executor import Executor
-            from nlnav_cli.control.slam import MappingTracker
+            from nlnav_cli.control.mapping.slam import MappingTracker
 
             tracker = MappingTracker(sim.limits)
             Executor(sim, tracker=tracker)

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from nlnav_cli.control.grid import OccupancyGrid
+from nlnav_cli.control.mapping.grid import OccupancyGrid
 from nlnav_cli.dialog.pending import AwaitingPlace
 from nlnav_cli.dialog.reply import Kind
 from nlnav_cli.dialog.session import Session

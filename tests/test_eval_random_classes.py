@@ -11,10 +11,10 @@ import functools
 
 import pytest
 
-from nlnav_cli.control.doorway import find_doorway, in_hallway
-from nlnav_cli.control.geometry import base_points
-from nlnav_cli.control.openings import DOOR, HALL, KindEvidence
+from nlnav_cli.control.behaviours.doorway import find_doorway, in_hallway
 from nlnav_cli.control.params import ControlParams
+from nlnav_cli.control.sensing.geometry import base_points
+from nlnav_cli.control.sensing.openings import DOOR, HALL, KindEvidence
 from nlnav_cli.eval import exits
 from nlnav_cli.eval.random_worlds import agrees, reaches, run_cases
 from nlnav_cli.eval.route_graph import graph_for

@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from nlnav_cli.control.slam import MappingTracker, SlamParams
+from nlnav_cli.control.mapping.slam import MappingTracker, SlamParams
 from nlnav_cli.sim.interfaces import Odometry, Pose2D, RobotLimits
 from nlnav_cli.sim.simulator import MAX_TRAIL_POINTS, Simulator
 

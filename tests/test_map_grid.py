@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from map_synth import box_walls, cast, room_with_features
 
-from nlnav_cli.control.grid import GridFormatError, OccupancyGrid
+from nlnav_cli.control.mapping.grid import GridFormatError, OccupancyGrid
 from nlnav_cli.sim.interfaces import Pose2D
 
 ANGLES = np.radians(np.arange(360.0))

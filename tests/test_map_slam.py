@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from map_synth import make_scan, room_with_features
 
-from nlnav_cli.control.slam import MappingTracker, compose, inverse
+from nlnav_cli.control.mapping.slam import MappingTracker, compose, inverse
 from nlnav_cli.sim.interfaces import Odometry, Pose2D, RobotLimits, Scan, wrap_angle
 
 LIMITS = RobotLimits("waffle_pi", 0.033, 0.287, 0.26, 1.82, 0.255, 0.0765, 0.153, -0.064)

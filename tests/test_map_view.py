@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from map_synth import cast, room_with_features
 
-from nlnav_cli.control.grid import OccupancyGrid
+from nlnav_cli.control.mapping.grid import OccupancyGrid
 from nlnav_cli.sim.interfaces import Pose2D
 from nlnav_cli.ui.map_view import ARROWS, PLACE, TRAIL, WALL, MapScene, render, save_png
 

@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from nlnav_cli.control.grid import OccupancyGrid
-from nlnav_cli.control.planner import PlanParams, clearance_cells, plan_path
+from nlnav_cli.control.mapping.grid import OccupancyGrid
+from nlnav_cli.control.navigation.planner import PlanParams, clearance_cells, plan_path
 
 RADIUS = 0.255  # waffle_pi footprint radius
 

@@ -15,8 +15,8 @@ from memory_places import MemoryPlaces
 
 from nlnav_cli.control.contracts import Progress
 from nlnav_cli.control.executor import Executor
-from nlnav_cli.control.navigate import NavParams, PlannerNavigator
-from nlnav_cli.control.slam import MappingTracker
+from nlnav_cli.control.mapping.slam import MappingTracker
+from nlnav_cli.control.navigation.navigate import NavParams, PlannerNavigator
 from nlnav_cli.rcl import parse_queue
 from nlnav_cli.sim.faults import Faults
 from nlnav_cli.sim.interfaces import Pose2D

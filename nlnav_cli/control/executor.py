@@ -12,6 +12,14 @@ import math
 from collections.abc import Iterable
 
 from nlnav_cli.control.behaviours.bends import go_down_hall
+from nlnav_cli.control.behaviours.counting import (
+    Turned,
+    count_and_enter,
+    down_hall_turn,
+    last_and_enter,
+    pass_openings,
+)
+from nlnav_cli.control.behaviours.doorway import exit_room, step_out_of_frame
 from nlnav_cli.control.behaviours.junction import cross_junction
 from nlnav_cli.control.behaviours.kinds import WIDE, count_kind_and_enter
 from nlnav_cli.control.behaviours.round_bend import round_bend
@@ -26,20 +34,12 @@ from nlnav_cli.control.contracts import (
     StopFn,
     Tracker,
 )
-from nlnav_cli.control.counting import (
-    Turned,
-    count_and_enter,
-    down_hall_turn,
-    last_and_enter,
-    pass_openings,
-)
-from nlnav_cli.control.doorway import exit_room, step_out_of_frame
-from nlnav_cli.control.drive import move_forward
-from nlnav_cli.control.driver import Cancelled, CommandFailed, Driver
-from nlnav_cli.control.odom_tracker import OdometryTracker
-from nlnav_cli.control.openings import DOOR, HALL
+from nlnav_cli.control.mapping.odom_tracker import OdometryTracker
+from nlnav_cli.control.motion.drive import move_forward
+from nlnav_cli.control.motion.driver import Cancelled, CommandFailed, Driver
+from nlnav_cli.control.motion.turning import turn_by
 from nlnav_cli.control.params import ControlParams
-from nlnav_cli.control.turning import turn_by
+from nlnav_cli.control.sensing.openings import DOOR, HALL
 from nlnav_cli.rcl import Command
 from nlnav_cli.sim.interfaces import RobotIO, RobotPort
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from nlnav_cli.control.grid import OccupancyGrid
+from nlnav_cli.control.mapping.grid import OccupancyGrid
 from nlnav_cli.dialog.kb import KbNotice, KnowledgeBase, default_kb_path
 from nlnav_cli.dialog.rig import Rig, grid_from_json
 from nlnav_cli.sim.interfaces import Pose2D

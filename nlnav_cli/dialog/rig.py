@@ -20,7 +20,7 @@ from collections.abc import Callable, Iterator, Mapping
 from typing import TYPE_CHECKING, Any
 
 from nlnav_cli.control.contracts import PlaceBook
-from nlnav_cli.control.grid import OccupancyGrid
+from nlnav_cli.control.mapping.grid import OccupancyGrid
 from nlnav_cli.sim.faults import Faults
 from nlnav_cli.sim.world import World, load_world
 
@@ -145,8 +145,8 @@ class Rig:
 
     def _make_executor(self) -> Executor:
         from nlnav_cli.control.executor import Executor
-        from nlnav_cli.control.navigate import PlannerNavigator
-        from nlnav_cli.control.slam import MappingTracker
+        from nlnav_cli.control.mapping.slam import MappingTracker
+        from nlnav_cli.control.navigation.navigate import PlannerNavigator
 
         assert self._wanted is not None, "new_executor() first"
         places, grid = self._wanted

@@ -124,7 +124,7 @@ def measure_sim(mapping: bool) -> tuple[float, float, dict[str, float]]:
         for sp in paths:
             tracker = None
             if mapping:
-                from nlnav_cli.control.slam import MappingTracker
+                from nlnav_cli.control.mapping.slam import MappingTracker
 
                 tracker = MappingTracker(sim.limits)
             run = run_path(sim, sp, tracker=tracker)
@@ -243,7 +243,7 @@ def profiled(what: str, fn: Any, top: int = 15) -> Any:
 
 def mapping_available() -> bool:
     try:
-        from nlnav_cli.control.slam import MappingTracker  # noqa: F401
+        from nlnav_cli.control.mapping.slam import MappingTracker  # noqa: F401
     except ImportError:
         return False
     return True

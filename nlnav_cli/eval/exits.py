@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from nlnav_cli.control.doorway import HALL_KEEPS, HALL_LONG_M, HALL_OPEN_M
+from nlnav_cli.control.behaviours.doorway import HALL_KEEPS, HALL_LONG_M, HALL_OPEN_M
 from nlnav_cli.eval.floor import RES_M
 from nlnav_cli.eval.side_counter import LIDAR_RANGE_M
 

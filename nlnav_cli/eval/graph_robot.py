@@ -10,14 +10,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from nlnav_cli.control.counting import (
+from nlnav_cli.control.behaviours.counting import (
     CORNER_LOOK_M,
     DOOR_PLANE_M,
     END_ZONE_M,
     ZONE_TOL_M,
     enter_cap_m,
 )
-from nlnav_cli.control.doorway import HALL_MAX_M, WALL_HALF_M
+from nlnav_cli.control.behaviours.doorway import HALL_MAX_M, WALL_HALF_M
 from nlnav_cli.eval.floor import heading_index, heading_yaw
 from nlnav_cli.eval.route_graph import Leg, Opening, RouteGraph
 from nlnav_cli.sim.interfaces import Pose2D

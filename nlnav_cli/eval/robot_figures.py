@@ -191,7 +191,7 @@ class _RouteRecorder:
 
 def pose_error(estimate: Any, true_world: Any, start_world: Any) -> tuple[float, float]:
     """(metres, degrees) between a map-frame estimate and the true pose (map = start frame)."""
-    from nlnav_cli.control.slam import compose, inverse
+    from nlnav_cli.control.mapping.slam import compose, inverse
     from nlnav_cli.sim.interfaces import wrap_angle
 
     t = compose(inverse(start_world), true_world)
@@ -203,8 +203,8 @@ def pose_error(estimate: Any, true_world: Any, start_world: Any) -> tuple[float,
 
 def _run_pose(lidar_noise: float, seed: int) -> dict[str, Any]:
     from nlnav_cli.control.executor import Executor
-    from nlnav_cli.control.navigate import PlannerNavigator
-    from nlnav_cli.control.slam import MappingTracker
+    from nlnav_cli.control.mapping.slam import MappingTracker
+    from nlnav_cli.control.navigation.navigate import PlannerNavigator
     from nlnav_cli.eval.study import study_paths
     from nlnav_cli.sim.simulator import Simulator
 

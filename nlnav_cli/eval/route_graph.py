@@ -4,7 +4,7 @@ A *leg* is a straight drive along one of the four axis headings from a point,
 as the controller's hall follower drives it: the line it keeps (the middle of
 a hallway up to ``corridor_max_m`` wide, else the line it is on), the openings
 on each side in order, and what ends it. Openings are found with the
-controller's own rule (``control/openings.py``): the side distance from the
+controller's own rule (``control/sensing/openings.py``): the side distance from the
 line jumps past both 1.5x the wall and the wall + 0.5 m, for two sweeps, over
 a gap the robot fits through, measured from where the count starts. Each
 opening is given a KIND from what lies behind it: a *hall* (a hallway region
@@ -22,7 +22,7 @@ from functools import cached_property
 
 import numpy as np
 
-from nlnav_cli.control.hall import ACROSS_M, JAMB_OUT_M
+from nlnav_cli.control.motion.hall import ACROSS_M, JAMB_OUT_M
 from nlnav_cli.control.params import ControlParams
 from nlnav_cli.eval.floor import RES_M, Floor, FloorView, build_floor
 from nlnav_cli.eval.side_counter import LIDAR_RANGE_M, SWEEP_M, count_openings

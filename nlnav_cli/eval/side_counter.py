@@ -1,4 +1,4 @@
-"""The controller's SideCounter (``control/openings.py``) on a side-distance profile.
+"""The controller's SideCounter (``control/sensing/openings.py``) on a side-distance profile.
 
 The route graph has no scans: it has, every 2.5 cm along a leg, the free distance
 from the line to the side wall. This runs the counter's state machine on it,

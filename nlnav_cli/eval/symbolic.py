@@ -28,10 +28,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from nlnav_cli.control.behaviours.counting import CORNER_BEHIND_M
 from nlnav_cli.control.behaviours.junction import INTO_M
 from nlnav_cli.control.contracts import Failure, PlaceBook, RobotState, RunResult
-from nlnav_cli.control.counting import CORNER_BEHIND_M
-from nlnav_cli.control.drive import SHORT_TOLERANCE_M
+from nlnav_cli.control.motion.drive import SHORT_TOLERANCE_M
 from nlnav_cli.eval.exits import in_hallway, nearest_exit
 from nlnav_cli.eval.floor import heading_index
 from nlnav_cli.eval.goto import path_between

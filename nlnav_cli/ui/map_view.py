@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 from rich.text import Text
 
-from nlnav_cli.control.grid import OccupancyGrid
+from nlnav_cli.control.mapping.grid import OccupancyGrid
 from nlnav_cli.sim.interfaces import Pose2D
 
 ARROWS = "→↗↑↖←↙↓↘"  # by heading, counter-clockwise from the map's +x

@@ -1,1 +1,2 @@
-"""Behaviours that find their way through a junction or round a bend (issue 10), from the scan."""
+"""Behaviours built on sensing and motion: counting openings and entering, leaving a room,
+finding the way through a junction or round a bend (issue 10)."""

@@ -12,13 +12,13 @@ from __future__ import annotations
 
 import math
 
+from nlnav_cli.control.behaviours.counting import END_ZONE_M, ZONE_TOL_M, end_opening, feed
 from nlnav_cli.control.contracts import Failure
-from nlnav_cli.control.counting import END_ZONE_M, ZONE_TOL_M, end_opening, feed
-from nlnav_cli.control.drive import drive_to_s, follow
-from nlnav_cli.control.driver import CommandFailed, Driver, View
-from nlnav_cli.control.geometry import front_gap
-from nlnav_cli.control.openings import HALL, KindEvidence, Opening, SideCounter, kind_hits
-from nlnav_cli.control.turning import turn_by
+from nlnav_cli.control.motion.drive import drive_to_s, follow
+from nlnav_cli.control.motion.driver import CommandFailed, Driver, View
+from nlnav_cli.control.motion.turning import turn_by
+from nlnav_cli.control.sensing.geometry import front_gap
+from nlnav_cli.control.sensing.openings import HALL, KindEvidence, Opening, SideCounter, kind_hits
 from nlnav_cli.sim.interfaces import Pose2D, wrap_angle
 
 MAX_BENDS = 8  # a hallway that keeps bending (a ring) ends after this many

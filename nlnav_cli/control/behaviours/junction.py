@@ -24,14 +24,14 @@ from __future__ import annotations
 
 import math
 
+from nlnav_cli.control.behaviours.counting import feed
+from nlnav_cli.control.behaviours.doorway import WALL_HALF_M, in_door_frame, in_hallway
 from nlnav_cli.control.contracts import Failure
-from nlnav_cli.control.counting import feed
-from nlnav_cli.control.doorway import WALL_HALF_M, in_door_frame, in_hallway
-from nlnav_cli.control.drive import drive_to_s, follow
-from nlnav_cli.control.driver import CommandFailed, Driver, View
-from nlnav_cli.control.geometry import base_points, side_distance
-from nlnav_cli.control.hall import doorway_ahead
-from nlnav_cli.control.openings import HALL, Opening, SideCounter
+from nlnav_cli.control.motion.drive import drive_to_s, follow
+from nlnav_cli.control.motion.driver import CommandFailed, Driver, View
+from nlnav_cli.control.motion.hall import doorway_ahead
+from nlnav_cli.control.sensing.geometry import base_points, side_distance
+from nlnav_cli.control.sensing.openings import HALL, Opening, SideCounter
 
 OPEN_M = 1.4  # a hallway is at most 2.5 m wide: centred in it, each side is nearer than this
 INTO_M = 0.45  # the robot's centre this far past the far corner: its body is in the way on

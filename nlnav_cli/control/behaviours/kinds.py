@@ -13,12 +13,12 @@ import math
 
 import numpy as np
 
+from nlnav_cli.control.behaviours.counting import Turned, enter, feed, new_counter
 from nlnav_cli.control.contracts import Failure
-from nlnav_cli.control.counting import Turned, enter, feed, new_counter
-from nlnav_cli.control.drive import follow
-from nlnav_cli.control.driver import CommandFailed, Driver, View
-from nlnav_cli.control.openings import DOOR, HALL, KindEvidence, SideCounter
+from nlnav_cli.control.motion.drive import follow
+from nlnav_cli.control.motion.driver import CommandFailed, Driver, View
 from nlnav_cli.control.params import ControlParams
+from nlnav_cli.control.sensing.openings import DOOR, HALL, KindEvidence, SideCounter
 from nlnav_cli.messages import ordinal
 from nlnav_cli.sim.interfaces import RobotLimits
 

@@ -11,12 +11,12 @@ end, or a room's far end seen from inside the room, is no bend.
 from __future__ import annotations
 
 from nlnav_cli.control.behaviours.bends import kind_here
+from nlnav_cli.control.behaviours.counting import Turned, end_opening, enter
 from nlnav_cli.control.contracts import Failure
-from nlnav_cli.control.counting import Turned, end_opening, enter
-from nlnav_cli.control.drive import follow
-from nlnav_cli.control.driver import CommandFailed, Driver, View
-from nlnav_cli.control.geometry import side_distance
-from nlnav_cli.control.openings import HALL, SideCounter
+from nlnav_cli.control.motion.drive import follow
+from nlnav_cli.control.motion.driver import CommandFailed, Driver, View
+from nlnav_cli.control.sensing.geometry import side_distance
+from nlnav_cli.control.sensing.openings import HALL, SideCounter
 
 
 def round_bend(drv: Driver, on_turn=None) -> Turned:

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from nlnav_cli.control.grid import OccupancyGrid
+from nlnav_cli.control.mapping.grid import OccupancyGrid
 from nlnav_cli.sim.interfaces import Pose2D, wrap_angle
 
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from nlnav_cli.control.grid import OccupancyGrid
+from nlnav_cli.control.mapping.grid import OccupancyGrid
 
 _SQRT2 = math.sqrt(2.0)
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 
 from nlnav_cli.control.contracts import Failure
-from nlnav_cli.control.driver import CommandFailed, Driver
+from nlnav_cli.control.motion.driver import CommandFailed, Driver
 from nlnav_cli.sim.interfaces import Twist, wrap_angle
 
 

@@ -14,15 +14,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from nlnav_cli.control.behaviours.doorway import in_door_frame
 from nlnav_cli.control.contracts import Failure
-from nlnav_cli.control.doorway import in_door_frame
-from nlnav_cli.control.drive import drive_to_s, follow
-from nlnav_cli.control.driver import CommandFailed, Driver, View
-from nlnav_cli.control.geometry import front_gap, side_distance
-from nlnav_cli.control.hall import way_on
-from nlnav_cli.control.openings import Opening, SideCounter, kind_hits, straight_wall
+from nlnav_cli.control.motion.drive import drive_to_s, follow
+from nlnav_cli.control.motion.driver import CommandFailed, Driver, View
+from nlnav_cli.control.motion.hall import way_on
+from nlnav_cli.control.motion.turning import turn_by
 from nlnav_cli.control.params import ControlParams
-from nlnav_cli.control.turning import turn_by
+from nlnav_cli.control.sensing.geometry import front_gap, side_distance
+from nlnav_cli.control.sensing.openings import Opening, SideCounter, kind_hits, straight_wall
 from nlnav_cli.messages import ordinal
 
 

@@ -18,12 +18,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from nlnav_cli.control.contracts import Failure
-from nlnav_cli.control.drive import drive_to_s
-from nlnav_cli.control.driver import CommandFailed, Driver
-from nlnav_cli.control.geometry import FAR_M, base_points, to_axis, wall_direction
-from nlnav_cli.control.hall import WIDE_MAX_M
+from nlnav_cli.control.motion.drive import drive_to_s
+from nlnav_cli.control.motion.driver import CommandFailed, Driver
+from nlnav_cli.control.motion.hall import WIDE_MAX_M
+from nlnav_cli.control.motion.turning import turn_by
 from nlnav_cli.control.params import ControlParams
-from nlnav_cli.control.turning import turn_by
+from nlnav_cli.control.sensing.geometry import FAR_M, base_points, to_axis, wall_direction
 from nlnav_cli.sim.interfaces import Pose2D, RobotLimits, Scan, wrap_angle
 
 WALL_HALF_M = 0.05  # the frame's middle lies this far past the jamb line (walls are ~0.1 m)

@@ -11,8 +11,8 @@ from collections.abc import Callable
 from dataclasses import replace
 
 from nlnav_cli.control.contracts import Failure
-from nlnav_cli.control.driver import CommandFailed, Driver, View
-from nlnav_cli.control.hall import HallFollower, doorway_ahead, obstacle_ahead
+from nlnav_cli.control.motion.driver import CommandFailed, Driver, View
+from nlnav_cli.control.motion.hall import HallFollower, doorway_ahead, obstacle_ahead
 
 ViewHook = Callable[[View], bool]  # return True to stop driving
 

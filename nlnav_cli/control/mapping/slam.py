@@ -15,8 +15,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from nlnav_cli.control.grid import GridParams, OccupancyGrid
-from nlnav_cli.control.scan_match import Field, MatchParams, likelihood_field, match_scan
+from nlnav_cli.control.mapping.grid import GridParams, OccupancyGrid
+from nlnav_cli.control.mapping.scan_match import Field, MatchParams, likelihood_field, match_scan
 from nlnav_cli.sim.interfaces import Odometry, Pose2D, RobotLimits, Scan, wrap_angle
 
 

@@ -16,9 +16,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from nlnav_cli.control.contracts import Failure, StopFn, Tracker
-from nlnav_cli.control.driver import Cancelled
-from nlnav_cli.control.grid import OccupancyGrid
-from nlnav_cli.control.planner import PlanParams, plan_path
+from nlnav_cli.control.mapping.grid import OccupancyGrid
+from nlnav_cli.control.motion.driver import Cancelled
+from nlnav_cli.control.navigation.planner import PlanParams, plan_path
 from nlnav_cli.sim.interfaces import Pose2D, RobotIO, Scan, Twist, wrap_angle
 
 

@@ -17,8 +17,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from nlnav_cli.control.contracts import Failure, StopFn, Tracker
-from nlnav_cli.control.geometry import FAR_M, base_points, to_axis
 from nlnav_cli.control.params import ControlParams
+from nlnav_cli.control.sensing.geometry import FAR_M, base_points, to_axis
 from nlnav_cli.sim.interfaces import Odometry, Pose2D, RobotIO, Scan, Twist, wrap_angle
 
 

@@ -15,9 +15,9 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from nlnav_cli.control.driver import Driver, View
-from nlnav_cli.control.geometry import FAR_M, front_gap, median, wall_direction
+from nlnav_cli.control.motion.driver import Driver, View
 from nlnav_cli.control.params import ControlParams
+from nlnav_cli.control.sensing.geometry import FAR_M, front_gap, median, wall_direction
 from nlnav_cli.sim.interfaces import Twist, wrap_angle
 
 

@@ -1,0 +1,1 @@
+"""Mapping: pose tracking from odometry and scans, the occupancy grid and the scan matcher."""

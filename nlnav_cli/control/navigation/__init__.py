@@ -1,0 +1,1 @@
+"""Navigation: planning on the occupancy grid and following the plan."""
