@@ -212,8 +212,7 @@ def test_counter_under_noise_and_dropout(seed: int) -> None:
 
 def view_of(scan: Scan) -> View:
     x, y = base_points(scan, LIMITS)
-    r = np.where(np.isfinite(scan.ranges_m), scan.ranges_m, FAR_M)
-    return View(scan, Pose2D(0.0, 0.0, 0.0), 0.0, x, y, x, y, 0.0, 0.0, scan.angles_rad(), r)
+    return View(scan, Pose2D(0.0, 0.0, 0.0), 0.0, x, y, x, y, 0.0, 0.0)
 
 
 def test_an_end_wall_is_not_an_obstacle_but_a_post_is() -> None:

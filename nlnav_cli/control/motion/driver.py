@@ -10,6 +10,7 @@ walls square to the hallway even when the robot is a little askew.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -47,8 +48,18 @@ class View:
     ay: np.ndarray
     s_m: float  # the robot's place along and across the axis at the sweep (see Driver.along)
     l_m: float
-    beam_th: np.ndarray  # every beam's direction in the axis frame
-    beam_r: np.ndarray  # its range, FAR_M for no return
+
+    # Per beam, made only when asked (one behaviour reads them, most sweeps nobody does).
+    @functools.cached_property
+    def beam_th(self) -> np.ndarray:
+        """Every beam's direction in the axis frame."""
+        return self.scan.angles_rad() + self.rel_yaw_rad
+
+    @functools.cached_property
+    def beam_r(self) -> np.ndarray:
+        """Every beam's range, FAR_M for no return."""
+        r = np.asarray(self.scan.ranges_m, dtype=float)
+        return np.where(np.isfinite(r) & (r >= self.scan.range_min_m), r, FAR_M)
 
 
 class Driver:
@@ -125,10 +136,7 @@ class Driver:
         rel = wrap_angle(pose.yaw_rad - self.axis_yaw_rad)
         bx, by = base_points(scan, self.limits)
         ax, ay = to_axis(bx, by, rel)
-        r = np.asarray(scan.ranges_m, dtype=float)
-        beam_r = np.where(np.isfinite(r) & (r >= scan.range_min_m), r, FAR_M)
-        beam_th = scan.angles_rad() + rel
-        return View(scan, pose, rel, bx, by, ax, ay, self._s_m, self._l_m, beam_th, beam_r)
+        return View(scan, pose, rel, bx, by, ax, ay, self._s_m, self._l_m)
 
     # -- the axis frame ---------------------------------------------------------
     def along(self, view: View | None = None) -> tuple[float, float]:

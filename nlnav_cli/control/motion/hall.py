@@ -17,15 +17,16 @@ import numpy as np
 
 from nlnav_cli.control.motion.driver import Driver, View
 from nlnav_cli.control.params import ControlParams
-from nlnav_cli.control.sensing.geometry import FAR_M, front_gap, median, wall_direction
+from nlnav_cli.control.sensing.geometry import FAR_M, front_gap, median, wall_fit
 from nlnav_cli.sim.interfaces import Twist, wrap_angle
 
 
 def free_gaps(ys: np.ndarray, reach_m: float) -> list[tuple[float, float]]:
     """Free lateral intervals between occupied lateral positions, within +-reach."""
-    pts = np.sort(np.concatenate(([-reach_m], ys[np.abs(ys) < reach_m], [reach_m])))
-    keep = np.flatnonzero(np.diff(pts) > 1e-6)
-    return list(zip(pts[keep].tolist(), pts[keep + 1].tolist(), strict=True))
+    inside = ys[np.abs(ys) < reach_m]
+    inside.sort()
+    pts = [-reach_m, *inside.tolist(), reach_m]  # sorted: every point lies inside the reach
+    return [(a, b) for a, b in zip(pts, pts[1:], strict=False) if b - a > 1e-6]
 
 
 @dataclass(frozen=True)
@@ -35,6 +36,9 @@ class Steer:
     want_yaw_rad: float
     gap_m: float  # free distance ahead of the bumper at the sweep
     s_at_view_m: float  # along-axis position at the sweep
+
+
+WALL_SPAN_M = 1.2  # the side walls are fitted this far fore and aft (wall_direction's span)
 
 
 class HallFollower:
@@ -60,15 +64,18 @@ class HallFollower:
         self.last_view = view
         ax, ay = view.ax, view.ay
         # passive alignment: the wall direction on each side nudges the axis
-        close = np.abs(ax) < 0.4 if self.align else None
-        for side, side_ay in (("left", ay), ("right", -ay)) if self.align else ():
-            lat = side_ay[close & (side_ay > 0.05)]  # sign * ay on that side
-            if lat.size >= 5:
-                near = median(lat)
-                if near < p.align_max_m:
-                    fit = wall_direction(ax, ay, side, near)
-                    if fit is not None:
-                        drv.nudge_axis(fit[0], p.axis_filter)
+        if self.align:
+            abs_ax = np.abs(ax)
+            close, span = abs_ax < 0.4, abs_ax <= WALL_SPAN_M
+            for side_ay in (ay, -ay):
+                on_side = side_ay > 0.05  # sign * ay on that side
+                lat = side_ay[close & on_side]
+                if lat.size >= 5:
+                    near = median(lat)
+                    if near < p.align_max_m:  # wall_direction, its masks shared
+                        fit = wall_fit(ax, ay, side_ay, span & on_side, near)
+                        if fit is not None:
+                            drv.nudge_axis(fit[0], p.axis_filter)
         # lateral target from the free gap on the way ahead (behind when reversing)
         need = lim.half_width_m + p.side_clearance_m
         reach = p.corridor_max_m * 0.7
@@ -139,9 +146,9 @@ def door_across(view: View, lo_m: float, hi_m: float, p: ControlParams) -> bool:
     if not (lo_m > right + 0.08 and hi_m < left - 0.08 and hi_m - lo_m <= WIDE_MAX_M):
         return False
     edge = (ax > 0.2) & ((np.abs(ay - lo_m) < 0.25) | (np.abs(ay - hi_m) < 0.25))
-    if not edge.any():
+    face = float(np.minimum.reduce(ax, initial=math.inf, where=edge))
+    if face == math.inf:  # no point on either edge
         return False
-    face = float(np.min(ax[edge]))
     runs = (ax > face + 0.4) & (ax < face + 2.5)
     on_lines = [int(np.count_nonzero(runs & (np.abs(ay - y) < 0.1))) for y in (lo_m, hi_m)]
     return min(on_lines) < 5
@@ -151,9 +158,13 @@ def _beside(ax: np.ndarray, lat: np.ndarray) -> float:
     """The side wall beside the robot over the last metre: the median of the nearest hit
     per 10 cm (none: far), so the jambs of a door frame the robot stands in do not count."""
     sel = (ax > -1.0) & (ax < 0.25) & (lat > 0.05)
-    near = np.full(13, FAR_M)
-    np.minimum.at(near, ((ax[sel] + 1.0) / 0.1).astype(int).clip(0, 12), lat[sel])
+    near = _FAR_13.copy()
+    slot = ((ax[sel] + 1.0) / 0.1).astype(int)
+    np.minimum.at(near, np.clip(slot, 0, 12, out=slot), lat[sel])
     return median(near)
+
+
+_FAR_13 = np.full(13, FAR_M)  # never written: copied per call
 
 
 def obstacle_ahead(view: View, bumper_m: float, half_lane_m: float) -> bool:
@@ -225,29 +236,30 @@ def doorway_ahead(view: View, half_width_m: float, corridor_max_m: float) -> flo
     """
     ax, ay = view.ax, view.ay
     # the hallway's width beside the body, not up to a wall across just ahead: close to a
-    # room's door, that wall's face (0.3 m off, lidar noise 0.05 m) would read as a 1 m hall
-    here = (ax > -0.3) & (ax < BESIDE_AHEAD_M) & (np.abs(ay) < 1.6)
-    ys = ay[here]
-    neg, pos = ys[ys < 0.0], ys[ys > 0.0]
-    lo0 = float(neg.max()) if neg.size else -1.6
-    hi0 = float(pos.min()) if pos.size else 1.6
+    # room's door, that wall's face (0.3 m off, lidar noise 0.05 m) would read as a 1 m hall.
+    # Within 1.6 m to each side: a point farther out cannot beat the initial +-1.6.
+    here = (ax > -0.3) & (ax < BESIDE_AHEAD_M)
+    lo0 = float(np.maximum.reduce(ay, initial=-1.6, where=here & (ay < 0.0)))
+    hi0 = float(np.minimum.reduce(ay, initial=1.6, where=here & (ay > 0.0)))
     if hi0 - lo0 > corridor_max_m:
         return None
     bin_m = 0.1
     reach = JAMB_OUT_M + ACROSS_M + 0.05
     sel = (ax > 0.3) & (ax < 2.5) & (ay > lo0 - reach) & (ay < hi0 + reach)
-    if not sel.any():
+    if not np.count_nonzero(sel):
         return None
     bins = ((ax[sel] - 0.3) / bin_m).astype(int)
     y = ay[sel]
-    n = int(bins.max()) + 1
-    right, right_out = np.full(n, -np.inf), np.full(n, np.inf)
-    left, left_out = np.full(n, np.inf), np.full(n, -np.inf)
-    neg = y < 0.0
-    np.maximum.at(right, bins[neg], y[neg])
-    np.minimum.at(right_out, bins[neg], y[neg])
-    np.minimum.at(left, bins[~neg], y[~neg])
-    np.maximum.at(left_out, bins[~neg], y[~neg])
+    n = int(np.maximum.reduce(bins)) + 1
+    # Per slice the four extremes (right: the largest y < 0, right_out: the smallest; left:
+    # the smallest y >= 0, left_out: the largest) in one scatter: each a maximum of y or -y
+    # in its own column of an (n, 4) table (y, -y of the right side; y, -y of the left), -inf
+    # where the slice has no point on that side.
+    col = bins * 4 + np.where(y < 0.0, 0, 2)
+    table = np.full(4 * n, -np.inf)
+    np.maximum.at(table, np.concatenate((col, col + 1)), np.concatenate((y, -y)))
+    right, neg_right_out, left_out, neg_left = table.reshape(n, 4).T
+    right_out, left = -neg_right_out, -neg_left
     width = left - right
     in_r, in_l = right > lo0 + 0.08, left < hi0 - 0.08
     flush_r = (right < lo0 - 0.02) & (right >= lo0 - JAMB_OUT_M) & (right - right_out >= ACROSS_M)

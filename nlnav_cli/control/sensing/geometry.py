@@ -77,9 +77,10 @@ def side_distance(scan: Scan, side: str, half_window_deg: float, rel_yaw_rad: fl
     centre = sign * math.pi / 2 - rel_yaw_rad
     d = np.mod(a - centre + math.pi, 2.0 * math.pi) - math.pi
     sel = np.abs(d) <= math.radians(half_window_deg) + 1e-9
-    if not sel.any():
+    if not _COUNT(sel):
         return FAR_M
-    rs = np.where(np.isfinite(r[sel]) & (r[sel] >= scan.range_min_m), r[sel], FAR_M)
+    rw = r[sel]
+    rs = np.where(np.isfinite(rw) & (rw >= scan.range_min_m), rw, FAR_M)
     perp = rs * np.cos(d[sel])
     return median(perp)
 
@@ -88,9 +89,10 @@ def front_gap(x: np.ndarray, y: np.ndarray, limits: RobotLimits, margin_m: float
     """Free distance ahead of the bumper inside the swept rectangle (body width + margins)."""
     half = limits.half_width_m + margin_m
     sel = (x > limits.half_length_m - 0.02) & (np.abs(y) <= half)
-    if not sel.any():
-        return FAR_M
-    return float(np.min(x[sel]) - limits.half_length_m)
+    # the reduction's own `where` and `initial`: no copy of the lane's points (the front
+    # guard runs every sweep); a lane with no point in it leaves the initial, "far"
+    near = float(_MIN(x, initial=math.inf, where=sel))
+    return FAR_M if near == math.inf else near - limits.half_length_m
 
 
 def wall_direction(
@@ -102,8 +104,16 @@ def wall_direction(
     0.25 m of the wall line ``near_m``; returns (angle, n points) or None.
     """
     lat = ay if side == "left" else -ay  # sign * ay
-    sel = (np.abs(ax) <= span_m) & (np.abs(lat - near_m) <= 0.25) & (lat > 0.05)
-    if np.count_nonzero(sel) < 12:
+    return wall_fit(ax, ay, lat, (np.abs(ax) <= span_m) & (lat > 0.05), near_m)
+
+
+def wall_fit(
+    ax: np.ndarray, ay: np.ndarray, lat: np.ndarray, window: np.ndarray, near_m: float
+) -> tuple[float, int] | None:
+    """``wall_direction`` with the side's lateral distances ``lat`` and its window (the span
+    fore and aft, on that side) given: the hall follower has them at hand every sweep."""
+    sel = window & (np.abs(lat - near_m) <= 0.25)
+    if _COUNT(sel) < 12:
         return None
     px, py = ax[sel], ay[sel]
     for _ in range(2):  # fit, drop the worst quarter (box faces, jambs), refit
@@ -112,11 +122,11 @@ def wall_direction(
         k = int(0.75 * (res.size - 1))
         cut = res.copy()
         cut.partition(k)
-        keep = res <= cut[k] + 0.01
-        if np.count_nonzero(keep) < 10:
+        keep = res <= float(cut[k]) + 0.01
+        if _COUNT(keep) < 10:
             break
         px, py = px[keep], py[keep]
-    if float(px.max() - px.min()) < 0.6:
+    if float(_MAX(px)) - float(_MIN(px)) < 0.6:
         return None
     slope, icpt = _line_fit(px, py)
     res = py - (slope * px + icpt)
@@ -126,10 +136,19 @@ def wall_direction(
     return math.atan(slope), int(px.size)
 
 
+# The reductions called straight, not through ndarray.sum / np.min and their wrappers:
+# the same pairwise sums and extrema, for a fraction of the dispatch (they run dozens of
+# times a sweep on arrays of a few hundred points, where the dispatch is most of the cost).
+_SUM = np.add.reduce
+_MIN = np.minimum.reduce
+_MAX = np.maximum.reduce
+_COUNT = np.count_nonzero
+
+
 def _line_fit(px: np.ndarray, py: np.ndarray) -> tuple[float, float]:
     """Least-squares y = slope * x + icpt (closed form: this runs on every sweep)."""
     n = px.size  # sum / n: the mean without np.mean's per-call overhead (runs 5x a sweep)
-    mx, my = float(px.sum()) / n, float(py.sum()) / n
+    mx, my = float(_SUM(px)) / n, float(_SUM(py)) / n
     dx = px - mx
     den = float(np.dot(dx, dx))
     slope = float(np.dot(dx, py - my)) / den if den > 1e-12 else 0.0
