@@ -73,7 +73,8 @@ class PrismCaster:
         """Distance along each unit direction (dx, dy) from (x, y) at height z to the first
         surface within ``max_m``; ``np.inf`` where there is none."""
         all_boxes, all_cyls = self._built()
-        best = np.full(dx.shape, np.inf)
+        best = np.empty(dx.shape)
+        best.fill(np.inf)  # np.full without its wrapper (once a sweep)
         # only boxes taller than the beams and within range of the origin can be hit
         gap_x = np.maximum(np.maximum(all_boxes[:, 0] - x_m, x_m - all_boxes[:, 2]), 0.0)
         gap_y = np.maximum(np.maximum(all_boxes[:, 1] - y_m, y_m - all_boxes[:, 3]), 0.0)
@@ -94,7 +95,8 @@ class PrismCaster:
             t = np.maximum(t_in, 0.0)
             t[t_out < t] = np.inf
             np.minimum(best, np.minimum.reduce(t, axis=0), out=best)
-        cyls = all_cyls[all_cyls[:, 3] > z_m].T[:, :, None]
+        # (a world without cylinders, the usual case, skips even their height test)
+        cyls = all_cyls[all_cyls[:, 3] > z_m].T[:, :, None] if len(all_cyls) else all_cyls.T
         if cyls.shape[1]:
             ox = x_m - cyls[0]
             oy = y_m - cyls[1]

@@ -160,7 +160,8 @@ def _beside(ax: np.ndarray, lat: np.ndarray) -> float:
     sel = (ax > -1.0) & (ax < 0.25) & (lat > 0.05)
     near = _FAR_13.copy()
     slot = ((ax[sel] + 1.0) / 0.1).astype(int)
-    np.minimum.at(near, np.clip(slot, 0, 12, out=slot), lat[sel])
+    np.maximum(slot, 0, out=slot)  # np.clip for ints, without its wrapper's dtype checks
+    np.minimum.at(near, np.minimum(slot, 12, out=slot), lat[sel])
     return median(near)
 
 

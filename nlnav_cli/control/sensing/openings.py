@@ -265,16 +265,20 @@ def kind_hits(
     through = behind & (x_cross > near_x + 0.02) & (x_cross < far_x - 0.02)
     x = ax[through]
     outside = (x < near_x - 0.3) | (x > far_x + 0.3)
-    deep = lat[through] > wall_m + 0.4
+    lat_t = lat[through]
+    deep = lat_t > wall_m + 0.4
     # a side hallway has walls on both jamb lines; a room whose side wall runs on from
     # one jamb (a door by the room's corner) has one
     # (and a wall along the line shows at several depths; a back wall crossing it, at one)
-    lat_t = lat[through]
     counts = []
     for jamb_x in (near_x, far_x):
         on = (np.abs(x - jamb_x) < 0.12) & deep
-        spread = float(np.ptp(lat_t[on])) if np.any(on) else 0.0
-        counts.append(int(np.count_nonzero(on)) if spread >= 0.25 else 0)
+        n_on = int(np.count_nonzero(on))
+        spread = 0.0
+        if n_on:  # np.ptp, without its wrapper
+            depths = lat_t[on]
+            spread = float(np.maximum.reduce(depths) - np.minimum.reduce(depths))
+        counts.append(n_on if spread >= 0.25 else 0)
     return int(np.count_nonzero(outside)), 2 * min(counts)
 
 
