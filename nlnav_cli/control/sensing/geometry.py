@@ -53,8 +53,9 @@ def base_points(scan: Scan, limits: RobotLimits) -> tuple[np.ndarray, np.ndarray
     r = np.asarray(scan.ranges_m, dtype=float)
     cos, sin = beam_trig(scan)
     ok = np.isfinite(r) & (r >= scan.range_min_m)
-    x = limits.lidar_offset_x_m + r[ok] * cos[ok]
-    y = limits.lidar_offset_y_m + r[ok] * sin[ok]
+    hit = r[ok]
+    x = limits.lidar_offset_x_m + hit * cos[ok]
+    y = limits.lidar_offset_y_m + hit * sin[ok]
     return x, y
 
 
@@ -116,21 +117,24 @@ def wall_fit(
     if _COUNT(sel) < 12:
         return None
     px, py = ax[sel], ay[sel]
-    for _ in range(2):  # fit, drop the worst quarter (box faces, jambs), refit
-        slope, icpt = _line_fit(px, py)
-        res = np.abs(py - (slope * px + icpt))
+    slope, icpt = _line_fit(px, py)
+    res = np.abs(py - (slope * px + icpt))
+    for _ in range(2):  # drop the worst quarter (box faces, jambs), refit
         k = int(0.75 * (res.size - 1))
         cut = res.copy()
         cut.partition(k)
         keep = res <= float(cut[k]) + 0.01
-        if _COUNT(keep) < 10:
+        n_keep = _COUNT(keep)
+        # Too few left, or none dropped: the points stay, and so does their fit (a refit
+        # of the same points is the same fit; a clean wall keeps every point at once).
+        if n_keep < 10 or n_keep == res.size:
             break
         px, py = px[keep], py[keep]
+        slope, icpt = _line_fit(px, py)
+        res = np.abs(py - (slope * px + icpt))
     if float(_MAX(px)) - float(_MIN(px)) < 0.6:
         return None
-    slope, icpt = _line_fit(px, py)
-    res = py - (slope * px + icpt)
-    rms = math.sqrt(float(np.dot(res, res)) / res.size)
+    rms = math.sqrt(float(np.dot(res, res)) / res.size)  # |res|: the same squares
     if rms > 0.03:  # not a straight wall (an arc of a cylinder, a jamb and a box)
         return None
     return math.atan(slope), int(px.size)
