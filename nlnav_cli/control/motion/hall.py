@@ -259,26 +259,30 @@ def doorway_ahead(view: View, half_width_m: float, corridor_max_m: float) -> flo
     col = bins * 4 + np.where(y < 0.0, 0, 2)
     table = np.full(4 * n, -np.inf)
     np.maximum.at(table, np.concatenate((col, col + 1)), np.concatenate((y, -y)))
-    right, neg_right_out, left_out, neg_left = table.reshape(n, 4).T
-    right_out, left = -neg_right_out, -neg_left
-    width = left - right
-    in_r, in_l = right > lo0 + 0.08, left < hi0 - 0.08
-    flush_r = (right < lo0 - 0.02) & (right >= lo0 - JAMB_OUT_M) & (right - right_out >= ACROSS_M)
-    flush_l = (left > hi0 + 0.02) & (left <= hi0 + JAMB_OUT_M) & (left_out - left >= ACROSS_M)
-    run_r, run_l = _runs_on(right, lo0), _runs_on(-left, -hi0)  # the narrowing side's wall
-    across = (in_r & in_l) | (in_r & run_r & flush_l) | (flush_r & in_l & run_l)
-    door = across & (width >= 2.0 * half_width_m + 0.1) & (width <= 1.05)
-    idx = np.nonzero(door)[0]
-    if idx.size == 0:
-        return None
-    return 0.3 + float(idx[0]) * bin_m
-
-
-def _runs_on(near: np.ndarray, line: float) -> np.ndarray:
-    """Per slice: the slices before it (from 0.3 m ahead) all have a point on the wall line
-    or nearer (``near``: the nearest point's lateral position, larger is nearer), but one."""
-    on = near >= line - 0.08
-    return np.cumsum(on) >= np.arange(on.size)
+    # The slices one by one, in plain floats: at most 22 of them, where a numpy pass would
+    # be some forty calls on arrays that short. In each: the narrowing from both sides
+    # (in_r, in_l), or from one side whose wall runs on to it (run_r: every slice before
+    # it but one has a point on the wall line or nearer) with a jamb flush with the other.
+    in_r_m, in_l_m = lo0 + 0.08, hi0 - 0.08
+    line_r, line_l = lo0 - 0.08, -hi0 - 0.08
+    min_width_m = 2.0 * half_width_m + 0.1
+    on_r = on_l = 0
+    for i, (right, neg_right_out, left_out, neg_left) in enumerate(table.reshape(n, 4).tolist()):
+        right_out, left = -neg_right_out, -neg_left
+        on_r += right >= line_r
+        on_l += -left >= line_l
+        in_r, in_l = right > in_r_m, left < in_l_m
+        if not (in_r or in_l):
+            continue
+        flush_r = right < lo0 - 0.02 and right >= lo0 - JAMB_OUT_M and right - right_out >= ACROSS_M
+        flush_l = left > hi0 + 0.02 and left <= hi0 + JAMB_OUT_M and left_out - left >= ACROSS_M
+        across = (
+            (in_r and in_l) or (in_r and on_r >= i and flush_l) or (flush_r and in_l and on_l >= i)
+        )
+        width = left - right
+        if across and min_width_m <= width <= 1.05:
+            return 0.3 + float(i) * bin_m
+    return None
 
 
 def way_on(view: View, reach_x_m: float, need_m: float, near_m: float = 0.5) -> bool:
