@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from nlnav_cli.control.counting import CORNER_BEHIND_M
+from nlnav_cli.control.behaviours.counting import CORNER_BEHIND_M
 from nlnav_cli.eval.graph.graph_robot import GraphRobot
 from nlnav_cli.eval.graph.route_graph import Leg, Opening
 from nlnav_cli.eval.graph.side_counter import LIDAR_RANGE_M

@@ -31,7 +31,7 @@ from dataclasses import dataclass
 
 from nlnav_cli.control.behaviours.junction import INTO_M
 from nlnav_cli.control.contracts import Failure, PlaceBook, RobotState, RunResult
-from nlnav_cli.control.drive import SHORT_TOLERANCE_M
+from nlnav_cli.control.motion.drive import SHORT_TOLERANCE_M
 from nlnav_cli.eval.cases.places import MemoryPlaces
 from nlnav_cli.eval.graph.exits import in_hallway, nearest_exit
 from nlnav_cli.eval.graph.floor import heading_index
