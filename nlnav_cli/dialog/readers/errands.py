@@ -1,0 +1,148 @@
+"""An errand said without its verb, or with a carried thing the parser reads as a step.
+
+"another one for Dr. Osei", "Another box, this one's for Tom", "Got another one for Tom
+Reyes", "And bring this last one to Priya too". A person hears "take this to" a name: the
+thing carried ("another one", "this last one", "the next box") says nothing of the route.
+The line qualifies when one clause starts with an errand verb or a word that points at
+what is carried, and "for" or "to" then names a place or a person, and no other word of
+the line is a step. It is read again as "take this to NAME", so the parser's own errand
+reading (a place to go, or a person to ask about) decides the rest.
+"""
+
+from __future__ import annotations
+
+import re
+
+from nlnav_cli.dialog.readers.naming import is_route_free
+from nlnav_cli.dialog.readers.sentences import clauses_of
+from nlnav_cli.dialog.wordsets import ErrandWords, NamingWords
+from nlnav_cli.language.clauses.blocks import Sym
+from nlnav_cli.language.names import place_name
+from nlnav_cli.language.text.lexicon import Lexicon
+
+# Words of the carried thing that the parser would read as a step ("this last one").
+_THING_CLASSES = frozenset({"LAST", "NEXT", "ORD", "OTHER", "FILL", "CARD", "NUM", "INDEF", "ENTR"})
+
+
+def errand_line(text: str, lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> str | None:
+    """ "take this to NAME" for an errand said another way, else None."""
+    found = None
+    cased = {w.lower(): w for w in re.findall(r"[\w']+", text)[::-1]}  # first said wins
+    clauses = clauses_of(text, lex)
+    for k, clause in enumerate(clauses):
+        target = _target(clause, lex, ew, nw, cased)
+        if target == _SAID_BEFORE:
+            continue  # "can you take it to her": the person named in this line
+        if target is not None and found is None:
+            after = clauses[k + 1] if k + 1 < len(clauses) else []
+            found = _person_named(target, after, lex, cased) or target
+        elif not is_route_free(clause, lex, nw):
+            return None  # a route beside it: the parser reads the line
+    return f"take this to {found}" if found else None
+
+
+_NAME_MAX = 3  # "Lieutenant Sam Okafor"
+
+
+def _person_named(target: str, after: list[Sym], lex: Lexicon, cased: dict[str, str]) -> str | None:
+    """The person an errand goes to when the target says who they are and then their name:
+    "my buddy Dwayne", "my student, Hugo", "the clerk, Mrs. Abernathy". The name is said
+    with capitals after a noun that is no place's ("the kitchen, Tom" is no apposition)."""
+    words = target.split()
+    j = len(words)
+    while j > 0 and words[j - 1][:1].isupper():
+        j -= 1
+    if 0 < j < len(words) and len(words) - j <= _NAME_MAX and _role(words[j - 1], lex):
+        return " ".join(words[j:])  # "my buddy Dwayne"
+    said = [s.text for s in after]
+    if not said or len(said) > _NAME_MAX or not _role(words[-1].lower(), lex):
+        return None
+    if not _capital(said[-1], cased) or not all(
+        _capital(w, cased) or w in lex.person_words for w in said
+    ):
+        return None
+    return " ".join(cased.get(w, w) for w in said)  # "to my student, Hugo"
+
+
+def _role(word: str, lex: Lexicon) -> bool:
+    """A word that may say who a person is ("buddy", "clerk", "owner"), not a place's noun
+    or a word of the name's own."""
+    places = lex.entrance_nouns | lex.path_nouns | lex.place_nouns | lex.goto_place_nouns
+    places = places | lex.personal_places | lex.furniture_nouns
+    return word.isalpha() and word.islower() and word not in places and word not in _NO_ROLE
+
+
+_NO_ROLE = frozenset({"the", "a", "an", "my", "our", "your", "his", "her", "their", "to"})
+
+
+_SAID_BEFORE = "\0"
+
+
+def _target(
+    clause: list[Sym], lex: Lexicon, ew: ErrandWords, nw: NamingWords, cased: dict[str, str]
+) -> str | None:
+    said = [s.text for s in clause]
+    k = 0
+    lead = nw.lead | nw.asks | lex.courtesy_words
+    while k < len(said) and said[k] in lead:
+        k += 1  # "now", "kindly", "please", "could you"
+    if k >= len(said):
+        return None
+    to = next((j for j in range(k + 1, len(said)) if said[j] in ew.markers), None)
+    if to is None or to + 1 >= len(said):
+        return None
+    if said[to + 1 :] and set(said[to + 1 :]) <= ew.pronouns:
+        return _SAID_BEFORE if said[k] in lex.errand_verbs | ew.carry_words | nw.asks else None
+    named = any(_capital(w, cased) or w in lex.person_words for w in said[to + 1 :])
+    thing = clause[k].cls == "OTHER" and said[to] == "for" and named
+    if not (said[k] in lex.errand_verbs or said[k] in ew.carry_words or thing):
+        return None  # "parcel for Priya": a thing for someone named
+    if said[to + 1] in nw.phrase_words:
+        return None  # "that's all for now", "this one is for me"
+    if any(
+        s.cls not in _THING_CLASSES and not (s.cls == "VERB" and said[j - 1] in ew.determiners)
+        for j, s in enumerate(clause[k + 1 : to], start=k + 1)
+    ):
+        return None  # "go left to the kitchen": a step before "to"; "this pop" is a thing
+    rest = clause[to + 1 :]
+    name = place_name(rest, lex, any_tag=True)
+    if name is None or name == "start":
+        return None
+    return " ".join(cased.get(s.text, s.text) for s in rest)  # "Tom" as said: a person
+
+
+def _capital(word: str, cased: dict[str, str]) -> bool:
+    said = cased.get(word, word)
+    return said[:1].isupper()
+
+
+def visit_line(text: str, lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> str | None:
+    """ "go check the lab" -> "go to the lab"; "go get me a drink from the kitchen" -> "get
+    me a drink from the kitchen": "go (and)" before a verb of looking or an errand is the
+    purpose of going, not a step. Only when no other clause of the line says a step."""
+    found = None
+    going = False  # "go, and inspect the boiler room": the verb in the next clause
+    for clause in clauses_of(text, lex):
+        said = [s.text for s in clause]
+        k = 0
+        while k < len(said) and (said[k] in nw.lead or said[k] in nw.asks):
+            k += 1
+        if said[k:] in ([w] for w in ew.go_verbs):
+            going = True
+            continue
+        if going or (k < len(said) and said[k] in ew.go_verbs):
+            j = k if going else k + 1 + (said[k + 1 : k + 2] == ["and"])
+            going = False
+            verb = said[j] if j < len(said) else ""
+            rest = clause[j + 1 :]
+            if found is None and verb in ew.visit_verbs and rest:
+                name = place_name(rest, lex, lex.goto_place_nouns)
+                if name and name != "start":
+                    found = "go to " + " ".join(s.text for s in rest)
+                    continue
+            if found is None and verb in lex.errand_verbs and rest:
+                found = " ".join(said[j:])
+                continue
+        if not is_route_free(clause, lex, nw):
+            return None
+    return None if going else found

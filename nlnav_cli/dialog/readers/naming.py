@@ -1,0 +1,367 @@
+"""A line that only names the place the robot is in, however it is said.
+
+"this room's the study", "this one's the laundry", "This'll be the lounge", "call it the
+radiator room", "log this as server room", "name: server room", "this place I call the
+corner", "my office. remember.", "Right, you're in the office. Remember that." A person
+naming the room they stand in says nothing of a route, so the other sentences of such a
+line are asides ("That's where I keep my pipe", "don't tell anyone", "commit it to
+memory"): they never move the robot. A line with a route in any sentence is the parser's
+("go in the first door on the left, that's the mailroom").
+
+Each sentence is read by its shape, not by its words: something pointing at the place
+(this, that, here, it, "this room", "this one") and a link ("is", a dropped "'s", "will
+be"); a naming verb with what it names ("call this spot", "log this as"); or "you are in"
+a place. What follows is the name; ", the bedroom" after it is the same place in other
+words, ", not the kitchen" a name taken back.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from nlnav_cli.dialog.readers.sentences import sentences_of, split_clauses, symbols_of
+from nlnav_cli.dialog.wordsets import NamingWords
+from nlnav_cli.language.clauses.blocks import Sym
+from nlnav_cli.language.discourse.roles import ROUTE_CLASSES
+from nlnav_cli.language.names import LEAD_FILLERS, place_name
+from nlnav_cli.language.text.lexicon import Lexicon
+
+# What makes a sentence a step: a movement, a side, a count, an end; not a place's noun.
+_ROUTE_WORDS = ROUTE_CLASSES - {"ENTR", "PATH", "START", "BEND", "JUNC"}
+
+@dataclass(frozen=True)
+class Naming:
+    """What a naming line says: the place's names (the first is the main one)."""
+
+    names: tuple[str, ...]
+
+
+def _lead_off(syms: list[Sym], lex: Lexicon, nw: NamingWords) -> list[Sym]:
+    k = 0
+    while k < len(syms) and (
+        syms[k].text in nw.lead
+        or syms[k].text in LEAD_FILLERS
+        or syms[k].text in lex.courtesy_words
+        or syms[k].text in lex.affirmations
+    ):
+        k += 1
+    return syms[k:]
+
+
+def _name(rest: list[Sym], lex: Lexicon, nw: NamingWords, explicit: bool) -> str | None:
+    """The name in ``rest``; ``explicit``: a naming verb says a name comes, any words."""
+    if not rest or rest[0].text in nw.not_a_name:
+        return None
+    name = place_name(rest, lex, lex.place_nouns, any_tag=explicit)  # "this is weird": none
+    if name is None and explicit:
+        words = [s.text for s in rest if s.text not in ("the", "a", "an", "as")]
+        name = " ".join(words) if 0 < len(words) <= 4 else None
+    return None if name == "start" else name
+
+
+def _pointed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
+    """ "this room is the study", "this one the laundry", "this'll be the lounge", "it is
+    the storage room", "this place I call the corner", "you are in the office"."""
+    words = [s.text for s in clause]
+    k = 0
+    if words[:1] == ["this'll"]:
+        k = 1
+    elif words[:1] and words[0] in nw.pointers:
+        k = 1
+        if _kind_said(clause, k, nw, nw.links | nw.places_by | {"the"}):
+            k += 1  # "this room", "this one", "this compartment is"
+            k = _past_where(clause, k, nw)  # "this spot by the front door is"
+        for j in (k, k + 1):  # "this place I call the corner", "this nook we call the den"
+            if words[j : j + 2] in (["i", "call"], ["we", "call"]):
+                return _name(clause[j + 2 :], lex, nw, True)
+    elif words[:2] in (["you", "are"], ["we", "are"]):
+        k = 2
+        if k < len(words) and words[k] == "now":
+            k += 1
+        if k < len(words) and words[k] in ("in", "at", "inside"):
+            return _name(clause[k + 1 :], lex, nw, False)
+        return None
+    elif words[:1] == ["is"]:  # "Is library.", not "is the cat asleep"
+        return _name(clause[1:], lex, nw, False) if len(clause) <= 4 and _nouny(clause) else None
+    else:
+        return None
+    weak = words[0] in ("that", "it")  # "that's plenty for today": not every "that is" names
+    linked = False
+    while k < len(words) and (
+        words[k] in nw.links or (linked and words[k : k + 2] == ["to", "be"])
+    ):
+        k, linked = k + 1, True
+    if linked and k < len(words) and words[k] in nw.name_participles:
+        k += 2 if words[k + 1 : k + 2] == ["as"] else 1  # "is to be known as the chambers"
+        return _name(clause[k:], lex, nw, True)
+    if not linked and words[k : k + 1] != ["the"]:
+        return None  # "this room the study" (a dropped "'s") but not "this way"
+    if weak and not (words[k : k + 1] and words[k] in nw.whose or _nouny(clause[k:])):
+        return None
+    if _is_phrase(words[k:], nw):
+        return None
+    return _name(clause[k:], lex, nw, False)
+
+
+def _kind_said(clause: list[Sym], k: int, nw: NamingWords, before: frozenset[str]) -> bool:
+    """ "this room", "this one", "this compartment is": the kind of place pointed at. Any
+    noun may be one ("compartment", "cabin") where what follows it carries on the naming
+    (a link, "as", where it is); "call this kitchen" is a name, not a kind."""
+    if k >= len(clause):
+        return False
+    if clause[k].cls in ("ENTR", "PATH") or clause[k].text in nw.pointed_kinds:
+        return True
+    nxt = clause[k + 1].text if k + 1 < len(clause) else ""
+    return clause[k].cls == "OTHER" and clause[k].value == "NOUN" and nxt in before
+
+
+_WHERE_MAX = 6  # "by the door at the end of the hall"
+
+
+def _past_where(clause: list[Sym], k: int, nw: NamingWords) -> int:
+    """Past a phrase that says where the place pointed at is, when a link follows it:
+    "this spot by the front door is", "this room at the end is". No step may be in it."""
+    if k >= len(clause) or clause[k].text not in nw.places_by:
+        return k
+    for j in range(k + 1, min(len(clause), k + 1 + _WHERE_MAX)):
+        if clause[j].cls == "VERB":
+            return k
+        if clause[j].text in nw.links:
+            return j
+    return k
+
+
+def _framed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
+    """ "let the record show that this room is the chambers", "I think that this is the
+    den": a framing that ends in "that" before what points at the place, with nothing of
+    a route in it, leaves the naming after it."""
+    words = [s.text for s in clause]
+    for j in range(1, len(words) - 1):
+        if words[j] in nw.framing_ends and words[j + 1] in nw.pointers:
+            if _is_aside(clause[:j], lex, nw):
+                return _pointed(clause[j + 1 :], lex, nw)
+            return None
+    return None
+
+
+def _is_phrase(said: list[str], nw: NamingWords) -> bool:
+    """ "plenty for today", "me sorted for the morning": what follows "that's" is a phrase,
+    not a name, when it holds a preposition or a pronoun and no article or owner leads it
+    ("the office for my team" is a name)."""
+    return bool(said) and said[0] not in nw.whose and any(w in nw.phrase_words for w in said)
+
+
+def taken_back_of(text: str, lex: Lexicon, nw: NamingWords) -> tuple[str, ...]:
+    """The names a line of asides takes back from the place here: "sorry, that's not the
+    kitchen, it's the pantry", "this is the pantry, not the kitchen", "no, it isn't the den".
+    A line with a route in it takes back nothing ("go to the pantry, not the kitchen")."""
+    sentences = sentences_of(symbols_of(text, lex))
+    if not sentences:
+        return ()
+    if not all(_is_aside(body, lex, nw) for body, _ in sentences):
+        return ()
+    out: list[str] = []
+    for body, _ in sentences:
+        for clause in split_clauses(body):
+            syms = _lead_off(clause, lex, nw)
+            said = [s.text for s in syms]
+            k = 0
+            if said[:1] and said[0] in nw.pointers:
+                k = 1
+                if k < len(said) and (
+                    syms[k].cls in ("ENTR", "PATH") or said[k] in nw.pointed_kinds
+                ):
+                    k += 1  # "this room isn't the den"
+                while k < len(said) and said[k] in nw.links:
+                    k += 1
+            if k < len(said) and said[k] in nw.negations:
+                name = _name(syms[k + 1 :], lex, nw, False)
+                if name:
+                    out.append(name)
+    return tuple(dict.fromkeys(out))
+
+
+def is_closing(text: str, lex: Lexicon, nw: NamingWords) -> bool:
+    """ "That's plenty for today.", "Thanks. That's me sorted for the morning.": a line of
+    asides in which "that's" says how things stand, not what the place is called."""
+    sentences = sentences_of(symbols_of(text, lex))
+    if not sentences:
+        return False
+    if not sentences or not all(_is_aside(body, lex, nw) for body, _ in sentences):
+        return False
+    for body, _ in sentences:
+        for clause in split_clauses(body):
+            said = [s.text for s in _lead_off(clause, lex, nw)]
+            if said[:1] and said[0] in nw.pointers:
+                k = 1
+                while k < len(said) and said[k] in nw.links:
+                    k += 1
+                if k > 1 and _is_phrase(said[k:], nw):
+                    return True
+    return False
+
+
+def _nouny(syms: list[Sym]) -> bool:
+    """Ends in a noun, as a place's name does ("library", "Anna's office")."""
+    last = syms[-1] if syms else None
+    return last is not None and (
+        last.cls in ("ENTR", "PATH") or (last.cls == "OTHER" and last.value in ("NOUN", "PROPN"))
+    )
+
+
+def _verbed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
+    """ "call this spot reception", "we'll call it the den", "log this as server room"."""
+    words = [s.text for s in clause]
+    k = 0
+    while k < len(words) - 1 and words[k] in nw.asks:
+        k += 1
+    verb = words[k] if k < len(words) else ""
+    if verb not in nw.naming_verbs and verb not in nw.memory_verbs:
+        return None
+    k += 1
+    if k < len(words) and words[k] in nw.pointers:
+        k += 1
+        if _kind_said(clause, k, nw, frozenset({"as", "the", "a"})):
+            k += 1  # "log this compartment as the torpedo room"
+    elif verb in nw.memory_verbs:
+        return None
+    if k < len(words) and words[k] == "as":
+        k += 1
+    elif verb in nw.memory_verbs:
+        return None  # "remember that", "commit it to memory": no name
+    return _name(clause[k:], lex, nw, True)
+
+
+def _owner_named(name: str, after: list[Sym], nw: NamingWords) -> bool:
+    """ "the room of my son, Diego", "my boss's office, Señora Rivera": after a name that
+    says whose the place is, a short name alone is that person's, so the place is theirs."""
+    owned = any(w in nw.whose - {"the"} for w in name.split())
+    return (
+        owned
+        and 0 < len(after) <= 3
+        and after[0].text not in nw.whose
+        and all(s.cls == "OTHER" and s.value in ("PROPN", "NOUN") for s in after)
+    )
+
+
+def _is_memory_request(clause: list[Sym], nw: NamingWords) -> bool:
+    """ "remember.", "remember it please", "commit it to memory", "store this name"."""
+    words = [s.text for s in clause if s.text not in nw.memory_fillers]
+    if not words or words[0] not in nw.memory_verbs:
+        return False
+    return set(words[1:]) <= nw.memory_objects
+
+
+def _only_memory(body: list[Sym], nw: NamingWords) -> bool:
+    clauses = split_clauses(body)
+    return bool(clauses) and all(_is_memory_request(c, nw) for c in clauses)
+
+
+def _names_in(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> tuple[str, ...] | None:
+    """The names one sentence gives the place here, or None when it names nothing: the
+    first clause that names (asides before it: "oops, I mixed it up: this room is ..."),
+    then ", the bedroom" clauses after it, the same place in other words."""
+    clauses = split_clauses(sentence)
+    if len(clauses) >= 2 and [s.text for s in _lead_off(clauses[0], lex, nw)] in (
+        ["name"],
+        ["name", "this"],
+    ):  # "name: server room", "name this: design room"
+        named = _name(clauses[1], lex, nw, True)
+        return (named,) if named else None
+    for k, clause in enumerate(clauses):
+        body = _lead_off(clause, lex, nw)
+        if not body:
+            continue
+        name = _pointed(body, lex, nw) or _verbed(body, lex, nw) or _framed(body, lex, nw)
+        if name is None:
+            if _is_aside(body, lex, nw):
+                continue
+            return None
+        names = [name]
+        for after in clauses[k + 1 :]:
+            said = [s.text for s in after]
+            if said[:1] == ["the"] and 1 < len(said) <= 4:  # ", the bedroom": the same place
+                other = place_name(after, lex, lex.place_nouns)
+                if other and other != "start":
+                    names.append(other)
+            elif _owner_named(name, after, nw):  # "the room of my son, Diego": Diego's too
+                names.append(" ".join(said))
+        return tuple(dict.fromkeys(names))
+    return None
+
+
+def is_route_free(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> bool:
+    """Says nothing of a route (see _is_aside)."""
+    return _is_aside(clause, lex, nw)
+
+
+def _is_aside(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> bool:
+    """A sentence that says nothing of a route: no route word at all, a statement with a
+    subject ("that's where I keep my pipe", "you're at the start of the corridor"), or a
+    request to remember."""
+    body = _lead_off(sentence, lex, nw)
+    if not body:
+        return True
+    if _only_memory(body, nw):
+        return True
+    if not any(s.cls in _ROUTE_WORDS for s in body):
+        return True  # "a lovely room", "kids room": a noun of a place is no step
+    said = [s.text for s in body]
+    if said[0] == "you":  # "you are at the start of it" says where; "you go left" is a route
+        return len(said) > 1 and said[1] in nw.states
+    return said[0] in nw.subjects
+
+
+def _looks_named(body: list[Sym], nw: NamingWords) -> bool:
+    """ "my office", "the lab", "room 4": a name said alone has the shape of one ("moonwalk"
+    said alone may be a step the robot does not know)."""
+    return body[0].text in nw.whose or any(
+        s.cls in ("ENTR", "PATH") or any(c.isdigit() for c in s.text) for s in body
+    )
+
+
+def naming_of(
+    text: str,
+    lex: Lexicon,
+    nw: NamingWords,
+    *,
+    bare_name_ok: bool = False,
+    is_known: Callable[[str], bool] = lambda name: False,
+) -> Naming | None:
+    """The names a line gives the robot's place when that is all it does, else None.
+
+    ``bare_name_ok``: the robot has just arrived where the person sent it, so a line that
+    is only a name ("My office.") names the place too, unless the name is one it knows
+    (``is_known``: then it is where to go), is asked ("all quiet in there?") or comes
+    after "now" or "next" ("Now the x-ray room": the next errand)."""
+    syms = symbols_of(text, lex)
+    if not syms:
+        return None
+    sentences = sentences_of(syms)
+    names: list[str] = []
+    bare: list[str] = []
+    memory = False
+    bare_shaped = False
+    for sentence, end in sentences:
+        found = _names_in(sentence, lex, nw)
+        if found:
+            lead = {s.text for s in sentence[: len(sentence) - len(_lead_off(sentence, lex, nw))]}
+            if names and lead & nw.taken_back:
+                names = []  # "This room is the sauna. No, joke, it is the storage room."
+            names.extend(found)
+            continue
+        body = _lead_off(sentence, lex, nw)
+        if body and _only_memory(body, nw):
+            memory = True
+            continue
+        if not _is_aside(sentence, lex, nw):
+            return None  # a route in it: the parser reads the line
+        named = place_name(body, lex, lex.place_nouns) if 0 < len(body) <= 4 else None
+        onward = sentence[0].text in nw.onward
+        if named and named != "start" and end != "?" and not onward and not is_known(named):
+            bare.append(named)
+            bare_shaped = _looks_named(body, nw)
+    if not names and len(bare) == 1 and (memory or (bare_name_ok and bare_shaped)):
+        names = bare  # "kids room. remember.", "My office." on arrival
+    return Naming(tuple(dict.fromkeys(names))) if names else None
