@@ -492,24 +492,3 @@ def test_go_down_hall_into_a_room_stops_at_a_free_standing_table() -> None:
     assert abs(out.pose.x_m - (-2.7 + HALF_LEN_M + 0.35)) < TOL_M  # end_gap_m short of its face
     # a hallway's bench against the wall is beside the lane, not in it
     _ok("clinic", "start", [["go_down_hall"]], ("hall",))
-
-
-def test_go_down_hall_from_a_door_frame_rounds_the_bend_where_the_straight_ends() -> None:
-    """The controller reads the way on at the end of the straight (bends.bend_side), not
-    where the drive began: out of B's door, down hall2 and round its L into the south leg
-    (physics: the 1st door on the left is then not found, C's door is behind)."""
-    out = _fails("house", "in_B", [["turn_around"], ["exit_room"], ["go_down_hall"],
-                                   ["turn_right"], ["count_doors_left", 1]],  # fmt: skip
-                 "robot.count_not_found")  # fmt: skip
-    assert out.regions == ("B", "hall1", "hall2")
-    out = _ok("house", "in_B", [["turn_around"], ["exit_room"], ["go_down_hall"]],
-              ("B", "hall1", "hall2"))  # fmt: skip
-    assert 6.8 < out.pose.x_m < 8.0 and out.pose.y_m < 2.6  # the south leg's dead end
-
-
-def test_a_door_in_the_wall_ending_the_straight_makes_no_bend() -> None:
-    """The apartment's east leg, driven west, ends in the wall the kitchen door is cut in:
-    beams through it show a second way, so go_down_hall stops at the corner (physics too)."""
-    out = _ok("apartment", "in_master", [["exit_room"], ["go_down_hall"]],
-              ("master_bedroom", "hall"))  # fmt: skip
-    assert out.pose.x_m < 1.1 and abs(out.pose.y_m - 5.45) < TOL_M + 0.05

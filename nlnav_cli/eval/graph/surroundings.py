@@ -45,23 +45,6 @@ def door_across(robot: GraphRobot, leg: Leg) -> float | None:
     return None
 
 
-def door_in_end_wall(robot: GraphRobot, leg: Leg) -> bool:
-    """A doorway in the wall that ends the lane, open across part of the lane itself: beams
-    straight ahead pass it and show a second way on, so the end is no L-bend
-    (``bends.bend_side``: a door there makes a junction). A door off to the side of the
-    lane, past the corner in the far wall of the way on, is not."""
-    g = robot.graph
-    view = g.floor.view(leg.h)
-    half = g.limits.half_width_m + g.params.guard_margin_m
-    for x0, y0, x1, y1 in g.world.doors:
-        us, vs = zip(*(view.to_view(x, y) for x in (x0, x1) for y in (y0, y1)), strict=True)
-        thin = max(us) - min(us) <= DOOR_THICK_M
-        in_wall = thin and abs(min(us) - leg.lane_end_m) <= DOOR_THICK_M
-        if in_wall and min(vs) < leg.line_m + half and max(vs) > leg.line_m - half:
-            return True
-    return False
-
-
 def furniture_ahead(robot: GraphRobot, leg: Leg) -> tuple[float | None, bool]:
     """The face (view metres along) of the nearest furniture in the lane before the way
     ends, and whether the guard reads it as an obstacle (``hall.obstacle_ahead``: a

@@ -43,7 +43,6 @@ from nlnav_cli.eval.graph.surroundings import (
     corner_door,
     door_across,
     door_ahead,
-    door_in_end_wall,
     furniture_ahead,
     jamb_ahead,
     leg_behind,
@@ -344,12 +343,7 @@ class SymbolicExecutor:
                 r.go(*home)
                 raise _Fail("robot.too_long")
             seen.add(key)
-            # the controller reads the way on where the straight ends (bends.bend_side): a
-            # hallway there, wherever the drive began (B's door), and no door ahead in the lane
-            end = r.stop_at(leg, r.graph.params.end_gap_m)
-            x, y = r.graph.floor.view(leg.h).to_world(end, leg.line_m)
-            bend = leg.end.startswith("bend_") and r.graph.is_hall(r.graph.floor.region_at(x, y))
-            bend = bend and not door_in_end_wall(r, leg)
+            bend = leg.end.startswith("bend_") and r.graph.is_hall(self._here())
             if not bend or self.today:
                 end = r.stop_at(leg, r.graph.params.end_gap_m)
                 face, obstacle = furniture_ahead(r, leg) if not self.today else (None, False)
