@@ -7,7 +7,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import pytest
-from nlnav_cli.eval.graph_rig import GraphRig
+from nlnav_cli.eval.graph.graph_rig import GraphRig
 
 from nlnav_cli.dialog.session import Session
 

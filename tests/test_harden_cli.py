@@ -156,15 +156,16 @@ def _cpu_s(pid: int) -> float:
 
 
 def test_ctrl_c_during_rcl_reports_what_ran_and_exits_130(tmp_path: Path) -> None:
+    queue = [["go_down_hall"], ["turn_around"]] * 100  # to and fro: the 900 s cap, ~6 s CPU
     proc = subprocess.Popen(
-        [sys.executable, "-m", "nlnav_cli", "rcl", json.dumps([["turn_around"]] * 200)],
+        [sys.executable, "-m", "nlnav_cli", "rcl", json.dumps(queue)],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         env=_env(tmp_path),
         cwd=ROOT,
     )
     # Interrupt once the process has worked a while (CPU seconds, not wall time, so a busy
-    # machine does not matter): start-up is ~1.5 s of CPU, the 200 turns many more.
+    # machine does not matter): start-up is ~1.5 s of CPU, the drive several more.
     deadline = time.monotonic() + 120
     while _cpu_s(proc.pid) < 3.0 and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.1)
