@@ -123,6 +123,12 @@ class _Route:
     def passed_doors_only(self) -> bool:
         return self.skip_kinds == {"door"} and not any(self.mentions.values())
 
+    def passed_no_doors(self) -> bool:
+        """Only wide openings or hallways were passed: a count of doors does not count them."""
+        return bool(self.skip_kinds) and self.skip_kinds <= {"wide", "hall"} and not any(
+            self.mentions.values()
+        )
+
     def reset_skips(self) -> None:
         self.skip_kinds = set()
         self.skips = {"left": 0, "right": 0, None: 0}
@@ -424,6 +430,10 @@ def _count(route: _Route, f: Frame) -> None:
         if f.kind == "wide" or f.kind == "hall" and route.passed_doors_only():
             # the openings passed are doors: the wide one is found by width, a hallway
             # (count_halls_*) counts hallways only
+            n = f.count if f.count and not f.relative else 1
+        elif kind == "door" and route.passed_no_doors():
+            # "past the big opening on the right, then the next door on the right": it is no
+            # door, so the doors counted start at the first (count_doors_* counts doors only)
             n = f.count if f.count and not f.relative else 1
         route.count(side, n, kind)
 

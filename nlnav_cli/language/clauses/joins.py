@@ -114,6 +114,17 @@ def _only_ahead(block: list[Sym]) -> bool:
     return dirs == {"forward"} and all(s.cls in ("DIR", "FILL") for s in block)
 
 
+_WITHOUT = frozenset({"no", "without"})
+
+
+def _no_door(block: list[Sym]) -> bool:
+    """ "big opening on left, no door, go in": that the opening has no door, said of it."""
+    said = {s.text for s in block}
+    doors = [s for s in block if s.cls == "ENTR"]
+    plain = all(s.cls in ("ENTR", "FILL") for s in block) and len(block) <= 4
+    return plain and bool(said & _WITHOUT) and len(doors) == 1 and doors[0].text == "door"
+
+
 def _side_first(block: list[Sym]) -> bool:
     """ "On right side, pass two doors": a side said first, where, for what follows."""
     first = _first(block)
@@ -187,6 +198,7 @@ def merge_blocks(blocks: Blocks) -> Blocks:
             # "on your right-hand side, there is the first door on the right": where it is
             side_pair = side_pair or (_side_first(prev) and _sides(block) == _sides(prev))
             side_pair = side_pair or (_only_ahead(block) and "ENTR" in _classes(prev))
+            side_pair = side_pair or (_no_door(block) and "ENTR" in _classes(prev))
             side_pair = side_pair or (_going_off(block) and bool(_classes(prev) & {"PATH", "ENTR"}))
             side_pair = side_pair or (join == "," and _number_only(block) and _uncounted_door(prev))
             if join != "then" and _same_side_other_word(prev, block):

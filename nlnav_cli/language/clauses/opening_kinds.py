@@ -58,6 +58,9 @@ def is_wide(block: list[Sym], lex: Lexicon) -> bool:
             head = _head_noun(block[k + 1 :], lex)
             if head is not None and head.cls in ("ENTR", "OTHER") and not _doorish(head, lex):
                 return True
+            leaves = any(t.text == "double" for t in block[k + 1 : k + 4])  # door leaves
+            if head is not None and not leaves and _wide_doorway(s, head, lex):
+                return True
         if s.text in _NO_DOOR:
             nxt = next((t for t in block[k + 1 : k + 3] if t.cls != "INDEF"), None)
             if nxt is not None and nxt.cls == "ENTR" and _doorish(nxt, lex):
@@ -102,6 +105,20 @@ def _head_noun(rest: list[Sym], lex: Lexicon) -> Sym | None:
         else:
             break
     return head
+
+
+_DOORS = frozenset({"door", "doors"})
+_OPEN = frozenset({"open", "doorless"})
+
+
+def _wide_doorway(word: Sym, head: Sym, lex: Lexicon) -> bool:
+    """ "the big open doorway", "a wide archway", "the big open room": a way in said to be
+    wide or open is no door leaf, so it is found by its width; a door said to be big or
+    open ("the open door") is still a door, and a big room ("the big room") just a room."""
+    if not _doorish(head, lex) or head.text in _DOORS:
+        return False
+    room = head.text.rstrip("s") == "room"
+    return not room or word.text in _OPEN
 
 
 def _doorish(s: Sym, lex: Lexicon) -> bool:

@@ -131,6 +131,11 @@ def _numbers_said(words: list[str], lex: Lexicon) -> list[str]:
             out.append(_ordinal(int(nxt)))
             k += 2
             continue
+        digits = _digit_by_digit(words[k:], lex)
+        if digits:
+            out.append(str(int("".join(map(str, digits)))))  # "turn one-eight-zero": 180
+            k += len(digits)
+            continue
         value = float(w) if re.fullmatch(r"\d+(?:\.\d+)?", w) else lex.cardinals.get(w)
         if value is not None and words[k + 1 : k + 4] == ["and", "a", "half"]:
             out.append(f"{float(value) + 0.5:g}")
@@ -139,6 +144,20 @@ def _numbers_said(words: list[str], lex: Lexicon) -> list[str]:
         out.append(w)
         k += 1
     return out
+
+
+def _digit_by_digit(words: list[str], lex: Lexicon) -> list[int]:
+    """The digits of a number said one by one, as pilots and radio operators say a heading
+    ("one-eight-zero", "two seven zero"): three or more digit words in a row, the first not
+    zero. Fewer is ordinary speech ("one or two doors"), and "one two three" is counting."""
+    run: list[int] = []
+    for w in words:
+        value = lex.cardinals.get(w)
+        if value is None or not 0 <= value <= 9 or value != int(value):
+            break
+        run.append(int(value))
+    counting = all(b == a + 1 for a, b in zip(run, run[1:], strict=False))
+    return run if len(run) >= 3 and run[0] != 0 and not counting else []
 
 
 def _titles(words: list[str], lex: Lexicon) -> list[str]:
@@ -224,7 +243,8 @@ def normalize(
             if new != w:
                 corrections.append((w, new))
         fixed.extend(new.split())
-    words = apply_rewrites(_no_before_a_verb(_your_side(fixed), lex), lex.rewrites)
+    words = _open_as_a_noun(_no_before_a_verb(_your_side(fixed), lex), lex, stop_words)
+    words = apply_rewrites(words, lex.rewrites)
     return Normalized(tuple(words), truncated, tuple(corrections))
 
 
@@ -243,6 +263,27 @@ def _your_side(words: list[str]) -> list[str]:
         if out[k] == "you" and out[k - 1] in _PLACING and out[k + 1] in ("left", "right"):
             out[k] = "your"
     return out
+
+
+_COPULAS = frozenset({"is", "are", "was", "were", "be", "been", "stands", "stays"})
+
+
+def _open_as_a_noun(words: list[str], lex: Lexicon, stop_words: frozenset[str]) -> list[str]:
+    """ "big open on left, no door", "right side big open, enter": "open" after a word of
+    width, with no noun after it, is the opening itself. After a link it stays a state
+    ("the door is wide open on your left"), and "the big open one" has its noun."""
+    out = list(words)
+    for k in range(1, len(out)):
+        if out[k] != "open" or out[k - 1] not in lex.wide_words or out[k - 1] == "open":
+            continue
+        nxt = out[k + 1] if k + 1 < len(out) else ""
+        bare = not nxt or not nxt.isalpha() or (nxt in stop_words and nxt not in _ONES)
+        if bare and (k < 2 or out[k - 2] not in _COPULAS):
+            out[k] = "opening"
+    return out
+
+
+_ONES = frozenset({"one", "ones"})
 
 
 def _no_before_a_verb(words: list[str], lex: Lexicon) -> list[str]:

@@ -1,0 +1,63 @@
+"""A wide opening said in the shapes people use: "open" as the noun ("big open on your
+left, no door"), a doorway said to be wide or open, "no door" said of the opening just
+named; passing wide openings before a count of doors; a heading said digit by digit."""
+
+from __future__ import annotations
+
+import pytest
+
+from nlnav_cli.language.parser import parse
+from nlnav_cli.rcl import queue_to_json
+
+
+def _rcl(text: str) -> list:
+    return queue_to_json(parse(text).rcl)
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("wide open on the right, no door, head in", [["count_wide_right", 1]]),
+     ("on your left a big open, go through", [["count_wide_left", 1]]),
+     ("left side large open, go in", [["count_wide_left", 1]]),
+     ("the door is wide open on your left", [["count_doors_left", 1]]),
+     ("the big open one on your left", [["count_left", 1]])],
+)  # fmt: skip
+def test_open_with_no_noun_after_a_width_is_the_opening(text: str, rcl: list) -> None:
+    assert _rcl(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("head into the large open doorway on the right", [["count_wide_right", 1]]),
+     ("go through the wide archway on your left", [["count_wide_left", 1]]),
+     ("the open room on your left is the lounge", [["count_wide_left", 1]]),
+     ("the big room on your left", [["count_doors_left", 1]]),
+     ("the open door on your right", [["count_doors_right", 1]]),
+     ("go through the wide double doorway on your right", [["count_doors_right", 1]])],
+)  # fmt: skip
+def test_a_doorway_said_wide_is_found_by_its_width(text: str, rcl: list) -> None:
+    assert _rcl(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("a wide opening on your right, no door, go in there", [["count_wide_right", 1]]),
+     ("go past the big opening on the right, then the next door on the right",
+      [["count_doors_right", 1]]),
+     ("go past the side hallway on the left, then the next door on the left",
+      [["cross_junction"], ["count_doors_left", 1]]),
+     ("go past the two doors on the right, then the next door on the right",
+      [["count_doors_right", 3]])],
+)  # fmt: skip
+def test_no_door_and_wide_openings_passed(text: str, rcl: list) -> None:
+    assert _rcl(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("come about one-eight-zero and leave the room", [["turn_around"], ["exit_room"]]),
+     ("count the doors on the right, one two three, take the third", [["count_right", 3]]),
+     ("go two or three doors down on the left", [["count_doors_left", 3]])],
+)  # fmt: skip
+def test_a_heading_said_digit_by_digit(text: str, rcl: list) -> None:
+    assert _rcl(text) == rcl
