@@ -1,6 +1,6 @@
-"""A wide opening said in the shapes people use: "open" as the noun ("big open on your
-left, no door"), a doorway said to be wide or open, "no door" said of the opening just
-named; passing wide openings before a count of doors; a heading said digit by digit."""
+"""A wide opening said in the shapes people use ("big open on your left, no door"; a
+doorway said wide or open), wide openings passed before a count of doors, a heading said
+digit by digit, and a landmark passed on the way to a crossing or the hall's end."""
 
 from __future__ import annotations
 
@@ -61,3 +61,22 @@ def test_no_door_and_wide_openings_passed(text: str, rcl: list) -> None:
 )  # fmt: skip
 def test_a_heading_said_digit_by_digit(text: str, rcl: list) -> None:
     assert _rcl(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl", "marks"),
+    [("walk past the bakery to the crossing. Turn left.", [["count_halls_left", 1]],
+      ("the bakery",)),
+     ("go on past the gym, right to the top where it meets the other hall, and turn right",
+      [["down_hall_turn", "right"]], ("the gym",)),
+     ("go past the crossing and take the first left", [["cross_junction"], ["count_left", 1]],
+      ())],
+)  # fmt: skip
+def test_a_landmark_passed_on_the_way_to_a_crossing_or_the_end(
+    text: str, rcl: list, marks: tuple
+) -> None:
+    """The crossing is where the drive goes, not what it passes; what follows is counted
+    from there, so the landmark is only said back, never asked about."""
+    parsed = parse(text)
+    assert queue_to_json(parsed.rcl) == rcl
+    assert parsed.unknown == () and parsed.landmarks == marks

@@ -47,6 +47,7 @@ def junction_frames(block, classes, side, verb, dirs, info, base) -> list[Frame]
         return None  # "opposite the lobby doors", "across from the office": where a door is
     across = "across" in texts or "opposite" in texts or verb == "cross"
     over = _OVER & texts or verb == "skip" or "PAST" in classes  # "over/past the crossing"
+    over = over and not _passed_on_the_way_to_it(block)
     across = across or (("through" in dirs or over) and "JUNC" in classes)
     if "AFTER" in classes and "JUNC" in classes and not side and verb is None:
         # "(right) after the crossing, the first door on your left": over it, unless it
@@ -70,6 +71,21 @@ def junction_frames(block, classes, side, verb, dirs, info, base) -> list[Frame]
     if not side:
         return [Frame("move", "forward", kind="junction", **base)]  # "go to the crossing"
     return None
+
+
+_GOALS = frozenset({"to", "till", "until", "til", "upto"})
+
+
+def _passed_on_the_way_to_it(block: list[Sym]) -> bool:
+    """ "go past the toilets to the crossing", "past the library up to where the halls
+    cross": something else is passed, the crossing is where the drive goes."""
+    junc = next((k for k, s in enumerate(block) if s.cls == "JUNC"), None)
+    past = next((k for k, s in enumerate(block) if s.cls == "PAST" or s.value == "skip"), None)
+    if junc is None or past is None or past > junc:
+        return False
+    between = block[past + 1 : junc]
+    goal = next((k for k, s in enumerate(between) if s.text in _GOALS), None)
+    return goal is not None and any(s.cls in NOUNISH for s in between[:goal])
 
 
 def _on_to_the_end(block: list[Sym]) -> list[Frame]:

@@ -70,7 +70,7 @@ def weigh_landmarks(
         if lex.furniture_nouns & set(words.split()):
             checks.append(what)  # "after the plant": a thing by the wall, no opening
             continue
-        if _counted_afresh(at + len(got), frames):
+        if _counted_afresh(at, frames):
             checks.append(what)  # "past the lab, then straight over the crossing": from there
             continue
         decision = _anchored_decision(at, got, frames, where)
@@ -101,14 +101,26 @@ def _anchored_decision(
 
 
 def _counted_afresh(start: int, frames: list[Frame]) -> bool:
-    """The next step after a landmark crosses a junction or takes a bend: what follows
-    is counted from there, whatever the landmark was."""
+    """The next step after a landmark crosses a junction, takes a bend, or drives to a
+    junction or the hall's end: what follows is counted from there, whatever the
+    landmark was."""
     for f in frames[start:]:
         if f.action in ("cross", "bend"):
             return True
+        if f.action == "move" and f.kind == "junction" or _to_the_end(f):
+            return True  # "past the library, up to where the halls meet / to the top"
         if f.action in DECISIONS:
             return f.action == "end_turn"
     return False
+
+
+def _to_the_end(f: Frame) -> bool:
+    return f.action == "down_hall" and f.destination in ("end", "hallway") and bool(
+        _END_WORDS & set(f.words)
+    )
+
+
+_END_WORDS = frozenset({"end", "top", "bottom", "meets", "meet"})
 
 
 def _decides_alone(f: Frame) -> bool:
