@@ -219,11 +219,12 @@ def merge_blocks(blocks: Blocks) -> Blocks:
 
 def _places_the_next(join: str, after: Blocks) -> bool:
     """ "... the door on your left. At the end, turn left": a new sentence opening with
-    where, then a comma and an order, places that order, not the sentence before."""
+    where, then an order ("At the end turn left"), places that order, not the sentence
+    before."""
     if join not in (".", "!", ";") or not after:
         return False
     nxt_join, nxt = after[0]
-    return nxt_join == "," and bool(nxt) and nxt[0].cls == "VERB"
+    return nxt_join in (",", "") and bool(nxt) and nxt[0].cls == "VERB"
 
 
 _RESTATING = frozenset({"to", "on", "your", "the", "that", "is", "s", "side", "hand", "i", "mean"})

@@ -23,7 +23,8 @@ def leaving_part(block: list[Sym], verb: str | None) -> list[Sym] | None:
     elif "out" in texts:
         k = texts.index("out")
         after = block[k + 1 : k + 5]  # "out through the wide opening"
-        if not any(s.cls == "ENTR" for s in after) and not _out_of_a_place(block, k, verb):
+        placed = _out_of_a_place(block, k, verb) or _out_the_room(block, k, verb)
+        if not any(s.cls == "ENTR" for s in after) and not placed:
             return None
         drop = {k}
     else:
@@ -36,6 +37,8 @@ def leaving_part(block: list[Sym], verb: str | None) -> list[Sym] | None:
             drop.add(k)  # "out of room B"
         if k > min(drop) and _the_place_left(block, k, out_at):
             drop.add(k)  # "out of the kitchen", "out into the hall"
+        if k > out_at and _out_the_room(block, out_at, verb):
+            drop.add(k)  # "out the kitchen"
     return [s for k, s in enumerate(block) if k not in drop]
 
 
@@ -53,6 +56,15 @@ def _out_of_a_place(block: list[Sym], k: int, verb: str | None) -> bool:
     if nxt[0].text == "of":
         return nxt[1].cls in ("OTHER", "ENTR")  # "out of the kitchen", "out of room B"
     return nxt[0].text in _INTO and nxt[1].cls == "PATH"
+
+
+def _out_the_room(block: list[Sym], k: int, verb: str | None) -> bool:
+    """ "turn around, out the kitchen, left": "out" and the room's name alone, the "of"
+    left out as people do, is leaving it."""
+    if verb not in (None, "go") or any(s.cls not in ("FILL", "VERB") for s in block[:k]):
+        return False
+    rest = [s for s in block[k + 1 :] if s.text not in ("the", "this", "that", "your")]
+    return len(rest) == 1 and rest[0].cls == "OTHER" and rest[0].value in ("NOUN", "PROPN")
 
 
 def _the_place_left(block: list[Sym], k: int, out_at: int) -> bool:

@@ -109,6 +109,7 @@ class Lexicon:
     sound_alikes: dict[str, str] = field(default_factory=dict)
     dialect_spellings: dict[str, str] = field(default_factory=dict)  # "de door": the door
     r_less_endings: dict[str, tuple[str, ...]] = field(default_factory=dict)  # "doah": door
+    reduced_clusters: dict[str, tuple[str, ...]] = field(default_factory=dict)  # "lef": left
     vowel_spellings: dict[str, tuple[str, ...]] = field(default_factory=dict)  # "aht": out
     elided_articles: tuple[str, ...] = ()  # "t'end": the end
     personal_places: frozenset[str] = frozenset()
@@ -233,6 +234,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         affirmations=frozenset(raw.get("affirmations", ())),
         sound_alikes=_entries(raw, "sound_alikes"),
         r_less_endings={k: tuple(v) for k, v in _entries(raw, "r_less_endings").items()},
+        reduced_clusters={k: tuple(v) for k, v in _entries(raw, "reduced_clusters").items()},
         vowel_spellings={k: tuple(v) for k, v in _entries(raw, "vowel_spellings").items()},
         elided_articles=tuple(raw.get("elided_articles", ())),
         typo_slots=tuple(

@@ -113,6 +113,17 @@ def apply_rewrites(words: list[str], rewrites: tuple[tuple[Phrase, Phrase], ...]
 _NUMBER_SIGNS = frozenset({"#", "number", "nr", "num"})  # "door #2", "room number 3"
 
 
+def _an_for_and(words: list[str]) -> list[str]:
+    """ "tun roun an go out", "an tek di second": "an" before a consonant is "and" said
+    short, never the article, which comes before a vowel sound ("an hour", "an opening")."""
+    out = list(words)
+    for k in range(len(out) - 1):
+        nxt = out[k + 1]
+        if out[k] == "an" and nxt.isalpha() and nxt[0] not in "aeiouh" and len(nxt) > 1:
+            out[k] = "and"
+    return out
+
+
 def _ordinal(n: int) -> str:
     suffix = "th" if 10 <= n % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(n % 10, "th")
     return f"{n}{suffix}"
@@ -222,6 +233,7 @@ def normalize(
             w = w[len(article) :]
         words.extend(lex.contractions.get(w, w).split())
     words = [w[:-2] if w.endswith("'s") and len(w) > 2 else w for w in words]
+    words = _an_for_and(words)
     words = _numbers_said(words, lex)
     words = _demonstratives(words, lex)
     words = _titles(words, lex)

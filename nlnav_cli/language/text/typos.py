@@ -111,12 +111,24 @@ def slot_typo(before: str, word: str, after: list[str], lex: Lexicon) -> str:
     return word
 
 
+def _cluster_said_whole(word: str, lex: Lexicon) -> str:
+    """ "lef" left, "roun" round, "las" last: a final cluster without its last consonant."""
+    for last, clusters in lex.reduced_clusters.items():
+        said = word + last
+        if any(said.endswith(c) for c in clusters) and lex.known_word(said):
+            return said
+    return word
+
+
 def r_less(word: str, lex: Lexicon, real_words: frozenset[str]) -> str:
     """The lexicon word an r-less spelling ("doah" door, "theah" there) or a regional
     vowel ("aht" out, "roond" round) stands for: spelt as said, so edit distance is no
     guide; tried only on a word nobody knows."""
-    if len(word) < 3 or word in real_words or lex.known_word(word):
+    if len(word) < 3 or lex.known_word(word):
         return word
+    reduced = _cluster_said_whole(word, lex)  # "lef", "las": real words to the model, too
+    if reduced != word or word in real_words:
+        return reduced
     for spelt, replacements in lex.vowel_spellings.items():  # "aht": out, "roond": round
         at = word.find(spelt)
         while at >= 0:

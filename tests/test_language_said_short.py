@@ -1,0 +1,58 @@
+"""Words said short, as many Englishes say them: a final cluster without its last
+consonant ("lef", "roun", "las", "ben"), "an" for "and" before a consonant, pidgin
+"tun" and "fos"; "out the kitchen" with its "of" left out; and a sentence that opens
+with where ("At the end turn right") placing its own order."""
+
+from __future__ import annotations
+
+import pytest
+
+from nlnav_cli.language.parser import parse
+from nlnav_cli.language.text.lexicon import load_lexicon
+from nlnav_cli.language.text.nlp import real_words, stop_words
+from nlnav_cli.language.text.normalize import normalize
+from nlnav_cli.rcl import queue_to_json
+
+
+def _rcl(text: str) -> list:
+    return queue_to_json(parse(text).rcl)
+
+
+def _words(text: str) -> str:
+    return " ".join(normalize(text, load_lexicon(), stop_words(), real_words()).words)
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [("di las door pon yuh lef", "the last door pon yuh left"),
+     ("go roun di ben", "go round the bend"),
+     ("tun roun an go out", "turn around and exit"),
+     ("an opening on your left", "an opening on your left"),
+     ("an hour", "an hour")],
+)  # fmt: skip
+def test_words_said_short_are_read_whole(text: str, words: str) -> None:
+    assert _words(text) == words
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("tun roun an go out di lab door. Den tun lef.",
+      [["turn_around"], ["exit_room"], ["turn_left"]]),
+     ("di las door pon yuh lef han", [["last_left", 1]]),
+     ("go roun di ben an tek di fos door pon yuh right",
+      [["round_bend"], ["count_doors_right", 1]])],
+)  # fmt: skip
+def test_a_pidgin_route(text: str, rcl: list) -> None:
+    assert _rcl(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("turn around, out the office, right, then the first door on your left",
+      [["turn_around"], ["exit_room"], ["turn_right"], ["count_doors_left", 1]]),
+     ("turn back. out lounge. left.", [["turn_around"], ["exit_room"], ["turn_left"]]),
+     ("Walk down the hall past the office on your left and the den on your right. "
+      "At the end turn right.", [["down_hall_turn", "right"]])],
+)  # fmt: skip
+def test_out_of_a_room_and_a_sentence_placing_its_order(text: str, rcl: list) -> None:
+    assert _rcl(text) == rcl
