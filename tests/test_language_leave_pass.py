@@ -161,3 +161,20 @@ def test_a_saved_entrance_after_a_route_is_a_trip_there() -> None:
 )
 def test_a_pass_no_count_follows_is_driven_as_pass(text: str, want: list) -> None:
     assert rcl(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("walk on, pass two doors on the right, and the third one on the right, that's yours",
+      [["count_right", 3]]),
+     ("skip the first door on the left, and the second door on the left, just opposite the plant",
+      [["count_doors_left", 2]]),
+     ("pass the first door left, pass one on the right, now the second door left, go in",
+      [["count_doors_left", 2]]),
+     ("pass the first door on the left and the first on the right, then the next left",
+      [["count_left", 2]])],
+)  # fmt: skip
+def test_a_list_of_passes_ends_at_the_one_right_after_them(text: str, rcl: list) -> None:
+    """The item that counts to the opening right after those passed on its side, or one
+    said with "now", is the one to take, not one more passed."""
+    assert queue_to_json(parse(text).rcl) == rcl

@@ -293,9 +293,29 @@ def continues_skip(join: str, block: list[Sym], frames: list[Frame]) -> bool:
         return False
     if {"is", "are", "want", "need"} & {s.text for s in block}:
         return False  # "..., the third one is the room": the goal, not another pass
+    if _the_one_after(block, frames) or (_first(block) or block[0]).text == "now":
+        return False  # "pass three doors on your left, and the fourth one": that is it
     if join in (",", "and") and "OTHER" in classes and classes <= {"FILL", "OTHER"}:
         return True  # "pass the toilet, the pharmacy and ...": one more place passed
     return bool(classes & {"SIDE", "ENTR"})
+
+
+def _the_one_after(block: list[Sym], frames: list[Frame]) -> bool:
+    """The block counts to the opening right after those passed on its side ("pass three
+    doors on your left, and the fourth one on the left"): the one to take, not one more
+    passed."""
+    order = next((s.value for s in block if s.cls == "ORD" and isinstance(s.value, int)), None)
+    sides = _sides(block)
+    if order is None or len(sides) != 1:
+        return False
+    (side,) = sides
+    passed = 0
+    for f in reversed(frames):
+        if f.action != "skip":
+            break
+        if f.direction == side:
+            passed += f.count or 0
+    return passed > 0 and order == passed + 1
 
 
 _ANOTHER = frozenset({"one", "another", "a", "an"})
