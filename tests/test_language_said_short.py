@@ -56,3 +56,22 @@ def test_a_pidgin_route(text: str, rcl: list) -> None:
 )  # fmt: skip
 def test_out_of_a_room_and_a_sentence_placing_its_order(text: str, rcl: list) -> None:
     assert _rcl(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("use the door behind you and go left", [["turn_around"], ["exit_room"], ["turn_left"]]),
+     ("take the door behind you, then the second door on the right",
+      [["turn_around"], ["exit_room"], ["count_doors_right", 2]]),
+     ("the door behind you is the closet", [["turn_around"]]),
+     ("walk out of the room and take the first left", [["exit_room"], ["count_left", 1]]),
+     ("the second left - hold on, I mean the second right", [["count_right", 2]]),
+     ("go into the first door on the left - no, hang on, not that one, the next one",
+      [["count_left", 2]]),
+     ("take the first right. No, not that one, the next one.", [["count_right", 2]])],
+)  # fmt: skip
+def test_out_by_the_door_behind_and_a_turn_out_of_the_door(text: str, rcl: list) -> None:
+    """The door behind taken from inside the room is left by; "hang on" is a pause, not
+    "hang a left"; the door
+    a correction rejects ("no, not that one") is passed, and "the next one" is after it."""
+    assert _rcl(text) == rcl

@@ -234,7 +234,9 @@ def block_frames(
     if ("around" in dirs or back) and negated and not has_path:
         return [Frame("note", **base)]  # "not the one behind you", "don't turn back"
     if "around" in dirs or back or (verb == "return" and not side):
-        if leaving is not None and not side and not has_path:
+        through = verb in ("take", "enter") or "through" in dirs or "use" in texts
+        through = through and has_entr and "behind" in texts  # "take the door behind you"
+        if (leaving is not None or through) and not side and not has_path:
             # "go back out the door", "exit through the door behind you": round to the door
             # and out of it; said after "turn around" it is the same turn (to_rcl)
             return [Frame("turn_around", "around", kind="leaving", **base), Frame("exit", **base)]

@@ -54,9 +54,22 @@ NEGATIONS = frozenset({"not", "never", "dont"})  # a block with one of these is 
 
 def corrected(replaced: list[Frame], got: list[Frame]) -> list[Frame]:
     """ "the third door on the left, I mean right": a correction that gives only a side
-    keeps the count it corrects."""
+    keeps the count it corrects. "The first door on the left - no, not that one": the door
+    it rejects is passed, so "the next one" said after counts on from it."""
     fixed = corrected_side(replaced, got)
-    return fixed if fixed is not None else got
+    if fixed is not None:
+        return fixed
+    chosen = [f for f in replaced if f.action in ("count", "skip") and f.direction and f.count]
+    rejected = len(got) == 1 and got[0].action == "note" and _points(got[0])
+    if chosen and rejected and not got[0].count:
+        return [*got, replace(chosen[-1], action="skip", relative=False)]
+    return got
+
+
+def _points(f: Frame) -> bool:
+    """The frame only points at the opening just said ("not that one", "not this")."""
+    words = set(f.words)
+    return bool(words & {"that", "this", "it"}) and bool(words & NEGATIONS)
 
 
 def contrasts(block: list[Sym], got: list[Frame]) -> bool:
