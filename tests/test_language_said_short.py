@@ -75,3 +75,17 @@ def test_out_by_the_door_behind_and_a_turn_out_of_the_door(text: str, rcl: list)
     "hang a left"; the door
     a correction rejects ("no, not that one") is passed, and "the next one" is after it."""
     assert _rcl(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("the third door on the left. This one is the office.",
+      [["count_doors_left", 3], ["save_location", "office"]]),
+     ("walk on, the second door on the right. that one is lab",
+      [["count_doors_right", 2], ["save_location", "lab"]]),
+     ("the first door on your right, right next to you, go in", [["count_doors_right", 1]])],
+)  # fmt: skip
+def test_that_one_names_and_next_to_you_places(text: str, rcl: list) -> None:
+    """ "That one is the office" names the door just chosen; "next to you" is where it
+    is, not "the next one"."""
+    assert _rcl(text) == rcl
