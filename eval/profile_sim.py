@@ -17,8 +17,14 @@ import io
 import pstats
 import sys
 import time
+from pathlib import Path
 
-from nlnav_cli.eval.bench_cmd import measure_sim, measure_sim_floor
+# Run as ``python eval/profile_sim.py``, Python puts eval/ first on the path and ``nlnav_cli``
+# would be whatever is installed (an editable install of another checkout, say): this
+# tree's own package goes first, so the figures are of the code beside the script.
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from nlnav_cli.eval.bench_cmd import measure_sim, measure_sim_floor  # noqa: E402
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -33,6 +33,12 @@ import subprocess
 import sys
 import tempfile
 from dataclasses import dataclass
+from pathlib import Path
+
+# Run as ``python eval/sim_cost.py``, Python puts eval/ first on the path and ``nlnav_cli``
+# would be whatever is installed (an editable install of another checkout, say): this
+# tree's own package goes first, so the counts are of the code beside the script.
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 
 @dataclass(frozen=True)

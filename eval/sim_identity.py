@@ -15,13 +15,20 @@ from __future__ import annotations
 
 import argparse
 import hashlib
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
-from nlnav_cli.eval.study import run_path, study_paths
-from nlnav_cli.sim.faults import Faults
-from nlnav_cli.sim.simulator import Simulator
+# Run as ``python eval/sim_identity.py``, Python puts eval/ first on the path and ``nlnav_cli``
+# would be whatever is installed (an editable install of another checkout, say): this
+# tree's own package goes first, so the figures are of the code beside the script.
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from nlnav_cli.eval.study import run_path, study_paths  # noqa: E402
+from nlnav_cli.sim.faults import Faults  # noqa: E402
+from nlnav_cli.sim.simulator import Simulator  # noqa: E402
 
 CONFIGS = (
     Faults(),
