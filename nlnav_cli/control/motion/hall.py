@@ -29,6 +29,24 @@ def free_gaps(ys: np.ndarray, reach_m: float) -> list[tuple[float, float]]:
     return [(a, b) for a, b in zip(pts, pts[1:], strict=False) if b - a > 1e-6]
 
 
+def gap_around(ys: np.ndarray, reach_m: float, min_width_m: float) -> tuple[float, float] | None:
+    """The first of ``free_gaps(ys, reach_m)`` that holds 0 (the robot's own lateral place) and
+    is at least ``min_width_m`` wide, or None.
+
+    The follower centres in that gap only, every sweep; listing every gap in Python to keep
+    one cost more than the rest of its update. The gap about 0 is bounded by the nearest
+    point on each side (the reach where there is none); a point at 0 itself splits it in
+    two, and then the left one comes first, as in the list.
+    """
+    lo = float(np.maximum.reduce(ys, initial=-reach_m, where=(ys < 0.0) & (ys > -reach_m)))
+    hi = float(np.minimum.reduce(ys, initial=reach_m, where=(ys > 0.0) & (ys < reach_m)))
+    zero = np.count_nonzero(ys == 0.0) > 0
+    for a, b in ((lo, 0.0), (0.0, hi)) if zero else ((lo, hi),):
+        if b - a > 1e-6 and b - a >= min_width_m:
+            return a, b
+    return None
+
+
 @dataclass(frozen=True)
 class Steer:
     """The follower's latest decision: where to point and how much room there is ahead."""
@@ -84,14 +102,12 @@ class HallFollower:
         else:
             sel = (ax > -0.25) & (ax < p.lookahead_m)
         # only the gap the robot is in counts: one beyond a wall only looks free
-        gaps = [
-            g for g in free_gaps(ay[sel], reach) if g[1] - g[0] >= 2 * need and g[0] <= 0 <= g[1]
-        ]
+        way = gap_around(ay[sel], reach, 2 * need)
         target = 0.0
-        if gaps and not self.doorways and not self.reverse and door_across(view, *gaps[0], p):
-            gaps = []  # a way on through a door is no hallway to centre in: the line is kept
-        if gaps and self.lateral:
-            lo, hi = gaps[0]
+        if way and not self.doorways and not self.reverse and door_across(view, *way, p):
+            way = None  # a way on through a door is no hallway to centre in: the line is kept
+        if way and self.lateral:
+            lo, hi = way
             # centre only between two walls seen: a side open past the reach (a corner,
             # a junction) is no wall, and the middle with the reach is nowhere
             if hi - lo <= p.corridor_max_m and -reach < lo and hi < reach:
