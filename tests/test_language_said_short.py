@@ -89,3 +89,16 @@ def test_that_one_names_and_next_to_you_places(text: str, rcl: list) -> None:
     """ "That one is the office" names the door just chosen; "next to you" is where it
     is, not "the next one"."""
     assert _rcl(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("walk right down the corridor to the far end and take the last door on the right",
+      [["last_right", 1]]),
+     ("the last door on the left, right 'fore the end", [["last_left", 1]]),
+     ("go right down the hall", [["count_halls_right", 1]])],
+)  # fmt: skip
+def test_right_down_to_the_end_is_all_the_way(text: str, rcl: list) -> None:
+    """ "right down the hall to the very end" goes all the way; without the end said,
+    "go right down the hall" still turns right into it."""
+    assert _rcl(text) == rcl

@@ -307,7 +307,7 @@ def _is_intensifier(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
     for a side. "turn right at the end" keeps its side."""
     nxt = toks[i + 1].text if i + 1 < len(toks) else ""
     after = toks[i + 2].text if i + 2 < len(toks) else ""
-    down_to = nxt == "down" and after == "to"
+    down_to = nxt == "down" and (after == "to" or _end_ahead(toks, i + 2))
     if nxt not in _INTENSIFIED and not (nxt == "to" and after in ("the", "end")) and not down_to:
         return False
     prev = before[-1] if before else None
@@ -329,6 +329,20 @@ def _is_intensifier(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
         # "go right up the hall", "drive right down to the end": all the way
         return going and (nxt in ("up", "to") or down_to)
     return True
+
+
+_FAR_ENDS = frozenset({"end", "top", "bottom"})
+
+
+def _end_ahead(toks: tuple[Tok, ...], k: int) -> bool:
+    """ "go right down the hall to the very end": the clause goes on to the end, so
+    "right down" is all the way down, not a turn."""
+    for t in toks[k:]:
+        if t.pos == "PUNCT" or t.text in ("and", "then"):
+            return False
+        if t.text in _FAR_ENDS:
+            return True
+    return False
 
 
 def _door_just_placed(before: list[Sym]) -> bool:
