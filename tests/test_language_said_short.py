@@ -102,3 +102,16 @@ def test_right_down_to_the_end_is_all_the_way(text: str, rcl: list) -> None:
     """ "right down the hall to the very end" goes all the way; without the end said,
     "go right down the hall" still turns right into it."""
     assert _rcl(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("walk to the end of the hall and turn left. Just after the corner, the second door on "
+      "your right.", [["down_hall_turn", "left"], ["count_doors_right", 2]]),
+     ("leave the room, go left, and then it bends; follow it to the end",
+      [["exit_room"], ["turn_left"], ["round_bend"], ["go_down_hall"]])],
+)  # fmt: skip
+def test_after_the_corner_turned_at_the_end(text: str, rcl: list) -> None:
+    """A bare "after the corner" right after the turn at the hall's end is that corner;
+    after a turn out of a door, a bend said next is still ahead."""
+    assert _rcl(text) == rcl

@@ -287,7 +287,10 @@ def parse_tokens(
         moved = [f for f in steps if not (f.action == "skip" and not f.count)]
         if got and got[0].destination == "after" and crossed_since_turn(moved):
             got = got[1:] or [replace(got[0], action="note")]  # "... across it. After the crossing"
-        if got and got[0].action == "bend" and steps and same_corner(block, got[0], steps[-1]):
+        before_last = steps[-2] if len(steps) > 1 else None
+        if got and got[0].action == "bend" and steps and same_corner(
+            block, got[0], steps[-1], before_last
+        ):
             last = steps[-1]  # "to the next corner, and round it to the right": its side
             if last.action == "bend" and last.direction is None and got[0].direction:
                 k = max(j for j, f in enumerate(frames) if f is last)

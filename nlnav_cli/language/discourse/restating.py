@@ -101,7 +101,9 @@ def back_after_turn(block: list[Sym], join: str, prev: Frame, same_sentence: boo
 _AT_CORNER = frozenset({"after", "past", "beyond"})
 
 
-def same_corner(block: list[Sym], bend: Frame, prev: Frame) -> bool:
+def same_corner(
+    block: list[Sym], bend: Frame, prev: Frame, before: Frame | None = None
+) -> bool:
     """ "turn left at the end. The first door on your left after the corner": the corner
     named as a place ("after the corner", no side) is the one just turned, or the one the
     last count was counted round. "the next corner", "right again" is another one."""
@@ -113,7 +115,13 @@ def same_corner(block: list[Sym], bend: Frame, prev: Frame) -> bool:
             return False
     if prev.action == "bend":
         return True
-    placed = bend.direction is None and bool(_AT_CORNER & {s.text for s in block})
+    # "to its end and turn right. After the bend, ...": a bare corner right after the turn
+    # at the end is that corner; after a turn out of a door it is one still ahead
+    at_end = prev.action == "end_turn" or (
+        prev.action == "turn" and before is not None and before.destination == "end"
+    )
+    bare = at_end and all(s.cls in ("FILL", "BEND", "SEP", "AFTER") for s in block)
+    placed = bend.direction is None and (bool(_AT_CORNER & {s.text for s in block}) or bare)
     return placed and prev.action in ("end_turn", "count", "turn")
 
 
