@@ -115,3 +115,16 @@ def test_after_the_corner_turned_at_the_end(text: str, rcl: list) -> None:
     """A bare "after the corner" right after the turn at the hall's end is that corner;
     after a turn out of a door, a bend said next is still ahead."""
     assert _rcl(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("Turn around, out the door, left, and it is the door at the very end.",
+      [["turn_around"], ["exit_room"], ["turn_left"], ["cross_junction"]]),
+     ("go out the door on the right, door at the end",
+      [["turn_right"], ["exit_room"], ["cross_junction"]])],
+)  # fmt: skip
+def test_the_door_left_by_places_no_side(text: str, rcl: list) -> None:
+    """ "out the door, left": the door is the one left by, so the side is a turn in the
+    hall, and "the door at the end" said next is the one ahead there."""
+    assert _rcl(text) == rcl

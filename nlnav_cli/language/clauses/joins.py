@@ -50,9 +50,13 @@ def _side_only(block: list[Sym]) -> bool:
 
 def _placed(block: list[Sym]) -> bool:
     """A side said with where it is ("on the left", "to your right"), not a bare turn."""
-    if any(s.cls == "ENTR" for s in block):
-        return True  # "the door of the right": a door on a side
-    return bool({"on", "at", "in", "to", "by", "of", "hand", "side"} & {s.text for s in block})
+    leaving = any(s.text == "out" or s.cls == "VERB" and s.value == "exit" for s in block)
+    if any(s.cls == "ENTR" for s in block) and not leaving:
+        return True  # "the door of the right": a door on a side ("out the door, right": none)
+    words = [s.text for s in block]
+    if leaving:  # "out of the room, right": "of" is the room left, not where the side is
+        words = [w for k, w in enumerate(words) if not (w == "of" and words[k - 1 : k] == ["out"])]
+    return bool({"on", "at", "in", "to", "by", "of", "hand", "side"} & set(words))
 
 
 def _sideless_count(block: list[Sym], strict: bool) -> bool:
