@@ -128,3 +128,16 @@ def test_the_door_left_by_places_no_side(text: str, rcl: list) -> None:
     """ "out the door, left": the door is the one left by, so the side is a turn in the
     hall, and "the door at the end" said next is the one ahead there."""
     assert _rcl(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("turn left into the side corridor. walk all the way down and it's the door on the left "
+      "at the end", [["count_halls_left", 1], ["last_left", 1]]),
+     ("take the third door on the right. It is the one before the last.",
+      [["count_doors_right", 3]])],
+)  # fmt: skip
+def test_a_door_said_after_driving_on_is_a_new_step(text: str, rcl: list) -> None:
+    """Told to drive on after a turn, the door said next is a new step; said straight
+    after a door, it restates that door."""
+    assert _rcl(text) == rcl

@@ -107,6 +107,17 @@ from nlnav_cli.rcl import SIDES
 __all__ = ["SENTENCE_JOINS", "ParseResult", "parse", "parse_many", "parse_tokens", "place_answer"]
 
 
+_DRIVES = frozenset({"down_hall", "move", "cross", "bend", "end_turn", "turn"})
+
+
+def driven_since(frames: list[Frame], decision: Frame) -> bool:
+    """The robot is told to drive on after ``decision`` ("turn right into the little
+    hallway. Go all the way down and it's the door on the right"): what is said next is
+    a new step, not that decision again."""
+    at = max((k for k, f in enumerate(frames) if f is decision), default=len(frames))
+    return any(f.action in _DRIVES for f in frames[at + 1 :])
+
+
 def parse(
     text: str, *, known_places: Iterable[str] = (), lexicon: Lexicon | None = None
 ) -> ParseResult:
@@ -266,6 +277,7 @@ def parse_tokens(
             and not joins_hall
             and join != "then"
             and earlier[-1].action in ("count", "last")
+            and not driven_since(frames, earlier[-1])  # "... go all the way down and it's ..."
             and (
                 restates(block, got, earlier[-1], lex, True)  # "... door. The one before the last."
             )
