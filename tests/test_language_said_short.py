@@ -141,3 +141,15 @@ def test_a_door_said_after_driving_on_is_a_new_step(text: str, rcl: list) -> Non
     """Told to drive on after a turn, the door said next is a new step; said straight
     after a door, it restates that door."""
     assert _rcl(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("turn right at the end. go straight to the last door, in front of you",
+      [["down_hall_turn", "right"], ["cross_junction"]]),
+     ("the last door on the left, ahead of you at the end", [["last_left", 1]])],
+)  # fmt: skip
+def test_the_last_door_in_front_is_the_one_ahead(text: str, rcl: list) -> None:
+    """ "the last door, in front" with no side said is the door ahead at the end; with a
+    side said it is the last on that side."""
+    assert _rcl(text) == rcl

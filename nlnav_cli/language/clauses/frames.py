@@ -265,6 +265,11 @@ def block_frames(
         if on_both_sides(texts):
             return _both_sides_passed(block, kind, base)
         return [Frame("skip", side, n, where, relative=not ordinal, kind=kind, **base)]
+    ahead_said = "forward" in dirs or bool({"facing", "ahead"} & set(texts))
+    if info["last"] == 1 and not sides and ahead_said and has_entr and not negated:
+        # "straight to the last door, in front": with no side said, the door at the end
+        # ahead of the robot, not the last one on the side said before
+        return [Frame("cross", "forward", kind="ahead", **base)]
     if info["last"] is not None:
         if side is None:
             return bad("missing_side", "last")
