@@ -153,3 +153,17 @@ def test_the_last_door_in_front_is_the_one_ahead(text: str, rcl: list) -> None:
     """ "the last door, in front" with no side said is the door ahead at the end; with a
     side said it is the last on that side."""
     assert _rcl(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("Not the first door on the left - the second one, opposite the lockers on the right.",
+      [["count_left", 2]]),
+     ("Not the first door on the right, the second one, facing the stairs on the left.",
+      [["count_right", 2]]),
+     ("the second one, on the right", [["count_right", 2]])],
+)  # fmt: skip
+def test_the_side_of_what_a_door_faces_is_not_its_own(text: str, rcl: list) -> None:
+    """ "opposite X on the right", "facing X on the left" said after a door places it; the
+    side is the landmark's, neither the door's nor a turn."""
+    assert _rcl(text) == rcl

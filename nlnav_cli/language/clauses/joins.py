@@ -118,6 +118,16 @@ def _only_ahead(block: list[Sym]) -> bool:
     return dirs == {"forward"} and all(s.cls in ("DIR", "FILL") for s in block)
 
 
+_ACROSS = frozenset({"opposite", "across", "facing", "beside"})
+
+
+def _across_from(block: list[Sym]) -> bool:
+    """ "the second one, opposite the double doors on the right": the side is the
+    landmark's, said to place the door, not the door's own side."""
+    first = _first(block)
+    return first is not None and first.text in _ACROSS
+
+
 _WITHOUT = frozenset({"no", "without"})
 
 
@@ -187,7 +197,11 @@ def merge_blocks(blocks: Blocks) -> Blocks:
         if out:
             prev = out[-1][1]
             side_pair = join != "then" and (
-                (_side_only(block) and _sideless_count(prev, strict=False))
+                (
+                    _side_only(block)
+                    and _sideless_count(prev, strict=False)
+                    and not _across_from(block)
+                )
                 or (_side_only(prev) and _sideless_count(block, strict=True))
                 or (
                     _side_only(prev)

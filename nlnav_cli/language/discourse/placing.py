@@ -45,7 +45,9 @@ def faces_the_door(block: list[Sym], got: list[Frame], frames: list[Frame]) -> b
     if at is None or not any(s.cls == "SIDE" for s in block[at:]):
         return False
     other = {f.direction for f in got} == {"right" if last.direction == "left" else "left"}
-    return other and all(f.action in ("count", "last") for f in got)
+    opens = at == 0 or all(s.cls == "FILL" for s in block[:at])  # ", facing the stairs on ..."
+    kinds = ("count", "last", "turn") if opens else ("count", "last")
+    return other and all(f.action in kinds for f in got)
 
 
 def places_the_door(frames: list[Frame], blocks: list[tuple[str, list[Sym]]], k: int) -> bool:
