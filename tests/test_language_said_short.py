@@ -167,3 +167,15 @@ def test_the_side_of_what_a_door_faces_is_not_its_own(text: str, rcl: list) -> N
     """ "opposite X on the right", "facing X on the left" said after a door places it; the
     side is the landmark's, neither the door's nor a turn."""
     assert _rcl(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [("take the last door on the left before the hall turns right", [["last_left", 1]]),
+     ("the second door on the right before the corridor bends left", [["count_doors_right", 2]]),
+     ("right. left, right", [["count_right", 1], ["count_left", 1], ["count_right", 1]])],
+)  # fmt: skip
+def test_the_side_of_a_bend_said_as_a_landmark(text: str, rcl: list) -> None:
+    """ "before the hall turns right" says where the door is, by the hall's shape; the
+    side is the bend's, not a turn to make."""
+    assert _rcl(text) == rcl

@@ -517,6 +517,9 @@ def split_blocks_with_joins(syms: tuple[Sym, ...]) -> list[tuple[str, list[Sym]]
         if s.cls == "VERB" and split and not landmark:
             blocks.append(("", [s]))
             continue
+        if s.cls == "SIDE" and cur and cur[-1].cls == "BEND" and _in_landmark(cur):
+            cur.append(s)  # "the last door on the left before the hall turns right": its shape
+            continue
         if s.cls == "SIDE" and any(x.cls == "SIDE" for x in cur):
             last_side = max(k for k, x in enumerate(cur) if x.cls == "SIDE")
             tail = [x for x in cur[last_side + 1 :] if x.cls in COUNT_CLASSES or x.cls == "FILL"]
