@@ -16,7 +16,7 @@ from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, pending_pla
 from nlnav_cli.dialog.places import aliases
 from nlnav_cli.dialog.places.kb import KbNotice
 from nlnav_cli.dialog.places.taken_back import forget_here
-from nlnav_cli.dialog.readers.chat import is_thanks
+from nlnav_cli.dialog.readers.chat import is_remark, is_thanks
 from nlnav_cli.dialog.readers.errands import errand_line, visit_line
 from nlnav_cli.dialog.readers.going import going_sentence, going_to
 from nlnav_cli.dialog.readers.naming import is_closing, naming_of, taken_back_of
@@ -28,7 +28,12 @@ from nlnav_cli.dialog.readers.persons import (
     person_is_at,
     their_room,
 )
-from nlnav_cli.dialog.readers.reparse import chat_parse, going_parse, naming_parse
+from nlnav_cli.dialog.readers.reparse import (
+    chat_parse,
+    courtesy_parse,
+    going_parse,
+    naming_parse,
+)
 from nlnav_cli.dialog.reply import Kind, Plan
 from nlnav_cli.dialog.robot.driving import drive_plan, rcl_json
 from nlnav_cli.dialog.words import answer_of, quote_words
@@ -99,6 +104,8 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         parsed = naming_parse(parsed, naming)
     elif is_closing(text, lex, words.naming):  # "That's plenty for today.": no place's name
         parsed = chat_parse(parsed)
+    elif _moves_only(parsed.rcl) and is_thanks(text, lex, words.chat, words.naming):
+        parsed = courtesy_parse(parsed)  # "Thank you, young fellow.": no "follow" in it
     elif not any(c.name == "go_to_location" and resolve(str(c.arg)) for c in parsed.rcl):
         there = going_to(text, lex, words.going, resolve)
         errand = errand_line(text, lex, words.errands, words.naming) if there is None else None
@@ -125,14 +132,14 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     }
     pending = session.pending
     asked = pending.place if isinstance(pending, AwaitingPlace) else None
-    where = place_answer(text, person=asked) if asked is not None else None
+    where = _answered(text, asked) if asked is not None else None
     known = resolve(where) if where else None
     if asked is not None and known is not None and known != asked:
         # "it's the room you started in", "she's in the kitchen": a short answer that
         # names a place the robot knows answers the question, whatever else it parsed as
         return person_is_at(session, line, asked, known, base)
     if person is not None and not queue:
-        where = place_answer(text, person=person)
+        where = _answered(text, person)
         if where is not None and not is_thanks(text, lex, words.chat, words.naming):
             return person_is_at(session, line, person, where, base)
     if not queue:
@@ -161,6 +168,23 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     return drive_plan(session, line, queue, place, plan=plan, aside=aside, **base)
 
 
+def _answered(text: str, asked: str) -> str | None:
+    """The place a short answer names, if it names one: "Done? Good." names no place; a
+    name with a question mark in it ("ready ?") is a question back, never a place's name."""
+    where = place_answer(text, person=asked)
+    if where is None or not any(ch.isalnum() for ch in where):
+        return None
+    return where if all(ch.isalnum() or ch in " '-." for ch in where) else None
+
+
+def _moves_only(queue: tuple[Command, ...]) -> bool:
+    """A queue of steps only, no place to go to or to name: what a misread word of
+    courtesy can become ("fellow" read as "follow"); a place said is never dropped."""
+    return bool(queue) and not any(
+        c.name in ("go_to_location", "save_location") for c in queue
+    )
+
+
 def _empty_base() -> dict[str, Any]:
     return {"frames": (), "rcl": (), "understood": True, "unknown": ()}
 
@@ -174,6 +198,9 @@ def _no_queue(session: Session, line: str, text: str, parsed: Any, base: dict[st
     words = session.words
     if parsed.courtesy or is_thanks(text, load_lexicon(), words.chat, words.naming):
         return Plan(session.reply(line, Kind.ANSWER, say("chat.courtesy"), **base))
+    if session.pending is None and is_remark(text, load_lexicon(), words.naming):
+        # "Have you found it? Never mind.": nothing to ask about, and no question waiting
+        return Plan(session.reply(line, Kind.ANSWER, say("chat.small_talk"), **base))
     said = outcome.not_understood(session, parsed)
     return Plan(session.reply(line, Kind.DIRECTIONS, **said, **base))
 

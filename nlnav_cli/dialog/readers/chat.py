@@ -3,29 +3,77 @@
 "Thank you. Most efficient.", "Quiet night. Thanks, partner.", "Night night.": thanks or a
 sign-off, and nothing of a route in any clause, is courtesy, whatever other words it holds
 that the robot does not know. Asking "could you say it another way?" would be odd.
+
+The line is read as typed: a word the typo corrector made a step of ("Thank you, young
+fellow." -> "follow", "Takk!" -> "take") is not a step in a line of thanks, and "again"
+beside thanks ("sorry again", "goodnight, again") repeats the thanks, not a route.
 """
 
 from __future__ import annotations
 
 from nlnav_cli.dialog.readers.naming import is_route_free
-from nlnav_cli.dialog.readers.sentences import clauses_of
+from nlnav_cli.dialog.readers.sentences import typed_clauses_of
 from nlnav_cli.dialog.wordsets import ChatWords, NamingWords
 from nlnav_cli.language.clauses.blocks import Sym
 from nlnav_cli.language.text.lexicon import Lexicon
 
+# What an unknown verb said to the robot is a remark with ("love you", "miss ya")
+_ADDRESSED = frozenset({"you", "u", "ya", "yer", "yourself"})
+
 
 def is_thanks(text: str, lex: Lexicon, cw: ChatWords, nw: NamingWords) -> bool:
     """Thanks or a sign-off, with no clause that says a step."""
-    clauses = clauses_of(text, lex)
-    if not clauses or not all(is_route_free(c, lex, nw) for c in clauses):
+    clauses = typed_clauses_of(text, lex)
+    if not clauses:
         return False
     thanked = [any(s.text in cw.thanks_words for s in c) for c in clauses]
-    return any(thanked) and not any(
+    if not any(thanked):
+        return False
+    if not all(is_route_free(_unrepeated(c), lex, nw) for c in clauses):
+        return False
+    return not any(
         _asks_to_do(c, nw) for c, thanks in zip(clauses, thanked, strict=True) if not thanks
     )
 
 
+def _unrepeated(clause: list[Sym]) -> list[Sym]:
+    """The clause without "again": in a line of thanks it says the thanks once more."""
+    return [s for s in clause if s.cls != "REPEAT"]
+
+
 def _asks_to_do(clause: list[Sym], nw: NamingWords) -> bool:
-    """ "now moonwalk", "dance": a step the robot does not know, not a remark."""
+    """ "now moonwalk", "dance": a step the robot does not know, not a remark; an unknown
+    verb said to the robot itself ("love you") is a remark."""
     first = clause[0]
-    return first.text in nw.onward or (first.cls == "OTHER" and first.value == "VERB")
+    if first.text in nw.onward:
+        return True
+    said_to_you = len(clause) > 1 and clause[1].text in _ADDRESSED
+    return first.cls == "OTHER" and first.value == "VERB" and not said_to_you
+
+
+# What may be a place or a person's name in a remark: then it may be where to go ("Kitchen.")
+_NAMING_CLASSES = frozenset({"ENTR", "PATH", "START"})
+
+
+def is_remark(text: str, lex: Lexicon, nw: NamingWords) -> bool:
+    """A line that asks nothing of the robot and names nothing: "Have you found it? Oh,
+    you cannot see, I suppose. Never mind." No clause holds a step, none starts with a
+    verb the robot does not know (an order it cannot follow: "now moonwalk"), and no word
+    could be a place's or a person's name ("Kitchen.", "Conference room. Now."). Asked
+    about, its unknown words could not change a route, so it is answered, not asked."""
+    clauses = typed_clauses_of(text, lex)
+    if not clauses:
+        return False
+    for c in clauses:
+        if not is_route_free(c, lex, nw) or _asks_to_do(c, nw):
+            return False
+        if any(s.cls in _NAMING_CLASSES or (s.cls == "OTHER" and s.value in _NAMES) for s in c):
+            return False
+        if any(
+            a.text in nw.whose and b.cls == "OTHER" for a, b in zip(c, c[1:], strict=False)
+        ):
+            return False  # "the wibble": an article and a word, the shape of a name
+    return True
+
+
+_NAMES = frozenset({"NOUN", "PROPN"})

@@ -176,6 +176,8 @@ def taken_back_of(text: str, lex: Lexicon, nw: NamingWords) -> tuple[str, ...]:
                 while k < len(said) and said[k] in nw.links:
                     k += 1
             if k < len(said) and said[k] in nw.negations:
+                if k == 0 and not (said[k + 1 : k + 2] and said[k + 1] in nw.whose):
+                    continue  # ", not the kitchen" says a name; "(you can)not hear me" none
                 name = _name(syms[k + 1 :], lex, nw, False)
                 if name:
                     out.append(name)

@@ -28,6 +28,12 @@ def chat_parse(parsed: ParseResult) -> ParseResult:
     return replace(_only(parsed, (), ()), small_talk=True)
 
 
+def courtesy_parse(parsed: ParseResult) -> ParseResult:
+    """The parse of a line of thanks that the parser read a step into ("Thank you, young
+    fellow."): nothing to do, answered as thanks."""
+    return replace(_only(parsed, (), ()), courtesy=True)
+
+
 def _only(parsed: ParseResult, frames: tuple[Frame, ...], rcl: tuple[Command, ...]) -> ParseResult:
     """``parsed`` saying these frames and this queue and nothing else: no question, no aside."""
     return replace(

@@ -6,7 +6,7 @@ from __future__ import annotations
 from nlnav_cli.language.clauses.blocks import Sym, symbolize
 from nlnav_cli.language.text.lexicon import Lexicon
 from nlnav_cli.language.text.nlp import analyse, real_words, stop_words
-from nlnav_cli.language.text.normalize import normalize
+from nlnav_cli.language.text.normalize import normalize, tokenize
 
 _END = frozenset({".", "!", "?", ";"})
 
@@ -42,4 +42,23 @@ def symbols_of(text: str, lex: Lexicon) -> list[Sym]:
 def clauses_of(text: str, lex: Lexicon) -> list[list[Sym]]:
     """Every clause of every sentence of ``text``, as symbols."""
     sentences = sentences_of(symbols_of(text, lex))
+    return [c for body, _ in sentences for c in split_clauses(body)]
+
+
+def typed_clauses_of(text: str, lex: Lexicon) -> list[list[Sym]]:
+    """Every clause as ``clauses_of`` reads it, but a word the typo corrector turned into
+    a step ("Thank you, young fellow." -> "follow", "Takk!" -> "take") is the word the
+    person typed, a word the robot does not know. Readers that judge whether a line holds
+    a route at all use it: a courtesy line is not a drive because a name looks like a verb."""
+    normalized = normalize(text, lex, stop_words(), real_words())
+    if not normalized.words:
+        return []
+    typed = set(tokenize(text.lower()))
+    typed_as = {new: old for old, new in normalized.corrections if new not in typed}
+    syms = []
+    for s in symbolize(analyse(normalized.words), lex):
+        if s.text in typed_as and s.cls != "SEP":
+            s = Sym("OTHER", "X", typed_as[s.text], s.index)
+        syms.append(s)
+    sentences = sentences_of(syms)
     return [c for body, _ in sentences for c in split_clauses(body)]
