@@ -7,9 +7,9 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import pytest
-from nlnav_cli.eval.graph.graph_rig import GraphRig
 
 from nlnav_cli.dialog.session import Session
+from nlnav_cli.eval.graph.graph_rig import GraphRig
 
 
 def _session(world: str = "house") -> Session:

@@ -16,6 +16,7 @@ from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, pending_pla
 from nlnav_cli.dialog.places import aliases
 from nlnav_cli.dialog.places.kb import KbNotice
 from nlnav_cli.dialog.places.taken_back import forget_here
+from nlnav_cli.dialog.readers.asides import without_asides
 from nlnav_cli.dialog.readers.chat import is_remark, is_thanks
 from nlnav_cli.dialog.readers.errands import errand_line, visit_line
 from nlnav_cli.dialog.readers.going import going_sentence, going_to
@@ -123,6 +124,11 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
                 parsed = (
                     one if one is not None else parsed
                 )  # "Go to my room. Sorry to trouble you."
+    trimmed = without_asides(
+        text, parsed, lex, words.naming, lambda s: parse(s, known_places=kb.names())
+    )
+    if trimmed is not None:  # "Start of shift. Go up the corridor, ...": no "shift?"
+        parsed, text = trimmed
     queue = tuple(parsed.rcl)
     base = {
         "frames": frames_json(parsed),
@@ -180,9 +186,7 @@ def _answered(text: str, asked: str) -> str | None:
 def _moves_only(queue: tuple[Command, ...]) -> bool:
     """A queue of steps only, no place to go to or to name: what a misread word of
     courtesy can become ("fellow" read as "follow"); a place said is never dropped."""
-    return bool(queue) and not any(
-        c.name in ("go_to_location", "save_location") for c in queue
-    )
+    return bool(queue) and not any(c.name in ("go_to_location", "save_location") for c in queue)
 
 
 def _empty_base() -> dict[str, Any]:

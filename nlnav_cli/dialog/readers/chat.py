@@ -69,9 +69,7 @@ def is_remark(text: str, lex: Lexicon, nw: NamingWords) -> bool:
             return False
         if any(s.cls in _NAMING_CLASSES or (s.cls == "OTHER" and s.value in _NAMES) for s in c):
             return False
-        if any(
-            a.text in nw.whose and b.cls == "OTHER" for a, b in zip(c, c[1:], strict=False)
-        ):
+        if any(a.text in nw.whose and b.cls == "OTHER" for a, b in zip(c, c[1:], strict=False)):
             return False  # "the wibble": an article and a word, the shape of a name
     return True
 

@@ -293,6 +293,16 @@ def _names_in(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> tuple[str, 
     return None
 
 
+def lead_off(syms: list[Sym], lex: Lexicon, nw: NamingWords) -> list[Sym]:
+    """The words after the lead ("oh, right, now ..."), for the other readers."""
+    return _lead_off(syms, lex, nw)
+
+
+def says_a_step(syms: list[Sym]) -> bool:
+    """A movement, a side, a count or an end in these words: a place's noun is no step."""
+    return any(s.cls in _ROUTE_WORDS for s in syms)
+
+
 def is_route_free(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> bool:
     """Says nothing of a route (see _is_aside)."""
     return _is_aside(clause, lex, nw)
