@@ -27,6 +27,7 @@ from nlnav_cli.dialog.readers.persons import (
     is_counted,
     person_asked,
     person_is_at,
+    says_a_person,
     their_room,
 )
 from nlnav_cli.dialog.readers.reparse import (
@@ -66,6 +67,9 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         return aliases.resolve(name, kb.names(), titles, aw)
 
     parsed = parse(text, known_places=kb.names())
+    asked_of = session.pending
+    if isinstance(asked_of, AwaitingPlace) and says_a_person(text, lex, words.persons):
+        session.persons.add(asked_of.place)  # "Where is the dev?" "She's in the last room."
     person = person_asked(session)
     located = described(text, person, lex, words.persons, titles) if person else None
     if located is not None and located[1].strip():

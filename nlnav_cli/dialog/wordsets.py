@@ -55,6 +55,7 @@ class GoingWords:
     articles: frozenset[str]
     back_to: frozenset[str]
     began: frozenset[str]
+    toward: frozenset[str]  # "now to the lab": the going said without its verb
 
 
 @dataclass(frozen=True)
@@ -81,7 +82,10 @@ class ErrandWords:
     """An errand said without its verb ([errands])."""
 
     carry_words: frozenset[str]
+    carry_verbs: frozenset[str]  # verbs of carrying the parser may not know ("fetch")
     markers: frozenset[str]
+    texted_markers: frozenset[str]  # "bring this 2 sam": "to" as texted
+    thing_goes: frozenset[str]  # "the blue folder goes to Ines"
     pronouns: frozenset[str]
     go_verbs: frozenset[str]
     visit_verbs: frozenset[str]
@@ -95,6 +99,7 @@ class PersonWords:
     subjects: frozenset[str]
     links: frozenset[str]
     at: frozenset[str]
+    lead: frozenset[str]  # said before where the person is ("sorry, he's in ...")
 
 
 @dataclass(frozen=True)

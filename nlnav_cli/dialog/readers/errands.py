@@ -1,12 +1,13 @@
 """An errand said without its verb, or with a carried thing the parser reads as a step.
 
 "another one for Dr. Osei", "Another box, this one's for Tom", "Got another one for Tom
-Reyes", "And bring this last one to Priya too". A person hears "take this to" a name: the
-thing carried ("another one", "this last one", "the next box") says nothing of the route.
-The line qualifies when one clause starts with an errand verb or a word that points at
-what is carried, and "for" or "to" then names a place or a person, and no other word of
-the line is a step. It is read again as "take this to NAME", so the parser's own errand
-reading (a place to go, or a person to ask about) decides the rest.
+Reyes", "And bring this last one to Priya too", "fetch this crate up to the shed", "the
+blue folder goes to Ines", "bring this 2 sam" (to as texted). A person hears "take this
+to" a name: the thing carried ("another one", "this last one", "the next box") says
+nothing of the route. The line qualifies when one clause starts with an errand verb or a
+word that points at what is carried, and "for" or "to" then names a place or a person,
+and no other word of the line is a step. It is read again as "take this to NAME", so the
+parser's own errand reading (a place to go, or a person to ask about) decides the rest.
 """
 
 from __future__ import annotations
@@ -89,18 +90,25 @@ def _target(
     if k >= len(said):
         return None
     to = next((j for j in range(k + 1, len(said)) if said[j] in ew.markers), None)
+    if to is None:  # "bring this 2 dev": "to" as texted, only where no "to" is said
+        to = next((j for j in range(k + 1, len(said)) if said[j] in ew.texted_markers), None)
     if to is None or to + 1 >= len(said):
         return None
     if said[to + 1 :] and set(said[to + 1 :]) <= ew.pronouns:
         return _SAID_BEFORE if said[k] in lex.errand_verbs | ew.carry_words | nw.asks else None
     named = any(_capital(w, cased) or w in lex.person_words for w in said[to + 1 :])
     thing = clause[k].cls == "OTHER" and said[to] == "for" and named
-    if not (said[k] in lex.errand_verbs or said[k] in ew.carry_words or thing):
+    verb = said[k] in lex.errand_verbs or said[k] in ew.carry_verbs
+    if not (verb or said[k] in ew.carry_words or thing):
         return None  # "parcel for Priya": a thing for someone named
     if said[to + 1] in nw.phrase_words:
         return None  # "that's all for now", "this one is for me"
+    if any(w in lex.place_nouns | lex.personal_places for w in said[k + 1 : to]):
+        return None  # "the kitchen is next to the den": a place placed, nothing carried
     if any(
-        s.cls not in _THING_CLASSES and not (s.cls == "VERB" and said[j - 1] in ew.determiners)
+        s.cls not in _THING_CLASSES
+        and not (s.cls == "VERB" and said[j - 1] in ew.determiners)
+        and not _on_its_way(clause, j, to, ew)
         for j, s in enumerate(clause[k + 1 : to], start=k + 1)
     ):
         return None  # "go left to the kitchen": a step before "to"; "this pop" is a thing
@@ -109,6 +117,15 @@ def _target(
     if name is None or name == "start":
         return None
     return " ".join(cased.get(s.text, s.text) for s in rest)  # "Tom" as said: a person
+
+
+def _on_its_way(clause: list[Sym], j: int, to: int, ew: ErrandWords) -> bool:
+    """The word just before "to" says how the thing goes there, not a step: "up to the
+    store", "over to Tom" (a direction), "this box goes to Tom" (the thing's own going)."""
+    if j != to - 1:
+        return False
+    s = clause[j]
+    return (s.cls == "DIR" and s.value != "back") or s.text in ew.thing_goes
 
 
 def _capital(word: str, cased: dict[str, str]) -> bool:

@@ -63,6 +63,20 @@ def _started(s: Sym, gw: GoingWords) -> bool:
     return s.cls == "START" or s.text in gw.began
 
 
+def _said_to(
+    syms: list[Sym], mentions: list[tuple[int, int, str]], gw: GoingWords
+) -> str | None:
+    """The one known place said after "to" in a line with no verb ("now to the lab",
+    "and again to Jorge"): the going is understood; a question ("to the lab?") is not."""
+    if len(mentions) != 1 or any(s.text == "?" for s in syms):
+        return None
+    first, _, name = mentions[0]
+    before = [s.text for s in syms[max(0, first - 2) : first]]
+    if before[-1:] and before[-1] in gw.articles:
+        before = before[:-1]
+    return name if before[-1:] and before[-1] in gw.toward else None
+
+
 def going_to(
     text: str, lex: Lexicon, gw: GoingWords, resolve: Callable[[str], str | None]
 ) -> str | None:
@@ -84,6 +98,8 @@ def going_to(
         if s.cls in _STEP_CLASSES and not (back or texting_to or front):
             return None
     verbs = [j for j, s in rest if s.cls == "VERB" or (s.cls == "DIR" and s.value == "back")]
+    if not verbs and (toward := _said_to(syms, mentions, gw)) is not None:
+        return toward  # "And again to Jorge, he forgot his phone.": no verb, one place
     if not verbs:
         # "and finally where you started": the start said alone, nothing else but filler
         alone = all(s.cls in ("FILL", "SEP", "START") or _started(s, gw) for _, s in rest)

@@ -42,6 +42,7 @@ def described(
     words = list(normalize(first, lex, stop_words(), real_words()).words)
     while words and words[-1] in (".", "!", "?", ";"):
         words.pop()
+    words = _past_lead(words, lex, pw)  # "sorry, he's in the room next door"
     syms = list(symbolize(analyse(tuple(words)), lex)) if words else []
     k = _who(syms, person, lex, pw, titles)
     if k is None:
@@ -55,6 +56,25 @@ def described(
     while where and where[0] == "the":
         where = where[1:]  # "in a meeting" keeps its article: no place's name
     return (" ".join(where), rest) if where else None
+
+
+def _past_lead(words: list[str], lex: Lexicon, pw: PersonWords) -> list[str]:
+    """The sentence after its courtesy lead ("sorry,", "oh, right,"), when a subject that
+    says a person follows it; else as it was."""
+    k = 0
+    while k < len(words) and (words[k] in pw.lead or words[k] in lex.courtesy_words):
+        k += 1
+    while k < len(words) and words[k] in (",", ":", "-"):
+        k += 1
+    return words[k:] if 0 < k < len(words) and words[k - 1] == "," else words
+
+
+def says_a_person(text: str, lex: Lexicon, pw: PersonWords) -> bool:
+    """ "she's in the last room", "sorry, he's down the hall": the answer speaks of the one
+    asked about as a person, so "Where is ...?" was a question about a person."""
+    words = list(normalize(text, lex, stop_words(), real_words()).words)
+    words = _past_lead(words, lex, pw)
+    return bool(words) and words[0] in pw.subjects and words[1:2] != ["said"]
 
 
 def _first_sentence(text: str, titles: frozenset[str]) -> tuple[str, str]:

@@ -1,0 +1,112 @@
+"""Errands and people (issue 14, class 11): an errand said with a verb of carrying the parser
+does not know, "to" as texted, the thing's own going; an answer that speaks of the one asked
+about as a person; the going said without its verb. On the route-graph rig; sentences
+written for these tests, none from the eval corpora."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import pytest
+
+from nlnav_cli.dialog.readers.errands import errand_line
+from nlnav_cli.dialog.readers.going import going_to
+from nlnav_cli.dialog.readers.persons import described, says_a_person
+from nlnav_cli.dialog.session import Session
+from nlnav_cli.dialog.words import default_words
+from nlnav_cli.eval.graph.graph_rig import GraphRig
+from nlnav_cli.language.text.lexicon import load_lexicon
+
+LEX = load_lexicon()
+WORDS = default_words()
+
+
+def _session(world: str = "house", start: str = "start") -> Session:
+    return Session(world, start, memory_only=True, rig=GraphRig(world, start, "waffle_pi"))
+
+
+@pytest.fixture
+def house() -> Iterator[Session]:
+    s = _session()
+    yield s
+    s.close()
+
+
+@pytest.mark.parametrize(
+    ("line", "means"),
+    [
+        ("fetch this crate of apples up to the shed", "take this to the shed"),
+        ("Now carry the blue folder over to the archive.", "take this to the archive"),
+        ("the red binder goes to the archive", "take this to the archive"),
+        ("bring this 2 ines", "take this to ines"),
+    ],
+)
+def test_an_errand_said_another_way_is_take_this_to(line: str, means: str) -> None:
+    assert errand_line(line, LEX, WORDS.errands, WORDS.naming) == means
+
+
+@pytest.mark.parametrize(
+    "line",
+    [
+        "the kitchen is next to the study",  # a place placed: nothing is carried
+        "bring these 2 crates to Ines",  # a real "to": "2" is a count of the things
+        "fetch this and turn left to the archive",  # a step before "to"
+    ],
+)
+def test_what_is_no_errand_to_the_texted_or_placed_name(line: str) -> None:
+    said = errand_line(line, LEX, WORDS.errands, WORDS.naming)
+    assert said is None or said == "take this to Ines"
+
+
+def test_an_unknown_place_of_an_errand_is_asked_about(house: Session) -> None:
+    reply = house.handle("Now fetch this tray up to the sun lounge.")
+    assert reply.question is not None and "sun lounge" in reply.reply
+    assert house.truth()["region"] == "entrance"
+
+
+@pytest.mark.parametrize(
+    "line",
+    ["she's in the back room", "sorry, he's two doors down", "oh, they are in the study"],
+)
+def test_an_answer_that_says_he_or_she_speaks_of_a_person(line: str) -> None:
+    assert says_a_person(line, LEX, WORDS.persons)
+
+
+@pytest.mark.parametrize("line", ["it's the second door", "the study is on the left"])
+def test_an_answer_about_a_place_is_no_person(line: str) -> None:
+    assert not says_a_person(line, LEX, WORDS.persons)
+
+
+def test_where_a_person_is_is_read_after_a_courtesy_lead() -> None:
+    said = described(
+        "sorry, she's in the sewing room. Go up the hallway.",
+        "odile",
+        LEX,
+        WORDS.persons,
+        LEX.person_words,
+    )
+    assert said is not None and said[0] == "sewing room"
+
+
+def test_a_lowercase_name_answered_with_she_is_remembered_as_a_person(house: Session) -> None:
+    house.handle("bring this 2 odile")
+    reply = house.handle("shes in the first room. go up the hall and its the first door on ur left")
+    assert reply.question is None, reply.reply
+    assert "odile" in house.kb.names()
+    assert "Odile" in reply.reply  # said as a person's name, not "the odile"
+
+
+def test_the_going_said_without_its_verb_goes_to_the_known_place(house: Session) -> None:
+    house.handle("this is the porch")
+    house.handle("go forward 1 meter")
+    reply = house.handle("And again to the porch, my hat is still there.")
+    assert [c[0] for c in reply.rcl] == ["go_to_location"]
+    assert house.truth()["region"] == "entrance"
+
+
+def test_a_place_asked_about_after_to_is_not_gone_to() -> None:
+    def known(name: str) -> str | None:
+        return "porch" if name == "porch" else None
+
+    assert going_to("and to the porch?", LEX, WORDS.going, known) is None
+    assert going_to("then to the porch", LEX, WORDS.going, known) == "porch"
