@@ -110,3 +110,22 @@ def test_a_place_asked_about_after_to_is_not_gone_to() -> None:
 
     assert going_to("and to the porch?", LEX, WORDS.going, known) is None
     assert going_to("then to the porch", LEX, WORDS.going, known) == "porch"
+
+
+@pytest.mark.parametrize(
+    "line",
+    [
+        "Please head back to where you started, over by the front door.",
+        "ok now come back to where u began, I'm waiting by the front door",
+        "Right, I'll grab my bag. Go back to where you started, by the front door.",
+    ],
+)
+def test_the_start_said_with_where_it_is_is_only_the_start(line: str) -> None:
+    s = _session("house", "in_B")
+    try:
+        s.handle("leave the room")
+        reply = s.handle(line)
+        assert [c[0] for c in reply.rcl] == ["go_to_location"], reply.rcl
+        assert reply.question is None
+    finally:
+        s.close()

@@ -111,6 +111,10 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         parsed = chat_parse(parsed)
     elif _moves_only(parsed.rcl) and is_thanks(text, lex, words.chat, words.naming):
         parsed = courtesy_parse(parsed)  # "Thank you, young fellow.": no "follow" in it
+    elif _goes_and_steps(parsed.rcl, resolve) and (
+        going_to(text, lex, words.going, resolve) == START
+    ):  # "come back to where you started, by the front door": no step after the start
+        parsed = going_parse(parsed, START)
     elif not any(c.name == "go_to_location" and resolve(str(c.arg)) for c in parsed.rcl):
         there = going_to(text, lex, words.going, resolve)
         errand = errand_line(text, lex, words.errands, words.naming) if there is None else None
@@ -185,6 +189,17 @@ def _answered(text: str, asked: str) -> str | None:
     if where is None or not any(ch.isalnum() for ch in where):
         return None
     return where if all(ch.isalnum() or ch in " '-." for ch in where) else None
+
+
+START = "start"
+
+
+def _goes_and_steps(queue: tuple[Command, ...], resolve: Any) -> bool:
+    """The start to go back to and steps beside it: the steps may be words that only say
+    where the start is ("where you started, by the front door" read as a step forward);
+    issue 14, class 9: the arrival phrase says where the route ends."""
+    goes = any(c.name == "go_to_location" and resolve(str(c.arg)) == START for c in queue)
+    return goes and any(c.name not in ("go_to_location", "save_location") for c in queue)
 
 
 def _moves_only(queue: tuple[Command, ...]) -> bool:
