@@ -46,6 +46,7 @@ class NamingWords:
     name_participles: frozenset[str]
     places_by: frozenset[str]
     framing_ends: frozenset[str]
+    lead_phrases: frozenset[str]
 
 
 @dataclass(frozen=True)
@@ -67,6 +68,7 @@ class AliasWords:
     number_words: frozenset[str]
     start_words: frozenset[str]  # "your point of departure" is the start
     start_names: frozenset[str]  # "base", "square one"
+    honorifics: frozenset[str]  # said after a name: "tanaka san", "raj ji"
 
 
 @dataclass(frozen=True)

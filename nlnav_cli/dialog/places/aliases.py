@@ -5,7 +5,8 @@ for it later in other words ("go to the playroom", "take this to Anna", "the roo
 Diego"). The start has names of its own ("your point of departure", "base"). A name said
 again resolves to the one known place whose words it shares: the
 same words in another order ("the room of Diego" is "diego room"), a person's title
-dropped ("Señora Rivera" is "rivera"), or one name holding all the other's words when
+or honorific dropped ("Señora Rivera" is "rivera", "Tanaka-san room" is "room of Mr.
+Tanaka"), or one name holding all the other's words when
 what is left over is only a kind of place ("study room" is "study") or when just one
 known name holds them ("playroom" is "kids playroom"). Numbers must agree ("office 2" is
 never "office"), and when two known places fit, none is chosen: the robot asks.
@@ -26,7 +27,13 @@ def _words(name: str, titles: frozenset[str], aw: AliasWords) -> tuple[str, ...]
     words = [w for w in text.split() if w not in aw.ignored]
     while len(words) > 1 and words[0] in titles:
         words = words[1:]  # "senora rivera", "mama ngozi", "dr osei"
-    return tuple(words)
+    named = [
+        w
+        for k, w in enumerate(words)
+        if not (w in titles and k + 1 < len(words) and words[k + 1] not in aw.kind_words)
+    ]  # "room of mr tanaka": a title before a name, wherever it is said
+    named = [w for w in named if w not in aw.honorifics]  # "tanaka san room"
+    return tuple(named) if named else tuple(words)
 
 
 def _numbers(words: Iterable[str], aw: AliasWords) -> frozenset[str]:

@@ -38,15 +38,34 @@ class Naming:
 
 
 def _lead_off(syms: list[Sym], lex: Lexicon, nw: NamingWords) -> list[Sym]:
+    """The words after the lead: single words ("oh", "right", "now") and phrases that put
+    the talk on hold ("hang on, ...", "by the way, ..."), with the comma after a phrase."""
     k = 0
-    while k < len(syms) and (
-        syms[k].text in nw.lead
-        or syms[k].text in LEAD_FILLERS
-        or syms[k].text in lex.courtesy_words
-        or syms[k].text in lex.affirmations
-    ):
-        k += 1
+    while k < len(syms):
+        if (
+            syms[k].text in nw.lead
+            or syms[k].text in LEAD_FILLERS
+            or syms[k].text in lex.courtesy_words
+            or syms[k].text in lex.affirmations
+        ):
+            k += 1
+            continue
+        held = _held(syms, k, nw)
+        if not held:
+            break
+        k += held
+        while k < len(syms) and syms[k].cls == "SEP" and syms[k].text == ",":
+            k += 1
     return syms[k:]
+
+
+def _held(syms: list[Sym], k: int, nw: NamingWords) -> int:
+    """How many words from ``k`` are a phrase of the lead ("hang on", "hold on"), or 0."""
+    for phrase in nw.lead_phrases:
+        words = phrase.split()
+        if [s.text for s in syms[k : k + len(words)]] == words:
+            return len(words)
+    return 0
 
 
 def _name(rest: list[Sym], lex: Lexicon, nw: NamingWords, explicit: bool) -> str | None:
@@ -369,7 +388,8 @@ def naming_of(
             continue
         if not _is_aside(sentence, lex, nw):
             return None  # a route in it: the parser reads the line
-        named = place_name(body, lex, lex.place_nouns) if 0 < len(body) <= 4 else None
+        alone = 0 < len(body) <= 4 and not any(s.cls == "SEP" for s in body)  # not "x, y"
+        named = place_name(body, lex, lex.place_nouns) if alone else None
         onward = sentence[0].text in nw.onward
         if named and named != "start" and end != "?" and not onward and not is_known(named):
             bare.append(named)
