@@ -129,3 +129,42 @@ def test_the_start_said_with_where_it_is_is_only_the_start(line: str) -> None:
         assert reply.question is None
     finally:
         s.close()
+
+
+def test_an_errand_inside_a_polite_frame_is_the_errand() -> None:
+    line = "Could I trouble you to carry this last plate to Odile as well."
+    said = errand_line(line, LEX, WORDS.errands, WORDS.naming)
+    assert said is not None and said.startswith("take this to Odile")
+
+
+@pytest.mark.parametrize(
+    ("line", "place"),
+    [
+        ("go and find my scarf in the attic", "attic"),
+        ("Nana wants you to go and look for her glasses in the sunroom", "sunroom"),
+    ],
+)
+def test_going_to_look_for_a_thing_goes_where_it_is(house: Session, line: str, place: str) -> None:
+    reply = house.handle(line)
+    assert reply.question is not None and place in reply.reply
+    assert [c for c in reply.rcl] == [("go_to_location", place)]
+
+
+def test_a_known_name_as_the_subject_is_not_the_place_gone_to(house: Session) -> None:
+    house.handle("this is the nook")
+    reply = house.handle("Nook says you should go and look for the cat in the cellar")
+    assert ("go_to_location", "nook") not in reply.rcl
+
+
+def test_an_answer_that_first_says_where_the_place_is_drives_the_way(house: Session) -> None:
+    s = _session("house", "in_B")
+    try:
+        s.handle("go to the sewing room")
+        reply = s.handle(
+            "The sewing room is just next door to this one. "
+            "Turn around, go out the door, turn right and it's the first door on your right."
+        )
+        assert reply.question is None, reply.reply
+        assert "sewing room" in s.kb.names()
+    finally:
+        s.close()

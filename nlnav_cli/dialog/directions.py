@@ -16,7 +16,7 @@ from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, pending_pla
 from nlnav_cli.dialog.places import aliases
 from nlnav_cli.dialog.places.kb import KbNotice
 from nlnav_cli.dialog.places.taken_back import forget_here
-from nlnav_cli.dialog.readers.asides import without_asides
+from nlnav_cli.dialog.readers.asides import without_asides, without_place_said
 from nlnav_cli.dialog.readers.chat import is_remark, is_thanks
 from nlnav_cli.dialog.readers.errands import errand_line, visit_line
 from nlnav_cli.dialog.readers.going import going_sentence, going_to
@@ -137,6 +137,16 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     )
     if trimmed is not None:  # "Start of shift. Go up the corridor, ...": no "shift?"
         parsed, text = trimmed
+    asked_way = pending_place(session.pending) if naming is None else None
+    told = (
+        without_place_said(
+            text, parsed, asked_way, lex, lambda s: parse(s, known_places=kb.names())
+        )
+        if asked_way is not None
+        else None
+    )
+    if told is not None:  # "The playroom is next door to this one. Turn around, ..."
+        parsed, text = told
     queue = tuple(parsed.rcl)
     base = {
         "frames": frames_json(parsed),

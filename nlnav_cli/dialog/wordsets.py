@@ -91,6 +91,8 @@ class ErrandWords:
     pronouns: frozenset[str]
     go_verbs: frozenset[str]
     visit_verbs: frozenset[str]
+    seek_verbs: frozenset[str]  # "go and find her scarf in the attic"
+    sought_in: frozenset[str]  # the place it is looked for in follows these
     determiners: frozenset[str]
 
 

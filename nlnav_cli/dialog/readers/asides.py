@@ -61,3 +61,58 @@ def without_asides(
 
 def _places(parsed: ParseResult) -> list[tuple[str, str]]:
     return [(c.name, str(c.arg)) for c in parsed.rcl if c.name in _PLACES]
+
+
+_LINKS = frozenset({"is", "s", "'s", "are", "be"})
+
+
+def without_place_said(
+    text: str,
+    parsed: ParseResult,
+    place: str,
+    lex: Lexicon,
+    reparse: Callable[[str], ParseResult],
+) -> tuple[ParseResult, str] | None:
+    """The answer to "how do I get to the playroom?" without the sentence that says where
+    the playroom is in words the route does not need ("The playroom is next door to this
+    one. Turn around, go out, ..."): when the line as a whole is not understood but the
+    way without that sentence is, the way is the answer."""
+    if not parsed.rcl or (parsed.understood and not parsed.unknown and not parsed.notes):
+        return None
+    sentences = [s for s in _SENTENCES.split(text.strip()) if s.strip()]
+    if len(sentences) < 2:
+        return None
+    name = place.lower().split()
+    kept = [s for s in sentences if not _says_where(s, name, lex)]
+    if len(kept) != len(sentences) - 1 or _says_where(sentences[-1], name, lex):
+        return None  # only a first description, never the way's own end ("... is on the left")
+    rest = " ".join(kept)
+    again = reparse(rest)
+    if not again.rcl or again.unknown or not again.understood or again.notes:
+        return None
+    if _places(again) != [p for p in _places(parsed) if p[0] == "go_to_location"]:
+        return None
+    return again, rest
+
+
+def _says_where(sentence: str, name: list[str], lex: Lexicon) -> bool:
+    """ "The playroom is next door to this one.": the place asked about, then a link."""
+    words = _unbracketed([s.text for s in symbols_of(sentence, lex)])
+    while words and words[0] in ("the", "a", "an"):
+        words = words[1:]
+    n = len(name)
+    return words[:n] == name and len(words) > n and words[n] in _LINKS
+
+
+def _unbracketed(words: list[str]) -> list[str]:
+    """The words without a bracketed aside: "(dad here) The playroom is ..."."""
+    out: list[str] = []
+    depth = 0
+    for w in words:
+        if w == "(":
+            depth += 1
+        elif w == ")":
+            depth = max(0, depth - 1)
+        elif depth == 0:
+            out.append(w)
+    return out

@@ -89,6 +89,7 @@ def _target(
         k += 1  # "now", "kindly", "please", "could you"
     if k >= len(said):
         return None
+    k = _past_polite_frame(clause, k, lex, ew)  # "might I trouble you to take this ..."
     to = next((j for j in range(k + 1, len(said)) if said[j] in ew.markers), None)
     if to is None:  # "bring this 2 dev": "to" as texted, only where no "to" is said
         to = next((j for j in range(k + 1, len(said)) if said[j] in ew.texted_markers), None)
@@ -119,6 +120,23 @@ def _target(
     return " ".join(cased.get(s.text, s.text) for s in rest)  # "Tom" as said: a person
 
 
+_FRAME_MAX = 6  # "would you be so kind as to", "might I trouble you to"
+
+
+def _past_polite_frame(clause: list[Sym], k: int, lex: Lexicon, ew: ErrandWords) -> int:
+    """Where the errand's verb is when a polite frame comes first ("might I trouble you to
+    take ...", "would you be so kind as to bring ..."): a few words with no step, ending
+    in "to" or "as to" right before the verb; else ``k``."""
+    said = [s.text for s in clause]
+    for j in range(k + 2, min(len(said), k + _FRAME_MAX + 2)):
+        if said[j] in lex.errand_verbs or said[j] in ew.carry_verbs:
+            framed = said[j - 1] == "to" and all(
+                s.cls in ("OTHER", "FILL", "CTX") for s in clause[k : j - 1]
+            )
+            return j if framed else k
+    return k
+
+
 def _on_its_way(clause: list[Sym], j: int, to: int, ew: ErrandWords) -> bool:
     """The word just before "to" says how the thing goes there, not a step: "up to the
     store", "over to Tom" (a direction), "this box goes to Tom" (the thing's own going)."""
@@ -135,7 +153,8 @@ def _capital(word: str, cased: dict[str, str]) -> bool:
 
 def visit_line(text: str, lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> str | None:
     """ "go check the lab" -> "go to the lab"; "go get me a drink from the kitchen" -> "get
-    me a drink from the kitchen": "go (and)" before a verb of looking or an errand is the
+    me a drink from the kitchen"; "go and find her scarf in the attic" -> "go to the attic"
+    (the place a thing is looked for in): "go (and)" before a verb of looking or an errand is the
     purpose of going, not a step. Only when no other clause of the line says a step."""
     found = None
     going = False  # "go, and inspect the boiler room": the verb in the next clause
@@ -144,6 +163,7 @@ def visit_line(text: str, lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> str
         k = 0
         while k < len(said) and (said[k] in nw.lead or said[k] in nw.asks):
             k += 1
+        k = _past_wish(clause, k, ew)  # "Lily wants you to go and find ..."
         if said[k:] in ([w] for w in ew.go_verbs):
             going = True
             continue
@@ -157,9 +177,32 @@ def visit_line(text: str, lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> str
                 if name and name != "start":
                     found = "go to " + " ".join(s.text for s in rest)
                     continue
+            where = _where_sought(rest, ew) if verb in ew.seek_verbs else []
+            if found is None and where:  # "go and find her scarf in the attic": the attic
+                name = place_name(where, lex, lex.goto_place_nouns)
+                if name and name != "start":
+                    found = "go to " + " ".join(s.text for s in where)
+                    continue
             if found is None and verb in lex.errand_verbs and rest:
                 found = " ".join(said[j:])
                 continue
         if not is_route_free(clause, lex, nw):
             return None
     return None if going else found
+
+
+def _past_wish(clause: list[Sym], k: int, ew: ErrandWords) -> int:
+    """Where "go" is when someone's wish frames it ("Lily wants you to go and find ...",
+    "my dad needs you to go check ..."): a few words with no step, then "to go"; else k."""
+    said = [s.text for s in clause]
+    for j in range(k + 2, min(len(said), k + _FRAME_MAX + 2)):
+        if said[j] in ew.go_verbs and said[j - 1] == "to":
+            plain = all(s.cls in ("OTHER", "FILL") for s in clause[k : j - 1])
+            return j if plain else k
+    return k
+
+
+def _where_sought(rest: list[Sym], ew: ErrandWords) -> list[Sym]:
+    """The place a thing is looked for in: "her scarf in the attic" -> "the attic"."""
+    at = [j for j, s in enumerate(rest) if s.text in ew.sought_in]
+    return rest[at[-1] + 1 :] if at else []

@@ -113,7 +113,9 @@ def going_to(
         if s.cls == "SEP" and s.text in _END:
             n += 1
     said = sentence_of[verbs[-1]]
-    here = [m for m in mentions if sentence_of[m[0]] == said]
+    first_verb = min(j for j in verbs if sentence_of[j] == said)
+    # the place gone to follows the verb: "Lily wants you to go ..." is not sent to Lily
+    here = [m for m in mentions if sentence_of[m[0]] == said and m[0] > first_verb]
     if here:
         return here[-1][2]  # "go to the front door again"
     if any(_started(s, gw) and sentence_of[j] == said for j, s in rest):
