@@ -114,3 +114,9 @@ def test_a_short_answer_of_punctuation_names_no_place(house: Session) -> None:
     reply = house.handle("Ready? Good.")
     assert "'?'" not in reply.reply and " ? " not in reply.reply
     assert "rosalind" not in {str(n).lower() for n in house.kb.names()}
+
+
+def test_a_place_said_twice_over_is_one_name(house: Session) -> None:
+    house.handle("take this scarf to Odile. To Odile.")
+    reply = house.handle("She's in the laundry. The laundry.")
+    assert "the laundry is" in reply.reply and "laundry the laundry" not in reply.reply

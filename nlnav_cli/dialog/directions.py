@@ -198,7 +198,23 @@ def _answered(text: str, asked: str) -> str | None:
     where = place_answer(text, person=asked)
     if where is None or not any(ch.isalnum() for ch in where):
         return None
-    return where if all(ch.isalnum() or ch in " '-." for ch in where) else None
+    if not all(ch.isalnum() or ch in " '-." for ch in where):
+        return None
+    return _said_once(where)
+
+
+_ARTICLES = frozenset({"the", "a", "an"})
+
+
+def _said_once(name: str) -> str:
+    """A name said twice over is said once: "She's in the kitchen. The kitchen." answers
+    "kitchen", not "kitchen the kitchen" (people who repeat themselves, as for a listener
+    hard of hearing)."""
+    words = [w for w in name.split() if w not in _ARTICLES]
+    half = len(words) // 2
+    if half and len(words) % 2 == 0 and words[:half] == words[half:]:
+        return " ".join(words[:half])
+    return name
 
 
 START = "start"
