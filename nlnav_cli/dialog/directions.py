@@ -16,7 +16,8 @@ from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, pending_pla
 from nlnav_cli.dialog.places import aliases
 from nlnav_cli.dialog.places.kb import KbNotice
 from nlnav_cli.dialog.places.taken_back import forget_here
-from nlnav_cli.dialog.readers.chat import is_thanks
+from nlnav_cli.dialog.readers.asides import without_asides, without_place_said
+from nlnav_cli.dialog.readers.chat import is_remark, is_thanks
 from nlnav_cli.dialog.readers.errands import errand_line, visit_line
 from nlnav_cli.dialog.readers.going import going_sentence, going_to
 from nlnav_cli.dialog.readers.naming import is_closing, naming_of, taken_back_of
@@ -26,9 +27,15 @@ from nlnav_cli.dialog.readers.persons import (
     is_counted,
     person_asked,
     person_is_at,
+    says_a_person,
     their_room,
 )
-from nlnav_cli.dialog.readers.reparse import chat_parse, going_parse, naming_parse
+from nlnav_cli.dialog.readers.reparse import (
+    chat_parse,
+    courtesy_parse,
+    going_parse,
+    naming_parse,
+)
 from nlnav_cli.dialog.reply import Kind, Plan
 from nlnav_cli.dialog.robot.driving import drive_plan, rcl_json
 from nlnav_cli.dialog.words import answer_of, quote_words
@@ -60,6 +67,9 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         return aliases.resolve(name, kb.names(), titles, aw)
 
     parsed = parse(text, known_places=kb.names())
+    asked_of = session.pending
+    if isinstance(asked_of, AwaitingPlace) and says_a_person(text, lex, words.persons):
+        session.persons.add(asked_of.place)  # "Where is the dev?" "She's in the last room."
     person = person_asked(session)
     located = described(text, person, lex, words.persons, titles) if person else None
     if located is not None and located[1].strip():
@@ -99,6 +109,12 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         parsed = naming_parse(parsed, naming)
     elif is_closing(text, lex, words.naming):  # "That's plenty for today.": no place's name
         parsed = chat_parse(parsed)
+    elif _moves_only(parsed.rcl) and is_thanks(text, lex, words.chat, words.naming):
+        parsed = courtesy_parse(parsed)  # "Thank you, young fellow.": no "follow" in it
+    elif _goes_and_steps(parsed.rcl, resolve) and (
+        going_to(text, lex, words.going, resolve) == START
+    ):  # "come back to where you started, by the front door": no step after the start
+        parsed = going_parse(parsed, START)
     elif not any(c.name == "go_to_location" and resolve(str(c.arg)) for c in parsed.rcl):
         there = going_to(text, lex, words.going, resolve)
         errand = errand_line(text, lex, words.errands, words.naming) if there is None else None
@@ -116,6 +132,21 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
                 parsed = (
                     one if one is not None else parsed
                 )  # "Go to my room. Sorry to trouble you."
+    trimmed = without_asides(
+        text, parsed, lex, words.naming, lambda s: parse(s, known_places=kb.names())
+    )
+    if trimmed is not None:  # "Start of shift. Go up the corridor, ...": no "shift?"
+        parsed, text = trimmed
+    asked_way = pending_place(session.pending) if naming is None else None
+    told = (
+        without_place_said(
+            text, parsed, asked_way, lex, lambda s: parse(s, known_places=kb.names())
+        )
+        if asked_way is not None
+        else None
+    )
+    if told is not None:  # "The playroom is next door to this one. Turn around, ..."
+        parsed, text = told
     queue = tuple(parsed.rcl)
     base = {
         "frames": frames_json(parsed),
@@ -125,14 +156,14 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     }
     pending = session.pending
     asked = pending.place if isinstance(pending, AwaitingPlace) else None
-    where = place_answer(text, person=asked) if asked is not None else None
+    where = _answered(text, asked) if asked is not None else None
     known = resolve(where) if where else None
     if asked is not None and known is not None and known != asked:
         # "it's the room you started in", "she's in the kitchen": a short answer that
         # names a place the robot knows answers the question, whatever else it parsed as
         return person_is_at(session, line, asked, known, base)
     if person is not None and not queue:
-        where = place_answer(text, person=person)
+        where = _answered(text, person)
         if where is not None and not is_thanks(text, lex, words.chat, words.naming):
             return person_is_at(session, line, person, where, base)
     if not queue:
@@ -161,6 +192,48 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     return drive_plan(session, line, queue, place, plan=plan, aside=aside, **base)
 
 
+def _answered(text: str, asked: str) -> str | None:
+    """The place a short answer names, if it names one: "Done? Good." names no place; a
+    name with a question mark in it ("ready ?") is a question back, never a place's name."""
+    where = place_answer(text, person=asked)
+    if where is None or not any(ch.isalnum() for ch in where):
+        return None
+    if not all(ch.isalnum() or ch in " '-." for ch in where):
+        return None
+    return _said_once(where)
+
+
+_ARTICLES = frozenset({"the", "a", "an"})
+
+
+def _said_once(name: str) -> str:
+    """A name said twice over is said once: "She's in the kitchen. The kitchen." answers
+    "kitchen", not "kitchen the kitchen" (people who repeat themselves, as for a listener
+    hard of hearing)."""
+    words = [w for w in name.split() if w not in _ARTICLES]
+    half = len(words) // 2
+    if half and len(words) % 2 == 0 and words[:half] == words[half:]:
+        return " ".join(words[:half])
+    return name
+
+
+START = "start"
+
+
+def _goes_and_steps(queue: tuple[Command, ...], resolve: Any) -> bool:
+    """The start to go back to and steps beside it: the steps may be words that only say
+    where the start is ("where you started, by the front door" read as a step forward);
+    issue 14, class 9: the arrival phrase says where the route ends."""
+    goes = any(c.name == "go_to_location" and resolve(str(c.arg)) == START for c in queue)
+    return goes and any(c.name not in ("go_to_location", "save_location") for c in queue)
+
+
+def _moves_only(queue: tuple[Command, ...]) -> bool:
+    """A queue of steps only, no place to go to or to name: what a misread word of
+    courtesy can become ("fellow" read as "follow"); a place said is never dropped."""
+    return bool(queue) and not any(c.name in ("go_to_location", "save_location") for c in queue)
+
+
 def _empty_base() -> dict[str, Any]:
     return {"frames": (), "rcl": (), "understood": True, "unknown": ()}
 
@@ -174,6 +247,9 @@ def _no_queue(session: Session, line: str, text: str, parsed: Any, base: dict[st
     words = session.words
     if parsed.courtesy or is_thanks(text, load_lexicon(), words.chat, words.naming):
         return Plan(session.reply(line, Kind.ANSWER, say("chat.courtesy"), **base))
+    if session.pending is None and is_remark(text, load_lexicon(), words.naming):
+        # "Have you found it? Never mind.": nothing to ask about, and no question waiting
+        return Plan(session.reply(line, Kind.ANSWER, say("chat.small_talk"), **base))
     said = outcome.not_understood(session, parsed)
     return Plan(session.reply(line, Kind.DIRECTIONS, **said, **base))
 

@@ -46,6 +46,7 @@ class NamingWords:
     name_participles: frozenset[str]
     places_by: frozenset[str]
     framing_ends: frozenset[str]
+    lead_phrases: frozenset[str]
 
 
 @dataclass(frozen=True)
@@ -55,6 +56,7 @@ class GoingWords:
     articles: frozenset[str]
     back_to: frozenset[str]
     began: frozenset[str]
+    toward: frozenset[str]  # "now to the lab": the going said without its verb
 
 
 @dataclass(frozen=True)
@@ -66,6 +68,7 @@ class AliasWords:
     number_words: frozenset[str]
     start_words: frozenset[str]  # "your point of departure" is the start
     start_names: frozenset[str]  # "base", "square one"
+    honorifics: frozenset[str]  # said after a name: "tanaka san", "raj ji"
 
 
 @dataclass(frozen=True)
@@ -81,10 +84,15 @@ class ErrandWords:
     """An errand said without its verb ([errands])."""
 
     carry_words: frozenset[str]
+    carry_verbs: frozenset[str]  # verbs of carrying the parser may not know ("fetch")
     markers: frozenset[str]
+    texted_markers: frozenset[str]  # "bring this 2 sam": "to" as texted
+    thing_goes: frozenset[str]  # "the blue folder goes to Ines"
     pronouns: frozenset[str]
     go_verbs: frozenset[str]
     visit_verbs: frozenset[str]
+    seek_verbs: frozenset[str]  # "go and find her scarf in the attic"
+    sought_in: frozenset[str]  # the place it is looked for in follows these
     determiners: frozenset[str]
 
 
@@ -95,6 +103,7 @@ class PersonWords:
     subjects: frozenset[str]
     links: frozenset[str]
     at: frozenset[str]
+    lead: frozenset[str]  # said before where the person is ("sorry, he's in ...")
 
 
 @dataclass(frozen=True)

@@ -1,12 +1,13 @@
 """An errand said without its verb, or with a carried thing the parser reads as a step.
 
 "another one for Dr. Osei", "Another box, this one's for Tom", "Got another one for Tom
-Reyes", "And bring this last one to Priya too". A person hears "take this to" a name: the
-thing carried ("another one", "this last one", "the next box") says nothing of the route.
-The line qualifies when one clause starts with an errand verb or a word that points at
-what is carried, and "for" or "to" then names a place or a person, and no other word of
-the line is a step. It is read again as "take this to NAME", so the parser's own errand
-reading (a place to go, or a person to ask about) decides the rest.
+Reyes", "And bring this last one to Priya too", "fetch this crate up to the shed", "the
+blue folder goes to Ines", "bring this 2 sam" (to as texted). A person hears "take this
+to" a name: the thing carried ("another one", "this last one", "the next box") says
+nothing of the route. The line qualifies when one clause starts with an errand verb or a
+word that points at what is carried, and "for" or "to" then names a place or a person,
+and no other word of the line is a step. It is read again as "take this to NAME", so the
+parser's own errand reading (a place to go, or a person to ask about) decides the rest.
 """
 
 from __future__ import annotations
@@ -88,19 +89,27 @@ def _target(
         k += 1  # "now", "kindly", "please", "could you"
     if k >= len(said):
         return None
+    k = _past_polite_frame(clause, k, lex, ew)  # "might I trouble you to take this ..."
     to = next((j for j in range(k + 1, len(said)) if said[j] in ew.markers), None)
+    if to is None:  # "bring this 2 dev": "to" as texted, only where no "to" is said
+        to = next((j for j in range(k + 1, len(said)) if said[j] in ew.texted_markers), None)
     if to is None or to + 1 >= len(said):
         return None
     if said[to + 1 :] and set(said[to + 1 :]) <= ew.pronouns:
         return _SAID_BEFORE if said[k] in lex.errand_verbs | ew.carry_words | nw.asks else None
     named = any(_capital(w, cased) or w in lex.person_words for w in said[to + 1 :])
     thing = clause[k].cls == "OTHER" and said[to] == "for" and named
-    if not (said[k] in lex.errand_verbs or said[k] in ew.carry_words or thing):
+    verb = said[k] in lex.errand_verbs or said[k] in ew.carry_verbs
+    if not (verb or said[k] in ew.carry_words or thing):
         return None  # "parcel for Priya": a thing for someone named
     if said[to + 1] in nw.phrase_words:
         return None  # "that's all for now", "this one is for me"
+    if any(w in lex.place_nouns | lex.personal_places for w in said[k + 1 : to]):
+        return None  # "the kitchen is next to the den": a place placed, nothing carried
     if any(
-        s.cls not in _THING_CLASSES and not (s.cls == "VERB" and said[j - 1] in ew.determiners)
+        s.cls not in _THING_CLASSES
+        and not (s.cls == "VERB" and said[j - 1] in ew.determiners)
+        and not _on_its_way(clause, j, to, ew)
         for j, s in enumerate(clause[k + 1 : to], start=k + 1)
     ):
         return None  # "go left to the kitchen": a step before "to"; "this pop" is a thing
@@ -111,6 +120,32 @@ def _target(
     return " ".join(cased.get(s.text, s.text) for s in rest)  # "Tom" as said: a person
 
 
+_FRAME_MAX = 6  # "would you be so kind as to", "might I trouble you to"
+
+
+def _past_polite_frame(clause: list[Sym], k: int, lex: Lexicon, ew: ErrandWords) -> int:
+    """Where the errand's verb is when a polite frame comes first ("might I trouble you to
+    take ...", "would you be so kind as to bring ..."): a few words with no step, ending
+    in "to" or "as to" right before the verb; else ``k``."""
+    said = [s.text for s in clause]
+    for j in range(k + 2, min(len(said), k + _FRAME_MAX + 2)):
+        if said[j] in lex.errand_verbs or said[j] in ew.carry_verbs:
+            framed = said[j - 1] == "to" and all(
+                s.cls in ("OTHER", "FILL", "CTX") for s in clause[k : j - 1]
+            )
+            return j if framed else k
+    return k
+
+
+def _on_its_way(clause: list[Sym], j: int, to: int, ew: ErrandWords) -> bool:
+    """The word just before "to" says how the thing goes there, not a step: "up to the
+    store", "over to Tom" (a direction), "this box goes to Tom" (the thing's own going)."""
+    if j != to - 1:
+        return False
+    s = clause[j]
+    return (s.cls == "DIR" and s.value != "back") or s.text in ew.thing_goes
+
+
 def _capital(word: str, cased: dict[str, str]) -> bool:
     said = cased.get(word, word)
     return said[:1].isupper()
@@ -118,7 +153,8 @@ def _capital(word: str, cased: dict[str, str]) -> bool:
 
 def visit_line(text: str, lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> str | None:
     """ "go check the lab" -> "go to the lab"; "go get me a drink from the kitchen" -> "get
-    me a drink from the kitchen": "go (and)" before a verb of looking or an errand is the
+    me a drink from the kitchen"; "go and find her scarf in the attic" -> "go to the attic"
+    (the place a thing is looked for in): "go (and)" before a verb of looking or an errand is the
     purpose of going, not a step. Only when no other clause of the line says a step."""
     found = None
     going = False  # "go, and inspect the boiler room": the verb in the next clause
@@ -127,6 +163,7 @@ def visit_line(text: str, lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> str
         k = 0
         while k < len(said) and (said[k] in nw.lead or said[k] in nw.asks):
             k += 1
+        k = _past_wish(clause, k, ew)  # "Lily wants you to go and find ..."
         if said[k:] in ([w] for w in ew.go_verbs):
             going = True
             continue
@@ -140,9 +177,32 @@ def visit_line(text: str, lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> str
                 if name and name != "start":
                     found = "go to " + " ".join(s.text for s in rest)
                     continue
+            where = _where_sought(rest, ew) if verb in ew.seek_verbs else []
+            if found is None and where:  # "go and find her scarf in the attic": the attic
+                name = place_name(where, lex, lex.goto_place_nouns)
+                if name and name != "start":
+                    found = "go to " + " ".join(s.text for s in where)
+                    continue
             if found is None and verb in lex.errand_verbs and rest:
                 found = " ".join(said[j:])
                 continue
         if not is_route_free(clause, lex, nw):
             return None
     return None if going else found
+
+
+def _past_wish(clause: list[Sym], k: int, ew: ErrandWords) -> int:
+    """Where "go" is when someone's wish frames it ("Lily wants you to go and find ...",
+    "my dad needs you to go check ..."): a few words with no step, then "to go"; else k."""
+    said = [s.text for s in clause]
+    for j in range(k + 2, min(len(said), k + _FRAME_MAX + 2)):
+        if said[j] in ew.go_verbs and said[j - 1] == "to":
+            plain = all(s.cls in ("OTHER", "FILL") for s in clause[k : j - 1])
+            return j if plain else k
+    return k
+
+
+def _where_sought(rest: list[Sym], ew: ErrandWords) -> list[Sym]:
+    """The place a thing is looked for in: "her scarf in the attic" -> "the attic"."""
+    at = [j for j, s in enumerate(rest) if s.text in ew.sought_in]
+    return rest[at[-1] + 1 :] if at else []
