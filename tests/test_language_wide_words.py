@@ -42,8 +42,10 @@ def test_a_doorway_said_wide_is_found_by_its_width(text: str, rcl: list) -> None
 @pytest.mark.parametrize(
     ("text", "rcl"),
     [("a wide opening on your right, no door, go in there", [["count_wide_right", 1]]),
-     ("go past the big opening on the right, then the next door on the right",
+     ("walk past the big open lounge and then go in the door on the right",
       [["count_doors_right", 1]]),
+     ("go past the big opening on the right, then the next door on the right",
+      [["count_doors_right", 2]]),
      ("go past the side hallway on the left, then the next door on the left",
       [["cross_junction"], ["count_doors_left", 1]]),
      ("go past the two doors on the right, then the next door on the right",

@@ -129,6 +129,9 @@ class _Route:
             self.mentions.values()
         )
 
+    def passed_on(self, side: str) -> bool:
+        return bool(self.skips[side] or self.passed_upto[side])
+
     def reset_skips(self) -> None:
         self.skip_kinds = set()
         self.skips = {"left": 0, "right": 0, None: 0}
@@ -431,9 +434,10 @@ def _count(route: _Route, f: Frame) -> None:
             # the openings passed are doors: the wide one is found by width, a hallway
             # (count_halls_*) counts hallways only
             n = f.count if f.count and not f.relative else 1
-        elif kind == "door" and route.passed_no_doors():
-            # "past the big opening on the right, then the next door on the right": it is no
-            # door, so the doors counted start at the first (count_doors_* counts doors only)
+        elif kind == "door" and route.passed_no_doors() and not route.passed_on(side):
+            # "go past the big open room and then the door on the right": a wide opening said
+            # with no side (or on the other) is no door counted there; one said on this side
+            # is a doorway count_doors_* counts too
             n = f.count if f.count and not f.relative else 1
         route.count(side, n, kind)
 
