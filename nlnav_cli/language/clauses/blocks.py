@@ -173,6 +173,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("FILL", w, w, i)
         if sym.cls == "VERB" and sym.value == "exit" and _leaves_a_counted_door(toks, i, lex):
             sym = Sym("VERB", "skip", w, i)  # "leave the first door on the left": pass it by
+        if w in ("hang", "hold") and nxt in ("on", "about"):
+            sym = Sym("FILL", w, w, i)  # "no, hang on, not that one": a pause, no "hang a left"
         if w == "also" and prev is not None and prev.cls == "VERB":
             sym = Sym("FILL", w, w, i)  # "there turn also right": a learner's adverb, no join
         if sym.cls == "MULT" and (nxt in lex.entrance_nouns or nxt in lex.door_nouns):
