@@ -64,6 +64,7 @@ from nlnav_cli.language.discourse.restating import (
     back_after_turn,
     crossed_since_turn,
     describes,
+    driven_since,
     goes_there,
     joins_the_hall,
     names_its_number,
@@ -105,17 +106,6 @@ from nlnav_cli.messages import say
 from nlnav_cli.rcl import SIDES
 
 __all__ = ["SENTENCE_JOINS", "ParseResult", "parse", "parse_many", "parse_tokens", "place_answer"]
-
-
-_DRIVES = frozenset({"down_hall", "move", "cross", "bend", "end_turn", "turn"})
-
-
-def driven_since(frames: list[Frame], decision: Frame) -> bool:
-    """The robot is told to drive on after ``decision`` ("turn right into the little
-    hallway. Go all the way down and it's the door on the right"): what is said next is
-    a new step, not that decision again."""
-    at = max((k for k, f in enumerate(frames) if f is decision), default=len(frames))
-    return any(f.action in _DRIVES for f in frames[at + 1 :])
 
 
 def parse(

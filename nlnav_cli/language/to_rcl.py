@@ -124,7 +124,7 @@ class _Route:
         return self.skip_kinds == {"door"} and not any(self.mentions.values())
 
     def passed_no_doors(self) -> bool:
-        """Only wide openings or hallways were passed: a count of doors does not count them."""
+        """Only wide openings or hallways were passed, none of them doors by name."""
         return bool(self.skip_kinds) and self.skip_kinds <= {"wide", "hall"} and not any(
             self.mentions.values()
         )

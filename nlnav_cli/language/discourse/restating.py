@@ -194,3 +194,14 @@ def names_its_number(got: list[Frame], decided: Frame) -> bool:
         and not new.relative
         and same_kind
     )
+
+
+_DRIVES = frozenset({"down_hall", "move", "cross", "bend", "end_turn", "turn"})
+
+
+def driven_since(frames: list[Frame], decision: Frame) -> bool:
+    """The robot is told to drive on after ``decision`` ("turn right into the little
+    hallway. Go all the way down and it's the door on the right"): what is said next is
+    a new step, not that decision again."""
+    at = max((k for k, f in enumerate(frames) if f is decision), default=len(frames))
+    return any(f.action in _DRIVES for f in frames[at + 1 :])
