@@ -8,11 +8,11 @@ from collections.abc import Iterator
 from dataclasses import replace
 
 import pytest
+from graph_sessions import open_session
 
 from nlnav_cli.dialog.readers.asides import without_asides
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import default_words
-from nlnav_cli.eval.graph.graph_rig import GraphRig
 from nlnav_cli.language.parser import parse
 from nlnav_cli.language.text.lexicon import load_lexicon
 
@@ -22,9 +22,8 @@ WORDS = default_words()
 
 @pytest.fixture
 def office() -> Iterator[Session]:
-    s = Session("office", "start", memory_only=True, rig=GraphRig("office", "start", "waffle_pi"))
-    yield s
-    s.close()
+    with open_session("office") as s:
+        yield s
 
 
 @pytest.mark.parametrize(

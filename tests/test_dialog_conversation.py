@@ -7,27 +7,22 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import pytest
+from graph_sessions import graph_session, open_session
 
 from nlnav_cli.dialog.places.aliases import resolve
 from nlnav_cli.dialog.readers.naming import naming_of
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import default_words, meta_of
-from nlnav_cli.eval.graph.graph_rig import GraphRig
 from nlnav_cli.language.discourse.answers import place_answer
 from nlnav_cli.language.parser import parse
 from nlnav_cli.language.text.lexicon import load_lexicon
 from nlnav_cli.rcl import Command
 
 
-def _session(world: str = "house", start: str = "start") -> Session:
-    return Session(world, start, memory_only=True, rig=GraphRig(world, start, "waffle_pi"))
-
-
 @pytest.fixture
 def house() -> Iterator[Session]:
-    s = _session()
-    yield s
-    s.close()
+    with open_session("house") as s:
+        yield s
 
 
 TITLES = load_lexicon().person_words
@@ -264,7 +259,7 @@ def test_a_step_beside_where_are_you_is_no_aside() -> None:
 
 
 def _named_house() -> Session:
-    s = _session()
+    s = graph_session()
     s.handle("go up the hall and in the first door on the left")
     s.handle("this is the sewing room")
     s.handle("go back to where you started")

@@ -7,27 +7,22 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import pytest
+from graph_sessions import open_session
 
 from nlnav_cli.dialog.readers.chat import is_remark, is_thanks
 from nlnav_cli.dialog.readers.sentences import typed_clauses_of
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import default_words
-from nlnav_cli.eval.graph.graph_rig import GraphRig
 from nlnav_cli.language.text.lexicon import load_lexicon
 
 LEX = load_lexicon()
 WORDS = default_words()
 
 
-def _session(world: str = "house") -> Session:
-    return Session(world, "start", memory_only=True, rig=GraphRig(world, "start", "waffle_pi"))
-
-
 @pytest.fixture
 def house() -> Iterator[Session]:
-    s = _session()
-    yield s
-    s.close()
+    with open_session("house") as s:
+        yield s
 
 
 def _still(session: Session, line: str) -> str:

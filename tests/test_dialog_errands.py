@@ -8,28 +8,23 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import pytest
+from graph_sessions import graph_session, open_session
 
 from nlnav_cli.dialog.readers.errands import errand_line
 from nlnav_cli.dialog.readers.going import going_to
 from nlnav_cli.dialog.readers.persons import described, says_a_person
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import default_words
-from nlnav_cli.eval.graph.graph_rig import GraphRig
 from nlnav_cli.language.text.lexicon import load_lexicon
 
 LEX = load_lexicon()
 WORDS = default_words()
 
 
-def _session(world: str = "house", start: str = "start") -> Session:
-    return Session(world, start, memory_only=True, rig=GraphRig(world, start, "waffle_pi"))
-
-
 @pytest.fixture
 def house() -> Iterator[Session]:
-    s = _session()
-    yield s
-    s.close()
+    with open_session("house") as s:
+        yield s
 
 
 @pytest.mark.parametrize(
@@ -121,7 +116,7 @@ def test_a_place_asked_about_after_to_is_not_gone_to() -> None:
     ],
 )
 def test_the_start_said_with_where_it_is_is_only_the_start(line: str) -> None:
-    s = _session("house", "in_B")
+    s = graph_session("house", "in_B")
     try:
         s.handle("leave the room")
         reply = s.handle(line)
@@ -157,7 +152,7 @@ def test_a_known_name_as_the_subject_is_not_the_place_gone_to(house: Session) ->
 
 
 def test_an_answer_that_first_says_where_the_place_is_drives_the_way(house: Session) -> None:
-    s = _session("house", "in_B")
+    s = graph_session("house", "in_B")
     try:
         s.handle("go to the sewing room")
         reply = s.handle(

@@ -7,12 +7,12 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import pytest
+from graph_sessions import open_session
 
 from nlnav_cli.dialog.places.aliases import resolve
 from nlnav_cli.dialog.readers.naming import naming_of
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import default_words, meta_of
-from nlnav_cli.eval.graph.graph_rig import GraphRig
 from nlnav_cli.language.text.lexicon import load_lexicon
 
 LEX = load_lexicon()
@@ -21,9 +21,8 @@ WORDS = default_words()
 
 @pytest.fixture
 def office() -> Iterator[Session]:
-    s = Session("office", "start", memory_only=True, rig=GraphRig("office", "start", "waffle_pi"))
-    yield s
-    s.close()
+    with open_session("office") as s:
+        yield s
 
 
 @pytest.mark.parametrize(

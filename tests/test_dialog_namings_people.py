@@ -7,18 +7,14 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import pytest
+from graph_sessions import graph_session
 
 from nlnav_cli.dialog.session import Session
-from nlnav_cli.eval.graph.graph_rig import GraphRig
-
-
-def _session(world: str = "house") -> Session:
-    return Session(world, "start", memory_only=True, rig=GraphRig(world, "start", "waffle_pi"))
 
 
 @pytest.fixture
 def house() -> Iterator[Session]:
-    s = _session()
+    s = graph_session()
     yield s
     assert s.internal_errors == []
     s.close()

@@ -1,0 +1,23 @@
+"""A dialog Session on the route-graph rig, in memory: the dialog tests' one way to make it
+(no physics, nothing saved), so each test file does not build its own."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from contextlib import contextmanager
+
+from nlnav_cli.dialog.session import Session
+from nlnav_cli.eval.graph.graph_rig import GraphRig
+
+
+def graph_session(world: str = "house", start: str = "start") -> Session:
+    return Session(world, start, memory_only=True, rig=GraphRig(world, start, "waffle_pi"))
+
+
+@contextmanager
+def open_session(world: str = "house", start: str = "start") -> Iterator[Session]:
+    s = graph_session(world, start)
+    try:
+        yield s
+    finally:
+        s.close()
