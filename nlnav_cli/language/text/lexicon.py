@@ -108,6 +108,7 @@ class Lexicon:
     typo_slots: tuple[dict[str, frozenset[str]], ...] = ()
     sound_alikes: dict[str, str] = field(default_factory=dict)
     dialect_spellings: dict[str, str] = field(default_factory=dict)  # "de door": the door
+    dialect_ones: dict[str, str] = field(default_factory=dict)  # "the next een": the next one
     r_less_endings: dict[str, tuple[str, ...]] = field(default_factory=dict)  # "doah": door
     reduced_clusters: dict[str, tuple[str, ...]] = field(default_factory=dict)  # "lef": left
     vowel_spellings: dict[str, tuple[str, ...]] = field(default_factory=dict)  # "aht": out
@@ -174,6 +175,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         contractions=dict(raw["contractions"]),
         abbreviations=dict(raw["abbreviations"]),
         dialect_spellings=_entries(raw, "dialect_spellings"),
+        dialect_ones=_entries(raw, "dialect_ones"),
         verbs=verbs,
         directions=dict(raw["directions"]),
         plural_sides=frozenset(raw["plural_sides"]),

@@ -15,6 +15,7 @@ import unicodedata
 from dataclasses import dataclass
 
 from nlnav_cli.language.text.lexicon import Lexicon, Phrase
+from nlnav_cli.language.text.run_together import MIN_LETTERS, split_run_together
 from nlnav_cli.language.text.typos import correct_word, r_less, slot_typo
 
 _TOKEN = re.compile(
@@ -214,6 +215,20 @@ def _demonstratives(words: list[str], lex: Lexicon) -> list[str]:
     return out
 
 
+def _run_together(
+    w: str, lex: Lexicon, stop_words: frozenset[str], real_words: frozenset[str]
+) -> list[str] | None:
+    if len(w) < MIN_LETTERS or w in real_words or lex.known_word(w) or w in stop_words:
+        return None
+    return split_run_together(
+        w,
+        lambda p: p in stop_words or lex.known_word(p) and p in real_words,
+        real_words,  # a lexicon word the model does not know ("goin", "fwd") is a short form:
+        lambda p: p in lex.contractions or p in lex.abbreviations or lex.known_word(p),
+        lambda p: lex.known_word(p) and p not in stop_words,
+    )
+
+
 def normalize(
     text: str, lex: Lexicon, stop_words: frozenset[str], real_words: frozenset[str] = frozenset()
 ) -> Normalized:
@@ -223,6 +238,9 @@ def normalize(
     for w in tokenize(text):
         if w == "'" and words and words[-1] + w in lex.abbreviations:
             words[-1] += w  # "an'": "and"; "goin'" and "'ere" just lose the mark
+            continue
+        if w == "'" and words and words[-1] + w in lex.elided_articles:
+            words[-1] = "the"  # "t' corridor": the elided article typed apart from its noun
             continue
         w = w.strip("'")
         if not w:
@@ -242,6 +260,8 @@ def normalize(
     fixed: list[str] = []
     for k, w in enumerate(words):
         new = lex.abbreviations.get(w)
+        if new is None and w in lex.dialect_ones and _takes_one(fixed[-1:], words[k + 1 :], lex):
+            new = lex.dialect_ones[w]  # "the third een", "een o them"; "go een" is "in"
         if new is None and w in lex.dialect_spellings:
             new = lex.dialect_spellings[w]  # "den turn left", "the yin before"; "the den" is a room
             if fixed and fixed[-1] in _DETERMINERS and new in _NO_NOUNS:
@@ -252,10 +272,14 @@ def normalize(
                 new = correct_word(w, lex, stop_words, real_words)
             if new == w:
                 new = slot_typo(fixed[-1] if fixed else "", w, words[k + 1 : k + 2], lex)
+            run = _run_together(w, lex, stop_words, real_words) if new == w else None
+            if run is not None:  # "goupthehall": words typed without their spaces
+                new = " ".join(lex.contractions.get(p, p) for p in run)
             if new != w:
                 corrections.append((w, new))
         fixed.extend(new.split())
-    words = _open_as_a_noun(_no_before_a_verb(_your_side(fixed), lex), lex, stop_words)
+    words = _no_before_a_noun(_no_before_a_verb(_your_side(fixed), lex), lex)
+    words = _open_as_a_noun(words, lex, stop_words)
     words = apply_rewrites(words, lex.rewrites)
     return Normalized(tuple(words), truncated, tuple(corrections))
 
@@ -266,6 +290,14 @@ _JOINING = frozenset({"and", "but", "then", "just"})
 
 
 _PLACING = frozenset({"on", "to", "at", "by", "in"})
+_BEFORE_ONE = _DETERMINERS | {"this", "that", "next", "last", "other", "each", "only"}
+
+
+def _takes_one(before: list[str], after: list[str], lex: Lexicon) -> bool:
+    """ "the next ...", "the third ...", "... of them": where the pronoun "one" stands."""
+    if after[:1] in (["o"], ["of"]):
+        return True
+    return bool(before) and (before[0] in _BEFORE_ONE or before[0] in lex.ordinals)
 
 
 def _your_side(words: list[str]) -> list[str]:
@@ -296,6 +328,19 @@ def _open_as_a_noun(words: list[str], lex: Lexicon, stop_words: frozenset[str]) 
 
 
 _ONES = frozenset({"one", "ones"})
+
+
+def _no_before_a_noun(words: list[str], lex: Lexicon) -> list[str]:
+    """ "wi nae door", "with not door": "not" between "with" and a door noun is "no" (Scots
+    "nae" is both); "not door on left" (a learner's article dropped) stays a negation."""
+    out = list(words)
+    for k in range(1, len(out) - 1):
+        if out[k] == "not" and out[k - 1] in _WITH and out[k + 1] in lex.door_nouns:
+            out[k] = "no"
+    return out
+
+
+_WITH = frozenset({"with", "wi"})
 
 
 def _no_before_a_verb(words: list[str], lex: Lexicon) -> list[str]:
