@@ -178,3 +178,19 @@ def test_a_list_of_passes_ends_at_the_one_right_after_them(text: str, rcl: list)
     """The item that counts to the opening right after those passed on its side, or one
     said with "now", is the one to take, not one more passed."""
     assert queue_to_json(parse(text).rcl) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [("Down the hall. The first door on your left, skip. Take the next one on the left.",
+      [["count_left", 2]]),
+     ("First door on the right, enter you must. The door on the left, ignore you must.",
+      [["count_right", 1]]),
+     ("The second door on the left. The one on the right, mind it not.",
+      [["count_left", 2]]),
+     ("Pay no attention to the door on your left, take the one on the right.",
+      [["pass_left", 1], ["count_right", 1]]),
+     ("The door on your right, past the plant, go in.", [["count_right", 1]])],
+)  # fmt: skip
+def test_a_door_said_and_let_go_by_a_verb_alone_is_passed(text: str, want: list) -> None:
+    assert rcl(text) == want

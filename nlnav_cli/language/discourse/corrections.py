@@ -136,14 +136,19 @@ _IT = frozenset({"it", "that", "this", "one", "by"})
 
 def passes_it(block: list[Sym], prev: Frame) -> bool:
     """ "the first door on your left, leave it", "one door on the right, pass it!": a door
-    just said and then let go by with a pronoun is passed, the same as "don't take it"."""
-    if prev.action != "count" or not prev.direction or prev.kind not in ("door", "opening"):
+    just said and then let go by with a pronoun, or with a verb of passing alone ("...,
+    skip."), is passed, the same as "don't take it"."""
+    one = prev.kind is None and "one" in prev.words  # "the one on the right, ignore it"
+    opening = prev.kind in ("door", "opening") or one
+    if prev.action != "count" or not prev.direction or not opening:
         return False
     said = [s for s in block if s.cls not in ("SEP", "OTHER") and s.text not in ("just", "please")]
     if not said or said[0].cls != "VERB":
         return False
-    letting_go = said[0].value == "skip" or said[0].text == "leave"
     rest = {s.text for s in said[1:]}
+    if said[0].value == "skip" and not rest and not any(s.cls == "OTHER" for s in block):
+        return True  # "the door on the left, ignore (you must)": the verb alone lets it go
+    letting_go = said[0].value == "skip" or said[0].text == "leave"
     return letting_go and bool(rest) and rest <= _IT and bool(rest & {"it", "that", "this"})
 
 
