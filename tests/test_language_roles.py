@@ -44,6 +44,9 @@ CASES = [
     ("drive to the end and turn right. the den is the first door on your right, past the corner",
      [["down_hall_turn", "right"], ["count_doors_right", 1]]),
     ("go to the next corner and turn right", [["down_hall_turn", "right"]]),
+    # 2c. an opening only described, then named as where the route ends, is the goal
+    ("Head up the corridor. There is a door on your left. That's the den.",
+     [["count_doors_left", 1], ["save_location", "den"]]),
     # 2b. what an opening is, and where: said, not steps or questions
     ("the gym is the big double door on your left", [["count_doors_left", 1]]),
     ("go along the hall, the den is the wide opening on your right", [["count_wide_right", 1]]),
@@ -167,6 +170,8 @@ CASES = [
     ("turn right, follow the hall to the end, turn left and go down to the front door",
      [["turn_right"], ["go_down_hall"], ["turn_left"], ["go_down_hall"]]),
     # 6. junctions and crossings
+    ("Straight over the crossroads, then the second door on your right, just past the crossing.",
+     [["cross_junction"], ["count_doors_right", 2]]),  # the crossing said again places the door
     ("at the intersection turn right", [["count_halls_right", 1]]),
     ("cross the hall and go into the corridor opposite", [["cross_junction"]]),
     ("go straight through the crossing, then the first door on the left",
@@ -452,3 +457,9 @@ def test_people_are_told_from_places() -> None:
 )  # fmt: skip
 def test_a_short_answer_names_a_place(answer: str, place: str | None) -> None:
     assert place_answer(answer, person="miguel") == place
+
+
+def test_a_named_mention_with_more_route_after_it_is_not_entered() -> None:
+    text = "Up the hall. There's a door on your left, the den. Take the next one."
+    rcl = queue_to_json(parse(text).rcl)
+    assert ["count_doors_left", 1] not in rcl and rcl[-1] == ["count_doors_left", 2]

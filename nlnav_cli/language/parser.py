@@ -68,6 +68,7 @@ from nlnav_cli.language.discourse.restating import (
     goes_there,
     joins_the_hall,
     names_its_number,
+    places_past_crossing,
     places_the_last,
     restates,
     same_corner,
@@ -95,6 +96,7 @@ from nlnav_cli.language.route_tidy import (
     entered_list_end,
     labels_at_the_end,
     name_where_it_ends,
+    named_mention_is_the_goal,
     overview_first,
     share_list_side,
 )
@@ -289,6 +291,9 @@ def parse_tokens(
         moved = [f for f in steps if not (f.action == "skip" and not f.count)]
         if got and got[0].destination == "after" and crossed_since_turn(moved):
             got = got[1:] or [replace(got[0], action="note")]  # "... across it. After the crossing"
+        crossing = bool(got) and got[0].action == "cross"
+        if crossing and places_past_crossing(frames, where, moved, sentence):
+            got = [replace(f, action="note") for f in got]  # "the door on the left, past it"
         before_last = steps[-2] if len(steps) > 1 else None
         if got and got[0].action == "bend" and steps and same_corner(
             block, got[0], steps[-1], before_last
@@ -377,6 +382,7 @@ def parse_tokens(
     marks = [(at, words, frames[at : at + len(got)]) for at, words, got in marks]
     frames = tidy_route(frames, where)
     frames = labels_at_the_end(frames)
+    frames = named_mention_is_the_goal(frames)
     frames = name_where_it_ends(frames)
     asked, checks = weigh_landmarks(marks, frames, where, lex)
     unknown.extend(asked)

@@ -87,6 +87,22 @@ def labels_at_the_end(frames: list[Frame]) -> list[Frame]:
     return out
 
 
+def named_mention_is_the_goal(frames: list[Frame]) -> list[Frame]:
+    """ "... there's a door on your right. That's the toilet.": an opening only described,
+    and then named as the route's end, is the one to go into (nothing is decided after)."""
+    steps = [k for k, f in enumerate(frames) if f.action != "note"]
+    if len(steps) < 2:
+        return frames
+    said, named = frames[steps[-2]], frames[steps[-1]]
+    if said.action != "mention" or said.direction is None:
+        return frames
+    if named.action != "save" or not named.destination:
+        return frames
+    out = list(frames)
+    out[steps[-2]] = replace(said, action="count", count=None, relative=True)
+    return out
+
+
 def name_where_it_ends(frames: list[Frame]) -> list[Frame]:
     """ "go to room B, it's the second door on the left": the way there is driven, and
     where it ends is remembered as room B, unless the route names its end itself."""

@@ -146,6 +146,18 @@ def crossed_since_turn(steps: list[Frame]) -> bool:
     return False
 
 
+def places_past_crossing(
+    frames: list[Frame], where: list[tuple[int, str]], moved: list[Frame], sentence: int
+) -> bool:
+    """A crossing said in the sentence of a door entered after it was crossed places that
+    door ("through the crossing, then the first door on your left, just past the junction"):
+    no room is left for a second crossing before the door."""
+    if not moved or moved[-1].action != "count" or moved[-1].kind != "door":
+        return False
+    k = max(j for j, f in enumerate(frames) if f is moved[-1])
+    return where[k][0] == sentence and crossed_since_turn(moved[:-1])
+
+
 def describes(block: list[Sym], got: list[Frame]) -> bool:
     """ "it's a dead end", "that is a long hallway": a copula clause that says what a place
     is like, with no side or count of its own, describes; it is not a step."""
