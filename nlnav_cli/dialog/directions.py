@@ -16,7 +16,11 @@ from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, pending_pla
 from nlnav_cli.dialog.places import aliases
 from nlnav_cli.dialog.places.kb import KbNotice
 from nlnav_cli.dialog.places.taken_back import forget_here
-from nlnav_cli.dialog.readers.asides import without_asides, without_place_said
+from nlnav_cli.dialog.readers.asides import (
+    way_after_description,
+    without_asides,
+    without_place_said,
+)
 from nlnav_cli.dialog.readers.chat import is_remark, is_thanks
 from nlnav_cli.dialog.readers.errands import errand_line, visit_line
 from nlnav_cli.dialog.readers.going import going_sentence, going_to
@@ -147,6 +151,20 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     )
     if told is not None:  # "The playroom is next door to this one. Turn around, ..."
         parsed, text = told
+    way = (
+        way_after_description(
+            text,
+            parsed,
+            asked_way or "",
+            lex,
+            words.naming,
+            lambda s: parse(s, known_places=kb.names()),
+        )
+        if naming is None
+        else None
+    )
+    if way is not None:  # "He's just up from here: leave, turn right, next door on the right"
+        parsed, text = way
     queue = tuple(parsed.rcl)
     base = {
         "frames": frames_json(parsed),

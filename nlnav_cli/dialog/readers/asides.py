@@ -14,8 +14,8 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 
-from nlnav_cli.dialog.readers.naming import lead_off, says_a_step
-from nlnav_cli.dialog.readers.sentences import symbols_of
+from nlnav_cli.dialog.readers.naming import is_route_free, lead_off, says_a_step
+from nlnav_cli.dialog.readers.sentences import clauses_of, symbols_of
 from nlnav_cli.dialog.wordsets import NamingWords
 from nlnav_cli.language.parse_result import ParseResult
 from nlnav_cli.language.text.lexicon import Lexicon
@@ -116,3 +116,93 @@ def _unbracketed(words: list[str]) -> list[str]:
         elif depth == 0:
             out.append(w)
     return out
+
+
+# An answer's sentences, and a colon too: "He's just up the hall: leave, turn right, ..."
+_PIECES = re.compile(r"(?<=[.!?;:])\s+")
+# The commands that say which opening the way ends in: a way that says it is whole.
+_ENTERS = frozenset(
+    {
+        "count_left",
+        "count_right",
+        "last_left",
+        "last_right",
+        "count_doors_left",
+        "count_doors_right",
+        "count_halls_left",
+        "count_halls_right",
+        "count_wide_left",
+        "count_wide_right",
+    }
+)
+
+
+def way_after_description(
+    text: str,
+    parsed: ParseResult,
+    subject: str,
+    lex: Lexicon,
+    nw: NamingWords,
+    reparse: Callable[[str], ParseResult],
+) -> tuple[ParseResult, str] | None:
+    """The way of an answer to "where is Dev?" or "how do I get to the lab?" that first
+    says where, as statements, then gives the way as orders: "He's just up from here:
+    leave this room, turn right, and it's the next door on your right.", "Bone dry in
+    here. She says it's the next one up. Out the door, turn left, next door on the left."
+    A statement ("he's ...", "it's ...", "the lab is ...", or one with no step at all)
+    describes the place the way then reaches; read together, the parser may merge the two
+    ("just up" and "leave, turn right" as "go up the hall and turn right"). The way alone
+    is the answer when it is understood in full and says which opening it ends in; a
+    description stays where no way follows it ("She's in the third room on the left.")."""
+    pieces = [p for p in _PIECES.split(text.strip()) if p.strip()]
+    if len(pieces) < 2 or not parsed.rcl:
+        return None
+    k = 0
+    while k < len(pieces) - 1 and _describes(pieces[k], subject, lex, nw, reparse):
+        k += 1
+    if k == 0:
+        return None
+    if _describes(pieces[k], subject, lex, nw, reparse):
+        return None  # the way must start with an order: "leave", "out the door"
+    rest = " ".join(pieces[k:])
+    again = reparse(rest)
+    if not again.rcl or again.unknown or not again.understood or again.notes:
+        return None
+    if not any(c.name in _ENTERS for c in again.rcl):
+        return None
+    if [c for c in again.rcl if c.name in _PLACES] != [
+        c for c in parsed.rcl if c.name in _PLACES
+    ]:
+        return None  # a place said in the description is never dropped
+    if tuple(again.rcl) == tuple(parsed.rcl):
+        return None
+    return again, rest
+
+
+def _describes(
+    piece: str,
+    subject: str,
+    lex: Lexicon,
+    nw: NamingWords,
+    reparse: Callable[[str], ParseResult],
+) -> bool:
+    """A statement about where: its first clause is led by a subject ("he's", "it's",
+    "she says"), or by the name asked about ("Chloe's in the bridal suite"), or no clause
+    of it says a step and the parser finds nothing to do in it ("Bone dry in here.", but
+    not "Out." nor "out the door...")."""
+    clauses = clauses_of(piece, lex)
+    if not clauses:
+        return True
+    if not any(says_a_step(lead_off(c, lex, nw)) for c in clauses):
+        return not reparse(piece).rcl
+    body = lead_off(clauses[0], lex, nw)
+    if not body:
+        return False
+    said = [s.text for s in body]
+    while len(said) > 1 and said[0] in nw.whose:
+        said = said[1:]  # "the lab is just up the hall"
+    name = subject.lower().split()
+    if name and said[: len(name)] == name and len(said) > len(name):
+        linked = said[len(name)] in ("is", "s", "'s", "are", "was")
+        return linked or f"{' '.join(name)}'s " in piece.lower().replace("\u2019", "'")
+    return said[0] in nw.subjects and said[0] != "you" and is_route_free(body, lex, nw)
