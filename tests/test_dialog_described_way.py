@@ -88,7 +88,9 @@ def test_the_way_after_where_a_person_is_reaches_them_and_remembers_them() -> No
 
 def test_a_description_with_no_question_waiting_leaves_the_way() -> None:
     with open_session("house", "in_B") as s:
-        s.handle("Hmm, nobody in here. It's the next room along. Out you go, turn right, "
-                 "first door on the right.")
+        s.handle(
+            "Hmm, nobody in here. It's the next room along. Out you go, turn right, "
+            "first door on the right."
+        )
         assert s.truth()["region"] == "A"
         assert not s.internal_errors

@@ -170,9 +170,7 @@ def way_after_description(
         return None
     if not any(c.name in _ENTERS for c in again.rcl):
         return None
-    if [c for c in again.rcl if c.name in _PLACES] != [
-        c for c in parsed.rcl if c.name in _PLACES
-    ]:
+    if [c for c in again.rcl if c.name in _PLACES] != [c for c in parsed.rcl if c.name in _PLACES]:
         return None  # a place said in the description is never dropped
     if tuple(again.rcl) == tuple(parsed.rcl):
         return None
