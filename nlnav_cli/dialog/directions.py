@@ -23,7 +23,7 @@ from nlnav_cli.dialog.readers.asides import (
 )
 from nlnav_cli.dialog.readers.chat import is_remark, is_thanks
 from nlnav_cli.dialog.readers.errands import errand_line, visit_line
-from nlnav_cli.dialog.readers.going import going_sentence, going_to
+from nlnav_cli.dialog.readers.going import going_sentence, going_to, without_statements
 from nlnav_cli.dialog.readers.naming import is_closing, naming_of, taken_back_of
 from nlnav_cli.dialog.readers.persons import (
     a_place,
@@ -109,6 +109,7 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
             told.clear()
             msg = say("chat.not_that_place", place=session.place_phrase(taken_back[0]))
             return Plan(session.reply(line, Kind.ANSWER, msg, **_empty_base()))
+    as_read = parsed  # the parse of ``text`` itself, until a reader below rewrites it
     if naming is not None:  # "this room's the study": only a name, whatever else it says
         parsed = naming_parse(parsed, naming)
     elif is_closing(text, lex, words.naming):  # "That's plenty for today.": no place's name
@@ -119,6 +120,18 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         going_to(text, lex, words.going, resolve) == START
     ):  # "come back to where you started, by the front door": no step after the start
         parsed = going_parse(parsed, START)
+    elif (
+        stated := without_statements(
+            text,
+            parsed,
+            lex,
+            words.going,
+            words.naming,
+            resolve,
+            lambda s: parse(s, known_places=kb.names()),
+        )
+    ) is not None:  # "back to the lab, I left my keys there": no "left" to take
+        parsed = stated
     elif not any(c.name == "go_to_location" and resolve(str(c.arg)) for c in parsed.rcl):
         there = going_to(text, lex, words.going, resolve)
         errand = errand_line(text, lex, words.errands, words.naming) if there is None else None
@@ -141,6 +154,7 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     )
     if trimmed is not None:  # "Start of shift. Go up the corridor, ...": no "shift?"
         parsed, text = trimmed
+        as_read = parsed
     asked_way = pending_place(session.pending) if naming is None else None
     told = (
         without_place_said(
@@ -151,6 +165,7 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     )
     if told is not None:  # "The playroom is next door to this one. Turn around, ..."
         parsed, text = told
+        as_read = parsed
     way = (
         way_after_description(
             text,
@@ -160,7 +175,7 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
             words.naming,
             lambda s: parse(s, known_places=kb.names()),
         )
-        if naming is None
+        if parsed is as_read  # a line another reader read (a going, a naming) is not a way
         else None
     )
     if way is not None:  # "He's just up from here: leave, turn right, next door on the right"

@@ -57,6 +57,8 @@ class GoingWords:
     back_to: frozenset[str]
     began: frozenset[str]
     toward: frozenset[str]  # "now to the lab": the going said without its verb
+    tellers: frozenset[str]  # "I left my keys there": a statement beside the going
+    addressed: frozenset[str]  # "I want you to turn left" speaks to the robot
 
 
 @dataclass(frozen=True)

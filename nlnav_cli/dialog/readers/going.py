@@ -15,8 +15,8 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 
-from nlnav_cli.dialog.readers.naming import is_route_free
-from nlnav_cli.dialog.readers.sentences import clauses_of
+from nlnav_cli.dialog.readers.naming import is_route_free, lead_off
+from nlnav_cli.dialog.readers.sentences import clauses_of, symbols_of
 from nlnav_cli.dialog.wordsets import GoingWords, NamingWords
 from nlnav_cli.language.clauses.blocks import Sym, symbolize
 from nlnav_cli.language.parse_result import ParseResult
@@ -63,9 +63,7 @@ def _started(s: Sym, gw: GoingWords) -> bool:
     return s.cls == "START" or s.text in gw.began
 
 
-def _said_to(
-    syms: list[Sym], mentions: list[tuple[int, int, str]], gw: GoingWords
-) -> str | None:
+def _said_to(syms: list[Sym], mentions: list[tuple[int, int, str]], gw: GoingWords) -> str | None:
     """The one known place said after "to" in a line with no verb ("now to the lab",
     "and again to Jorge"): the going is understood; a question ("to the lab?") is not."""
     if len(mentions) != 1 or any(s.text == "?" for s in syms):
@@ -154,3 +152,64 @@ def going_sentence(
             return None
         found = one
     return found
+
+
+_CLAUSE_END = re.compile(r"([,;:.!?]+|\.\.\.|\s[-\u2013\u2014]\s)")
+_PLACES = ("go_to_location", "save_location")
+
+
+def without_statements(
+    text: str,
+    parsed: ParseResult,
+    lex: Lexicon,
+    gw: GoingWords,
+    nw: NamingWords,
+    known: Callable[[str], str | None],
+    parse_one: Callable[[str], ParseResult],
+) -> ParseResult | None:
+    """The going of a line that sends the robot to a known place and tells it why: "back
+    to the lab, I left my keys there", "Take her cup back to her room, she left it in here
+    again.", "Oh, he won't go without his ball. Go back to the den." A clause whose subject
+    is the speaker or someone else ("I", "she", "they") and that does not speak to the
+    robot says what happened, not what to do; the parser may still read a step in it
+    ("left" as the side). The line without such clauses is read again; it is the line's
+    when it goes to the same known places, keeps every place, and is understood in full."""
+    goes = [str(c.arg) for c in parsed.rcl if c.name == "go_to_location"]
+    if not goes or not all(known(p) for p in goes):
+        return None
+    if all(c.name in _PLACES for c in parsed.rcl):
+        return None  # nothing but the going: nothing to set aside
+    pieces = _CLAUSE_END.split(text)
+    kept: list[str] = []
+    dropped = False
+    for k in range(0, len(pieces), 2):
+        piece, mark = pieces[k], pieces[k + 1] if k + 1 < len(pieces) else ""
+        if _tells(piece, lex, gw, nw):
+            dropped = True
+            if kept and mark.strip() in (".", "!", "?") and kept[-1].strip() == ",":
+                kept[-1] = mark  # "back to the lab, I left it there." ends the sentence
+            continue
+        kept.extend([piece, mark])
+    if not dropped:
+        return None
+    rest = "".join(kept).strip(" ,;:-")
+    if not rest:
+        return None
+    again = parse_one(rest)
+    if not again.rcl or again.unknown or not again.understood or again.notes:
+        return None
+    if [(c.name, str(c.arg)) for c in again.rcl if c.name in _PLACES] != [
+        (c.name, str(c.arg)) for c in parsed.rcl if c.name in _PLACES
+    ]:
+        return None
+    return again
+
+
+def _tells(piece: str, lex: Lexicon, gw: GoingWords, nw: NamingWords) -> bool:
+    """ "I left my keys there", "she left it in here again": said of the speaker or someone
+    else, with nothing in it said to the robot."""
+    syms = symbols_of(piece, lex)
+    body = lead_off(syms, lex, nw) if syms else []
+    if not body or body[0].text not in gw.tellers:
+        return False
+    return not any(s.text in gw.addressed for s in body)
