@@ -24,7 +24,7 @@ from nlnav_cli.dialog.readers.asides import (
 from nlnav_cli.dialog.readers.chat import is_remark, is_thanks
 from nlnav_cli.dialog.readers.errands import errand_line, visit_line
 from nlnav_cli.dialog.readers.going import going_sentence, going_to, without_statements
-from nlnav_cli.dialog.readers.naming import is_closing, naming_of, taken_back_of
+from nlnav_cli.dialog.readers.naming import is_closing, is_route_free, naming_of, taken_back_of
 from nlnav_cli.dialog.readers.persons import (
     a_place,
     described,
@@ -34,15 +34,17 @@ from nlnav_cli.dialog.readers.persons import (
     says_a_person,
     their_room,
 )
+from nlnav_cli.dialog.readers.renaming import renamed_in
 from nlnav_cli.dialog.readers.reparse import (
     chat_parse,
     courtesy_parse,
     going_parse,
     naming_parse,
 )
+from nlnav_cli.dialog.readers.sentences import clauses_of
 from nlnav_cli.dialog.reply import Kind, Plan
 from nlnav_cli.dialog.robot.driving import drive_plan, rcl_json
-from nlnav_cli.dialog.words import answer_of, quote_words
+from nlnav_cli.dialog.words import answer_of, default_words, quote_words
 from nlnav_cli.dialog.wordsets import AliasWords
 from nlnav_cli.language.parser import parse, place_answer
 from nlnav_cli.language.text.lexicon import load_lexicon
@@ -56,7 +58,12 @@ if TYPE_CHECKING:
 def directions(session: Session, line: str, text: str) -> Plan:
     """The plan for a line that is neither a meta-command nor a yes/no answer."""
     told: list[KbNotice] = []
-    plan = _read(session, line, text, told)
+    renamed, rest = _renamed(session, text, told)
+    if renamed and _says_nothing_else(rest):  # "The den is going to be the music room now."
+        session.kb.notices.extend(told)
+        msg = " ".join(n.text() for n in session.kb.take_notices())
+        return Plan(session.reply(line, Kind.ANSWER, msg, **_empty_base()))
+    plan = _read(session, line, rest if renamed else text, told)
     session.kb.notices.extend(told)  # "I've forgotten the kitchen": said with the outcome
     return plan
 
@@ -223,6 +230,40 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         quoted = quote_words(tuple(parsed.landmarks), words)
         aside = say("chat.landmarks_unused", words=quoted)
     return drive_plan(session, line, queue, place, plan=plan, aside=aside, **base)
+
+
+def _renamed(session: Session, text: str, told: list[KbNotice]) -> tuple[bool, str]:
+    """Give the known places the line renames their new names (the old ones are kept), and
+    return whether it renamed any and the rest of the line (dialog/readers/renaming.py)."""
+    lex, words, kb = load_lexicon(), session.words, session.kb
+
+    def resolve(name: str) -> str | None:
+        return aliases.resolve(name, kb.names(), lex.person_words, words.aliases)
+
+    low = text.lower()
+    if not any(name in low for name in kb.names() if name != START):
+        return False, text  # no known place said: nothing to rename (and no extra reading)
+    found, rest = renamed_in(text, lex, words.naming, words.renaming, resolve)
+    done = False
+    for old, new in found:
+        pose = kb.lookup(old)
+        if pose is None or resolve(new) == old:
+            continue
+        kb.save(new, pose)
+        done = True
+        told.append(
+            KbNotice(
+                "chat.renamed",
+                {"place": session.place_phrase(old), "name": session.place_phrase(new)},
+            )
+        )
+    return done, rest
+
+
+def _says_nothing_else(rest: str) -> bool:
+    """The rest of a renaming line holds no route ("Actually, I've changed my mind.")."""
+    lex, nw = load_lexicon(), default_words().naming
+    return all(is_route_free(c, lex, nw) for c in clauses_of(rest, lex))
 
 
 def _answered(text: str, asked: str) -> str | None:

@@ -23,6 +23,7 @@ from nlnav_cli.dialog.wordsets import (
     GoingWords,
     NamingWords,
     PersonWords,
+    RenamingWords,
     from_section,
 )
 from nlnav_cli.language.text.lexicon import load_lexicon
@@ -55,6 +56,7 @@ class DialogWords:
     meta_phrases: dict[str, str]  # whole line -> meta-command name ("where am i" -> "where")
     naming: NamingWords  # how a line that names the place here is read (naming.py)
     going: GoingWords  # a line that only sends the robot to a known place (going.py)
+    renaming: RenamingWords  # a known place given another name (renaming.py)
     aliases: AliasWords  # a name said another way (aliases.py)
     asides: AsideWords  # "where are you now, agent?"
     errands: ErrandWords  # "another one for Dr. Osei" (errands.py)
@@ -85,6 +87,7 @@ def load_words(path: Path | None = None) -> DialogWords:
         },
         naming=from_section(NamingWords, raw["naming"]),
         going=from_section(GoingWords, raw["going"]),
+        renaming=from_section(RenamingWords, raw["renaming"]),
         aliases=from_section(AliasWords, raw["aliases"]),
         asides=from_section(AsideWords, raw["asides"]),
         errands=from_section(ErrandWords, raw["errands"]),

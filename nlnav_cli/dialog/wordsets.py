@@ -50,6 +50,20 @@ class NamingWords:
 
 
 @dataclass(frozen=True)
+class RenamingWords:
+    """A known place given another name ([renaming])."""
+
+    articles: frozenset[str]
+    links: frozenset[str]
+    changes: frozenset[str]
+    called: frozenset[str]
+    verbs: frozenset[str]
+    into: frozenset[str]
+    back_refs: frozenset[str]
+    after_name: frozenset[str]
+
+
+@dataclass(frozen=True)
 class GoingWords:
     """What a line of going may hold besides the place ([going])."""
 
