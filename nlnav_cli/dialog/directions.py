@@ -19,6 +19,7 @@ from nlnav_cli.dialog.places.taken_back import forget_here
 from nlnav_cli.dialog.readers.asides import (
     way_after_description,
     without_asides,
+    without_count_asides,
     without_place_said,
 )
 from nlnav_cli.dialog.readers.chat import is_remark, is_thanks
@@ -161,6 +162,12 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     )
     if trimmed is not None:  # "Start of shift. Go up the corridor, ...": no "shift?"
         parsed, text = trimmed
+        as_read = parsed
+    counted = without_count_asides(
+        text, parsed, lex, words.naming, lambda s: parse(s, known_places=kb.names())
+    )
+    if counted is not None:  # "Alright, first badge task! Name this room ...": no side asked
+        parsed, text = counted
         as_read = parsed
     asked_way = pending_place(session.pending) if naming is None else None
     told = (

@@ -204,3 +204,74 @@ def _describes(
         linked = said[len(name)] in ("is", "s", "'s", "are", "was")
         return linked or f"{' '.join(name)}'s " in piece.lower().replace("\u2019", "'")
     return said[0] in nw.subjects and said[0] != "you" and is_route_free(body, lex, nw)
+
+
+# A count said in a sentence of its own; what makes such a sentence part of the route.
+_COUNTS = frozenset({"ORD", "CARD", "NUM", "NEXT", "LAST"})
+_ROUTE_SAID = frozenset(
+    {"SIDE", "ENTR", "PATH", "VERB", "DIR", "END", "UNIT", "BEND", "JUNC", "START", "PAST"}
+)
+_PRONOUNS = frozenset({"one", "ones"})
+
+
+def without_count_asides(
+    text: str,
+    parsed: ParseResult,
+    lex: Lexicon,
+    nw: NamingWords,
+    reparse: Callable[[str], ParseResult],
+) -> tuple[ParseResult, str] | None:
+    """(the parse, the text) of a line without the sentences whose only route word is a
+    count of something that is no opening: "Alright, first badge task!", "First day
+    here.", "Third time lucky." The parser asks which side the count is on; a careful
+    person hears no count of openings. A count said of "one" or of nothing ("my bad,
+    it's the first one.") restates the count of the way that follows, so it is set aside
+    only where that way enters the same count. The rest is the line's when it is
+    understood in full and keeps every place."""
+    if parsed.unknown or (parsed.understood and not parsed.notes):
+        return None
+    sentences = [s for s in _SENTENCES.split(text.strip()) if s.strip()]
+    if len(sentences) < 2:
+        return None
+    kept: list[str] = []
+    restated: list[int] = []
+    for sentence in sentences:
+        counts = _count_aside(sentence, lex, nw, reparse)
+        if counts is None:
+            kept.append(sentence)
+        else:
+            restated.extend(counts)
+    if len(kept) in (0, len(sentences)):
+        return None
+    rest = " ".join(kept)
+    again = reparse(rest)
+    if not again.rcl or again.unknown or not again.understood or again.notes:
+        return None
+    if _places(again) != _places(parsed):
+        return None
+    entered = {c.arg for c in again.rcl if c.name in _ENTERS}
+    if any(n not in entered for n in restated):
+        return None  # "it's the second one" with no second opening in the way: a count
+    return again, rest
+
+
+def _count_aside(
+    sentence: str, lex: Lexicon, nw: NamingWords, reparse: Callable[[str], ParseResult]
+) -> list[int] | None:
+    """None when ``sentence`` is not a count aside, else the counts it says of "one" or of
+    nothing (a restatement the way must hold)."""
+    body = [s for s in lead_off(symbols_of(sentence, lex), lex, nw) if s.cls != "SEP"]
+    counts = [k for k, s in enumerate(body) if s.cls in _COUNTS]
+    if not counts:
+        return None
+    if any(s.cls in _ROUTE_SAID and s.text not in _PRONOUNS for s in body):
+        return None
+    if reparse(sentence).rcl:
+        return None  # something to do in it after all
+    restated = []
+    for k in counts:
+        after = body[k + 1].text if k + 1 < len(body) else ""
+        if after in _PRONOUNS or not after:
+            value = str(body[k].value)
+            restated.append(1 if body[k].cls == "NEXT" else int(value) if value.isdigit() else 0)
+    return restated
