@@ -54,6 +54,31 @@ def test_meta_commands_said_in_words() -> None:
     assert meta_of("help, go left", W) is None  # only "where", which moves nothing
 
 
+@pytest.mark.parametrize(
+    "line",
+    [
+        "The fan is very loud now, somewhere round the corner. Where are you?",
+        "OK. Just so I know we are on the right track: where are you now?",
+        "Everything is quiet, no beeping from the left. Where are you exactly?",
+    ],
+)
+def test_where_beside_statements_of_how_things_are(line: str) -> None:
+    """A statement with its subject and link ("the fan is", "we are") and no verb, and a
+    verbless clause after it, tell the robot nothing to do: the line asks where it is."""
+    assert meta_of(line, W) == "where"
+
+
+@pytest.mark.parametrize(
+    "line",
+    [
+        "The fan is loud. Where are you? Go left at the corner.",  # an order after it
+        "The lab is close, go round the corner. Where are you?",  # an order in the statement
+    ],
+)
+def test_where_beside_an_order_is_not_only_where(line: str) -> None:
+    assert meta_of(line, W) is None
+
+
 def test_stop_words() -> None:
     assert is_stop("Stop!", W) and is_stop("please stop", W) and is_stop("halt", W)
     assert not is_stop("stop at the second door", W)

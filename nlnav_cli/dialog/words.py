@@ -170,7 +170,7 @@ def meta_of(line: str, words: DialogWords) -> str | None:
     return _beside_remarks(line, words)
 
 
-_SENTENCES = re.compile(r"(?<=[.!?])\s+")
+_SENTENCES = re.compile(r"(?<=[.!?:])\s+")
 
 
 def _beside_remarks(line: str, words: DialogWords) -> str | None:
@@ -190,7 +190,7 @@ def _beside_remarks(line: str, words: DialogWords) -> str | None:
     lex = load_lexicon()
     places = lex.place_nouns | lex.goto_place_nouns
     others = [s for s, m in zip(sentences, asked, strict=True) if m is None]
-    for clause in (c for s in others for c in clauses_of(s, lex)):
+    for clause in (c for s in others for c in _unstated(clauses_of(s, lex))):
         if (
             not is_route_free(clause, lex, words.naming)
             or (
@@ -201,6 +201,38 @@ def _beside_remarks(line: str, words: DialogWords) -> str | None:
         ):
             return None  # "Where are you? Go left.", "... I need you in the kitchen"
     return found.pop()
+
+
+def _unstated(clauses: list[list[Any]]) -> list[list[Any]]:
+    """The clauses of one sentence that are not a statement of how things are: "the motor
+    sound is far away now, sort of round a corner", "just to be sure we are in the right
+    place". A clause with a subject and its link ("sound is", "we are") and no verb says
+    how things are, and so does a verbless clause after it ("sort of round a corner");
+    the robot is told nothing to do in them."""
+    out: list[list[Any]] = []
+    stated = False
+    for clause in clauses:
+        verbless = not any(s.cls == "VERB" for s in clause)
+        if verbless and (stated or _states(clause)):
+            stated = True
+            continue
+        stated = False
+        out.append(clause)
+    return out
+
+
+_STATE_LINKS = frozenset({"is", "are", "am", "was", "were"})
+_STATE_SUBJECTS = frozenset({"i", "we", "it", "that", "this", "everything", "everyone"})
+
+
+def _states(clause: list[Any]) -> bool:
+    """ "the motor sound is far away", "we are in the right place": who or what, then a link."""
+    for a, b in zip(clause, clause[1:], strict=False):
+        if b.text in _STATE_LINKS and (
+            a.text in _STATE_SUBJECTS or (a.cls == "OTHER" and a.value in ("NOUN", "PROPN"))
+        ):
+            return True
+    return False
 
 
 def _sends_to(clause: list[Any]) -> bool:
