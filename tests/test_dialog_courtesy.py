@@ -46,6 +46,8 @@ def _still(session: Session, line: str) -> str:
         "Thank you. Adore you, robot.",  # an unknown verb said to the robot: a remark
         "Kiitos!",  # thanks in another language
         "Mahalo nui!",
+        "Ta, love, must run now, loads of errands.",  # the speaker has to leave
+        "Thanks! I have to head off, the bus is due.",
     ],
 )
 def test_thanks_is_answered_as_thanks(house: Session, line: str) -> None:
@@ -62,6 +64,8 @@ def test_a_typo_made_step_is_the_typed_word_in_the_courtesy_reading() -> None:
     [
         "Thanks. Now cartwheel.",  # an order it cannot follow: asked
         "cheers, go left",  # a step: driven
+        "thanks, gotta go left now",  # leaving said with a side: a step
+        "cheers, now I have to go to the kitchen",  # leaving to a place: a going
     ],
 )
 def test_thanks_beside_a_step_or_a_place_is_not_only_thanks(line: str) -> None:

@@ -127,3 +127,5 @@ class ChatWords:
     """Thanks and sign-offs ([chat])."""
 
     thanks_words: frozenset[str]
+    leaving_leads: frozenset[str]  # "gotta dash", "must run": the speaker leaves
+    leaving_fillers: frozenset[str]

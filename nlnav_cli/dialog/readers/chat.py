@@ -29,11 +29,30 @@ def is_thanks(text: str, lex: Lexicon, cw: ChatWords, nw: NamingWords) -> bool:
     thanked = [any(s.text in cw.thanks_words for s in c) for c in clauses]
     if not any(thanked):
         return False
-    if not all(is_route_free(_unrepeated(c), lex, nw) for c in clauses):
+    said = [c for c in clauses if not _leaving(c, cw)]  # "cheers, gotta dash": no step
+    if not all(is_route_free(_unrepeated(c), lex, nw) for c in said):
         return False
     return not any(
         _asks_to_do(c, nw) for c, thanks in zip(clauses, thanked, strict=True) if not thanks
     )
+
+
+def _leaving(clause: list[Sym], cw: ChatWords) -> bool:
+    """ "gotta dash", "must run now", "I have to head off": the speaker has to leave, said
+    beside thanks; one verb of going after the obligation, nothing else but filler."""
+    words = [s.text for s in clause]
+    for lead in cw.leaving_leads:
+        n = len(lead.split())
+        if " ".join(words[:n]) != lead or n >= len(clause):
+            continue
+        verb, rest = clause[n], clause[n + 1 :]
+        if (
+            verb.cls == "VERB"
+            and verb.value == "go"
+            and all(s.text in cw.leaving_fillers for s in rest)
+        ):
+            return True
+    return False
 
 
 def _unrepeated(clause: list[Sym]) -> list[Sym]:
