@@ -16,11 +16,16 @@ from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, pending_pla
 from nlnav_cli.dialog.places import aliases
 from nlnav_cli.dialog.places.kb import KbNotice
 from nlnav_cli.dialog.places.taken_back import forget_here
-from nlnav_cli.dialog.readers.asides import without_asides, without_place_said
+from nlnav_cli.dialog.readers.asides import (
+    way_after_description,
+    without_asides,
+    without_count_asides,
+    without_place_said,
+)
 from nlnav_cli.dialog.readers.chat import is_remark, is_thanks
 from nlnav_cli.dialog.readers.errands import errand_line, visit_line
-from nlnav_cli.dialog.readers.going import going_sentence, going_to
-from nlnav_cli.dialog.readers.naming import is_closing, naming_of, taken_back_of
+from nlnav_cli.dialog.readers.going import going_sentence, going_to, without_statements
+from nlnav_cli.dialog.readers.naming import is_closing, is_route_free, naming_of, taken_back_of
 from nlnav_cli.dialog.readers.persons import (
     a_place,
     described,
@@ -30,15 +35,17 @@ from nlnav_cli.dialog.readers.persons import (
     says_a_person,
     their_room,
 )
+from nlnav_cli.dialog.readers.renaming import renamed_in
 from nlnav_cli.dialog.readers.reparse import (
     chat_parse,
     courtesy_parse,
     going_parse,
     naming_parse,
 )
+from nlnav_cli.dialog.readers.sentences import clauses_of
 from nlnav_cli.dialog.reply import Kind, Plan
 from nlnav_cli.dialog.robot.driving import drive_plan, rcl_json
-from nlnav_cli.dialog.words import answer_of, quote_words
+from nlnav_cli.dialog.words import answer_of, default_words, quote_words
 from nlnav_cli.dialog.wordsets import AliasWords
 from nlnav_cli.language.parser import parse, place_answer
 from nlnav_cli.language.text.lexicon import load_lexicon
@@ -52,7 +59,12 @@ if TYPE_CHECKING:
 def directions(session: Session, line: str, text: str) -> Plan:
     """The plan for a line that is neither a meta-command nor a yes/no answer."""
     told: list[KbNotice] = []
-    plan = _read(session, line, text, told)
+    renamed, rest = _renamed(session, text, told)
+    if renamed and _says_nothing_else(rest):  # "The den is going to be the music room now."
+        session.kb.notices.extend(told)
+        msg = " ".join(n.text() for n in session.kb.take_notices())
+        return Plan(session.reply(line, Kind.ANSWER, msg, **_empty_base()))
+    plan = _read(session, line, rest if renamed else text, told)
     session.kb.notices.extend(told)  # "I've forgotten the kitchen": said with the outcome
     return plan
 
@@ -105,6 +117,7 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
             told.clear()
             msg = say("chat.not_that_place", place=session.place_phrase(taken_back[0]))
             return Plan(session.reply(line, Kind.ANSWER, msg, **_empty_base()))
+    as_read = parsed  # the parse of ``text`` itself, until a reader below rewrites it
     if naming is not None:  # "this room's the study": only a name, whatever else it says
         parsed = naming_parse(parsed, naming)
     elif is_closing(text, lex, words.naming):  # "That's plenty for today.": no place's name
@@ -115,6 +128,18 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         going_to(text, lex, words.going, resolve) == START
     ):  # "come back to where you started, by the front door": no step after the start
         parsed = going_parse(parsed, START)
+    elif (
+        stated := without_statements(
+            text,
+            parsed,
+            lex,
+            words.going,
+            words.naming,
+            resolve,
+            lambda s: parse(s, known_places=kb.names()),
+        )
+    ) is not None:  # "back to the lab, I left my keys there": no "left" to take
+        parsed = stated
     elif not any(c.name == "go_to_location" and resolve(str(c.arg)) for c in parsed.rcl):
         there = going_to(text, lex, words.going, resolve)
         errand = errand_line(text, lex, words.errands, words.naming) if there is None else None
@@ -137,6 +162,13 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     )
     if trimmed is not None:  # "Start of shift. Go up the corridor, ...": no "shift?"
         parsed, text = trimmed
+        as_read = parsed
+    counted = without_count_asides(
+        text, parsed, lex, words.naming, lambda s: parse(s, known_places=kb.names())
+    )
+    if counted is not None:  # "Alright, first badge task! Name this room ...": no side asked
+        parsed, text = counted
+        as_read = parsed
     asked_way = pending_place(session.pending) if naming is None else None
     told = (
         without_place_said(
@@ -147,6 +179,21 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     )
     if told is not None:  # "The playroom is next door to this one. Turn around, ..."
         parsed, text = told
+        as_read = parsed
+    way = (
+        way_after_description(
+            text,
+            parsed,
+            asked_way or "",
+            lex,
+            words.naming,
+            lambda s: parse(s, known_places=kb.names()),
+        )
+        if parsed is as_read  # a line another reader read (a going, a naming) is not a way
+        else None
+    )
+    if way is not None:  # "He's just up from here: leave, turn right, next door on the right"
+        parsed, text = way
     queue = tuple(parsed.rcl)
     base = {
         "frames": frames_json(parsed),
@@ -190,6 +237,40 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         quoted = quote_words(tuple(parsed.landmarks), words)
         aside = say("chat.landmarks_unused", words=quoted)
     return drive_plan(session, line, queue, place, plan=plan, aside=aside, **base)
+
+
+def _renamed(session: Session, text: str, told: list[KbNotice]) -> tuple[bool, str]:
+    """Give the known places the line renames their new names (the old ones are kept), and
+    return whether it renamed any and the rest of the line (dialog/readers/renaming.py)."""
+    lex, words, kb = load_lexicon(), session.words, session.kb
+
+    def resolve(name: str) -> str | None:
+        return aliases.resolve(name, kb.names(), lex.person_words, words.aliases)
+
+    low = text.lower()
+    if not any(name in low for name in kb.names() if name != START):
+        return False, text  # no known place said: nothing to rename (and no extra reading)
+    found, rest = renamed_in(text, lex, words.naming, words.renaming, resolve)
+    done = False
+    for old, new in found:
+        pose = kb.lookup(old)
+        if pose is None or resolve(new) == old:
+            continue
+        kb.save(new, pose)
+        done = True
+        told.append(
+            KbNotice(
+                "chat.renamed",
+                {"place": session.place_phrase(old), "name": session.place_phrase(new)},
+            )
+        )
+    return done, rest
+
+
+def _says_nothing_else(rest: str) -> bool:
+    """The rest of a renaming line holds no route ("Actually, I've changed my mind.")."""
+    lex, nw = load_lexicon(), default_words().naming
+    return all(is_route_free(c, lex, nw) for c in clauses_of(rest, lex))
 
 
 def _answered(text: str, asked: str) -> str | None:

@@ -50,6 +50,20 @@ class NamingWords:
 
 
 @dataclass(frozen=True)
+class RenamingWords:
+    """A known place given another name ([renaming])."""
+
+    articles: frozenset[str]
+    links: frozenset[str]
+    changes: frozenset[str]
+    called: frozenset[str]
+    verbs: frozenset[str]
+    into: frozenset[str]
+    back_refs: frozenset[str]
+    after_name: frozenset[str]
+
+
+@dataclass(frozen=True)
 class GoingWords:
     """What a line of going may hold besides the place ([going])."""
 
@@ -57,6 +71,8 @@ class GoingWords:
     back_to: frozenset[str]
     began: frozenset[str]
     toward: frozenset[str]  # "now to the lab": the going said without its verb
+    tellers: frozenset[str]  # "I left my keys there": a statement beside the going
+    addressed: frozenset[str]  # "I want you to turn left" speaks to the robot
 
 
 @dataclass(frozen=True)
@@ -111,3 +127,5 @@ class ChatWords:
     """Thanks and sign-offs ([chat])."""
 
     thanks_words: frozenset[str]
+    leaving_leads: frozenset[str]  # "gotta dash", "must run": the speaker leaves
+    leaving_fillers: frozenset[str]
