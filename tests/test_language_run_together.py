@@ -17,7 +17,7 @@ _NO_SHORT_FORMS: frozenset[str] = frozenset()
 
 def _split(token: str) -> list[str] | None:
     known, short, route = _KNOWN.__contains__, _NO_SHORT_FORMS.__contains__, _ROUTE.__contains__
-    return split_run_together(token, known, _REAL, short, route)
+    return split_run_together(token, known, _REAL, short, route, _KNOWN)
 
 
 @pytest.mark.parametrize(
@@ -39,7 +39,8 @@ def test_a_run_of_words_is_cut_into_them(token: str, words: list[str]) -> None:
      "gouphtehall",  # letters no word covers
      "studystudy",  # no known word in the cut
      "thed",  # too short to be a run of words
-     "doorno"],  # two words, not both of the route
+     "doorno",  # two words, not both of the route
+     "okafor"],  # a name: "ok", "a", "for" has no word of the route
 )  # fmt: skip
 def test_a_word_or_a_typo_stays_whole(token: str) -> None:
     assert _split(token) is None
@@ -48,7 +49,8 @@ def test_a_word_or_a_typo_stays_whole(token: str) -> None:
 def test_a_short_form_costs_more_than_two_plain_words() -> None:
     known = frozenset({"do", "not", "go", "past", "it", "and"})
     short = {"dont"}.__contains__
-    split = split_run_together("dontgopastit", known.__contains__, known | {"nt"}, short)
+    words = known | {"nt"}  # "do nt" allowed, so only the costs choose
+    split = split_run_together("dontgopastit", known.__contains__, words, short, None, words)
     assert split == ["dont", "go", "past", "it"]
 
 

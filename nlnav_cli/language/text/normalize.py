@@ -226,6 +226,7 @@ def _run_together(
         real_words,  # a lexicon word the model does not know ("goin", "fwd") is a short form:
         lambda p: p in lex.contractions or p in lex.abbreviations or lex.known_word(p),
         lambda p: lex.known_word(p) and p not in stop_words,
+        stop_words,
     )
 
 

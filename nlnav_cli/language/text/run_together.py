@@ -20,7 +20,7 @@ MAX_WORD = 20  # the longest word tried at one position
 _KNOWN_COST = 1.0
 _REAL_COST = 2.2  # more than two known words: "go up" over "goup"
 _SHORT_FORM_COST = 2.1  # "dont" over "do nt", but "go in" over "goin"
-_SHORT_REAL_COST = 3.0  # two-letter model strings are often fragments ("th", "rd")
+MIN_REAL_LETTERS = 4  # shorter model strings are fragments and names' pieces ("rna", "su")
 _SINGLE = frozenset({"a", "i"})
 _PIECES = re.compile(r"\d+(?:st|nd|rd|th)?|[a-z]+")
 
@@ -31,12 +31,14 @@ def split_run_together(
     real: frozenset[str],
     is_short_form: Callable[[str], bool] = lambda w: False,
     is_route_word: Callable[[str], bool] | None = None,
+    function_words: frozenset[str] = frozenset(),
 ) -> list[str] | None:
     """The words of ``token`` when it is several run together, else None.
 
     ``is_known`` says a word has a meaning in the lexicon (or is a function word);
     ``real`` is the model's vocabulary; ``is_short_form`` a contraction or abbreviation
-    ("dont", "goin"), which costs more than two plain words ("go in"). A cut is kept only
+    ("dont", "goin"), which costs more than two plain words ("go in"); a piece of two
+    letters must be one of ``function_words`` ("at", "up", not "nd"). A cut is kept only
     when it gives two words or more and at least one of them is known, so a rare English
     word stays whole. Two words must both be words of the route (``is_route_word``, by
     default ``is_known``): the model's vocabulary lacks many plain words ("crossword")."""
@@ -48,12 +50,12 @@ def split_run_together(
         if piece[0].isdigit():
             out.append(piece)
             continue
-        words = _cut(piece, lambda w: _cost(w, is_known, real, is_short_form))
+        words = _cut(piece, lambda w: _cost(w, is_known, real, is_short_form, function_words))
         if words is None:
             return None
         out.extend(words)
-    if len(out) < 2 or not any(is_known(w) for w in out):
-        return None
+    if len(out) < 2 or not any(is_route_word(w) and len(w) > 2 for w in out):
+        return None  # a route word, not only "ok", "a", "for" (a name: "Okafor")
     if len(token) < SURE_LETTERS and not all(is_known(w) or w[0].isdigit() for w in out):
         return None  # "hallwy" is a typo of one word, not "hall" and a fragment
     if len(out) == 2 and not all(is_route_word(w) for w in out):
@@ -93,13 +95,16 @@ def _cost(
     is_known: Callable[[str], bool],
     real: frozenset[str],
     is_short_form: Callable[[str], bool],
+    function_words: frozenset[str],
 ) -> float | None:
     if len(word) == 1:
         return _KNOWN_COST if word in _SINGLE else None
+    if len(word) == 2 and word not in function_words:
+        return None  # "nd", "ok": a piece of a name or an ordinal, not a word said
     if is_known(word):
         return _KNOWN_COST
     if is_short_form(word):
         return _SHORT_FORM_COST
-    if word in real:
-        return _SHORT_REAL_COST if len(word) == 2 else _REAL_COST
+    if word in real and len(word) >= MIN_REAL_LETTERS:
+        return _REAL_COST
     return None
