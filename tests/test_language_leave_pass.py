@@ -194,3 +194,28 @@ def test_a_list_of_passes_ends_at_the_one_right_after_them(text: str, rcl: list)
 )  # fmt: skip
 def test_a_door_said_and_let_go_by_a_verb_alone_is_passed(text: str, want: list) -> None:
     assert rcl(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [("Turn round, go back up the hall.", [["turn_around"], ["go_down_hall"]]),
+     ("Turn around. Go back down the hall and take the first door on the left.",
+      [["turn_around"], ["count_left", 1]]),
+     ("Go back out, turn right.", [["exit_room"], ["turn_right"]]),
+     ("Turn yourself about and go back out into the hall.", [["turn_around"], ["exit_room"]]),
+     ("Go left, back towards the front door.", [["turn_left"]])],
+)  # fmt: skip
+def test_back_after_a_turn_around_is_that_turn_and_back_out_leaves(text: str, want: list) -> None:
+    assert rcl(text) == want
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [("It's just behind you. Turn around, go back up a bit, first door on the left.",
+      [["turn_around"], ["count_left", 1]]),  # one reversal, said three ways
+     ("Turn around, and turn around again.", [["turn_around"], ["turn_around"]]),
+     ("At the end the hall turns right. Go round, the door on your left.",
+      [["down_hall_turn", "right"], ["count_left", 1]])],  # round the bend, no reversal
+)  # fmt: skip
+def test_a_reversal_said_again_is_one_and_going_round_a_bend_is_none(text: str, want: list) -> None:
+    assert rcl(text) == want

@@ -97,6 +97,7 @@ from nlnav_cli.language.route_tidy import (
     labels_at_the_end,
     name_where_it_ends,
     named_mention_is_the_goal,
+    one_reversal,
     overview_first,
     share_list_side,
 )
@@ -383,6 +384,7 @@ def parse_tokens(
     frames = tidy_route(frames, where)
     frames = labels_at_the_end(frames)
     frames = named_mention_is_the_goal(frames)
+    frames = one_reversal(frames)
     frames = name_where_it_ends(frames)
     asked, checks = weigh_landmarks(marks, frames, where, lex)
     unknown.extend(asked)

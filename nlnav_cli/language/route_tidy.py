@@ -87,6 +87,19 @@ def labels_at_the_end(frames: list[Frame]) -> list[Frame]:
     return out
 
 
+def one_reversal(frames: list[Frame]) -> list[Frame]:
+    """ "It's just behind you. Turn around, go back up": a reversal said twice or three
+    times with no step between is one turn around, never a spin on the spot."""
+    out: list[Frame] = []
+    for f in frames:
+        before = next((g for g in reversed(out) if g.action != "note"), None)
+        again = "again" in f.words  # "turn around, and turn around again": asked for twice
+        if f.action == "turn_around" and before is not None and before.action == "turn_around":
+            f = f if again else replace(f, action="note")
+        out.append(f)
+    return out
+
+
 def named_mention_is_the_goal(frames: list[Frame]) -> list[Frame]:
     """ "... there's a door on your right. That's the toilet.": an opening only described,
     and then named as the route's end, is the one to go into (nothing is decided after)."""

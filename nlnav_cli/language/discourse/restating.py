@@ -90,10 +90,14 @@ def places_the_last(block: list[Sym], got: list[Frame], prev: Frame, same: bool)
 
 def back_after_turn(block: list[Sym], join: str, prev: Frame, same_sentence: bool) -> bool:
     """ "turn right, back down the hall towards the front door", "go left, heading back
-    to the entrance": after a turn to a side, "back" is where that way leads, no reversal."""
+    to the entrance": after a turn to a side, "back" is where that way leads, no reversal.
+    Right after a turn around ("turn round, go back up the hall"; "Turn around. Go back
+    out.") "back" is that same reversal, said again."""
     texts = {s.text for s in block}
     if "back" not in texts or texts & {"around", "round", "turn", "about"}:
         return False
+    if prev.action == "turn_around":
+        return join in (",", "and", "", "then", ".", "!", ";")
     sided = prev.action in ("turn", "count", "end_turn") and prev.direction in SIDES
     return sided and same_sentence and join in (",", "and", "")
 
@@ -170,8 +174,15 @@ def describes(block: list[Sym], got: list[Frame]) -> bool:
 
 
 def turns_with_it(got: list[Frame]) -> bool:
-    """ "where the corridor turns, turn with it": a sideless turn right after a bend."""
-    return all(f.problem == "missing_side" and f.action == "turn" for f in got)
+    """ "where the corridor turns, turn with it": a sideless turn right after a bend; and
+    "... it turns to the right. Go round": going round that bend, not turning around."""
+    if all(f.problem == "missing_side" and f.action == "turn" for f in got):
+        return True
+    going_round = len(got) == 1 and got[0].action == "turn_around"
+    return going_round and set(got[0].words) <= _GOING_ROUND
+
+
+_GOING_ROUND = frozenset({"go", "come", "head", "keep", "on", "round", "around", "then", "and"})
 
 
 _AT = frozenset({"at", "on", "into", "onto", "in"})
