@@ -20,6 +20,11 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+# Run as ``python eval/parse_identity.py``, Python puts eval/ first on the path and the
+# in-process parses would be of whatever ``nlnav_cli`` is installed (an editable install of
+# another checkout, say) while the ``nlnav eval`` children, run with ``cwd=ROOT``, are of
+# this tree: this tree's own package goes first, so both halves check the same code.
+sys.path.insert(0, str(ROOT))
 CORPORA = (
     "eval/independent/directions_dev.jsonl",
     "eval/independent/round3/directions_test.jsonl",
