@@ -218,12 +218,14 @@ def _demonstratives(words: list[str], lex: Lexicon) -> list[str]:
 def _run_together(
     w: str, lex: Lexicon, stop_words: frozenset[str], real_words: frozenset[str]
 ) -> list[str] | None:
+    """ "goupthehall": the words of a token typed without its spaces (run_together)."""
     if len(w) < MIN_LETTERS or w in real_words or lex.known_word(w) or w in stop_words:
         return None
+    # A lexicon word the model does not know ("fwd") is a short form, like "dont".
     return split_run_together(
         w,
         lambda p: p in stop_words or lex.known_word(p) and p in real_words,
-        real_words,  # a lexicon word the model does not know ("goin", "fwd") is a short form:
+        real_words,
         lambda p: p in lex.contractions or p in lex.abbreviations or lex.known_word(p),
         lambda p: lex.known_word(p) and p not in stop_words,
         stop_words,

@@ -1,4 +1,4 @@
-"""Words typed without the spaces between them ("gouptthehall", "thirddooronyourright").
+"""Words typed without the spaces between them ("goupthehall", "thirddooronyourright").
 
 Some people type a whole instruction as one string, or a phone drops the spaces. Such a
 token is no word of the lexicon or the model, so without this it is asked about whole.
@@ -39,9 +39,10 @@ def split_run_together(
     ``real`` is the model's vocabulary; ``is_short_form`` a contraction or abbreviation
     ("dont", "goin"), which costs more than two plain words ("go in"); a piece of two
     letters must be one of ``function_words`` ("at", "up", not "nd"). A cut is kept only
-    when it gives two words or more and at least one of them is known, so a rare English
-    word stays whole. Two words must both be words of the route (``is_route_word``, by
-    default ``is_known``): the model's vocabulary lacks many plain words ("crossword")."""
+    when it gives two words or more, one of them a word of the route (``is_route_word``,
+    by default ``is_known``) of three letters or more, so a name ("okafor": "ok a for")
+    stays whole; a cut into two words needs both of the route, since the model's
+    vocabulary lacks many plain words ("crossword", "forthwith")."""
     is_route_word = is_route_word or is_known
     if len(token) < MIN_LETTERS or len(token) > MAX_LETTERS or not token.isalnum():
         return None
