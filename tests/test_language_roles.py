@@ -44,6 +44,11 @@ CASES = [
     ("drive to the end and turn right. the den is the first door on your right, past the corner",
      [["down_hall_turn", "right"], ["count_doors_right", 1]]),
     ("go to the next corner and turn right", [["down_hall_turn", "right"]]),
+    # 1b. a politeness formula that takes a gerund asks for that verb
+    ("Would you mind going to the end of the hall and turning left?",
+     [["down_hall_turn", "left"]]),
+    ("Would you mind, if it's no bother, heading up the hall and taking the second right?",
+     [["count_right", 2]]),
     # 2c. an opening only described, then named as where the route ends, is the goal
     ("Head up the corridor. There is a door on your left. That's the den.",
      [["count_doors_left", 1], ["save_location", "den"]]),

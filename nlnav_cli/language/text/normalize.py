@@ -14,6 +14,7 @@ import re
 import unicodedata
 from dataclasses import dataclass
 
+from nlnav_cli.language.text.inflect import verb_forms
 from nlnav_cli.language.text.lexicon import Lexicon, Phrase
 from nlnav_cli.language.text.run_together import MIN_LETTERS, split_run_together
 from nlnav_cli.language.text.typos import correct_word, r_less, slot_typo
@@ -284,6 +285,7 @@ def normalize(
     words = _no_before_a_noun(_no_before_a_verb(_your_side(fixed), lex), lex)
     words = _open_as_a_noun(words, lex, stop_words)
     words = apply_rewrites(words, lex.rewrites)
+    words = _gerund_asked_for(words, lex)
     return Normalized(tuple(words), truncated, tuple(corrections))
 
 
@@ -331,6 +333,32 @@ def _open_as_a_noun(words: list[str], lex: Lexicon, stop_words: frozenset[str]) 
 
 
 _ONES = frozenset({"one", "ones"})
+
+
+_GERUNDS: dict[int, tuple[dict, dict[str, str]]] = {}
+SENTENCE_MARKS = frozenset({".", "!", "?", ";"})
+
+
+def _gerund_asked_for(words: list[str], lex: Lexicon) -> list[str]:
+    """ "would you mind going to the lab?", "do you mind heading back": a politeness formula
+    (read as "please") asks for the verb after it, so its -ing form is the order."""
+    if "please" not in words:
+        return words
+    cached = _GERUNDS.get(id(lex.verbs))
+    if cached is None or cached[0] is not lex.verbs:
+        ing = {f: v for v in lex.verbs for f in verb_forms(v, {}) if f.endswith("ing")}
+        cached = _GERUNDS[id(lex.verbs)] = (lex.verbs, ing)
+    bases, out, pending, asked = cached[1], list(words), False, False
+    for k in range(1, len(out)):
+        before = out[k - 1]
+        pending = pending or before == "please"  # "please, if it's no trouble, going to ..."
+        first = pending and before in ("please", ",")
+        more = asked and (before in _JOINING or before == ",")  # "... and taking the next"
+        if out[k] in bases and (first or more):
+            out[k], pending, asked = bases[out[k]], False, True
+        elif out[k] in SENTENCE_MARKS:
+            pending = asked = False
+    return out
 
 
 def _no_before_a_noun(words: list[str], lex: Lexicon) -> list[str]:
