@@ -183,6 +183,14 @@ def test_frame_with_missing_side_is_reported_not_dropped() -> None:
     assert "2nd" in got.notes[0]
 
 
+def test_a_missing_side_is_asked_about_not_its_words() -> None:
+    # "door" and "pass" were understood; only the side is missing, so only it is asked
+    for text in ("take the second door", "pass the first door and take the second"):
+        got = parse(text)
+        assert got.unknown == () and any("which side" in n for n in got.notes)
+    assert parse("flibber the door").unknown == ("flibber",)  # a word not known is still said
+
+
 def test_json_has_the_issue_fields() -> None:
     data = parse("take the second left").to_json()
     assert set(data) >= {"text", "normalized", "frames", "rcl", "understood", "unknown"}

@@ -400,7 +400,8 @@ def parse_tokens(
         all_courtesy(all_syms, toks, lex)
         or all_confirming(split_blocks_with_joins(all_syms), toks, lex)
     )
-    if not rcl and not unknown and not courtesy:  # nothing understood: say which words
+    asked_side = any(f.problem for f in frames)  # "take the second door": the side is asked
+    if not rcl and not unknown and not courtesy and not asked_side:  # say which words
         unknown = [
             w
             for b in split_blocks_with_joins(all_syms)
