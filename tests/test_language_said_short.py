@@ -6,20 +6,8 @@ with where ("At the end turn right") placing its own order."""
 from __future__ import annotations
 
 import pytest
-
-from nlnav_cli.language.parser import parse
-from nlnav_cli.language.text.lexicon import load_lexicon
-from nlnav_cli.language.text.nlp import real_words, stop_words
-from nlnav_cli.language.text.normalize import normalize
-from nlnav_cli.rcl import queue_to_json
-
-
-def _rcl(text: str) -> list:
-    return queue_to_json(parse(text).rcl)
-
-
-def _words(text: str) -> str:
-    return " ".join(normalize(text, load_lexicon(), stop_words(), real_words()).words)
+from parsed_text import rcl_of as _rcl
+from parsed_text import words_of as _words
 
 
 @pytest.mark.parametrize(

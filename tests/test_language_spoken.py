@@ -4,16 +4,10 @@ door's number said after it ("door three") as its count. The sentences are our o
 from __future__ import annotations
 
 import pytest
+from parsed_text import words_of as _words
 
 from nlnav_cli.language.parser import parse
-from nlnav_cli.language.text.lexicon import load_lexicon
-from nlnav_cli.language.text.nlp import real_words, stop_words
-from nlnav_cli.language.text.normalize import normalize
 from nlnav_cli.rcl import queue_to_json
-
-
-def _words(text: str) -> str:
-    return " ".join(normalize(text, load_lexicon(), stop_words(), real_words()).words)
 
 
 @pytest.mark.parametrize(

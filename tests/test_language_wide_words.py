@@ -5,13 +5,10 @@ digit by digit, and a landmark passed on the way to a crossing or the hall's end
 from __future__ import annotations
 
 import pytest
+from parsed_text import rcl_of as _rcl
 
 from nlnav_cli.language.parser import parse
 from nlnav_cli.rcl import queue_to_json
-
-
-def _rcl(text: str) -> list:
-    return queue_to_json(parse(text).rcl)
 
 
 @pytest.mark.parametrize(

@@ -13,12 +13,13 @@ from nlnav_cli.language.discourse.roles import ROUTE_ACTIONS, ROUTE_CLASSES
 from nlnav_cli.language.names import LEAD_FILLERS, place_name
 from nlnav_cli.language.text.lexicon import Lexicon
 from nlnav_cli.language.text.nlp import Tok
+from nlnav_cli.language.text.normalize import SENTENCE_ENDS
 
 # spaCy tags of words that carry meaning; anything else (determiners,
 # prepositions, pronouns, particles, punctuation) is never "not understood".
 CONTENT_POS = frozenset({"NOUN", "PROPN", "VERB", "ADJ", "ADV", "NUM", "X", "INTJ", ""})
 _PLACEABLE = frozenset({"VERB", "SIDE", "ENTR", "PATH", "ORD", "CARD", "END", "LAST", "NEXT"})
-SENTENCE_JOINS = frozenset({".", "!", "?", ";"})
+SENTENCE_JOINS = SENTENCE_ENDS  # a block after one of these starts a new sentence
 _LOCATIVE = frozenset({"opposite", "across", "beside", "next", "near", "facing", "by"})
 _LOCATIVE |= {"forward", "ahead", "front"}
 _DECIDES = frozenset({"VERB", "SIDE", "ORD", "NEXT", "LAST"})

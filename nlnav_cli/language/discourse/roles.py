@@ -26,9 +26,9 @@ from nlnav_cli.language.clauses.blocks import Sym
 from nlnav_cli.language.clauses.frame import Frame
 from nlnav_cli.language.names import LEAD_FILLERS
 from nlnav_cli.language.text.lexicon import Lexicon, Phrase
+from nlnav_cli.language.text.normalize import SENTENCE_ENDS
 from nlnav_cli.language.text.phrase_index import by_first_word
 
-SENTENCE_ENDS = frozenset({".", "!", "?", ";"})
 # Word classes that say something about the route: a sentence without any is courtesy.
 ROUTE_CLASSES = frozenset(
     {"SIDE", "DIR", "ORD", "ENTR", "PATH", "END", "NEXT", "LAST", "VERB", "UNIT", "NUM"}

@@ -336,7 +336,7 @@ _ONES = frozenset({"one", "ones"})
 
 
 _GERUNDS: dict[int, tuple[dict, dict[str, str]]] = {}
-SENTENCE_MARKS = frozenset({".", "!", "?", ";"})
+SENTENCE_ENDS = frozenset({".", "!", "?", ";"})  # the marks a sentence ends with
 
 
 def _gerund_asked_for(words: list[str], lex: Lexicon) -> list[str]:
@@ -356,7 +356,7 @@ def _gerund_asked_for(words: list[str], lex: Lexicon) -> list[str]:
         more = asked and (before in _JOINING or before == ",")  # "... and taking the next"
         if out[k] in bases and (first or more):
             out[k], pending, asked = bases[out[k]], False, True
-        elif out[k] in SENTENCE_MARKS:
+        elif out[k] in SENTENCE_ENDS:
             pending = asked = False
     return out
 
