@@ -82,6 +82,7 @@ from nlnav_cli.language.discourse.roles import (
     is_courtesy,
     tidy_route,
 )
+from nlnav_cli.language.discourse.summary import prefers_summary, route_versions
 from nlnav_cli.language.parse_result import (
     ParseResult,
     all_confirming,
@@ -117,9 +118,19 @@ def parse(
     """Parse one line of directions. Never raises; bounded by the lexicon's ``max_chars``."""
     lex = lexicon or load_lexicon()
     text = text if isinstance(text, str) else str(text)
+    known = frozenset(p.lower() for p in known_places)
+    twice = route_versions(text, lex.summary_marks, lex.end_marks)
+    if twice is not None:  # "... So: out, right, first door on the left."
+        short = _parse_text(twice.summary, lex, known)
+        rest = _parse_text(twice.rest, lex, known)
+        if prefers_summary(short.rcl, short.understood, rest.rcl, rest.understood):
+            return replace(short, text=text)
+    return _parse_text(text, lex, known)
+
+
+def _parse_text(text: str, lex: Lexicon, known: frozenset[str]) -> ParseResult:
     norm = normalize(text, lex, stop_words(), real_words())
-    toks = analyse(norm.words)
-    return parse_tokens(text, toks, lex, frozenset(p.lower() for p in known_places), norm.truncated)
+    return parse_tokens(text, analyse(norm.words), lex, known, norm.truncated)
 
 
 def parse_many(
@@ -130,7 +141,8 @@ def parse_many(
     batch_size: int = 256,
 ) -> list[ParseResult]:
     """``parse`` for many lines at once: one batched spaCy pass (``nlp.pipe``), then the
-    same per-sentence code. Same results as calling ``parse`` on each, several times faster."""
+    same per-sentence code. Same results as calling ``parse`` on each, several times faster.
+    A line that says its route twice ("... In short: ...") is parsed on its own by ``parse``."""
     from spacy.tokens import Doc
 
     from nlnav_cli.language.text.nlp import get_nlp
@@ -138,12 +150,19 @@ def parse_many(
     lex = lexicon or load_lexicon()
     known = frozenset(p.lower() for p in known_places)
     raw = [t if isinstance(t, str) else str(t) for t in texts]
-    norms = [normalize(t, lex, stop_words(), real_words()) for t in raw]
+    twice = [route_versions(t, lex.summary_marks, lex.end_marks) is not None for t in raw]
+    norms = [
+        None if two else normalize(t, lex, stop_words(), real_words())
+        for t, two in zip(raw, twice, strict=True)
+    ]
     nlp = get_nlp()
-    docs = (Doc(nlp.vocab, words=list(n.words)) for n in norms if n.words)
+    docs = (Doc(nlp.vocab, words=list(n.words)) for n in norms if n is not None and n.words)
     tagged = iter(nlp.pipe(docs, batch_size=batch_size))
     out = []
     for text, norm in zip(raw, norms, strict=True):
+        if norm is None:
+            out.append(parse(text, known_places=known, lexicon=lex))
+            continue
         doc = next(tagged) if norm.words else ()
         toks = tuple(Tok(t.text, t.lemma_.lower(), t.pos_, t.dep_, t.head.i) for t in doc)
         out.append(parse_tokens(text, toks, lex, known, norm.truncated))
@@ -296,8 +315,11 @@ def parse_tokens(
         if crossing and places_past_crossing(frames, where, moved, sentence):
             got = [replace(f, action="note") for f in got]  # "the door on the left, past it"
         before_last = steps[-2] if len(steps) > 1 else None
-        if got and got[0].action == "bend" and steps and same_corner(
-            block, got[0], steps[-1], before_last
+        if (
+            got
+            and got[0].action == "bend"
+            and steps
+            and same_corner(block, got[0], steps[-1], before_last)
         ):
             last = steps[-1]  # "to the next corner, and round it to the right": its side
             if last.action == "bend" and last.direction is None and got[0].direction:

@@ -341,6 +341,8 @@ _ANOTHER = frozenset({"one", "another", "a", "an"})
 
 def _another_one(block: list[Sym]) -> bool:
     """ "you pass a door on your left, then one on your right, then another on the left":
-    an indefinite opening said after "then" is one more of the list passed."""
+    an indefinite opening said after "then" is one more of the list passed ("you pass the
+    wide opening and then one door")."""
     first = _first(block)
-    return first is not None and first.text in _ANOTHER and bool(_sides(block))
+    said = bool(_sides(block)) or any(s.cls == "ENTR" for s in block)  # "then one door"
+    return first is not None and first.text in _ANOTHER and said

@@ -115,6 +115,9 @@ class Lexicon:
     elided_articles: tuple[str, ...] = ()  # "t'end": the end
     personal_places: frozenset[str] = frozenset()
     affirmations: frozenset[str] = frozenset()
+    summary_marks: tuple[str, ...] = ()  # "In short: ...": the route again, in short
+    end_marks: tuple[str, ...] = ()  # "Details:", "Edit:": where a summary stops
+    clock_hours: dict[str, str] = field(default_factory=dict)  # "at 9 o'clock": left
 
     def known_word(self, word: str) -> bool:
         """True when the word already has a meaning here (never typo-correct it)."""
@@ -234,6 +237,9 @@ def load_lexicon_file(path: Path) -> Lexicon:
         arriving_verbs=frozenset(raw.get("arriving_verbs", ())),
         personal_places=frozenset(raw.get("personal_places", ())),
         affirmations=frozenset(raw.get("affirmations", ())),
+        summary_marks=tuple(raw.get("summary_marks", ())),
+        end_marks=tuple(raw.get("end_marks", ())),
+        clock_hours=_entries(raw, "clock_hours"),
         sound_alikes=_entries(raw, "sound_alikes"),
         r_less_endings={k: tuple(v) for k, v in _entries(raw, "r_less_endings").items()},
         reduced_clusters={k: tuple(v) for k, v in _entries(raw, "reduced_clusters").items()},

@@ -14,6 +14,7 @@ import re
 import unicodedata
 from dataclasses import dataclass
 
+from nlnav_cli.language.text.clock import clock_positions
 from nlnav_cli.language.text.inflect import verb_forms
 from nlnav_cli.language.text.lexicon import Lexicon, Phrase
 from nlnav_cli.language.text.run_together import MIN_LETTERS, split_run_together
@@ -256,7 +257,7 @@ def normalize(
         words.extend(lex.contractions.get(w, w).split())
     words = [w[:-2] if w.endswith("'s") and len(w) > 2 else w for w in words]
     words = _an_for_and(words)
-    words = _numbers_said(words, lex)
+    words = clock_positions(_numbers_said(words, lex), lex)
     words = _demonstratives(words, lex)
     words = _titles(words, lex)
     words = apply_rewrites(words, lex.rewrites)
