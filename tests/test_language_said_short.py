@@ -55,7 +55,7 @@ def test_out_of_a_room_and_a_sentence_placing_its_order(text: str, rcl: list) ->
      ("walk out of the room and take the first left", [["exit_room"], ["count_left", 1]]),
      ("the second left - hold on, I mean the second right", [["count_right", 2]]),
      ("go into the first door on the left - no, hang on, not that one, the next one",
-      [["count_left", 2]]),
+      [["count_doors_left", 2]]),  # "the next one": the next door
      ("take the first right. No, not that one, the next one.", [["count_right", 2]])],
 )  # fmt: skip
 def test_out_by_the_door_behind_and_a_turn_out_of_the_door(text: str, rcl: list) -> None:

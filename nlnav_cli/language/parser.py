@@ -22,7 +22,12 @@ from dataclasses import replace
 from nlnav_cli.language.clauses.blocks import Sym, split_blocks_with_joins, symbolize
 from nlnav_cli.language.clauses.frames import Frame, block_frames
 from nlnav_cli.language.clauses.joins import PASS, continues_skip, merge_blocks
-from nlnav_cli.language.clauses.opening_kinds import furniture_named, furniture_passed, said_wide
+from nlnav_cli.language.clauses.opening_kinds import (
+    furniture_named,
+    furniture_passed,
+    opening_kind,
+    said_wide,
+)
 from nlnav_cli.language.discourse.answers import place_answer
 from nlnav_cli.language.discourse.asides import (
     SENTENCE_JOINS,
@@ -82,6 +87,7 @@ from nlnav_cli.language.discourse.roles import (
     is_courtesy,
     tidy_route,
 )
+from nlnav_cli.language.discourse.sightings import SIGHTED, rejects_mention, sights_another
 from nlnav_cli.language.discourse.summary import prefers_summary, route_versions
 from nlnav_cli.language.parse_result import (
     ParseResult,
@@ -228,9 +234,17 @@ def parse_tokens(
             got = [replace(f, action="note") for f in got]  # "..., across from a door on the right"
         elif got and join not in ("then", "and") and what_it_comes_after(block, got, frames):
             got = [replace(f, action="note") for f in got]  # "the corridor, after the 2nd door"
-        if not got and points_at_it(block, lex) and frames and frames[-1].action == "mention":
+        seen = frames[-1] if frames and frames[-1].action == "mention" else None
+        if seen is not None and rejects_mention(block):  # "a door on your left - not ours"
+            frames[-1] = replace(seen, action="skip", relative=True)
+            got = [Frame("note", words=tuple(s.text for s in block))]
+        elif frames and sights_another(block, got, frames):  # "... - not it. Then a door."
+            side = next(f.direction for f in reversed(frames) if f.action in SIGHTED)
+            got = [Frame("mention", side, 1, kind=opening_kind(block, lex), words=got[0].words)]
+        if points_at_it(block, lex) and frames and frames[-1].action == "mention":
             # "there's a door on your right. That's it.": the one just described
             frames[-1] = replace(frames[-1], action="count", count=None, relative=True)
+            got = [Frame("note", words=tuple(s.text for s in block))]  # "the one": no count
         wide_said = not got and bool(frames) and said_wide(block, lex)
         if wide_said:  # "then a big opening on the left, without door": that one is wide
             counts = [j for j, f in enumerate(frames) if f.action in DECISIONS | {"mention"}]

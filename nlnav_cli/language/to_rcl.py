@@ -430,6 +430,8 @@ def _count(route: _Route, f: Frame) -> None:
         kind = f.kind
         if kind is None and route.mentioned(side) and route.mentioned_kind == "door":
             kind = "door"  # "there are four doors on your left; you want the third one"
+        elif kind is None and f.relative and "one" in f.words and route.passed_doors_only():
+            kind = "door"  # "a door on your left - not that one; it's the next one": a door
         if f.kind == "wide" or f.kind == "hall" and route.passed_doors_only():
             # the openings passed are doors: the wide one is found by width, a hallway
             # (count_halls_*) counts hallways only

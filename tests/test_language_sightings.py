@@ -1,0 +1,41 @@
+"""Openings described one by one with a verdict on each; a list of passes that goes on.
+The sentences are our own."""
+
+from __future__ import annotations
+
+from nlnav_cli.language.clauses.blocks import Sym
+from nlnav_cli.language.discourse.sightings import rejects_mention
+from tests.parsed_text import rcl_of
+
+
+def _block(*words: str) -> list[Sym]:
+    return [Sym("FILL", None, w, k) for k, w in enumerate(words)]
+
+
+def test_refusals_of_the_opening_just_described() -> None:
+    assert rejects_mention(_block("that", "is", "not", "ours"))
+    assert rejects_mention(_block("not", "that", "one", "either"))
+    assert rejects_mention(_block("that", "is", "the", "wrong", "room"))
+    assert not rejects_mention(_block("that", "is", "the", "one"))
+    assert not rejects_mention(_block("not", "the", "kitchen"))  # no pointing word: a name
+
+
+def test_each_opening_described_and_refused_is_counted() -> None:
+    text = (
+        "Go up the corridor. On your right you'll see a wide opening - that's not it. "
+        "Then a door - not that one either. Then a plant. Then another door - that's it!"
+    )
+    assert rcl_of(text)[-1] == ["count_doors_right", 3]  # wide openings are rooms too
+
+
+def test_the_one_after_a_refused_door() -> None:
+    text = (
+        "You'll see a door on your right first, that's not ours, keep going. "
+        "Then there's another door on your right. That's the one!"
+    )
+    assert rcl_of(text)[-1] == ["count_doors_right", 2]
+
+
+def test_a_list_of_passes_goes_on_after_then() -> None:
+    text = "On your right you pass a wide opening and then one door. Take the next door, right"
+    assert rcl_of(text) == [["count_doors_right", 3]]
