@@ -39,3 +39,21 @@ def test_the_one_after_a_refused_door() -> None:
 def test_a_list_of_passes_goes_on_after_then() -> None:
     text = "On your right you pass a wide opening and then one door. Take the next door, right"
     assert rcl_of(text) == [["count_doors_right", 3]]
+
+
+def test_left_after_on_is_a_side_not_leaving() -> None:
+    assert rcl_of("up the hall first door on left thats it") == [["count_doors_left", 1]]
+    assert rcl_of("once you have left the room, turn right") == [["exit_room"], ["turn_right"]]
+
+
+def test_going_in_between_two_sayings_of_one_decision() -> None:
+    text = "down the corridor, the third one on the right, go in there. yes, third."
+    assert rcl_of(text) == [["count_right", 3]]
+
+
+def test_a_thing_passed_does_not_break_a_list_of_passes() -> None:
+    text = (
+        "On your left you'll pass two doors and two plants, and on your right the side "
+        "corridor. The door right after the second plant, on your left, is the office."
+    )
+    assert rcl_of(text) == [["count_doors_left", 3]]  # the corridor is passed, not taken

@@ -32,6 +32,7 @@ _BEFORE_NOUN |= {"your", "ur", "my", "our"}  # "the first door on your left is y
 _LEAVE_BEFORE = frozenset({"have", "has", "had", "you", "we", "i", "once", "after", "just"})
 _LEAVE_AFTER = frozenset({"the", "this", "that", "it", "room", "here", "there"})
 _TURNING = frozenset({"turn", "go", "take", "keep", "bear", "veer"})
+_SIDE_BEFORE = frozenset({"on", "to", "at", "your", "ur", "the", "my", "his", "her", "its"})
 _PRONOUNS = frozenset({"you", "we", "i", "please", ","})
 _ORDINAL_SUFFIX = ("st", "nd", "rd", "th")
 
@@ -155,6 +156,7 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             said_leave = tok.lemma == "leave" and tok.pos == "VERB"
             turning = prev is not None and prev.cls == "VERB" and prev.value in _TURNING
             turning = turning or prev is not None and prev.cls == "BEND"  # "where it turns left"
+            turning = turning or prev is not None and prev.text in _SIDE_BEFORE  # "on left that's"
             if not turning and (
                 (prev is not None and prev.text in _LEAVE_BEFORE) or said_leave and prev is not None
             ):  # "once you have left the room"; "turn left there" keeps its side

@@ -299,9 +299,12 @@ def _leading_after(blocks: Blocks) -> Blocks:
 
 
 def continues_skip(join: str, block: list[Sym], frames: list[Frame]) -> bool:
-    """ "pass the first door on the left and the first on the right": both are passed."""
-    if not frames or frames[-1].action != "skip" or join in (".", "!", "?", ";"):
+    """ "pass the first door on the left and the first on the right": both are passed (a
+    thing passed between, "and two benches", is no break in the list)."""
+    steps = [f for f in frames if not _a_thing_passed(f)]
+    if not steps or steps[-1].action != "skip" or join in (".", "!", "?", ";"):
         return False
+    frames = steps
     if join == "then" and not _another_one(block):
         return False  # "pass the first door, then take the next one": a new step
     if _NEGATION & set(frames[-1].words):
@@ -316,6 +319,14 @@ def continues_skip(join: str, block: list[Sym], frames: list[Frame]) -> bool:
     if join in (",", "and") and "OTHER" in classes and classes <= {"FILL", "OTHER"}:
         return True  # "pass the toilet, the pharmacy and ...": one more place passed
     return bool(classes & {"SIDE", "ENTR"})
+
+
+_VERDICT = frozenset({"it", "that", "this", "not", "no", "yes", "one", "is", "skip"})
+
+
+def _a_thing_passed(f: Frame) -> bool:
+    """A note that only names something passed ("and two benches"), no verdict on it."""
+    return f.action == "note" and f.kind is None and not _VERDICT & set(f.words)
 
 
 def _the_one_after(block: list[Sym], frames: list[Frame]) -> bool:

@@ -197,6 +197,9 @@ def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]
             continue  # "first on the left. Not the one on the right. First on the left."
         if f.action == "enter" and last is not None:
             continue  # "the last door on the left. Enter. Yes, the very last one."
+        entering = f.action == "count" and f.refers and f.count is None
+        if entering and last is not None and f.direction in (None, last[1].direction):
+            continue  # "the fourth one, go in there. Yeah, fourth.": into the one decided
         affirms = f.action == "turn" and f.bare and last is not None and where[k][1] != "then"
         if affirms and last[1].action in ("count", "last") and last[1].direction == f.direction:
             out[k] = replace(f, action="note")  # "first door on the right. Right side."
