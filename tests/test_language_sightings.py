@@ -57,3 +57,21 @@ def test_a_thing_passed_does_not_break_a_list_of_passes() -> None:
         "corridor. The door right after the second plant, on your left, is the office."
     )
     assert rcl_of(text) == [["count_doors_left", 3]]  # the corridor is passed, not taken
+
+
+def test_straight_away_says_how_near_not_a_drive() -> None:
+    assert rcl_of("the first door on your right, almost straight away") == [
+        ["count_doors_right", 1]
+    ]
+
+
+def test_another_door_near_the_end_is_one_more_of_the_list() -> None:
+    text = (
+        "Go up the hall. There's a door on your right first, ignore it. Near the end of the "
+        "hall there is another door on your right. That's the one."
+    )
+    assert rcl_of(text) == [["count_doors_right", 2]]
+
+
+def test_a_door_at_the_end_is_still_the_turn_there() -> None:
+    assert rcl_of("at the end there is a door on your left") == [["down_hall_turn", "left"]]

@@ -87,7 +87,12 @@ from nlnav_cli.language.discourse.roles import (
     is_courtesy,
     tidy_route,
 )
-from nlnav_cli.language.discourse.sightings import SIGHTED, rejects_mention, sights_another
+from nlnav_cli.language.discourse.sightings import (
+    SIGHTED,
+    another_near_the_end,
+    rejects_mention,
+    sights_another,
+)
 from nlnav_cli.language.discourse.summary import prefers_summary, route_versions
 from nlnav_cli.language.parse_result import (
     ParseResult,
@@ -238,6 +243,8 @@ def parse_tokens(
         if seen is not None and rejects_mention(block):  # "a door on your left - not ours"
             frames[-1] = replace(seen, action="skip", relative=True)
             got = [Frame("note", words=tuple(s.text for s in block))]
+        elif frames and another_near_the_end(block, got, frames):  # "... another door near"
+            got = [Frame("mention", got[0].direction, 1, kind="door", words=got[0].words)]
         elif frames and sights_another(block, got, frames):  # "... - not it. Then a door."
             side = next(f.direction for f in reversed(frames) if f.action in SIGHTED)
             got = [Frame("mention", side, 1, kind=opening_kind(block, lex), words=got[0].words)]

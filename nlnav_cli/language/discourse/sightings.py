@@ -44,3 +44,16 @@ def sights_another(block: list[Sym], got: list[Frame], frames: list[Frame]) -> b
     if len(said) != 2 or said[0].text not in _ANOTHER or said[1].cls != "ENTR":
         return False
     return not any(s.cls in _SAYS_MORE for s in block)
+
+
+def another_near_the_end(block: list[Sym], got: list[Frame], frames: list[Frame]) -> bool:
+    """ "Near the end of the hallway there is another door on your left": one more opening
+    of a list on that side (described or passed), placed near the end, not a turn there."""
+    if len(got) != 1 or got[0].action != "end_turn" or got[0].direction is None:
+        return False
+    if not any(s.text == "another" for s in block) or not any(s.cls == "ENTR" for s in block):
+        return False
+    steps = [f for f in frames if f.action != "note"]
+    return bool(steps) and any(
+        f.action in SIGHTED and f.direction == got[0].direction for f in steps[-3:]
+    )
