@@ -107,3 +107,15 @@ def test_a_number_without_a_clock_is_a_count() -> None:
 
 def test_a_time_is_no_bearing() -> None:
     assert words_of("the 10 o'clock meeting is starting") == "the 10 o'clock meeting is starting"
+
+
+def test_a_turn_to_the_bends_own_side_follows_the_bend() -> None:
+    text = "Go to the end, it turns left there, you turn left too. Then the first door, right."
+    assert rcl_of(text) == [["down_hall_turn", "left"], ["count_doors_right", 1]]
+
+
+def test_a_turn_after_a_bend_followed_somewhere_is_a_new_turn() -> None:
+    text = "follow the hall round the left bend to the end, then turn left"
+    assert rcl_of(text) == [["down_hall_turn", "left"], ["count_left", 1]]
+    text = "follow it round the right bend to its end. turn right."
+    assert rcl_of(text) == [["down_hall_turn", "right"], ["count_right", 1]]

@@ -173,15 +173,33 @@ def describes(block: list[Sym], got: list[Frame]) -> bool:
     return not any(s.cls in _DECIDING for s in block[2:])
 
 
-def turns_with_it(got: list[Frame]) -> bool:
-    """ "where the corridor turns, turn with it": a sideless turn right after a bend; and
-    "... it turns to the right. Go round": going round that bend, not turning around."""
+def turns_with_it(got: list[Frame], bend: Frame | None = None) -> bool:
+    """ "where the corridor turns, turn with it": a sideless turn right after a bend, or a
+    turn to the bend's own side ("it turns right, you turn right too": there is no other
+    way to turn there); and "... it turns to the right. Go round": going round that bend,
+    not turning around."""
     if all(f.problem == "missing_side" and f.action == "turn" for f in got):
+        return True
+    with_it = bend is not None and bend.direction is not None and len(got) == 1
+    with_it = with_it and not _A_NEW_TURN & set(got[0].words)  # "and left again": the next
+    with_it = with_it and not got[0].bare and not _leads_on(bend.words)  # "... to its end"
+    if with_it and got[0].action == "turn" and got[0].direction == bend.direction:
         return True
     going_round = len(got) == 1 and got[0].action == "turn_around"
     return going_round and set(got[0].words) <= _GOING_ROUND
 
 
+def _leads_on(words: tuple[str, ...]) -> bool:
+    """The bend is followed to somewhere ("round the left bend to the long hall", "... to
+    its end"): a turn said next is made there, a new one ("to the right" is only a side)."""
+    for k, w in enumerate(words):
+        nxt = words[k + 1 : k + 3]
+        if w in ("until", "till", "end") or w == "to" and nxt[-1:] not in (("left",), ("right",)):
+            return True
+    return False
+
+
+_A_NEW_TURN = frozenset({"again", "end", "corner", "then", "next", "there", "junction"})
 _GOING_ROUND = frozenset({"go", "come", "head", "keep", "on", "round", "around", "then", "and"})
 
 
