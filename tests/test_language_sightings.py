@@ -75,3 +75,9 @@ def test_another_door_near_the_end_is_one_more_of_the_list() -> None:
 
 def test_a_door_at_the_end_is_still_the_turn_there() -> None:
     assert rcl_of("at the end there is a door on your left") == [["down_hall_turn", "left"]]
+
+
+def test_it_is_a_describes_the_opening_just_chosen() -> None:
+    assert rcl_of("take the first opening on the left, it's a wide gap just ahead") == [
+        ["count_left", 1]
+    ]
