@@ -97,7 +97,10 @@ class OccupancyGrid:
         pad_b = math.ceil((ey0 - y0_m + m) / res) if y0_m < ey0 else 0
         pad_r = math.ceil((x1_m - ex1 + m) / res) if x1_m >= ex1 else 0
         pad_t = math.ceil((y1_m - ey1 + m) / res) if y1_m >= ey1 else 0
-        self.logodds = np.pad(self.logodds, ((pad_b, pad_t), (pad_l, pad_r)))
+        ny, nx = self.shape
+        grown = np.zeros((pad_b + ny + pad_t, pad_l + nx + pad_r), dtype=self.logodds.dtype)
+        grown[pad_b : pad_b + ny, pad_l : pad_l + nx] = self.logodds  # np.pad, without its cost
+        self.logodds = grown
         self.origin_x_m -= pad_l * res
         self.origin_y_m -= pad_b * res
 
@@ -122,49 +125,54 @@ class OccupancyGrid:
         range_max_m: float,
     ) -> None:
         """Add one scan taken from ``sensor`` (the lidar's pose in the map frame)."""
-        r_all = np.asarray(ranges_m, dtype=np.float64)
-        a_all = np.asarray(angles_rad, dtype=np.float64) + sensor.yaw_rad
-        hit = np.isfinite(r_all) & (r_all >= range_min_m) & (r_all < range_max_m)
-        if not hit.any():
-            return
-        clear = _no_return_clearance(r_all, hit, self.params.no_return_clear_m)
-        cos_all, sin_all = np.cos(a_all), np.sin(a_all)  # once for the hits and the rays
-        ex = sensor.x_m + r_all[hit] * cos_all[hit]
-        ey = sensor.y_m + r_all[hit] * sin_all[hit]
-        reach = max(float(r_all[hit].max()), float(clear.max())) + 0.1
-        self.ensure(sensor.x_m - reach, sensor.y_m - reach, sensor.x_m + reach, sensor.y_m + reach)
+        integrate_all(
+            (self,), sensor, ranges_m, angles_rad, range_min_m=range_min_m, range_max_m=range_max_m
+        )
+
+    def _add_sweep(self, sweep: Sweep) -> None:
+        """The cells this grid's free samples of ``sweep`` passed through become more likely
+        free, the cells its beams ended in more likely occupied."""
         res = self.resolution_m
-        ray = np.where(hit, r_all - 0.75 * res, clear)  # free length of every beam
-        use = ray > 0.0
-        ray, cos_a, sin_a = ray[use], cos_all[use], sin_all[use]
-        t = np.arange(0.0, float(ray.max()), res * self.params.free_step_cells)
-        # the samples t < ray of every beam, beam by beam: only those are computed
-        counts = np.searchsorted(t, ray, side="left")
-        beam = np.repeat(np.arange(ray.size), counts)
-        at = t[np.arange(beam.size) - np.repeat(np.cumsum(counts) - counts, counts)]
-        fx = sensor.x_m + at * cos_a[beam]
-        fy = sensor.y_m + at * sin_a[beam]
-        frow, fcol = self.to_cell(fx, fy)
-        hrow, hcol = self.to_cell(ex, ey)
+        s = sweep
+        self.ensure(s.x_m - s.reach_m, s.y_m - s.reach_m, s.x_m + s.reach_m, s.y_m + s.reach_m)
+        ray = np.where(s.hit, s.r - 0.75 * res, s.clear)  # free length of every beam
+        fx, fy = s.free_samples(res * self.params.free_step_cells, ray)
+        # Every sample and every return lies inside the grid (ensure), so its offset from the
+        # origin is positive: truncation is the floor of to_cell.
+        frow, fcol, hrow, hcol = (
+            self._index(a, o) for a, o in ((fy, self.origin_y_m), (fx, self.origin_x_m),
+                                          (s.ey, self.origin_y_m), (s.ex, self.origin_x_m))
+        )  # fmt: skip
         # work on the block the scan touched, not the whole (growing) map
-        r0 = min(int(frow.min(initial=hrow.min())), int(hrow.min()))
-        c0 = min(int(fcol.min(initial=hcol.min())), int(hcol.min()))
-        r1 = max(int(frow.max(initial=hrow.max())), int(hrow.max())) + 1
-        c1 = max(int(fcol.max(initial=hcol.max())), int(hcol.max())) + 1
+        lo, hi = np.minimum.reduce, np.maximum.reduce
+        r0 = min(int(lo(frow)), int(lo(hrow))) if frow.size else int(lo(hrow))
+        c0 = min(int(lo(fcol)), int(lo(hcol))) if fcol.size else int(lo(hcol))
+        r1 = (max(int(hi(frow)), int(hi(hrow))) if frow.size else int(hi(hrow))) + 1
+        c1 = (max(int(hi(fcol)), int(hi(hcol))) if fcol.size else int(hi(hcol))) + 1
         w = c1 - c0
-        size = (r1 - r0) * w
-        miss = np.zeros(size, dtype=bool)
-        miss[(frow - r0) * w + (fcol - c0)] = True
-        hits = np.zeros(size, dtype=bool)
-        hits[(hrow - r0) * w + (hcol - c0)] = True
-        miss &= ~hits
-        block = self.logodds[r0:r1, c0:c1]
-        flat = block.reshape(-1)  # a copy unless the block spans whole rows; written back below
-        flat[miss] += self.params.miss_logodds
-        flat[hits] += self.params.hit_logodds
+        # The change of every cell of the block: the miss where a beam passed, the hit where
+        # one ended (written last, so it wins), 0 elsewhere. Adding 0.0 leaves a cell as it
+        # was (log-odds are never -0.0: sums of non-zero steps from +0.0 round to +0.0).
+        delta = np.zeros((r1 - r0) * w, dtype=self.logodds.dtype)
+        base = r0 * w + c0
+        frow *= w
+        frow += fcol
+        frow -= base
+        delta[frow] = self.params.miss_logodds
+        hrow *= w
+        hrow += hcol
+        hrow -= base
+        delta[hrow] = self.params.hit_logodds
+        block = self.logodds[r0:r1, c0:c1]  # a view: written in place
+        block += delta.reshape(r1 - r0, w)
         c = self.params.clamp_logodds
-        np.clip(flat, -c, c, out=flat)
-        self.logodds[r0:r1, c0:c1] = flat.reshape(r1 - r0, w)
+        np.clip(block, -c, c, out=block)
+
+    def _index(self, coord: np.ndarray, origin: float) -> np.ndarray:
+        """Cell index along one axis of coordinates known to lie inside the grid."""
+        u = np.subtract(coord, origin)
+        u /= self.resolution_m
+        return u.astype(np.int64)
 
     # -- storage ------------------------------------------------------------
     def to_json(self) -> dict[str, Any]:
@@ -200,6 +208,75 @@ class OccupancyGrid:
         grid.logodds = q.astype(np.float32) / 16.0
         grid.origin_x_m, grid.origin_y_m = ox, oy
         return grid
+
+
+class Sweep:
+    """One scan's beams in the map frame, shared by every grid the scan is added to."""
+
+    def __init__(
+        self,
+        sensor: Pose2D,
+        ranges_m: np.ndarray,
+        angles_rad: np.ndarray,
+        *,
+        range_min_m: float,
+        range_max_m: float,
+        clear_m: float,
+    ) -> None:
+        r_all = np.asarray(ranges_m, dtype=np.float64)
+        a_all = np.asarray(angles_rad, dtype=np.float64) + sensor.yaw_rad
+        self.x_m, self.y_m = sensor.x_m, sensor.y_m
+        self.r = r_all
+        self.hit = np.isfinite(r_all) & (r_all >= range_min_m) & (r_all < range_max_m)
+        self.any_hit = bool(self.hit.any())
+        if not self.any_hit:
+            return
+        self.clear = _no_return_clearance(r_all, self.hit, clear_m)
+        self.clear_m = clear_m
+        self.cos, self.sin = np.cos(a_all), np.sin(a_all)  # once for the hits and the rays
+        r_hit = r_all[self.hit]
+        self.ex = sensor.x_m + r_hit * self.cos[self.hit]
+        self.ey = sensor.y_m + r_hit * self.sin[self.hit]
+        self.reach_m = max(float(r_hit.max()), float(self.clear.max())) + 0.1
+        self._along: dict[float, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+
+    def free_samples(self, step_m: float, ray_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(x, y) of the samples at 0, step, 2 step... short of each beam's ``ray_m`` (at
+        most its return or its clearance): made once per step, out to the longest beam
+        any grid can ask for, and shared by the grids."""
+        got = self._along.get(step_m)
+        if got is None:
+            t = np.arange(0.0, self.reach_m - 0.1, step_m)  # t[j] = j step, whatever the end
+            # sensor + t cos(a), beam by beam (rows) and sample by sample (columns)
+            fx = self.x_m + t[None, :] * self.cos[:, None]
+            fy = self.y_m + t[None, :] * self.sin[:, None]
+            got = self._along[step_m] = (t, fx, fy)
+        t, fx, fy = got
+        keep = t[None, :] < ray_m[:, None]  # the samples t < ray of every beam
+        return fx[keep], fy[keep]
+
+
+def integrate_all(
+    grids: tuple[OccupancyGrid, ...],
+    sensor: Pose2D,
+    ranges_m: np.ndarray,
+    angles_rad: np.ndarray,
+    *,
+    range_min_m: float,
+    range_max_m: float,
+) -> None:
+    """Add one scan taken from ``sensor`` to each grid (the beams' geometry computed once)."""
+    sweeps: dict[float, Sweep] = {}
+    for grid in grids:
+        clear_m = grid.params.no_return_clear_m
+        sweep = sweeps.get(clear_m)
+        if sweep is None:
+            sweep = sweeps[clear_m] = Sweep(
+                sensor, ranges_m, angles_rad, range_min_m=range_min_m,
+                range_max_m=range_max_m, clear_m=clear_m,
+            )  # fmt: skip
+        if sweep.any_hit:
+            grid._add_sweep(sweep)
 
 
 def _no_return_clearance(

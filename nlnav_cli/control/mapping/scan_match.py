@@ -11,6 +11,7 @@ says nothing, e.g. along a featureless corridor.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -64,16 +65,17 @@ def likelihood_field(grid: OccupancyGrid, centre: Pose2D, half_m: float, p: Matc
     n = int(math.ceil(2 * half_m / res))
     ny, nx = grid.shape
     r0, c0 = int(row0), int(col0)
-    occ = np.zeros((n, n), dtype=np.float32)
+    occ = np.zeros((n, n), dtype=bool)
     rs, re_ = max(r0, 0), min(r0 + n, ny)
     cs, ce = max(c0, 0), min(c0 + n, nx)
     if rs < re_ and cs < ce:
-        window = grid.logodds[rs:re_, cs:ce] > grid.params.occupied_logodds
-        occ[rs - r0 : re_ - r0, cs - c0 : ce - c0] = window
-    count = int(occ.sum())
-    k = np.arange(1, p.field_radius_cells + 1)
-    w = np.exp(-((k * res) ** 2) / (2 * p.sigma_m**2)).astype(np.float32)
-    f = np.zeros_like(occ)
+        np.greater(
+            grid.logodds[rs:re_, cs:ce],
+            grid.params.occupied_logodds,
+            out=occ[rs - r0 : re_ - r0, cs - c0 : ce - c0],
+        )
+    count = int(np.count_nonzero(occ))
+    f = np.zeros((n, n), dtype=np.float32)
     rows, cols = np.flatnonzero(occ.any(axis=1)), np.flatnonzero(occ.any(axis=0))
     if rows.size:
         # the field is zero farther than the radius from every occupied cell: work on the
@@ -81,43 +83,177 @@ def likelihood_field(grid: OccupancyGrid, centre: Pose2D, half_m: float, p: Matc
         rad = p.field_radius_cells
         ra, rb = max(int(rows[0]) - rad, 0), min(int(rows[-1]) + rad + 1, n)
         ca, cb = max(int(cols[0]) - rad, 0), min(int(cols[-1]) + rad + 1, n)
-        box = occ[ra:rb, ca:cb]
-        g = box.copy()
-        for i, wi in zip(k, w, strict=True):  # separable weighted max along columns, then rows
-            np.maximum(g[:, i:], box[:, :-i] * wi, out=g[:, i:])
-            np.maximum(g[:, :-i], box[:, i:] * wi, out=g[:, :-i])
-        fb = g.copy()
-        for i, wi in zip(k, w, strict=True):
-            np.maximum(fb[i:, :], g[:-i, :] * wi, out=fb[i:, :])
-            np.maximum(fb[:-i, :], g[i:, :] * wi, out=fb[:-i, :])
-        f[ra:rb, ca:cb] = fb
+        table = _square_table(res, p.sigma_m, rad)
+        if table is not None:
+            sums = _nearest_square(occ[ra:rb, ca:cb], rad)
+            f[ra:rb, ca:cb] = table.take(sums.astype(np.intp))
+        else:
+            f[ra:rb, ca:cb] = _weighted_max(occ[ra:rb, ca:cb], _weights(res, p.sigma_m, rad))
     x0 = grid.origin_x_m + c0 * res
     y0 = grid.origin_y_m + r0 * res
     return Field(f, x0, y0, res, count)
 
 
+def _weights(res: float, sigma_m: float, rad: int) -> np.ndarray:
+    """The field at 1..rad cells from an occupied cell, along a row or a column (float32)."""
+    k = np.arange(1, rad + 1)
+    return np.exp(-((k * res) ** 2) / (2 * sigma_m**2)).astype(np.float32)
+
+
+def _weighted_max(occ: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """The field by definition: the weighted max over the neighbours within the radius along
+    the columns, then along the rows (float32; a cell at (i, j) from an occupied one gets
+    w[j] * w[i], with w[0] = 1)."""
+    box = occ.astype(np.float32)
+    g = box.copy()
+    for i, wi in enumerate(w, start=1):  # separable weighted max along columns, then rows
+        np.maximum(g[:, i:], box[:, :-i] * wi, out=g[:, i:])
+        np.maximum(g[:, :-i], box[:, i:] * wi, out=g[:, :-i])
+    fb = g.copy()
+    for i, wi in enumerate(w, start=1):
+        np.maximum(fb[i:, :], g[:-i, :] * wi, out=fb[i:, :])
+        np.maximum(fb[:-i, :], g[i:, :] * wi, out=fb[:-i, :])
+    return fb
+
+
+@functools.lru_cache(maxsize=16)
+def _square_table(res: float, sigma_m: float, rad: int) -> np.ndarray | None:
+    """What _weighted_max gives a cell whose nearest occupied cell, by i^2 + j^2, is at
+    (i, j) cells: table[i^2 + j^2] (float32), 0 from 3 rad^2 + 1 on (none in reach).
+
+    None when that is not a function of i^2 + j^2 alone, decreasing (float32 rounding could
+    make two offsets with the same sum differ, or break the order): then the field is
+    computed by definition. For the parameters in use it is, which this checks once."""
+    if 3 * rad * rad + 1 > 255 - rad * rad:  # the sums must fit uint8 (_nearest_square)
+        return None
+    w = _weights(res, sigma_m, rad)
+    w0 = np.concatenate((np.ones(1, dtype=np.float32), w))
+    got: dict[int, float] = {}
+    for i in range(rad + 1):
+        for j in range(rad + 1):
+            # the two passes: g = w0[j] (1 on the cell itself), then g * w[i] for i > 0
+            v = float(w0[j] if i == 0 else np.float32(w0[j] * w0[i]))
+            s = i * i + j * j
+            if got.setdefault(s, v) != v:
+                return None
+    sums = sorted(got)
+    if any(got[a] <= got[b] for a, b in zip(sums, sums[1:], strict=False)):
+        return None
+    table = np.zeros(256, dtype=np.float32)
+    for s, v in got.items():
+        table[s] = v
+    table.setflags(write=False)
+    return table
+
+
+def _nearest_square(occ: np.ndarray, rad: int) -> np.ndarray:
+    """min(i^2 + j^2) over the occupied cells within rad rows (i) and rad columns (j) of each
+    cell, as uint8; 3 rad^2 + 1 or more where there is none. Separable: the nearest along
+    the row first (j^2), then i^2 + that, minimised along the column.
+
+    The rows are laid end to end with rad cells of "none" after each, so every shift is one
+    operation on a contiguous array (a shift by up to rad cells reads the padding, never
+    the next row): four times faster than the same shifts on 2-D slices."""
+    h, w = occ.shape
+    stride = w + rad
+    none = np.uint8(3 * rad * rad + 1)
+    start = np.full((h, stride), none, dtype=np.uint8)
+    np.multiply(~occ, none, out=start[:, :w])
+    a = start.reshape(-1)
+    e = a.copy()
+    tmp = np.empty_like(a)
+    for j in range(1, rad + 1):
+        jj = np.uint8(j * j)
+        np.add(a[:-j], jj, out=tmp[:-j])
+        np.minimum(e[j:], tmp[:-j], out=e[j:])
+        np.add(a[j:], jj, out=tmp[:-j])
+        np.minimum(e[:-j], tmp[:-j], out=e[:-j])
+    s = e.copy()
+    for i in range(1, rad + 1):
+        ii, k = np.uint8(i * i), i * stride
+        if k >= s.size:
+            break
+        np.add(e[:-k], ii, out=tmp[:-k])
+        np.minimum(s[k:], tmp[:-k], out=s[k:])
+        np.add(e[k:], ii, out=tmp[:-k])
+        np.minimum(s[:-k], tmp[:-k], out=s[:-k])
+    return s.reshape(h, stride)[:, :w]
+
+
+def _nearest(coord: np.ndarray, origin: float, res: float, n: int) -> np.ndarray:
+    """Index along one axis of the cell under each coordinate, clamped to the field."""
+    u = np.subtract(coord, origin)
+    u /= res
+    i = u.astype(np.int64)
+    np.maximum(i, 0, out=i)
+    np.minimum(i, n - 1, out=i)
+    return i
+
+
+def _between(coord: np.ndarray, origin: float, res: float, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Along one axis: the index of the cell centre at or before each coordinate, and the
+    fraction of the way to the next one (clamped so both cells lie in the field)."""
+    u = np.subtract(coord, origin)
+    u /= res
+    u -= 0.5
+    np.maximum(u, 0.0, out=u)
+    np.minimum(u, n - 1.001, out=u)
+    i = u.astype(np.int64)
+    return i, np.subtract(u, i, out=u)
+
+
 def _lookup(field: Field, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """The value of the cell under each point (clamped to the field's edge)."""
     n_r, n_c = field.values.shape
-    # np.minimum(np.maximum()) is np.clip without its Python wrapper (thousands of calls a run)
-    c = np.minimum(np.maximum(((x - field.x0_m) / field.resolution_m).astype(np.int64), 0), n_c - 1)
-    r = np.minimum(np.maximum(((y - field.y0_m) / field.resolution_m).astype(np.int64), 0), n_r - 1)
-    return field.values[r, c]
+    res = field.resolution_m
+    r = _nearest(y, field.y0_m, res, n_r)
+    r *= n_c
+    r += _nearest(x, field.x0_m, res, n_c)
+    return field.values.reshape(-1)[r]  # one gather by flat index
+
+
+def _blend(m: np.ndarray, i00: np.ndarray, n_c: int, fu: np.ndarray, fv: np.ndarray) -> np.ndarray:
+    """(1 - fv) * ((1 - fu) * m00 + fu * m01) + fv * ((1 - fu) * m10 + fu * m11) with the
+    corners m00 = m[i00], m01 = m[i00 + 1], m10 = m[i00 + n_c], m11 = m[i00 + n_c + 1]: the
+    same operations on the same values, in few temporaries (fu and fv may broadcast)."""
+    gu = np.subtract(1.0, fu)
+    i10 = i00 + n_c
+    top = np.multiply(gu, m[i00])
+    i00 += 1
+    top += np.multiply(fu, m[i00])
+    bottom = np.multiply(gu, m[i10])
+    i10 += 1
+    bottom += np.multiply(fu, m[i10])
+    top *= np.subtract(1.0, fv)
+    bottom *= fv
+    top += bottom
+    return top
 
 
 def _bilinear(field: Field, x: np.ndarray, y: np.ndarray) -> np.ndarray:
     """The field's value, interpolated between cell centres."""
-    res = field.resolution_m
     n_r, n_c = field.values.shape
-    u = np.minimum(np.maximum((x - field.x0_m) / res - 0.5, 0.0), n_c - 1.001)
-    v = np.minimum(np.maximum((y - field.y0_m) / res - 0.5, 0.0), n_r - 1.001)
-    c, r = u.astype(np.int64), v.astype(np.int64)
-    fu, fv = u - c, v - r
-    # the four corners by flat index into the C-ordered values: one gather each
-    m = field.values.reshape(-1)
-    i00 = r * n_c + c
-    i10 = i00 + n_c
-    m00, m01, m10, m11 = m[i00], m[i00 + 1], m[i10], m[i10 + 1]
-    return (1 - fv) * ((1 - fu) * m00 + fu * m01) + fv * ((1 - fu) * m10 + fu * m11)
+    res = field.resolution_m
+    c, fu = _between(x, field.x0_m, res, n_c)
+    r, fv = _between(y, field.y0_m, res, n_r)
+    r *= n_c
+    r += c
+    return _blend(field.values.reshape(-1), r, n_c, fu, fv)
+
+
+@functools.lru_cache(maxsize=64)
+def _candidates(
+    half_xy: float, step_xy: float, half_yaw: float, step_yaw: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Yaw steps, the offsets along one axis, and the (x, y) offsets of the square of
+    candidates as np.meshgrid gives them, flattened: the same for every keyframe, so made
+    once. Read-only."""
+    yaws = np.arange(-half_yaw, half_yaw + 1e-9, step_yaw)
+    offs = np.arange(-half_xy, half_xy + 1e-9, step_xy)
+    ox, oy = (a.reshape(-1) for a in np.meshgrid(offs, offs))
+    for a in (yaws, offs, ox, oy):
+        a.setflags(write=False)
+    return yaws, offs, ox, oy
 
 
 def _search(
@@ -133,22 +269,42 @@ def _search(
     smooth: bool,
     p: MatchParams,
 ) -> tuple[float, float, float]:
-    """Best pose on a grid of candidates around ``centre`` (mean field minus the prior)."""
-    yaws = centre[2] + np.arange(-half_yaw, half_yaw + 1e-9, step_yaw)
-    offs = np.arange(-half_xy, half_xy + 1e-9, step_xy)
-    dx, dy = (a.reshape(-1) + c for a, c in zip(np.meshgrid(offs, offs), centre[:2], strict=True))
+    """Best pose on a grid of candidates around ``centre`` (mean field minus the prior).
+
+    Candidate (yaw, i, j) puts point k at x = centre_x + offs[j] + (rotated point k)_x and
+    y = centre_y + offs[i] + (rotated point k)_y: x does not depend on i, nor y on j, so
+    each axis's cell index (and fraction) is worked out once per (yaw, offset, point) and
+    only the gathers run over every (yaw, i, j, point)."""
+    steps, offs, ox, oy = _candidates(half_xy, step_xy, half_yaw, step_yaw)
+    yaws = centre[2] + steps
     ct, st = np.cos(yaws)[:, None], np.sin(yaws)[:, None]
-    wx = dx[None, :, None] + (ct * sx - st * sy)[:, None, :]  # (n_yaw, n_xy, n)
-    wy = dy[None, :, None] + (st * sx + ct * sy)[:, None, :]
-    val = _bilinear(field, wx, wy) if smooth else _lookup(field, wx, wy)
+    wx = (offs + centre[0])[None, :, None] + (ct * sx - st * sy)[:, None, :]  # (yaw, j, k)
+    wy = (offs + centre[1])[None, :, None] + (st * sx + ct * sy)[:, None, :]  # (yaw, i, k)
+    n_yaw, n_off, n = wx.shape
+    n_r, n_c = field.values.shape
+    res = field.resolution_m
+    m = field.values.reshape(-1)
+    if smooth:
+        c, fu = _between(wx, field.x0_m, res, n_c)
+        r, fv = _between(wy, field.y0_m, res, n_r)
+        r *= n_c
+        i00 = r[:, :, None, :] + c[:, None, :, :]  # (yaw, i, j, k)
+        val = _blend(m, i00, n_c, fu[:, None, :, :], fv[:, :, None, :])
+    else:
+        r = _nearest(wy, field.y0_m, res, n_r)
+        r *= n_c
+        val = m[r[:, :, None, :] + _nearest(wx, field.x0_m, res, n_c)[:, None, :, :]]
+    val = val.reshape(n_yaw, n_off * n_off, n)  # candidate i * n_off + j, as meshgrid's order
+    dx, dy = ox + centre[0], oy + centre[1]
     ex, ey = dx - predicted.x_m, dy - predicted.y_m
-    eyaw = np.array([wrap_angle(a - predicted.yaw_rad) for a in yaws])
+    eyaw = np.array([wrap_angle(a - predicted.yaw_rad) for a in yaws.tolist()])
     prior = 0.5 * (
         (ex**2 + ey**2)[None, :] / p.prior_xy_m**2 + (eyaw[:, None] / p.prior_yaw_rad) ** 2
     )
-    i_yaw, i_xy = np.unravel_index(
-        np.argmax(val.mean(axis=2) - p.prior_weight * prior), prior.shape
-    )
+    # val.mean(axis=2), as numpy's mean computes it, without its Python wrapper
+    mean = np.add.reduce(val, axis=2)
+    np.true_divide(mean, np.intp(n), out=mean, casting="unsafe")
+    i_yaw, i_xy = np.unravel_index(np.argmax(mean - p.prior_weight * prior), prior.shape)
     return float(dx[i_xy]), float(dy[i_xy]), float(yaws[i_yaw])
 
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from nlnav_cli.control.mapping.grid import GridParams, OccupancyGrid
+from nlnav_cli.control.mapping.grid import GridParams, OccupancyGrid, integrate_all
 from nlnav_cli.control.mapping.scan_match import Field, MatchParams, likelihood_field, match_scan
 from nlnav_cli.sim.interfaces import Odometry, Pose2D, RobotLimits, Scan, wrap_angle
 
@@ -154,10 +154,10 @@ class MappingTracker:
                 self._correction = compose(result.pose, inverse(odom))
                 predicted = result.pose
         sensor = compose(predicted, self._lidar)
-        for g in (self.grid, self._match_grid):
-            g.integrate(
-                sensor, ranges, angles, range_min_m=scan.range_min_m, range_max_m=scan.range_max_m
-            )
+        integrate_all(
+            (self.grid, self._match_grid), sensor, ranges, angles,
+            range_min_m=scan.range_min_m, range_max_m=scan.range_max_m,
+        )  # fmt: skip
         self._key_odom = odom
         self._key_stamp = scan.stamp_s
         self._keyframes += 1
