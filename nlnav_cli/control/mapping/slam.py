@@ -77,6 +77,7 @@ class MappingTracker:
         self._lidar = Pose2D(limits.lidar_offset_x_m, limits.lidar_offset_y_m, 0.0)
         self._correction = Pose2D(0.0, 0.0, 0.0)  # map <- odometry
         self._odom = Pose2D(0.0, 0.0, 0.0)
+        self._pose = compose(self._correction, self._odom)
         self._history: deque[tuple[float, Pose2D]] = deque(maxlen=64)
         self._last_scan_stamp = -math.inf
         self._key_odom: Pose2D | None = None
@@ -91,7 +92,9 @@ class MappingTracker:
     # -- Tracker protocol -------------------------------------------------------
     @property
     def pose(self) -> Pose2D:
-        return compose(self._correction, self._odom)
+        # correction * odometry, made by observe (the only place either changes), once a
+        # control step: the driver reads it several times a step
+        return self._pose
 
     def observe(self, odom: Odometry, scan: Scan | None) -> None:
         self._odom = odom.pose
@@ -99,7 +102,7 @@ class MappingTracker:
         if scan is not None and scan.stamp_s > self._last_scan_stamp:
             self._last_scan_stamp = scan.stamp_s
             self._on_scan(scan)
-        p = self.pose
+        self._pose = p = compose(self._correction, self._odom)
         tx, ty = self.trail[-1]
         if math.hypot(p.x_m - tx, p.y_m - ty) >= self.params.trail_step_m:
             self.trail.append((p.x_m, p.y_m))
