@@ -33,6 +33,7 @@ class NamingWords:
     memory_verbs: frozenset[str]
     memory_objects: frozenset[str]
     memory_fillers: frozenset[str]
+    memory_leads: frozenset[str]  # "make a note of it": before a memory verb said as a noun
     subjects: frozenset[str]
     states: frozenset[str]
     lead: frozenset[str]
@@ -47,6 +48,7 @@ class NamingWords:
     places_by: frozenset[str]
     framing_ends: frozenset[str]
     lead_phrases: frozenset[str]
+    time_after: frozenset[str]  # "you're in the den at the moment": when, not the name
 
 
 @dataclass(frozen=True)

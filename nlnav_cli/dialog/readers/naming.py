@@ -72,11 +72,73 @@ def _name(rest: list[Sym], lex: Lexicon, nw: NamingWords, explicit: bool) -> str
     """The name in ``rest``; ``explicit``: a naming verb says a name comes, any words."""
     if not rest or rest[0].text in nw.not_a_name:
         return None
+    rest = _without_time(rest, nw)  # "the den at the moment": when it is so, not the name
     name = place_name(rest, lex, lex.place_nouns, any_tag=explicit)  # "this is weird": none
+    if name is None:
+        name = _ranked_name(rest, lex)  # "the second bedroom": an ordinal in a name
     if name is None and explicit:
         words = [s.text for s in rest if s.text not in ("the", "a", "an", "as")]
         name = " ".join(words) if 0 < len(words) <= 4 else None
     return None if name == "start" else name
+
+
+_TIME_MAX = 3  # "at the moment", "for the moment"
+
+
+def _without_time(rest: list[Sym], nw: NamingWords) -> list[Sym]:
+    """The name's words without a phrase of when after them: "you're in the den right
+    now", "you are in the lab at the moment", "ur in the kids room rn"."""
+    said = [s.text for s in rest]
+    for n in range(_TIME_MAX, 0, -1):
+        if len(said) > n and " ".join(said[-n:]) in nw.time_after:
+            return rest[:-n]
+    return rest
+
+
+_RANK_BLOCKERS = frozenset(
+    {"SIDE", "NEXT", "LAST", "END", "CARD", "NUM", "MULT", "VERB", "DIR", "UNIT", "BADNUM"}
+)
+
+
+def _ranked_name(rest: list[Sym], lex: Lexicon) -> str | None:
+    """ "the second bedroom", "the first aid room": an ordinal that leads a noun no
+    opening is (not "the second door") and says no side or count is part of the name."""
+    if any(s.cls in _RANK_BLOCKERS for s in rest):
+        return None
+    ranked = [k for k, s in enumerate(rest) if s.cls == "ORD"]
+    if not ranked:
+        return None
+    for k in ranked:
+        nxt = rest[k + 1] if k + 1 < len(rest) else None
+        if nxt is None or not (nxt.cls == "OTHER" and nxt.value in ("NOUN", "PROPN")):
+            return None
+    plain = [Sym("OTHER", "ADJ", s.text, s.index) if s.cls == "ORD" else s for s in rest]
+    return place_name(plain, lex, lex.place_nouns)
+
+
+def _you_are_in(clause: list[Sym], nw: NamingWords) -> int | None:
+    """ "the room you're in is the den", "the gallery you are standing in is ...": the
+    place said as the one the robot is in, then a link; where the link starts, else None."""
+    words = [s.text for s in clause]
+    k = 1 if words[:1] and (words[0] in nw.whose or words[0] in nw.pointers) else 0
+    j = k
+    while j < len(clause) and j - k < 3 and (
+        clause[j].cls in ("ENTR", "PATH")
+        or (clause[j].cls == "OTHER" and clause[j].value in ("NOUN", "ADJ"))
+        or words[j] in nw.pointed_kinds
+    ):
+        j += 1
+    if j == k or words[j : j + 2] not in (["you", "are"], ["we", "are"]):
+        return None
+    j += 2
+    if j < len(clause) and clause[j].cls in ("OTHER", "VERB") and words[j] not in _IN:
+        j += 1  # "standing", "sitting"
+    if j + 1 < len(words) and words[j] in _IN and words[j + 1] in nw.links:
+        return j + 1
+    return None
+
+
+_IN = frozenset({"in", "at", "inside"})
 
 
 def _pointed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
@@ -84,21 +146,28 @@ def _pointed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
     the storage room", "this place I call the corner", "you are in the office"."""
     words = [s.text for s in clause]
     k = 0
-    if words[:1] == ["this'll"]:
+    room_in = _you_are_in(clause, nw)
+    if room_in is not None:
+        k = room_in  # "the room you're in is the den"
+    elif words[:1] == ["this'll"]:
         k = 1
     elif words[:1] and words[0] in nw.pointers:
         k = 1
-        if _kind_said(clause, k, nw, nw.links | nw.places_by | {"the"}):
+        if _kind_said(clause, k, nw, nw.links | nw.places_by | nw.name_participles | {"the"}):
             k += 1  # "this room", "this one", "this compartment is"
             k = _past_where(clause, k, nw)  # "this spot by the front door is"
         for j in (k, k + 1):  # "this place I call the corner", "this nook we call the den"
             if words[j : j + 2] in (["i", "call"], ["we", "call"]):
                 return _name(clause[j + 2 :], lex, nw, True)
-    elif words[:2] in (["you", "are"], ["we", "are"]):
-        k = 2
-        if k < len(words) and words[k] == "now":
-            k += 1
-        if k < len(words) and words[k] in ("in", "at", "inside"):
+    elif words[:2] in (["you", "are"], ["we", "are"]) or (
+        words[:1] == ["your"] and words[1:2] and words[1] in _IN
+    ):  # "your in the den": "you're" typed as "your" (no owner is followed by "in")
+        k = 1 if words[0] == "your" else 2
+        while k < len(words) and (
+            words[k] == "now" or (clause[k].cls == "OTHER" and clause[k].value == "ADV")
+        ):
+            k += 1  # "you are presently in", "you're currently in"
+        if k < len(words) and words[k] in _IN:
             return _name(clause[k + 1 :], lex, nw, False)
         return None
     elif words[:1] == ["is"]:  # "Is library.", not "is the cat asleep"
@@ -111,7 +180,8 @@ def _pointed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
         words[k] in nw.links or (linked and words[k : k + 2] == ["to", "be"])
     ):
         k, linked = k + 1, True
-    if linked and k < len(words) and words[k] in nw.name_participles:
+    if (linked or k > 1) and k < len(words) and words[k] in nw.name_participles:
+        # "is to be known as", or a kind said and its "'s" dropped: "this stop's called"
         k += 2 if words[k + 1 : k + 2] == ["as"] else 1  # "is to be known as the chambers"
         return _name(clause[k:], lex, nw, True)
     if not linked and words[k : k + 1] != ["the"]:
@@ -266,9 +336,47 @@ def _owner_named(name: str, after: list[Sym], nw: NamingWords) -> bool:
     )
 
 
+def _verb_alone(body: list[Sym], nw: NamingWords) -> bool:
+    """ "name", "label this room", "call this one": a naming verb and what it names, with
+    the name in the clause after it ("label this room: lab 1")."""
+    k = 0
+    while k < len(body) - 1 and body[k].text in nw.asks:
+        k += 1
+    if k >= len(body) or body[k].text not in nw.naming_verbs:
+        return False
+    k += 1
+    if k < len(body) and body[k].text in nw.pointers:
+        k += 1
+        if k < len(body) and (body[k].cls in ("ENTR", "PATH") or body[k].text in nw.pointed_kinds):
+            k += 1
+    return k == len(body)
+
+
+_HERE = frozenset({"this", "here", "it"})
+
+
+def _points_back(body: list[Sym], nw: NamingWords) -> bool:
+    """ "that's this one", "this is it", "that's the one", "this is here": a clause that
+    points at the place here and names nothing, beside a name said alone."""
+    said = [s.text for s in body]
+    if len(said) < 3 or said[0] not in nw.pointers or said[1] not in nw.links:
+        return False
+    rest = said[2:]
+    while rest and rest[0] in nw.links:
+        rest = rest[1:]
+    if rest[:1] == ["the"] and rest[1:] == ["one"]:
+        return True
+    return bool(rest) and rest[0] in _HERE and all(w in nw.pointed_kinds for w in rest[1:])
+
+
 def _is_memory_request(clause: list[Sym], nw: NamingWords) -> bool:
     """ "remember.", "remember it please", "commit it to memory", "store this name"."""
     words = [s.text for s in clause if s.text not in nw.memory_fillers]
+    for n in (2, 1):  # "make a note of it": the verb said as a noun
+        if len(words) > n and " ".join(words[:n]) in nw.memory_leads:
+            if words[n] in nw.memory_verbs:
+                words = words[n:]
+            break
     if not words or words[0] not in nw.memory_verbs:
         return False
     return set(words[1:]) <= nw.memory_objects
@@ -284,12 +392,16 @@ def _names_in(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> tuple[str, 
     first clause that names (asides before it: "oops, I mixed it up: this room is ..."),
     then ", the bedroom" clauses after it, the same place in other words."""
     clauses = split_clauses(sentence)
-    if len(clauses) >= 2 and [s.text for s in _lead_off(clauses[0], lex, nw)] in (
-        ["name"],
-        ["name", "this"],
-    ):  # "name: server room", "name this: design room"
+    if len(clauses) >= 2 and _verb_alone(_lead_off(clauses[0], lex, nw), nw):
+        # "name: server room", "name this: design room", "label this room: lab 1"
         named = _name(clauses[1], lex, nw, True)
         return (named,) if named else None
+    back = [k for k, c in enumerate(clauses) if _points_back(_lead_off(c, lex, nw), nw)]
+    if len(clauses) == 2 and len(back) == 1:  # "the den, that's this one"
+        body = _lead_off(clauses[1 - back[0]], lex, nw)
+        alone = 0 < len(body) <= 4 and not says_a_step(body)
+        named = place_name(body, lex, lex.place_nouns) if alone else None
+        return (named,) if named and named != "start" else None
     for k, clause in enumerate(clauses):
         body = _lead_off(clause, lex, nw)
         if not body:
