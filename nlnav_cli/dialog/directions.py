@@ -93,6 +93,12 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
             way = parse(located[1], known_places=kb.names())
             if way.rcl and way.understood and not way.unknown:
                 parsed, text = way, located[1]
+        if not counted and a_place(located[0], lex) and resolve(located[0]) is None:
+            # "she's in the den, <the way>": if the way fails and the person then names
+            # the den where the robot is, she is remembered there too (_with_saves)
+            seen = session.found_at.setdefault(located[0], [])
+            if person not in seen:
+                seen.append(person)
     elif person is not None and located is not None and a_place(located[0], lex):
         # "She is sitting in the puja room.", "The navigator is in the torpedo room.": only
         # where the person asked about is, however it is said; the short answer's own

@@ -52,10 +52,35 @@ def described(
     k = _past_doing(syms, k, pw)
     if k >= len(words) or words[k] not in pw.at or k + 1 >= len(words):
         return None
-    where = [w for w in words[k + 1 :] if w not in (",", ":")]
+    where = words[k + 1 :]
+    cut = next((j for j, w in enumerate(where) if w in (",", ":")), None)
+    if (
+        cut is not None
+        and _a_way(where[cut + 1 :], lex, _STEPS)
+        and not _a_way(where[:cut], lex, _MOVES)  # "the back office" is said with no verb
+    ):
+        # "she's in the den, out the door and left": the way follows where she is
+        said = " ".join(where[cut + 1 :])
+        rest = f"{said}. {rest}" if rest.strip() else said
+        where = where[:cut]
+    where = [w for w in where if w not in (",", ":")]
     while where and where[0] == "the":
         where = where[1:]  # "in a meeting" keeps its article: no place's name
     return (" ".join(where), rest) if where else None
+
+
+_STEPS = frozenset({"VERB", "SIDE", "DIR"})
+_MOVES = frozenset({"VERB", "SIDE"})
+
+
+def _a_way(words: list[str], lex: Lexicon, steps: frozenset[str]) -> bool:
+    """Words that hold a step (a movement, a side, a direction): after a comma, the way
+    there, not more of where the person is ("in the den, the one by the stairs"); before
+    it, a place said by the way to it ("the room you get to if you go left")."""
+    if not words:
+        return False
+    syms = symbolize(analyse(tuple(words)), lex)
+    return any(s.cls in steps for s in syms)
 
 
 def _past_lead(words: list[str], lex: Lexicon, pw: PersonWords) -> list[str]:
