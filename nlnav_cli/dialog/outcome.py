@@ -86,11 +86,12 @@ def after_run(
     text: str = "",
 ) -> dict[str, Any]:
     """Word the outcome and settle the pending question; ``text`` is what the person typed."""
+    before = session.pending
     if result.cancelled:
         session.pending = AwaitingPlace(place) if place else None
         return {"reply": say("chat.stopped"), "question": None}
     if result.status is not RobotState.READY or result.failure is not None:
-        session.pending = AwaitingPlace(place) if place else None
+        session.pending = AwaitingPlace(place, lost=True) if place else None
         where = say("chat.where_next")
         why = _failure_text(session, result.failure, text)
         return {"reply": f"{why} {where}", "question": where}
@@ -109,7 +110,11 @@ def after_run(
         parts.append(say("robot.stopped"))
     question = None
     if place is not None and not answered and result.saved:
-        # Another place was named while the question waited: that place is saved; ask again.
-        question = say("chat.ask_how")
-        parts += [say("chat.still_asking", place=session.place_phrase(place)), question]
+        # Another place was named while the question waited: that place is saved; ask
+        # again, unless the robot was lost and naming where it is answered "Where should
+        # I go from here?" (then it only says what it still does not know)
+        parts.append(say("chat.still_asking", place=session.place_phrase(place)))
+        if not (isinstance(before, AwaitingPlace) and before.lost):
+            question = say("chat.ask_how")
+            parts.append(question)
     return {"reply": " ".join(parts) or say("chat.done"), "question": question}

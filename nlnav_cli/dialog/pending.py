@@ -15,6 +15,9 @@ class AwaitingPlace:
     """
 
     place: str
+    # the way there failed and the robot asked "Where should I go from here?": naming the
+    # place it is in answers that, so the place question is not asked again with it
+    lost: bool = False
 
 
 @dataclass(frozen=True)
