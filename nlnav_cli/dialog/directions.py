@@ -24,7 +24,12 @@ from nlnav_cli.dialog.readers.asides import (
 )
 from nlnav_cli.dialog.readers.chat import is_remark, is_thanks
 from nlnav_cli.dialog.readers.errands import errand_line, visit_line
-from nlnav_cli.dialog.readers.going import going_sentence, going_to, without_statements
+from nlnav_cli.dialog.readers.going import (
+    going_sentence,
+    going_to,
+    without_reasons,
+    without_statements,
+)
 from nlnav_cli.dialog.readers.naming import is_closing, is_route_free, naming_of, taken_back_of
 from nlnav_cli.dialog.readers.persons import (
     a_place,
@@ -146,6 +151,12 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         )
     ) is not None:  # "back to the lab, I left my keys there": no "left" to take
         parsed = stated
+    elif (
+        why := without_reasons(
+            text, parsed, lex, words.going, resolve, lambda s: parse(s, known_places=kb.names())
+        )
+    ) is not None:  # "back to my room before the landlord sees you": no "before" to ask
+        parsed = why
     elif not any(c.name == "go_to_location" and resolve(str(c.arg)) for c in parsed.rcl):
         there = going_to(text, lex, words.going, resolve)
         errand = errand_line(text, lex, words.errands, words.naming) if there is None else None

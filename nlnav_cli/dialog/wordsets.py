@@ -75,6 +75,7 @@ class GoingWords:
     toward: frozenset[str]  # "now to the lab": the going said without its verb
     tellers: frozenset[str]  # "I left my keys there": a statement beside the going
     addressed: frozenset[str]  # "I want you to turn left" speaks to the robot
+    reasons: frozenset[str]  # "before the landlord sees you": when or why, not a step
 
 
 @dataclass(frozen=True)

@@ -47,6 +47,8 @@ def _mentions(
             if len(words) < n or words[0] in gw.articles or syms[k].cls in ("ENTR", "PATH"):
                 continue
             name = resolve(" ".join(words)) if words[-1] not in gw.articles else None
+            if n == 1 and syms[k].cls in _STEP_CLASSES and name != words[0]:
+                continue  # "go back to ...": a step word alone names no "back bedroom"
             if name is not None and name != "start":
                 hit = (k, k + n - 1, name)
                 break
@@ -213,3 +215,81 @@ def _tells(piece: str, lex: Lexicon, gw: GoingWords, nw: NamingWords) -> bool:
     if not body or body[0].text not in gw.tellers:
         return False
     return not any(s.text in gw.addressed for s in body)
+
+
+_REASON = re.compile(r"\b([\w']+)\s+")
+_OWNERS = frozenset({"the", "a", "an", "my", "our", "his", "her", "their", "your"})
+_COUNTS = frozenset({"SIDE", "ORD", "NEXT", "LAST", "END", "UNIT", "NUM", "CARD", "BADNUM"})
+
+
+def without_reasons(
+    text: str,
+    parsed: ParseResult,
+    lex: Lexicon,
+    gw: GoingWords,
+    known: Callable[[str], str | None],
+    parse_one: Callable[[str], ParseResult],
+) -> ParseResult | None:
+    """The going of a line that sends the robot to a known place and says when or why,
+    in a clause about someone else: "now get back to my room before the landlord sees
+    you", "to the den please, because Mum wants it". The clause, from its "before" or
+    "because" to the clause's end, is set aside; the line without it is read again and is
+    the line's when it goes to as many places, all known, and is understood in full (the
+    parser may read the clause into the name: "the den while the kettle boils")."""
+    goes = [str(c.arg) for c in parsed.rcl if c.name == "go_to_location"]
+    if not goes:
+        return None
+    if (
+        all(known(p) for p in goes)
+        and not parsed.unknown
+        and parsed.understood
+        and all(c.name in _PLACES for c in parsed.rcl)
+    ):
+        return None  # the going was read whole: nothing to set aside
+    cut = _reason_clause(text, lex, gw)
+    if cut is None:
+        return None
+    rest = (text[: cut[0]] + text[cut[1] :]).strip(" ,;:-")
+    again = parse_one(rest) if rest else None
+    if again is None or not again.rcl or again.unknown or not again.understood or again.notes:
+        return None
+    went = [str(c.arg) for c in again.rcl if c.name == "go_to_location"]
+    saves = [str(c.arg) for c in again.rcl if c.name == "save_location"]
+    if (
+        len(went) != len(goes)
+        or not all(known(p) for p in went)
+        or len(went) + len(saves) != len(again.rcl)
+        or saves != [str(c.arg) for c in parsed.rcl if c.name == "save_location"]
+    ):
+        return None  # "the den while the kettle boils" read as one name goes to the den
+    return again
+
+
+def _reason_clause(text: str, lex: Lexicon, gw: GoingWords) -> tuple[int, int] | None:
+    """Where a clause of when or why starts and ends in ``text``: a word of ``reasons``
+    after some other words, then a subject that is not the robot ("the landlord", "she",
+    "Mum") and more words, with no side, count or end among them."""
+    for m in _REASON.finditer(text):
+        if m.group(1).lower() not in gw.reasons or not text[: m.start()].strip():
+            continue
+        end = _CLAUSE_END.search(text, m.end())
+        stop = end.start() if end is not None else len(text)
+        syms = symbols_of(text[m.end() : stop], lex)
+        if _someone_does(syms, gw):
+            return m.start(), stop
+    return None
+
+
+def _someone_does(syms: list[Sym], gw: GoingWords) -> bool:
+    """ "the landlord sees you", "she wants it", "Mum gets home": a subject other than the
+    robot, then what they do; nothing of a route in it."""
+    if len(syms) < 2 or any(s.cls in _COUNTS for s in syms):
+        return False
+    k = 1 if syms[0].text in _OWNERS else 0
+    head = syms[k] if k < len(syms) else None
+    if head is None or head.text in gw.addressed:
+        return False
+    subject = head.text in gw.tellers or (
+        head.cls == "OTHER" and head.value in ("NOUN", "PROPN", "PRON")
+    )
+    return subject and k + 1 < len(syms) and syms[k + 1].cls != "SEP"
