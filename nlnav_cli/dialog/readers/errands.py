@@ -30,16 +30,34 @@ def errand_line(text: str, lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> st
     found = None
     cased = {w.lower(): w for w in re.findall(r"[\w']+", text)[::-1]}  # first said wins
     clauses = clauses_of(text, lex)
+    back = False
     for k, clause in enumerate(clauses):
         target = _target(clause, lex, ew, nw, cased)
         if target == _SAID_BEFORE:
+            back = True
             continue  # "can you take it to her": the person named in this line
         if target is not None and found is None:
             after = clauses[k + 1] if k + 1 < len(clauses) else []
             found = _person_named(target, after, lex, cased) or target
         elif not is_route_free(clause, lex, nw):
             return None  # a route beside it: the parser reads the line
+    if found is None and back:
+        found = _titled_person(text, lex)  # "I'm here to see Dr Osei. Can you go to her?"
     return f"take this to {found}" if found else None
+
+
+_TITLED = re.compile(r"\b([A-Za-z]+)\.?\s+(?=([A-Z][\w'-]*))")
+
+
+def _titled_person(text: str, lex: Lexicon) -> str | None:
+    """The one person a line names with a title and a capital ("Mr Tanaka", "Dr. Osei"),
+    whom a "him" or "her" later in the line means; None when it names none or several."""
+    said = {
+        f"{m.group(1)} {m.group(2)}"
+        for m in _TITLED.finditer(text)
+        if m.group(1).lower() in lex.person_words and m.group(2).lower() not in lex.person_words
+    }
+    return said.pop() if len(said) == 1 else None
 
 
 _NAME_MAX = 3  # "Lieutenant Sam Okafor"
@@ -95,8 +113,10 @@ def _target(
         to = next((j for j in range(k + 1, len(said)) if said[j] in ew.texted_markers), None)
     if to is None or to + 1 >= len(said):
         return None
-    if said[to + 1 :] and set(said[to + 1 :]) <= ew.pronouns:
-        return _SAID_BEFORE if said[k] in lex.errand_verbs | ew.carry_words | nw.asks else None
+    tail = [w for w in said[to + 1 :] if w not in lex.courtesy_words | nw.asks]  # "her please"
+    if tail and set(tail) <= ew.pronouns:
+        said_to = lex.errand_verbs | ew.carry_words | nw.asks | ew.go_verbs  # "go to him"
+        return _SAID_BEFORE if said[k] in said_to else None
     named = any(_capital(w, cased) or w in lex.person_words for w in said[to + 1 :])
     thing = clause[k].cls == "OTHER" and said[to] == "for" and named
     verb = said[k] in lex.errand_verbs or said[k] in ew.carry_verbs
