@@ -81,3 +81,9 @@ def test_it_is_a_describes_the_opening_just_chosen() -> None:
     assert rcl_of("take the first opening on the left, it's a wide gap just ahead") == [
         ["count_left", 1]
     ]
+
+
+def test_a_place_clause_split_from_its_verb_is_no_order() -> None:
+    text = "It's the next door on the right, across from where the small corridor goes off left."
+    assert rcl_of(text) == [["count_doors_right", 1]]
+    assert rcl_of("go down the hall, where it goes left, turn left") == [["down_hall_turn", "left"]]

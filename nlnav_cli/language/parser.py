@@ -60,6 +60,7 @@ from nlnav_cli.language.discourse.corrections import (
 )
 from nlnav_cli.language.discourse.landmarks import landmark_places, landmarks_in, weigh_landmarks
 from nlnav_cli.language.discourse.placing import (
+    clause_goes_on,
     faces_the_door,
     how_far_the_door_is,
     places_the_door,
@@ -239,6 +240,8 @@ def parse_tokens(
             got = [replace(f, action="note") for f in got]  # "..., across from a door on the right"
         elif got and join not in ("then", "and") and what_it_comes_after(block, got, frames):
             got = [replace(f, action="note") for f in got]  # "the corridor, after the 2nd door"
+        elif got and join == "" and k and clause_goes_on(blocks[k - 1][1], block, toks):
+            got = [replace(f, action="note") for f in got]  # "where the passage | goes off"
         seen = frames[-1] if frames and frames[-1].action == "mention" else None
         if seen is not None and rejects_mention(block):  # "a door on your left - not ours"
             frames[-1] = replace(seen, action="skip", relative=True)

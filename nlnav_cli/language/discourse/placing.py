@@ -8,6 +8,7 @@ from __future__ import annotations
 from nlnav_cli.language.clauses.blocks import Sym
 from nlnav_cli.language.clauses.frame import Frame
 from nlnav_cli.language.discourse.asides import SENTENCE_JOINS
+from nlnav_cli.language.text.nlp import Tok
 
 
 def how_far_the_door_is(block: list[Sym], got: list[Frame], frames: list[Frame]) -> bool:
@@ -87,3 +88,19 @@ def _a_step(s: Sym) -> bool:
     """A verb after "after" that is a step of its own ("after, enter the door"), not the
     crossing that places the door ("after you cross")."""
     return s.cls == "VERB" and s.value != "cross"
+
+
+_RELATIVES = frozenset({"where", "which", "whose"})
+
+
+def clause_goes_on(before: list[Sym], block: list[Sym], toks: tuple[Tok, ...]) -> bool:
+    """ "..., across from where the side passage | goes off on the right": a verb in the
+    third person opening the block is the verb of a place clause the block before opened
+    ("where", "which"); it says where a place is, it is no order (an order's verb is bare)."""
+    if not block or block[0].cls != "VERB" or not 0 <= block[0].index < len(toks):
+        return False
+    first = toks[block[0].index]
+    if not (first.text.endswith("s") and first.text != first.lemma):
+        return False
+    opened = [k for k, s in enumerate(before) if s.text in _RELATIVES]
+    return bool(opened) and not any(s.cls == "VERB" for s in before[opened[-1] :])
