@@ -107,3 +107,15 @@ def test_numbers(token: str, cls: str, value: object) -> None:
 
 def test_words_are_not_numbers() -> None:
     assert number_sym("second", 0) is None
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        ("u r in the den now", "you are in the den now"),  # not "you right"
+        ("turn r at the end", "turn right at the end"),  # a lone "r" is still the side
+    ],
+)
+def test_texters_are_after_a_pronoun(text: str, words: str) -> None:
+    got = normalize(text, load_lexicon(), stop_words())
+    assert " ".join(got.words) == words
