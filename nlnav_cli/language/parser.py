@@ -377,7 +377,7 @@ def parse_tokens(
             and back_after_turn(block, join, frames[-1], where[-1][0] == sentence)
         ):
             got = got[1:] or [replace(got[0], action="note")]  # "turn right, back towards X"
-        bend_before = frames[-1] if frames and join not in ("then",) else None  # just said
+        bend_before = frames[-1] if frames and join != "then" else None  # the bend just said
         if got and steps and steps[-1].action == "bend" and turns_with_it(got, bend_before):
             got = [replace(f, action="note", problem=None) for f in got]  # "turn with it"
         if frames and got and explains_goto(join, block, frames[-1], known, got):

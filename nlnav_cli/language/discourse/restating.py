@@ -194,11 +194,12 @@ def _leads_on(words: tuple[str, ...]) -> bool:
     its end"): a turn said next is made there, a new one ("to the right" is only a side)."""
     for k, w in enumerate(words):
         nxt = words[k + 1 : k + 3]
-        if w in ("until", "till", "end") or w == "to" and nxt[-1:] not in (("left",), ("right",)):
+        if w in ("until", "till", "end") or w == "to" and not _SIDES & set(nxt):
             return True
     return False
 
 
+_SIDES = frozenset({"left", "right"})
 _A_NEW_TURN = frozenset({"again", "end", "corner", "then", "next", "there", "junction"})
 _GOING_ROUND = frozenset({"go", "come", "head", "keep", "on", "round", "around", "then", "and"})
 

@@ -146,7 +146,8 @@ def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]
       again counts once when it is said in a sentence of its own after a door (the robot
       is in the room then: a second door would need a way out first): "The first door on
       the right. First door, right side." ("First left. First left." is two turns.) A
-      negated pass between them ("not the one on the right") is part of the description.
+      negated pass between them ("not the one on the right") is part of the description,
+      and so is going in between ("the fourth one, go in there. Yeah, fourth.").
     * Passing or mentioning openings after the last decision, when nothing follows
       ("the first door on the right; you'll pass one on the left first, ignore it"),
       describes the way to it: no step of its own.
