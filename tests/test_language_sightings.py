@@ -87,3 +87,14 @@ def test_a_place_clause_split_from_its_verb_is_no_order() -> None:
     text = "It's the next door on the right, across from where the small corridor goes off left."
     assert rcl_of(text) == [["count_doors_right", 1]]
     assert rcl_of("go down the hall, where it goes left, turn left") == [["down_hall_turn", "left"]]
+
+
+def test_counting_asked_for_sets_the_side_and_kind() -> None:
+    text = "Go up the hall and count the doors on your right: one, two - go in at two."
+    assert rcl_of(text) == [["count_doors_right", 2]]
+    assert rcl_of("count the doors on your right, the third one is mine") == [
+        ["count_doors_right", 3]
+    ]
+    assert rcl_of("count the doors on your left, then go to room 3") == [
+        ["go_to_location", "room 3"]
+    ]

@@ -55,7 +55,8 @@ def test_no_door_and_wide_openings_passed(text: str, rcl: list) -> None:
 @pytest.mark.parametrize(
     ("text", "rcl"),
     [("come about one-eight-zero and leave the room", [["turn_around"], ["exit_room"]]),
-     ("count the doors on the right, one two three, take the third", [["count_right", 3]]),
+     ("count the doors on the right, one two three, take the third",
+      [["count_doors_right", 3]]),  # the third of the doors counted
      ("go two or three doors down on the left", [["count_doors_left", 3]])],
 )  # fmt: skip
 def test_a_heading_said_digit_by_digit(text: str, rcl: list) -> None:

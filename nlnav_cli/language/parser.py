@@ -91,7 +91,9 @@ from nlnav_cli.language.discourse.roles import (
 from nlnav_cli.language.discourse.sightings import (
     SIGHTED,
     another_near_the_end,
+    counting_said,
     rejects_mention,
+    said_while_counting,
     sights_another,
 )
 from nlnav_cli.language.discourse.summary import prefers_summary, route_versions
@@ -197,6 +199,7 @@ def parse_tokens(
     blocks = merge_blocks(split_blocks_with_joins(syms))
     starts: list[int] = []  # where each block's frames began, for corrections
     correcting = False
+    counting: tuple[str, str] | None = None  # "count the doors on your left": side, kind
     sentence_start = 0  # index in ``frames`` where the current sentence began
     sentence = 0
     where: list[tuple[int, str]] = []  # per frame: its sentence and the join before its block
@@ -242,6 +245,11 @@ def parse_tokens(
             got = [replace(f, action="note") for f in got]  # "the corridor, after the 2nd door"
         elif got and join == "" and k and clause_goes_on(blocks[k - 1][1], block, toks):
             got = [replace(f, action="note") for f in got]  # "where the passage | goes off"
+        if counting is not None:  # "count the doors on your left: ..., go in at three"
+            got = said_while_counting(got, block, *counting)
+            if any(f.action in DECISIONS for f in got):
+                counting = None
+        counting = counting_said(block, got, lex) or counting
         seen = frames[-1] if frames and frames[-1].action == "mention" else None
         if seen is not None and rejects_mention(block):  # "a door on your left - not ours"
             frames[-1] = replace(seen, action="skip", relative=True)

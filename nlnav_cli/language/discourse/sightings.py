@@ -5,14 +5,19 @@ Then another door - that's it!" A teacher, a tour guide or a careful friend walk
 robot past each opening and says whether it is the one. The mentions are counted on
 their side in ``to_rcl`` (``route.mentions``); this module reads the two kinds of block
 that continue such a list: a refusal of the opening just described (it is passed), and
-a bare "then a door" that describes the next one on the same side.
+a bare "then a door" that describes the next one on the same side; and the counting a
+person asks for ("count the doors on your left: one, two, three - go in at three").
 """
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from nlnav_cli.language.clauses.blocks import Sym
 from nlnav_cli.language.clauses.frame import Frame
+from nlnav_cli.language.clauses.opening_kinds import opening_kind
 from nlnav_cli.language.discourse.corrections import NEGATIONS
+from nlnav_cli.language.text.lexicon import Lexicon
 
 SIGHTED = frozenset({"mention", "skip"})  # the frames a list of openings is made of
 _POINTING = frozenset({"it", "that", "this"})
@@ -57,3 +62,34 @@ def another_near_the_end(block: list[Sym], got: list[Frame], frames: list[Frame]
     return bool(steps) and any(
         f.action in SIGHTED and f.direction == got[0].direction for f in steps[-3:]
     )
+
+
+def counting_said(block: list[Sym], got: list[Frame], lex: Lexicon) -> tuple[str, str] | None:
+    """ "count the doors on your left": the side and the kind the next count is of (the
+    counting aloud after it, "one, two, three", is no step); ``None`` for any other block."""
+    counts = any(s.cls == "VERB" and s.value == "count" for s in block)
+    if not counts or len(got) != 1 or got[0].action != "note" or got[0].direction is None:
+        return None
+    kind = opening_kind(block, lex)
+    return (got[0].direction, kind) if kind in ("door", "hall", "wide", "opening") else None
+
+
+_MOST = 20  # more openings than this on one side is no count anybody says aloud
+
+
+def said_while_counting(got: list[Frame], block: list[Sym], side: str, kind: str) -> list[Frame]:
+    """The frames of a block said while counting: a count with no kind of its own is of the
+    kind counted ("the fourth one is yours": the fourth door), and "go in at three" is the
+    third of them (read as a go-to "at three" or an "enter" before)."""
+    numbers = [
+        int(s.value) for s in block if s.cls == "CARD" and isinstance(s.value, int | float)
+    ]
+    named = not any(s.cls in ("OTHER", "ENTR") for s in block)  # "go in at three"; "room 3"
+    out = []
+    for f in got:
+        if f.action == "count" and f.kind is None and f.direction in (None, side):
+            f = replace(f, direction=side, kind=kind)
+        elif f.action in ("enter", "goto") and numbers and 0 < numbers[-1] <= _MOST and named:
+            f = Frame("count", side, numbers[-1], kind=kind, words=f.words)
+        out.append(f)
+    return out
