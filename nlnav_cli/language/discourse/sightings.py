@@ -3,10 +3,11 @@
 "On your left you'll see a big opening - that's not it. Then a door - not that either.
 Then another door - that's it!" A teacher, a tour guide or a careful friend walks the
 robot past each opening and says whether it is the one. The mentions are counted on
-their side in ``to_rcl`` (``route.mentions``); this module reads the two kinds of block
-that continue such a list: a refusal of the opening just described (it is passed), and
-a bare "then a door" that describes the next one on the same side; and the counting a
-person asks for ("count the doors on your left: one, two, three - go in at three").
+their side in ``to_rcl`` (``route.mentions``); this module reads the blocks that continue
+such a list: a refusal of the opening just described (it is passed), a bare "then a door"
+that describes the next one on the same side, "another door" near the end; and the
+counting a person asks for ("count the doors on your left: one, two, three - go in at
+three").
 """
 
 from __future__ import annotations
