@@ -12,7 +12,10 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from graph_sessions import open_session
 from hypothesis import settings
+
+from nlnav_cli.dialog.session import Session
 
 settings.register_profile("nlnav", derandomize=True, database=None)
 settings.load_profile("nlnav")
@@ -71,3 +74,11 @@ def _private_data_dir(
     home = tmp_path_factory.mktemp("xdg")
     monkeypatch.setenv("XDG_DATA_HOME", str(home))
     yield home
+
+
+@pytest.fixture
+def office_chat() -> Iterator[Session]:
+    """A chat in the office world at its start, on the route-graph rig (``graph_sessions``),
+    closed after the test: the dialog tests' shared office session."""
+    with open_session("office") as s:
+        yield s

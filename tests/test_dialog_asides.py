@@ -4,11 +4,9 @@ these tests, none from the eval corpora."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from dataclasses import replace
 
 import pytest
-from graph_sessions import open_session
 
 from nlnav_cli.dialog.readers.asides import without_asides
 from nlnav_cli.dialog.session import Session
@@ -20,12 +18,6 @@ LEX = load_lexicon()
 WORDS = default_words()
 
 
-@pytest.fixture
-def office() -> Iterator[Session]:
-    with open_session("office") as s:
-        yield s
-
-
 @pytest.mark.parametrize(
     ("line", "door"),
     [
@@ -34,11 +26,11 @@ def office() -> Iterator[Session]:
     ],
 )
 def test_a_framing_sentence_with_unknown_words_is_not_asked_about(
-    office: Session, line: str, door: str
+    office_chat: Session, line: str, door: str
 ) -> None:
-    reply = office.handle(line)
+    reply = office_chat.handle(line)
     assert reply.question is None, reply.reply
-    assert office.truth()["region"] == door
+    assert office_chat.truth()["region"] == door
 
 
 def test_an_unknown_word_in_a_sentence_with_a_step_is_never_set_aside() -> None:

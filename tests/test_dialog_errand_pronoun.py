@@ -4,10 +4,7 @@ Sentences written for these tests, none from the eval corpora."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import pytest
-from graph_sessions import open_session
 
 from nlnav_cli.dialog.readers.errands import errand_line
 from nlnav_cli.dialog.session import Session
@@ -16,12 +13,6 @@ from nlnav_cli.language.text.lexicon import load_lexicon
 
 LEX = load_lexicon()
 WORDS = default_words()
-
-
-@pytest.fixture
-def office() -> Iterator[Session]:
-    with open_session("office") as s:
-        yield s
 
 
 @pytest.mark.parametrize(
@@ -46,7 +37,7 @@ def test_no_single_titled_person_is_no_errand(line: str) -> None:
     assert errand_line(line, LEX, WORDS.errands, WORDS.naming) is None
 
 
-def test_going_to_the_person_named_asks_where_they_are(office: Session) -> None:
-    reply = office.handle("Good morning. I'm here to see Mr Brandt. Could you go to him?")
+def test_going_to_the_person_named_asks_where_they_are(office_chat: Session) -> None:
+    reply = office_chat.handle("Good morning. I'm here to see Mr Brandt. Could you go to him?")
     assert reply.question is not None and "Brandt" in reply.reply, reply.reply
     assert reply.truth["region"] == "corridor"

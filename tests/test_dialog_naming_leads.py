@@ -4,10 +4,7 @@ for these tests, none from the eval corpora."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import pytest
-from graph_sessions import open_session
 
 from nlnav_cli.dialog.places.aliases import resolve
 from nlnav_cli.dialog.readers.naming import naming_of
@@ -17,12 +14,6 @@ from nlnav_cli.language.text.lexicon import load_lexicon
 
 LEX = load_lexicon()
 WORDS = default_words()
-
-
-@pytest.fixture
-def office() -> Iterator[Session]:
-    with open_session("office") as s:
-        yield s
 
 
 @pytest.mark.parametrize(
@@ -52,11 +43,11 @@ def test_a_title_before_a_kind_of_place_is_kept() -> None:
 
 
 def test_naming_the_place_asked_about_in_other_words_answers_the_question(
-    office: Session,
+    office_chat: Session,
 ) -> None:
-    office.handle("Please go to the room of Mr. Ito.")
-    office.handle("It's the ninth door on the left.")  # fails: still asked
-    reply = office.handle("Thanks. This room is Ito-san room.")
+    office_chat.handle("Please go to the room of Mr. Ito.")
+    office_chat.handle("It's the ninth door on the left.")  # fails: still asked
+    reply = office_chat.handle("Thanks. This room is Ito-san room.")
     assert reply.question is None, reply.reply
 
 
@@ -64,10 +55,10 @@ def test_report_your_position_asks_where_the_robot_is() -> None:
     assert meta_of("Report your position, cadet!", WORDS) == "where"
 
 
-def test_a_bare_name_on_arrival_is_one_clause(office: Session) -> None:
-    office.handle("go into the first door on the right")
-    office.handle("this is the mail room")
-    office.handle("go to the start")
-    office.handle("go to the mail room")
-    office.handle("Blah, flob.")
-    assert all("," not in n for n in office.kb.names())
+def test_a_bare_name_on_arrival_is_one_clause(office_chat: Session) -> None:
+    office_chat.handle("go into the first door on the right")
+    office_chat.handle("this is the mail room")
+    office_chat.handle("go to the start")
+    office_chat.handle("go to the mail room")
+    office_chat.handle("Blah, flob.")
+    assert all("," not in n for n in office_chat.kb.names())

@@ -6,10 +6,7 @@ corpora."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import pytest
-from graph_sessions import open_session
 
 from nlnav_cli.dialog.readers.persons import described
 from nlnav_cli.dialog.session import Session
@@ -18,12 +15,6 @@ from nlnav_cli.language.text.lexicon import load_lexicon
 
 LEX = load_lexicon()
 WORDS = default_words()
-
-
-@pytest.fixture
-def office() -> Iterator[Session]:
-    with open_session("office") as s:
-        yield s
 
 
 @pytest.mark.parametrize(
@@ -54,12 +45,14 @@ def test_a_comma_without_a_way_after_it_or_with_a_route_before_it_keeps_where(
 
 
 def test_naming_the_place_a_person_was_said_to_be_in_answers_the_question(
-    office: Session,
+    office_chat: Session,
 ) -> None:
-    first = office.handle("Could you bring this folder to Ravi?")
+    first = office_chat.handle("Could you bring this folder to Ravi?")
     assert first.question is not None
-    lost = office.handle("he's in the print room, go up the corridor to the ninth door on the left")
+    lost = office_chat.handle(
+        "he's in the print room, go up the corridor to the ninth door on the left"
+    )
     assert lost.question is not None  # no ninth door: it asks where to go from here
-    named = office.handle("ok so this is the print room")
+    named = office_chat.handle("ok so this is the print room")
     assert named.question is None, named.reply
-    assert {"print room", "ravi"} <= set(office.kb.names())
+    assert {"print room", "ravi"} <= set(office_chat.kb.names())
