@@ -88,6 +88,7 @@ from nlnav_cli.language.discourse.roles import (
     is_courtesy,
     tidy_route,
 )
+from nlnav_cli.language.discourse.rooms import one_room_at_a_time
 from nlnav_cli.language.discourse.sightings import (
     SIGHTED,
     another_near_the_end,
@@ -442,6 +443,7 @@ def parse_tokens(
     frames = one_reversal(frames)
     frames = name_where_it_ends(frames)
     asked, checks = weigh_landmarks(marks, frames, where, lex)
+    frames = one_room_at_a_time(frames, [s for s, _ in where])
     unknown.extend(asked)
     frames = enter_named_rooms(frames, known)
     frames = landmark_places(frames, known, lex)

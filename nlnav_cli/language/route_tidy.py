@@ -141,7 +141,7 @@ _NOT_A_NAME = frozenset({"the", "a", "an", "my", "your", "it", "that", "this", "
 _NOT_A_NAME |= {"you", "i", "he", "she", "they", "we", "its", "what", "where", "here", "one"}
 
 
-def _about_a_place(f: Frame) -> bool:
+def about_a_place(f: Frame) -> bool:
     """ "The library is the big room on the right", "X-ray is on the right": a place by its
     name said to be somewhere; not "it's the first door" (that picks the door)."""
     words = list(f.words)
@@ -167,7 +167,7 @@ def overview_first(frames: list[Frame], where: list[tuple[int, str]]) -> list[Fr
         return frames
     first_sentence = where[steps[0]][0]
     said = [frames[k] for k in steps if where[k][0] == first_sentence]
-    if not all(_about_a_place(f) and (f.loose or f.action in ("cross", "down_hall")) for f in said):
+    if not all(about_a_place(f) and (f.loose or f.action in ("cross", "down_hall")) for f in said):
         return frames  # "the staff room is the first door on the right": that picks it
     later = [frames[k] for k in steps if where[k][0] > first_sentence]
     if not any(_a_way(f) for f in later):
