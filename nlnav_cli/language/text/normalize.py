@@ -18,6 +18,7 @@ from nlnav_cli.language.text.clock import clock_positions
 from nlnav_cli.language.text.inflect import verb_forms
 from nlnav_cli.language.text.lexicon import Lexicon, Phrase
 from nlnav_cli.language.text.run_together import MIN_LETTERS, split_run_together
+from nlnav_cli.language.text.symbols import symbols_to_words
 from nlnav_cli.language.text.typos import correct_word, r_less, slot_typo
 
 _TOKEN = re.compile(
@@ -238,7 +239,7 @@ def normalize(
     text: str, lex: Lexicon, stop_words: frozenset[str], real_words: frozenset[str] = frozenset()
 ) -> Normalized:
     truncated = len(text) > lex.max_chars
-    text = clean_characters(text[: lex.max_chars])
+    text = clean_characters(symbols_to_words(text[: lex.max_chars], lex.symbol_words))
     words: list[str] = []
     for w in tokenize(text):
         if w == "'" and words and words[-1] + w in lex.abbreviations:

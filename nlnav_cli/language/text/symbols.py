@@ -1,0 +1,56 @@
+"""Arrows and pictures that stand for words ("⬆️ up the hall, then the 1st 🚪 on ur ⬅️").
+
+Symbols are dropped before parsing, and with them the side or the door they stood for.
+Each symbol of the lexicon's ``symbol_words`` becomes its word first. A symbol said beside
+its own word ("turn right ➡️", "← left") or repeated ("⬆️⬆️") is said once. A plain
+rightwards arrow is a side only where a side goes ("on the →"); elsewhere it is the
+"then" of a list of steps ("forward → door on the right → in"), as "->" already is.
+"""
+
+from __future__ import annotations
+
+import re
+
+_VARIATION = re.compile("[\ufe0e\ufe0f\u200d]")  # emoji presentation marks and joiners
+_WORD = re.compile(r"[^\W\d_]+")
+_THEN_ARROW = "\u2192"  # "→": a step's "then", or a side where one goes
+_BEFORE, _AFTER = 4, 2  # words either side where a way's own word is said already
+_WAYS = frozenset({"left", "right", "forward", "around"})  # said again a few words off
+_SIDE_SLOTS = frozenset({"the", "ur", "your", "yr", "on", "to", "you", "u"})
+
+
+def symbols_to_words(text: str, words: dict[str, str]) -> str:
+    """``text`` with each listed symbol replaced by its word, said once."""
+    text = _VARIATION.sub("", text)
+    if not any(ch in words or ch == _THEN_ARROW for ch in text):
+        return text
+    out: list[str] = []
+    for k, ch in enumerate(text):
+        word = words.get(ch)
+        if ch == _THEN_ARROW:
+            word = "right" if _before(text, k) in _SIDE_SLOTS else "->"
+        if word is None:
+            out.append(ch)
+            continue
+        said = _WORD.findall(word)
+        done = "".join(out)
+        before, after = (_BEFORE, _AFTER) if said and said[-1] in _WAYS else (1, 1)
+        near = {
+            *_WORD.findall(done[-30:].lower())[-before:],
+            *_WORD.findall(text[k + 1 : k + 30].lower())[:after],
+        }
+        if said and set(said) <= near | {"turn"}:
+            out.append(" ")  # "turn right ➡️", "⬆️⬆️": the word is said already
+            continue
+        out.append(f" {word} ")
+    return "".join(out)
+
+
+def _before(text: str, k: int) -> str:
+    found = _WORD.findall(text[max(0, k - 40) : k].lower())
+    return found[-1] if found else ""
+
+
+def _after(text: str, k: int) -> str:
+    found = _WORD.search(text[k : k + 40].lower())
+    return found.group(0) if found else ""
