@@ -119,3 +119,17 @@ def test_words_are_not_numbers() -> None:
 def test_texters_are_after_a_pronoun(text: str, words: str) -> None:
     got = normalize(text, load_lexicon(), stop_words())
     assert " ".join(got.words) == words
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        ("drive on to the cross and go left", "drive on to the crossing and go left"),
+        ("keep going till cross, then right", "continue until crossing , then right"),
+        ("you cross the hallway", "you cross the hallway"),  # the verb, with its object
+        ("over the cross ing", "over the crossing"),  # the noun typed apart
+    ],
+)
+def test_a_verb_where_its_noun_goes_is_the_noun(text: str, words: str) -> None:
+    got = normalize(text, load_lexicon(), stop_words())
+    assert " ".join(got.words) == words

@@ -43,8 +43,7 @@ def test_a_door_and_the_way_into_it_are_one_decision(text: str, rcl: list) -> No
     [
         # leaving the room first makes the next door a new decision
         (
-            "take the first door on the left, come back out and take the second door on "
-            "the right",
+            "take the first door on the left, come back out and take the second door on the right",
             [["count_doors_left", 1], ["count_doors_right", 2]],
         ),
         # a choice on the other side is left as said (the robot reports it cannot)
@@ -95,3 +94,20 @@ def test_leaving_the_room_starts_a_new_decision() -> None:
         Frame("turn", "right", words=("turn", "right")),
     ]
     assert one_room_at_a_time(frames, [0, 1, 1]) == frames
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [
+        # the crossing as where the robot gets to, then a turn: a turn at the crossing
+        (
+            "drive on. cross, go left. the door on the right.",
+            [["count_halls_left", 1], ["count_doors_right", 1]],
+        ),
+        ("go up until the hall crosses another. turn right.", [["count_halls_right", 1]]),
+        # through the crossing: the turn comes after it
+        ("go straight over the crossroads, then left", [["cross_junction"], ["count_left", 1]]),
+    ],
+)
+def test_a_turn_said_after_reaching_a_crossing_is_taken_there(text: str, rcl: list) -> None:
+    assert rcl_of(text) == rcl

@@ -116,6 +116,7 @@ from nlnav_cli.language.route_tidy import (
     one_reversal,
     overview_first,
     share_list_side,
+    turn_at_the_crossing,
 )
 from nlnav_cli.language.text.lexicon import Lexicon, load_lexicon
 from nlnav_cli.language.text.nlp import Tok, analyse, real_words, stop_words
@@ -438,6 +439,7 @@ def parse_tokens(
     frames = overview_first(frames, where)
     marks = [(at, words, frames[at : at + len(got)]) for at, words, got in marks]
     frames = tidy_route(frames, where)
+    frames = turn_at_the_crossing(frames)
     frames = labels_at_the_end(frames)
     frames = named_mention_is_the_goal(frames)
     frames = one_reversal(frames)

@@ -177,3 +177,31 @@ def overview_first(frames: list[Frame], where: list[tuple[int, str]]) -> list[Fr
         if where[k][0] == first_sentence:
             out[k] = replace(out[k], action="note")
     return out
+
+
+_THROUGH = frozenset({"through", "thru", "across", "over", "past", "pass", "passed", "beyond"})
+
+
+def turn_at_the_crossing(frames: list[Frame]) -> list[Frame]:
+    """ "go straight. Cross, turn right", "till it crosses another one. You turn right": a
+    crossing said as where the robot gets to, and a turn said next, is a turn at that
+    crossing; going through it ("straight over the crossing, then left") is not."""
+    out = list(frames)
+    steps = [k for k, f in enumerate(out) if f.action != "note"]
+    for a, b in zip(steps, steps[1:], strict=False):
+        cross, turn = out[a], out[b]
+        if cross.action != "cross" or turn.action != "turn" or turn.direction not in SIDES:
+            continue
+        words = list(cross.words)
+        at = next((k for k, w in enumerate(words) if w.startswith("cross")), None)
+        through = at is None or bool(_THROUGH & set(words))
+        through = through or "straight" in words[at + 1 :]  # "passed straight through"
+        has_object = at is not None and at + 1 < len(words) and words[at + 1] in _OBJECT_WORDS
+        if through or has_object:
+            continue
+        out[a] = replace(cross, action="note")
+        out[b] = replace(turn, action="count", count=1, relative=True, kind="hall")
+    return out
+
+
+_OBJECT_WORDS = frozenset({"the", "a", "it", "this", "that", "over", "straight", "into"})

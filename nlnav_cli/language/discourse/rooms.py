@@ -1,12 +1,12 @@
 """One room at a time: once the route goes into a room, nothing is chosen until it leaves.
 
 A room is where a route ends, or it is left again by a door, so a decision said after a
-door the robot went into, with no way out between, cannot be a next step. It is the same door said again ("the
-toilet is the first door on your right. Turn right and go in"), or the door was said
-first, as where the goal is, and the steps after are the way there ("The living room is
-the big opening on the left after the bend. So go up to the end, turn right and go into
-it"). Reading it as two decisions is what sends the robot looking for a second door
-inside a room.
+door the robot went into, with no way out between, cannot be a next step. It is the same
+door said again ("the toilet is the first door on your right. Turn right and go in"), or
+the door was said first, as where the goal is, and the steps after are the way there
+("The living room is the big opening on the left after the bend. So go up to the end,
+turn right and go into it"). Reading it as two decisions is what sends the robot looking
+for a second door inside a room.
 """
 
 from __future__ import annotations

@@ -119,6 +119,7 @@ class Lexicon:
     end_marks: tuple[str, ...] = ()  # "Details:", "Edit:": where a summary stops
     clock_hours: dict[str, str] = field(default_factory=dict)  # "at 9 o'clock": left
     symbol_words: dict[str, str] = field(default_factory=dict)  # "on ur ⬅️": left
+    noun_forms: dict[str, str] = field(default_factory=dict)  # "to the cross": crossing
 
     def known_word(self, word: str) -> bool:
         """True when the word already has a meaning here (never typo-correct it)."""
@@ -242,6 +243,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         end_marks=tuple(raw.get("end_marks", ())),
         clock_hours=_entries(raw, "clock_hours"),
         symbol_words=_entries(raw, "symbol_words"),
+        noun_forms=_entries(raw, "noun_forms"),
         sound_alikes=_entries(raw, "sound_alikes"),
         r_less_endings={k: tuple(v) for k, v in _entries(raw, "r_less_endings").items()},
         reduced_clusters={k: tuple(v) for k, v in _entries(raw, "reduced_clusters").items()},

@@ -1,7 +1,8 @@
 """Text clean-up before any parsing: the same words however they were typed.
 
 Steps, in order: cap the length (the model's time grows with it), Unicode
-NFKC, drop control/format/zero-width characters and symbols such as emoji,
+NFKC, turn arrows and pictures that stand for words into them (``symbols``), drop
+control/format/zero-width characters and other symbols such as emoji,
 lowercase, split into word/number/punctuation tokens, expand contractions,
 apply the lexicon's phrase rewrites, spell out texting abbreviations, correct
 typos against the lexicon, then rewrite again (abbreviations can complete a
@@ -218,6 +219,26 @@ def _demonstratives(words: list[str], lex: Lexicon) -> list[str]:
     return out
 
 
+def _verbs_as_nouns(words: list[str], lex: Lexicon) -> list[str]:
+    """ "go straight to the cross, turn left", "till cross": a verb where its noun goes
+    (after an article or a word of arriving, with no object after it) is the noun; one
+    typed apart from its ending ("the cross sing") is joined again."""
+    out: list[str] = []
+    k = 0
+    while k < len(words):
+        w, nxt = words[k], words[k + 1] if k + 1 < len(words) else ""
+        noun = lex.noun_forms.get(w)
+        if noun and nxt and noun in (w + nxt, w[:-1] + nxt):  # "cross ing", "cross sing"
+            out.append(noun)
+            k += 2
+            continue
+        led = k > 0 and (words[k - 1] in _DETERMINERS or words[k - 1] in _ARRIVING_AT)
+        takes = nxt in _DETERMINERS or nxt in _OBJECTS or nxt in lex.path_nouns
+        out.append(noun if noun and led and not takes else w)
+        k += 1
+    return out
+
+
 def _run_together(
     w: str, lex: Lexicon, stop_words: frozenset[str], real_words: frozenset[str]
 ) -> list[str] | None:
@@ -261,7 +282,7 @@ def normalize(
     words = clock_positions(_numbers_said(words, lex), lex)
     words = _demonstratives(words, lex)
     words = _titles(words, lex)
-    words = apply_rewrites(words, lex.rewrites)
+    words = _verbs_as_nouns(apply_rewrites(words, lex.rewrites), lex)
     corrections: list[tuple[str, str]] = []
     fixed: list[str] = []
     for k, w in enumerate(words):
@@ -292,6 +313,8 @@ def normalize(
 
 
 _DETERMINERS = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their"})
+_ARRIVING_AT = frozenset({"to", "till", "til", "until", "untill", "at", "reach"})
+_OBJECTS = frozenset({"it", "this", "that", "over", "through", "straight", "into", "across"})
 _NO_NOUNS = _DETERMINERS | {"then", "there", "them", "that", "before", "you", "yourself"}
 _JOINING = frozenset({"and", "but", "then", "just"})
 
