@@ -50,6 +50,14 @@ class Field:
     resolution_m: float
     occupied_cells: int
 
+    @functools.cached_property
+    def flat64(self) -> np.ndarray:
+        """The values as float64, flat, made once per field: what the interpolating
+        searches gather. Their products are float64 anyway: gathering float32 made numpy
+        convert each corner value inside every product (the same exact conversion, so
+        the same numbers)."""
+        return self.values.reshape(-1).astype(np.float64)
+
 
 @dataclass(frozen=True)
 class MatchResult:
@@ -215,15 +223,15 @@ def _lookup(field: Field, x: np.ndarray, y: np.ndarray) -> np.ndarray:
 def _blend(m: np.ndarray, i00: np.ndarray, n_c: int, fu: np.ndarray, fv: np.ndarray) -> np.ndarray:
     """(1 - fv) * ((1 - fu) * m00 + fu * m01) + fv * ((1 - fu) * m10 + fu * m11) with the
     corners m00 = m[i00], m01 = m[i00 + 1], m10 = m[i00 + n_c], m11 = m[i00 + n_c + 1]: the
-    same operations on the same values, in few temporaries (fu and fv may broadcast)."""
+    same operations on the same values, in few temporaries (fu and fv may broadcast). The
+    other three corners are the same gather from ``m`` shifted (a view), so no index array
+    is made for them; every index stays inside ``m`` (the fractions are clamped so that
+    both cells of each axis lie in the field)."""
     gu = np.subtract(1.0, fu)
-    i10 = i00 + n_c
-    top = np.multiply(gu, m[i00])
-    i00 += 1
-    top += np.multiply(fu, m[i00])
-    bottom = np.multiply(gu, m[i10])
-    i10 += 1
-    bottom += np.multiply(fu, m[i10])
+    top = np.multiply(gu, m.take(i00))
+    top += np.multiply(fu, m[1:].take(i00))
+    bottom = np.multiply(gu, m[n_c:].take(i00))
+    bottom += np.multiply(fu, m[n_c + 1 :].take(i00))
     top *= np.subtract(1.0, fv)
     bottom *= fv
     top += bottom
@@ -238,7 +246,7 @@ def _bilinear(field: Field, x: np.ndarray, y: np.ndarray) -> np.ndarray:
     r, fv = _between(y, field.y0_m, res, n_r)
     r *= n_c
     r += c
-    return _blend(field.values.reshape(-1), r, n_c, fu, fv)
+    return _blend(field.flat64, r, n_c, fu, fv)
 
 
 @functools.lru_cache(maxsize=64)
@@ -283,17 +291,18 @@ def _search(
     n_yaw, n_off, n = wx.shape
     n_r, n_c = field.values.shape
     res = field.resolution_m
-    m = field.values.reshape(-1)
     if smooth:
+        m = field.flat64
         c, fu = _between(wx, field.x0_m, res, n_c)
         r, fv = _between(wy, field.y0_m, res, n_r)
         r *= n_c
         i00 = r[:, :, None, :] + c[:, None, :, :]  # (yaw, i, j, k)
         val = _blend(m, i00, n_c, fu[:, None, :, :], fv[:, :, None, :])
-    else:
+    else:  # the float32 values: the mean below sums them in float32, as it always has
+        m = field.values.reshape(-1)
         r = _nearest(wy, field.y0_m, res, n_r)
         r *= n_c
-        val = m[r[:, :, None, :] + _nearest(wx, field.x0_m, res, n_c)[:, None, :, :]]
+        val = m.take(r[:, :, None, :] + _nearest(wx, field.x0_m, res, n_c)[:, None, :, :])
     val = val.reshape(n_yaw, n_off * n_off, n)  # candidate i * n_off + j, as meshgrid's order
     dx, dy = ox + centre[0], oy + centre[1]
     ex, ey = dx - predicted.x_m, dy - predicted.y_m
