@@ -114,12 +114,18 @@ class RobotIO(Protocol):
         ...
 
 
+_FMOD = math.fmod
+_PI = math.pi
+_TWO_PI = 2.0 * math.pi
+
+
 def wrap_angle(a_rad: float) -> float:
-    """Wrap to (-pi, pi]."""
-    w = math.fmod(a_rad + math.pi, 2.0 * math.pi)
+    """Wrap to (-pi, pi]. (The constants bound once: the controller and the odometry call
+    this some 6 times a control step; the same operations on the same numbers.)"""
+    w = _FMOD(a_rad + _PI, _TWO_PI)
     if w <= 0.0:
-        w += 2.0 * math.pi
-    return w - math.pi
+        w += _TWO_PI
+    return w - _PI
 
 
 class RobotPort:

@@ -99,8 +99,10 @@ class Simulator:
 
     def step(self, cmd: Twist) -> None:
         lim = self._limits
-        v = _clamp(cmd.linear_mps, lim.max_linear_mps)
-        w = _clamp(cmd.angular_radps, lim.max_angular_radps)
+        v, w = cmd.linear_mps, cmd.angular_radps
+        # clamped to the limits; a command that is not finite is zero
+        v = max(-lim.max_linear_mps, min(lim.max_linear_mps, v)) if math.isfinite(v) else 0.0
+        w = max(-lim.max_angular_radps, min(lim.max_angular_radps, w)) if math.isfinite(w) else 0.0
         # The firmware drives the wheels with its own calibration (off under --odom-bias).
         r_l, r_r, sep = self._odom.calibration
         target = ((v - w * sep / 2) / r_l, (v + w * sep / 2) / r_r)
@@ -301,9 +303,3 @@ def _ramp(current: float, target: float, max_step: float) -> float:
     if abs(target - current) <= max_step:
         return target
     return current + math.copysign(max_step, target - current)
-
-
-def _clamp(value: float, limit: float) -> float:
-    if not math.isfinite(value):
-        return 0.0
-    return max(-limit, min(limit, value))

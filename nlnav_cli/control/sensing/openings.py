@@ -78,7 +78,8 @@ class SideCounter:
         """
         if not self._walls:
             return None
-        lines = sorted(self.sign * (li - l_robot) + d for _, li, d in self._walls)
+        sign = self.sign  # a list, not a generator: the same values, sorted the same
+        lines = sorted([sign * (li - l_robot) + d for _, li, d in self._walls])
         return max(0.05, float(lines[int(0.75 * (len(lines) - 1))]))
 
     def _threshold(self, wall_m: float) -> float:
