@@ -111,3 +111,21 @@ def test_leaving_the_room_starts_a_new_decision() -> None:
 )
 def test_a_turn_said_after_reaching_a_crossing_is_taken_there(text: str, rcl: list) -> None:
     assert rcl_of(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [
+        # the side to watch is where the door described next is, not a turn
+        (
+            "Roll on. Keep looking at the left side. There is a door. Go in.",
+            [["count_left", 1]],  # as "There is a door on your left. Go in."
+        ),
+        (
+            "go along and watch your right: there's a wide opening, that's the lounge",
+            [["count_wide_right", 1], ["save_location", "lounge"]],
+        ),
+    ],
+)
+def test_a_side_to_watch_places_the_opening_described_next(text: str, rcl: list) -> None:
+    assert rcl_of(text) == rcl

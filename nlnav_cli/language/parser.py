@@ -117,6 +117,7 @@ from nlnav_cli.language.route_tidy import (
     overview_first,
     share_list_side,
     turn_at_the_crossing,
+    watched_side,
 )
 from nlnav_cli.language.text.lexicon import Lexicon, load_lexicon
 from nlnav_cli.language.text.nlp import Tok, analyse, real_words, stop_words
@@ -433,6 +434,7 @@ def parse_tokens(
             found = landmarks_in(body, toks, known, lex)  # with the "pass" a list item carries on
             marks.extend((len(frames) - len(got), m, got) for m in found)
             marked = bool(found)
+    frames = watched_side(frames, lex.watch_words)
     frames = entered_list_end(frames, continued)
     frames = door_to_leave_by(frames)
     frames = share_list_side(frames, where)

@@ -205,3 +205,39 @@ def turn_at_the_crossing(frames: list[Frame]) -> list[Frame]:
 
 
 _OBJECT_WORDS = frozenset({"the", "a", "it", "this", "that", "over", "straight", "into"})
+
+
+_DESCRIBED_KINDS = frozenset({"door", "wide", "opening"})
+
+
+def watched_side(frames: list[Frame], watch_words: frozenset[str]) -> list[Frame]:
+    """ "Drive along. Look at the right side. There's a door. Go in": the side to watch is
+    where the opening described next is, not a turn; that opening is the one mentioned."""
+    out = list(frames)
+    for k, f in enumerate(out):
+        looks = f.action == "turn" and f.bare and f.direction in SIDES
+        if not (looks and watch_words & set(f.words)):
+            continue
+        for j in range(k + 1, len(out)):
+            g = out[j]
+            if g.action == "note" and g.kind in _DESCRIBED_KINDS and g.direction is None:
+                out[k] = replace(f, action="note")
+                out[j] = replace(g, action="mention", direction=f.direction, count=1)
+                _go_into_the_mention(out, j)
+                break
+            if g.action not in ("note", "down_hall", "move"):
+                break
+    return out
+
+
+def _go_into_the_mention(frames: list[Frame], j: int) -> None:
+    """ "There's a door - that's the office! Go in.": going in takes the door mentioned."""
+    seen = frames[j]
+    for m in range(j + 1, len(frames)):
+        g = frames[m]
+        if g.action == "count" and g.refers and g.direction in (None, seen.direction):
+            frames[j] = replace(seen, action="count", relative=True)
+            frames[m] = replace(g, action="note")
+            return
+        if g.action not in ("note", "save"):
+            return

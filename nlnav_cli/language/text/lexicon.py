@@ -120,6 +120,7 @@ class Lexicon:
     clock_hours: dict[str, str] = field(default_factory=dict)  # "at 9 o'clock": left
     symbol_words: dict[str, str] = field(default_factory=dict)  # "on ur ⬅️": left
     noun_forms: dict[str, str] = field(default_factory=dict)  # "to the cross": crossing
+    watch_words: frozenset[str] = frozenset()  # "look at the right side": where to look
 
     def known_word(self, word: str) -> bool:
         """True when the word already has a meaning here (never typo-correct it)."""
@@ -244,6 +245,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         clock_hours=_entries(raw, "clock_hours"),
         symbol_words=_entries(raw, "symbol_words"),
         noun_forms=_entries(raw, "noun_forms"),
+        watch_words=frozenset(raw.get("watch_words", ())),
         sound_alikes=_entries(raw, "sound_alikes"),
         r_less_endings={k: tuple(v) for k, v in _entries(raw, "r_less_endings").items()},
         reduced_clusters={k: tuple(v) for k, v in _entries(raw, "reduced_clusters").items()},
