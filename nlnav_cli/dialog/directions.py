@@ -31,6 +31,7 @@ from nlnav_cli.dialog.readers.going import (
     without_statements,
 )
 from nlnav_cli.dialog.readers.naming import is_closing, is_route_free, naming_of, taken_back_of
+from nlnav_cli.dialog.readers.pauses import heard
 from nlnav_cli.dialog.readers.persons import (
     a_place,
     described,
@@ -48,6 +49,7 @@ from nlnav_cli.dialog.readers.reparse import (
     naming_parse,
 )
 from nlnav_cli.dialog.readers.sentences import clauses_of
+from nlnav_cli.dialog.readers.way_given import keeps_way, way_after_going
 from nlnav_cli.dialog.reply import Kind, Plan
 from nlnav_cli.dialog.robot.driving import drive_plan, rcl_json
 from nlnav_cli.dialog.words import answer_of, default_words, quote_words
@@ -64,6 +66,8 @@ if TYPE_CHECKING:
 def directions(session: Session, line: str, text: str) -> Plan:
     """The plan for a line that is neither a meta-command nor a yes/no answer."""
     told: list[KbNotice] = []
+    known = session.kb.names()
+    text = heard(text, lambda s: parse(s, known_places=known))  # "can you... go to the... x"
     renamed, rest = _renamed(session, text, told)
     if renamed and _says_nothing_else(rest):  # "The den is going to be the music room now."
         session.kb.notices.extend(told)
@@ -82,6 +86,9 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
 
     def resolve(name: str) -> str | None:
         return aliases.resolve(name, kb.names(), titles, aw)
+
+    def same(name: str, place: str) -> bool:
+        return name == place or aliases.same_place(place, [name], titles, aw)
 
     parsed = parse(text, known_places=kb.names())
     asked_of = session.pending
@@ -157,6 +164,10 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         )
     ) is not None:  # "back to my room before the landlord sees you": no "before" to ask
         parsed = why
+    elif (known_goal := _known_going(parsed, resolve)) is not None and (
+        going_to(text, lex, words.going, resolve) == known_goal
+    ):  # "Back to the depot, please, mind the gap.": nothing of a route beside the going
+        parsed = going_parse(parsed, known_goal)
     elif not any(c.name == "go_to_location" and resolve(str(c.arg)) for c in parsed.rcl):
         there = going_to(text, lex, words.going, resolve)
         errand = errand_line(text, lex, words.errands, words.naming) if there is None else None
@@ -165,15 +176,20 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         else:  # "another one for Dr. Osei": "take this to Dr. Osei"; "go check the lab"
             said = errand or visit_line(text, lex, words.errands, words.naming)
             again = parse(said, known_places=kb.names()) if said else None
-            if again is not None and [c.name for c in again.rcl] == ["go_to_location"]:
+            if (
+                again is not None
+                and [c.name for c in again.rcl] == ["go_to_location"]
+                and not keeps_way(parsed, str(again.rcl[0].arg), same, words.going.arrivals)
+            ):  # "take the file to accounts, it's the second door on the right": the way
                 parsed = again
             elif not any(c.name == "go_to_location" for c in parsed.rcl):
                 one = going_sentence(
                     text, lex, words.naming, lambda s: parse(s, known_places=kb.names())
                 )
-                parsed = (
-                    one if one is not None else parsed
-                )  # "Go to my room. Sorry to trouble you."
+                if one is not None and not keeps_way(
+                    parsed, str(one.rcl[0].arg), same, words.going.arrivals
+                ):
+                    parsed = one  # "Go to my room. Sorry to trouble you."
     trimmed = without_asides(
         text, parsed, lex, words.naming, lambda s: parse(s, known_places=kb.names())
     )
@@ -211,6 +227,16 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     )
     if way is not None:  # "He's just up from here: leave, turn right, next door on the right"
         parsed, text = way
+    given = way_after_going(
+        text,
+        parsed,
+        lambda name: resolve(name) is not None,
+        same,
+        words.going.arrivals,
+        lambda s: parse(s, known_places=kb.names()),
+    )
+    if given is not None:  # "Go to the post room. Out, left, second door on the right."
+        parsed, text = given
     queue = tuple(parsed.rcl)
     base = {
         "frames": frames_json(parsed),
@@ -324,6 +350,16 @@ def _goes_and_steps(queue: tuple[Command, ...], resolve: Any) -> bool:
     issue 14, class 9: the arrival phrase says where the route ends."""
     goes = any(c.name == "go_to_location" and resolve(str(c.arg)) == START for c in queue)
     return goes and any(c.name not in ("go_to_location", "save_location") for c in queue)
+
+
+def _known_going(parsed: Any, resolve: Any) -> str | None:
+    """The one known place the parse goes to, when it does more than go there or holds
+    words it did not understand ("mind the gap" beside "back to the depot"); else None.
+    going_to() then decides whether the rest of the line says anything of a route."""
+    goes = [c for c in parsed.rcl if c.name == "go_to_location"]
+    if len(goes) != 1 or (len(parsed.rcl) == 1 and parsed.understood and not parsed.unknown):
+        return None
+    return resolve(str(goes[0].arg))
 
 
 def _moves_only(queue: tuple[Command, ...]) -> bool:

@@ -76,6 +76,8 @@ class GoingWords:
     tellers: frozenset[str]  # "I left my keys there": a statement beside the going
     addressed: frozenset[str]  # "I want you to turn left" speaks to the robot
     reasons: frozenset[str]  # "before the landlord sees you": when or why, not a step
+    leads: frozenset[str]  # "Right. Back where you started.": a lead, no turn
+    arrivals: frozenset[str]  # robot commands a way ends on at a place (way_given.py)
 
 
 @dataclass(frozen=True)

@@ -77,6 +77,14 @@ def _said_to(syms: list[Sym], mentions: list[tuple[int, int, str]], gw: GoingWor
     return name if before[-1:] and before[-1] in gw.toward else None
 
 
+def _without_lead(syms: list[Sym], gw: GoingWords) -> list[Sym]:
+    """The line without a lead word said alone before a comma or a stop ("Right. Back
+    where you started."): it says the person is getting on with it, not which way."""
+    if len(syms) > 2 and syms[0].text in gw.leads and syms[1].cls == "SEP":
+        return syms[2:]
+    return syms
+
+
 def going_to(
     text: str, lex: Lexicon, gw: GoingWords, resolve: Callable[[str], str | None]
 ) -> str | None:
@@ -84,7 +92,7 @@ def going_to(
     words = normalize(text, lex, stop_words(), real_words()).words
     if not words:
         return None
-    syms = list(symbolize(analyse(tuple(words)), lex))
+    syms = _without_lead(list(symbolize(analyse(tuple(words)), lex)), gw)
     mentions = _mentions(syms, resolve, gw)
     inside = {j for first, last, _ in mentions for j in range(first, last + 1)}
     rest = [(j, s) for j, s in enumerate(syms) if j not in inside]

@@ -47,6 +47,7 @@ def _lead_off(syms: list[Sym], lex: Lexicon, nw: NamingWords) -> list[Sym]:
             or syms[k].text in LEAD_FILLERS
             or syms[k].text in lex.courtesy_words
             or syms[k].text in lex.affirmations
+            or (syms[k].cls == "OTHER" and syms[k].value == "INTJ")  # "ooh", "aye"
         ):
             k += 1
             continue
@@ -153,6 +154,7 @@ def _pointed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
         k = 1
     elif words[:1] and words[0] in nw.pointers:
         k = 1
+        k = _past_describing(clause, k, nw)  # "this gorgeous room is", "this lovely one"
         if _kind_said(clause, k, nw, nw.links | nw.places_by | nw.name_participles | {"the"}):
             k += 1  # "this room", "this one", "this compartment is"
             k = _past_where(clause, k, nw)  # "this spot by the front door is"
@@ -191,6 +193,25 @@ def _pointed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
     if _is_phrase(words[k:], nw):
         return None
     return _name(clause[k:], lex, nw, False)
+
+
+_DESCRIBING_MAX = 2  # "this lovely big room"
+
+
+def _past_describing(clause: list[Sym], k: int, nw: NamingWords) -> int:
+    """Past the words that describe the place pointed at before its kind ("this gorgeous
+    room", "this lovely little one"): adjectives (or the lexicon's fillers, "lovely",
+    "big"), when a kind of place follows them."""
+    grammar = nw.links | nw.whose | nw.places_by | nw.pointers
+    j = k
+    while j < len(clause) and j - k < _DESCRIBING_MAX and (
+        (clause[j].cls == "OTHER" and clause[j].value == "ADJ")
+        or (clause[j].cls == "FILL" and clause[j].text not in grammar)
+    ):
+        j += 1
+    if j == k or j >= len(clause):
+        return k
+    return j if clause[j].cls in ("ENTR", "PATH") or clause[j].value == "NOUN" else k
 
 
 def _kind_said(clause: list[Sym], k: int, nw: NamingWords, before: frozenset[str]) -> bool:
