@@ -27,6 +27,8 @@ def _names(line: str) -> tuple[str, ...] | None:
         ("Ooh, this lovely big room is the sun lounge", "sun lounge"),
         ("aye, this is the boot room", "boot room"),
         ("yeah this one's gonna be the nursery", "nursery"),
+        ("Kindly be so good as to log this as the map room.", "map room"),
+        ("Would you be kind enough to remember this as the quiet study?", "quiet study"),
     ],
 )
 def test_a_naming_said_with_description_or_assent(line: str, name: str) -> None:
@@ -52,3 +54,8 @@ def test_thanks_and_sign_offs_in_other_words(line: str) -> None:
 
 def test_a_route_beside_a_sign_off_is_no_thanks() -> None:
     assert not is_thanks("later, turn left", LEX, WORDS.chat, WORDS.naming)
+
+
+@pytest.mark.parametrize("line", ["Right. Standing by.", "Job done, cheers.", "ok, roger that"])
+def test_a_sign_off_of_work_done_is_courtesy(line: str) -> None:
+    assert is_thanks(line, LEX, WORDS.chat, WORDS.naming)

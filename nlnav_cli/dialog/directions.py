@@ -31,6 +31,7 @@ from nlnav_cli.dialog.readers.going import (
     without_statements,
 )
 from nlnav_cli.dialog.readers.naming import is_closing, is_route_free, naming_of, taken_back_of
+from nlnav_cli.dialog.readers.owners import owner_after
 from nlnav_cli.dialog.readers.pauses import heard
 from nlnav_cli.dialog.readers.persons import (
     a_place,
@@ -49,6 +50,7 @@ from nlnav_cli.dialog.readers.reparse import (
     naming_parse,
 )
 from nlnav_cli.dialog.readers.sentences import clauses_of
+from nlnav_cli.dialog.readers.vague import going_said_vaguely
 from nlnav_cli.dialog.readers.way_given import keeps_way, way_after_going
 from nlnav_cli.dialog.reply import Kind, Plan
 from nlnav_cli.dialog.robot.driving import drive_plan, rcl_json
@@ -111,7 +113,11 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
             seen = session.found_at.setdefault(located[0], [])
             if person not in seen:
                 seen.append(person)
-    elif person is not None and located is not None and a_place(located[0], lex):
+    elif (
+        person is not None
+        and located is not None
+        and (a_place(located[0], lex) or resolve(located[0]) is not None)
+    ):  # a known place however it is said ("treatment room one": no count in it)
         # "She is sitting in the puja room.", "The navigator is in the torpedo room.": only
         # where the person asked about is, however it is said; the short answer's own
         # reading wins where it names the start or a known place ("in my bedroom")
@@ -140,7 +146,11 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         parsed = naming_parse(parsed, naming)
     elif is_closing(text, lex, words.naming):  # "That's plenty for today.": no place's name
         parsed = chat_parse(parsed)
-    elif _moves_only(parsed.rcl) and is_thanks(text, lex, words.chat, words.naming):
+    elif (
+        _moves_only(parsed.rcl)
+        and not _answers_way(session, parsed, words.going.arrivals)
+        and is_thanks(text, lex, words.chat, words.naming)
+    ):
         parsed = courtesy_parse(parsed)  # "Thank you, young fellow.": no "follow" in it
     elif _goes_and_steps(parsed.rcl, resolve) and (
         going_to(text, lex, words.going, resolve) == START
@@ -190,6 +200,17 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
                     parsed, str(one.rcl[0].arg), same, words.going.arrivals
                 ):
                     parsed = one  # "Go to my room. Sorry to trouble you."
+                elif (
+                    vague := going_said_vaguely(
+                        text,
+                        parsed,
+                        lex,
+                        words.going,
+                        words.naming,
+                        lambda s: parse(s, known_places=kb.names()),
+                    )
+                ) is not None:  # "could you pop over to the laundry?": no step forward
+                    parsed = vague
     trimmed = without_asides(
         text, parsed, lex, words.naming, lambda s: parse(s, known_places=kb.names())
     )
@@ -262,6 +283,13 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     base["rcl"] = rcl_json(queue)
     missing = [str(c.arg) for c in queue if c.name == "go_to_location" and str(c.arg) not in kb]
     if missing:
+        who = owner_after(line, missing[0], titles)  # "the room of my boss, Señora Rivera"
+        named = parse(f"take this to {who}").rcl if who else ()
+        if len(named) == 1 and named[0].name == "go_to_location":
+            seen = session.found_at.setdefault(missing[0], [])
+            if str(named[0].arg) not in seen:
+                seen.append(str(named[0].arg))
+                session.persons.add(str(named[0].arg))
         return _ask_where(session, line, missing[0], parsed, base)
     queue = their_room(session, queue)
     place = pending_place(session.pending)
@@ -360,6 +388,14 @@ def _known_going(parsed: Any, resolve: Any) -> str | None:
     if len(goes) != 1 or (len(parsed.rcl) == 1 and parsed.understood and not parsed.unknown):
         return None
     return resolve(str(goes[0].arg))
+
+
+def _answers_way(session: Session, parsed: Any, arrivals: frozenset[str]) -> bool:
+    """A way that ends at a place, said while the robot asks where a place or person is:
+    "Thanks. He said his room is the second door on the left." answers the question (a
+    statement of where it is, beside thanks), it is not only courtesy."""
+    asked = isinstance(session.pending, AwaitingPlace)
+    return asked and any(c.name in arrivals for c in parsed.rcl)
 
 
 def _moves_only(queue: tuple[Command, ...]) -> bool:

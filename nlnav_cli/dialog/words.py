@@ -167,7 +167,35 @@ def meta_of(line: str, words: DialogWords) -> str | None:
     short = all(_is_aside(key, words.asides) for key, m in pieces if m is None)
     if len(set(found)) == 1 and found[0] in words.asides.meta_with_asides and short:
         return found[0]
-    return _beside_remarks(line, words)
+    return _beside_remarks(line, words) or _asked_inside(line, words)
+
+
+def _asked_inside(line: str, words: DialogWords) -> str | None:
+    """ "Could you tell me where you are right now?", "For the record, can you confirm
+    where you are at present?": one question, with a phrase of a meta-command that may
+    take asides ("where you are") inside it, and no step in any of its words."""
+    if not line.rstrip().endswith("?") or len(_SENTENCES.split(line.strip())) != 1:
+        return None
+    said = _key(line).split()
+    found = {
+        words.meta_phrases[" ".join(said[i:j])]
+        for i in range(len(said))
+        for j in range(i + 2, len(said) + 1)
+        if " ".join(said[i:j]) in words.meta_phrases
+    }
+    if len(found) != 1 or not found <= words.asides.meta_with_asides:
+        return None
+    from nlnav_cli.dialog.readers.naming import is_route_free  # reads the line's shape
+    from nlnav_cli.dialog.readers.sentences import clauses_of
+
+    lex = load_lexicon()
+    places = lex.place_nouns | lex.goto_place_nouns
+    for clause in clauses_of(line, lex):
+        if not is_route_free(clause, lex, words.naming) or _sends_to(clause):
+            return None
+        if any(s.cls in _STEPS or s.text in places for s in clause):
+            return None  # "where you are in the kitchen?", "where are you, left or right?"
+    return found.pop()
 
 
 _SENTENCES = re.compile(r"(?<=[.!?:])\s+")

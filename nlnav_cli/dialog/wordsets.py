@@ -110,6 +110,7 @@ class ErrandWords:
     texted_markers: frozenset[str]  # "bring this 2 sam": "to" as texted
     thing_goes: frozenset[str]  # "the blue folder goes to Ines"
     pronouns: frozenset[str]
+    said_after: frozenset[str]  # "take it to him too": after the person, not a name
     go_verbs: frozenset[str]
     visit_verbs: frozenset[str]
     seek_verbs: frozenset[str]  # "go and find her scarf in the attic"
@@ -134,3 +135,4 @@ class ChatWords:
     thanks_words: frozenset[str]
     leaving_leads: frozenset[str]  # "gotta dash", "must run": the speaker leaves
     leaving_fillers: frozenset[str]
+    sign_offs: frozenset[str]  # "standing by", "job done": a clause that ends the work

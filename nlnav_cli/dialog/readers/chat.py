@@ -26,15 +26,30 @@ def is_thanks(text: str, lex: Lexicon, cw: ChatWords, nw: NamingWords) -> bool:
     clauses = typed_clauses_of(text, lex)
     if not clauses:
         return False
-    thanked = [any(s.text in cw.thanks_words for s in c) for c in clauses]
+    signed = [_signs_off(c, cw, nw) for c in clauses]  # "Good. Standing by."
+    thanked = [
+        off or any(s.text in cw.thanks_words for s in c)
+        for c, off in zip(clauses, signed, strict=True)
+    ]
     if not any(thanked):
         return False
-    said = [c for c in clauses if not _leaving(c, cw)]  # "cheers, gotta dash": no step
+    said = [  # "cheers, gotta dash", "end of the line": no step
+        c for c, off in zip(clauses, signed, strict=True) if not off and not _leaving(c, cw)
+    ]
     if not all(is_route_free(_unrepeated(c), lex, nw) for c in said):
         return False
     return not any(
         _asks_to_do(c, nw) for c, thanks in zip(clauses, thanked, strict=True) if not thanks
     )
+
+
+def _signs_off(clause: list[Sym], cw: ChatWords, nw: NamingWords) -> bool:
+    """The clause, past its lead ("good", "ok"), is a sign-off of work done ("standing
+    by", "job done", "end of the line")."""
+    words = [s.text for s in clause]
+    while words and words[0] in nw.lead:
+        words = words[1:]
+    return bool(words) and " ".join(words) in cw.sign_offs
 
 
 def _leaving(clause: list[Sym], cw: ChatWords) -> bool:

@@ -113,7 +113,9 @@ def _target(
         to = next((j for j in range(k + 1, len(said)) if said[j] in ew.texted_markers), None)
     if to is None or to + 1 >= len(said):
         return None
-    tail = [w for w in said[to + 1 :] if w not in lex.courtesy_words | nw.asks]  # "her please"
+    tail = [  # "her please", "him too"
+        w for w in said[to + 1 :] if w not in lex.courtesy_words | nw.asks | ew.said_after
+    ]
     if tail and set(tail) <= ew.pronouns:
         said_to = lex.errand_verbs | ew.carry_words | nw.asks | ew.go_verbs  # "go to him"
         return _SAID_BEFORE if said[k] in said_to else None

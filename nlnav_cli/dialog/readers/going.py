@@ -44,8 +44,10 @@ def _mentions(
             continue
         for n in (4, 3, 2, 1):
             words = [s.text for s in syms[k : k + n] if s.cls != "SEP"]
-            if len(words) < n or words[0] in gw.articles or syms[k].cls in ("ENTR", "PATH"):
+            if len(words) < n or words[0] in gw.articles:
                 continue
+            if syms[k].cls in ("ENTR", "PATH") and not _sent_to(syms, k, gw):
+                continue  # "the door" is no known "door", but "back to the entrance" is
             name = resolve(" ".join(words)) if words[-1] not in gw.articles else None
             if n == 1 and syms[k].cls in _STEP_CLASSES and name != words[0]:
                 continue  # "go back to ...": a step word alone names no "back bedroom"
@@ -58,6 +60,13 @@ def _mentions(
         else:
             k += 1
     return out
+
+
+def _sent_to(syms: list[Sym], k: int, gw: GoingWords) -> bool:
+    """The word at ``k`` follows "to the" ("back to the entrance"): a place's noun said
+    as where to go may be the name of a known place."""
+    before = [s.text for s in syms[max(0, k - 2) : k]]
+    return len(before) == 2 and before[0] in gw.toward and before[1] in gw.articles
 
 
 def _started(s: Sym, gw: GoingWords) -> bool:

@@ -328,6 +328,7 @@ def _verbed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
     k = 0
     while k < len(words) - 1 and words[k] in nw.asks:
         k += 1
+    k = _past_polite_frame(clause, k, nw)  # "be so good as to remember this as ..."
     verb = words[k] if k < len(words) else ""
     if verb not in nw.naming_verbs and verb not in nw.memory_verbs:
         return None
@@ -343,6 +344,21 @@ def _verbed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
     elif verb in nw.memory_verbs:
         return None  # "remember that", "commit it to memory": no name
     return _name(clause[k:], lex, nw, True)
+
+
+_FRAME_MAX = 6  # "would you be so kind as to"
+
+
+def _past_polite_frame(clause: list[Sym], k: int, nw: NamingWords) -> int:
+    """Where the naming verb is when a polite frame comes first ("be so good as to call
+    this ...", "would you be kind enough to log this as ..."): a few words with no step,
+    ending in "to" right before the verb; else ``k``."""
+    verbs = nw.naming_verbs | nw.memory_verbs
+    for j in range(k + 1, min(len(clause), k + _FRAME_MAX + 1)):
+        if clause[j].text in verbs and clause[j - 1].text == "to":
+            plain = not says_a_step(clause[k : j - 1])
+            return j if plain else k
+    return k
 
 
 def _owner_named(name: str, after: list[Sym], nw: NamingWords) -> bool:

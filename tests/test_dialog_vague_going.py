@@ -1,0 +1,52 @@
+"""A going to a named place that the parser reads as a vague step ("would you kindly
+proceed to the library", "now the box room"): it is a go-to, asked about when the place
+is new; a step with a side, a count or an end stays a step. Sentences written for these
+tests, none from the eval corpora."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import pytest
+from graph_sessions import open_session
+
+from nlnav_cli.dialog.session import Session
+
+
+@pytest.fixture
+def house() -> Iterator[Session]:
+    with open_session("house") as s:
+        yield s
+
+
+def _rcl(reply: object) -> list[tuple[str, object]]:
+    return [tuple(c) for c in reply.rcl]  # type: ignore[attr-defined]
+
+
+@pytest.mark.parametrize(
+    ("line", "place"),
+    [
+        ("It would be lovely if you could proceed to the library.", "library"),
+        ("cheers. now the box room", "box room"),
+        ("ok. now the front lounge", "front lounge"),
+    ],
+)
+def test_a_going_read_as_a_vague_step_is_a_going(house: Session, line: str, place: str) -> None:
+    r = house.handle(line)
+    assert _rcl(r) == [("go_to_location", place)]
+    assert r.question is not None
+    assert house.truth()["region"] == "entrance"
+
+
+@pytest.mark.parametrize(
+    "line",
+    ["go down the hall to the end", "walk forward two metres to the wall"],
+)
+def test_a_step_with_an_end_or_a_distance_stays_a_step(house: Session, line: str) -> None:
+    r = house.handle(line)
+    assert not any(c[0] == "go_to_location" for c in _rcl(r))
+
+
+def test_a_statement_after_now_is_no_going(house: Session) -> None:
+    r = house.handle("now the kitchen is dark")
+    assert not any(c[0] == "go_to_location" for c in _rcl(r))
