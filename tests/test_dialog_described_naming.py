@@ -28,6 +28,8 @@ def _names(line: str) -> tuple[str, ...] | None:
         ("aye, this is the boot room", "boot room"),
         ("yeah this one's gonna be the nursery", "nursery"),
         ("Kindly be so good as to log this as the map room.", "map room"),
+        ("so this is like the games room", "games room"),
+        ("it's basically the boot room", "boot room"),
         ("Would you be kind enough to remember this as the quiet study?", "quiet study"),
     ],
 )

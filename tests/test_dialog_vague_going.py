@@ -10,6 +10,7 @@ from collections.abc import Iterator
 import pytest
 from graph_sessions import open_session
 
+from nlnav_cli.dialog.pending import pending_place
 from nlnav_cli.dialog.session import Session
 
 
@@ -50,3 +51,20 @@ def test_a_step_with_an_end_or_a_distance_stays_a_step(house: Session, line: str
 def test_a_statement_after_now_is_no_going(house: Session) -> None:
     r = house.handle("now the kitchen is dark")
     assert not any(c[0] == "go_to_location" for c in _rcl(r))
+
+
+def test_why_after_a_new_place_is_no_part_of_its_name(house: Session) -> None:
+    r = house.handle("go to the laundry because dad needs his socks")
+    assert _rcl(r) == [("go_to_location", "laundry")]
+    assert r.question is not None
+
+
+def test_a_known_going_is_no_answer_to_the_question_waiting(house: Session) -> None:
+    house.handle("take the second door on the left")
+    house.handle("this is the snug")
+    house.handle("turn around and go down the hall")
+    assert house.handle("go to the laundry").question is not None
+    r = house.handle("go back to the snug")
+    assert _rcl(r) == [("go_to_location", "snug")]
+    assert house.kb.lookup("laundry") is None  # not saved where the snug is
+    assert pending_place(house.pending) is None  # the person moved on

@@ -89,3 +89,24 @@ def test_a_pause_that_breaks_a_route_is_kept(house: Session) -> None:
     r = house.handle("take the first door on the left... no wait, the second one")
     assert house.truth()["region"] in ("A", "B")
     assert r.rcl
+
+
+def test_a_lead_before_a_later_going_is_no_turn_and_the_name_is_kept(house: Session) -> None:
+    house.handle("you are in the porch")
+    house.handle("take the second door on the left")
+    r = house.handle("This one is the snug. Right, back to the porch now.")
+    assert _rcl(r) == [("save_location", "snug"), ("go_to_location", "porch")]
+    assert house.kb.lookup("snug") is not None
+
+
+def test_a_name_beside_a_known_going_with_other_words_is_kept(house: Session) -> None:
+    house.handle("you are in the porch")
+    house.handle("take the second door on the left")
+    r = house.handle("This is the snug. Back to the porch, mind the cat.")
+    assert ("save_location", "snug") in _rcl(r)
+    assert house.kb.lookup("snug") is not None
+
+
+def test_a_question_asked_aloud_beside_a_naming(house: Session) -> None:
+    r = house.handle("Which one was the third room again? Never mind, call this the larder.")
+    assert _rcl(r) == [("save_location", "larder")]

@@ -27,6 +27,7 @@ from nlnav_cli.dialog.readers.errands import errand_line, visit_line
 from nlnav_cli.dialog.readers.going import (
     going_sentence,
     going_to,
+    without_going_leads,
     without_reasons,
     without_statements,
 )
@@ -70,6 +71,8 @@ def directions(session: Session, line: str, text: str) -> Plan:
     told: list[KbNotice] = []
     known = session.kb.names()
     text = heard(text, lambda s: parse(s, known_places=known))  # "can you... go to the... x"
+    words = session.words  # "That's the study. Right, back to the lounge.": no turn right
+    text = without_going_leads(text, words.going, lambda s: parse(s, known_places=known))
     renamed, rest = _renamed(session, text, told)
     if renamed and _says_nothing_else(rest):  # "The den is going to be the music room now."
         session.kb.notices.extend(told)
@@ -293,6 +296,13 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         return _ask_where(session, line, missing[0], parsed, base)
     queue = their_room(session, queue)
     place = pending_place(session.pending)
+    gone = all(c.name == "go_to_location" for c in queue)
+    if place is not None and gone and place not in session.persons:
+        # "go to the den" while asked where the kitchen is: the person has moved on, and
+        # the den is no answer (the kitchen is not saved there); the question is dropped.
+        # Asked where a person is, "she's in the lab" is gone to and answers it.
+        session.pending = None
+        place = None
     queue = _with_saves(session, queue, place, titles, aw)
     base["rcl"] = rcl_json(queue)
     plan = describe_plan(queue, session.words)
@@ -382,11 +392,14 @@ def _goes_and_steps(queue: tuple[Command, ...], resolve: Any) -> bool:
 
 def _known_going(parsed: Any, resolve: Any) -> str | None:
     """The one known place the parse goes to, when it does more than go there or holds
-    words it did not understand ("mind the gap" beside "back to the depot"); else None.
+    words it did not understand ("mind the gap" beside "back to the depot"), and names no
+    place on the way; else None.
     going_to() then decides whether the rest of the line says anything of a route."""
     goes = [c for c in parsed.rcl if c.name == "go_to_location"]
     if len(goes) != 1 or (len(parsed.rcl) == 1 and parsed.understood and not parsed.unknown):
         return None
+    if any(c.name == "save_location" for c in parsed.rcl):
+        return None  # "That's the study. Back to the lounge.": the name is kept
     return resolve(str(goes[0].arg))
 
 

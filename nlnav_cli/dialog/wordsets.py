@@ -48,6 +48,7 @@ class NamingWords:
     places_by: frozenset[str]
     framing_ends: frozenset[str]
     lead_phrases: frozenset[str]
+    hedges: frozenset[str]  # "this is like the study": said before a name, not in it
     time_after: frozenset[str]  # "you're in the den at the moment": when, not the name
 
 

@@ -86,6 +86,25 @@ def _said_to(syms: list[Sym], mentions: list[tuple[int, int, str]], gw: GoingWor
     return name if before[-1:] and before[-1] in gw.toward else None
 
 
+def without_going_leads(text: str, gw: GoingWords, parse_one: Callable[[str], ParseResult]) -> str:
+    """The line without a lead word before a sentence that only goes somewhere ("That's
+    the study. Right, back to the lounge please."): "right" there is no turn. A sentence
+    whose rest is more than a going ("Right, then left.") keeps it."""
+    out = []
+    changed = False
+    for sentence in _SENTENCE_END.split(text.strip()):
+        head, sep, rest = sentence.partition(",")
+        if not sep or head.strip().lower() not in gw.leads or not rest.strip():
+            out.append(sentence)
+            continue
+        if [c.name for c in parse_one(rest).rcl] == ["go_to_location"]:
+            out.append(rest.strip())
+            changed = True
+        else:
+            out.append(sentence)
+    return " ".join(out) if changed else text
+
+
 def _without_lead(syms: list[Sym], gw: GoingWords) -> list[Sym]:
     """The line without a lead word said alone before a comma or a stop ("Right. Back
     where you started."): it says the person is getting on with it, not which way."""

@@ -71,6 +71,8 @@ def _held(syms: list[Sym], k: int, nw: NamingWords) -> int:
 
 def _name(rest: list[Sym], lex: Lexicon, nw: NamingWords, explicit: bool) -> str | None:
     """The name in ``rest``; ``explicit``: a naming verb says a name comes, any words."""
+    while len(rest) > 1 and rest[0].text in nw.hedges:
+        rest = rest[1:]  # "this is like the study": the hedge is no part of the name
     if not rest or rest[0].text in nw.not_a_name:
         return None
     rest = _without_time(rest, nw)  # "the den at the moment": when it is so, not the name
@@ -535,6 +537,8 @@ def naming_of(
         if body and _only_memory(body, nw):
             memory = True
             continue
+        if end == "?" and not any(s.cls == "VERB" for s in sentence):
+            continue  # "What did I call the first room?": asked aloud, no order in it
         if not _is_aside(sentence, lex, nw):
             return None  # a route in it: the parser reads the line
         alone = 0 < len(body) <= 4 and not any(s.cls == "SEP" for s in body)  # not "x, y"

@@ -51,8 +51,8 @@ def going_said_vaguely(
             continue  # nothing parsed at all: only "now the X" says where to go next
         tail = []
         for t in syms[j + 1 :]:
-            if t.cls in ("SEP", "VERB"):
-                break
+            if t.cls in ("SEP", "VERB") or t.text in gw.reasons:
+                break  # "to the kitchen because mum wants it": the why is no name
             if t.text in nw.links:
                 tail = []  # "now the kitchen is dark": a statement, no place to go
                 break
