@@ -30,6 +30,7 @@ def _names(line: str) -> tuple[str, ...] | None:
         ("Kindly be so good as to log this as the map room.", "map room"),
         ("so this is like the games room", "games room"),
         ("it's basically the boot room", "boot room"),
+        ("yo this is my den dont touch my stuff", "den"),
         ("Would you be kind enough to remember this as the quiet study?", "quiet study"),
     ],
 )

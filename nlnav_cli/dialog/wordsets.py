@@ -78,6 +78,8 @@ class GoingWords:
     addressed: frozenset[str]  # "I want you to turn left" speaks to the robot
     reasons: frozenset[str]  # "before the landlord sees you": when or why, not a step
     leads: frozenset[str]  # "Right. Back where you started.": a lead, no turn
+    lead_tails: frozenset[str]  # "right then, ...": closes the lead off (leads.py)
+    side_words: frozenset[str]  # "Right, left, right.": the lead is a turn after all
     arrivals: frozenset[str]  # robot commands a way ends on at a place (way_given.py)
 
 

@@ -48,6 +48,7 @@ def _lead_off(syms: list[Sym], lex: Lexicon, nw: NamingWords) -> list[Sym]:
             or syms[k].text in lex.courtesy_words
             or syms[k].text in lex.affirmations
             or (syms[k].cls == "OTHER" and syms[k].value == "INTJ")  # "ooh", "aye"
+            or (k > 0 and syms[k].cls == "SEP" and syms[k].text == ",")  # "hi robot, ..."
         ):
             k += 1
             continue
@@ -73,6 +74,11 @@ def _name(rest: list[Sym], lex: Lexicon, nw: NamingWords, explicit: bool) -> str
     """The name in ``rest``; ``explicit``: a naming verb says a name comes, any words."""
     while len(rest) > 1 and rest[0].text in nw.hedges:
         rest = rest[1:]  # "this is like the study": the hedge is no part of the name
+    cut = next((j for j, s in enumerate(rest) if j > 0 and s.text in nw.negations), None)
+    if cut is not None and rest[cut - 1].text == "do":
+        cut -= 1
+    if cut is not None:
+        rest = rest[:cut]  # "this is my room dont touch anything": an order after it
     if not rest or rest[0].text in nw.not_a_name:
         return None
     rest = _without_time(rest, nw)  # "the den at the moment": when it is so, not the name
