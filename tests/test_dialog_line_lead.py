@@ -10,9 +10,10 @@ from collections.abc import Iterator
 import pytest
 from graph_sessions import open_session
 
-from nlnav_cli.dialog.readers.leads import without_line_lead
+from nlnav_cli.dialog.readers.leads import without_first_lead, without_line_lead
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import default_words
+from nlnav_cli.language.parser import parse
 
 GOING = default_words().going
 
@@ -56,3 +57,12 @@ def test_the_lead_does_not_turn_the_robot(house: Session) -> None:
 def test_a_greeting_and_a_statement_beside_a_naming(house: Session) -> None:
     r = house.handle("Hello robot, I walk slowly so I'll come after you. This is my study.")
     assert [tuple(c) for c in r.rcl] == [("save_location", "study")]
+
+
+def test_a_lead_after_a_greeting_is_set_aside_but_not_after_a_step() -> None:
+    greeted = "Evening all! Right, in through the first door on the left."
+    assert without_first_lead(greeted, GOING, parse) == (
+        "Evening all! in through the first door on the left."
+    )
+    stepped = "Walk to the end. Right, then the second door."
+    assert without_first_lead(stepped, GOING, parse) == stepped

@@ -31,7 +31,7 @@ from nlnav_cli.dialog.readers.going import (
     without_reasons,
     without_statements,
 )
-from nlnav_cli.dialog.readers.leads import without_line_lead
+from nlnav_cli.dialog.readers.leads import without_first_lead
 from nlnav_cli.dialog.readers.naming import is_closing, is_route_free, naming_of, taken_back_of
 from nlnav_cli.dialog.readers.owners import owner_after
 from nlnav_cli.dialog.readers.pauses import heard
@@ -73,7 +73,9 @@ def directions(session: Session, line: str, text: str) -> Plan:
     known = session.kb.names()
     text = heard(text, lambda s: parse(s, known_places=known))  # "can you... go to the... x"
     words = session.words  # "That's the study. Right, back to the lounge.": no turn right
-    text = without_line_lead(text, words.going)  # "right mate, straight up the hall ..."
+    text = without_first_lead(  # "right mate, straight up the hall ...", "Hi! Right, ..."
+        text, words.going, lambda s: parse(s, known_places=known)
+    )
     text = without_going_leads(text, words.going, lambda s: parse(s, known_places=known))
     renamed, rest = _renamed(session, text, told)
     if renamed and _says_nothing_else(rest):  # "The den is going to be the music room now."

@@ -9,10 +9,30 @@ not carry on a list of sides ("Right, left, then right." keeps it).
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 
 from nlnav_cli.dialog.wordsets import GoingWords
+from nlnav_cli.language.parse_result import ParseResult
 
 _WORD = re.compile(r"[\w']+")
+_SENTENCE_END = re.compile(r"(?<=[.!?])\s+")
+
+
+def without_first_lead(text: str, gw: GoingWords, parse_one: Callable[[str], ParseResult]) -> str:
+    """``text`` without the lead word of its first sentence that says anything to do,
+    when only greetings or chat come before it ("Bore da! Right then, up the passage ...");
+    after a step ("Go to the end. Right, ...") "right" may be a turn, and stays."""
+    led = without_line_lead(text, gw)
+    sentences = _SENTENCE_END.split(text.strip())
+    if led != text or len(sentences) < 2:
+        return led
+    for k in range(1, len(sentences)):
+        if parse_one(" ".join(sentences[:k])).rcl:
+            return text  # a step said before it: "right" may be a turn
+        led = without_line_lead(sentences[k], gw)
+        if led != sentences[k]:
+            return " ".join([*sentences[:k], led, *sentences[k + 1 :]])
+    return text
 
 
 def without_line_lead(text: str, gw: GoingWords) -> str:
