@@ -27,10 +27,14 @@ from nlnav_cli.dialog.readers.errands import errand_line, visit_line
 from nlnav_cli.dialog.readers.going import (
     going_sentence,
     going_to,
+    without_going_leads,
     without_reasons,
     without_statements,
 )
+from nlnav_cli.dialog.readers.leads import without_first_lead
 from nlnav_cli.dialog.readers.naming import is_closing, is_route_free, naming_of, taken_back_of
+from nlnav_cli.dialog.readers.owners import owner_after
+from nlnav_cli.dialog.readers.pauses import heard
 from nlnav_cli.dialog.readers.persons import (
     a_place,
     described,
@@ -48,6 +52,8 @@ from nlnav_cli.dialog.readers.reparse import (
     naming_parse,
 )
 from nlnav_cli.dialog.readers.sentences import clauses_of
+from nlnav_cli.dialog.readers.vague import going_said_vaguely
+from nlnav_cli.dialog.readers.way_given import keeps_way, way_after_going
 from nlnav_cli.dialog.reply import Kind, Plan
 from nlnav_cli.dialog.robot.driving import drive_plan, rcl_json
 from nlnav_cli.dialog.words import answer_of, default_words, quote_words
@@ -64,6 +70,13 @@ if TYPE_CHECKING:
 def directions(session: Session, line: str, text: str) -> Plan:
     """The plan for a line that is neither a meta-command nor a yes/no answer."""
     told: list[KbNotice] = []
+    known = session.kb.names()
+    text = heard(text, lambda s: parse(s, known_places=known))  # "can you... go to the... x"
+    words = session.words  # "That's the study. Right, back to the lounge.": no turn right
+    text = without_first_lead(  # "right mate, straight up the hall ...", "Hi! Right, ..."
+        text, words.going, lambda s: parse(s, known_places=known)
+    )
+    text = without_going_leads(text, words.going, lambda s: parse(s, known_places=known))
     renamed, rest = _renamed(session, text, told)
     if renamed and _says_nothing_else(rest):  # "The den is going to be the music room now."
         session.kb.notices.extend(told)
@@ -82,6 +95,9 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
 
     def resolve(name: str) -> str | None:
         return aliases.resolve(name, kb.names(), titles, aw)
+
+    def same(name: str, place: str) -> bool:
+        return name == place or aliases.same_place(place, [name], titles, aw)
 
     parsed = parse(text, known_places=kb.names())
     asked_of = session.pending
@@ -104,7 +120,11 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
             seen = session.found_at.setdefault(located[0], [])
             if person not in seen:
                 seen.append(person)
-    elif person is not None and located is not None and a_place(located[0], lex):
+    elif (
+        person is not None
+        and located is not None
+        and (a_place(located[0], lex) or resolve(located[0]) is not None)
+    ):  # a known place however it is said ("treatment room one": no count in it)
         # "She is sitting in the puja room.", "The navigator is in the torpedo room.": only
         # where the person asked about is, however it is said; the short answer's own
         # reading wins where it names the start or a known place ("in my bedroom")
@@ -133,7 +153,11 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         parsed = naming_parse(parsed, naming)
     elif is_closing(text, lex, words.naming):  # "That's plenty for today.": no place's name
         parsed = chat_parse(parsed)
-    elif _moves_only(parsed.rcl) and is_thanks(text, lex, words.chat, words.naming):
+    elif (
+        _moves_only(parsed.rcl)
+        and not _answers_way(session, parsed, words.going.arrivals)
+        and is_thanks(text, lex, words.chat, words.naming)
+    ):
         parsed = courtesy_parse(parsed)  # "Thank you, young fellow.": no "follow" in it
     elif _goes_and_steps(parsed.rcl, resolve) and (
         going_to(text, lex, words.going, resolve) == START
@@ -157,6 +181,10 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         )
     ) is not None:  # "back to my room before the landlord sees you": no "before" to ask
         parsed = why
+    elif (known_goal := _known_going(parsed, resolve)) is not None and (
+        going_to(text, lex, words.going, resolve) == known_goal
+    ):  # "Back to the depot, please, mind the gap.": nothing of a route beside the going
+        parsed = going_parse(parsed, known_goal)
     elif not any(c.name == "go_to_location" and resolve(str(c.arg)) for c in parsed.rcl):
         there = going_to(text, lex, words.going, resolve)
         errand = errand_line(text, lex, words.errands, words.naming) if there is None else None
@@ -165,15 +193,31 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         else:  # "another one for Dr. Osei": "take this to Dr. Osei"; "go check the lab"
             said = errand or visit_line(text, lex, words.errands, words.naming)
             again = parse(said, known_places=kb.names()) if said else None
-            if again is not None and [c.name for c in again.rcl] == ["go_to_location"]:
+            if (
+                again is not None
+                and [c.name for c in again.rcl] == ["go_to_location"]
+                and not keeps_way(parsed, str(again.rcl[0].arg), same, words.going.arrivals)
+            ):  # "take the file to accounts, it's the second door on the right": the way
                 parsed = again
             elif not any(c.name == "go_to_location" for c in parsed.rcl):
                 one = going_sentence(
                     text, lex, words.naming, lambda s: parse(s, known_places=kb.names())
                 )
-                parsed = (
-                    one if one is not None else parsed
-                )  # "Go to my room. Sorry to trouble you."
+                if one is not None and not keeps_way(
+                    parsed, str(one.rcl[0].arg), same, words.going.arrivals
+                ):
+                    parsed = one  # "Go to my room. Sorry to trouble you."
+                elif (
+                    vague := going_said_vaguely(
+                        text,
+                        parsed,
+                        lex,
+                        words.going,
+                        words.naming,
+                        lambda s: parse(s, known_places=kb.names()),
+                    )
+                ) is not None:  # "could you pop over to the laundry?": no step forward
+                    parsed = vague
     trimmed = without_asides(
         text, parsed, lex, words.naming, lambda s: parse(s, known_places=kb.names())
     )
@@ -211,6 +255,16 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     )
     if way is not None:  # "He's just up from here: leave, turn right, next door on the right"
         parsed, text = way
+    given = way_after_going(
+        text,
+        parsed,
+        lambda name: resolve(name) is not None,
+        same,
+        words.going.arrivals,
+        lambda s: parse(s, known_places=kb.names()),
+    )
+    if given is not None:  # "Go to the post room. Out, left, second door on the right."
+        parsed, text = given
     queue = tuple(parsed.rcl)
     base = {
         "frames": frames_json(parsed),
@@ -236,9 +290,23 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     base["rcl"] = rcl_json(queue)
     missing = [str(c.arg) for c in queue if c.name == "go_to_location" and str(c.arg) not in kb]
     if missing:
+        who = owner_after(line, missing[0], titles)  # "the room of my boss, Señora Rivera"
+        named = parse(f"take this to {who}").rcl if who else ()
+        if len(named) == 1 and named[0].name == "go_to_location":
+            seen = session.found_at.setdefault(missing[0], [])
+            if str(named[0].arg) not in seen:
+                seen.append(str(named[0].arg))
+                session.persons.add(str(named[0].arg))
         return _ask_where(session, line, missing[0], parsed, base)
     queue = their_room(session, queue)
     place = pending_place(session.pending)
+    gone = all(c.name == "go_to_location" for c in queue)
+    if place is not None and gone and place not in session.persons:
+        # "go to the den" while asked where the kitchen is: the person has moved on, and
+        # the den is no answer (the kitchen is not saved there); the question is dropped.
+        # Asked where a person is, "she's in the lab" is gone to and answers it.
+        session.pending = None
+        place = None
     queue = _with_saves(session, queue, place, titles, aw)
     base["rcl"] = rcl_json(queue)
     plan = describe_plan(queue, session.words)
@@ -324,6 +392,27 @@ def _goes_and_steps(queue: tuple[Command, ...], resolve: Any) -> bool:
     issue 14, class 9: the arrival phrase says where the route ends."""
     goes = any(c.name == "go_to_location" and resolve(str(c.arg)) == START for c in queue)
     return goes and any(c.name not in ("go_to_location", "save_location") for c in queue)
+
+
+def _known_going(parsed: Any, resolve: Any) -> str | None:
+    """The one known place the parse goes to, when it does more than go there or holds
+    words it did not understand ("mind the gap" beside "back to the depot"), and names no
+    place on the way; else None.
+    going_to() then decides whether the rest of the line says anything of a route."""
+    goes = [c for c in parsed.rcl if c.name == "go_to_location"]
+    if len(goes) != 1 or (len(parsed.rcl) == 1 and parsed.understood and not parsed.unknown):
+        return None
+    if any(c.name == "save_location" for c in parsed.rcl):
+        return None  # "That's the study. Back to the lounge.": the name is kept
+    return resolve(str(goes[0].arg))
+
+
+def _answers_way(session: Session, parsed: Any, arrivals: frozenset[str]) -> bool:
+    """A way that ends at a place, said while the robot asks where a place or person is:
+    "Thanks. He said his room is the second door on the left." answers the question (a
+    statement of where it is, beside thanks), it is not only courtesy."""
+    asked = isinstance(session.pending, AwaitingPlace)
+    return asked and any(c.name in arrivals for c in parsed.rcl)
 
 
 def _moves_only(queue: tuple[Command, ...]) -> bool:

@@ -48,6 +48,7 @@ class NamingWords:
     places_by: frozenset[str]
     framing_ends: frozenset[str]
     lead_phrases: frozenset[str]
+    hedges: frozenset[str]  # "this is like the study": said before a name, not in it
     time_after: frozenset[str]  # "you're in the den at the moment": when, not the name
 
 
@@ -76,6 +77,10 @@ class GoingWords:
     tellers: frozenset[str]  # "I left my keys there": a statement beside the going
     addressed: frozenset[str]  # "I want you to turn left" speaks to the robot
     reasons: frozenset[str]  # "before the landlord sees you": when or why, not a step
+    leads: frozenset[str]  # "Right. Back where you started.": a lead, no turn
+    lead_tails: frozenset[str]  # "right then, ...": closes the lead off (leads.py)
+    side_words: frozenset[str]  # "Right, left, right.": the lead is a turn after all
+    arrivals: frozenset[str]  # robot commands a way ends on at a place (way_given.py)
 
 
 @dataclass(frozen=True)
@@ -108,6 +113,7 @@ class ErrandWords:
     texted_markers: frozenset[str]  # "bring this 2 sam": "to" as texted
     thing_goes: frozenset[str]  # "the blue folder goes to Ines"
     pronouns: frozenset[str]
+    said_after: frozenset[str]  # "take it to him too": after the person, not a name
     go_verbs: frozenset[str]
     visit_verbs: frozenset[str]
     seek_verbs: frozenset[str]  # "go and find her scarf in the attic"
@@ -132,3 +138,4 @@ class ChatWords:
     thanks_words: frozenset[str]
     leaving_leads: frozenset[str]  # "gotta dash", "must run": the speaker leaves
     leaving_fillers: frozenset[str]
+    sign_offs: frozenset[str]  # "standing by", "job done": a clause that ends the work

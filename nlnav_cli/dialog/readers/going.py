@@ -44,8 +44,10 @@ def _mentions(
             continue
         for n in (4, 3, 2, 1):
             words = [s.text for s in syms[k : k + n] if s.cls != "SEP"]
-            if len(words) < n or words[0] in gw.articles or syms[k].cls in ("ENTR", "PATH"):
+            if len(words) < n or words[0] in gw.articles:
                 continue
+            if syms[k].cls in ("ENTR", "PATH") and not _sent_to(syms, k, gw):
+                continue  # "the door" is no known "door", but "back to the entrance" is
             name = resolve(" ".join(words)) if words[-1] not in gw.articles else None
             if n == 1 and syms[k].cls in _STEP_CLASSES and name != words[0]:
                 continue  # "go back to ...": a step word alone names no "back bedroom"
@@ -58,6 +60,13 @@ def _mentions(
         else:
             k += 1
     return out
+
+
+def _sent_to(syms: list[Sym], k: int, gw: GoingWords) -> bool:
+    """The word at ``k`` follows "to the" ("back to the entrance"): a place's noun said
+    as where to go may be the name of a known place."""
+    before = [s.text for s in syms[max(0, k - 2) : k]]
+    return len(before) == 2 and before[0] in gw.toward and before[1] in gw.articles
 
 
 def _started(s: Sym, gw: GoingWords) -> bool:
@@ -77,6 +86,33 @@ def _said_to(syms: list[Sym], mentions: list[tuple[int, int, str]], gw: GoingWor
     return name if before[-1:] and before[-1] in gw.toward else None
 
 
+def without_going_leads(text: str, gw: GoingWords, parse_one: Callable[[str], ParseResult]) -> str:
+    """The line without a lead word before a sentence that only goes somewhere ("That's
+    the study. Right, back to the lounge please."): "right" there is no turn. A sentence
+    whose rest is more than a going ("Right, then left.") keeps it."""
+    out = []
+    changed = False
+    for sentence in _SENTENCE_END.split(text.strip()):
+        head, sep, rest = sentence.partition(",")
+        if not sep or head.strip().lower() not in gw.leads or not rest.strip():
+            out.append(sentence)
+            continue
+        if [c.name for c in parse_one(rest).rcl] == ["go_to_location"]:
+            out.append(rest.strip())
+            changed = True
+        else:
+            out.append(sentence)
+    return " ".join(out) if changed else text
+
+
+def _without_lead(syms: list[Sym], gw: GoingWords) -> list[Sym]:
+    """The line without a lead word said alone before a comma or a stop ("Right. Back
+    where you started."): it says the person is getting on with it, not which way."""
+    if len(syms) > 2 and syms[0].text in gw.leads and syms[1].cls == "SEP":
+        return syms[2:]
+    return syms
+
+
 def going_to(
     text: str, lex: Lexicon, gw: GoingWords, resolve: Callable[[str], str | None]
 ) -> str | None:
@@ -84,7 +120,7 @@ def going_to(
     words = normalize(text, lex, stop_words(), real_words()).words
     if not words:
         return None
-    syms = list(symbolize(analyse(tuple(words)), lex))
+    syms = _without_lead(list(symbolize(analyse(tuple(words)), lex)), gw)
     mentions = _mentions(syms, resolve, gw)
     inside = {j for first, last, _ in mentions for j in range(first, last + 1)}
     rest = [(j, s) for j, s in enumerate(syms) if j not in inside]

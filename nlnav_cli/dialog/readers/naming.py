@@ -47,6 +47,8 @@ def _lead_off(syms: list[Sym], lex: Lexicon, nw: NamingWords) -> list[Sym]:
             or syms[k].text in LEAD_FILLERS
             or syms[k].text in lex.courtesy_words
             or syms[k].text in lex.affirmations
+            or (syms[k].cls == "OTHER" and syms[k].value == "INTJ")  # "ooh", "aye"
+            or (k > 0 and syms[k].cls == "SEP" and syms[k].text == ",")  # "hi robot, ..."
         ):
             k += 1
             continue
@@ -70,6 +72,13 @@ def _held(syms: list[Sym], k: int, nw: NamingWords) -> int:
 
 def _name(rest: list[Sym], lex: Lexicon, nw: NamingWords, explicit: bool) -> str | None:
     """The name in ``rest``; ``explicit``: a naming verb says a name comes, any words."""
+    while len(rest) > 1 and rest[0].text in nw.hedges:
+        rest = rest[1:]  # "this is like the study": the hedge is no part of the name
+    cut = next((j for j, s in enumerate(rest) if j > 0 and s.text in nw.negations), None)
+    if cut is not None and rest[cut - 1].text == "do":
+        cut -= 1
+    if cut is not None:
+        rest = rest[:cut]  # "this is my room dont touch anything": an order after it
     if not rest or rest[0].text in nw.not_a_name:
         return None
     rest = _without_time(rest, nw)  # "the den at the moment": when it is so, not the name
@@ -153,6 +162,7 @@ def _pointed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
         k = 1
     elif words[:1] and words[0] in nw.pointers:
         k = 1
+        k = _past_describing(clause, k, nw)  # "this gorgeous room is", "this lovely one"
         if _kind_said(clause, k, nw, nw.links | nw.places_by | nw.name_participles | {"the"}):
             k += 1  # "this room", "this one", "this compartment is"
             k = _past_where(clause, k, nw)  # "this spot by the front door is"
@@ -191,6 +201,25 @@ def _pointed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
     if _is_phrase(words[k:], nw):
         return None
     return _name(clause[k:], lex, nw, False)
+
+
+_DESCRIBING_MAX = 2  # "this lovely big room"
+
+
+def _past_describing(clause: list[Sym], k: int, nw: NamingWords) -> int:
+    """Past the words that describe the place pointed at before its kind ("this gorgeous
+    room", "this lovely little one"): adjectives (or the lexicon's fillers, "lovely",
+    "big"), when a kind of place follows them."""
+    grammar = nw.links | nw.whose | nw.places_by | nw.pointers
+    j = k
+    while j < len(clause) and j - k < _DESCRIBING_MAX and (
+        (clause[j].cls == "OTHER" and clause[j].value == "ADJ")
+        or (clause[j].cls == "FILL" and clause[j].text not in grammar)
+    ):
+        j += 1
+    if j == k or j >= len(clause):
+        return k
+    return j if clause[j].cls in ("ENTR", "PATH") or clause[j].value == "NOUN" else k
 
 
 def _kind_said(clause: list[Sym], k: int, nw: NamingWords, before: frozenset[str]) -> bool:
@@ -307,6 +336,7 @@ def _verbed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
     k = 0
     while k < len(words) - 1 and words[k] in nw.asks:
         k += 1
+    k = _past_polite_frame(clause, k, nw)  # "be so good as to remember this as ..."
     verb = words[k] if k < len(words) else ""
     if verb not in nw.naming_verbs and verb not in nw.memory_verbs:
         return None
@@ -322,6 +352,21 @@ def _verbed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
     elif verb in nw.memory_verbs:
         return None  # "remember that", "commit it to memory": no name
     return _name(clause[k:], lex, nw, True)
+
+
+_FRAME_MAX = 6  # "would you be so kind as to"
+
+
+def _past_polite_frame(clause: list[Sym], k: int, nw: NamingWords) -> int:
+    """Where the naming verb is when a polite frame comes first ("be so good as to call
+    this ...", "would you be kind enough to log this as ..."): a few words with no step,
+    ending in "to" right before the verb; else ``k``."""
+    verbs = nw.naming_verbs | nw.memory_verbs
+    for j in range(k + 1, min(len(clause), k + _FRAME_MAX + 1)):
+        if clause[j].text in verbs and clause[j - 1].text == "to":
+            plain = not says_a_step(clause[k : j - 1])
+            return j if plain else k
+    return k
 
 
 def _owner_named(name: str, after: list[Sym], nw: NamingWords) -> bool:
@@ -498,6 +543,8 @@ def naming_of(
         if body and _only_memory(body, nw):
             memory = True
             continue
+        if end == "?" and not any(s.cls == "VERB" for s in sentence):
+            continue  # "What did I call the first room?": asked aloud, no order in it
         if not _is_aside(sentence, lex, nw):
             return None  # a route in it: the parser reads the line
         alone = 0 < len(body) <= 4 and not any(s.cls == "SEP" for s in body)  # not "x, y"
