@@ -219,3 +219,10 @@ def test_back_after_a_turn_around_is_that_turn_and_back_out_leaves(text: str, wa
 )  # fmt: skip
 def test_a_reversal_said_again_is_one_and_going_round_a_bend_is_none(text: str, want: list) -> None:
     assert rcl(text) == want
+
+
+@pytest.mark.parametrize("verb", ["quit", "depart", "vacate"])
+def test_other_verbs_of_leaving_leave_the_room(verb: str) -> None:
+    # a learner's "quit the room" (French "quitter") is leaving it
+    got = queue_to_json(parse(f"{verb} the study and turn left").rcl)
+    assert got == [["exit_room"], ["turn_left"]]
