@@ -3,9 +3,11 @@ The sentences are our own."""
 
 from __future__ import annotations
 
+import pytest
+
 from nlnav_cli.language.clauses.blocks import Sym
 from nlnav_cli.language.discourse.sightings import rejects_mention
-from tests.parsed_text import rcl_of
+from tests.parsed_text import rcl_of, words_of
 
 
 def _block(*words: str) -> list[Sym]:
@@ -98,3 +100,21 @@ def test_counting_asked_for_sets_the_side_and_kind() -> None:
     assert rcl_of("count the doors on your left, then go to room 3") == [
         ["go_to_location", "room 3"]
     ]
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [
+        # doors counted aloud one by one: the one gone into, or the last counted
+        ("drive on. right side door 1, door 2, door 3, door 4. go in door 4.", 4),
+        ("roll up. on the left door 1, door 2. that's it.", 2),
+    ],
+)
+def test_doors_counted_aloud_are_one_count(text: str, rcl: int) -> None:
+    got = rcl_of(text)
+    assert len(got) == 1 and got[0][0].startswith("count_doors_") and got[0][1] == rcl
+
+
+def test_door_and_a_number_is_a_count_but_not_a_distance() -> None:
+    assert words_of("take door 3 on the left") == "take door 3rd on the left"
+    assert words_of("the door 2 m ahead") == "the door 2 meters ahead"

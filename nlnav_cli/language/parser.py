@@ -92,6 +92,7 @@ from nlnav_cli.language.discourse.rooms import one_room_at_a_time
 from nlnav_cli.language.discourse.sightings import (
     SIGHTED,
     another_near_the_end,
+    counted_aloud,
     counting_said,
     rejects_mention,
     said_while_counting,
@@ -435,6 +436,7 @@ def parse_tokens(
             marks.extend((len(frames) - len(got), m, got) for m in found)
             marked = bool(found)
     frames = watched_side(frames, lex.watch_words)
+    frames = counted_aloud(frames)
     frames = entered_list_end(frames, continued)
     frames = door_to_leave_by(frames)
     frames = share_list_side(frames, where)

@@ -82,9 +82,7 @@ def said_while_counting(got: list[Frame], block: list[Sym], side: str, kind: str
     """The frames of a block said while counting: a count with no kind of its own is of the
     kind counted ("the fourth one is yours": the fourth door), and "go in at three" is the
     third of them (read as a go-to "at three" or an "enter" before)."""
-    numbers = [
-        int(s.value) for s in block if s.cls == "CARD" and isinstance(s.value, int | float)
-    ]
+    numbers = [int(s.value) for s in block if s.cls == "CARD" and isinstance(s.value, int | float)]
     named = not any(s.cls in ("OTHER", "ENTR") for s in block)  # "go in at three"; "room 3"
     out = []
     for f in got:
@@ -94,3 +92,42 @@ def said_while_counting(got: list[Frame], block: list[Sym], side: str, kind: str
             f = Frame("count", side, numbers[-1], kind=kind, words=f.words)
         out.append(f)
     return out
+
+
+def counted_aloud(frames: list[Frame]) -> list[Frame]:
+    """ "left side door 1, door 2, door 3. Go in door 3": doors counted one by one in a
+    list are the robot's count as it goes, one decision: the one gone into (said again
+    after the list), or else the last one counted."""
+    out = list(frames)
+    for k, f in enumerate(out):
+        if not _a_count_of(f, 1, f.direction) or f.direction is None:
+            continue
+        run = [k]
+        for j in range(k + 1, len(out)):
+            g = out[j]
+            if _a_count_of(g, len(run) + 1, f.direction) and g.kind == f.kind:
+                run.append(j)
+            elif not (g.action == "note" and g.count is None):
+                break  # "door 1 no. bench. door 2": a note between keeps the list going
+        if len(run) < 2:
+            continue
+        chosen = next(
+            (
+                out[j].count
+                for j in range(run[-1] + 1, len(out))
+                if _a_count_of(out[j], None, f.direction)
+            ),
+            len(run),
+        )
+        for j in run[1:]:
+            out[j] = replace(out[j], action="note")
+        out[k] = replace(f, action="count", count=chosen, relative=False, loose=False)
+        return out
+    return out
+
+
+def _a_count_of(f: Frame, n: int | None, side: str | None) -> bool:
+    """A count (or its note) of door ``n`` (any, if None) on ``side``, without a verb."""
+    if f.action not in ("count", "note") or f.count is None or f.relative or not f.bare:
+        return False
+    return (n is None or f.count == n) and f.direction in (None, side) and f.kind == "door"

@@ -135,8 +135,8 @@ def _ordinal(n: int) -> str:
 
 
 def _numbers_said(words: list[str], lex: Lexicon) -> list[str]:
-    """ "door #2" is the second door ("room number 3" stays a name); "thirteen and a half
-    metres" is 13.5 metres."""
+    """ "door #2" and "door 2" are the second door ("room number 3" stays a name);
+    "thirteen and a half metres" is 13.5 metres."""
     out: list[str] = []
     k = 0
     while k < len(words):
@@ -146,6 +146,13 @@ def _numbers_said(words: list[str], lex: Lexicon) -> list[str]:
         if w in _NUMBER_SIGNS and nxt.isdigit() and 0 < int(nxt) < 100 and counted:
             out.append(_ordinal(int(nxt)))
             k += 2
+            continue
+        after = words[k + 1] if k + 1 < len(words) else ""
+        unit = lex.abbreviations.get(after, after) in lex.units  # "the door 2 m ahead"
+        unit = unit or after == "/"  # "out the door 2/3 right": a step's number
+        if counted and w.isdigit() and 0 < int(w) <= lex.max_count and not unit:
+            out.append(_ordinal(int(w)))  # "door 1 no, door 2 yes": counted, as "door #2"
+            k += 1
             continue
         digits = _digit_by_digit(words[k:], lex)
         if digits:
