@@ -1,7 +1,9 @@
 """The route read as a whole once every block has its frames.
 
 A list of passes shares its side; the end of a list that is entered is the goal; the first
-door said picks the way out of a room; a name said at the end labels where the route ends."""
+door said picks the way out of a room; a name said at the end labels where the route ends;
+a turn said after reaching a crossing is taken there; a side to watch places the opening
+described next."""
 
 from __future__ import annotations
 
