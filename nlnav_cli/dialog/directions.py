@@ -16,23 +16,12 @@ from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, pending_pla
 from nlnav_cli.dialog.places import aliases
 from nlnav_cli.dialog.places.kb import KbNotice
 from nlnav_cli.dialog.places.taken_back import forget_here
-from nlnav_cli.dialog.readers.asides import (
-    way_after_description,
-    without_asides,
-    without_count_asides,
-    without_place_said,
-)
 from nlnav_cli.dialog.readers.chat import is_remark, is_thanks
-from nlnav_cli.dialog.readers.errands import errand_line, visit_line
 from nlnav_cli.dialog.readers.going import (
-    going_sentence,
-    going_to,
     without_going_leads,
-    without_reasons,
-    without_statements,
 )
 from nlnav_cli.dialog.readers.leads import without_first_lead
-from nlnav_cli.dialog.readers.naming import is_closing, is_route_free, naming_of, taken_back_of
+from nlnav_cli.dialog.readers.naming import is_route_free, naming_of, taken_back_of
 from nlnav_cli.dialog.readers.owners import owner_after
 from nlnav_cli.dialog.readers.pauses import heard
 from nlnav_cli.dialog.readers.persons import (
@@ -45,15 +34,8 @@ from nlnav_cli.dialog.readers.persons import (
     their_room,
 )
 from nlnav_cli.dialog.readers.renaming import renamed_in
-from nlnav_cli.dialog.readers.reparse import (
-    chat_parse,
-    courtesy_parse,
-    going_parse,
-    naming_parse,
-)
 from nlnav_cli.dialog.readers.sentences import clauses_of
-from nlnav_cli.dialog.readers.vague import going_said_vaguely
-from nlnav_cli.dialog.readers.way_given import keeps_way, way_after_going
+from nlnav_cli.dialog.reading import START, read_as_said, without_asides_and_ways
 from nlnav_cli.dialog.reply import Kind, Plan
 from nlnav_cli.dialog.robot.driving import drive_plan, rcl_json
 from nlnav_cli.dialog.words import answer_of, default_words, quote_words
@@ -149,122 +131,8 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
             msg = say("chat.not_that_place", place=session.place_phrase(taken_back[0]))
             return Plan(session.reply(line, Kind.ANSWER, msg, **_empty_base()))
     as_read = parsed  # the parse of ``text`` itself, until a reader below rewrites it
-    if naming is not None:  # "this room's the study": only a name, whatever else it says
-        parsed = naming_parse(parsed, naming)
-    elif is_closing(text, lex, words.naming):  # "That's plenty for today.": no place's name
-        parsed = chat_parse(parsed)
-    elif (
-        _moves_only(parsed.rcl)
-        and not _answers_way(session, parsed, words.going.arrivals)
-        and is_thanks(text, lex, words.chat, words.naming)
-    ):
-        parsed = courtesy_parse(parsed)  # "Thank you, young fellow.": no "follow" in it
-    elif _goes_and_steps(parsed.rcl, resolve) and (
-        going_to(text, lex, words.going, resolve) == START
-    ):  # "come back to where you started, by the front door": no step after the start
-        parsed = going_parse(parsed, START)
-    elif (
-        stated := without_statements(
-            text,
-            parsed,
-            lex,
-            words.going,
-            words.naming,
-            resolve,
-            lambda s: parse(s, known_places=kb.names()),
-        )
-    ) is not None:  # "back to the lab, I left my keys there": no "left" to take
-        parsed = stated
-    elif (
-        why := without_reasons(
-            text, parsed, lex, words.going, resolve, lambda s: parse(s, known_places=kb.names())
-        )
-    ) is not None:  # "back to my room before the landlord sees you": no "before" to ask
-        parsed = why
-    elif (known_goal := _known_going(parsed, resolve)) is not None and (
-        going_to(text, lex, words.going, resolve) == known_goal
-    ):  # "Back to the depot, please, mind the gap.": nothing of a route beside the going
-        parsed = going_parse(parsed, known_goal)
-    elif not any(c.name == "go_to_location" and resolve(str(c.arg)) for c in parsed.rcl):
-        there = going_to(text, lex, words.going, resolve)
-        errand = errand_line(text, lex, words.errands, words.naming) if there is None else None
-        if there is not None:  # "no, actually go to the front door again"
-            parsed = going_parse(parsed, there)
-        else:  # "another one for Dr. Osei": "take this to Dr. Osei"; "go check the lab"
-            said = errand or visit_line(text, lex, words.errands, words.naming)
-            again = parse(said, known_places=kb.names()) if said else None
-            if (
-                again is not None
-                and [c.name for c in again.rcl] == ["go_to_location"]
-                and not keeps_way(parsed, str(again.rcl[0].arg), same, words.going.arrivals)
-            ):  # "take the file to accounts, it's the second door on the right": the way
-                parsed = again
-            elif not any(c.name == "go_to_location" for c in parsed.rcl):
-                one = going_sentence(
-                    text, lex, words.naming, lambda s: parse(s, known_places=kb.names())
-                )
-                if one is not None and not keeps_way(
-                    parsed, str(one.rcl[0].arg), same, words.going.arrivals
-                ):
-                    parsed = one  # "Go to my room. Sorry to trouble you."
-                elif (
-                    vague := going_said_vaguely(
-                        text,
-                        parsed,
-                        lex,
-                        words.going,
-                        words.naming,
-                        lambda s: parse(s, known_places=kb.names()),
-                    )
-                ) is not None:  # "could you pop over to the laundry?": no step forward
-                    parsed = vague
-    trimmed = without_asides(
-        text, parsed, lex, words.naming, lambda s: parse(s, known_places=kb.names())
-    )
-    if trimmed is not None:  # "Start of shift. Go up the corridor, ...": no "shift?"
-        parsed, text = trimmed
-        as_read = parsed
-    counted = without_count_asides(
-        text, parsed, lex, words.naming, lambda s: parse(s, known_places=kb.names())
-    )
-    if counted is not None:  # "Alright, first badge task! Name this room ...": no side asked
-        parsed, text = counted
-        as_read = parsed
-    asked_way = pending_place(session.pending) if naming is None else None
-    told = (
-        without_place_said(
-            text, parsed, asked_way, lex, lambda s: parse(s, known_places=kb.names())
-        )
-        if asked_way is not None
-        else None
-    )
-    if told is not None:  # "The playroom is next door to this one. Turn around, ..."
-        parsed, text = told
-        as_read = parsed
-    way = (
-        way_after_description(
-            text,
-            parsed,
-            asked_way or "",
-            lex,
-            words.naming,
-            lambda s: parse(s, known_places=kb.names()),
-        )
-        if parsed is as_read  # a line another reader read (a going, a naming) is not a way
-        else None
-    )
-    if way is not None:  # "He's just up from here: leave, turn right, next door on the right"
-        parsed, text = way
-    given = way_after_going(
-        text,
-        parsed,
-        lambda name: resolve(name) is not None,
-        same,
-        words.going.arrivals,
-        lambda s: parse(s, known_places=kb.names()),
-    )
-    if given is not None:  # "Go to the post room. Out, left, second door on the right."
-        parsed, text = given
+    parsed = read_as_said(session, text, parsed, naming, resolve, same)
+    parsed, text = without_asides_and_ways(session, text, parsed, as_read, naming, resolve, same)
     queue = tuple(parsed.rcl)
     base = {
         "frames": frames_json(parsed),
@@ -381,44 +249,6 @@ def _said_once(name: str) -> str:
     if half and len(words) % 2 == 0 and words[:half] == words[half:]:
         return " ".join(words[:half])
     return name
-
-
-START = "start"
-
-
-def _goes_and_steps(queue: tuple[Command, ...], resolve: Any) -> bool:
-    """The start to go back to and steps beside it: the steps may be words that only say
-    where the start is ("where you started, by the front door" read as a step forward);
-    issue 14, class 9: the arrival phrase says where the route ends."""
-    goes = any(c.name == "go_to_location" and resolve(str(c.arg)) == START for c in queue)
-    return goes and any(c.name not in ("go_to_location", "save_location") for c in queue)
-
-
-def _known_going(parsed: Any, resolve: Any) -> str | None:
-    """The one known place the parse goes to, when it does more than go there or holds
-    words it did not understand ("mind the gap" beside "back to the depot"), and names no
-    place on the way; else None.
-    going_to() then decides whether the rest of the line says anything of a route."""
-    goes = [c for c in parsed.rcl if c.name == "go_to_location"]
-    if len(goes) != 1 or (len(parsed.rcl) == 1 and parsed.understood and not parsed.unknown):
-        return None
-    if any(c.name == "save_location" for c in parsed.rcl):
-        return None  # "That's the study. Back to the lounge.": the name is kept
-    return resolve(str(goes[0].arg))
-
-
-def _answers_way(session: Session, parsed: Any, arrivals: frozenset[str]) -> bool:
-    """A way that ends at a place, said while the robot asks where a place or person is:
-    "Thanks. He said his room is the second door on the left." answers the question (a
-    statement of where it is, beside thanks), it is not only courtesy."""
-    asked = isinstance(session.pending, AwaitingPlace)
-    return asked and any(c.name in arrivals for c in parsed.rcl)
-
-
-def _moves_only(queue: tuple[Command, ...]) -> bool:
-    """A queue of steps only, no place to go to or to name: what a misread word of
-    courtesy can become ("fellow" read as "follow"); a place said is never dropped."""
-    return bool(queue) and not any(c.name in ("go_to_location", "save_location") for c in queue)
 
 
 def _empty_base() -> dict[str, Any]:
