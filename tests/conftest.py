@@ -82,3 +82,11 @@ def office_chat() -> Iterator[Session]:
     closed after the test: the dialog tests' shared office session."""
     with open_session("office") as s:
         yield s
+
+
+@pytest.fixture
+def house_chat() -> Iterator[Session]:
+    """A chat in the house at its start, on the route-graph rig: the dialog tests' shared
+    house session."""
+    with open_session("house") as s:
+        yield s

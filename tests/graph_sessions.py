@@ -21,3 +21,8 @@ def open_session(world: str = "house", start: str = "start") -> Iterator[Session
         yield s
     finally:
         s.close()
+
+
+def rcl_pairs(reply: object) -> list[tuple[str, object]]:
+    """A reply's RCL queue as (command, argument) pairs, for comparing with a literal."""
+    return [tuple(c) for c in reply.rcl]  # type: ignore[attr-defined]

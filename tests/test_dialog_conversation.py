@@ -4,10 +4,8 @@ errands. Sentences written for these tests, none from the eval corpora."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import pytest
-from graph_sessions import graph_session, open_session
+from graph_sessions import graph_session
 
 from nlnav_cli.dialog.places.aliases import resolve
 from nlnav_cli.dialog.readers.naming import naming_of
@@ -17,13 +15,6 @@ from nlnav_cli.language.discourse.answers import place_answer
 from nlnav_cli.language.parser import parse
 from nlnav_cli.language.text.lexicon import load_lexicon
 from nlnav_cli.rcl import Command
-
-
-@pytest.fixture
-def house() -> Iterator[Session]:
-    with open_session("house") as s:
-        yield s
-
 
 TITLES = load_lexicon().person_words
 WORDS = default_words()
@@ -61,21 +52,21 @@ def test_no_guess_when_the_name_fits_none_or_two(said: str, known: list[str]) ->
     assert resolve(said, known, TITLES, WORDS.aliases) is None
 
 
-def test_going_to_a_place_by_part_of_its_name(house: Session) -> None:
-    house.handle("go in the first door on your left")
-    saved = house.handle("this is the blue guest room").rcl
+def test_going_to_a_place_by_part_of_its_name(house_chat: Session) -> None:
+    house_chat.handle("go in the first door on your left")
+    saved = house_chat.handle("this is the blue guest room").rcl
     assert saved == (("save_location", "blue guest room"),)
-    house.handle("go back to where you started")
-    r = house.handle("now go to the guest room")
+    house_chat.handle("go back to where you started")
+    r = house_chat.handle("now go to the guest room")
     assert r.rcl == (("go_to_location", "blue guest room"),) and r.question is None
     assert r.truth["region"] == "A"
 
 
-def test_an_errand_to_a_person_whose_room_is_known(house: Session) -> None:
-    house.handle("go in the second door on the left")
-    house.handle("this is Nadia's study")
-    house.handle("go back to the start")
-    r = house.handle("take these keys to Nadia")
+def test_an_errand_to_a_person_whose_room_is_known(house_chat: Session) -> None:
+    house_chat.handle("go in the second door on the left")
+    house_chat.handle("this is Nadia's study")
+    house_chat.handle("go back to the start")
+    r = house_chat.handle("take these keys to Nadia")
     assert r.question is None and r.truth["region"] == "B"
 
 
@@ -92,32 +83,32 @@ def test_an_answer_that_names_the_start(answer: str) -> None:
     assert place_answer(answer, person="my pantry") == "start"
 
 
-def test_the_start_given_as_an_answer_goes_there_and_names_it(house: Session) -> None:
-    house.handle("go in the first door on your left")
-    r = house.handle("go to the pantry")
+def test_the_start_given_as_an_answer_goes_there_and_names_it(house_chat: Session) -> None:
+    house_chat.handle("go in the first door on your left")
+    r = house_chat.handle("go to the pantry")
     assert r.question is not None  # "I don't know where the pantry is"
-    r = house.handle("oh, it's back where you started")
+    r = house_chat.handle("oh, it's back where you started")
     assert r.question is None and r.truth["region"] == "entrance"
-    assert "pantry" in house.kb
-    house.handle("go in the first door on your left")
-    assert house.handle("pantry again please").truth["region"] == "entrance"
+    assert "pantry" in house_chat.kb
+    house_chat.handle("go in the first door on your left")
+    assert house_chat.handle("pantry again please").truth["region"] == "entrance"
 
 
-def test_a_person_said_to_be_where_it_started(house: Session) -> None:
-    house.handle("go in the second door on the left")
-    r = house.handle("take this cup to Ingrid")
+def test_a_person_said_to_be_where_it_started(house_chat: Session) -> None:
+    house_chat.handle("go in the second door on the left")
+    r = house_chat.handle("take this cup to Ingrid")
     assert r.question == "Where is Ingrid?"
-    r = house.handle("Ingrid is in the room where you started")
+    r = house_chat.handle("Ingrid is in the room where you started")
     assert r.question is None and r.truth["region"] == "entrance"
-    assert "ingrid" in house.kb
+    assert "ingrid" in house_chat.kb
 
 
-def test_an_answer_in_other_words_answers_the_question(house: Session) -> None:
-    r = house.handle("go to the front porch")
+def test_an_answer_in_other_words_answers_the_question(house_chat: Session) -> None:
+    r = house_chat.handle("go to the front porch")
     assert r.question is not None
-    r = house.handle("go up the hall and in the first door on the left, that is the porch")
+    r = house_chat.handle("go up the hall and in the first door on the left, that is the porch")
     assert r.question is None and r.truth["region"] == "A"
-    assert "front porch" in house.kb and "porch" in house.kb
+    assert "front porch" in house_chat.kb and "porch" in house_chat.kb
 
 
 # -- naming the place the robot is in, however it is said --------------------------------
@@ -169,29 +160,29 @@ def test_not_only_a_naming(line: str) -> None:
     assert naming_of(line, load_lexicon(), WORDS.naming) is None
 
 
-def test_a_name_said_alone_on_arrival(house: Session) -> None:
-    house.handle("go up the hall and in the second door on the left")
-    r = house.handle("My sewing room.")
+def test_a_name_said_alone_on_arrival(house_chat: Session) -> None:
+    house_chat.handle("go up the hall and in the second door on the left")
+    r = house_chat.handle("My sewing room.")
     assert r.rcl == (("save_location", "sewing room"),) and r.question is None
-    assert house.handle("moonwalk").question is not None  # not a name: it did not just arrive
+    assert house_chat.handle("moonwalk").question is not None  # not a name: it did not just arrive
 
 
-def test_a_known_name_said_alone_on_arrival_goes_there(house: Session) -> None:
-    house.handle("this is the coat corner")
-    house.handle("go in the first door on the left")
-    r = house.handle("coat corner")
+def test_a_known_name_said_alone_on_arrival_goes_there(house_chat: Session) -> None:
+    house_chat.handle("this is the coat corner")
+    house_chat.handle("go in the first door on the left")
+    r = house_chat.handle("coat corner")
     assert r.truth["region"] == "entrance" and r.question is None
 
 
-def test_the_asides_of_a_naming_line_never_move_the_robot(house: Session) -> None:
-    house.handle("go in the first door on the left")
-    before = house.truth()["region"]
+def test_the_asides_of_a_naming_line_never_move_the_robot(house_chat: Session) -> None:
+    house_chat.handle("go in the first door on the left")
+    before = house_chat.truth()["region"]
     for line in (
         "Right, you are in the sewing room. Remember that.",
         "That's where I keep the wool. Call this spot the yarn corner.",
         "Oh no, I mixed it up: this room is the snug, not the sewing room.",
     ):
-        r = house.handle(line)
+        r = house_chat.handle(line)
         assert r.question is None and r.truth["region"] == before, line
         assert all(c[0] == "save_location" for c in r.rcl), line
 
@@ -228,14 +219,14 @@ def test_an_errand_goes_to_its_place(line: str, place: str) -> None:
         "Much obliged, ttyl",
     ],
 )
-def test_chat_neither_moves_nor_asks(house: Session, line: str) -> None:
-    r = house.handle(line)
+def test_chat_neither_moves_nor_asks(house_chat: Session, line: str) -> None:
+    r = house_chat.handle(line)
     assert r.rcl == () and r.question is None and r.truth["region"] == "entrance", line
 
 
 @pytest.mark.parametrize("line", ["do a little jig", "moonwalk", "can you go left?"])
-def test_an_order_is_not_chat(house: Session, line: str) -> None:
-    r = house.handle(line)
+def test_an_order_is_not_chat(house_chat: Session, line: str) -> None:
+    r = house_chat.handle(line)
     assert r.rcl or r.question is not None, line
 
 

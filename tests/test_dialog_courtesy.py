@@ -4,10 +4,7 @@ sentences written for these tests, none from the eval corpora."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import pytest
-from graph_sessions import open_session
 
 from nlnav_cli.dialog.readers.chat import is_remark, is_thanks
 from nlnav_cli.dialog.readers.sentences import typed_clauses_of
@@ -17,12 +14,6 @@ from nlnav_cli.language.text.lexicon import load_lexicon
 
 LEX = load_lexicon()
 WORDS = default_words()
-
-
-@pytest.fixture
-def house() -> Iterator[Session]:
-    with open_session("house") as s:
-        yield s
 
 
 def _still(session: Session, line: str) -> str:
@@ -50,8 +41,8 @@ def _still(session: Session, line: str) -> str:
         "Thanks! I have to head off, the bus is due.",
     ],
 )
-def test_thanks_is_answered_as_thanks(house: Session, line: str) -> None:
-    assert _still(house, line) == "You're welcome."
+def test_thanks_is_answered_as_thanks(house_chat: Session, line: str) -> None:
+    assert _still(house_chat, line) == "You're welcome."
 
 
 def test_a_typo_made_step_is_the_typed_word_in_the_courtesy_reading() -> None:
@@ -72,8 +63,8 @@ def test_thanks_beside_a_step_or_a_place_is_not_only_thanks(line: str) -> None:
     assert not is_thanks(line, LEX, WORDS.chat, WORDS.naming)
 
 
-def test_thanks_beside_a_step_still_drives(house: Session) -> None:
-    reply = house.handle("cheers, now turn left")
+def test_thanks_beside_a_step_still_drives(house_chat: Session) -> None:
+    reply = house_chat.handle("cheers, now turn left")
     assert [c[0] for c in reply.rcl] == ["turn_left"]
 
 
@@ -84,9 +75,9 @@ def test_thanks_beside_a_step_still_drives(house: Session) -> None:
         "Did it work? I hope so.",
     ],
 )
-def test_a_remark_with_no_step_and_no_name_is_answered(house: Session, line: str) -> None:
+def test_a_remark_with_no_step_and_no_name_is_answered(house_chat: Session, line: str) -> None:
     assert is_remark(line, LEX, WORDS.naming)
-    _still(house, line)
+    _still(house_chat, line)
 
 
 @pytest.mark.parametrize(
@@ -102,20 +93,20 @@ def test_what_may_be_a_place_or_an_order_is_no_remark(line: str) -> None:
     assert not is_remark(line, LEX, WORDS.naming)
 
 
-def test_a_remark_while_a_question_waits_takes_nothing_back(house: Session) -> None:
-    house.handle("go to the pantry")
-    reply = house.handle("Are you there? Oh well, I guess you cannot hear me. Whatever.")
+def test_a_remark_while_a_question_waits_takes_nothing_back(house_chat: Session) -> None:
+    house_chat.handle("go to the pantry")
+    reply = house_chat.handle("Are you there? Oh well, I guess you cannot hear me. Whatever.")
     assert "not the" not in reply.reply
 
 
-def test_a_short_answer_of_punctuation_names_no_place(house: Session) -> None:
-    house.handle("take this cup to Rosalind")
-    reply = house.handle("Ready? Good.")
+def test_a_short_answer_of_punctuation_names_no_place(house_chat: Session) -> None:
+    house_chat.handle("take this cup to Rosalind")
+    reply = house_chat.handle("Ready? Good.")
     assert "'?'" not in reply.reply and " ? " not in reply.reply
-    assert "rosalind" not in {str(n).lower() for n in house.kb.names()}
+    assert "rosalind" not in {str(n).lower() for n in house_chat.kb.names()}
 
 
-def test_a_place_said_twice_over_is_one_name(house: Session) -> None:
-    house.handle("take this scarf to Odile. To Odile.")
-    reply = house.handle("She's in the laundry. The laundry.")
+def test_a_place_said_twice_over_is_one_name(house_chat: Session) -> None:
+    house_chat.handle("take this scarf to Odile. To Odile.")
+    reply = house_chat.handle("She's in the laundry. The laundry.")
     assert "the laundry is" in reply.reply and "laundry the laundry" not in reply.reply

@@ -5,10 +5,8 @@ written for these tests, none from the eval corpora."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import pytest
-from graph_sessions import graph_session, open_session
+from graph_sessions import graph_session
 
 from nlnav_cli.dialog.readers.errands import errand_line
 from nlnav_cli.dialog.readers.going import going_to
@@ -19,12 +17,6 @@ from nlnav_cli.language.text.lexicon import load_lexicon
 
 LEX = load_lexicon()
 WORDS = default_words()
-
-
-@pytest.fixture
-def house() -> Iterator[Session]:
-    with open_session("house") as s:
-        yield s
 
 
 @pytest.mark.parametrize(
@@ -53,10 +45,10 @@ def test_what_is_no_errand_to_the_texted_or_placed_name(line: str) -> None:
     assert said is None or said == "take this to Ines"
 
 
-def test_an_unknown_place_of_an_errand_is_asked_about(house: Session) -> None:
-    reply = house.handle("Now fetch this tray up to the sun lounge.")
+def test_an_unknown_place_of_an_errand_is_asked_about(house_chat: Session) -> None:
+    reply = house_chat.handle("Now fetch this tray up to the sun lounge.")
     assert reply.question is not None and "sun lounge" in reply.reply
-    assert house.truth()["region"] == "entrance"
+    assert house_chat.truth()["region"] == "entrance"
 
 
 @pytest.mark.parametrize(
@@ -83,20 +75,22 @@ def test_where_a_person_is_is_read_after_a_courtesy_lead() -> None:
     assert said is not None and said[0] == "sewing room"
 
 
-def test_a_lowercase_name_answered_with_she_is_remembered_as_a_person(house: Session) -> None:
-    house.handle("bring this 2 odile")
-    reply = house.handle("shes in the first room. go up the hall and its the first door on ur left")
+def test_a_lowercase_name_answered_with_she_is_remembered_as_a_person(house_chat: Session) -> None:
+    house_chat.handle("bring this 2 odile")
+    reply = house_chat.handle(
+        "shes in the first room. go up the hall and its the first door on ur left"
+    )
     assert reply.question is None, reply.reply
-    assert "odile" in house.kb.names()
+    assert "odile" in house_chat.kb.names()
     assert "Odile" in reply.reply  # said as a person's name, not "the odile"
 
 
-def test_the_going_said_without_its_verb_goes_to_the_known_place(house: Session) -> None:
-    house.handle("this is the porch")
-    house.handle("go forward 1 meter")
-    reply = house.handle("And again to the porch, my hat is still there.")
+def test_the_going_said_without_its_verb_goes_to_the_known_place(house_chat: Session) -> None:
+    house_chat.handle("this is the porch")
+    house_chat.handle("go forward 1 meter")
+    reply = house_chat.handle("And again to the porch, my hat is still there.")
     assert [c[0] for c in reply.rcl] == ["go_to_location"]
-    assert house.truth()["region"] == "entrance"
+    assert house_chat.truth()["region"] == "entrance"
 
 
 def test_a_place_asked_about_after_to_is_not_gone_to() -> None:
@@ -139,19 +133,21 @@ def test_an_errand_inside_a_polite_frame_is_the_errand() -> None:
         ("Nana wants you to go and look for her glasses in the sunroom", "sunroom"),
     ],
 )
-def test_going_to_look_for_a_thing_goes_where_it_is(house: Session, line: str, place: str) -> None:
-    reply = house.handle(line)
+def test_going_to_look_for_a_thing_goes_where_it_is(
+    house_chat: Session, line: str, place: str
+) -> None:
+    reply = house_chat.handle(line)
     assert reply.question is not None and place in reply.reply
     assert [c for c in reply.rcl] == [("go_to_location", place)]
 
 
-def test_a_known_name_as_the_subject_is_not_the_place_gone_to(house: Session) -> None:
-    house.handle("this is the nook")
-    reply = house.handle("Nook says you should go and look for the cat in the cellar")
+def test_a_known_name_as_the_subject_is_not_the_place_gone_to(house_chat: Session) -> None:
+    house_chat.handle("this is the nook")
+    reply = house_chat.handle("Nook says you should go and look for the cat in the cellar")
     assert ("go_to_location", "nook") not in reply.rcl
 
 
-def test_an_answer_that_first_says_where_the_place_is_drives_the_way(house: Session) -> None:
+def test_an_answer_that_first_says_where_the_place_is_drives_the_way(house_chat: Session) -> None:
     s = graph_session("house", "in_B")
     try:
         s.handle("go to the sewing room")

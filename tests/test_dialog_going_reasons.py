@@ -5,10 +5,7 @@ Sentences written for these tests, none from the eval corpora."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import pytest
-from graph_sessions import open_session
 
 from nlnav_cli.dialog.places import aliases
 from nlnav_cli.dialog.readers.going import going_to, without_reasons
@@ -32,12 +29,6 @@ def _reasons(line: str) -> tuple[tuple[str, str], ...] | None:
         line, parsed, LEX, WORDS.going, _resolve, lambda s: parse(s, known_places=KNOWN)
     )
     return None if found is None else tuple((c.name, str(c.arg)) for c in found.rcl)
-
-
-@pytest.fixture
-def house() -> Iterator[Session]:
-    with open_session("house") as s:
-        yield s
 
 
 @pytest.mark.parametrize(
@@ -68,9 +59,9 @@ def test_back_alone_is_no_name_of_the_back_bedroom() -> None:
     assert going_to(line, LEX, WORDS.going, _resolve) == "start"
 
 
-def test_going_back_with_a_reason_drives_there(house: Session) -> None:
-    house.handle("this is the den")
-    house.handle("go up the hall and into the first door on the left")
-    reply = house.handle("right, now back to the den before the guests arrive")
+def test_going_back_with_a_reason_drives_there(house_chat: Session) -> None:
+    house_chat.handle("this is the den")
+    house_chat.handle("go up the hall and into the first door on the left")
+    reply = house_chat.handle("right, now back to the den before the guests arrive")
     assert reply.question is None, reply.reply
     assert reply.truth["region"] == "entrance"

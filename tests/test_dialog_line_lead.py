@@ -5,10 +5,7 @@ from the eval corpora."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import pytest
-from graph_sessions import open_session
 
 from nlnav_cli.dialog.readers.leads import without_first_lead, without_line_lead
 from nlnav_cli.dialog.session import Session
@@ -43,19 +40,13 @@ def test_a_right_that_is_a_turn_stays(line: str) -> None:
     assert without_line_lead(line, GOING) == line
 
 
-@pytest.fixture
-def house() -> Iterator[Session]:
-    with open_session("house") as s:
-        yield s
-
-
-def test_the_lead_does_not_turn_the_robot(house: Session) -> None:
-    r = house.handle("right pal, first door on your left up the hall")
+def test_the_lead_does_not_turn_the_robot(house_chat: Session) -> None:
+    r = house_chat.handle("right pal, first door on your left up the hall")
     assert not any(c[0] == "count_right" for c in r.rcl)
 
 
-def test_a_greeting_and_a_statement_beside_a_naming(house: Session) -> None:
-    r = house.handle("Hello robot, I walk slowly so I'll come after you. This is my study.")
+def test_a_greeting_and_a_statement_beside_a_naming(house_chat: Session) -> None:
+    r = house_chat.handle("Hello robot, I walk slowly so I'll come after you. This is my study.")
     assert [tuple(c) for c in r.rcl] == [("save_location", "study")]
 
 

@@ -6,33 +6,22 @@ none from the eval corpora."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
-import pytest
-from graph_sessions import open_session
-
 from nlnav_cli.dialog.pending import AwaitingPlace
 from nlnav_cli.dialog.session import Session
 
 
-@pytest.fixture
-def house() -> Iterator[Session]:
-    with open_session("house") as s:
-        yield s
-
-
-def test_naming_the_place_after_a_failed_way_asks_nothing(house: Session) -> None:
-    assert house.handle("could you go to the pantry").question is not None
-    lost = house.handle("go up the hall and into the ninth door on the left")
+def test_naming_the_place_after_a_failed_way_asks_nothing(house_chat: Session) -> None:
+    assert house_chat.handle("could you go to the pantry").question is not None
+    lost = house_chat.handle("go up the hall and into the ninth door on the left")
     assert lost.question is not None  # there is no ninth door
-    named = house.handle("oh dear. this one is the laundry")
+    named = house_chat.handle("oh dear. this one is the laundry")
     assert named.question is None, named.reply
-    assert "laundry" in house.kb.names()
+    assert "laundry" in house_chat.kb.names()
     assert "I still don't know where the pantry is" in named.reply
-    assert isinstance(house.pending, AwaitingPlace) and house.pending.place == "pantry"
+    assert isinstance(house_chat.pending, AwaitingPlace) and house_chat.pending.place == "pantry"
 
 
-def test_without_a_failure_naming_another_place_asks_again(house: Session) -> None:
-    house.handle("could you go to the pantry")
-    named = house.handle("well, this one is the laundry")
+def test_without_a_failure_naming_another_place_asks_again(house_chat: Session) -> None:
+    house_chat.handle("could you go to the pantry")
+    named = house_chat.handle("well, this one is the laundry")
     assert named.question is not None

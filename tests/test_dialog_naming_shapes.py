@@ -6,10 +6,7 @@ these tests, none from the eval corpora."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import pytest
-from graph_sessions import open_session
 
 from nlnav_cli.dialog.readers.naming import naming_of
 from nlnav_cli.dialog.session import Session
@@ -18,12 +15,6 @@ from nlnav_cli.language.text.lexicon import load_lexicon
 
 LEX = load_lexicon()
 WORDS = default_words()
-
-
-@pytest.fixture
-def house() -> Iterator[Session]:
-    with open_session("house") as s:
-        yield s
 
 
 @pytest.mark.parametrize(
@@ -65,18 +56,18 @@ def test_a_route_or_a_description_is_no_naming(line: str) -> None:
     assert naming_of(line, LEX, WORDS.naming) is None
 
 
-def test_a_place_said_with_a_phrase_of_when_is_known_by_its_name(house: Session) -> None:
-    reply = house.handle("Hey. You're in the boot room at the moment, okay?")
+def test_a_place_said_with_a_phrase_of_when_is_known_by_its_name(house_chat: Session) -> None:
+    reply = house_chat.handle("Hey. You're in the boot room at the moment, okay?")
     assert reply.question is None, reply.reply
-    assert "boot room" in house.kb.names()
-    house.handle("Go up the hall and into the first door on the left.")
-    back = house.handle("Lovely, now back to the boot room.")
+    assert "boot room" in house_chat.kb.names()
+    house_chat.handle("Go up the hall and into the first door on the left.")
+    back = house_chat.handle("Lovely, now back to the boot room.")
     assert back.question is None, back.reply
     assert back.truth["region"] == "entrance"
 
 
-def test_a_room_with_an_ordinal_in_its_name_is_remembered(house: Session) -> None:
-    house.handle("Go up the hall and into the first door on the left.")
-    reply = house.handle("Lovely and bright. This is the third bedroom.")
+def test_a_room_with_an_ordinal_in_its_name_is_remembered(house_chat: Session) -> None:
+    house_chat.handle("Go up the hall and into the first door on the left.")
+    reply = house_chat.handle("Lovely and bright. This is the third bedroom.")
     assert reply.question is None, reply.reply
-    assert "third bedroom" in house.kb.names()
+    assert "third bedroom" in house_chat.kb.names()

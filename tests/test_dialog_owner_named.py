@@ -8,7 +8,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import pytest
-from graph_sessions import open_session
+from graph_sessions import open_session, rcl_pairs
 
 from nlnav_cli.dialog.readers.errands import errand_line
 from nlnav_cli.dialog.readers.owners import owner_after
@@ -18,16 +18,6 @@ from nlnav_cli.language.text.lexicon import load_lexicon
 
 LEX = load_lexicon()
 WORDS = default_words()
-
-
-@pytest.fixture
-def house() -> Iterator[Session]:
-    with open_session("house") as s:
-        yield s
-
-
-def _rcl(reply: object) -> list[tuple[str, object]]:
-    return [tuple(c) for c in reply.rcl]  # type: ignore[attr-defined]
 
 
 @pytest.mark.parametrize(
@@ -43,14 +33,14 @@ def test_the_person_whose_place_it_is(line: str, place: str, who: str | None) ->
     assert owner_after(line, place.lower(), LEX.person_words) == who
 
 
-def test_the_owner_is_found_where_the_place_is(house: Session) -> None:
-    assert house.handle("Please go to the study of my uncle, Mr Baptiste.").question
-    r = house.handle("It's the second door on your left.")
-    assert ("save_location", "study of my uncle") in _rcl(r)
-    house.handle("turn around and go down the hall")
-    r = house.handle("Bring these slippers to Mr Baptiste.")
+def test_the_owner_is_found_where_the_place_is(house_chat: Session) -> None:
+    assert house_chat.handle("Please go to the study of my uncle, Mr Baptiste.").question
+    r = house_chat.handle("It's the second door on your left.")
+    assert ("save_location", "study of my uncle") in rcl_pairs(r)
+    house_chat.handle("turn around and go down the hall")
+    r = house_chat.handle("Bring these slippers to Mr Baptiste.")
     assert r.question is None
-    assert house.truth()["region"] == "B"
+    assert house_chat.truth()["region"] == "B"
 
 
 @pytest.mark.parametrize(
@@ -64,11 +54,11 @@ def test_her_too_is_the_person_named_before(line: str) -> None:
     assert errand_line(line, LEX, WORDS.errands, WORDS.naming) == "take this to Ines"
 
 
-def test_a_known_place_named_by_its_kind_is_gone_back_to(house: Session) -> None:
-    house.handle("this spot by the front door is the entrance")
-    house.handle("take the second door on the left")
-    r = house.handle("Super. Now scoot back to the entrance, I've got to get going.")
-    assert _rcl(r) == [("go_to_location", "entrance")]
+def test_a_known_place_named_by_its_kind_is_gone_back_to(house_chat: Session) -> None:
+    house_chat.handle("this spot by the front door is the entrance")
+    house_chat.handle("take the second door on the left")
+    r = house_chat.handle("Super. Now scoot back to the entrance, I've got to get going.")
+    assert rcl_pairs(r) == [("go_to_location", "entrance")]
 
 
 @pytest.fixture
