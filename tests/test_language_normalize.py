@@ -133,3 +133,20 @@ def test_texters_are_after_a_pronoun(text: str, words: str) -> None:
 def test_a_verb_where_its_noun_goes_is_the_noun(text: str, words: str) -> None:
     got = normalize(text, load_lexicon(), stop_words())
     assert " ".join(got.words) == words
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        # "no door" said apart, of the opening before it, is no correction
+        ("the gap on your right, close by, no door.", "the gap on your right , close by no door ."),
+        # a room said to be absent is not an opening's property
+        ("go to the end, no room there.", "go to the end , no room there ."),
+        # doors counted with bare numbers after the first: each is a door
+        ("left side door 1, 2, 3", "left door 1st , door 2nd , door 3rd"),
+        ("door 1, 3", "door 1st , 3"),  # not a count on from the first
+    ],
+)
+def test_doors_and_no_doors_said_in_a_list(text: str, words: str) -> None:
+    got = normalize(text, load_lexicon(), stop_words())
+    assert " ".join(got.words) == words

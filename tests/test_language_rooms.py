@@ -129,3 +129,27 @@ def test_a_turn_said_after_reaching_a_crossing_is_taken_there(text: str, rcl: li
 )
 def test_a_side_to_watch_places_the_opening_described_next(text: str, rcl: list) -> None:
     assert rcl_of(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [
+        # a door said with no number, then counted: the count says which one
+        (
+            "walk on a bit. a door on the left, count three. third door left, in you go",
+            [["count_doors_left", 3]],
+        ),
+        (
+            "there's a doorway on your right. the second doorway on the right is ours, go in",
+            [["count_doors_right", 2]],
+        ),
+        # a door given its name is the one meant, whatever is counted after it
+        (
+            "go to the end of the hall. there, a door on the left, that is the pantry. second "
+            "door on the left.",
+            [["down_hall_turn", "left"], ["save_location", "pantry"]],
+        ),
+    ],
+)
+def test_a_door_said_then_counted_is_the_counted_door(text: str, rcl: list) -> None:
+    assert rcl_of(text) == rcl

@@ -52,6 +52,10 @@ def one_room_at_a_time(frames: list[Frame], sentences: list[int]) -> list[Frame]
             if _described(door):  # "take the first door on the left. At the end, ...": steps
                 out, said_in = _the_way_then_the_door(out, said_in, k, steering)
         elif steering and not sides - {door.direction}:
+            counted = _counts_it(out, k, steering)
+            if counted is not None:  # "door on right, count four. Fourth door right, go in"
+                out[k] = replace(door, action="note")
+                steering = [j for j in steering if j != counted]
             for j in steering:  # "..., turn right and go in": the same door again
                 out[j] = replace(out[j], action="note", problem=None)
         k += 1  # nothing chosen after it, or only a choice on the other side: left as said
@@ -67,6 +71,28 @@ def _enters_a_room(f: Frame) -> bool:
         return True
     said = f.words[: f.words.index("is")] if "is" in f.words else f.words
     return about_a_place(f) and not set(SIDES) & set(said)  # not "the right one is closer"
+
+
+def _counts_it(frames: list[Frame], k: int, steering: list[int]) -> int | None:
+    """A door said with no number, then counted on the same side: "a door on the right"
+    was where the doors are, and the count says which one. The last count said wins. A
+    door given its name ("..., a door on the left, that is the kitchen") is the one meant."""
+    door = frames[k]
+    if not door.loose or door.action != "count":
+        return None
+    counts = [
+        j
+        for j in steering
+        if frames[j].action in ("count", "last")
+        and frames[j].direction == door.direction
+        and not frames[j].loose
+        and not frames[j].refers
+        and frames[j].kind in (None, door.kind)
+        and (frames[j].action == "last" or (frames[j].count or 1) > 1)
+    ]
+    if not counts or any(f.action == "save" for f in frames[k + 1 : counts[-1]]):
+        return None
+    return counts[-1]
 
 
 def _described(f: Frame) -> bool:

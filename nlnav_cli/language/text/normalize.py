@@ -19,6 +19,7 @@ from nlnav_cli.language.text.clock import clock_positions
 from nlnav_cli.language.text.inflect import verb_forms
 from nlnav_cli.language.text.lexicon import Lexicon, Phrase
 from nlnav_cli.language.text.run_together import MIN_LETTERS, split_run_together
+from nlnav_cli.language.text.shouted import without_shouting
 from nlnav_cli.language.text.symbols import symbols_to_words
 from nlnav_cli.language.text.typos import correct_word, r_less, slot_typo
 
@@ -54,7 +55,7 @@ _LETTER = re.compile(r"[^\W\d_]")
 
 
 def clean_characters(text: str) -> str:
-    text = unicodedata.normalize("NFKC", text)
+    text = without_shouting(unicodedata.normalize("NFKC", text))
     rest = _TELEGRAM_STOP.sub("", text)  # "UP HALL STOP RIGHT STOP": a telegram's full stop;
     if len(_TELEGRAM_STOP.findall(text)) >= 2 and _LETTER.search(rest):  # "STOP! STOP!" stops
         text = _TELEGRAM_STOP.sub(" . ", text)
@@ -153,6 +154,11 @@ def _numbers_said(words: list[str], lex: Lexicon) -> list[str]:
         if counted and w.isdigit() and 0 < int(w) <= lex.max_count and not unit:
             out.append(_ordinal(int(w)))  # "door 1 no, door 2 yes": counted, as "door #2"
             k += 1
+            continue
+        counting = len(out) > 1 and out[-2] in lex.door_nouns and out[-1][:-2].isdigit()
+        if w == "," and counting and nxt == str(int(out[-1][:-2]) + 1):
+            out.extend((",", out[-2], _ordinal(int(nxt))))  # "door 1, 2, 3": door 2, door 3
+            k += 2
             continue
         digits = _digit_by_digit(words[k:], lex)
         if digits:
@@ -400,7 +406,29 @@ def _no_before_a_noun(words: list[str], lex: Lexicon) -> list[str]:
     for k in range(1, len(out) - 1):
         if out[k] == "not" and out[k - 1] in _WITH and out[k + 1] in lex.door_nouns:
             out[k] = "no"
+    return _no_door_said_apart(out, lex)
+
+
+def _no_door_said_apart(words: list[str], lex: Lexicon) -> list[str]:
+    """ "the big opening on your left, right away, no door": "no door" after a comma, and
+    nothing after it but the clause's end, is said of the opening before it (as "the
+    opening with no door" is), not a correction of it ("no, ...")."""
+    out: list[str] = []
+    for k, w in enumerate(words):
+        if w == "," and words[k + 1 : k + 2] in (["no"], ["without"]):
+            rest = words[k + 2 :]
+            rest = rest[1:] if rest[:1] in (["a"], ["an"], ["any"]) else rest
+            door = rest[:1] and rest[0] in lex.door_nouns and not rest[0].startswith("room")
+            said = words[max(0, k - 8) : k]  # an opening said just before, in this sentence
+            said = said[max((j + 1 for j, w in enumerate(said) if w in SENTENCE_ENDS), default=0) :]
+            opening = any(w in lex.door_nouns or w in lex.opening_nouns for w in said)
+            if door and opening and (rest[1:2] or ["."])[0] in _CLAUSE_END:
+                continue
+        out.append(w)
     return out
+
+
+_CLAUSE_END = frozenset({".", ",", ";", "!", "?", "at", "in", "and", "then"})
 
 
 _WITH = frozenset({"with", "wi"})
