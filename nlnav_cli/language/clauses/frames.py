@@ -92,6 +92,17 @@ def _round_to_a_side(texts: list[str], block: list[Sym]) -> bool:
     return False
 
 
+def _with_the_way(block: list[Sym]) -> bool:
+    """ "turn right with the hall", "turn with the corridor to the left": the hall turns
+    and the robot with it, a bend; not "turn right with the door on your left"."""
+    texts = [s.text for s in block]
+    for k, t in enumerate(texts):
+        if t == "with":
+            rest = [s for s in block[k + 1 : k + 3] if s.text != "the"]
+            return bool(rest) and rest[0].cls == "PATH"
+    return False
+
+
 def _bend_frames(block, classes, side, verb, dirs, base, lex, known) -> list[Frame] | None:
     """The hallway bending: "follow it round the corner to the left", "at the corner go
     right", "where the corridor turns left", "it bends right". Here "round" is not
@@ -102,6 +113,8 @@ def _bend_frames(block, classes, side, verb, dirs, base, lex, known) -> list[Fra
     bendy_round = said_round and (verb == "follow" or "PATH" in classes or bool(IT & set(texts)))
     bendy_round = bendy_round or _round_to_a_side(texts, block)
     bendy_round = bendy_round and verb not in ("turn", "face", "return")
+    if verb in ("turn", "go") and "ENTR" not in classes and _with_the_way(block):
+        return [Frame("bend", side, **base)]  # "turn right with the hall": where it turns
     if "BEND" not in classes and not bendy_round:
         return None
     first = [s for s in block if s.cls in ("ORD", "NEXT")]

@@ -285,6 +285,9 @@ def _leading_after(blocks: Blocks) -> Blocks:
     for k, (join, block) in enumerate(blocks):
         first = _first(block)
         if first is not None and first.cls == "AFTER" and not _verbs(block):
+            if k and join == "," and _a_landmark_after(blocks[k - 1][1], block):
+                out.append((join, block))  # "the door on the right, after the opening on
+                continue  # the left": what places the door just said (placing.py)
             rest = [s for s in block if s is not first]
             nxt = blocks[k + 1][1] if k + 1 < len(blocks) else []
             turns_next = bool(_verbs(nxt) & {"turn", "take", "go"}) and not (
@@ -296,6 +299,13 @@ def _leading_after(blocks: Blocks) -> Blocks:
             join = join or "then"
         out.append((join, block))
     return out
+
+
+def _a_landmark_after(prev: list[Sym], block: list[Sym]) -> bool:
+    """An opening said with no verb or number right after another opening: the one it
+    comes after, a landmark."""
+    said = _classes(block)
+    return "ENTR" in _classes(prev) and "ENTR" in said and not said & {"ORD", "CARD", "NEXT"}
 
 
 def continues_skip(join: str, block: list[Sym], frames: list[Frame]) -> bool:

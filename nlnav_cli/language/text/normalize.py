@@ -318,7 +318,7 @@ def normalize(
             if new != w:
                 corrections.append((w, new))
         fixed.extend(new.split())
-    words = _no_before_a_noun(_no_before_a_verb(_your_side(fixed), lex), lex)
+    words = _no_before_a_noun(_no_before_a_verb(_your_side(_tag_questions(fixed)), lex), lex)
     words = _open_as_a_noun(words, lex, stop_words)
     words = apply_rewrites(words, lex.rewrites)
     words = _gerund_asked_for(words, lex)
@@ -396,6 +396,27 @@ def _gerund_asked_for(words: list[str], lex: Lexicon) -> list[str]:
             out[k], pending, asked = bases[out[k]], False, True
         elif out[k] in SENTENCE_ENDS:
             pending = asked = False
+    return out
+
+
+def _tag_questions(words: list[str]) -> list[str]:
+    """ "go out from the room, no?", "turn left at the end, right?": a question tag asks
+    the listener to agree; it neither negates the clause nor turns right. "Right?" is a
+    tag only after a clause that already has its side ("go to the end, right?" may ask
+    which way)."""
+    out: list[str] = []
+    for k, w in enumerate(words):
+        tag = w in ("no", "right") and words[k + 1 : k + 2] == ["?"] and bool(out)
+        tag = tag and out[-1] not in SENTENCE_ENDS
+        if tag and w == "right":  # said apart: "... on the right?" asks about that side
+            tag = out[-1] == ","
+            start = max((j + 1 for j, t in enumerate(out) if t in SENTENCE_ENDS), default=0)
+            tag = tag and bool({"left", "right"} & set(out[start:]))
+        if tag:
+            if out[-1] == ",":
+                out.pop()
+            continue
+        out.append(w)
     return out
 
 
