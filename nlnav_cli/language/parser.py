@@ -58,6 +58,7 @@ from nlnav_cli.language.discourse.corrections import (
     passes_it,
     rejects_it,
 )
+from nlnav_cli.language.discourse.excluded import not_counting_the_wide
 from nlnav_cli.language.discourse.landmarks import landmark_places, landmarks_in, weigh_landmarks
 from nlnav_cli.language.discourse.placing import (
     clause_goes_on,
@@ -450,6 +451,7 @@ def parse_tokens(
     frames = name_where_it_ends(frames)
     asked, checks = weigh_landmarks(marks, frames, where, lex)
     frames = one_room_at_a_time(frames, [s for s, _ in where])
+    frames = not_counting_the_wide(frames, [t.text for t in toks], lex)
     unknown.extend(asked)
     frames = enter_named_rooms(frames, known)
     frames = landmark_places(frames, known, lex)
