@@ -45,6 +45,7 @@ from nlnav_cli.language.discourse.asides import (
     unknown_verb,
     unplaced_words,
 )
+from nlnav_cli.language.discourse.branches import turned_into_the_branch
 from nlnav_cli.language.discourse.corrections import (
     NEGATIONS,
     confirms,
@@ -438,6 +439,7 @@ def parse_tokens(
             marked = bool(found)
     frames = watched_side(frames, lex.watch_words)
     frames = counted_aloud(frames)
+    frames = turned_into_the_branch(frames, lex.branch_words)
     frames = entered_list_end(frames, continued)
     frames = door_to_leave_by(frames)
     frames = share_list_side(frames, where)

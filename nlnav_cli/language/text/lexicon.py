@@ -91,6 +91,7 @@ class Lexicon:
     junction_nouns: frozenset[str] = frozenset()
     door_nouns: frozenset[str] = frozenset()
     opening_nouns: frozenset[str] = frozenset()
+    branch_words: frozenset[str] = frozenset()
     wide_words: frozenset[str] = frozenset()
     furniture_nouns: frozenset[str] = frozenset()
     errand_verbs: frozenset[str] = frozenset()
@@ -224,6 +225,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         junction_nouns=frozenset(raw.get("junction_nouns", ())),
         door_nouns=frozenset(raw.get("door_nouns", ())),
         opening_nouns=frozenset(raw.get("opening_nouns", ())),
+        branch_words=frozenset(raw.get("branch_words", ())),
         wide_words=frozenset(raw.get("wide_words", ())),
         furniture_nouns=frozenset(raw.get("furniture_nouns", ())),
         errand_verbs=frozenset(raw.get("errand_verbs", ())),
