@@ -44,3 +44,27 @@ def test_question_tags(text: str, words: str) -> None:
 )
 def test_tags_bends_and_landmarks(text: str, rcl: list) -> None:
     assert rcl_of(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [
+        # driven to where the hall turns, the turn said next goes round it
+        (
+            "head along until the passage bends left, then take a left and the first door on "
+            "the right",
+            [["down_hall_turn", "left"], ["count_doors_right", 1]],
+        ),
+        (
+            "walk till the hall turns right, then turn right, then the second door on the left",
+            [["down_hall_turn", "right"], ["count_doors_left", 2]],
+        ),
+        # driven round the bend to where the hall ends: the turn after is a new one
+        (
+            "follow the hall round to the right till it ends, then left",
+            [["down_hall_turn", "right"], ["count_left", 1]],
+        ),
+    ],
+)
+def test_the_turn_after_reaching_a_bend_goes_round_it(text: str, rcl: list) -> None:
+    assert rcl_of(text) == rcl

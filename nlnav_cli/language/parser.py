@@ -81,6 +81,7 @@ from nlnav_cli.language.discourse.restating import (
     restates,
     same_corner,
     same_turn,
+    takes_the_bend_reached,
     turns_with_it,
 )
 from nlnav_cli.language.discourse.roles import (
@@ -394,6 +395,8 @@ def parse_tokens(
         bend_before = frames[-1] if frames and join != "then" else None  # the bend just said
         if got and steps and steps[-1].action == "bend" and turns_with_it(got, bend_before):
             got = [replace(f, action="note", problem=None) for f in got]  # "turn with it"
+        elif got and frames and takes_the_bend_reached(got, frames[-1]):
+            got = [replace(f, action="note") for f in got]  # "till it turns right, then right"
         if frames and got and explains_goto(join, block, frames[-1], known, got):
             frames[-1] = replace(frames[-1], action="note", kind="way_there")  # the way follows
         correcting = fixing

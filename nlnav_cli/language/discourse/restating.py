@@ -189,6 +189,26 @@ def turns_with_it(got: list[Frame], bend: Frame | None = None) -> bool:
     return going_round and set(got[0].words) <= _GOING_ROUND
 
 
+_REACHING = frozenset({"until", "till", "untill", "til", "where"})
+_HALL_TURNS = frozenset({"turns", "bends", "curves", "goes", "turn", "bend", "curve"})
+
+
+def takes_the_bend_reached(got: list[Frame], bend: Frame | None) -> bool:
+    """ "go straight till the hallway turns right, then take right": the drive stopped
+    where the hall turns, and the turn said next ("then take right", "then turn right")
+    is going round it, to the one side it goes; not a second turn."""
+    if bend is None or bend.action != "bend" or bend.direction not in _SIDES or len(got) != 1:
+        return False
+    words = bend.words
+    at = next((k for k, w in enumerate(words) if w in _REACHING), None)
+    if at is None or not _HALL_TURNS & set(words[at:]) or _A_NEW_TURN & set(got[0].words):
+        return False  # "... round to the left till it ends, then left": a new turn
+    f = got[0]
+    taken = f.action == "count" and f.loose and f.kind is None
+    turned = f.action == "turn" and f.count is None
+    return (taken or turned) and f.direction == bend.direction
+
+
 def _leads_on(words: tuple[str, ...]) -> bool:
     """The bend is followed to somewhere ("round the left bend to the long hall", "... to
     its end"): a turn said next is made there, a new one ("to the right" is only a side)."""
