@@ -33,3 +33,23 @@ def test_handrailing_a_wall_keeps_to_that_side() -> None:
     assert rcl_of("handrail the right-hand wall and take the third door") == [
         ["count_doors_right", 3]
     ]
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [
+        # out of a room, turning "down the hall" turns into the hall left into
+        (
+            "leave the study and turn left along the corridor; the third door on the right",
+            [["exit_room"], ["turn_left"], ["count_doors_right", 3]],
+        ),
+        ("pop out of the room, then turn right down the hall", [["exit_room"], ["turn_right"]]),
+        # a side hall named as such is still the side hall
+        (
+            "leave the study and take the side corridor on the left",
+            [["exit_room"], ["count_halls_left", 1]],
+        ),
+    ],
+)
+def test_turning_down_the_hall_out_of_a_room(text: str, rcl: list) -> None:
+    assert rcl_of(text) == rcl

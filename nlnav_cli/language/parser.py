@@ -114,6 +114,7 @@ from nlnav_cli.language.route_tidy import (
     door_to_leave_by,
     enter_named_rooms,
     entered_list_end,
+    into_the_hall_left_into,
     labels_at_the_end,
     name_where_it_ends,
     named_mention_is_the_goal,
@@ -443,6 +444,7 @@ def parse_tokens(
     frames = watched_side(frames, lex.watch_words)
     frames = counted_aloud(frames)
     frames = turned_into_the_branch(frames, lex.branch_words)
+    frames = into_the_hall_left_into(frames, lex.path_nouns)
     frames = entered_list_end(frames, continued)
     frames = door_to_leave_by(frames)
     frames = share_list_side(frames, where)

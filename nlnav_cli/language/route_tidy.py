@@ -243,3 +243,24 @@ def _go_into_the_mention(frames: list[Frame], j: int) -> None:
             return
         if g.action not in ("note", "save"):
             return
+
+
+_TURNING = frozenset({"turn", "bear", "swing", "hang"})  # "go right up the passage" may be along it
+
+
+def into_the_hall_left_into(frames: list[Frame], path_nouns: frozenset[str]) -> list[Frame]:
+    """ "Leave the kitchen, then turn right down the hall": out of a room the robot stands
+    in its doorway with the hall across it, so turning to a side "down the hall" turns
+    into that hall, not into the first side hallway along it."""
+    out = list(frames)
+    for k in range(1, len(out)):
+        f, before = out[k], out[k - 1]
+        counted_hall = f.action == "count" and f.kind == "hall" and f.loose and f.count in (None, 1)
+        said = set(f.words)
+        turned = bool(said & _TURNING and said & path_nouns) and not said & _A_SIDE_HALL
+        if before.action == "exit" and counted_hall and f.direction in SIDES and turned:
+            out[k] = Frame("turn", f.direction, words=f.words)
+    return out
+
+
+_A_SIDE_HALL = frozenset({"side", "branch", "other", "second", "next", "another", "small"})
