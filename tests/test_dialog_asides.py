@@ -8,7 +8,7 @@ from dataclasses import replace
 
 import pytest
 
-from nlnav_cli.dialog.readers.asides import without_asides
+from nlnav_cli.dialog.readers.talk.asides import without_asides
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import default_words
 from nlnav_cli.language.parser import parse

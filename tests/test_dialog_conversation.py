@@ -8,7 +8,7 @@ import pytest
 from graph_sessions import graph_session
 
 from nlnav_cli.dialog.places.aliases import resolve
-from nlnav_cli.dialog.readers.naming import naming_of
+from nlnav_cli.dialog.readers.namings.naming import naming_of
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import default_words, meta_of
 from nlnav_cli.language.discourse.answers import place_answer

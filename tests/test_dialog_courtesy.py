@@ -6,8 +6,8 @@ from __future__ import annotations
 
 import pytest
 
-from nlnav_cli.dialog.readers.chat import is_remark, is_thanks
-from nlnav_cli.dialog.readers.sentences import typed_clauses_of
+from nlnav_cli.dialog.readers.shape.sentences import typed_clauses_of
+from nlnav_cli.dialog.readers.talk.chat import is_remark, is_thanks
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import default_words
 from nlnav_cli.language.text.lexicon import load_lexicon

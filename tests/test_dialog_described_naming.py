@@ -6,8 +6,8 @@ from __future__ import annotations
 
 import pytest
 
-from nlnav_cli.dialog.readers.chat import is_thanks
-from nlnav_cli.dialog.readers.naming import naming_of
+from nlnav_cli.dialog.readers.namings.naming import naming_of
+from nlnav_cli.dialog.readers.talk.chat import is_thanks
 from nlnav_cli.dialog.words import default_words
 from nlnav_cli.language.text.lexicon import load_lexicon
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import pytest
 from graph_sessions import open_session
 
-from nlnav_cli.dialog.readers.asides import way_after_description
+from nlnav_cli.dialog.readers.talk.asides import way_after_description
 from nlnav_cli.dialog.words import default_words
 from nlnav_cli.language.parser import parse
 from nlnav_cli.language.text.lexicon import load_lexicon

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import pytest
 
-from nlnav_cli.dialog.readers.errands import errand_line
+from nlnav_cli.dialog.readers.goings.errands import errand_line
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import default_words
 from nlnav_cli.language.text.lexicon import load_lexicon

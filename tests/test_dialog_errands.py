@@ -8,9 +8,9 @@ from __future__ import annotations
 import pytest
 from graph_sessions import graph_session
 
-from nlnav_cli.dialog.readers.errands import errand_line
-from nlnav_cli.dialog.readers.going import going_to
-from nlnav_cli.dialog.readers.persons import described, says_a_person
+from nlnav_cli.dialog.readers.goings.errands import errand_line
+from nlnav_cli.dialog.readers.goings.going import going_to
+from nlnav_cli.dialog.readers.people.persons import described, says_a_person
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import default_words
 from nlnav_cli.language.text.lexicon import load_lexicon

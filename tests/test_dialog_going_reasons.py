@@ -8,7 +8,7 @@ from __future__ import annotations
 import pytest
 
 from nlnav_cli.dialog.places import aliases
-from nlnav_cli.dialog.readers.going import going_to, without_reasons
+from nlnav_cli.dialog.readers.goings.going import going_to, without_reasons
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import default_words
 from nlnav_cli.language.parser import parse

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import pytest
 
-from nlnav_cli.dialog.readers.leads import without_first_lead, without_line_lead
+from nlnav_cli.dialog.readers.shape.leads import without_first_lead, without_line_lead
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import default_words
 from nlnav_cli.language.parser import parse

@@ -10,8 +10,8 @@ from collections.abc import Iterator
 import pytest
 from graph_sessions import open_session, rcl_pairs
 
-from nlnav_cli.dialog.readers.errands import errand_line
-from nlnav_cli.dialog.readers.owners import owner_after
+from nlnav_cli.dialog.readers.goings.errands import errand_line
+from nlnav_cli.dialog.readers.people.owners import owner_after
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import default_words
 from nlnav_cli.language.text.lexicon import load_lexicon

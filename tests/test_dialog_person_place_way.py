@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from nlnav_cli.dialog.readers.persons import described
+from nlnav_cli.dialog.readers.people.persons import described
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import default_words
 from nlnav_cli.language.text.lexicon import load_lexicon

@@ -11,7 +11,7 @@ from collections.abc import Iterator
 import pytest
 from graph_sessions import open_session
 
-from nlnav_cli.dialog.readers.renaming import renamed_in
+from nlnav_cli.dialog.readers.namings.renaming import renamed_in
 from nlnav_cli.dialog.session import Session
 from nlnav_cli.dialog.words import default_words
 from nlnav_cli.language.text.lexicon import load_lexicon

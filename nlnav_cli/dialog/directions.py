@@ -1,9 +1,9 @@
 """A line of directions: parse it, read it as the dialog hears it, then act or ask.
 
 The parser gives frames and a queue. The dialog reads the line again as a person would:
-a line that only names the place here (naming.py), or only sends the robot to a known
-place (going.py), an answer to its own question, chat, thanks. Then it asks about a
-place it does not know, asks before a queue it only partly understood, or drives.
+a line that only names the place here (readers/namings/), or only sends the robot to a
+known place (readers/goings/), an answer to its own question, chat, thanks. Then it asks
+about a place it does not know, asks before a queue it only partly understood, or drives.
 """
 
 from __future__ import annotations
@@ -16,15 +16,13 @@ from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, pending_pla
 from nlnav_cli.dialog.places import aliases
 from nlnav_cli.dialog.places.kb import KbNotice
 from nlnav_cli.dialog.places.taken_back import forget_here
-from nlnav_cli.dialog.readers.chat import is_remark, is_thanks
-from nlnav_cli.dialog.readers.going import (
+from nlnav_cli.dialog.readers.goings.going import (
     without_going_leads,
 )
-from nlnav_cli.dialog.readers.leads import without_first_lead
-from nlnav_cli.dialog.readers.naming import is_route_free, naming_of, taken_back_of
-from nlnav_cli.dialog.readers.owners import owner_after
-from nlnav_cli.dialog.readers.pauses import heard
-from nlnav_cli.dialog.readers.persons import (
+from nlnav_cli.dialog.readers.namings.naming import naming_of, taken_back_of
+from nlnav_cli.dialog.readers.namings.renaming import renamed_in
+from nlnav_cli.dialog.readers.people.owners import owner_after
+from nlnav_cli.dialog.readers.people.persons import (
     a_place,
     described,
     is_counted,
@@ -33,8 +31,11 @@ from nlnav_cli.dialog.readers.persons import (
     says_a_person,
     their_room,
 )
-from nlnav_cli.dialog.readers.renaming import renamed_in
-from nlnav_cli.dialog.readers.sentences import clauses_of
+from nlnav_cli.dialog.readers.shape.leads import without_first_lead
+from nlnav_cli.dialog.readers.shape.pauses import heard
+from nlnav_cli.dialog.readers.shape.route_free import is_route_free
+from nlnav_cli.dialog.readers.shape.sentences import clauses_of
+from nlnav_cli.dialog.readers.talk.chat import is_remark, is_thanks
 from nlnav_cli.dialog.reading import START, read_as_said, without_asides_and_ways
 from nlnav_cli.dialog.reply import Kind, Plan
 from nlnav_cli.dialog.robot.driving import drive_plan, rcl_json
@@ -194,7 +195,7 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
 
 def _renamed(session: Session, text: str, told: list[KbNotice]) -> tuple[bool, str]:
     """Give the known places the line renames their new names (the old ones are kept), and
-    return whether it renamed any and the rest of the line (dialog/readers/renaming.py)."""
+    return whether it renamed any and the rest of the line (dialog/readers/namings/renaming.py)."""
     lex, words, kb = load_lexicon(), session.words, session.kb
 
     def resolve(name: str) -> str | None:

@@ -14,29 +14,29 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from nlnav_cli.dialog.pending import AwaitingPlace, pending_place
-from nlnav_cli.dialog.readers.asides import (
-    way_after_description,
-    without_asides,
-    without_count_asides,
-    without_place_said,
-)
-from nlnav_cli.dialog.readers.chat import is_thanks
-from nlnav_cli.dialog.readers.errands import errand_line, visit_line
-from nlnav_cli.dialog.readers.going import (
+from nlnav_cli.dialog.readers.goings.errands import errand_line, visit_line
+from nlnav_cli.dialog.readers.goings.going import (
     going_sentence,
     going_to,
     without_reasons,
     without_statements,
 )
-from nlnav_cli.dialog.readers.naming import is_closing
+from nlnav_cli.dialog.readers.goings.vague import going_said_vaguely
+from nlnav_cli.dialog.readers.goings.way_given import keeps_way, way_after_going
+from nlnav_cli.dialog.readers.namings.naming import is_closing
 from nlnav_cli.dialog.readers.reparse import (
     chat_parse,
     courtesy_parse,
     going_parse,
     naming_parse,
 )
-from nlnav_cli.dialog.readers.vague import going_said_vaguely
-from nlnav_cli.dialog.readers.way_given import keeps_way, way_after_going
+from nlnav_cli.dialog.readers.talk.asides import (
+    way_after_description,
+    without_asides,
+    without_count_asides,
+    without_place_said,
+)
+from nlnav_cli.dialog.readers.talk.chat import is_thanks
 from nlnav_cli.language.parse_result import ParseResult
 from nlnav_cli.language.parser import parse
 from nlnav_cli.language.text.lexicon import load_lexicon

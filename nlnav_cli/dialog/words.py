@@ -185,8 +185,8 @@ def _asked_inside(line: str, words: DialogWords) -> str | None:
     }
     if len(found) != 1 or not found <= words.asides.meta_with_asides:
         return None
-    from nlnav_cli.dialog.readers.naming import is_route_free  # reads the line's shape
-    from nlnav_cli.dialog.readers.sentences import clauses_of
+    from nlnav_cli.dialog.readers.shape.route_free import is_route_free  # reads the line's shape
+    from nlnav_cli.dialog.readers.shape.sentences import clauses_of
 
     lex = load_lexicon()
     places = lex.place_nouns | lex.goto_place_nouns
@@ -205,8 +205,8 @@ def _beside_remarks(line: str, words: DialogWords) -> str | None:
     """ "Where are you now? Need it for the app.", "Where've you ended up? I can't see you
     from here.": one sentence asks, every other one is a remark that says no step (a
     statement with a subject may name a corner: "I can't see round corners")."""
-    from nlnav_cli.dialog.readers.naming import is_route_free  # reads the line's shape
-    from nlnav_cli.dialog.readers.sentences import clauses_of
+    from nlnav_cli.dialog.readers.shape.route_free import is_route_free  # reads the line's shape
+    from nlnav_cli.dialog.readers.shape.sentences import clauses_of
 
     sentences = [s for s in _SENTENCES.split(line.strip()) if _key(s)]
     if len(sentences) < 2:

@@ -1,4 +1,4 @@
-"""The word lists the dialog's readers use (naming.py, going.py, aliases.py), as data.
+"""The word lists the dialog's readers (readers/) and aliases (places/aliases.py) use, as data.
 
 Each section of data/dialog.toml becomes one frozen value with a frozenset per list; the
 session loads them once (words.default_words) and hands them to each reader, so a test

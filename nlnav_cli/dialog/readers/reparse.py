@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from nlnav_cli.dialog.readers.naming import Naming
+from nlnav_cli.dialog.readers.namings.naming import Naming
 from nlnav_cli.language.clauses.frame import Frame
 from nlnav_cli.language.parse_result import ParseResult
 from nlnav_cli.rcl import Command
@@ -18,7 +18,7 @@ def naming_parse(parsed: ParseResult, naming: Naming) -> ParseResult:
 
 
 def going_parse(parsed: ParseResult, place: str) -> ParseResult:
-    """The parse of a line that only sends the robot to a known place (dialog/readers/going.py)."""
+    """The parse of a line that only sends the robot to a known place (readers/goings/going.py)."""
     frame = Frame("goto", destination=place, words=tuple(place.split()))
     return _only(parsed, (frame,), (Command("go_to_location", place),))
 

@@ -16,8 +16,8 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 
-from nlnav_cli.dialog.readers.naming import lead_off, says_a_step
-from nlnav_cli.dialog.readers.sentences import sentences_of, split_clauses, symbols_of
+from nlnav_cli.dialog.readers.shape.route_free import lead_off, says_a_step
+from nlnav_cli.dialog.readers.shape.sentences import sentences_of, split_clauses, symbols_of
 from nlnav_cli.dialog.wordsets import NamingWords, RenamingWords
 from nlnav_cli.language.clauses.blocks import Sym
 from nlnav_cli.language.names import place_name

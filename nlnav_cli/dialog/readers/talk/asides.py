@@ -14,8 +14,8 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 
-from nlnav_cli.dialog.readers.naming import is_route_free, lead_off, says_a_step
-from nlnav_cli.dialog.readers.sentences import clauses_of, symbols_of
+from nlnav_cli.dialog.readers.shape.route_free import is_route_free, lead_off, says_a_step
+from nlnav_cli.dialog.readers.shape.sentences import clauses_of, symbols_of
 from nlnav_cli.dialog.wordsets import NamingWords
 from nlnav_cli.language.parse_result import ParseResult
 from nlnav_cli.language.text.lexicon import Lexicon

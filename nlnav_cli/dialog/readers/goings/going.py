@@ -15,8 +15,8 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 
-from nlnav_cli.dialog.readers.naming import is_route_free, lead_off
-from nlnav_cli.dialog.readers.sentences import clauses_of, symbols_of
+from nlnav_cli.dialog.readers.shape.route_free import is_route_free, lead_off
+from nlnav_cli.dialog.readers.shape.sentences import clauses_of, symbols_of
 from nlnav_cli.dialog.wordsets import GoingWords, NamingWords
 from nlnav_cli.language.clauses.blocks import Sym, symbolize
 from nlnav_cli.language.parse_result import ParseResult

@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import re
 
-from nlnav_cli.dialog.readers.naming import is_route_free
-from nlnav_cli.dialog.readers.sentences import clauses_of
+from nlnav_cli.dialog.readers.shape.route_free import is_route_free
+from nlnav_cli.dialog.readers.shape.sentences import clauses_of
 from nlnav_cli.dialog.wordsets import ErrandWords, NamingWords
 from nlnav_cli.language.clauses.blocks import Sym
 from nlnav_cli.language.names import place_name

@@ -11,8 +11,8 @@ beside thanks ("sorry again", "goodnight, again") repeats the thanks, not a rout
 
 from __future__ import annotations
 
-from nlnav_cli.dialog.readers.naming import is_route_free
-from nlnav_cli.dialog.readers.sentences import typed_clauses_of
+from nlnav_cli.dialog.readers.shape.route_free import is_route_free
+from nlnav_cli.dialog.readers.shape.sentences import typed_clauses_of
 from nlnav_cli.dialog.wordsets import ChatWords, NamingWords
 from nlnav_cli.language.clauses.blocks import Sym
 from nlnav_cli.language.text.lexicon import Lexicon

@@ -20,54 +20,24 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from nlnav_cli.dialog.readers.sentences import sentences_of, split_clauses, symbols_of
+from nlnav_cli.dialog.readers.shape.route_free import (
+    is_route_free,
+    lead_off,
+    only_memory,
+    says_a_step,
+)
+from nlnav_cli.dialog.readers.shape.sentences import sentences_of, split_clauses, symbols_of
 from nlnav_cli.dialog.wordsets import NamingWords
 from nlnav_cli.language.clauses.blocks import Sym
-from nlnav_cli.language.discourse.roles import ROUTE_CLASSES
-from nlnav_cli.language.names import LEAD_FILLERS, place_name
+from nlnav_cli.language.names import place_name
 from nlnav_cli.language.text.lexicon import Lexicon
 
-# What makes a sentence a step: a movement, a side, a count, an end; not a place's noun.
-_ROUTE_WORDS = ROUTE_CLASSES - {"ENTR", "PATH", "START", "BEND", "JUNC"}
 
 @dataclass(frozen=True)
 class Naming:
     """What a naming line says: the place's names (the first is the main one)."""
 
     names: tuple[str, ...]
-
-
-def _lead_off(syms: list[Sym], lex: Lexicon, nw: NamingWords) -> list[Sym]:
-    """The words after the lead: single words ("oh", "right", "now") and phrases that put
-    the talk on hold ("hang on, ...", "by the way, ..."), with the comma after a phrase."""
-    k = 0
-    while k < len(syms):
-        if (
-            syms[k].text in nw.lead
-            or syms[k].text in LEAD_FILLERS
-            or syms[k].text in lex.courtesy_words
-            or syms[k].text in lex.affirmations
-            or (syms[k].cls == "OTHER" and syms[k].value == "INTJ")  # "ooh", "aye"
-            or (k > 0 and syms[k].cls == "SEP" and syms[k].text == ",")  # "hi robot, ..."
-        ):
-            k += 1
-            continue
-        held = _held(syms, k, nw)
-        if not held:
-            break
-        k += held
-        while k < len(syms) and syms[k].cls == "SEP" and syms[k].text == ",":
-            k += 1
-    return syms[k:]
-
-
-def _held(syms: list[Sym], k: int, nw: NamingWords) -> int:
-    """How many words from ``k`` are a phrase of the lead ("hang on", "hold on"), or 0."""
-    for phrase in nw.lead_phrases:
-        words = phrase.split()
-        if [s.text for s in syms[k : k + len(words)]] == words:
-            return len(words)
-    return 0
 
 
 def _name(rest: list[Sym], lex: Lexicon, nw: NamingWords, explicit: bool) -> str | None:
@@ -257,7 +227,7 @@ def _framed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
     words = [s.text for s in clause]
     for j in range(1, len(words) - 1):
         if words[j] in nw.framing_ends and words[j + 1] in nw.pointers:
-            if _is_aside(clause[:j], lex, nw):
+            if is_route_free(clause[:j], lex, nw):
                 return _pointed(clause[j + 1 :], lex, nw)
             return None
     return None
@@ -277,12 +247,12 @@ def taken_back_of(text: str, lex: Lexicon, nw: NamingWords) -> tuple[str, ...]:
     sentences = sentences_of(symbols_of(text, lex))
     if not sentences:
         return ()
-    if not all(_is_aside(body, lex, nw) for body, _ in sentences):
+    if not all(is_route_free(body, lex, nw) for body, _ in sentences):
         return ()
     out: list[str] = []
     for body, _ in sentences:
         for clause in split_clauses(body):
-            syms = _lead_off(clause, lex, nw)
+            syms = lead_off(clause, lex, nw)
             said = [s.text for s in syms]
             k = 0
             if said[:1] and said[0] in nw.pointers:
@@ -308,11 +278,11 @@ def is_closing(text: str, lex: Lexicon, nw: NamingWords) -> bool:
     sentences = sentences_of(symbols_of(text, lex))
     if not sentences:
         return False
-    if not sentences or not all(_is_aside(body, lex, nw) for body, _ in sentences):
+    if not sentences or not all(is_route_free(body, lex, nw) for body, _ in sentences):
         return False
     for body, _ in sentences:
         for clause in split_clauses(body):
-            said = [s.text for s in _lead_off(clause, lex, nw)]
+            said = [s.text for s in lead_off(clause, lex, nw)]
             if said[:1] and said[0] in nw.pointers:
                 k = 1
                 while k < len(said) and said[k] in nw.links:
@@ -414,46 +384,28 @@ def _points_back(body: list[Sym], nw: NamingWords) -> bool:
     return bool(rest) and rest[0] in _HERE and all(w in nw.pointed_kinds for w in rest[1:])
 
 
-def _is_memory_request(clause: list[Sym], nw: NamingWords) -> bool:
-    """ "remember.", "remember it please", "commit it to memory", "store this name"."""
-    words = [s.text for s in clause if s.text not in nw.memory_fillers]
-    for n in (2, 1):  # "make a note of it": the verb said as a noun
-        if len(words) > n and " ".join(words[:n]) in nw.memory_leads:
-            if words[n] in nw.memory_verbs:
-                words = words[n:]
-            break
-    if not words or words[0] not in nw.memory_verbs:
-        return False
-    return set(words[1:]) <= nw.memory_objects
-
-
-def _only_memory(body: list[Sym], nw: NamingWords) -> bool:
-    clauses = split_clauses(body)
-    return bool(clauses) and all(_is_memory_request(c, nw) for c in clauses)
-
-
 def _names_in(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> tuple[str, ...] | None:
     """The names one sentence gives the place here, or None when it names nothing: the
     first clause that names (asides before it: "oops, I mixed it up: this room is ..."),
     then ", the bedroom" clauses after it, the same place in other words."""
     clauses = split_clauses(sentence)
-    if len(clauses) >= 2 and _verb_alone(_lead_off(clauses[0], lex, nw), nw):
+    if len(clauses) >= 2 and _verb_alone(lead_off(clauses[0], lex, nw), nw):
         # "name: server room", "name this: design room", "label this room: lab 1"
         named = _name(clauses[1], lex, nw, True)
         return (named,) if named else None
-    back = [k for k, c in enumerate(clauses) if _points_back(_lead_off(c, lex, nw), nw)]
+    back = [k for k, c in enumerate(clauses) if _points_back(lead_off(c, lex, nw), nw)]
     if len(clauses) == 2 and len(back) == 1:  # "the den, that's this one"
-        body = _lead_off(clauses[1 - back[0]], lex, nw)
+        body = lead_off(clauses[1 - back[0]], lex, nw)
         alone = 0 < len(body) <= 4 and not says_a_step(body)
         named = place_name(body, lex, lex.place_nouns) if alone else None
         return (named,) if named and named != "start" else None
     for k, clause in enumerate(clauses):
-        body = _lead_off(clause, lex, nw)
+        body = lead_off(clause, lex, nw)
         if not body:
             continue
         name = _pointed(body, lex, nw) or _verbed(body, lex, nw) or _framed(body, lex, nw)
         if name is None:
-            if _is_aside(body, lex, nw):
+            if is_route_free(body, lex, nw):
                 continue
             return None
         names = [name]
@@ -467,38 +419,6 @@ def _names_in(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> tuple[str, 
                 names.append(" ".join(said))
         return tuple(dict.fromkeys(names))
     return None
-
-
-def lead_off(syms: list[Sym], lex: Lexicon, nw: NamingWords) -> list[Sym]:
-    """The words after the lead ("oh, right, now ..."), for the other readers."""
-    return _lead_off(syms, lex, nw)
-
-
-def says_a_step(syms: list[Sym]) -> bool:
-    """A movement, a side, a count or an end in these words: a place's noun is no step."""
-    return any(s.cls in _ROUTE_WORDS for s in syms)
-
-
-def is_route_free(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> bool:
-    """Says nothing of a route (see _is_aside)."""
-    return _is_aside(clause, lex, nw)
-
-
-def _is_aside(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> bool:
-    """A sentence that says nothing of a route: no route word at all, a statement with a
-    subject ("that's where I keep my pipe", "you're at the start of the corridor"), or a
-    request to remember."""
-    body = _lead_off(sentence, lex, nw)
-    if not body:
-        return True
-    if _only_memory(body, nw):
-        return True
-    if not any(s.cls in _ROUTE_WORDS for s in body):
-        return True  # "a lovely room", "kids room": a noun of a place is no step
-    said = [s.text for s in body]
-    if said[0] == "you":  # "you are at the start of it" says where; "you go left" is a route
-        return len(said) > 1 and said[1] in nw.states
-    return said[0] in nw.subjects
 
 
 def _looks_named(body: list[Sym], nw: NamingWords) -> bool:
@@ -534,18 +454,18 @@ def naming_of(
     for sentence, end in sentences:
         found = _names_in(sentence, lex, nw)
         if found:
-            lead = {s.text for s in sentence[: len(sentence) - len(_lead_off(sentence, lex, nw))]}
+            lead = {s.text for s in sentence[: len(sentence) - len(lead_off(sentence, lex, nw))]}
             if names and lead & nw.taken_back:
                 names = []  # "This room is the sauna. No, joke, it is the storage room."
             names.extend(found)
             continue
-        body = _lead_off(sentence, lex, nw)
-        if body and _only_memory(body, nw):
+        body = lead_off(sentence, lex, nw)
+        if body and only_memory(body, nw):
             memory = True
             continue
         if end == "?" and not any(s.cls == "VERB" for s in sentence):
             continue  # "What did I call the first room?": asked aloud, no order in it
-        if not _is_aside(sentence, lex, nw):
+        if not is_route_free(sentence, lex, nw):
             return None  # a route in it: the parser reads the line
         alone = 0 < len(body) <= 4 and not any(s.cls == "SEP" for s in body)  # not "x, y"
         named = place_name(body, lex, lex.place_nouns) if alone else None

@@ -1,5 +1,5 @@
 """A line read as sentences and clauses of symbols, the shape the dialog's readers judge
-(naming.py, going.py, errands.py, chat.py): the parser's symbols, without its frames."""
+(namings/, goings/, people/, talk/): the parser's symbols, without its frames."""
 
 from __future__ import annotations
 

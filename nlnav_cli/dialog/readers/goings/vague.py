@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from nlnav_cli.dialog.readers.sentences import symbols_of
+from nlnav_cli.dialog.readers.shape.sentences import symbols_of
 from nlnav_cli.dialog.wordsets import GoingWords, NamingWords
 from nlnav_cli.language.names import place_name
 from nlnav_cli.language.parse_result import ParseResult

@@ -1,0 +1,1 @@
+"""Goings: a line that sends the robot to a place, however it is said or decorated."""

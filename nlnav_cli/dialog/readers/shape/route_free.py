@@ -1,0 +1,95 @@
+"""Whether words say anything of a route: the test every reader of a line's shape shares.
+
+A naming ("this room's the study"), a line of thanks, an aside beside the way, an errand:
+each reader asks first whether a sentence could change the route. A sentence says nothing
+of one when, past its lead ("oh, right, now ...", "hang on, ..."), it holds no movement,
+side, count or end (a place's noun is no step), is a statement with a subject ("that's
+where I keep my pipe"), or only asks the robot to remember. It lives apart from the
+readers so that each of them depends on it, and none on another reader.
+"""
+
+from __future__ import annotations
+
+from nlnav_cli.dialog.readers.shape.sentences import split_clauses
+from nlnav_cli.dialog.wordsets import NamingWords
+from nlnav_cli.language.clauses.blocks import Sym
+from nlnav_cli.language.discourse.roles import ROUTE_CLASSES
+from nlnav_cli.language.names import LEAD_FILLERS
+from nlnav_cli.language.text.lexicon import Lexicon
+
+# What makes a sentence a step: a movement, a side, a count, an end; not a place's noun.
+_ROUTE_WORDS = ROUTE_CLASSES - {"ENTR", "PATH", "START", "BEND", "JUNC"}
+
+
+def lead_off(syms: list[Sym], lex: Lexicon, nw: NamingWords) -> list[Sym]:
+    """The words after the lead: single words ("oh", "right", "now") and phrases that put
+    the talk on hold ("hang on, ...", "by the way, ..."), with the comma after a phrase."""
+    k = 0
+    while k < len(syms):
+        if (
+            syms[k].text in nw.lead
+            or syms[k].text in LEAD_FILLERS
+            or syms[k].text in lex.courtesy_words
+            or syms[k].text in lex.affirmations
+            or (syms[k].cls == "OTHER" and syms[k].value == "INTJ")  # "ooh", "aye"
+            or (k > 0 and syms[k].cls == "SEP" and syms[k].text == ",")  # "hi robot, ..."
+        ):
+            k += 1
+            continue
+        held = _held(syms, k, nw)
+        if not held:
+            break
+        k += held
+        while k < len(syms) and syms[k].cls == "SEP" and syms[k].text == ",":
+            k += 1
+    return syms[k:]
+
+
+def _held(syms: list[Sym], k: int, nw: NamingWords) -> int:
+    """How many words from ``k`` are a phrase of the lead ("hang on", "hold on"), or 0."""
+    for phrase in nw.lead_phrases:
+        words = phrase.split()
+        if [s.text for s in syms[k : k + len(words)]] == words:
+            return len(words)
+    return 0
+
+
+def says_a_step(syms: list[Sym]) -> bool:
+    """A movement, a side, a count or an end in these words: a place's noun is no step."""
+    return any(s.cls in _ROUTE_WORDS for s in syms)
+
+
+def is_route_free(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> bool:
+    """A sentence that says nothing of a route: no route word at all, a statement with a
+    subject ("that's where I keep my pipe", "you're at the start of the corridor"), or a
+    request to remember."""
+    body = lead_off(sentence, lex, nw)
+    if not body:
+        return True
+    if only_memory(body, nw):
+        return True
+    if not any(s.cls in _ROUTE_WORDS for s in body):
+        return True  # "a lovely room", "kids room": a noun of a place is no step
+    said = [s.text for s in body]
+    if said[0] == "you":  # "you are at the start of it" says where; "you go left" is a route
+        return len(said) > 1 and said[1] in nw.states
+    return said[0] in nw.subjects
+
+
+def only_memory(body: list[Sym], nw: NamingWords) -> bool:
+    """Every clause only asks the robot to remember ("remember it, please")."""
+    clauses = split_clauses(body)
+    return bool(clauses) and all(_is_memory_request(c, nw) for c in clauses)
+
+
+def _is_memory_request(clause: list[Sym], nw: NamingWords) -> bool:
+    """ "remember.", "remember it please", "commit it to memory", "store this name"."""
+    words = [s.text for s in clause if s.text not in nw.memory_fillers]
+    for n in (2, 1):  # "make a note of it": the verb said as a noun
+        if len(words) > n and " ".join(words[:n]) in nw.memory_leads:
+            if words[n] in nw.memory_verbs:
+                words = words[n:]
+            break
+    if not words or words[0] not in nw.memory_verbs:
+        return False
+    return set(words[1:]) <= nw.memory_objects
