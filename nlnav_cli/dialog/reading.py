@@ -21,6 +21,7 @@ from nlnav_cli.dialog.readers.goings.going import (
     without_reasons,
     without_statements,
 )
+from nlnav_cli.dialog.readers.goings.there import going_back_there
 from nlnav_cli.dialog.readers.goings.vague import going_said_vaguely
 from nlnav_cli.dialog.readers.goings.way_given import keeps_way, way_after_going
 from nlnav_cli.dialog.readers.namings.naming import is_closing
@@ -94,7 +95,9 @@ def read_as_said(
     ):  # "Back to the depot, please, mind the gap.": nothing of a route beside the going
         parsed = going_parse(parsed, known_goal)
     elif not any(c.name == "go_to_location" and resolve(str(c.arg)) for c in parsed.rcl):
-        there = going_to(text, lex, words.going, resolve)
+        there = going_to(text, lex, words.going, resolve) or going_back_there(
+            text, lex, words.going, resolve, lambda s: parse(s, known_places=kb.names())
+        )  # "The box went to the attic. Go there.": the place the "there" points back to
         errand = errand_line(text, lex, words.errands, words.naming) if there is None else None
         if there is not None:  # "no, actually go to the front door again"
             parsed = going_parse(parsed, there)

@@ -30,7 +30,7 @@ _STEP_CLASSES |= {"PAST", "MULT", "JUNC", "BEND", "DIR", "CARD"}
 _END = frozenset({".", "!", "?", ";"})
 
 
-def _mentions(
+def mentions_of(
     syms: list[Sym], resolve: Callable[[str], str | None], gw: GoingWords
 ) -> list[tuple[int, int, str]]:
     """(first, last, known name) for each run of words that names a known place."""
@@ -69,7 +69,7 @@ def _sent_to(syms: list[Sym], k: int, gw: GoingWords) -> bool:
     return len(before) == 2 and before[0] in gw.toward and before[1] in gw.articles
 
 
-def _started(s: Sym, gw: GoingWords) -> bool:
+def says_started(s: Sym, gw: GoingWords) -> bool:
     """ "where you started", "where did we begin": the start, however it is said."""
     return s.cls == "START" or s.text in gw.began
 
@@ -121,7 +121,7 @@ def going_to(
     if not words:
         return None
     syms = _without_lead(list(symbolize(analyse(tuple(words)), lex)), gw)
-    mentions = _mentions(syms, resolve, gw)
+    mentions = mentions_of(syms, resolve, gw)
     inside = {j for first, last, _ in mentions for j in range(first, last + 1)}
     rest = [(j, s) for j, s in enumerate(syms) if j not in inside]
     for j, s in rest:
@@ -138,8 +138,8 @@ def going_to(
         return toward  # "And again to Jorge, he forgot his phone.": no verb, one place
     if not verbs:
         # "and finally where you started": the start said alone, nothing else but filler
-        alone = all(s.cls in ("FILL", "SEP", "START") or _started(s, gw) for _, s in rest)
-        started = any(_started(s, gw) for _, s in rest)
+        alone = all(s.cls in ("FILL", "SEP", "START") or says_started(s, gw) for _, s in rest)
+        started = any(says_started(s, gw) for _, s in rest)
         asked = any(s.text == "?" for s in syms)  # "where you started?" is asked, not sent
         return "start" if alone and started and not mentions and not asked else None
     sentence_of = []
@@ -154,13 +154,13 @@ def going_to(
     here = [m for m in mentions if sentence_of[m[0]] == said and m[0] > first_verb]
     if here:
         return here[-1][2]  # "go to the front door again"
-    if any(_started(s, gw) and sentence_of[j] == said for j, s in rest):
+    if any(says_started(s, gw) and sentence_of[j] == said for j, s in rest):
         return "start"  # "take my coat back to the entrance, where you started"
     if any(s.text in gw.back_to and sentence_of[j] == said for j, s in rest):
         before = [m for m in mentions if sentence_of[m[0]] < said]
         if before:
             return before[-1][2]  # "I meant the printer room. go back there"
-        if any(_started(s, gw) and sentence_of[j] < said for j, s in rest):
+        if any(says_started(s, gw) and sentence_of[j] < said for j, s in rest):
             return "start"  # "Where did you start from? Go back there."
     return None
 
