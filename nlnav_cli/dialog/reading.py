@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 from nlnav_cli.dialog.pending import AwaitingPlace, pending_place
 from nlnav_cli.dialog.readers.goings.errands import errand_line, visit_line
+from nlnav_cli.dialog.readers.goings.fetching import fetch_line
 from nlnav_cli.dialog.readers.goings.going import (
     going_sentence,
     going_to,
@@ -102,7 +103,11 @@ def read_as_said(
         if there is not None:  # "no, actually go to the front door again"
             parsed = going_parse(parsed, there)
         else:  # "another one for Dr. Osei": "take this to Dr. Osei"; "go check the lab"
-            said = errand or visit_line(text, lex, words.errands, words.naming)
+            said = (
+                errand
+                or visit_line(text, lex, words.errands, words.naming)
+                or fetch_line(text, lex, words.errands, words.naming)  # "it's in the attic"
+            )
             again = parse(said, known_places=kb.names()) if said else None
             if (
                 again is not None

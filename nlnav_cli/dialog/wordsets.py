@@ -120,6 +120,10 @@ class ErrandWords:
     visit_verbs: frozenset[str]
     seek_verbs: frozenset[str]  # "go and find her scarf in the attic"
     sought_in: frozenset[str]  # the place it is looked for in follows these
+    holders: frozenset[str]  # "I left my scarf in ...": who or what is there
+    fetch_words: frozenset[str]  # "could you fetch it?": asks for the thing
+    left_behind: frozenset[str]  # "I left it in the attic": leaving, no turn
+    whose_person: frozenset[str]  # "go to my nephew Tomasz": whose the person is
     determiners: frozenset[str]
 
 

@@ -31,19 +31,75 @@ def errand_line(text: str, lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> st
     cased = {w.lower(): w for w in re.findall(r"[\w']+", text)[::-1]}  # first said wins
     clauses = clauses_of(text, lex)
     back = False
+    going = False  # "go, and see my uncle Piotr": the person in the next clause
     for k, clause in enumerate(clauses):
+        after = clauses[k + 1] if k + 1 < len(clauses) else []
         target = _target(clause, lex, ew, nw, cased)
-        if target == _SAID_BEFORE:
+        if target == _SAID_BEFORE or _handed(clause, lex, ew, nw):
             back = True
-            continue  # "can you take it to her": the person named in this line
+            continue  # "can you take it to her", "give him this": the person named here
+        person = _person_sought(clause, after, lex, ew, nw, cased, going)
+        going = found is None and _only_going(clause, ew, nw)
         if target is not None and found is None:
-            after = clauses[k + 1] if k + 1 < len(clauses) else []
             found = _person_named(target, after, lex, cased) or target
+        elif found is None and person is not None:
+            found = person  # "go and find my cousin Ana": a person, by who they are and name
+        elif going:
+            continue
         elif not is_route_free(clause, lex, nw):
             return None  # a route beside it: the parser reads the line
     if found is None and back:
         found = _titled_person(text, lex)  # "I'm here to see Dr Osei. Can you go to her?"
     return f"take this to {found}" if found else None
+
+
+def _handed(clause: list[Sym], lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> bool:
+    """ "give him this pear", "bring her the flowers": a thing handed to a person said
+    with a pronoun; the person is the one the line names, and nothing in it is a step."""
+    said = [s.text for s in clause]
+    k = 0
+    while k < len(said) and (said[k] in nw.lead or said[k] in nw.asks):
+        k += 1
+    handing = said[k : k + 1] and (said[k] in lex.errand_verbs or said[k] in ew.carry_verbs)
+    return bool(handing) and said[k + 1 : k + 2] != [] and said[k + 1] in ew.pronouns
+
+
+def _person_sought(
+    clause: list[Sym],
+    after: list[Sym],
+    lex: Lexicon,
+    ew: ErrandWords,
+    nw: NamingWords,
+    cased: dict[str, str],
+    going: bool,
+) -> str | None:
+    """The person a going is to, said by who they are and their name: "go to my uncle
+    Piotr", "go and find my cousin Ana", "pop over to my tutor, Dr Lee". A place is never
+    one: the name needs whose and who they are before it (``_person_named``). ``going``:
+    the clause before was only the going ("go, and see ...")."""
+    said = [s.text for s in clause]
+    k = 0
+    while k < len(said) and (said[k] in nw.lead or said[k] in nw.asks):
+        k += 1
+    if not going and (said[k : k + 1] == [] or said[k] not in ew.go_verbs):
+        return None
+    j = k if going else k + 1
+    while j < len(said) and (said[j] == "and" or clause[j].cls == "DIR"):
+        j += 1  # "go and find", "pop over to"
+    if j < len(said) and said[j] in ew.markers | ew.seek_verbs | ew.visit_verbs:
+        j += 1
+    target = [cased.get(w, w) for w in said[j:]]
+    if not target or any(s.cls not in ("OTHER", "FILL") for s in clause[j:]):
+        return None
+    if said[j] not in ew.whose_person:
+        return None  # "go to the pantry, Tomasz": a place, then who is spoken to
+    return _person_named(" ".join(target), after, lex, cased)
+
+
+def _only_going(clause: list[Sym], ew: ErrandWords, nw: NamingWords) -> bool:
+    """ "go", "now go": only the going, its purpose in the next clause."""
+    said = [s.text for s in clause if s.text not in nw.lead and s.text not in nw.asks]
+    return len(said) == 1 and said[0] in ew.go_verbs
 
 
 _TITLED = re.compile(r"\b([A-Za-z]+)\.?\s+(?=([A-Z][\w'-]*))")

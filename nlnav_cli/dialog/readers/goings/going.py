@@ -151,7 +151,11 @@ def going_to(
     said = sentence_of[verbs[-1]]
     first_verb = min(j for j in verbs if sentence_of[j] == said)
     # the place gone to follows the verb: "Lily wants you to go ..." is not sent to Lily
-    here = [m for m in mentions if sentence_of[m[0]] == said and m[0] > first_verb]
+    here = [
+        m
+        for m in mentions
+        if sentence_of[m[0]] == said and m[0] > first_verb and not _carried(syms, m, lex, gw)
+    ]
     if here:
         return here[-1][2]  # "go to the front door again"
     if any(says_started(s, gw) and sentence_of[j] == said for j, s in rest):
@@ -163,6 +167,20 @@ def going_to(
         if any(says_started(s, gw) and sentence_of[j] < said for j, s in rest):
             return "start"  # "Where did you start from? Go back there."
     return None
+
+
+def _carried(syms: list[Sym], mention: tuple[int, int, str], lex: Lexicon, gw: GoingWords) -> bool:
+    """ "bring this lead to Marta" beside a known "lead corner": the words an errand verb
+    carries "to" somewhere are the thing, not where to go (the place follows the "to")."""
+    first, last, _ = mention
+    verb = next((s for s in reversed(syms[:first]) if s.cls == "VERB"), None)
+    after = syms[last + 1] if last + 1 < len(syms) else None
+    return (
+        verb is not None
+        and verb.text in lex.errand_verbs
+        and after is not None
+        and after.text in gw.toward
+    )
 
 
 _SENTENCE_END = re.compile(r"(?<=[.!?])\s+")
