@@ -76,6 +76,7 @@ class GoingWords:
     toward: frozenset[str]  # "now to the lab": the going said without its verb
     there: frozenset[str]  # "... the blue room. Head over there.": the place said before
     sending: frozenset[str]  # the parser's verbs that send the robot to a place
+    negations: frozenset[str]  # "don't slow down" beside a going: how, not a step
     tellers: frozenset[str]  # "I left my keys there": a statement beside the going
     addressed: frozenset[str]  # "I want you to turn left" speaks to the robot
     reasons: frozenset[str]  # "before the landlord sees you": when or why, not a step

@@ -15,6 +15,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 
+from nlnav_cli.dialog.readers.shape.pauses import without_pauses
 from nlnav_cli.dialog.readers.shape.route_free import is_route_free, lead_off
 from nlnav_cli.dialog.readers.shape.sentences import clauses_of, symbols_of
 from nlnav_cli.dialog.wordsets import GoingWords, NamingWords
@@ -116,22 +117,39 @@ def _without_lead(syms: list[Sym], gw: GoingWords) -> list[Sym]:
 def going_to(
     text: str, lex: Lexicon, gw: GoingWords, resolve: Callable[[str], str | None]
 ) -> str | None:
-    """The known place (or "start") a line only sends the robot to, else None."""
+    """The known place (or "start") a line only sends the robot to, else None. A going
+    said with pauses ("go back... to where you started... please") is one going: the
+    line is read again with its pauses joined when it is none as said."""
+    said = _going_to(text, lex, gw, resolve)
+    joined = without_pauses(text)
+    if said is None and joined != text:
+        return _going_to(joined, lex, gw, resolve)
+    return said
+
+
+def _going_to(
+    text: str, lex: Lexicon, gw: GoingWords, resolve: Callable[[str], str | None]
+) -> str | None:
     words = normalize(text, lex, stop_words(), real_words()).words
     if not words:
         return None
     syms = _without_lead(list(symbolize(analyse(tuple(words)), lex)), gw)
     mentions = mentions_of(syms, resolve, gw)
     inside = {j for first, last, _ in mentions for j in range(first, last + 1)}
+    inside |= _negated(syms, gw)  # "back to the den, don't slow down": how, not a step
     rest = [(j, s) for j, s in enumerate(syms) if j not in inside]
     for j, s in rest:
         said_next = j + 1 in inside or (j + 2 in inside and syms[j + 1].text in gw.articles)
         texting_to = s.text == "2" and said_next  # "back 2 the front door"
-        # "the front door": a name, when a known place or a noun follows "front"
-        noun = j + 1 < len(syms) and syms[j + 1].cls in ("ENTR", "PATH")
+        # "the front door": a name, when a known place or a noun follows "front"; "the
+        # front, where you started": the start said by where it is
+        after = syms[j + 1] if j + 1 < len(syms) else None
+        noun = after is not None and (after.cls in ("ENTR", "PATH") or says_started(after, gw))
         front = s.text == "front" and (j + 1 in inside or noun)
         back = s.cls == "DIR" and s.value == "back"
-        if s.cls in _STEP_CLASSES and not (back or texting_to or front):
+        # "back down to the den", "over to the lab": how the going goes, not a step
+        how = s.cls == "DIR" and after is not None and after.text in gw.toward
+        if s.cls in _STEP_CLASSES and not (back or texting_to or front or how):
             return None
     verbs = [j for j, s in rest if s.cls == "VERB" or (s.cls == "DIR" and s.value == "back")]
     if not verbs and (toward := _said_to(syms, mentions, gw)) is not None:
@@ -167,6 +185,22 @@ def going_to(
         if any(says_started(s, gw) and sentence_of[j] < said for j, s in rest):
             return "start"  # "Where did you start from? Go back there."
     return None
+
+
+def _negated(syms: list[Sym], gw: GoingWords) -> set[int]:
+    """Where a clause led by a negation is ("don't slow down", "never stop"): beside a
+    going it says how to go, not a step of it."""
+    out: set[int] = set()
+    start = 0
+    for j, s in enumerate([*syms, Sym("SEP", ",", ",", -1)]):
+        if s.cls != "SEP":
+            continue
+        clause = syms[start:j]
+        head = [c.text for c in clause[:2]]
+        if any(w in gw.negations for w in head):
+            out |= set(range(start, j))
+        start = j + 1
+    return out
 
 
 def _carried(syms: list[Sym], mention: tuple[int, int, str], lex: Lexicon, gw: GoingWords) -> bool:
