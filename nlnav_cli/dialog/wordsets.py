@@ -50,6 +50,7 @@ class NamingWords:
     lead_phrases: frozenset[str]
     hedges: frozenset[str]  # "this is like the study": said before a name, not in it
     time_after: frozenset[str]  # "you're in the den at the moment": when, not the name
+    times: frozenset[str]  # "knock next time": "next" of a time, no step
 
 
 @dataclass(frozen=True)
@@ -146,3 +147,5 @@ class ChatWords:
     leaving_leads: frozenset[str]  # "gotta dash", "must run": the speaker leaves
     leaving_fillers: frozenset[str]
     sign_offs: frozenset[str]  # "standing by", "job done": a clause that ends the work
+    statement_heads: frozenset[str]  # "all tests passed": how it went, beside thanks
+    addressed: frozenset[str]  # "you go ahead": said to the robot, an order

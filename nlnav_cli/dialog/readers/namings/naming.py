@@ -372,8 +372,11 @@ _HERE = frozenset({"this", "here", "it"})
 
 def _points_back(body: list[Sym], nw: NamingWords) -> bool:
     """ "that's this one", "this is it", "that's the one", "this is here": a clause that
-    points at the place here and names nothing, beside a name said alone."""
+    points at the place here and names nothing, beside a name said alone; "that one",
+    "this spot" point without a link ("Box room, this one.")."""
     said = [s.text for s in body]
+    if len(said) == 2 and said[0] in nw.pointers and said[1] in nw.pointed_kinds:
+        return True
     if len(said) < 3 or said[0] not in nw.pointers or said[1] not in nw.links:
         return False
     rest = said[2:]

@@ -63,7 +63,7 @@ def is_route_free(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> bool:
     """A sentence that says nothing of a route: no route word at all, a statement with a
     subject ("that's where I keep my pipe", "you're at the start of the corridor"), or a
     request to remember."""
-    body = lead_off(sentence, lex, nw)
+    body = _untimed(lead_off(sentence, lex, nw), nw)
     if not body:
         return True
     if only_memory(body, nw):
@@ -74,6 +74,16 @@ def is_route_free(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> bool:
     if said[0] == "you":  # "you are at the start of it" says where; "you go left" is a route
         return len(said) > 1 and said[1] in nw.states
     return said[0] in nw.subjects
+
+
+def _untimed(body: list[Sym], nw: NamingWords) -> list[Sym]:
+    """The words without "next" or "last" said of a time ("knock next time", "as I said
+    last week"): when, not the next or last door."""
+    return [
+        s
+        for k, s in enumerate(body)
+        if not (s.cls in ("NEXT", "LAST") and k + 1 < len(body) and body[k + 1].text in nw.times)
+    ]
 
 
 def only_memory(body: list[Sym], nw: NamingWords) -> bool:

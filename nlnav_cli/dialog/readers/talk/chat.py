@@ -11,7 +11,7 @@ beside thanks ("sorry again", "goodnight, again") repeats the thanks, not a rout
 
 from __future__ import annotations
 
-from nlnav_cli.dialog.readers.shape.route_free import is_route_free
+from nlnav_cli.dialog.readers.shape.route_free import is_route_free, lead_off, says_a_step
 from nlnav_cli.dialog.readers.shape.sentences import typed_clauses_of
 from nlnav_cli.dialog.wordsets import ChatWords, NamingWords
 from nlnav_cli.language.clauses.blocks import Sym
@@ -36,7 +36,7 @@ def is_thanks(text: str, lex: Lexicon, cw: ChatWords, nw: NamingWords) -> bool:
     said = [  # "cheers, gotta dash", "end of the line": no step
         c for c, off in zip(clauses, signed, strict=True) if not off and not _leaving(c, cw)
     ]
-    if not all(is_route_free(_unrepeated(c), lex, nw) for c in said):
+    if not all(is_route_free(_unrepeated(c), lex, nw) or _states(c, lex, cw, nw) for c in said):
         return False
     return not any(
         _asks_to_do(c, nw) for c, thanks in zip(clauses, thanked, strict=True) if not thanks
@@ -50,6 +50,20 @@ def _signs_off(clause: list[Sym], cw: ChatWords, nw: NamingWords) -> bool:
     while words and words[0] in nw.lead:
         words = words[1:]
     return bool(words) and " ".join(words) in cw.sign_offs
+
+
+def _states(clause: list[Sym], lex: Lexicon, cw: ChatWords, nw: NamingWords) -> bool:
+    """ "all the lights worked", "smooth drive", "the tour went well": beside thanks, a
+    clause led by what it is about (a noun, an adjective, a determiner), whose only route
+    words are verbs, says how it went; an order leads with its verb ("drive on")."""
+    body = lead_off(clause, lex, nw)
+    if not body or any(s.text in cw.addressed for s in body):
+        return False  # "you go ahead": said to the robot
+    head = body[0]
+    led = head.text in cw.statement_heads or (
+        head.cls == "OTHER" and head.value in ("NOUN", "PROPN", "ADJ")
+    )
+    return led and not says_a_step([s for s in body if s.cls != "VERB"])
 
 
 def _leaving(clause: list[Sym], cw: ChatWords) -> bool:
