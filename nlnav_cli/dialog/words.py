@@ -205,7 +205,10 @@ def _beside_remarks(line: str, words: DialogWords) -> str | None:
     """ "Where are you now? Need it for the app.", "Where've you ended up? I can't see you
     from here.": one sentence asks, every other one is a remark that says no step (a
     statement with a subject may name a corner: "I can't see round corners")."""
-    from nlnav_cli.dialog.readers.shape.route_free import is_route_free  # reads the line's shape
+    from nlnav_cli.dialog.readers.shape.route_free import (  # reads the line's shape
+        is_route_free,
+        unlike_steps,
+    )
     from nlnav_cli.dialog.readers.shape.sentences import clauses_of
 
     sentences = [s for s in _SENTENCES.split(line.strip()) if _key(s)]
@@ -223,7 +226,10 @@ def _beside_remarks(line: str, words: DialogWords) -> str | None:
             not is_route_free(clause, lex, words.naming)
             or (
                 clause[0].text not in words.naming.subjects  # "I can't see round corners"
-                and any(s.cls in _STEPS or s.text in places for s in clause)
+                and any(
+                    s.cls in _STEPS or s.text in places
+                    for s in unlike_steps(clause, words.naming)  # "quick one for you"
+                )
             )
             or _sends_to(clause)
         ):

@@ -51,6 +51,7 @@ class NamingWords:
     hedges: frozenset[str]  # "this is like the study": said before a name, not in it
     time_after: frozenset[str]  # "you're in the den at the moment": when, not the name
     times: frozenset[str]  # "knock next time": "next" of a time, no step
+    pronoun_counts: frozenset[str]  # "the other one was ...": a thing, no count
 
 
 @dataclass(frozen=True)

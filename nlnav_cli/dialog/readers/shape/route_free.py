@@ -63,7 +63,7 @@ def is_route_free(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> bool:
     """A sentence that says nothing of a route: no route word at all, a statement with a
     subject ("that's where I keep my pipe", "you're at the start of the corridor"), or a
     request to remember."""
-    body = _untimed(lead_off(sentence, lex, nw), nw)
+    body = unlike_steps(lead_off(sentence, lex, nw), nw)
     if not body:
         return True
     if only_memory(body, nw):
@@ -76,14 +76,33 @@ def is_route_free(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> bool:
     return said[0] in nw.subjects
 
 
-def _untimed(body: list[Sym], nw: NamingWords) -> list[Sym]:
-    """The words without "next" or "last" said of a time ("knock next time", "as I said
-    last week"): when, not the next or last door."""
-    return [
-        s
-        for k, s in enumerate(body)
-        if not (s.cls in ("NEXT", "LAST") and k + 1 < len(body) and body[k + 1].text in nw.times)
-    ]
+def unlike_steps(body: list[Sym], nw: NamingWords) -> list[Sym]:
+    """The words without what only looks like a step, for every reader that asks whether
+    words say one. Without "next" or "last" said of a time ("knock next time", "as I said
+    last week"): when, not the next or last door; and without "one" said for a thing
+    ("quick one for you", "the other one was ..."): a word before it that is no verb,
+    nothing of a route after it, so no count of doors."""
+    out = []
+    for k, s in enumerate(body):
+        after = body[k + 1] if k + 1 < len(body) else None
+        if s.cls in ("NEXT", "LAST") and after is not None and after.text in nw.times:
+            continue
+        if _a_thing(s, body[k - 1] if k > 0 else None, after, nw):
+            continue
+        out.append(s)
+    return out
+
+
+def _a_thing(s: Sym, before: Sym | None, after: Sym | None, nw: NamingWords) -> bool:
+    """ "one" that stands for a thing: a word before it that is no verb, nothing after it
+    that a count of doors would have."""
+    if s.cls != "CARD" or s.text not in nw.pronoun_counts or before is None:
+        return False
+    if not (before.cls == "FILL" or (before.cls == "OTHER" and before.value == "ADJ")):
+        return False  # "pass one door", "take one left": a count after a verb
+    return after is None or after.cls in ("FILL", "SEP") or (
+        after.cls == "OTHER" and after.value == "AUX"
+    )
 
 
 def only_memory(body: list[Sym], nw: NamingWords) -> bool:
