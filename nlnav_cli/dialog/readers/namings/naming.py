@@ -26,7 +26,12 @@ from nlnav_cli.dialog.readers.shape.route_free import (
     only_memory,
     says_a_step,
 )
-from nlnav_cli.dialog.readers.shape.sentences import sentences_of, split_clauses, symbols_of
+from nlnav_cli.dialog.readers.shape.sentences import (
+    sentences_of,
+    split_clauses,
+    symbols_of,
+    typed_symbols_of,
+)
 from nlnav_cli.dialog.wordsets import NamingWords
 from nlnav_cli.language.clauses.blocks import Sym
 from nlnav_cli.language.names import place_name
@@ -450,11 +455,14 @@ def naming_of(
     if not syms:
         return None
     sentences = sentences_of(syms)
+    typed = [body for body, _ in sentences_of(typed_symbols_of(text, lex))]
+    if len(typed) != len(sentences):
+        typed = [body for body, _ in sentences]
     names: list[str] = []
     bare: list[str] = []
     memory = False
     bare_shaped = False
-    for sentence, end in sentences:
+    for (sentence, end), as_typed in zip(sentences, typed, strict=True):
         found = _names_in(sentence, lex, nw)
         if found:
             lead = {s.text for s in sentence[: len(sentence) - len(lead_off(sentence, lex, nw))]}
@@ -468,8 +476,8 @@ def naming_of(
             continue
         if end == "?" and not any(s.cls == "VERB" for s in sentence):
             continue  # "What did I call the first room?": asked aloud, no order in it
-        if not is_route_free(sentence, lex, nw):
-            return None  # a route in it: the parser reads the line
+        if not is_route_free(sentence, lex, nw) and not is_route_free(as_typed, lex, nw):
+            return None  # a route in it, as typed too ("the otters are fed" has no meters)
         alone = 0 < len(body) <= 4 and not any(s.cls == "SEP" for s in body)  # not "x, y"
         named = place_name(body, lex, lex.place_nouns) if alone else None
         onward = sentence[0].text in nw.onward

@@ -50,6 +50,14 @@ def typed_clauses_of(text: str, lex: Lexicon) -> list[list[Sym]]:
     a step ("Thank you, young fellow." -> "follow", "Takk!" -> "take") is the word the
     person typed, a word the robot does not know. Readers that judge whether a line holds
     a route at all use it: a courtesy line is not a drive because a name looks like a verb."""
+    sentences = sentences_of(typed_symbols_of(text, lex))
+    return [c for body, _ in sentences for c in split_clauses(body)]
+
+
+def typed_symbols_of(text: str, lex: Lexicon) -> list[Sym]:
+    """The line's symbols as ``symbols_of`` reads them, one for one, but each word the typo
+    corrector changed is the word typed, a word the robot does not know ("the otters are
+    fed" is not "the meters are fed")."""
     normalized = normalize(text, lex, stop_words(), real_words())
     if not normalized.words:
         return []
@@ -60,5 +68,4 @@ def typed_clauses_of(text: str, lex: Lexicon) -> list[list[Sym]]:
         if s.text in typed_as and s.cls != "SEP":
             s = Sym("OTHER", "X", typed_as[s.text], s.index)
         syms.append(s)
-    sentences = sentences_of(syms)
-    return [c for body, _ in sentences for c in split_clauses(body)]
+    return syms
