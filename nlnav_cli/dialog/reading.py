@@ -14,29 +14,31 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from nlnav_cli.dialog.pending import AwaitingPlace, pending_place
-from nlnav_cli.dialog.readers.asides import (
-    way_after_description,
-    without_asides,
-    without_count_asides,
-    without_place_said,
-)
-from nlnav_cli.dialog.readers.chat import is_thanks
-from nlnav_cli.dialog.readers.errands import errand_line, visit_line
-from nlnav_cli.dialog.readers.going import (
+from nlnav_cli.dialog.readers.goings.errands import errand_line, visit_line
+from nlnav_cli.dialog.readers.goings.fetching import fetch_line
+from nlnav_cli.dialog.readers.goings.going import (
     going_sentence,
     going_to,
     without_reasons,
     without_statements,
 )
-from nlnav_cli.dialog.readers.naming import is_closing
+from nlnav_cli.dialog.readers.goings.there import going_back_there
+from nlnav_cli.dialog.readers.goings.vague import going_said_vaguely
+from nlnav_cli.dialog.readers.goings.way_given import keeps_way, way_after_going
+from nlnav_cli.dialog.readers.namings.naming import is_closing
 from nlnav_cli.dialog.readers.reparse import (
     chat_parse,
     courtesy_parse,
     going_parse,
     naming_parse,
 )
-from nlnav_cli.dialog.readers.vague import going_said_vaguely
-from nlnav_cli.dialog.readers.way_given import keeps_way, way_after_going
+from nlnav_cli.dialog.readers.talk.asides import (
+    way_after_description,
+    without_asides,
+    without_count_asides,
+    without_place_said,
+)
+from nlnav_cli.dialog.readers.talk.chat import is_thanks
 from nlnav_cli.language.parse_result import ParseResult
 from nlnav_cli.language.parser import parse
 from nlnav_cli.language.text.lexicon import load_lexicon
@@ -94,12 +96,18 @@ def read_as_said(
     ):  # "Back to the depot, please, mind the gap.": nothing of a route beside the going
         parsed = going_parse(parsed, known_goal)
     elif not any(c.name == "go_to_location" and resolve(str(c.arg)) for c in parsed.rcl):
-        there = going_to(text, lex, words.going, resolve)
+        there = going_to(text, lex, words.going, resolve) or going_back_there(
+            text, lex, words.going, resolve, lambda s: parse(s, known_places=kb.names())
+        )  # "The box went to the attic. Go there.": the place the "there" points back to
         errand = errand_line(text, lex, words.errands, words.naming) if there is None else None
         if there is not None:  # "no, actually go to the front door again"
             parsed = going_parse(parsed, there)
         else:  # "another one for Dr. Osei": "take this to Dr. Osei"; "go check the lab"
-            said = errand or visit_line(text, lex, words.errands, words.naming)
+            said = (
+                errand
+                or visit_line(text, lex, words.errands, words.naming)
+                or fetch_line(text, lex, words.errands, words.naming)  # "it's in the attic"
+            )
             again = parse(said, known_places=kb.names()) if said else None
             if (
                 again is not None

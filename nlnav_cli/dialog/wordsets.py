@@ -1,4 +1,4 @@
-"""The word lists the dialog's readers use (naming.py, going.py, aliases.py), as data.
+"""The word lists the dialog's readers (readers/) and aliases (places/aliases.py) use, as data.
 
 Each section of data/dialog.toml becomes one frozen value with a frozenset per list; the
 session loads them once (words.default_words) and hands them to each reader, so a test
@@ -50,6 +50,8 @@ class NamingWords:
     lead_phrases: frozenset[str]
     hedges: frozenset[str]  # "this is like the study": said before a name, not in it
     time_after: frozenset[str]  # "you're in the den at the moment": when, not the name
+    times: frozenset[str]  # "knock next time": "next" of a time, no step
+    pronoun_counts: frozenset[str]  # "the other one was ...": a thing, no count
 
 
 @dataclass(frozen=True)
@@ -74,6 +76,9 @@ class GoingWords:
     back_to: frozenset[str]
     began: frozenset[str]
     toward: frozenset[str]  # "now to the lab": the going said without its verb
+    there: frozenset[str]  # "... the blue room. Head over there.": the place said before
+    sending: frozenset[str]  # the parser's verbs that send the robot to a place
+    negations: frozenset[str]  # "don't slow down" beside a going: how, not a step
     tellers: frozenset[str]  # "I left my keys there": a statement beside the going
     addressed: frozenset[str]  # "I want you to turn left" speaks to the robot
     reasons: frozenset[str]  # "before the landlord sees you": when or why, not a step
@@ -118,6 +123,10 @@ class ErrandWords:
     visit_verbs: frozenset[str]
     seek_verbs: frozenset[str]  # "go and find her scarf in the attic"
     sought_in: frozenset[str]  # the place it is looked for in follows these
+    holders: frozenset[str]  # "I left my scarf in ...": who or what is there
+    fetch_words: frozenset[str]  # "could you fetch it?": asks for the thing
+    left_behind: frozenset[str]  # "I left it in the attic": leaving, no turn
+    whose_person: frozenset[str]  # "go to my nephew Tomasz": whose the person is
     determiners: frozenset[str]
 
 
@@ -139,3 +148,5 @@ class ChatWords:
     leaving_leads: frozenset[str]  # "gotta dash", "must run": the speaker leaves
     leaving_fillers: frozenset[str]
     sign_offs: frozenset[str]  # "standing by", "job done": a clause that ends the work
+    statement_heads: frozenset[str]  # "all tests passed": how it went, beside thanks
+    addressed: frozenset[str]  # "you go ahead": said to the robot, an order
