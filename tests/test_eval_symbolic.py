@@ -255,10 +255,14 @@ def test_cross_junction_at_a_dead_end_without_a_door_still_fails() -> None:
 
 def test_exit_room_stops_in_the_nearest_frame_facing_out() -> None:
     out = expected_outcome("house", "in_B", [["exit_room"]])
-    assert out.ok and out.regions == ("B",) and out.final_region is None  # in the door frame
+    # in the door frame, between regions; the verdict is the hall it faces, where the physics
+    # robot's body already is
+    assert out.ok and out.regions == ("B", "hall1") and out.final_region == "hall1"
     assert (out.pose.x_m, out.pose.y_m, out.pose.yaw_rad) == pytest.approx(
         (-0.05, 7.05, 0.0), abs=TOL_M
     )
+    out = expected_outcome("house", "in_C", [["exit_room"]])
+    assert out.regions == ("C", "hall2") and out.final_region == "hall2"
     out = expected_outcome(ELL, "in_study", [["exit_room"]])
     assert (out.pose.x_m, out.pose.y_m) == pytest.approx((-0.05, 4.9), abs=TOL_M)  # the nearer
     out = expected_outcome(ELL, "in_lounge", [["exit_room"]])  # a 2 m doorless opening
