@@ -76,6 +76,10 @@ def main(argv: list[str]) -> int:
     out = Path(argv[0])
     dev, test = split([Path(p) for p in argv[1:]], seal_all)
     rows_seen = dev or test
+    kinds = {"turns" in r for r in dev + test}
+    if len(kinds) > 1:  # one output file per kind: split dialogs and directions apart
+        print("dialog files and direction files are split in separate runs", file=sys.stderr)
+        return 2
     stem = "dialogs" if rows_seen and "turns" in rows_seen[0] else "directions"
     for name, rows in (("dev", dev), ("test", test)):
         if seal_all and name == "dev":

@@ -14,7 +14,7 @@ from typing import Any
 
 from nlnav_cli.control.contracts import Failure, PlaceBook, RobotState, RunResult
 from nlnav_cli.eval.graph.route_graph import graph_for
-from nlnav_cli.eval.graph.symbolic import GraphRobot, Outcome, SymbolicExecutor
+from nlnav_cli.eval.graph.symbolic import GraphRobot, Outcome, SymbolicExecutor, region_of
 from nlnav_cli.rcl import Command
 from nlnav_cli.sim.faults import Faults
 from nlnav_cli.sim.interfaces import Pose2D
@@ -88,7 +88,7 @@ class GraphRig:
     def truth(self) -> dict[str, Any]:
         p = self.bot.pose
         return {
-            "region": self.graph.floor.region_at(p.x_m, p.y_m),
+            "region": region_of(self.bot),
             "x": round(p.x_m, 3),
             "y": round(p.y_m, 3),
             "yaw": round(p.yaw_rad, 3),

@@ -146,12 +146,10 @@ class SymbolicExecutor:
 
     def _outcome(self, status, completed, failure, failed, saved) -> Outcome:  # type: ignore[no-untyped-def]
         r = self.robot
-        final = r.graph.floor.region_at(r.x_m, r.y_m)
+        final = region_of(r)
         regions = tuple(r.regions())
-        if final is None and r.graph.floor.in_door(r.x_m, r.y_m):
-            final = _region_ahead(r)  # out of a room, stopped in its door frame
-            if final is not None and regions[-1:] != (final,):
-                regions = (*regions, final)
+        if final is not None and regions[-1:] != (final,):
+            regions = (*regions, final)  # out of a room, stopped in its door frame
         return Outcome(status, completed, failure, failed, regions, final, r.pose, tuple(saved))
 
     def _one(self, cmd: Command, saved: list[str], seed: bool = True) -> None:
@@ -437,9 +435,14 @@ class SymbolicExecutor:
 _AHEAD_M = (0.1, 0.2, 0.3, 0.4, 0.5)  # probes past a door frame's depth
 
 
-def _region_ahead(r) -> str | None:  # type: ignore[no-untyped-def]
-    """The region a robot standing in a door frame faces: where exit_room's stop in the
-    frame has put it, as the physics run's robot, whose body is already through, is."""
+def region_of(r: GraphRobot) -> str | None:
+    """The region the robot is in; standing in a door frame, the one it faces: where
+    exit_room's stop in the frame has put it, as the physics run's robot, whose body is
+    already through, is."""
+    floor = r.graph.floor
+    here = floor.region_at(r.x_m, r.y_m)
+    if here is not None or not floor.in_door(r.x_m, r.y_m):
+        return here
     dx, dy = ((1, 0), (0, 1), (-1, 0), (0, -1))[r.h]
     for d in _AHEAD_M:
         region = r.graph.floor.region_at(r.x_m + d * dx, r.y_m + d * dy)
