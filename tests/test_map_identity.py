@@ -140,13 +140,17 @@ def test_integrate_is_bit_identical_to_the_reference(seed: int) -> None:
         assert (a.origin_x_m, a.origin_y_m) == (b.origin_x_m, b.origin_y_m)
 
 
-def test_integrate_clips_a_stored_map_as_before() -> None:
-    """A loaded map may hold log-odds beyond the clamp: the touched block is clipped."""
+def test_a_stored_map_beyond_the_clamp_is_clamped_on_load() -> None:
+    """A stored map may hold log-odds beyond the clamp (a hand-made file): loading clamps
+    every cell, so integrating (which touches only the cells a scan reaches) then gives
+    what the reference (which clips the whole block) gives."""
     pose, r = _scans(3, 1)[0]
-    new, ref = OccupancyGrid(), OccupancyGrid()
-    for g in (new, ref):
-        g.ensure(-3.0, -3.0, 7.0, 5.0)
-        g.logodds[:] = 7.5
+    src = OccupancyGrid()
+    src.ensure(-3.0, -3.0, 7.0, 5.0)
+    src.logodds[:] = 7.5
+    new, ref = (OccupancyGrid.from_json(src.to_json()) for _ in range(2))
+    c = new.params.clamp_logodds
+    np.testing.assert_allclose(new.logodds, c, rtol=0.0, atol=0.0)
     new.integrate(pose, r, ANGLES, range_min_m=0.12, range_max_m=3.5)
     reference_integrate(ref, pose, r, rmin=0.12, rmax=3.5)
     assert new.logodds.tobytes() == ref.logodds.tobytes()

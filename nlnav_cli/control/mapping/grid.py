@@ -139,34 +139,31 @@ class OccupancyGrid:
         fx, fy = s.free_samples(res * self.params.free_step_cells, ray)
         # Every sample and every return lies inside the grid (ensure), so its offset from the
         # origin is positive: truncation is the floor of to_cell.
-        frow, fcol, hrow, hcol = (
-            self._index(a, o) for a, o in ((fy, self.origin_y_m), (fx, self.origin_x_m),
-                                          (s.ey, self.origin_y_m), (s.ex, self.origin_x_m))
-        )  # fmt: skip
-        # work on the block the scan touched, not the whole (growing) map
-        lo, hi = np.minimum.reduce, np.maximum.reduce
-        r0 = min(int(lo(frow)), int(lo(hrow))) if frow.size else int(lo(hrow))
-        c0 = min(int(lo(fcol)), int(lo(hcol))) if fcol.size else int(lo(hcol))
-        r1 = (max(int(hi(frow)), int(hi(hrow))) if frow.size else int(hi(hrow))) + 1
-        c1 = (max(int(hi(fcol)), int(hi(hcol))) if fcol.size else int(hi(hcol))) + 1
-        w = c1 - c0
-        # The change of every cell of the block: the miss where a beam passed, the hit where
-        # one ended (written last, so it wins), 0 elsewhere. Adding 0.0 leaves a cell as it
-        # was (log-odds are never -0.0: sums of non-zero steps from +0.0 round to +0.0).
-        delta = np.zeros((r1 - r0) * w, dtype=self.logodds.dtype)
-        base = r0 * w + c0
-        frow *= w
-        frow += fcol
-        frow -= base
-        delta[frow] = self.params.miss_logodds
-        hrow *= w
-        hrow += hcol
-        hrow -= base
-        delta[hrow] = self.params.hit_logodds
-        block = self.logodds[r0:r1, c0:c1]  # a view: written in place
-        block += delta.reshape(r1 - r0, w)
+        n_cols = self.shape[1]
+        free = self._index(fy, self.origin_y_m)
+        free *= n_cols
+        free += self._index(fx, self.origin_x_m)
+        hit = self._index(s.ey, self.origin_y_m)
+        hit *= n_cols
+        hit += self._index(s.ex, self.origin_x_m)
+        # Only the cells the scan touched change: a beam's miss where it passed, its hit where
+        # it ended, and a cell both passed and ended in takes the hit alone. Both are added
+        # to the values from before the scan, so the hits are read before the misses are
+        # written; a cell listed twice gets the same value twice. Every cell is already
+        # within the clamp (from_json clamps a stored map), so the cells left alone are as
+        # clipping them would leave them.
+        if not self.logodds.flags.c_contiguous:
+            self.logodds = np.ascontiguousarray(self.logodds)
+        flat = self.logodds.reshape(-1)  # a view: written in place
         c = self.params.clamp_logodds
-        np.clip(block, -c, c, out=block)
+        hit_new = flat.take(hit)
+        hit_new += self.params.hit_logodds
+        np.clip(hit_new, -c, c, out=hit_new)
+        miss_new = flat.take(free)
+        miss_new += self.params.miss_logodds
+        np.clip(miss_new, -c, c, out=miss_new)
+        flat[free] = miss_new
+        flat[hit] = hit_new
 
     def _index(self, coord: np.ndarray, origin: float) -> np.ndarray:
         """Cell index along one axis of coordinates known to lie inside the grid."""
@@ -205,7 +202,9 @@ class OccupancyGrid:
         if not math.isclose(res, base.resolution_m):
             raise GridFormatError(f"the stored map has {res} m cells, expected {base.resolution_m}")
         grid = cls(base)
-        grid.logodds = q.astype(np.float32) / 16.0
+        # within the clamp, as integrating keeps every cell (a map this program wrote is)
+        c = base.clamp_logodds
+        grid.logodds = np.clip(q.astype(np.float32) / 16.0, -c, c)
         grid.origin_x_m, grid.origin_y_m = ox, oy
         return grid
 
