@@ -282,27 +282,40 @@ def _search(
     Candidate (yaw, i, j) puts point k at x = centre_x + offs[j] + (rotated point k)_x and
     y = centre_y + offs[i] + (rotated point k)_y: x does not depend on i, nor y on j, so
     each axis's cell index (and fraction) is worked out once per (yaw, offset, point) and
-    only the gathers run over every (yaw, i, j, point)."""
+    only the gathers run over every (yaw, i, j, point). Both axes go through each step
+    together, as one (2, yaw, offset, point) array: the same operations on the same
+    numbers as axis by axis, in half the calls."""
     steps, offs, ox, oy = _candidates(half_xy, step_xy, half_yaw, step_yaw)
     yaws = centre[2] + steps
-    ct, st = np.cos(yaws)[:, None], np.sin(yaws)[:, None]
-    wx = (offs + centre[0])[None, :, None] + (ct * sx - st * sy)[:, None, :]  # (yaw, j, k)
-    wy = (offs + centre[1])[None, :, None] + (st * sx + ct * sy)[:, None, :]  # (yaw, i, k)
-    n_yaw, n_off, n = wx.shape
+    ct, st = np.cos(yaws), np.sin(yaws)
+    # (rotated point)_x = ct sx - st sy = ct sx + (-st) sy, exactly; _y = st sx + ct sy
+    rot = np.multiply(np.array((ct, st))[:, :, None], sx)  # (axis, yaw, k)
+    rot += np.array((np.negative(st), ct))[:, :, None] * sy
+    at = np.array((offs + centre[0], offs + centre[1]))  # (axis, offset)
+    w = at[:, None, :, None] + rot[:, :, None, :]  # (axis, yaw, offset, k)
     n_r, n_c = field.values.shape
     res = field.resolution_m
-    if smooth:
-        m = field.flat64
-        c, fu = _between(wx, field.x0_m, res, n_c)
-        r, fv = _between(wy, field.y0_m, res, n_r)
-        r *= n_c
-        i00 = r[:, :, None, :] + c[:, None, :, :]  # (yaw, i, j, k)
-        val = _blend(m, i00, n_c, fu[:, None, :, :], fv[:, :, None, :])
-    else:  # the float32 values: the mean below sums them in float32, as it always has
-        m = field.values.reshape(-1)
-        r = _nearest(wy, field.y0_m, res, n_r)
-        r *= n_c
-        val = m.take(r[:, :, None, :] + _nearest(wx, field.x0_m, res, n_c)[:, None, :, :])
+    origin = np.array((field.x0_m, field.y0_m))[:, None, None, None]
+    u = np.subtract(w, origin, out=w)
+    u /= res
+    _, n_yaw, n_off, n = u.shape
+    if smooth:  # as _between, both axes at once
+        u -= 0.5
+        np.maximum(u, 0.0, out=u)
+        np.minimum(u[0], n_c - 1.001, out=u[0])
+        np.minimum(u[1], n_r - 1.001, out=u[1])
+        cell = u.astype(np.int64)
+        frac = np.subtract(u, cell, out=u)
+        cell[1] *= n_c
+        i00 = cell[1][:, :, None, :] + cell[0][:, None, :, :]  # (yaw, i, j, k)
+        val = _blend(field.flat64, i00, n_c, frac[0][:, None, :, :], frac[1][:, :, None, :])
+    else:  # as _nearest; the float32 values: the mean below sums them in float32, as always
+        cell = u.astype(np.int64)
+        np.maximum(cell, 0, out=cell)
+        np.minimum(cell[0], n_c - 1, out=cell[0])
+        np.minimum(cell[1], n_r - 1, out=cell[1])
+        cell[1] *= n_c
+        val = field.values.reshape(-1).take(cell[1][:, :, None, :] + cell[0][:, None, :, :])
     val = val.reshape(n_yaw, n_off * n_off, n)  # candidate i * n_off + j, as meshgrid's order
     dx, dy = ox + centre[0], oy + centre[1]
     ex, ey = dx - predicted.x_m, dy - predicted.y_m
