@@ -31,6 +31,10 @@ _PIPES = ("tok2vec", "tagger", "attribute_ruler", "lemmatizer")
 _ONE_TOKEN_KEYS = frozenset({"ORTH", "TEXT", "LOWER", "IS_SPACE", "TAG", "DEP"})
 _MAX_REMEMBERED = 20_000  # distinct tokens kept (7.7 MB of rows at most); a chat uses far fewer
 _ENCODER = "expand_window>>maxout>>layernorm>>dropout"
+# What the attribute ruler of en_core_web_sm 3.x writes (spacy.attrs ids, constants there):
+# LEMMA, POS, TAG, DEP, MORPH, in that order after ORTH in ``_annotate``'s rows.
+_LEMMA, _POS, _TAG, _DEP, _MORPH = 73, 74, 75, 76, 453
+_ANNOTATED = (_LEMMA, _POS, _TAG, _DEP, _MORPH)
 
 
 def _maxout(ops: Any, mo: Any) -> tuple[Any, Any, int, int]:
@@ -136,6 +140,7 @@ class LeanPipeline:
         self._one_token, self._multi = self._split_ruler(nlp)
         self._seen: dict[tuple[int, int, int], tuple[int, ...]] = {}
         self._lemmas: dict[tuple[int, int, int], int] = {}  # (orth, pos, morph) -> lemma
+        self._columns_of = {attr: j for j, attr in enumerate(_ANNOTATED, start=1)}
         self._remember = remember
         width, dtype = self._mix[1].shape[0], self._mix[1].dtype
         self._embedded = _Rows(remember, width, dtype)
@@ -211,8 +216,54 @@ class LeanPipeline:
         w, b = self._softmax
         scores = self._ops.affine(self._ops.flatten([x]), w, b)
         self._tagger.set_annotations([doc], [scores.argmax(axis=1)])
-        self._ruler.set_annotations(doc, self._ruler_matches(doc))
-        return self._lemmatize(doc)
+        return self._annotate(doc, self._ruler_matches(doc))
+
+    def _annotate(self, doc: Any, matches: list[tuple[int, int, int, int]]) -> Any:
+        """The attribute ruler's ``set_annotations(doc, matches)`` and then the lemmatizer,
+        written together by one ``doc.from_array``.
+
+        The ruler itself makes a Span and two Tokens per match to set each token's
+        attributes (``set_token_attrs``: the token's struct fields, the same ones
+        ``from_array`` sets; these attributes are none of the lexeme's). Here each match's
+        attributes go to its token in the same order, a later match over an earlier one, in
+        plain lists; then the lemma of each token the ruler left without one, from memory
+        (``_lemmatize``). A match whose token is outside it, or an attribute this does not
+        know, goes to the ruler itself (for its error); a lemma not yet remembered, to the
+        lemmatizer."""
+        import numpy as np
+        from spacy.attrs import LEMMA, ORTH
+
+        attrs, indices = self._ruler.attrs, self._ruler.indices
+        cols = self._columns_of
+        rows = doc.to_array([ORTH, *_ANNOTATED]).tolist()  # ORTH, then the written columns
+        for attr_id, _match_id, start, end in matches:
+            index = indices[attr_id]
+            i = (start if index >= 0 else end) + index
+            if not start <= i < end or not attrs[attr_id].keys() <= cols.keys():
+                self._ruler.set_annotations(doc, matches)
+                return self._lemmatize(doc)
+            row = rows[i]
+            for attr, value in attrs[attr_id].items():
+                row[cols[attr]] = value
+        lemma_col, pos_col, morph_col = cols[LEMMA], cols[_POS], cols[_MORPH]
+        lemmas, todo = self._lemmas, []
+        for i, row in enumerate(rows):
+            if row[lemma_col] == 0:
+                got = lemmas.get((row[0], row[pos_col], row[morph_col]))
+                if got is None:
+                    todo.append(i)
+                else:
+                    row[lemma_col] = got
+        doc.from_array(_ANNOTATED, np.array(rows, dtype=np.uint64)[:, 1:])
+        if not todo:
+            return doc
+        doc = self._lemmatizer(doc)  # it fills only the lemmas still 0: those in todo
+        done = doc.to_array([LEMMA]).tolist()
+        if len(lemmas) < self._remember:
+            for i in todo:
+                row = rows[i]
+                lemmas[(row[0], row[pos_col], row[morph_col])] = done[i]
+        return doc
 
     def _lemmatize(self, doc: Any) -> Any:
         """What the rule lemmatizer does: the lemma of each token the ruler left without
@@ -241,7 +292,11 @@ class LeanPipeline:
 
 def _layout_ok(nlp: Any) -> bool:
     """True when the pipeline is exactly the layout ``LeanPipeline`` reads."""
+    from spacy import attrs
+
     if tuple(nlp.pipe_names) != _PIPES or nlp.disabled:
+        return False
+    if (attrs.LEMMA, attrs.POS, attrs.TAG, attrs.DEP, attrs.MORPH) != _ANNOTATED:
         return False
     t2v = nlp.get_pipe("tok2vec").model
     if any("staticvectors" in layer.name for layer in t2v.walk()):
