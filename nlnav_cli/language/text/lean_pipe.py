@@ -137,7 +137,9 @@ class LeanPipeline:
         self._softmax = (softmax.get_param("W"), softmax.get_param("b"))
         self._lemmatizer = nlp.get_pipe("lemmatizer")
         self._ruler = nlp.get_pipe("attribute_ruler")
-        self._one_token, self._multi = self._split_ruler(nlp)
+        self._one_token, self._multi, multi_patterns = self._split_ruler(nlp)
+        self._starts = _first_tokens(nlp, multi_patterns)
+        self._may_start: dict[int, bool] = {}  # LOWER -> does a multi-token pattern's REGEX match
         self._seen: dict[tuple[int, int, int], tuple[int, ...]] = {}
         self._lemmas: dict[tuple[int, int, int], int] = {}  # (orth, pos, morph) -> lemma
         self._columns_of = {attr: j for j, attr in enumerate(_ANNOTATED, start=1)}
@@ -145,17 +147,22 @@ class LeanPipeline:
         width, dtype = self._mix[1].shape[0], self._mix[1].dtype
         self._embedded = _Rows(remember, width, dtype)
 
-    def _split_ruler(self, nlp: Any) -> tuple[Any, Any]:
+    def _split_ruler(self, nlp: Any) -> tuple[Any, Any, list[Any]]:
+        """The ruler's one-token patterns and the others, as two Matchers; and the others'
+        patterns themselves."""
         from spacy.matcher import Matcher
 
         # the ruler validated these patterns when it loaded them
         one, multi = Matcher(nlp.vocab, validate=False), Matcher(nlp.vocab, validate=False)
+        multi_patterns: list[Any] = []
         for attr_id in range(len(self._ruler.attrs)):
             key = str(attr_id)
             _, patterns = self._ruler.matcher.get(key)
             alone = all(len(p) == 1 and set(p[0]) <= _ONE_TOKEN_KEYS for p in patterns)
             (one if alone else multi).add(key, patterns)
-        return one, multi
+            if not alone:
+                multi_patterns.extend(patterns)
+        return one, multi, multi_patterns
 
     def _embed(self, feats: Any) -> Any:
         """The embedding and its mixing layer for some tokens' feature rows."""
@@ -202,11 +209,33 @@ class LeanPipeline:
         matches = [
             (int(strings[m_id]), m_id, i, i + 1) for i, k in enumerate(keys) for m_id in seen[k]
         ]
-        matches.extend(
-            (int(strings[m_id]), m_id, s, e) for m_id, s, e in self._multi(doc, allow_missing=True)
-        )
+        if self._starts is None or self._could_start(doc):
+            matches.extend(
+                (int(strings[m_id]), m_id, s, e)
+                for m_id, s, e in self._multi(doc, allow_missing=True)
+            )
         matches.sort()
         return matches
+
+    def _could_start(self, doc: Any) -> bool:
+        """Whether some token meets what the first token of some multi-token pattern needs
+        (``_first_tokens``): when none does, the Matcher would find nothing."""
+        from spacy.attrs import DEP, LOWER
+
+        lowers, regexes, deps = self._starts  # type: ignore[misc]
+        strings, seen = doc.vocab.strings, self._may_start
+        for lower, dep in doc.to_array([LOWER, DEP]).tolist():
+            if lower in lowers or dep in deps:
+                return True
+            if regexes:
+                got = seen.get(lower)
+                if got is None:
+                    got = any(r.search(strings[lower]) for r in regexes)
+                    if len(seen) < self._remember:
+                        seen[lower] = got
+                if got:
+                    return True
+        return False
 
     def __call__(self, doc: Any) -> Any:
         if len(doc) == 0:
@@ -288,6 +317,38 @@ class LeanPipeline:
                 arr[i, 3] = lemmas[tuple(rows[i][:3])]
             doc.from_array([LEMMA], arr[:, 3])
         return doc
+
+
+def _first_tokens(
+    nlp: Any, patterns: list[Any]
+) -> tuple[frozenset[int], tuple[Any, ...], frozenset[int]] | None:
+    """What the first token of each of ``patterns`` (Matcher patterns) needs, at least: a
+    LOWER among some hashes, a LOWER one of some regexes finds (``search``, as the Matcher
+    does), or a DEP among some hashes. None when a pattern has an operator (its first spec
+    might match no token) or a first spec with neither LOWER nor a plain DEP: then the
+    Matcher runs on every doc."""
+    import re
+
+    strings = nlp.vocab.strings
+    lowers: set[int] = set()
+    regexes: list[Any] = []
+    deps: set[int] = set()
+    for pattern in patterns:
+        if not pattern or any("OP" in spec for spec in pattern):
+            return None
+        first = pattern[0]
+        lower, dep = first.get("LOWER"), first.get("DEP")
+        if isinstance(lower, str):
+            lowers.add(strings[lower])
+        elif isinstance(lower, dict) and set(lower) == {"IN"}:
+            lowers.update(strings[v] for v in lower["IN"])
+        elif isinstance(lower, dict) and set(lower) == {"REGEX"}:
+            regexes.append(re.compile(lower["REGEX"]))
+        elif lower is None and isinstance(dep, str):
+            deps.add(strings[dep])
+        else:
+            return None
+    return frozenset(lowers), tuple(regexes), frozenset(deps)
 
 
 def _layout_ok(nlp: Any) -> bool:
