@@ -445,7 +445,7 @@ def region_of(r: GraphRobot) -> str | None:
         return here
     dx, dy = ((1, 0), (0, 1), (-1, 0), (0, -1))[r.h]
     for d in _AHEAD_M:
-        region = r.graph.floor.region_at(r.x_m + d * dx, r.y_m + d * dy)
+        region = floor.region_at(r.x_m + d * dx, r.y_m + d * dy)
         if region is not None:
             return region
     return None

@@ -19,6 +19,8 @@ _SKIPPED = frozenset({"note", "skip", "save"})  # said between: what places the 
 
 
 def turned_into_the_branch(frames: list[Frame], branch_words: frozenset[str]) -> list[Frame]:
+    """The turn said next after a branch, into it or straight after it, is the branch
+    taken; notes, passes and names said between only place it."""
     out = list(frames)
     for k, f in enumerate(out):
         if not _a_branch_said(f, branch_words):

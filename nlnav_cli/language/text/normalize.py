@@ -319,6 +319,7 @@ def normalize(
                 corrections.append((w, new))
         fixed.extend(new.split())
     words = _no_before_a_noun(_no_before_a_verb(_your_side(_tag_questions(fixed)), lex), lex)
+    words = _no_door_said_apart(words, lex)
     words = _open_as_a_noun(words, lex, stop_words)
     words = apply_rewrites(words, lex.rewrites)
     words = _gerund_asked_for(words, lex)
@@ -427,7 +428,7 @@ def _no_before_a_noun(words: list[str], lex: Lexicon) -> list[str]:
     for k in range(1, len(out) - 1):
         if out[k] == "not" and out[k - 1] in _WITH and out[k + 1] in lex.door_nouns:
             out[k] = "no"
-    return _no_door_said_apart(out, lex)
+    return out
 
 
 def _no_door_said_apart(words: list[str], lex: Lexicon) -> list[str]:
@@ -439,10 +440,10 @@ def _no_door_said_apart(words: list[str], lex: Lexicon) -> list[str]:
         if w == "," and words[k + 1 : k + 2] in (["no"], ["without"]):
             rest = words[k + 2 :]
             rest = rest[1:] if rest[:1] in (["a"], ["an"], ["any"]) else rest
-            door = rest[:1] and rest[0] in lex.door_nouns and not rest[0].startswith("room")
+            door = bool(rest) and rest[0] in lex.door_nouns and not rest[0].startswith("room")
             said = words[max(0, k - 8) : k]  # an opening said just before, in this sentence
-            said = said[max((j + 1 for j, w in enumerate(said) if w in SENTENCE_ENDS), default=0) :]
-            opening = any(w in lex.door_nouns or w in lex.opening_nouns for w in said)
+            said = said[max((j + 1 for j, t in enumerate(said) if t in SENTENCE_ENDS), default=0) :]
+            opening = any(t in lex.door_nouns or t in lex.opening_nouns for t in said)
             if door and opening and (rest[1:2] or ["."])[0] in _CLAUSE_END:
                 continue
         out.append(w)
