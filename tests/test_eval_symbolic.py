@@ -13,6 +13,7 @@ import pytest
 from nlnav_cli.control.contracts import RobotState
 from nlnav_cli.eval.graph.symbolic import DictPlaces, expected_outcome
 from nlnav_cli.sim.robots import robot_limits
+from tests.graph_sessions import open_session
 
 WORLDS = Path(__file__).parent / "worlds"
 CROSS, TEE, ELL = (str(WORLDS / f"{n}.world") for n in ("cross", "tee", "ell"))
@@ -496,3 +497,11 @@ def test_go_down_hall_into_a_room_stops_at_a_free_standing_table() -> None:
     assert abs(out.pose.x_m - (-2.7 + HALF_LEN_M + 0.35)) < TOL_M  # end_gap_m short of its face
     # a hallway's bench against the wall is beside the lane, not in it
     _ok("clinic", "start", [["go_down_hall"]], ("hall",))
+
+
+def test_the_dialog_rig_says_the_hall_after_leaving_a_room() -> None:
+    """A dialog turn that only leaves a room is judged where the oracle's verdict is: the
+    hall the door frame faces, not "outside every region"."""
+    with open_session("house", "in_C") as s:
+        s.handle("turn around and leave the room")
+        assert s.truth()["region"] == "hall2"
