@@ -1,0 +1,72 @@
+"""Numbers as said: "door #2" and "door 2" counted, digits said one by one, "and a half".
+
+Read before the lexicon's rewrites and the typo loop, so those see "2nd" where "door 2"
+was said.
+"""
+
+from __future__ import annotations
+
+import re
+
+from nlnav_cli.language.text.lexicon import Lexicon
+
+_NUMBER_SIGNS = frozenset({"#", "number", "nr", "num"})  # "door #2", "room number 3"
+
+
+def _ordinal(n: int) -> str:
+    suffix = "th" if 10 <= n % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(n % 10, "th")
+    return f"{n}{suffix}"
+
+
+def numbers_said(words: list[str], lex: Lexicon) -> list[str]:
+    """ "door #2" and "door 2" are the second door ("room number 3" stays a name);
+    "thirteen and a half metres" is 13.5 metres."""
+    out: list[str] = []
+    k = 0
+    while k < len(words):
+        w = words[k]
+        nxt = words[k + 1] if k + 1 < len(words) else ""
+        counted = bool(out) and out[-1] in lex.door_nouns and not out[-1].startswith("room")
+        if w in _NUMBER_SIGNS and nxt.isdigit() and 0 < int(nxt) < 100 and counted:
+            out.append(_ordinal(int(nxt)))
+            k += 2
+            continue
+        after = words[k + 1] if k + 1 < len(words) else ""
+        unit = lex.abbreviations.get(after, after) in lex.units  # "the door 2 m ahead"
+        unit = unit or after == "/"  # "out the door 2/3 right": a step's number
+        if counted and w.isdigit() and 0 < int(w) <= lex.max_count and not unit:
+            out.append(_ordinal(int(w)))  # "door 1 no, door 2 yes": counted, as "door #2"
+            k += 1
+            continue
+        counting = len(out) > 1 and out[-2] in lex.door_nouns and out[-1][:-2].isdigit()
+        if w == "," and counting and nxt == str(int(out[-1][:-2]) + 1):
+            out.extend((",", out[-2], _ordinal(int(nxt))))  # "door 1, 2, 3": door 2, door 3
+            k += 2
+            continue
+        digits = _digit_by_digit(words[k:], lex)
+        if digits:
+            out.append(str(int("".join(map(str, digits)))))  # "turn one-eight-zero": 180
+            k += len(digits)
+            continue
+        value = float(w) if re.fullmatch(r"\d+(?:\.\d+)?", w) else lex.cardinals.get(w)
+        if value is not None and words[k + 1 : k + 4] == ["and", "a", "half"]:
+            out.append(f"{float(value) + 0.5:g}")
+            k += 4
+            continue
+        out.append(w)
+        k += 1
+    return out
+
+
+def _digit_by_digit(words: list[str], lex: Lexicon) -> list[int]:
+    """The digits of a number said one by one, as pilots and radio operators say a heading
+    ("one-eight-zero", "two seven zero"): three or more digit words in a row, the first not
+    zero. Fewer is ordinary speech ("one or two doors"), and "one two three" is counting."""
+    run: list[int] = []
+    for w in words:
+        value = lex.cardinals.get(w)
+        if value is None or not 0 <= value <= 9 or value != int(value):
+            break
+        run.append(int(value))
+    counting = all(b == a + 1 for a, b in zip(run, run[1:], strict=False))
+    return run if len(run) >= 3 and run[0] != 0 and not counting else []
