@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 from nlnav_cli.language.text.clock import clock_positions
 from nlnav_cli.language.text.lexicon import Lexicon
+from nlnav_cli.language.text.normalizing.brackets import sides_in_brackets
 from nlnav_cli.language.text.normalizing.negation import (
     no_before_a_noun,
     no_before_a_verb,
@@ -36,6 +37,7 @@ from nlnav_cli.language.text.normalizing.readings import (
     your_side,
 )
 from nlnav_cli.language.text.normalizing.spelling import spelled
+from nlnav_cli.language.text.normalizing.stretched import unstretched
 from nlnav_cli.language.text.normalizing.tokens import (
     SENTENCE_ENDS,
     apply_rewrites,
@@ -90,6 +92,7 @@ def normalize(
             w = w[len(article) :]
         words.extend(lex.contractions.get(w, w).split())
     words = [w[:-2] if w.endswith("'s") and len(w) > 2 else w for w in words]
+    words = [unstretched(w, lambda p: _known(p, lex, stop_words, real_words)) for w in words]
     words = an_for_and(words)
     words = clock_positions(numbers_said(words, lex), lex)
     words = demonstratives(words, lex)
@@ -99,6 +102,13 @@ def normalize(
     words = no_before_a_noun(no_before_a_verb(your_side(tag_questions(fixed)), lex), lex)
     words = no_door_said_apart(words, lex)
     words = open_as_a_noun(words, lex, stop_words)
+    words = sides_in_brackets(words, lex)
     words = apply_rewrites(words, lex.rewrites)
     words = gerund_asked_for(words, lex)
     return Normalized(tuple(words), truncated, tuple(corrections))
+
+
+def _known(word: str, lex: Lexicon, stop_words: frozenset[str], real_words: frozenset[str]) -> bool:
+    """A word a stretched one may stand for: English, a stop word, or the lexicon's."""
+    known = word in real_words or word in stop_words
+    return known or lex.known_word(word) or word in lex.abbreviations
