@@ -187,9 +187,17 @@ _THROUGH = frozenset({"through", "thru", "across", "over", "past", "pass", "pass
 def turn_at_the_crossing(frames: list[Frame]) -> list[Frame]:
     """ "go straight. Cross, turn right", "till it crosses another one. You turn right": a
     crossing said as where the robot gets to, and a turn said next, is a turn at that
-    crossing; going through it ("straight over the crossing, then left") is not."""
+    crossing; going through it ("straight over the crossing, then left") is not. Driven
+    "up to the very end, past the crossing" and turned, the crossing is passed on the way
+    and the turn is at the end."""
     out = list(frames)
     steps = [k for k, f in enumerate(out) if f.action != "note"]
+    for a, b, c in zip(steps, steps[1:], steps[2:], strict=False):
+        end, cross, turn = out[a], out[b], out[c]
+        to_end = end.action == "down_hall" and end.destination in ("end", "near_end")
+        passed = cross.bare or bool(_PASSED_OVER & set(cross.words))  # "going straight over it"
+        if to_end and cross.action == "cross" and passed and _a_side_turn(turn):
+            out[a], out[b] = cross, end
     for a, b in zip(steps, steps[1:], strict=False):
         cross, turn = out[a], out[b]
         if cross.action != "cross" or turn.action != "turn" or turn.direction not in SIDES:
@@ -209,15 +217,24 @@ def turn_at_the_crossing(frames: list[Frame]) -> list[Frame]:
 _OBJECT_WORDS = frozenset({"the", "a", "it", "this", "that", "over", "straight", "into"})
 
 
+_PASSED_OVER = frozenset({"over", "past", "through", "straight"})
+
+
+def _a_side_turn(f: Frame) -> bool:
+    return f.action == "turn" and f.direction in SIDES or f.action == "count" and f.loose
+
+
 _DESCRIBED_KINDS = frozenset({"door", "wide", "opening"})
 
 
 def watched_side(frames: list[Frame], watch_words: frozenset[str]) -> list[Frame]:
     """ "Drive along. Look at the right side. There's a door. Go in": the side to watch is
-    where the opening described next is, not a turn; that opening is the one mentioned."""
+    where the opening described next is, not a turn; that opening is the one mentioned,
+    and an opening counted next on that side is the one picked."""
     out = list(frames)
     for k, f in enumerate(out):
         looks = f.action == "turn" and f.bare and f.direction in SIDES
+        looks = looks or f.action == "count" and f.loose and f.kind is None  # "keep an eye on"
         if not (looks and watch_words & set(f.words)):
             continue
         for j in range(k + 1, len(out)):
@@ -226,6 +243,9 @@ def watched_side(frames: list[Frame], watch_words: frozenset[str]) -> list[Frame
                 out[k] = replace(f, action="note")
                 out[j] = replace(g, action="mention", direction=f.direction, count=1)
                 _go_into_the_mention(out, j)
+                break
+            if g.action in ("count", "last") and g.direction in (f.direction, None):
+                out[k] = replace(f, action="note")  # "watch the left. First door left: in"
                 break
             if g.action not in ("note", "down_hall", "move"):
                 break

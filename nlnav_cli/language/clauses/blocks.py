@@ -236,12 +236,16 @@ def _names_the_other_hall(toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:
 
 
 def _leaves_a_counted_door(toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:
-    """ "leave the first door on left side, enter the second": a learner's "leave" of a
-    counted door, which is a door left behind; "leave the room" goes out of it."""
+    """ "leave the first door on left side, enter the second", "leave the first one, take
+    the second": a learner's "leave" of a counted door, which is a door left behind;
+    "leave the room" goes out of it."""
     nxt = [t.text for t in toks[i + 1 : i + 4]]
     if toks[i].text not in ("leave", "leaving") or nxt[:1] != ["the"] or len(nxt) < 3:
         return False
-    door = nxt[1] in lex.ordinals and (nxt[2] in lex.entrance_nouns or nxt[2] in lex.door_nouns)
+    counted = nxt[1] in lex.ordinals or nxt[1] in lex.next_words
+    if counted and nxt[2] == "one":
+        return True  # "the first one" is an opening counted; a room is never "one"
+    door = counted and (nxt[2] in lex.entrance_nouns or nxt[2] in lex.door_nouns)
     return door and any(t.text in ("left", "right") for t in toks[i + 4 : i + 8])  # on a side
 
 

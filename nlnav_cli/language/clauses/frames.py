@@ -315,7 +315,8 @@ def block_frames(
         rep_n = rep if rep > 1 else 1
         counted = count is not None or rel or loose or has_entr or has_path
         counted = counted or placed_on_a_side(block)
-        if negated and count is None and not rel and IT & set(texts):
+        named = any(s.cls == "ENTR" and s.text != "one" for s in block)  # "the door ... not it"
+        if negated and count is None and not rel and IT & set(texts) and not named:
             return [Frame("skip", side, 0, relative=True, **base)]  # "don't take that one"
         if negated and count is None and not has_entr and not has_path and not rel:
             return [Frame("note", side, **base)]  # "don't go left (it's a dead end)": no step

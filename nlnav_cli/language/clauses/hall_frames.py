@@ -60,6 +60,8 @@ def junction_frames(block, classes, side, verb, dirs, info, base) -> list[Frame]
         and (classes & {"PATH", "JUNC"} or verb == "cross" or "into" in texts or bare)
     ):  # "straight across, then the first left"; "go straight across it"
         on_to_end = _on_to_the_end(block)  # "through the intersection to the end of it"
+        if on_to_end and _end_said_first(block):  # "to the end, past the crossroads"
+            return [*on_to_end, Frame("cross", "forward", **base)]
         return [Frame("cross", "forward", **base), *on_to_end]
     if "JUNC" not in classes:
         return None
@@ -90,15 +92,25 @@ def _passed_on_the_way_to_it(block: list[Sym]) -> bool:
 
 def _on_to_the_end(block: list[Sym]) -> list[Frame]:
     """After the crossing in the same block, "to/till the end (of the corridor)": the drive
-    goes on to the end."""
+    goes on to the end; so it does "to the end, past the crossroads", the crossing passed
+    on the way there."""
     junc = next((k for k, s in enumerate(block) if s.cls == "JUNC"), None)
     if junc is None:
         return []
+    before = block[:junc]
+    ends_first = [k for k, s in enumerate(before) if s.cls == "END"]
+    if ends_first and {"to", "till", "until"} & {s.text for s in before[: ends_first[-1]]}:
+        return [Frame("down_hall", "down", destination="end", words=tuple(s.text for s in before))]
     after = block[junc + 1 :]
     ends = [k for k, s in enumerate(after) if s.cls == "END"]
     if not ends or not {"to", "till", "until"} & {s.text for s in after[: ends[0]]}:
         return []
     return [Frame("down_hall", "down", destination="end", words=tuple(s.text for s in after))]
+
+
+def _end_said_first(block: list[Sym]) -> bool:
+    classes = [s.cls for s in block]
+    return "END" in classes and classes.index("END") < classes.index("JUNC")
 
 
 _FACING = frozenset({"facing"})  # "opposite the lobby" says where a door is, not that it is ahead

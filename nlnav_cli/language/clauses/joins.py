@@ -194,6 +194,11 @@ def merge_blocks(blocks: Blocks) -> Blocks:
     told = False  # the block before already says what to do where it places
     ordered = _pass_first(blocks)
     for k, (join, block) in enumerate(ordered):
+        if out and join == "?" and _asked_how(out[-1][1]):
+            asked = out[-1][1]  # "Which way first? Left.": the answer, not the question's
+            out[-1] = (out[-1][0], [Sym("FILL", s.text, s.text, s.index) for s in asked])
+            out.append((join, block))
+            continue
         if out:
             prev = out[-1][1]
             side_pair = join != "then" and (
@@ -233,6 +238,18 @@ def merge_blocks(blocks: Blocks) -> Blocks:
         told = False
         out.append((join, block))
     return _leading_after(out)
+
+
+_QUESTION_WORDS = frozenset({"which", "what", "where", "how", "when"})
+
+
+def _asked_how(block: list[Sym]) -> bool:
+    """ "Which way first?", "What then?": an explainer's own question, answered next. One
+    with a side or a counted opening ("how about the second door?") proposes a step."""
+    if not block or block[0].text not in _QUESTION_WORDS:
+        return False
+    classes = {s.cls for s in block}
+    return "SIDE" not in classes and not ({"ORD", "NEXT", "LAST"} & classes and "ENTR" in classes)
 
 
 def _places_the_next(join: str, after: Blocks) -> bool:
