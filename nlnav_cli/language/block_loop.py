@@ -48,6 +48,7 @@ from nlnav_cli.language.discourse.corrections import (
     passes_it,
     rejects_it,
 )
+from nlnav_cli.language.discourse.headings import is_heading
 from nlnav_cli.language.discourse.landmarks import landmarks_in
 from nlnav_cli.language.discourse.placing import (
     clause_goes_on,
@@ -141,6 +142,9 @@ def read_blocks(
         negated_before = negated
         dangling = bool(block) and block[-1].text in NEGATIONS
         got = block_frames(body, lex, known, side_hint=side_hint)
+        next_join = blocks[k + 1][0] if k + 1 < len(blocks) else None
+        if got and is_heading(join, block, next_join, first=k == 0):
+            got = [replace(f, action="note") for f in got]  # "Hallway: turn left"
         placing = at_a_place(block, lex) and places_the_door(frames, blocks, k)
         where_it_is = locates(block) or how_far(block) or placing
         if (

@@ -11,6 +11,7 @@ from nlnav_cli.language.block_loop import BlocksRead
 from nlnav_cli.language.clauses.blocks import Sym, split_blocks_with_joins
 from nlnav_cli.language.discourse.asides import unplaced_words
 from nlnav_cli.language.discourse.branches import turned_into_the_branch
+from nlnav_cli.language.discourse.denied import denied_across_a_relative
 from nlnav_cli.language.discourse.excluded import not_counting_the_wide
 from nlnav_cli.language.discourse.landmarks import landmark_places, weigh_landmarks
 from nlnav_cli.language.discourse.roles import tidy_route
@@ -58,6 +59,7 @@ def whole_route(
     continued = read.continued
     stops = stop_words()
     frames = watched_side(frames, lex.watch_words)
+    frames = denied_across_a_relative(frames, where)
     frames = counted_aloud(frames)
     frames = turned_into_the_branch(frames, lex.branch_words)
     frames = into_the_hall_left_into(frames, lex.path_nouns)
