@@ -32,6 +32,7 @@ from nlnav_cli.dialog.readers.reparse import (
     going_parse,
     naming_parse,
 )
+from nlnav_cli.dialog.readers.shape.places import PLACE_COMMANDS
 from nlnav_cli.dialog.readers.talk.asides import (
     way_after_description,
     without_asides,
@@ -208,7 +209,7 @@ def _goes_and_steps(queue: tuple[Command, ...], resolve: Any) -> bool:
     where the start is ("where you started, by the front door" read as a step forward);
     issue 14, class 9: the arrival phrase says where the route ends."""
     goes = any(c.name == "go_to_location" and resolve(str(c.arg)) == START for c in queue)
-    return goes and any(c.name not in ("go_to_location", "save_location") for c in queue)
+    return goes and any(c.name not in PLACE_COMMANDS for c in queue)
 
 
 def _known_going(parsed: Any, resolve: Any) -> str | None:
@@ -235,4 +236,4 @@ def _answers_way(session: Session, parsed: Any, arrivals: frozenset[str]) -> boo
 def _moves_only(queue: tuple[Command, ...]) -> bool:
     """A queue of steps only, no place to go to or to name: what a misread word of
     courtesy can become ("fellow" read as "follow"); a place said is never dropped."""
-    return bool(queue) and not any(c.name in ("go_to_location", "save_location") for c in queue)
+    return bool(queue) and not any(c.name in PLACE_COMMANDS for c in queue)

@@ -16,6 +16,12 @@ import re
 from collections.abc import Callable
 
 from nlnav_cli.dialog.readers.shape.pauses import without_pauses
+from nlnav_cli.dialog.readers.shape.places import (
+    PLACE_COMMANDS,
+    places_gone_to,
+    places_said,
+    places_saved,
+)
 from nlnav_cli.dialog.readers.shape.route_free import is_route_free, lead_off
 from nlnav_cli.dialog.readers.shape.sentences import clauses_of, symbols_of
 from nlnav_cli.dialog.wordsets import GoingWords, NamingWords
@@ -245,7 +251,6 @@ def going_sentence(
 
 
 _CLAUSE_END = re.compile(r"([,;:.!?]+|\.\.\.|\s[-\u2013\u2014]\s)")
-_PLACES = ("go_to_location", "save_location")
 
 
 def without_statements(
@@ -264,10 +269,10 @@ def without_statements(
     robot says what happened, not what to do; the parser may still read a step in it
     ("left" as the side). The line without such clauses is read again; it is the line's
     when it goes to the same known places, keeps every place, and is understood in full."""
-    goes = [str(c.arg) for c in parsed.rcl if c.name == "go_to_location"]
+    goes = places_gone_to(parsed.rcl)
     if not goes or not all(known(p) for p in goes):
         return None
-    if all(c.name in _PLACES for c in parsed.rcl):
+    if all(c.name in PLACE_COMMANDS for c in parsed.rcl):
         return None  # nothing but the going: nothing to set aside
     pieces = _CLAUSE_END.split(text)
     kept: list[str] = []
@@ -288,9 +293,7 @@ def without_statements(
     again = parse_one(rest)
     if not again.rcl or again.unknown or not again.understood or again.notes:
         return None
-    if [(c.name, str(c.arg)) for c in again.rcl if c.name in _PLACES] != [
-        (c.name, str(c.arg)) for c in parsed.rcl if c.name in _PLACES
-    ]:
+    if places_said(again.rcl) != places_said(parsed.rcl):
         return None
     return again
 
@@ -324,14 +327,14 @@ def without_reasons(
     "because" to the clause's end, is set aside; the line without it is read again and is
     the line's when it goes to as many places, all known, and is understood in full (the
     parser may read the clause into the name: "the den while the kettle boils")."""
-    goes = [str(c.arg) for c in parsed.rcl if c.name == "go_to_location"]
+    goes = places_gone_to(parsed.rcl)
     if not goes:
         return None
     if (
         all(known(p) for p in goes)
         and not parsed.unknown
         and parsed.understood
-        and all(c.name in _PLACES for c in parsed.rcl)
+        and all(c.name in PLACE_COMMANDS for c in parsed.rcl)
     ):
         return None  # the going was read whole: nothing to set aside
     cut = _reason_clause(text, lex, gw)
@@ -341,13 +344,13 @@ def without_reasons(
     again = parse_one(rest) if rest else None
     if again is None or not again.rcl or again.unknown or not again.understood or again.notes:
         return None
-    went = [str(c.arg) for c in again.rcl if c.name == "go_to_location"]
-    saves = [str(c.arg) for c in again.rcl if c.name == "save_location"]
+    went = places_gone_to(again.rcl)
+    saves = places_saved(again.rcl)
     if (
         len(went) != len(goes)
         or not all(known(p) for p in went)
         or len(went) + len(saves) != len(again.rcl)
-        or saves != [str(c.arg) for c in parsed.rcl if c.name == "save_location"]
+        or saves != places_saved(parsed.rcl)
     ):
         return None  # "the den while the kettle boils" read as one name goes to the den
     return again

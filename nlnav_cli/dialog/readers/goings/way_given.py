@@ -20,11 +20,11 @@ import re
 from collections.abc import Callable
 from dataclasses import replace
 
+from nlnav_cli.dialog.readers.shape.places import PLACE_COMMANDS
 from nlnav_cli.language.clauses.frame import Frame
 from nlnav_cli.language.parse_result import ParseResult
 from nlnav_cli.rcl import Command
 
-_PLACES = frozenset({"go_to_location", "save_location"})
 _SENTENCE_END = re.compile(r"(?<=[.?!;])\s+")
 
 
@@ -66,10 +66,10 @@ def way_after_going(
             continue
         rest_text = " ".join(sentences[k:])
         way = reparse(rest_text)
-        steps = tuple(c for c in way.rcl if c.name not in _PLACES)
+        steps = tuple(c for c in way.rcl if c.name not in PLACE_COMMANDS)
         if not way.understood or way.unknown or not steps:
             return None
-        names = [str(c.arg) for c in way.rcl if c.name in _PLACES]
+        names = [str(c.arg) for c in way.rcl if c.name in PLACE_COMMANDS]
         if not all(same(name, place) for name in names):
             return None  # another place said on the way: the parser's reading stands
         if not any(c.name in arrivals for c in steps):

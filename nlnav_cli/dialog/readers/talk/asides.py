@@ -14,6 +14,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 
+from nlnav_cli.dialog.readers.shape.places import PLACE_COMMANDS, places_said
 from nlnav_cli.dialog.readers.shape.route_free import is_route_free, lead_off, says_a_step
 from nlnav_cli.dialog.readers.shape.sentences import clauses_of, symbols_of
 from nlnav_cli.dialog.wordsets import NamingWords
@@ -21,7 +22,6 @@ from nlnav_cli.language.parse_result import ParseResult
 from nlnav_cli.language.text.lexicon import Lexicon
 
 _SENTENCES = re.compile(r"(?<=[.!?])\s+")
-_PLACES = ("go_to_location", "save_location")
 
 
 def without_asides(
@@ -60,7 +60,7 @@ def without_asides(
 
 
 def _places(parsed: ParseResult) -> list[tuple[str, str]]:
-    return [(c.name, str(c.arg)) for c in parsed.rcl if c.name in _PLACES]
+    return places_said(parsed.rcl)
 
 
 _LINKS = frozenset({"is", "s", "'s", "are", "be"})
@@ -170,7 +170,9 @@ def way_after_description(
         return None
     if not any(c.name in _ENTERS for c in again.rcl):
         return None
-    if [c for c in again.rcl if c.name in _PLACES] != [c for c in parsed.rcl if c.name in _PLACES]:
+    if [c for c in again.rcl if c.name in PLACE_COMMANDS] != [
+        c for c in parsed.rcl if c.name in PLACE_COMMANDS
+    ]:
         return None  # a place said in the description is never dropped
     if tuple(again.rcl) == tuple(parsed.rcl):
         return None
