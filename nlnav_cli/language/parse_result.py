@@ -2,7 +2,7 @@
 
 Whether a line was only courtesy or small talk, which go-to destinations are people,
 and the notes that say why a frame could not be completed. Kept apart from the
-per-block loop in ``parser`` so that loop reads as the pipeline it is.
+per-block loop (``block_loop``) so that loop reads as the pipeline it is.
 """
 
 from __future__ import annotations
