@@ -119,7 +119,7 @@ def test_a_turn_said_after_reaching_a_crossing_is_taken_there(text: str, rcl: li
         # the side to watch is where the door described next is, not a turn
         (
             "Roll on. Keep looking at the left side. There is a door. Go in.",
-            [["count_left", 1]],  # as "There is a door on your left. Go in."
+            [["count_doors_left", 1]],  # the door described next, on the side watched
         ),
         (
             "go along and watch your right: there's a wide opening, that's the lounge",

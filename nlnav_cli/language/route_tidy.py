@@ -233,7 +233,8 @@ def watched_side(frames: list[Frame], watch_words: frozenset[str]) -> list[Frame
     and an opening counted next on that side is the one picked."""
     out = list(frames)
     for k, f in enumerate(out):
-        looks = f.action == "turn" and f.bare and f.direction in SIDES
+        said_how = f.bare or not _TURNING & set(f.words)  # "keep your eyes on the left"
+        looks = f.action == "turn" and said_how and f.direction in SIDES
         looks = looks or f.action == "count" and f.loose and f.kind is None  # "keep an eye on"
         if not (looks and watch_words & set(f.words)):
             continue

@@ -190,6 +190,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("FILL", w, w, i)  # "the cross hallway": a hallway across, not a crossing
         placed = w == "turn" and any(t.text in _PLACED_IN for t in toks[max(0, i - 3) : i - 1])
         subject = prev is not None and prev.text in _BEND_SUBJECTS
+        if sym.cls == "END" and w in ("wall", "walls") and _a_side_wall(out, toks, i, lex):
+            sym = Sym("FILL", w, w, i)  # "the door in the left wall": a wall beside, no end
         if w in ("stops", "ends", "finishes") and subject:
             sym = Sym("END", "end", w, i)  # "where the hall stops at a wall": its end
         if w in ("turns", "turn") and subject and not placed:
@@ -233,6 +235,20 @@ def _names_the_other_hall(toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:
     if not before or before[-1] not in _INTO or nxt not in lex.path_nouns or nxt.endswith("s"):
         return False
     return not any(t.text in ("left", "right") for t in toks[i + 2 : i + 5])
+
+
+def _a_side_wall(before: list[Sym], toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:
+    """ "a door in your right-hand wall", "the left wall opens wide", "the wall on your
+    right": a wall said with its side is the hall's side wall, not the wall that ends it.
+    A wall kept to ("trail the right-hand wall") is the wall guides' to read."""
+    if lex.wall_guides & {t.text for t in toks[max(0, i - 4) : i]} - {"side", "hand", "hands"}:
+        return False
+    near = [s for s in before[-2:] if s.text not in ("hand", "side")]
+    if near and near[-1].cls == "SIDE" and near[-1].index >= i - 2:
+        return True
+    after = [t.text for t in toks[i + 1 : i + 4]]
+    on = after[:1] == ["on"] and len(after) > 1
+    return on and any(lex.directions.get(w) in ("left", "right") for w in after[1:])
 
 
 def _leaves_a_counted_door(toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:
@@ -316,6 +332,8 @@ def _is_intensifier(before: list[Sym], toks: tuple[Tok, ...], i: int) -> bool:
     nxt = toks[i + 1].text if i + 1 < len(toks) else ""
     after = toks[i + 2].text if i + 2 < len(toks) else ""
     down_to = nxt == "down" and (after == "to" or _end_ahead(toks, i + 2))
+    if nxt in ("this", "that") and after == "way":
+        return not before or before[-1].cls == "SEP"  # "Right this way, sir:": just this way
     if nxt not in _INTENSIFIED and not (nxt == "to" and after in ("the", "end")) and not down_to:
         return False
     prev = before[-1] if before else None

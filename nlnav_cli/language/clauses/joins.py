@@ -73,9 +73,9 @@ def _doors_down(block: list[Sym]) -> bool:
     """ "go two doors down": to the second door, the next block says which side and what."""
     plural = any(s.cls == "ENTR" and s.plural for s in block)
     counted = plural and any(
-        s.cls == "CARD" and block[k + 1 : k + 2] and block[k + 1].text != "of"
+        s.cls == "CARD" and s.text != "both" and block[k + 1 : k + 2] and block[k + 1].text != "of"
         for k, s in enumerate(block)
-    )  # "out through one of the doors": any one of them, no count
+    )  # "out through one of the doors": any one of them, no count; "on both sides": no count
     return counted and not _sides(block) and "skip" not in _verbs(block)
 
 

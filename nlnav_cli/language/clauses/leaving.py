@@ -46,8 +46,9 @@ _INTO = frozenset({"into", "onto", "in"})
 
 
 def _out_of_a_place(block: list[Sym], k: int, verb: str | None) -> bool:
-    """ "turn round, out of the kitchen, and go right", "out into the hall and turn left":
-    with no other verb, "out of" a place or "out into" a hallway is leaving the room."""
+    """ "turn round, out of the kitchen, and go right", "out into the hall and turn left",
+    "out to the corridor, right": with no other verb, "out of" a place or "out into" or
+    "out to" a hallway is leaving the room."""
     if verb not in (None, "go"):
         return False
     nxt = [s for s in block[k + 1 : k + 5] if s.text not in ("the", "this", "that", "your")]
@@ -55,7 +56,7 @@ def _out_of_a_place(block: list[Sym], k: int, verb: str | None) -> bool:
         return False
     if nxt[0].text == "of":
         return nxt[1].cls in ("OTHER", "ENTR")  # "out of the kitchen", "out of room B"
-    return nxt[0].text in _INTO and nxt[1].cls == "PATH"
+    return nxt[0].text in _INTO | {"to"} and nxt[1].cls == "PATH"  # "out to the hall"
 
 
 def _out_the_room(block: list[Sym], k: int, verb: str | None) -> bool:
