@@ -104,8 +104,12 @@ def one_reversal(frames: list[Frame]) -> list[Frame]:
 
 def named_mention_is_the_goal(frames: list[Frame]) -> list[Frame]:
     """ "... there's a door on your right. That's the toilet.": an opening only described,
-    and then named as the route's end, is the one to go into (nothing is decided after)."""
+    and then named as the route's end, is the one to go into (nothing is decided after,
+    or only the going in: "That's the study, go in there")."""
     steps = [k for k, f in enumerate(frames) if f.action != "note"]
+    going_in = None  # "... That's the study, go in there.": the going in is into that door
+    if steps and frames[steps[-1]].action == "count" and frames[steps[-1]].refers:
+        going_in, steps = steps[-1], steps[:-1]
     if len(steps) < 2:
         return frames
     said, named = frames[steps[-2]], frames[steps[-1]]
@@ -113,8 +117,12 @@ def named_mention_is_the_goal(frames: list[Frame]) -> list[Frame]:
         return frames
     if named.action != "save" or not named.destination:
         return frames
+    if going_in is not None and frames[going_in].direction not in (None, said.direction):
+        return frames
     out = list(frames)
     out[steps[-2]] = replace(said, action="count", count=None, relative=True)
+    if going_in is not None:
+        out[going_in] = replace(frames[going_in], action="note")
     return out
 
 

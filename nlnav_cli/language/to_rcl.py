@@ -70,6 +70,14 @@ _DRIVES |= {"exit_room", "cross_junction"}
 _OTHER = {"left": "right", "right": "left"}
 _INTO_IT = frozenset({"go", "through", "in", "inside", "it", "there", "on", "and", "then"})
 _LANDMARKS = frozenset({"junction", "end", "near_end", "bend"})  # pending drives to a place
+_CORNERS = frozenset({"turn", "turning", "corner", "bend", "curve"})  # the turn just taken
+_DOORISH = frozenset({"door", "doors", "doorway", "room", "opening", "entrance", "gap", "one"})
+
+
+def _the_corner_itself(f: Frame) -> bool:
+    """ "after the turn": the corner passed, not a door at it ("skip the door at the corner")."""
+    said = set(f.words)
+    return f.direction is None and bool(_CORNERS & said) and not _DOORISH & said
 _NEGATIONS = frozenset({"not", "never", "dont"})  # "take the second left, not the first"
 _EXIT_DEPTH_M = 3.0  # a distance said with leaving a room, up to this, is the way to its door
 
@@ -231,6 +239,11 @@ class _Route:
         turns = ("turn_left", "turn_right", "count_halls_")
         return self.out[-1].name.startswith(turns)
 
+    def just_rounded(self) -> bool:
+        """The last step went round the end of a hallway or its bend."""
+        done = [c.name for c in self.out if c.name != "save_location"]
+        return self.pending is None and bool(done) and done[-1] in ("down_hall_turn", "round_bend")
+
     def just_entered(self) -> bool:
         done = [c.name for c in self.out if c.name != "save_location"]  # a name is no move
         last = done[-1] if done else None
@@ -298,6 +311,8 @@ def _apply_one(route: _Route, f: Frame) -> None:
         route.crossed = False  # "cross the hall; you'll pass a hallway on your right": the same
     elif a == "skip" and f.destination == "corner" and route.turned_at_corner():
         pass  # "go down the hall, turn left; skip the door at the corner": not ahead of it
+    elif a == "skip" and _the_corner_itself(f) and route.just_rounded():
+        pass  # "until the hall turns right. After the turn, continue": the corner just taken
     elif a == "skip":
         route.skip_kinds.add(f.kind)
         if not f.count:  # "ignore it": what was mentioned is passed
