@@ -94,6 +94,7 @@ class _Route:
         self.skip_kinds: set[str | None] = set()  # of the openings passed since the last count
         self.mentions: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
         self.mentioned_kind: str | None = None  # of the opening mentioned last
+        self.mention_kinds: dict[str | None, list[str | None]] = {"left": [], "right": [], None: []}
         self.passed_upto: dict[str | None, int] = {"left": 0, "right": 0, None: 0}
         self.pass_said = False  # a pass was said outright ("go past"), not "not the first"
         self.solo = solo
@@ -144,6 +145,7 @@ class _Route:
         self.skip_kinds = set()
         self.skips = {"left": 0, "right": 0, None: 0}
         self.mentions = {"left": 0, "right": 0, None: 0}
+        self.mention_kinds = {"left": [], "right": [], None: []}
         self.passed_upto = {"left": 0, "right": 0, None: 0}
         self.pass_said = False
 
@@ -331,6 +333,7 @@ def _apply_one(route: _Route, f: Frame) -> None:
             route.only_passing = True
     elif a == "mention":
         route.mentions[f.direction] += f.count or 1
+        route.mention_kinds[f.direction].extend([f.kind] * (f.count or 1))
         route.mentioned_kind = f.kind
         if route.pending is None:
             route.pending = "move"
@@ -442,6 +445,7 @@ def _count(route: _Route, f: Frame) -> None:
         if route.crossed and route.passed_hall and f.count and f.count > 1 and not f.relative:
             route.out.pop()  # "go past the first corridor on the right, take the second right"
         n = route.resolve(side, f.count, f.relative)
+        n = _nth_door_said(route, side, f) or n
         kind = f.kind
         if kind is None and route.mentioned(side) and route.mentioned_kind == "door":
             kind = "door"  # "there are four doors on your left; you want the third one"
@@ -460,6 +464,19 @@ def _count(route: _Route, f: Frame) -> None:
 
 
 _BRANCH = frozenset({"side", "little", "small", "narrow", "short", "branch"})
+
+
+def _nth_door_said(route: _Route, side: str, f: Frame) -> int | None:
+    """ "you will see the big opening, then a door, then another door. Enter the second
+    door": the second of the doors described, counted with the wide opening before it
+    (a wide opening is one of the openings count_doors_* counts)."""
+    said = route.mention_kinds[side]
+    if f.kind != "door" or f.relative or not f.count or "wide" not in said:
+        return None
+    doors = [k for k, kind in enumerate(said, start=1) if kind == "door"]
+    if len(doors) < f.count:
+        return None
+    return route.passed(side) + doors[f.count - 1]
 
 
 def _turn(route: _Route, f: Frame) -> None:

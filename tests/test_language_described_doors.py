@@ -1,0 +1,27 @@
+"""Doors described one by one and then picked by their number. Sentences are our own."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.parsed_text import rcl_of
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [
+        # the wide opening comes first: the second door said is the third opening
+        (
+            "On the right you will see a wide open arch, then a door, then a sofa, then "
+            "another door. Go into the second door.",
+            [["count_doors_right", 3]],
+        ),
+        # doors only: the second door said is the second opening
+        (
+            "On the right you will see a door, then another door. Go into the second door.",
+            [["count_doors_right", 2]],
+        ),
+    ],
+)
+def test_the_nth_door_described_is_counted_with_what_came_before(text: str, rcl: list) -> None:
+    assert rcl_of(text) == rcl
