@@ -1,4 +1,5 @@
-"""Doors described one by one and then picked by their number. Sentences are our own."""
+"""Doors described one by one and then picked by their number; a side corrected after a
+hesitation. Sentences are our own."""
 
 from __future__ import annotations
 
@@ -25,3 +26,14 @@ from tests.parsed_text import rcl_of
 )
 def test_the_nth_door_described_is_counted_with_what_came_before(text: str, rcl: list) -> None:
     assert rcl_of(text) == rcl
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "second door on your right.. erm no sorry, left",
+        "the second door on the right, uh, I mean left",
+    ],
+)
+def test_a_correction_after_a_hesitation_is_still_a_correction(text: str) -> None:
+    assert rcl_of(text) == [["count_doors_left", 2]]

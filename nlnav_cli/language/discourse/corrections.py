@@ -153,6 +153,8 @@ def passes_it(block: list[Sym], prev: Frame) -> bool:
 
 
 def corrects(block: list[Sym], lex: Lexicon) -> bool:
-    """ "I mean ...", "sorry, ...": this block replaces the one before."""
+    """ "I mean ...", "sorry, ...", "eh no sorry, ...": this block replaces the one before."""
     words = tuple(s.text for s in block)
+    while words and words[0] in lex.hesitations:
+        words = words[1:]
     return any(words[: len(p)] == p for p in lex.correction_prefixes)

@@ -122,6 +122,7 @@ class Lexicon:
     symbol_words: dict[str, str] = field(default_factory=dict)  # "on ur ⬅️": left
     noun_forms: dict[str, str] = field(default_factory=dict)  # "to the cross": crossing
     watch_words: frozenset[str] = frozenset()  # "look at the right side": where to look
+    hesitations: frozenset[str] = frozenset()  # "eh no sorry, left": sounds before a fix
 
     def known_word(self, word: str) -> bool:
         """True when the word already has a meaning here (never typo-correct it)."""
@@ -248,6 +249,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         symbol_words=_entries(raw, "symbol_words"),
         noun_forms=_entries(raw, "noun_forms"),
         watch_words=frozenset(raw.get("watch_words", ())),
+        hesitations=frozenset(raw.get("hesitations", ())),
         sound_alikes=_entries(raw, "sound_alikes"),
         r_less_endings={k: tuple(v) for k, v in _entries(raw, "r_less_endings").items()},
         reduced_clusters={k: tuple(v) for k, v in _entries(raw, "reduced_clusters").items()},
