@@ -1,4 +1,5 @@
-"""A wall said with its side, "right this way", "out to the corridor", "both sides".
+"""A wall said with its side, "right" before a place, "out to the corridor", "both sides",
+going in at the end of the hall.
 Sentences are our own."""
 
 from __future__ import annotations
@@ -41,3 +42,30 @@ def test_out_to_the_corridor_leaves_the_room() -> None:
 def test_both_sides_is_no_count_of_doors_down() -> None:
     text = "Doors on both sides. You keep your eyes on the left. The fourth one on the left."
     assert rcl_of(text) == [["count_left", 4]]
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["the office is right yonder on your left", "the office is right over there on your left"],
+)
+def test_right_before_a_place_adverb_is_just_there(text: str) -> None:
+    assert rcl_of(text) == [["count_left", 1]]
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [
+        # at the end of the hall, going straight in is into the room ahead
+        (
+            "out the door, left, and the lounge is at the end of the hall, go straight in",
+            [["exit_room"], ["turn_left"], ["cross_junction"]],
+        ),
+        # told not to go in, it stops at the end
+        (
+            "go to the end of the corridor without entering any room",
+            [["go_down_hall"]],
+        ),
+    ],
+)
+def test_going_in_at_the_end_of_the_hall(text: str, rcl: list) -> None:
+    assert rcl_of(text) == rcl

@@ -78,7 +78,8 @@ def _the_corner_itself(f: Frame) -> bool:
     """ "after the turn": the corner passed, not a door at it ("skip the door at the corner")."""
     said = set(f.words)
     return f.direction is None and bool(_CORNERS & said) and not _DOORISH & said
-_NEGATIONS = frozenset({"not", "never", "dont"})  # "take the second left, not the first"
+_NEGATIONS = frozenset({"not", "never", "dont"})
+_REFUSED = _NEGATIONS | {"no", "without", "need", "any"}  # "take the second left, not the first"
 _EXIT_DEPTH_M = 3.0  # a distance said with leaving a room, up to this, is the way to its door
 
 
@@ -241,6 +242,10 @@ class _Route:
         turns = ("turn_left", "turn_right", "count_halls_")
         return self.out[-1].name.startswith(turns)
 
+    def last_done(self) -> str | None:
+        done = [c.name for c in self.out if c.name != "save_location"]  # a name is no move
+        return done[-1] if done else None
+
     def just_rounded(self) -> bool:
         """The last step went round the end of a hallway or its bend."""
         done = [c.name for c in self.out if c.name != "save_location"]
@@ -299,6 +304,15 @@ def _apply_one(route: _Route, f: Frame) -> None:
         sides = [k for k in ("left", "right") if route.mentions[k]]
         if len(sides) == 1 and not route.mentions[None]:  # "there is a big opening. Enter."
             route.count_mentioned(sides[0])
+        elif (
+            route.pending == "end"
+            and not any(route.mentions.values())
+            and not _REFUSED & set(f.words)  # "no need to enter any room"
+            and not (f.words and f.words[0].endswith("ing"))  # "pass it without | entering"
+            and route.last_done() != "cross_junction"  # "door in front, the end, enter"
+        ):
+            # "the bedroom's at the end of the hall, go straight in": the room ahead there
+            _apply_one(route, replace(f, action="cross", bare=False))
         elif not route.just_entered() and route.pending is None:
             route.pending = "move"
         route.only_passing = False

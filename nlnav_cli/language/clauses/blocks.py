@@ -315,9 +315,11 @@ def _side_soon(toks: tuple[Tok, ...], i: int) -> bool:
 _INTENSIFIED = frozenset(
     {"there", "here", "near", "at", "by", "before", "after", "next", "across", "opposite"}
     | {"beside", "behind", "ahead", "away", "outside", "inside", "past", "now", "in", "up"}
-    | {"round", "around", "through", "where", "beyond", "close", "infront", "then"}
+    | {"round", "around", "through", "where", "beyond", "close", "infront", "then", "yonder"}
+    | {"over"}
 )
 _ONLY_PLACES = frozenset({"in", "there", "here", "near", "next", "beside", "by", "opposite"})
+_ONLY_PLACES |= {"yonder", "over"}  # "the big bedroom's right yonder at the end": just there
 _ONLY_PLACES |= {"where", "across", "opposite"}  # "..., right where the hall turns": just where
 _SIDE_BEFORE = frozenset({"a", "the", "your", "ur", "to", "on", "hand", "hard", "sharp", "of"})
 _SIDE_BEFORE |= {"at", "in"}  # "turn at right", "the door at right after" (learners' English)
