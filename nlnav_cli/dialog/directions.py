@@ -19,6 +19,7 @@ from nlnav_cli.dialog.places.taken_back import forget_here
 from nlnav_cli.dialog.readers.goings.going import (
     without_going_leads,
 )
+from nlnav_cli.dialog.readers.namings.named_first import with_names_kept
 from nlnav_cli.dialog.readers.namings.naming import naming_of, taken_back_of
 from nlnav_cli.dialog.readers.namings.renaming import renamed_in
 from nlnav_cli.dialog.readers.people.owners import owner_after
@@ -132,7 +133,7 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
             msg = say("chat.not_that_place", place=session.place_phrase(taken_back[0]))
             return Plan(session.reply(line, Kind.ANSWER, msg, **_empty_base()))
     as_read = parsed  # the parse of ``text`` itself, until a reader below rewrites it
-    parsed = read_as_said(session, text, parsed, naming, resolve, same)
+    parsed = with_names_kept(as_read, read_as_said(session, text, parsed, naming, resolve, same))
     parsed, text = without_asides_and_ways(session, text, parsed, as_read, naming, resolve, same)
     queue = tuple(parsed.rcl)
     base = {
@@ -166,6 +167,9 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
             if str(named[0].arg) not in seen:
                 seen.append(str(named[0].arg))
                 session.persons.add(str(named[0].arg))
+        named_here = _saves_before(queue, missing[0])
+        if named_here:  # "This is my kitchen. Now to the dining room.": the kitchen is kept
+            return _save_then_ask(session, line, named_here, missing[0], parsed, base)
         return _ask_where(session, line, missing[0], parsed, base)
     queue = their_room(session, queue)
     place = pending_place(session.pending)
@@ -282,6 +286,35 @@ def _ask_where(session: Session, line: str, place: str, parsed: Any, base: dict[
     q = say("chat.ask_how")
     msg = f"{say('chat.unknown_place', place=session.place_phrase(place))} {q}"
     return Plan(session.reply(line, Kind.DIRECTIONS, msg, question=q, **base))
+
+
+def _saves_before(queue: tuple[Command, ...], missing: str) -> tuple[Command, ...]:
+    """The names the line gives the place here before it sends the robot to a place it
+    does not know: said first, they name where the robot stands now."""
+    first = next(
+        k for k, c in enumerate(queue) if c.name == "go_to_location" and str(c.arg) == missing
+    )
+    before = queue[:first]
+    if not before or any(c.name != "save_location" for c in before):
+        return ()
+    return before
+
+
+def _save_then_ask(
+    session: Session,
+    line: str,
+    saves: tuple[Command, ...],
+    place: str,
+    parsed: Any,
+    base: dict[str, Any],
+) -> Plan:
+    """Save the names said for the place here, then ask about the unknown place: a name
+    the person taught is never lost to a question (outcome.after_run asks it)."""
+    if place in parsed.persons:
+        session.persons.add(place)
+    base["rcl"] = rcl_json(saves)
+    plan = describe_plan(saves, session.words)
+    return drive_plan(session, line, saves, place, plan=plan, **base)
 
 
 def _with_saves(

@@ -113,8 +113,23 @@ def after_run(
         # Another place was named while the question waited: that place is saved; ask
         # again, unless the robot was lost and naming where it is answered "Where should
         # I go from here?" (then it only says what it still does not know)
-        parts.append(say("chat.still_asking", place=session.place_phrase(place)))
-        if not (isinstance(before, AwaitingPlace) and before.lost):
-            question = say("chat.ask_how")
-            parts.append(question)
+        asked = isinstance(before, AwaitingPlace) and place_key(before.place) == place_key(place)
+        if not asked:  # the place here named first, then a place it does not know: ask now
+            question, said = _first_question(session, place)
+            parts.append(said)
+        else:
+            parts.append(say("chat.still_asking", place=session.place_phrase(place)))
+            if not (isinstance(before, AwaitingPlace) and before.lost):
+                question = say("chat.ask_how")
+                parts.append(question)
     return {"reply": " ".join(parts) or say("chat.done"), "question": question}
+
+
+def _first_question(session: Session, place: str) -> tuple[str, str]:
+    """The question about a place not asked about before, and all that is said with it:
+    "Where is Miguel?", or "I don't know where the study is. Can you tell me how ...?"."""
+    if place in session.persons:
+        q = say("chat.where_is_person", person=place.title())
+        return q, q
+    q = say("chat.ask_how")
+    return q, f"{say('chat.unknown_place', place=session.place_phrase(place))} {q}"
