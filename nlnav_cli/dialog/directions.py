@@ -16,6 +16,7 @@ from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, pending_pla
 from nlnav_cli.dialog.places import aliases
 from nlnav_cli.dialog.places.kb import KbNotice
 from nlnav_cli.dialog.places.taken_back import forget_here
+from nlnav_cli.dialog.places.typed_names import names_as_typed
 from nlnav_cli.dialog.readers.goings.going import (
     without_going_leads,
 )
@@ -135,6 +136,7 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     as_read = parsed  # the parse of ``text`` itself, until a reader below rewrites it
     parsed = with_names_kept(as_read, read_as_said(session, text, parsed, naming, resolve, same))
     parsed, text = without_asides_and_ways(session, text, parsed, as_read, naming, resolve, same)
+    parsed = names_as_typed(parsed, line, lambda name: resolve(name) is not None)
     queue = tuple(parsed.rcl)
     base = {
         "frames": frames_json(parsed),
@@ -333,8 +335,10 @@ def _with_saves(
     elif place is not None and place not in saves and aliases.same_place(place, saves, titles, aw):
         queue = (*queue, Command("save_location", place))  # "the front entrance": "entrance"
     for saved in [str(c.arg) for c in queue if c.name == "save_location"]:
-        for who in session.found_at.pop(saved, ()):  # "Miguel is in the kitchen": there too
-            queue = (*queue, Command("save_location", who))
+        said = aliases.name_words(saved, titles, aw)
+        for where in [w for w in session.found_at if aliases.name_words(w, titles, aw) == said]:
+            for who in session.found_at.pop(where):  # "Miguel is in the kitchen": there too
+                queue = (*queue, Command("save_location", who))
     return queue
 
 

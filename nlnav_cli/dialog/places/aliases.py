@@ -17,6 +17,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from nlnav_cli.dialog.places.kb import KnowledgeBase
+from nlnav_cli.dialog.places.typed_names import same_heard
 from nlnav_cli.dialog.wordsets import AliasWords
 from nlnav_cli.rcl import Command
 
@@ -34,6 +35,11 @@ def _words(name: str, titles: frozenset[str], aw: AliasWords) -> tuple[str, ...]
     ]  # "room of mr tanaka": a title before a name, wherever it is said
     named = [w for w in named if w not in aw.honorifics]  # "tanaka san room"
     return tuple(named) if named else tuple(words)
+
+
+def name_words(name: str, titles: frozenset[str], aw: AliasWords) -> tuple[str, ...]:
+    """The words two names are compared by: "Boss's lair" holds "boss"."""
+    return _words(name, titles, aw)
 
 
 def _numbers(words: Iterable[str], aw: AliasWords) -> frozenset[str]:
@@ -62,8 +68,13 @@ def resolve(
     if "start" in low and (set(said) & aw.start_words or " ".join(said) in aw.start_names):
         return low["start"]  # "your point of departure", "return to base"
     mine = set(said)
-    if mine <= aw.kind_words:
+    if mine <= aw.kind_words and len(said) < 2:
         return None  # "the room", "that one": no name at all
+    typed = same_heard(name, names)
+    if typed is not None:
+        return typed  # "the warm up track" is the "warm-up track" the person named
+    if mine <= aw.kind_words:
+        return None
     same = [n for n in names if set(_words(n, titles, aw)) == mine]
     if len(same) == 1:
         return same[0]  # "room of diego" / "diego room", "senora rivera" / "rivera"

@@ -27,6 +27,7 @@ from nlnav_cli.dialog.readers.shape.route_free import (
     says_a_step,
 )
 from nlnav_cli.dialog.readers.shape.sentences import (
+    name_symbols_of,
     sentences_of,
     split_clauses,
     symbols_of,
@@ -429,6 +430,18 @@ def _names_in(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> tuple[str, 
     return None
 
 
+def _fuller(
+    read: tuple[str, ...] | None, typed: tuple[str, ...] | None
+) -> tuple[str, ...] | None:
+    """The names read as corrected, unless the words as typed name the place and the
+    corrected reading found none, or only some of its words ("kids" for "kids den")."""
+    if not typed:
+        return read
+    if not read or set(read[0].split()) < set(typed[0].split()):
+        return typed
+    return read
+
+
 def _looks_named(body: list[Sym], nw: NamingWords) -> bool:
     """ "my office", "the lab", "room 4": a name said alone has the shape of one ("moonwalk"
     said alone may be a step the robot does not know)."""
@@ -458,12 +471,17 @@ def naming_of(
     typed = [body for body, _ in sentences_of(typed_symbols_of(text, lex))]
     if len(typed) != len(sentences):
         typed = [body for body, _ in sentences]
+    as_named = [body for body, _ in sentences_of(name_symbols_of(text, lex))]
+    if len(as_named) != len(sentences):
+        as_named = typed
     names: list[str] = []
     bare: list[str] = []
     memory = False
     bare_shaped = False
-    for (sentence, end), as_typed in zip(sentences, typed, strict=True):
+    for (sentence, end), as_typed, named_as in zip(sentences, typed, as_named, strict=True):
         found = _names_in(sentence, lex, nw)
+        if named_as != sentence:  # "the groom's room": no "room room"; "the kids' den"
+            found = _fuller(found, _names_in(named_as, lex, nw))
         if found:
             lead = {s.text for s in sentence[: len(sentence) - len(lead_off(sentence, lex, nw))]}
             if names and lead & nw.taken_back:

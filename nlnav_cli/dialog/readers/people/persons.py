@@ -189,9 +189,14 @@ def their_room(session: Session, queue: tuple[Command, ...]) -> tuple[Command, .
     saved = [str(c.arg) for c in queue if c.name == "save_location"]
     if person is None or person in saved:
         return queue
-    if any(set(person.split()) < set(name.split()) for name in saved):
+    if any(set(person.split()) < set(_said(name)) for name in saved):  # "the boss's lair"
         return (*queue, Command("save_location", person))
     return queue
+
+
+def _said(name: str) -> list[str]:
+    """A name's words, an owner's "'s" apart ("boss's lair": "boss", "lair")."""
+    return name.lower().replace("'s", " ").replace("'", " ").split()
 
 
 def person_is_at(
