@@ -159,3 +159,16 @@ def test_an_answer_that_first_says_where_the_place_is_drives_the_way(house_chat:
         assert "sewing room" in s.kb.names()
     finally:
         s.close()
+
+
+@pytest.mark.parametrize(
+    ("line", "person"),
+    [("bring Fiona this mug too", "fiona"), ("could you give my aunt the parcel", "aunt")],
+)
+def test_a_thing_handed_to_a_person_named_before_it(line: str, person: str) -> None:
+    """ "bring Fiona this mug": the person said before what is carried, not a turn."""
+    s = graph_session()
+    reply = s.handle(line)
+    assert [tuple(c) for c in reply.rcl] == [("go_to_location", person)]
+    assert reply.question == f"Where is {person.title()}?"
+    s.close()

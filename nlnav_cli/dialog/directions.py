@@ -36,7 +36,7 @@ from nlnav_cli.dialog.readers.people.persons import (
 from nlnav_cli.dialog.readers.shape.leads import without_first_lead
 from nlnav_cli.dialog.readers.shape.pauses import heard
 from nlnav_cli.dialog.readers.shape.route_free import is_route_free
-from nlnav_cli.dialog.readers.shape.sentences import clauses_of
+from nlnav_cli.dialog.readers.shape.sentences import clauses_of, symbols_of
 from nlnav_cli.dialog.readers.talk.chat import is_remark, is_thanks
 from nlnav_cli.dialog.reading import START, read_as_said, without_asides_and_ways
 from nlnav_cli.dialog.reply import Kind, Plan
@@ -176,10 +176,12 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     queue = their_room(session, queue)
     place = pending_place(session.pending)
     gone = all(c.name == "go_to_location" for c in queue)
-    if place is not None and gone and place not in session.persons:
+    lost = isinstance(session.pending, AwaitingPlace) and session.pending.lost
+    if place is not None and gone and (place not in session.persons or lost):
         # "go to the den" while asked where the kitchen is: the person has moved on, and
         # the den is no answer (the kitchen is not saved there); the question is dropped.
-        # Asked where a person is, "she's in the lab" is gone to and answers it.
+        # Asked where a person is, "she's in the lab" is gone to and answers it, but not
+        # once the way to them failed: they were said to be where that way led.
         session.pending = None
         place = None
     queue = _with_saves(session, queue, place, titles, aw)
@@ -241,7 +243,22 @@ def _answered(text: str, asked: str) -> str | None:
         return None
     if not all(ch.isalnum() or ch in " '-." for ch in where):
         return None
+    if not _ends_as_a_name(where):
+        return None  # "ngl ur pretty based": a remark, not where the place is
     return _said_once(where)
+
+
+_NOT_A_NAME_END = frozenset({"VERB", "AUX", "ADV"})
+
+
+def _ends_as_a_name(where: str) -> bool:
+    """A name of more than one word ends in what it names, not in a verb or an adverb
+    (read as a place is: "the ..."); one word alone is left to the reading that found it."""
+    if len(where.split()) < 2:
+        return True
+    syms = symbols_of(f"the {where}", load_lexicon())
+    last = syms[-1] if syms else None
+    return last is None or not (last.cls == "OTHER" and last.value in _NOT_A_NAME_END)
 
 
 _ARTICLES = frozenset({"the", "a", "an"})
@@ -271,8 +288,10 @@ def _no_queue(session: Session, line: str, text: str, parsed: Any, base: dict[st
     words = session.words
     if parsed.courtesy or is_thanks(text, load_lexicon(), words.chat, words.naming):
         return Plan(session.reply(line, Kind.ANSWER, say("chat.courtesy"), **base))
-    if session.pending is None and is_remark(text, load_lexicon(), words.naming):
-        # "Have you found it? Never mind.": nothing to ask about, and no question waiting
+    if not isinstance(session.pending, AwaitingConfirm) and is_remark(
+        text, load_lexicon(), words.naming, words.chat
+    ):  # "Have you found it? Never mind.": nothing to ask about; a question waiting about
+        # a place stays open for the next line (the remark does not answer it)
         return Plan(session.reply(line, Kind.ANSWER, say("chat.small_talk"), **base))
     said = outcome.not_understood(session, parsed)
     return Plan(session.reply(line, Kind.DIRECTIONS, **said, **base))

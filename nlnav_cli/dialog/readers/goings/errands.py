@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import re
 
-from nlnav_cli.dialog.readers.shape.route_free import is_route_free
+from nlnav_cli.dialog.readers.shape.route_free import is_route_free, says_a_step
 from nlnav_cli.dialog.readers.shape.sentences import clauses_of
 from nlnav_cli.dialog.wordsets import ErrandWords, NamingWords
 from nlnav_cli.language.clauses.blocks import Sym
@@ -34,7 +34,7 @@ def errand_line(text: str, lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> st
     going = False  # "go, and see my uncle Piotr": the person in the next clause
     for k, clause in enumerate(clauses):
         after = clauses[k + 1] if k + 1 < len(clauses) else []
-        target = _target(clause, lex, ew, nw, cased)
+        target = _target(clause, lex, ew, nw, cased) or _handed_to(clause, lex, ew, nw, cased)
         if target == _SAID_BEFORE or _handed(clause, lex, ew, nw):
             back = True
             continue  # "can you take it to her", "give him this": the person named here
@@ -62,6 +62,37 @@ def _handed(clause: list[Sym], lex: Lexicon, ew: ErrandWords, nw: NamingWords) -
         k += 1
     handing = said[k : k + 1] and (said[k] in lex.errand_verbs or said[k] in ew.carry_verbs)
     return bool(handing) and said[k + 1 : k + 2] != [] and said[k + 1] in ew.pronouns
+
+
+_WHOSE = frozenset({"my", "our", "your", "his", "her", "their"})
+_NAME_TAGS = frozenset({"NOUN", "PROPN"})
+
+
+def _handed_to(
+    clause: list[Sym], lex: Lexicon, ew: ErrandWords, nw: NamingWords, cased: dict[str, str]
+) -> str | None:
+    """ "bring Dad this soap", "give my aunt the parcel": a thing handed to a person said
+    by name before it (the verb, the person, then what is carried); the person, as said,
+    when nothing after the thing is a step, else None."""
+    said = [s.text for s in clause]
+    k = 0
+    while k < len(said) and (said[k] in nw.lead or said[k] in nw.asks):
+        k += 1
+    if not said[k : k + 1] or not (said[k] in lex.errand_verbs or said[k] in ew.carry_verbs):
+        return None
+    j = k + 1
+    whose = said[j : j + 1] != [] and said[j] in _WHOSE
+    j += 1 if whose else 0
+    start = j
+    while j < len(clause) and j - start < 2 and clause[j].cls == "OTHER" and (
+        clause[j].value in _NAME_TAGS and said[j] not in ew.pronouns
+    ):
+        j += 1
+    if j == start or j >= len(clause) or said[j] not in ew.carry_words | nw.pointers:
+        return None
+    if says_a_step(clause[j + 1 :]):
+        return None
+    return " ".join(cased.get(w, w) for w in said[k + 1 : j])
 
 
 def _person_sought(

@@ -103,16 +103,20 @@ def _asks_to_do(clause: list[Sym], nw: NamingWords) -> bool:
 _NAMING_CLASSES = frozenset({"ENTR", "PATH", "START"})
 
 
-def is_remark(text: str, lex: Lexicon, nw: NamingWords) -> bool:
+def is_remark(text: str, lex: Lexicon, nw: NamingWords, cw: ChatWords | None = None) -> bool:
     """A line that asks nothing of the robot and names nothing: "Have you found it? Oh,
     you cannot see, I suppose. Never mind." No clause holds a step, none starts with a
     verb the robot does not know (an order it cannot follow: "now moonwalk"), and no word
-    could be a place's or a person's name ("Kitchen.", "Conference room. Now."). Asked
-    about, its unknown words could not change a route, so it is answered, not asked."""
+    could be a place's or a person's name ("Kitchen.", "Conference room. Now."), unless
+    its clause states a fact (``cw``: "my cousin plays the cello"): a name with a verb
+    after it is what the fact is about, not where to go. Asked about, its unknown words
+    could not change a route, so it is answered, not asked."""
     clauses = typed_clauses_of(text, lex)
     if not clauses:
         return False
     for c in clauses:
+        if cw is not None and states_a_fact(c, lex, cw, nw):
+            continue
         if not is_route_free(c, lex, nw) or _asks_to_do(c, nw):
             return False
         if any(s.cls in _NAMING_CLASSES or (s.cls == "OTHER" and s.value in _NAMES) for s in c):
@@ -123,3 +127,26 @@ def is_remark(text: str, lex: Lexicon, nw: NamingWords) -> bool:
 
 
 _NAMES = frozenset({"NOUN", "PROPN"})
+
+
+_VERB_TAGS = frozenset({"VERB", "AUX"})
+_SUBJECT_TAGS = frozenset({"NOUN", "PROPN", "PRON"})
+
+
+def states_a_fact(clause: list[Sym], lex: Lexicon, cw: ChatWords, nw: NamingWords) -> bool:
+    """ "she used to be a dancer", "the printer jammed": a clause led by its
+    subject (a noun, a name, a pronoun, but not the robot's "you") with a verb after it,
+    whose only route words are verbs. It says how things are; an order leads with its
+    verb, and a place said as where to go has no verb ("Pantry. Now.")."""
+    body = lead_off(clause, lex, nw)
+    while body and body[0].cls == "FILL" and body[0].text not in cw.statement_heads:
+        body = body[1:]  # "honestly the kettle broke": a filler before the subject
+    if len(body) < 2 or body[0].text in cw.addressed:
+        return False
+    head = body[0]
+    if not (
+        head.text in cw.statement_heads or (head.cls == "OTHER" and head.value in _SUBJECT_TAGS)
+    ):
+        return False
+    verbed = any(s.cls == "VERB" or (s.cls == "OTHER" and s.value in _VERB_TAGS) for s in body[1:])
+    return verbed and not says_a_step([s for s in body if s.cls != "VERB"])
