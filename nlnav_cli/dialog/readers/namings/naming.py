@@ -58,6 +58,8 @@ def _name(rest: list[Sym], lex: Lexicon, nw: NamingWords, explicit: bool) -> str
     if not rest or rest[0].text in nw.not_a_name:
         return None
     rest = _without_time(rest, nw)  # "the den at the moment": when it is so, not the name
+    while len(rest) > 1 and (rest[-1].text in nw.hedges or rest[-1].text in _NO_NAME_ENDS):
+        rest = rest[:-1]  # "the loading office like", "the snug for": no part of the name
     name = place_name(rest, lex, lex.place_nouns, any_tag=explicit)  # "this is weird": none
     if name is None:
         name = _ranked_name(rest, lex)  # "the second bedroom": an ordinal in a name
@@ -68,6 +70,8 @@ def _name(rest: list[Sym], lex: Lexicon, nw: NamingWords, explicit: bool) -> str
 
 
 _TIME_MAX = 3  # "at the moment", "for the moment"
+# A name never ends in a preposition: a word cut off ("the snug for") or a slang "fr"
+_NO_NAME_ENDS = frozenset({"for", "of", "to", "from", "with", "about", "at", "by"})
 
 
 def _without_time(rest: list[Sym], nw: NamingWords) -> list[Sym]:
@@ -430,6 +434,31 @@ def _names_in(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> tuple[str, 
     return None
 
 
+def _named_back(body: list[Sym], nw: NamingWords) -> bool:
+    """ "That's what we call this", "that is what it's called": a sentence that says the
+    name said alone beside it is the place's, with "what" where the name would be and a
+    naming verb after it; it names nothing itself."""
+    said = [s.text for s in body]
+    if "what" not in said or said[0] not in nw.pointers:
+        return False
+    after = said[said.index("what") + 1 :]
+    return any(w in nw.naming_verbs or w in nw.name_participles for w in after[:4])
+
+
+def _other_name(body: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
+    """The place's name said again in other words in a sentence after the naming, a
+    name alone before a clause of no route ("Scullery, if you like", "Or the den, as the
+    kids say"), else None."""
+    clauses = split_clauses(body)
+    first = clauses[0] if clauses else []
+    if len(clauses) < 2 or not 0 < len(first) <= 3 or says_a_step(first):
+        return None
+    if not all(is_route_free(c, lex, nw) for c in clauses[1:]):
+        return None
+    named = place_name(first, lex, lex.place_nouns)
+    return named if named and named != "start" else None
+
+
 def _fuller(
     read: tuple[str, ...] | None, typed: tuple[str, ...] | None
 ) -> tuple[str, ...] | None:
@@ -489,8 +518,8 @@ def naming_of(
             names.extend(found)
             continue
         body = lead_off(sentence, lex, nw)
-        if body and only_memory(body, nw):
-            memory = True
+        if body and (only_memory(body, nw) or _named_back(body, nw)):
+            memory = True  # "remember it"; "Store room. That's what we call this."
             continue
         if end == "?" and not any(s.cls == "VERB" for s in sentence):
             continue  # "What did I call the first room?": asked aloud, no order in it
@@ -502,6 +531,10 @@ def naming_of(
         if named and named != "start" and end != "?" and not onward and not is_known(named):
             bare.append(named)
             bare_shaped = _looks_named(body, nw)
+        elif names and end != "?" and not onward:
+            also = _other_name(body, lex, nw)  # "This is the galley. Scullery, if you like."
+            if also is not None and not is_known(also):
+                names.append(also)
     if not names and len(bare) == 1 and (memory or (bare_name_ok and bare_shaped)):
         names = bare  # "kids room. remember.", "My office." on arrival
     return Naming(tuple(dict.fromkeys(names))) if names else None
