@@ -15,6 +15,7 @@ from nlnav_cli.dialog.describe import describe_plan
 from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, pending_place
 from nlnav_cli.dialog.places import aliases
 from nlnav_cli.dialog.places.kb import KbNotice
+from nlnav_cli.dialog.places.restated import restated
 from nlnav_cli.dialog.places.taken_back import forget_here
 from nlnav_cli.dialog.places.typed_names import names_as_typed
 from nlnav_cli.dialog.readers.goings.going import (
@@ -159,6 +160,9 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
     if not queue:
         return _no_queue(session, line, text, parsed, base)
     queue = aliases.known_names(queue, kb, titles, aw)
+    queue, learnt = restated(queue, text, resolve)  # "to Tom's den, the study": one place
+    if learnt is not None:
+        _learn_name(session, *learnt, told)
     base["rcl"] = rcl_json(queue)
     missing = [str(c.arg) for c in queue if c.name == "go_to_location" and str(c.arg) not in kb]
     if missing:
@@ -227,6 +231,20 @@ def _renamed(session: Session, text: str, told: list[KbNotice]) -> tuple[bool, s
             )
         )
     return done, rest
+
+
+def _learn_name(session: Session, name: str, place: str, told: list[KbNotice]) -> None:
+    """Learn ``name`` for the known ``place`` (said as the same place), and say so."""
+    pose = session.kb.lookup(place)
+    if pose is None:
+        return
+    session.kb.save(name, pose)
+    told.append(
+        KbNotice(
+            "chat.renamed",
+            {"place": session.place_phrase(place), "name": session.place_phrase(name)},
+        )
+    )
 
 
 def _says_nothing_else(rest: str) -> bool:
