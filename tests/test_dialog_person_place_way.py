@@ -7,6 +7,7 @@ corpora."""
 from __future__ import annotations
 
 import pytest
+from graph_sessions import graph_session
 
 from nlnav_cli.dialog.readers.people.persons import described
 from nlnav_cli.dialog.session import Session
@@ -56,3 +57,15 @@ def test_naming_the_place_a_person_was_said_to_be_in_answers_the_question(
     named = office_chat.handle("ok so this is the print room")
     assert named.question is None, named.reply
     assert {"print room", "ravi"} <= set(office_chat.kb.names())
+
+
+def test_where_a_person_is_then_only_go_there_is_where_they_are() -> None:
+    """ "He's in the room where you started, go back there": no way, only where he is;
+    the robot goes there and remembers him there (directions, goings/there.py)."""
+    s = graph_session("house")
+    s.handle("leave the room")
+    s.handle("take this kite to my nephew Ravi")
+    reply = s.handle("Ravi is in the room where you started, go back there")
+    assert [tuple(c) for c in reply.rcl] == [("go_to_location", "start"), ("save_location", "ravi")]
+    assert "ravi" in s.kb.names()
+    s.close()

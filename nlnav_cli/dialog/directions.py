@@ -21,6 +21,7 @@ from nlnav_cli.dialog.places.typed_names import names_as_typed
 from nlnav_cli.dialog.readers.goings.going import (
     without_going_leads,
 )
+from nlnav_cli.dialog.readers.goings.there import only_going_there
 from nlnav_cli.dialog.readers.namings.named_first import with_names_kept
 from nlnav_cli.dialog.readers.namings.naming import naming_of, taken_back_of
 from nlnav_cli.dialog.readers.namings.renaming import renamed_in
@@ -91,6 +92,13 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         session.persons.add(asked_of.place)  # "Where is the dev?" "She's in the last room."
     person = person_asked(session)
     located = described(text, person, lex, words.persons, titles) if person else None
+    if (
+        person is not None
+        and located is not None
+        and located[1].strip()
+        and only_going_there(located[1], lex, words.going)
+    ):  # "Karim is in the room where you started, go back there": where he is, no way
+        return person_is_at(session, line, person, resolve(located[0]) or located[0], _empty_base())
     if located is not None and located[1].strip():
         # "He's in the back room. Up the hall, ...": the way there follows where he is. A
         # place said with a side or a count ("in the third room on the left") is a route

@@ -52,6 +52,12 @@ def going_back_there(
     return _last_named(syms, lex, gw)
 
 
+def only_going_there(text: str, lex: Lexicon, gw: GoingWords) -> bool:
+    """ "go back there", "could you head over there": the text only sends the robot to a
+    "there" said before it, and says no way."""
+    return _only_going_there(symbols_of(text, lex), gw)
+
+
 def _only_going_there(syms: list[Sym], gw: GoingWords) -> bool:
     """ "Go there.", "Can you go back there?", "head over there now please": a verb that
     sends, "there", and nothing else but fillers and courtesy."""
