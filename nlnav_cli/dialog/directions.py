@@ -8,6 +8,7 @@ about a place it does not know, asks before a queue it only partly understood, o
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import TYPE_CHECKING, Any
 
 from nlnav_cli.dialog import outcome
@@ -17,7 +18,8 @@ from nlnav_cli.dialog.places import aliases
 from nlnav_cli.dialog.places.kb import KbNotice
 from nlnav_cli.dialog.places.restated import restated
 from nlnav_cli.dialog.places.taken_back import forget_here
-from nlnav_cli.dialog.places.typed_names import names_as_typed
+from nlnav_cli.dialog.places.typed_names import as_typed, names_as_typed
+from nlnav_cli.dialog.readers.goings.bare import bare_going
 from nlnav_cli.dialog.readers.goings.going import (
     without_going_leads,
 )
@@ -165,6 +167,13 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         where = _answered(text, person)
         if where is not None and not is_thanks(text, lex, words.chat, words.naming):
             return person_is_at(session, line, person, where, base)
+    alone = None if queue or session.pending is not None or naming is not None else (
+        bare_going(text, lex, words.naming, lambda name: name in kb)  # said as it was saved
+    )
+    if alone is not None:  # "Conference room. Now.": go there, its verb left out
+        queue = (Command("go_to_location", resolve(alone) or as_typed(alone, line)),)
+        parsed = replace(parsed, understood=True, unknown=(), notes=())
+        base.update(rcl=rcl_json(queue), understood=True, unknown=())
     if not queue:
         return _no_queue(session, line, text, parsed, base)
     queue = aliases.known_names(queue, kb, titles, aw)

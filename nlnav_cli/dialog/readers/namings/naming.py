@@ -507,6 +507,7 @@ def naming_of(
     bare: list[str] = []
     memory = False
     bare_shaped = False
+    hurried = False  # "Conference room. Now.": the name is where to go next, not this place
     for (sentence, end), as_typed, named_as in zip(sentences, typed, as_named, strict=True):
         found = _names_in(sentence, lex, nw)
         if named_as != sentence:  # "the groom's room": no "room room"; "the kids' den"
@@ -518,6 +519,9 @@ def naming_of(
             names.extend(found)
             continue
         body = lead_off(sentence, lex, nw)
+        if sentence and all(s.text in nw.onward for s in sentence):
+            hurried = True
+            continue
         if body and (only_memory(body, nw) or _named_back(body, nw)):
             memory = True  # "remember it"; "Store room. That's what we call this."
             continue
@@ -535,6 +539,6 @@ def naming_of(
             also = _other_name(body, lex, nw)  # "This is the galley. Scullery, if you like."
             if also is not None and not is_known(also):
                 names.append(also)
-    if not names and len(bare) == 1 and (memory or (bare_name_ok and bare_shaped)):
+    if not names and len(bare) == 1 and (memory or (bare_name_ok and bare_shaped and not hurried)):
         names = bare  # "kids room. remember.", "My office." on arrival
     return Naming(tuple(dict.fromkeys(names))) if names else None
