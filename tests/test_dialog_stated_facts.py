@@ -66,3 +66,19 @@ def test_a_going_after_a_failed_way_to_a_person_does_not_place_them(house_chat: 
     assert failed.question == "Where should I go from here?"
     house_chat.handle("go back to the sewing room")
     assert "bartholomew" not in house_chat.kb.names()
+
+
+def test_a_request_said_after_a_fact_is_no_remark() -> None:
+    assert not is_remark(
+        "I've got a parcel for the attic, can you take it there?", LEX, W.naming, W.chat
+    )
+
+
+def test_a_fact_beside_the_way_is_not_asked_about(house_chat: Session) -> None:
+    house_chat.handle("take the glasses to Mrs Hale")
+    reply = house_chat.handle(
+        "She's in the back room: straight up the hall, turn right at the top, go round the"
+        " corner and it's the door on your left. You know, she used to be a baker."
+    )
+    assert reply.question is None
+    assert ("save_location", "hale") in rcl_pairs(reply)

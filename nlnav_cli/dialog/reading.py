@@ -151,7 +151,7 @@ def without_asides_and_ways(
     text before ``read_as_said`` (a line another reader read is not a way)."""
     lex, words, kb = load_lexicon(), session.words, session.kb
     trimmed = without_asides(
-        text, parsed, lex, words.naming, lambda s: parse(s, known_places=kb.names())
+        text, parsed, lex, words.naming, lambda s: parse(s, known_places=kb.names()), words.chat
     )
     if trimmed is not None:  # "Start of shift. Go up the corridor, ...": no "shift?"
         parsed, text = trimmed

@@ -16,7 +16,8 @@ from collections.abc import Callable
 
 from nlnav_cli.dialog.readers.shape.route_free import is_route_free, lead_off, says_a_step
 from nlnav_cli.dialog.readers.shape.sentences import clauses_of, symbols_of
-from nlnav_cli.dialog.wordsets import NamingWords
+from nlnav_cli.dialog.readers.talk.chat import states_a_fact
+from nlnav_cli.dialog.wordsets import ChatWords, NamingWords
 from nlnav_cli.language.parse_result import ParseResult
 from nlnav_cli.language.text.lexicon import Lexicon
 
@@ -30,21 +31,27 @@ def without_asides(
     lex: Lexicon,
     nw: NamingWords,
     reparse: Callable[[str], ParseResult],
+    cw: ChatWords | None = None,
 ) -> tuple[ParseResult, str] | None:
     """(the parse, the text) of the line without its step-free sentences that hold the
-    words it did not understand, or None when nothing is set aside."""
+    words it did not understand, or None when nothing is set aside. With ``cw``, a
+    sentence that only states a fact is step-free too, whatever verb it has ("she used
+    to be a baker": no "use" to take; chat.states_a_fact)."""
     if not parsed.rcl or not parsed.unknown:
         return None
     sentences = [s for s in _SENTENCES.split(text.strip()) if s.strip()]
     if len(sentences) < 2:
         return None
     unknown = {w for said in parsed.unknown for w in said.split()}
+    _states = _stating(lex, nw, cw) if cw is not None else (lambda sentence: False)
     kept: list[str] = []
     aside = False
     for sentence in sentences:
         syms = symbols_of(sentence, lex)
         holds_unknown = any(s.text in unknown for s in syms)
-        if holds_unknown and not says_a_step(lead_off(syms, lex, nw)):
+        if holds_unknown and (
+            not says_a_step(lead_off(syms, lex, nw)) or (cw is not None and _states(sentence))
+        ):
             aside = True
         else:
             kept.append(sentence)
@@ -57,6 +64,20 @@ def without_asides(
     if _places(again) != _places(parsed):
         return None  # a place said in the set-aside sentence is never dropped
     return again, rest
+
+
+def _stating(lex: Lexicon, nw: NamingWords, cw: ChatWords) -> Callable[[str], bool]:
+    """Whether a sentence only states facts: a clause with a subject and a verb and no
+    step, the others ("you know") saying nothing of a route either."""
+
+    def states(sentence: str) -> bool:
+        clauses = clauses_of(sentence, lex)
+        facts = [states_a_fact(c, lex, cw, nw) for c in clauses]
+        return any(facts) and all(
+            fact or is_route_free(c, lex, nw) for c, fact in zip(clauses, facts, strict=True)
+        )
+
+    return states
 
 
 def _places(parsed: ParseResult) -> list[tuple[str, str]]:

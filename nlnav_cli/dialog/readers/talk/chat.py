@@ -139,14 +139,22 @@ def states_a_fact(clause: list[Sym], lex: Lexicon, cw: ChatWords, nw: NamingWord
     whose only route words are verbs. It says how things are; an order leads with its
     verb, and a place said as where to go has no verb ("Pantry. Now.")."""
     body = lead_off(clause, lex, nw)
-    while body and body[0].cls == "FILL" and body[0].text not in cw.statement_heads:
+    while body and body[0].cls == "FILL" and not (
+        body[0].text in cw.statement_heads or body[0].text in nw.subjects
+    ):
         body = body[1:]  # "honestly the kettle broke": a filler before the subject
     if len(body) < 2 or body[0].text in cw.addressed:
         return False
     head = body[0]
     if not (
-        head.text in cw.statement_heads or (head.cls == "OTHER" and head.value in _SUBJECT_TAGS)
+        head.text in cw.statement_heads
+        or head.text in nw.subjects - cw.addressed  # "she used to be a baker"
+        or (head.cls == "OTHER" and head.value in _SUBJECT_TAGS)
     ):
         return False
     verbed = any(s.cls == "VERB" or (s.cls == "OTHER" and s.value in _VERB_TAGS) for s in body[1:])
-    return verbed and not says_a_step([s for s in body if s.cls != "VERB"])
+    asked = any(
+        b.cls == "VERB" and (a.text in nw.asks or a.text in cw.addressed)
+        for a, b in zip(body, body[1:], strict=False)
+    )  # "I've got a parcel, please take it there": an order said after the fact
+    return verbed and not asked and not says_a_step([s for s in body if s.cls != "VERB"])
