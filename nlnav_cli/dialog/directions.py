@@ -8,6 +8,7 @@ about a place it does not know, asks before a queue it only partly understood, o
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import TYPE_CHECKING, Any
 
 from nlnav_cli.dialog import outcome
@@ -15,10 +16,15 @@ from nlnav_cli.dialog.describe import describe_plan
 from nlnav_cli.dialog.pending import AwaitingConfirm, AwaitingPlace, pending_place
 from nlnav_cli.dialog.places import aliases
 from nlnav_cli.dialog.places.kb import KbNotice
+from nlnav_cli.dialog.places.restated import restated
 from nlnav_cli.dialog.places.taken_back import forget_here
+from nlnav_cli.dialog.places.typed_names import as_typed, names_as_typed
+from nlnav_cli.dialog.readers.goings.bare import bare_going
 from nlnav_cli.dialog.readers.goings.going import (
     without_going_leads,
 )
+from nlnav_cli.dialog.readers.goings.there import only_going_there
+from nlnav_cli.dialog.readers.namings.named_first import with_names_kept
 from nlnav_cli.dialog.readers.namings.naming import naming_of, taken_back_of
 from nlnav_cli.dialog.readers.namings.renaming import renamed_in
 from nlnav_cli.dialog.readers.people.owners import owner_after
@@ -34,7 +40,7 @@ from nlnav_cli.dialog.readers.people.persons import (
 from nlnav_cli.dialog.readers.shape.leads import without_first_lead
 from nlnav_cli.dialog.readers.shape.pauses import heard
 from nlnav_cli.dialog.readers.shape.route_free import is_route_free
-from nlnav_cli.dialog.readers.shape.sentences import clauses_of
+from nlnav_cli.dialog.readers.shape.sentences import clauses_of, symbols_of
 from nlnav_cli.dialog.readers.talk.chat import is_remark, is_thanks
 from nlnav_cli.dialog.reading import START, read_as_said, without_asides_and_ways
 from nlnav_cli.dialog.reply import Kind, Plan
@@ -88,6 +94,13 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         session.persons.add(asked_of.place)  # "Where is the dev?" "She's in the last room."
     person = person_asked(session)
     located = described(text, person, lex, words.persons, titles) if person else None
+    if (
+        person is not None
+        and located is not None
+        and located[1].strip()
+        and only_going_there(located[1], lex, words.going)
+    ):  # "Karim is in the room where you started, go back there": where he is, no way
+        return person_is_at(session, line, person, resolve(located[0]) or located[0], _empty_base())
     if located is not None and located[1].strip():
         # "He's in the back room. Up the hall, ...": the way there follows where he is. A
         # place said with a side or a count ("in the third room on the left") is a route
@@ -132,8 +145,9 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
             msg = say("chat.not_that_place", place=session.place_phrase(taken_back[0]))
             return Plan(session.reply(line, Kind.ANSWER, msg, **_empty_base()))
     as_read = parsed  # the parse of ``text`` itself, until a reader below rewrites it
-    parsed = read_as_said(session, text, parsed, naming, resolve, same)
+    parsed = with_names_kept(as_read, read_as_said(session, text, parsed, naming, resolve, same))
     parsed, text = without_asides_and_ways(session, text, parsed, as_read, naming, resolve, same)
+    parsed = names_as_typed(parsed, line, lambda name: resolve(name) is not None)
     queue = tuple(parsed.rcl)
     base = {
         "frames": frames_json(parsed),
@@ -153,9 +167,19 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         where = _answered(text, person)
         if where is not None and not is_thanks(text, lex, words.chat, words.naming):
             return person_is_at(session, line, person, where, base)
+    alone = None if queue or session.pending is not None or naming is not None else (
+        bare_going(text, lex, words.naming, lambda name: name in kb)  # said as it was saved
+    )
+    if alone is not None:  # "Conference room. Now.": go there, its verb left out
+        queue = (Command("go_to_location", resolve(alone) or as_typed(alone, line)),)
+        parsed = replace(parsed, understood=True, unknown=(), notes=())
+        base.update(rcl=rcl_json(queue), understood=True, unknown=())
     if not queue:
         return _no_queue(session, line, text, parsed, base)
     queue = aliases.known_names(queue, kb, titles, aw)
+    queue, learnt = restated(queue, text, resolve)  # "to Tom's den, the study": one place
+    if learnt is not None:
+        _learn_name(session, *learnt, told)
     base["rcl"] = rcl_json(queue)
     missing = [str(c.arg) for c in queue if c.name == "go_to_location" and str(c.arg) not in kb]
     if missing:
@@ -166,14 +190,19 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
             if str(named[0].arg) not in seen:
                 seen.append(str(named[0].arg))
                 session.persons.add(str(named[0].arg))
+        named_here = _saves_before(queue, missing[0])
+        if named_here:  # "This is my kitchen. Now to the dining room.": the kitchen is kept
+            return _save_then_ask(session, line, named_here, missing[0], parsed, base)
         return _ask_where(session, line, missing[0], parsed, base)
     queue = their_room(session, queue)
     place = pending_place(session.pending)
     gone = all(c.name == "go_to_location" for c in queue)
-    if place is not None and gone and place not in session.persons:
+    lost = isinstance(session.pending, AwaitingPlace) and session.pending.lost
+    if place is not None and gone and (place not in session.persons or lost):
         # "go to the den" while asked where the kitchen is: the person has moved on, and
         # the den is no answer (the kitchen is not saved there); the question is dropped.
-        # Asked where a person is, "she's in the lab" is gone to and answers it.
+        # Asked where a person is, "she's in the lab" is gone to and answers it, but not
+        # once the way to them failed: they were said to be where that way led.
         session.pending = None
         place = None
     queue = _with_saves(session, queue, place, titles, aw)
@@ -221,6 +250,20 @@ def _renamed(session: Session, text: str, told: list[KbNotice]) -> tuple[bool, s
     return done, rest
 
 
+def _learn_name(session: Session, name: str, place: str, told: list[KbNotice]) -> None:
+    """Learn ``name`` for the known ``place`` (said as the same place), and say so."""
+    pose = session.kb.lookup(place)
+    if pose is None:
+        return
+    session.kb.save(name, pose)
+    told.append(
+        KbNotice(
+            "chat.renamed",
+            {"place": session.place_phrase(place), "name": session.place_phrase(name)},
+        )
+    )
+
+
 def _says_nothing_else(rest: str) -> bool:
     """The rest of a renaming line holds no route ("Actually, I've changed my mind.")."""
     lex, nw = load_lexicon(), default_words().naming
@@ -235,7 +278,22 @@ def _answered(text: str, asked: str) -> str | None:
         return None
     if not all(ch.isalnum() or ch in " '-." for ch in where):
         return None
+    if not _ends_as_a_name(where):
+        return None  # "ngl ur pretty based": a remark, not where the place is
     return _said_once(where)
+
+
+_NOT_A_NAME_END = frozenset({"VERB", "AUX", "ADV"})
+
+
+def _ends_as_a_name(where: str) -> bool:
+    """A name of more than one word ends in what it names, not in a verb or an adverb
+    (read as a place is: "the ..."); one word alone is left to the reading that found it."""
+    if len(where.split()) < 2:
+        return True
+    syms = symbols_of(f"the {where}", load_lexicon())
+    last = syms[-1] if syms else None
+    return last is None or not (last.cls == "OTHER" and last.value in _NOT_A_NAME_END)
 
 
 _ARTICLES = frozenset({"the", "a", "an"})
@@ -265,8 +323,10 @@ def _no_queue(session: Session, line: str, text: str, parsed: Any, base: dict[st
     words = session.words
     if parsed.courtesy or is_thanks(text, load_lexicon(), words.chat, words.naming):
         return Plan(session.reply(line, Kind.ANSWER, say("chat.courtesy"), **base))
-    if session.pending is None and is_remark(text, load_lexicon(), words.naming):
-        # "Have you found it? Never mind.": nothing to ask about, and no question waiting
+    if not isinstance(session.pending, AwaitingConfirm) and is_remark(
+        text, load_lexicon(), words.naming, words.chat
+    ):  # "Have you found it? Never mind.": nothing to ask about; a question waiting about
+        # a place stays open for the next line (the remark does not answer it)
         return Plan(session.reply(line, Kind.ANSWER, say("chat.small_talk"), **base))
     said = outcome.not_understood(session, parsed)
     return Plan(session.reply(line, Kind.DIRECTIONS, **said, **base))
@@ -282,6 +342,35 @@ def _ask_where(session: Session, line: str, place: str, parsed: Any, base: dict[
     q = say("chat.ask_how")
     msg = f"{say('chat.unknown_place', place=session.place_phrase(place))} {q}"
     return Plan(session.reply(line, Kind.DIRECTIONS, msg, question=q, **base))
+
+
+def _saves_before(queue: tuple[Command, ...], missing: str) -> tuple[Command, ...]:
+    """The names the line gives the place here before it sends the robot to a place it
+    does not know: said first, they name where the robot stands now."""
+    first = next(
+        k for k, c in enumerate(queue) if c.name == "go_to_location" and str(c.arg) == missing
+    )
+    before = queue[:first]
+    if not before or any(c.name != "save_location" for c in before):
+        return ()
+    return before
+
+
+def _save_then_ask(
+    session: Session,
+    line: str,
+    saves: tuple[Command, ...],
+    place: str,
+    parsed: Any,
+    base: dict[str, Any],
+) -> Plan:
+    """Save the names said for the place here, then ask about the unknown place: a name
+    the person taught is never lost to a question (outcome.after_run asks it)."""
+    if place in parsed.persons:
+        session.persons.add(place)
+    base["rcl"] = rcl_json(saves)
+    plan = describe_plan(saves, session.words)
+    return drive_plan(session, line, saves, place, plan=plan, **base)
 
 
 def _with_saves(
@@ -300,8 +389,10 @@ def _with_saves(
     elif place is not None and place not in saves and aliases.same_place(place, saves, titles, aw):
         queue = (*queue, Command("save_location", place))  # "the front entrance": "entrance"
     for saved in [str(c.arg) for c in queue if c.name == "save_location"]:
-        for who in session.found_at.pop(saved, ()):  # "Miguel is in the kitchen": there too
-            queue = (*queue, Command("save_location", who))
+        said = aliases.name_words(saved, titles, aw)
+        for where in [w for w in session.found_at if aliases.name_words(w, titles, aw) == said]:
+            for who in session.found_at.pop(where):  # "Miguel is in the kitchen": there too
+                queue = (*queue, Command("save_location", who))
     return queue
 
 
