@@ -35,3 +35,8 @@ def test_a_door_at_the_corner_is_still_passed() -> None:
 def test_a_door_described_named_and_gone_into_is_where_the_name_goes() -> None:
     text = "Drive along. Soon there is a door on your left. That is the pantry, go in there."
     assert rcl_of(text) == [["count_doors_left", 1], ["save_location", "pantry"]]
+
+
+def test_a_turn_into_a_door_said_with_one_is_the_way_in() -> None:
+    text = "Door on your left, the second one. Turn left and go in."
+    assert rcl_of(text) == [["count_left", 2]]

@@ -540,7 +540,13 @@ def _names_an_opening(chosen: Frame | None, side: str) -> bool:
     left, turn left" has a verb: two turns."""
     if chosen is None or chosen.action != "count" or chosen.direction != side:
         return False
-    return chosen.bare and chosen.kind in ("door", "wide", "opening")
+    said = chosen.kind in ("door", "wide", "opening")
+    named = bool(_OPENING_NOUNS & set(chosen.words))  # "door on your right, the first one"
+    said = said or chosen.kind is None and named
+    return chosen.bare and said
+
+
+_OPENING_NOUNS = frozenset({"door", "doorway", "opening", "gap", "entrance", "archway"})
 
 
 def _may_turn_in_place(route: _Route) -> bool:
