@@ -172,3 +172,20 @@ def test_a_thing_handed_to_a_person_named_before_it(line: str, person: str) -> N
     assert [tuple(c) for c in reply.rcl] == [("go_to_location", person)]
     assert reply.question == f"Where is {person.title()}?"
     s.close()
+
+
+@pytest.mark.parametrize(
+    "line",
+    [
+        "I've got a hamper for the pantry, can you take it there?",
+        "got a crate for the pantry can u take it",
+    ],
+)
+def test_a_thing_got_for_a_place_then_an_order_is_an_errand(line: str) -> None:
+    """ "I've got a hamper for the pantry, can you take it there?": the errand is all
+    before the order; the pantry is asked about, so the way given then teaches it."""
+    s = graph_session()
+    reply = s.handle(line)
+    assert [tuple(c) for c in reply.rcl] == [("go_to_location", "pantry")]
+    assert reply.question == "Can you tell me how to get there?"
+    s.close()

@@ -167,9 +167,9 @@ def _read(session: Session, line: str, text: str, told: list[KbNotice]) -> Plan:
         where = _answered(text, person)
         if where is not None and not is_thanks(text, lex, words.chat, words.naming):
             return person_is_at(session, line, person, where, base)
-    alone = None if queue or session.pending is not None or naming is not None else (
-        bare_going(text, lex, words.naming, lambda name: name in kb)  # said as it was saved
-    )
+    alone = None
+    if not queue and session.pending is None and naming is None:  # a known name as saved
+        alone = bare_going(text, lex, words.naming, lambda name: name in kb)
     if alone is not None:  # "Conference room. Now.": go there, its verb left out
         queue = (Command("go_to_location", resolve(alone) or as_typed(alone, line)),)
         parsed = replace(parsed, understood=True, unknown=(), notes=())

@@ -38,6 +38,8 @@ def errand_line(text: str, lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> st
         if target == _SAID_BEFORE or _handed(clause, lex, ew, nw):
             back = True
             continue  # "can you take it to her", "give him this": the person named here
+        if found is not None and _carried_there(clause, lex, ew, nw):
+            continue  # "a hamper for the pantry, can you take it there?": the same errand
         person = _person_sought(clause, after, lex, ew, nw, cased, going)
         going = found is None and _only_going(clause, ew, nw)
         if target is not None and found is None:
@@ -84,8 +86,11 @@ def _handed_to(
     whose = said[j : j + 1] != [] and said[j] in _WHOSE
     j += 1 if whose else 0
     start = j
-    while j < len(clause) and j - start < 2 and clause[j].cls == "OTHER" and (
-        clause[j].value in _NAME_TAGS and said[j] not in ew.pronouns
+    while (
+        j < len(clause)
+        and j - start < 2
+        and clause[j].cls == "OTHER"
+        and (clause[j].value in _NAME_TAGS and said[j] not in ew.pronouns)
     ):
         j += 1
     if j == start or j >= len(clause) or said[j] not in ew.carry_words | nw.pointers:
@@ -195,6 +200,9 @@ def _target(
     if k >= len(said):
         return None
     k = _past_polite_frame(clause, k, lex, ew)  # "might I trouble you to take this ..."
+    if said[k : k + 2] in (["have", "got"], ["has", "got"]):
+        k += 1  # "I've got a parcel for Tom": what is carried, as "got another one for Tom"
+    clause, said = _before_order(clause, k, nw)  # "..., can you take it there?": the order
     to = next((j for j in range(k + 1, len(said)) if said[j] in ew.markers), None)
     if to is None:  # "bring this 2 dev": "to" as texted, only where no "to" is said
         to = next((j for j in range(k + 1, len(said)) if said[j] in ew.texted_markers), None)
@@ -227,6 +235,35 @@ def _target(
     if name is None or name == "start":
         return None
     return " ".join(cased.get(s.text, s.text) for s in rest)  # "Tom" as said: a person
+
+
+_IT = frozenset({"it", "this", "that", "them", "these", "those", "there"})
+
+
+def _carried_there(clause: list[Sym], lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> bool:
+    """ "can you take it there", "bring them please": a carrying verb and what points
+    back at the thing and the place just said, nothing else."""
+    said = [s.text for s in clause]
+    k = 0
+    while k < len(said) and (said[k] in nw.lead or said[k] in nw.asks):
+        k += 1
+    if k >= len(said) or not (said[k] in lex.errand_verbs or said[k] in ew.carry_verbs):
+        return False
+    rest = said[k + 1 :]
+    return bool(rest) and all(
+        w in _IT or w in lex.courtesy_words or w in ew.said_after for w in rest
+    )
+
+
+def _before_order(clause: list[Sym], k: int, nw: NamingWords) -> tuple[list[Sym], list[str]]:
+    """The clause up to an order said after the thing and its person or place ("a
+    bouquet for reception, please take it there": "please take" is the order, the
+    errand is all before it)."""
+    for j in range(k + 1, len(clause) - 1):
+        if clause[j].text in nw.asks and clause[j + 1].cls == "VERB":
+            clause = clause[:j]
+            break
+    return clause, [s.text for s in clause]
 
 
 _FRAME_MAX = 6  # "would you be so kind as to", "might I trouble you to"

@@ -74,7 +74,6 @@ def typed_symbols_of(text: str, lex: Lexicon) -> list[Sym]:
     return syms
 
 
-
 _TYPED = re.compile(r"[^\W_]+(?:'[^\W_]+)*")
 
 

@@ -139,8 +139,10 @@ def states_a_fact(clause: list[Sym], lex: Lexicon, cw: ChatWords, nw: NamingWord
     whose only route words are verbs. It says how things are; an order leads with its
     verb, and a place said as where to go has no verb ("Pantry. Now.")."""
     body = lead_off(clause, lex, nw)
-    while body and body[0].cls == "FILL" and not (
-        body[0].text in cw.statement_heads or body[0].text in nw.subjects
+    while (
+        body
+        and body[0].cls == "FILL"
+        and not (body[0].text in cw.statement_heads or body[0].text in nw.subjects)
     ):
         body = body[1:]  # "honestly the kettle broke": a filler before the subject
     if len(body) < 2 or body[0].text in cw.addressed:
