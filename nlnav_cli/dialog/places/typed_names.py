@@ -20,6 +20,7 @@ from nlnav_cli.language.parse_result import ParseResult
 from nlnav_cli.language.text.lexicon import load_lexicon
 from nlnav_cli.language.text.nlp import real_words, stop_words
 from nlnav_cli.language.text.normalize import normalize
+from nlnav_cli.language.text.typos import osa_distance
 from nlnav_cli.rcl import Command
 
 _ARTICLES = frozenset({"the", "a", "an"})
@@ -52,9 +53,10 @@ def as_typed(name: str, line: str) -> str:
     if not want:
         return name
     words = _typed_words(line)
+    ends = [k for k, w in enumerate(words) if _may_end(w, want[-1])]  # few: cheap to try
     best: str | None = None
     for n in range(1, min(_MAX_SPAN, len(words)) + 1):
-        for k in range(len(words) - n + 1):
+        for k in (e - n + 1 for e in ends if e - n + 1 >= 0):
             span = words[k : k + n]
             if span[0] in _ARTICLES:
                 continue
@@ -66,6 +68,16 @@ def as_typed(name: str, line: str) -> str:
     if best is None or best == name.lower():
         return name
     return best
+
+
+def _may_end(typed: str, last: str) -> bool:
+    """A typed word the parser may hear as a name's last word: the same word, a slip
+    away ("den" heard "then"), or its last piece after a hyphen or an owner's "'s"."""
+    piece = typed.split("-")[-1].removesuffix("'s").strip("'")
+    return osa_distance(piece, last, _SLIP) <= _SLIP
+
+
+_SLIP = 2
 
 
 def same_heard(name: str, known: list[str]) -> str | None:
