@@ -70,16 +70,11 @@ _DRIVES |= {"exit_room", "cross_junction"}
 _OTHER = {"left": "right", "right": "left"}
 _INTO_IT = frozenset({"go", "through", "in", "inside", "it", "there", "on", "and", "then"})
 _LANDMARKS = frozenset({"junction", "end", "near_end", "bend"})  # pending drives to a place
+_NEGATIONS = frozenset({"not", "never", "dont"})  # "take the second left, not the first"
+_REFUSED = _NEGATIONS | {"no", "without", "need", "any"}  # "no need to enter any room"
 _CORNERS = frozenset({"turn", "turning", "corner", "bend", "curve"})  # the turn just taken
-_DOORISH = frozenset({"door", "doors", "doorway", "room", "opening", "entrance", "gap", "one"})
-
-
-def _the_corner_itself(f: Frame) -> bool:
-    """ "after the turn": the corner passed, not a door at it ("skip the door at the corner")."""
-    said = set(f.words)
-    return f.direction is None and bool(_CORNERS & said) and not _DOORISH & said
-_NEGATIONS = frozenset({"not", "never", "dont"})
-_REFUSED = _NEGATIONS | {"no", "without", "need", "any"}  # "take the second left, not the first"
+_OPENING_NOUNS = frozenset({"door", "doorway", "opening", "gap", "entrance", "archway"})
+_DOORISH = _OPENING_NOUNS | {"doors", "room", "one"}
 _EXIT_DEPTH_M = 3.0  # a distance said with leaving a room, up to this, is the way to its door
 
 
@@ -243,17 +238,16 @@ class _Route:
         return self.out[-1].name.startswith(turns)
 
     def last_done(self) -> str | None:
-        done = [c.name for c in self.out if c.name != "save_location"]  # a name is no move
+        """The last command that moves: a name saved is no move."""
+        done = [c.name for c in self.out if c.name != "save_location"]
         return done[-1] if done else None
 
     def just_rounded(self) -> bool:
         """The last step went round the end of a hallway or its bend."""
-        done = [c.name for c in self.out if c.name != "save_location"]
-        return self.pending is None and bool(done) and done[-1] in ("down_hall_turn", "round_bend")
+        return self.pending is None and self.last_done() in ("down_hall_turn", "round_bend")
 
     def just_entered(self) -> bool:
-        done = [c.name for c in self.out if c.name != "save_location"]  # a name is no move
-        last = done[-1] if done else None
+        last = self.last_done()
         return (last in _AFTER_ENTERING or last == "cross_junction") and self.pending is None
 
 
@@ -546,7 +540,10 @@ def _names_an_opening(chosen: Frame | None, side: str) -> bool:
     return chosen.bare and said
 
 
-_OPENING_NOUNS = frozenset({"door", "doorway", "opening", "gap", "entrance", "archway"})
+def _the_corner_itself(f: Frame) -> bool:
+    """ "after the turn": the corner passed, not a door at it ("skip the door at the corner")."""
+    said = set(f.words)
+    return f.direction is None and bool(_CORNERS & said) and not _DOORISH & said
 
 
 def _may_turn_in_place(route: _Route) -> bool:

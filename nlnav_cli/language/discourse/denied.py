@@ -13,9 +13,9 @@ from __future__ import annotations
 from dataclasses import replace
 
 from nlnav_cli.language.clauses.frame import Frame
+from nlnav_cli.language.discourse.corrections import NEGATIONS
 
 _RELATIVE = frozenset({"that", "which", "who", "whose"})
-_NEGATIONS = frozenset({"not", "never", "dont"})
 _VERDICT_REACH = 2  # the relative clause and the verdict after it
 
 
@@ -24,7 +24,7 @@ def denied_across_a_relative(frames: list[Frame], where: list[tuple[int, str]]) 
     its side (or none) in the same sentence, becomes that door passed."""
     out = list(frames)
     for k, f in enumerate(out):
-        if f.action != "count" or not f.bare or f.direction is None or _NEGATIONS & set(f.words):
+        if f.action != "count" or not f.bare or f.direction is None or NEGATIONS & set(f.words):
             continue
         after = out[k + 1 : k + 1 + _VERDICT_REACH]
         relative = _relative_in(f.words[1:]) or bool(after) and _relative_in(after[0].words[:2])
@@ -36,7 +36,7 @@ def denied_across_a_relative(frames: list[Frame], where: list[tuple[int, str]]) 
             said = g.action in ("note", "skip") or g.action == "move" and g.distance_m is None
             if not said or g.direction not in (None, f.direction):  # "comes before it" drives
                 break
-            if _NEGATIONS & set(g.words):
+            if NEGATIONS & set(g.words):
                 out[k] = replace(f, action="skip")
                 out[j] = replace(g, action="note")
                 break
