@@ -46,6 +46,7 @@ SPEC: dict[str, str | None] = {
 }
 
 SIDES = ("left", "right")
+PLACE_COMMANDS = frozenset({"go_to_location", "save_location"})  # the commands naming a place
 
 
 class RclError(ValueError):

@@ -21,7 +21,7 @@ from nlnav_cli.language.text.lexicon import load_lexicon
 from nlnav_cli.language.text.nlp import real_words, stop_words
 from nlnav_cli.language.text.normalize import normalize
 from nlnav_cli.language.text.typos import osa_distance
-from nlnav_cli.rcl import Command
+from nlnav_cli.rcl import PLACE_COMMANDS, Command
 
 _ARTICLES = frozenset({"the", "a", "an"})
 # A typed word: letters and digits, with hyphens and apostrophes inside ("o'brien's")
@@ -91,21 +91,19 @@ def same_heard(name: str, known: list[str]) -> str | None:
     return hits[0] if len(hits) == 1 else None
 
 
-_NAMED = frozenset({"save_location", "go_to_location"})
-
-
 def names_as_typed(parsed: ParseResult, line: str, is_known: Callable[[str], bool]) -> ParseResult:
     """``parsed`` with each new name it saves or goes to (and each person it names) as
     the person typed it in ``line``; a known name is left to resolve as it is."""
     said: dict[str, str] = {}
     for c in parsed.rcl:
         arg = str(c.arg)
-        if c.name in _NAMED and arg not in said and not is_known(arg):
+        if c.name in PLACE_COMMANDS and arg not in said and not is_known(arg):
             said[arg] = as_typed(arg, line)
     if all(k == v for k, v in said.items()):
         return parsed
     rcl = tuple(
-        Command(c.name, said.get(str(c.arg), c.arg)) if c.name in _NAMED else c for c in parsed.rcl
+        Command(c.name, said.get(str(c.arg), c.arg)) if c.name in PLACE_COMMANDS else c
+        for c in parsed.rcl
     )
     persons = tuple(said.get(p, p) for p in parsed.persons)
     return replace(parsed, rcl=rcl, persons=persons)

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from nlnav_cli.rcl import Command
+from nlnav_cli.rcl import PLACE_COMMANDS, Command
 
-PLACE_COMMANDS = frozenset({"go_to_location", "save_location"})
+__all__ = ["PLACE_COMMANDS", "places_gone_to", "places_said", "places_saved"]
 
 
 def places_gone_to(rcl: Iterable[Command]) -> list[str]:
