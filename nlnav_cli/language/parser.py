@@ -52,7 +52,7 @@ def parse(
 
 
 def _parse_text(text: str, lex: Lexicon, known: frozenset[str]) -> ParseResult:
-    norm = normalize(text, lex, stop_words(), real_words())
+    norm = normalize(text, lex, stop_words(), real_words(), names_taught(known, lex))
     return parse_tokens(text, analyse(norm.words), lex, known, norm.truncated)
 
 
@@ -75,7 +75,7 @@ def parse_many(
     raw = [t if isinstance(t, str) else str(t) for t in texts]
     twice = [route_versions(t, lex.summary_marks, lex.end_marks) is not None for t in raw]
     norms = [
-        None if two else normalize(t, lex, stop_words(), real_words())
+        None if two else normalize(t, lex, stop_words(), real_words(), names_taught(known, lex))
         for t, two in zip(raw, twice, strict=True)
     ]
     nlp = get_nlp()
@@ -104,3 +104,10 @@ def parse_tokens(
     syms = drop_guards(all_syms, lex)
     read = read_blocks(syms, toks, lex, known)
     return whole_route(text, toks, all_syms, read, lex, known, truncated)
+
+
+def names_taught(known: frozenset[str], lex: Lexicon) -> frozenset[str]:
+    """The words of the places the person taught that the lexicon has no meaning for:
+    kept as typed, so "the groom's room" is not read as "the room room"."""
+    words = {w for name in known for w in name.replace("'s", "").split()}
+    return frozenset(w for w in words if len(w) > 2 and not lex.known_word(w))

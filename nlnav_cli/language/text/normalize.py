@@ -71,7 +71,11 @@ class Normalized:
 
 
 def normalize(
-    text: str, lex: Lexicon, stop_words: frozenset[str], real_words: frozenset[str] = frozenset()
+    text: str,
+    lex: Lexicon,
+    stop_words: frozenset[str],
+    real_words: frozenset[str] = frozenset(),
+    protected: frozenset[str] = frozenset(),
 ) -> Normalized:
     truncated = len(text) > lex.max_chars
     text = clean_characters(symbols_to_words(text[: lex.max_chars], lex.symbol_words))
@@ -98,7 +102,7 @@ def normalize(
     words = demonstratives(words, lex)
     words = titles(words, lex)
     words = verbs_as_nouns(apply_rewrites(words, lex.rewrites), lex)
-    fixed, corrections = spelled(words, lex, stop_words, real_words)
+    fixed, corrections = spelled(words, lex, stop_words, real_words, protected)
     words = no_before_a_noun(no_before_a_verb(your_side(tag_questions(fixed)), lex), lex)
     words = no_door_said_apart(words, lex)
     words = open_as_a_noun(words, lex, stop_words)

@@ -18,12 +18,21 @@ _BEFORE_ONE = DETERMINERS | {"this", "that", "next", "last", "other", "each", "o
 
 
 def spelled(
-    words: list[str], lex: Lexicon, stop_words: frozenset[str], real_words: frozenset[str]
+    words: list[str],
+    lex: Lexicon,
+    stop_words: frozenset[str],
+    real_words: frozenset[str],
+    protected: frozenset[str] = frozenset(),
 ) -> tuple[list[str], list[tuple[str, str]]]:
-    """The words spelt as the lexicon knows them, and each (typed, read) change made."""
+    """The words spelt as the lexicon knows them, and each (typed, read) change made. A
+    word of a name the person taught (``protected``: "the groom's room", "the den") is
+    theirs, never corrected."""
     corrections: list[tuple[str, str]] = []
     fixed: list[str] = []
     for k, w in enumerate(words):
+        if w in protected:
+            fixed.append(w)
+            continue
         new = lex.abbreviations.get(w)
         if new is None and w in lex.dialect_ones and _takes_one(fixed[-1:], words[k + 1 :], lex):
             new = lex.dialect_ones[w]  # "the third een", "een o them"; "go een" is "in"
