@@ -94,7 +94,7 @@ def sound_alike(before: str, word: str, after: list[str], lex: Lexicon) -> str:
     return word
 
 
-def slot_typo(before: str, word: str, after: list[str], lex: Lexicon) -> str:
+def slot_typo(before: str, word: str, after: list[str], lex: Lexicon, before2: str = "") -> str:
     """A real word one slip from a side or an ordinal, where only that can stand: "turn
     tight", "on your lefty", "the forth one". Anywhere else ("a tight turn", "go forth")
     the word is left as it is."""
@@ -104,7 +104,9 @@ def slot_typo(before: str, word: str, after: list[str], lex: Lexicon) -> str:
         return word
     nxt = after[0] if after else ""
     for slot in lex.typo_slots:
-        if before in slot["before"] and (nxt in slot["after"] or not nxt or not nxt.isalpha()):
+        after_the = before == "the" and before2 in slot.get("before_the", ())  # "on the tight"
+        opens = before in slot["before"] or after_the
+        if opens and (nxt in slot["after"] or not nxt or not nxt.isalpha()):
             hits = [t for t in slot["targets"] if osa_distance(word, t, 1) == 1]
             if len(hits) == 1:
                 return hits[0]

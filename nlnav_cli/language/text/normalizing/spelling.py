@@ -45,7 +45,8 @@ def spelled(
             if new == w:
                 new = correct_word(w, lex, stop_words, real_words)
             if new == w:
-                new = slot_typo(fixed[-1] if fixed else "", w, words[k + 1 : k + 2], lex)
+                two_back = fixed[-2] if len(fixed) > 1 else ""
+                new = slot_typo(fixed[-1] if fixed else "", w, words[k + 1 : k + 2], lex, two_back)
             run = _run_together(w, lex, stop_words, real_words) if new == w else None
             if run is not None:  # "goupthehall": words typed without their spaces
                 new = " ".join(lex.contractions.get(p, p) for p in run)
