@@ -13,7 +13,7 @@ from __future__ import annotations
 from nlnav_cli.language.clauses.blocks import Sym
 from nlnav_cli.language.discourse.asides import SENTENCE_JOINS
 
-_MAX_HEADING = 3  # words: "Step 3", "Final approach", "Exit the room" is a step
+_MAX_HEADING = 3  # words: "Step 3", "Final approach"; longer is a sentence before a colon
 # a side, an opening, a way, or a place along the hall ("Corner one: turn right") said
 _CONTENT = frozenset({"SIDE", "ENTR", "DIR", "BEND", "JUNC", "END"})
 

@@ -55,14 +55,26 @@ def errand_line(text: str, lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> st
     return f"take this to {found}" if found else None
 
 
+def _past_leads(said: list[str], nw: NamingWords) -> int:
+    """Where a clause's own words start, after its lead-ins and asking words ("ok so
+    could you ...")."""
+    k = 0
+    while k < len(said) and (said[k] in nw.lead or said[k] in nw.asks):
+        k += 1
+    return k
+
+
+def _carries(word: str, lex: Lexicon, ew: ErrandWords) -> bool:
+    """An errand's verb: bring, take, carry, deliver ..."""
+    return word in lex.errand_verbs or word in ew.carry_verbs
+
+
 def _handed(clause: list[Sym], lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> bool:
     """ "give him this pear", "bring her the flowers": a thing handed to a person said
     with a pronoun; the person is the one the line names, and nothing in it is a step."""
     said = [s.text for s in clause]
-    k = 0
-    while k < len(said) and (said[k] in nw.lead or said[k] in nw.asks):
-        k += 1
-    handing = said[k : k + 1] and (said[k] in lex.errand_verbs or said[k] in ew.carry_verbs)
+    k = _past_leads(said, nw)
+    handing = said[k : k + 1] and _carries(said[k], lex, ew)
     return bool(handing) and said[k + 1 : k + 2] != [] and said[k + 1] in ew.pronouns
 
 
@@ -77,10 +89,8 @@ def _handed_to(
     by name before it (the verb, the person, then what is carried); the person, as said,
     when nothing after the thing is a step, else None."""
     said = [s.text for s in clause]
-    k = 0
-    while k < len(said) and (said[k] in nw.lead or said[k] in nw.asks):
-        k += 1
-    if not said[k : k + 1] or not (said[k] in lex.errand_verbs or said[k] in ew.carry_verbs):
+    k = _past_leads(said, nw)
+    if not said[k : k + 1] or not _carries(said[k], lex, ew):
         return None
     j = k + 1
     whose = said[j : j + 1] != [] and said[j] in _WHOSE
@@ -114,9 +124,7 @@ def _person_sought(
     one: the name needs whose and who they are before it (``_person_named``). ``going``:
     the clause before was only the going ("go, and see ...")."""
     said = [s.text for s in clause]
-    k = 0
-    while k < len(said) and (said[k] in nw.lead or said[k] in nw.asks):
-        k += 1
+    k = _past_leads(said, nw)
     if not going and (said[k : k + 1] == [] or said[k] not in ew.go_verbs):
         return None
     j = k if going else k + 1
@@ -216,7 +224,7 @@ def _target(
         return _SAID_BEFORE if said[k] in said_to else None
     named = any(_capital(w, cased) or w in lex.person_words for w in said[to + 1 :])
     thing = clause[k].cls == "OTHER" and said[to] == "for" and named
-    verb = said[k] in lex.errand_verbs or said[k] in ew.carry_verbs
+    verb = _carries(said[k], lex, ew)
     if not (verb or said[k] in ew.carry_words or thing):
         return None  # "parcel for Priya": a thing for someone named
     if said[to + 1] in nw.phrase_words:
@@ -244,10 +252,8 @@ def _carried_there(clause: list[Sym], lex: Lexicon, ew: ErrandWords, nw: NamingW
     """ "can you take it there", "bring them please": a carrying verb and what points
     back at the thing and the place just said, nothing else."""
     said = [s.text for s in clause]
-    k = 0
-    while k < len(said) and (said[k] in nw.lead or said[k] in nw.asks):
-        k += 1
-    if k >= len(said) or not (said[k] in lex.errand_verbs or said[k] in ew.carry_verbs):
+    k = _past_leads(said, nw)
+    if k >= len(said) or not _carries(said[k], lex, ew):
         return False
     rest = said[k + 1 :]
     return bool(rest) and all(
@@ -275,7 +281,7 @@ def _past_polite_frame(clause: list[Sym], k: int, lex: Lexicon, ew: ErrandWords)
     in "to" or "as to" right before the verb; else ``k``."""
     said = [s.text for s in clause]
     for j in range(k + 2, min(len(said), k + _FRAME_MAX + 2)):
-        if said[j] in lex.errand_verbs or said[j] in ew.carry_verbs:
+        if _carries(said[j], lex, ew):
             framed = said[j - 1] == "to" and all(
                 s.cls in ("OTHER", "FILL", "CTX") for s in clause[k : j - 1]
             )
@@ -306,9 +312,7 @@ def visit_line(text: str, lex: Lexicon, ew: ErrandWords, nw: NamingWords) -> str
     going = False  # "go, and inspect the boiler room": the verb in the next clause
     for clause in clauses_of(text, lex):
         said = [s.text for s in clause]
-        k = 0
-        while k < len(said) and (said[k] in nw.lead or said[k] in nw.asks):
-            k += 1
+        k = _past_leads(said, nw)
         k = _past_wish(clause, k, ew)  # "Lily wants you to go and find ..."
         if said[k:] in ([w] for w in ew.go_verbs):
             going = True
