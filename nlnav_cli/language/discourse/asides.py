@@ -150,11 +150,22 @@ def unplaced_words(
         names_a_door = nxt[:1] == ["ENTR"] or nxt == ["OTHER", "ENTR"]
         if s.cls == "OTHER" and names_a_door:
             continue  # "not the kitchen door at the corner": which door, by its room's name
-        if s.cls == "ENTR" and not {t.cls for t in block} & _STEERS:
+        if s.cls == "ENTR" and not _steering(block):
             continue  # "either door, doesn't matter", "(the south door)": a door described
         if s.cls in _PLACEABLE or (s.cls == "OTHER" and toks[s.index].pos in CONTENT_POS):
             out.append(s.text)
     return out
+
+
+def _steering(block: list[Sym]) -> set[str]:
+    """The classes in a block that steer; how many doors there are ("either of the two
+    doors would do", "both doors") only describes them."""
+    doors_counted = {
+        j
+        for j, t in enumerate(block[:-1])
+        if t.cls == "CARD" and block[j + 1].cls == "ENTR" and block[j + 1].plural
+    }
+    return {t.cls for j, t in enumerate(block) if j not in doors_counted} & _STEERS
 
 
 def is_narration(block: list[Sym], lex: Lexicon) -> bool:

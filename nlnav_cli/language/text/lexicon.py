@@ -123,6 +123,7 @@ class Lexicon:
     noun_forms: dict[str, str] = field(default_factory=dict)  # "to the cross": crossing
     watch_words: frozenset[str] = frozenset()  # "look at the right side": where to look
     hesitations: frozenset[str] = frozenset()  # "eh no sorry, left": sounds before a fix
+    owner_before: frozenset[str] = frozenset()  # "on its right": "its" is "the", no "it is"
 
     def known_word(self, word: str) -> bool:
         """True when the word already has a meaning here (never typo-correct it)."""
@@ -250,6 +251,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         noun_forms=_entries(raw, "noun_forms"),
         watch_words=frozenset(raw.get("watch_words", ())),
         hesitations=frozenset(raw.get("hesitations", ())),
+        owner_before=frozenset(raw.get("owner_before", ())),
         sound_alikes=_entries(raw, "sound_alikes"),
         r_less_endings={k: tuple(v) for k, v in _entries(raw, "r_less_endings").items()},
         reduced_clusters={k: tuple(v) for k, v in _entries(raw, "reduced_clusters").items()},

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from nlnav_cli.language.text.clock import clock_positions
 from nlnav_cli.language.text.lexicon import Lexicon
 from nlnav_cli.language.text.normalizing.brackets import sides_in_brackets
+from nlnav_cli.language.text.normalizing.layout import boxes_and_cells, list_marks
 from nlnav_cli.language.text.normalizing.negation import (
     no_before_a_noun,
     no_before_a_verb,
@@ -78,9 +79,11 @@ def normalize(
     protected: frozenset[str] = frozenset(),
 ) -> Normalized:
     truncated = len(text) > lex.max_chars
-    text = clean_characters(symbols_to_words(text[: lex.max_chars], lex.symbol_words))
+    text = symbols_to_words(text[: lex.max_chars], lex.symbol_words)
+    text = clean_characters(boxes_and_cells(text))
     words: list[str] = []
-    for w in tokenize(text):
+    units = frozenset(lex.units) | {a for a, w in lex.abbreviations.items() if w in lex.units}
+    for w in list_marks(tokenize(text), units):
         if w == "'" and words and words[-1] + w in lex.abbreviations:
             words[-1] += w  # "an'": "and"; "goin'" and "'ere" just lose the mark
             continue
@@ -94,6 +97,9 @@ def normalize(
         if article and w[len(article) :].isalpha() and len(w) > len(article) + 1:
             words.append("the")  # "t'end", "th'corner": the article, elided
             w = w[len(article) :]
+        if w == "its" and words and words[-1] in lex.owner_before:
+            words.append("the")  # "on its right", "through its door": its own, no "it is"
+            continue
         words.extend(lex.contractions.get(w, w).split())
     words = [w[:-2] if w.endswith("'s") and len(w) > 2 else w for w in words]
     words = [unstretched(w, lambda p: _known(p, lex, stop_words, real_words)) for w in words]
