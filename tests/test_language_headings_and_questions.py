@@ -34,6 +34,12 @@ def test_a_place_along_the_hall_before_a_colon_is_content() -> None:
     assert rcl_of(text) == [["exit_room"], ["turn_left"], ["down_hall_turn", "right"]]
 
 
+def test_end_alone_before_a_counted_door_labels_the_last_part() -> None:
+    text = "Start: in the hall. Then: go up it. End: the third door on your left."
+    assert rcl_of(text) == [["count_doors_left", 3]]
+    assert rcl_of("Up the hall. End: turn left.") == [["down_hall_turn", "left"]]  # its end
+
+
 @pytest.mark.parametrize(
     ("text", "rcl"),
     [

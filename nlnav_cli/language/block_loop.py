@@ -142,8 +142,8 @@ def read_blocks(
         negated_before = negated
         dangling = bool(block) and block[-1].text in NEGATIONS
         got = block_frames(body, lex, known, side_hint=side_hint)
-        next_join = blocks[k + 1][0] if k + 1 < len(blocks) else None
-        if got and is_heading(join, block, next_join, first=k == 0):
+        after = blocks[k + 1] if k + 1 < len(blocks) else None
+        if got and is_heading(join, block, after, first=k == 0):
             got = [replace(f, action="note") for f in got]  # "Hallway: turn left"
         placing = at_a_place(block, lex) and places_the_door(frames, blocks, k)
         where_it_is = locates(block) or how_far(block) or placing

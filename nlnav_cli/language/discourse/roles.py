@@ -116,6 +116,29 @@ def drop_guards(syms: tuple[Sym, ...], lex: Lexicon) -> tuple[Sym, ...]:
     return tuple(kept)
 
 
+_NAMING = frozenset({"this", "that", "it", "called", "named"})  # "once in, this is the den"
+
+
+def drop_arrival_views(syms: tuple[Sym, ...], lex: Lexicon) -> tuple[Sym, ...]:
+    """The symbols without what the robot will find once inside the room it was sent to.
+
+    "First door on the right. Once you're in, the corridor is behind you": after a door was
+    entered, a sentence that opens by being inside, with no verb of its own and no name,
+    describes the arrival; read as words, "the corridor is behind you" turns the robot."""
+    kept: list[Sym] = []
+    entered = False
+    for sentence in sentences(syms):
+        lead = _lead([s.text for s in sentence])
+        views = entered and any(tuple(lead[: len(p)]) == p for p in lex.arrival_view_openers)
+        acts = any(s.cls == "VERB" for s in sentence) or _NAMING & set(lead)
+        if views and not acts:
+            kept.extend(s for s in sentence[-1:] if s.cls == "SEP")  # keep the sentence break
+            continue
+        kept.extend(sentence)
+        entered = entered or any(s.cls == "ENTR" for s in sentence)
+    return tuple(kept)
+
+
 def opens_restatement(block: list[Sym], lex: Lexicon) -> bool:
     words = _lead([s.text for s in block])
     return any(tuple(words[: len(p)]) == p for p in lex.restatement_openers)

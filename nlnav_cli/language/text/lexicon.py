@@ -82,6 +82,7 @@ class Lexicon:
     typo_protected: frozenset[str]
     route_rules: RouteRules
     condition_openers: tuple[Phrase, ...] = ()
+    arrival_view_openers: tuple[Phrase, ...] = ()  # "once you're in, ...": the room seen
     guard_phrases: tuple[Phrase, ...] = ()
     recovery_phrases: tuple[Phrase, ...] = ()
     restatement_openers: tuple[Phrase, ...] = ()
@@ -218,6 +219,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         typo_targets=tuple(dict.fromkeys(raw["typo_targets"])),
         typo_protected=frozenset(raw["typo_protected"]),
         condition_openers=_phrases(raw.get("condition_openers", [])),
+        arrival_view_openers=_phrases(raw.get("arrival_view_openers", [])),
         guard_phrases=_phrases(raw.get("guard_phrases", [])),
         recovery_phrases=_phrases(raw.get("recovery_phrases", [])),
         restatement_openers=_phrases(raw.get("restatement_openers", [])),
