@@ -77,3 +77,14 @@ def test_a_door_after_the_crossing_is_still_counted_from_it() -> None:
 )
 def test_a_side_watched_is_no_turn(text: str, rcl: list) -> None:
     assert rcl_of(text) == rcl
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Take the third door on the left. The first door on the right, you pass it.",
+        "Take the third door on the left. Door one on the right, you can ignore it.",
+    ],
+)
+def test_a_door_let_go_by_after_the_goal_is_no_step(text: str) -> None:
+    assert rcl_of(text) == [["count_doors_left", 3]]

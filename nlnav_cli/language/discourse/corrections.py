@@ -132,17 +132,19 @@ def not_that_one(got: list[Frame], prev: Frame) -> bool:
 
 
 _IT = frozenset({"it", "that", "this", "one", "by"})
+_SOFTENING = frozenset({"just", "please", "you", "will", "can", "should", "simply", "then"})
 
 
 def passes_it(block: list[Sym], prev: Frame) -> bool:
     """ "the first door on your left, leave it", "one door on the right, pass it!": a door
     just said and then let go by with a pronoun, or with a verb of passing alone ("...,
-    skip."), is passed, the same as "don't take it"."""
+    skip."), is passed, the same as "don't take it"; said to the robot too ("..., you pass
+    it", "you can ignore it")."""
     one = prev.kind is None and "one" in prev.words  # "the one on the right, ignore it"
     opening = prev.kind in ("door", "opening") or one
     if prev.action != "count" or not prev.direction or not opening:
         return False
-    said = [s for s in block if s.cls not in ("SEP", "OTHER") and s.text not in ("just", "please")]
+    said = [s for s in block if s.cls not in ("SEP", "OTHER") and s.text not in _SOFTENING]
     if not said or said[0].cls != "VERB":
         return False
     rest = {s.text for s in said[1:]}
