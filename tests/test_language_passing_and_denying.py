@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import pytest
 
+from nlnav_cli.language.parser import parse
+from nlnav_cli.rcl import queue_to_json
 from tests.parsed_text import rcl_of
 
 
@@ -88,3 +90,26 @@ def test_a_side_watched_is_no_turn(text: str, rcl: list) -> None:
 )
 def test_a_door_let_go_by_after_the_goal_is_no_step(text: str) -> None:
     assert rcl_of(text) == [["count_doors_left", 3]]
+
+
+def test_a_list_of_passes_ends_with_its_sentence() -> None:
+    text = (
+        "Go into the second door on the right. You will pass a door on the left first."
+        "\n\nKind regards,\nAnna"
+    )
+    result = parse(text)
+    assert queue_to_json(result.rcl) == [["count_doors_right", 2]]
+    assert result.unknown == ()
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [
+        ("Go into the first door on the left and hold.", [["count_doors_left", 1], ["stop"]]),
+        ("Go to the end of the hall and hold position.", [["go_down_hall"], ["stop"]]),
+        ("Hold left at the fork.", [["count_halls_left", 1]]),
+        ("Hold your course past the crossing.", [["cross_junction"]]),
+    ],
+)
+def test_hold_stops_unless_it_keeps_a_side_or_a_course(text: str, rcl: list) -> None:
+    assert rcl_of(text) == rcl

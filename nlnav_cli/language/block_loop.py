@@ -129,7 +129,8 @@ def read_blocks(
             sentence_start = len(frames)
             sentence += 1
         side_hint = next((f.direction for f in reversed(frames) if f.direction in SIDES), None)
-        body = [PASS, *block] if continues_skip(join, block, frames) else block
+        listing = bool(where) and where[-1][0] == sentence  # a list of passes ends with it
+        body = [PASS, *block] if listing and continues_skip(join, block, frames) else block
         if body is not block:
             continued.add(len(frames))
         thing = "ENTR" not in {s.cls for s in block} and furniture_passed([PASS, *block], lex)

@@ -177,6 +177,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("VERB", "skip", w, i)  # "leave the first door on the left": pass it by
         if w in ("hang", "hold") and nxt in ("on", "about"):
             sym = Sym("FILL", w, w, i)  # "no, hang on, not that one": a pause, no "hang a left"
+        elif w == "hold" and (lex.directions.get(nxt) in ("left", "right") or nxt in _HELD):
+            sym = Sym("VERB", lex.verbs["keep"], w, i)  # "hold left", "hold your course": keep
         if w == "also" and prev is not None and prev.cls == "VERB":
             sym = Sym("FILL", w, w, i)  # "there turn also right": a learner's adverb, no join
         if sym.cls == "MULT" and (nxt in lex.entrance_nouns or nxt in lex.door_nouns):
@@ -221,6 +223,7 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
 
 
 _DET = frozenset({"the", "a", "an", "your", "my", "our", "this", "that"})
+_HELD = frozenset({"your", "the", "this", "course", "straight", "steady", "forward"})  # held: kept
 _INTO = frozenset({"into", "onto", "along", "up", "down", "through"})
 
 
