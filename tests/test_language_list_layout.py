@@ -90,3 +90,41 @@ def test_how_many_doors_a_room_has_is_no_question() -> None:
     result = parse("Take the first door on the right. Either of its two doors would do.")
     assert queue_to_json(result.rcl) == [["count_doors_right", 1]]
     assert result.unknown == ()
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [
+        (
+            "Step 1 (leaving): turn around and go out. Step 2 (hall): left. "
+            "Step 3 (goal): the second door on the right.",
+            [["turn_around"], ["exit_room"], ["turn_left"], ["count_doors_right", 2]],
+        ),
+        (
+            "Phase 1 - out the door. Phase 2 - first door on the left.",
+            [["exit_room"], ["count_doors_left", 1]],
+        ),  # fmt: skip
+    ],
+)
+def test_a_labelled_item_number_counts_no_door(text: str, rcl: list) -> None:
+    result = parse(text)
+    assert queue_to_json(result.rcl) == rcl
+    assert result.notes == ()
+
+
+def test_a_turn_without_a_side_takes_the_side_said_next() -> None:
+    result = parse("Go up to the end and turn into it, left or right, either is fine.")
+    assert queue_to_json(result.rcl) == [["down_hall_turn", "left"]]
+    assert result.notes == ()
+
+
+@pytest.mark.parametrize(
+    ("words", "read"),
+    [
+        ("step 2 ( the hall ) : left", "step 2 : left"),
+        ("left ( your left ) then", "left ( your left ) then"),  # no colon: no heading
+        ("if door on ( left ) : n += 1", "if door on ( left ) : n += 1"),  # no label before
+    ],
+)
+def test_a_bracketed_gloss_before_a_headings_colon_goes(words: str, read: str) -> None:
+    assert " ".join(list_marks(words.split(), _UNITS)) == read

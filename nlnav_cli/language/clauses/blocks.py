@@ -126,11 +126,12 @@ def _word_sym(tok: Tok, lex: Lexicon, index: int) -> Sym:
 def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
     out: list[Sym] = []
     let_by: set[int] = set()  # the "pass" of "let the first door pass": said by "let"
+    labelled: set[int] = set()  # the "1" of "Step 1 (orientation):": the item's number
     for i, tok in enumerate(toks):
         sym = number_sym(tok.text, i) or _word_sym(tok, lex, i)
         if tok.text in lex.let_pass and (k := _passed_later(toks, i, lex)) is not None:
             sym, _ = Sym("VERB", "skip", tok.text, i), let_by.add(k)  # "let X go by": pass X
-        elif i in let_by:
+        elif i in let_by or i in labelled:
             sym = Sym("FILL", tok.text, tok.text, i)
         if sym.cls == "CARD" and out and out[-1].text == "number":
             sym = Sym("ORD", sym.value, tok.text, i)  # "door number four": the fourth
@@ -213,6 +214,9 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("FILL", w, w, i)  # "the door facing you": the door's place, no new step
         if w == "step" and _list_marker(out, toks, i + 1, lex):
             sym = Sym("FILL", w, w, i)  # "step 2: take the ..."
+        elif w in lex.item_labels and _labels_an_item(out, toks, i, lex):
+            sym = Sym("FILL", w, w, i)  # "Step 1 (orientation): ...", "Phase 2 - ..."
+            labelled.add(i + 1)  # and its number
         sequence = w in ("first", "next") and _is_sequence_word(out, toks, i, lex)
         if sym.cls in ("ORD", "NEXT") and sequence:
             sym = Sym("FILL", w, w, i)
@@ -455,6 +459,20 @@ def _counting_aloud(before: list[Sym], sym: Sym) -> bool:
 
 _NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "1": 1, "2": 2}
 _NUMBER_WORDS |= {"3": 3, "4": 4, "5": 5, "6": 6, "seven": 7, "eight": 8}
+
+
+def _labels_an_item(before: list[Sym], toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:
+    """A label word and its number opening a sentence ("Step 1 (orientation): ..."): the
+    number counts the steps, no doors; "step 2 metres" is a distance."""
+    if before and not (before[-1].cls == "SEP" and before[-1].text in _ITEM_ENDS):
+        return False
+    nxt = toks[i + 1].text if i + 1 < len(toks) else ""
+    after = toks[i + 2].text if i + 2 < len(toks) else ""
+    number = nxt.isdigit() or nxt in lex.cardinals
+    return number and after not in lex.units and after not in lex.entrance_nouns
+
+
+_ITEM_ENDS = frozenset({".", "!", "?", ";", ":"})
 
 
 def _list_marker(before: list[Sym], toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:

@@ -83,6 +83,7 @@ class Lexicon:
     route_rules: RouteRules
     condition_openers: tuple[Phrase, ...] = ()
     arrival_view_openers: tuple[Phrase, ...] = ()  # "once you're in, ...": the room seen
+    item_labels: frozenset[str] = frozenset()  # "Step 1 (orientation): ...": no count
     guard_phrases: tuple[Phrase, ...] = ()
     recovery_phrases: tuple[Phrase, ...] = ()
     restatement_openers: tuple[Phrase, ...] = ()
@@ -220,6 +221,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         typo_protected=frozenset(raw["typo_protected"]),
         condition_openers=_phrases(raw.get("condition_openers", [])),
         arrival_view_openers=_phrases(raw.get("arrival_view_openers", [])),
+        item_labels=frozenset(raw.get("item_labels", ())),
         guard_phrases=_phrases(raw.get("guard_phrases", [])),
         recovery_phrases=_phrases(raw.get("recovery_phrases", [])),
         restatement_openers=_phrases(raw.get("restatement_openers", [])),

@@ -4,7 +4,8 @@ and footnotes.
 People who write directions down lay them out: "[ ] turn around [ ] out of the lab",
 "1.1 The robot shall ... 1.2 ...", "A) out B) left", "Step | Do | Side". Each mark opens
 a new item, so to the reader it is a sentence break; the mark itself says nothing about
-the route, and read as words it is a count ("1.1") or an article ("a)").
+the route, and read as words it is a count ("1.1") or an article ("a)"). A gloss in
+brackets before a heading's colon ("Step 2 (hall):") names the item, no step.
 
 Footnotes ("turn right (1) ... (1) your right, not mine") explain what the text said:
 the references go, and the notes after the text, which restate and describe, are asides.
@@ -54,6 +55,9 @@ def list_marks(words: list[str], units: frozenset[str]) -> list[str]:
         w = words[k]
         nxt = words[k + 1] if k + 1 < len(words) else ""
         at_start = not out or out[-1] in _ITEM_START
+        if w == "(" and _after_a_label(out) and (end := _gloss_end(words, k)) is not None:
+            k = end  # "Step 1 (leaving): ...": the heading's gloss, no step
+            continue
         if w == "[" and (end := _box_end(words, k)) is not None:
             out.append(_BREAK)
             k = end
@@ -78,6 +82,22 @@ def _in_outline(words: list[str], number: str) -> bool:
     even after a full stop, is a distance."""
     major, _ = number.split(".")
     return any(w != number and _OUTLINE.fullmatch(w) and w.split(".")[0] == major for w in words)
+
+
+def _after_a_label(out: list[str]) -> bool:
+    """A heading's label is said before its gloss: a number, or one word opening an item
+    ("Step 2 (hall):", "Hallway (main):"; not "if door_on(left):")."""
+    if not out:
+        return False
+    return out[-1].isdigit() or len(out) == 1 or out[-2] in _ITEM_START
+
+
+def _gloss_end(words: list[str], k: int) -> int | None:
+    """The index of the colon after a short gloss in brackets closing a heading."""
+    for end in range(k + 2, min(k + 6, len(words) - 1)):
+        if words[end] == ")":
+            return end + 1 if words[end + 1] == ":" else None
+    return None
 
 
 def _box_end(words: list[str], k: int) -> int | None:
