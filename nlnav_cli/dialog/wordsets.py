@@ -52,6 +52,8 @@ class NamingWords:
     time_after: frozenset[str]  # "you're in the den at the moment": when, not the name
     times: frozenset[str]  # "knock next time": "next" of a time, no step
     pronoun_counts: frozenset[str]  # "the other one was ...": a thing, no count
+    things: frozenset[str]  # "keep it cool": what a verb may handle, not a way
+    thing_states: frozenset[str]  # "turn the music off": how the thing is left
 
 
 @dataclass(frozen=True)
@@ -76,6 +78,7 @@ class GoingWords:
     back_to: frozenset[str]
     began: frozenset[str]
     toward: frozenset[str]  # "now to the lab": the going said without its verb
+    goal_words: frozenset[str]  # "steer for the den": where a verb it does not know goes
     there: frozenset[str]  # "... the blue room. Head over there.": the place said before
     sending: frozenset[str]  # the parser's verbs that send the robot to a place
     negations: frozenset[str]  # "don't slow down" beside a going: how, not a step

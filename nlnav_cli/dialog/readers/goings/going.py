@@ -26,6 +26,7 @@ from nlnav_cli.dialog.readers.shape.route_free import is_route_free, lead_off
 from nlnav_cli.dialog.readers.shape.sentences import clauses_of, symbols_of
 from nlnav_cli.dialog.wordsets import GoingWords, NamingWords
 from nlnav_cli.language.clauses.blocks import Sym, symbolize
+from nlnav_cli.language.names import LEAD_FILLERS
 from nlnav_cli.language.parse_result import ParseResult
 from nlnav_cli.language.text.lexicon import Lexicon
 from nlnav_cli.language.text.nlp import analyse, real_words, stop_words
@@ -91,6 +92,38 @@ def _said_to(syms: list[Sym], mentions: list[tuple[int, int, str]], gw: GoingWor
     if before[-1:] and before[-1] in gw.articles:
         before = before[:-1]
     return name if before[-1:] and before[-1] in gw.toward else None
+
+
+def _unknown_verb_to(
+    syms: list[Sym], inside: set[int], mentions: list[tuple[int, int, str]], gw: GoingWords
+) -> str | None:
+    """The known place (or the start) of "steer for the den", "respawn at the start": one
+    word the robot does not know leads the line, then a word of where to (``goal_words``)
+    and the place, with nothing else but filler, "again" and stops. A person hears a verb
+    of going they had not heard before; a question ("fancy the den?") sends nowhere."""
+    if any(s.text == "?" for s in syms):
+        return None
+    said = [
+        (j, s) for j, s in enumerate(syms) if j not in inside and s.cls not in ("SEP", "REPEAT")
+    ]
+    unknown = [j for j, s in said if s.cls == "OTHER"]
+    if len(unknown) != 1 or any(s.cls not in ("OTHER", "FILL", "CTX", "START") for _, s in said):
+        return None
+    verb = unknown[0]
+    if any(s.cls != "FILL" or s.text not in LEAD_FILLERS for j, s in said if j < verb):
+        return None  # only "now", "please" before the verb
+    after = [s for j, s in said if j > verb]
+    if not after or after[0].text not in gw.goal_words:
+        return None
+    place = [s for s in after[1:] if s.text not in LEAD_FILLERS]  # "... the start please"
+    if place and place[0].text in gw.articles:
+        place = place[1:]
+    starts = [s for s in place if says_started(s, gw)]
+    if len(mentions) == 1 and not place and mentions[0][0] > verb:
+        return mentions[0][2]  # the known place's words are set aside as a mention
+    if not mentions and len(starts) == 1 and place == starts:
+        return "start"
+    return None
 
 
 def without_going_leads(text: str, gw: GoingWords, parse_one: Callable[[str], ParseResult]) -> str:
@@ -160,6 +193,8 @@ def _going_to(
     verbs = [j for j, s in rest if s.cls == "VERB" or (s.cls == "DIR" and s.value == "back")]
     if not verbs and (toward := _said_to(syms, mentions, gw)) is not None:
         return toward  # "And again to Jorge, he forgot his phone.": no verb, one place
+    if not verbs and (unheard := _unknown_verb_to(syms, inside, mentions, gw)) is not None:
+        return unheard  # "Steer for the lower deck again.": a verb of going it never heard
     if not verbs:
         # "and finally where you started": the start said alone, nothing else but filler
         alone = all(s.cls in ("FILL", "SEP", "START") or says_started(s, gw) for _, s in rest)

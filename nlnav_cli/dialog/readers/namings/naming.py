@@ -243,6 +243,24 @@ def _framed(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
     return None
 
 
+def _called_later(clause: list[Sym], lex: Lexicon, nw: NamingWords) -> str | None:
+    """ "this is like the den lol call it the den", "honestly we could call it the snug":
+    a run-on clause, typed without a stop, whose naming verb comes after other words and
+    points at the place ("call it", "name this"). The words before it say nothing of a
+    route, so they are an aside, and the name is the one the naming verb gives."""
+    words = [s.text for s in clause]
+    for j in range(1, len(words) - 2):
+        if words[j] not in nw.naming_verbs or words[j + 1] not in nw.pointers:
+            continue
+        start = j
+        while start > 0 and words[start - 1] in nw.asks:
+            start -= 1  # "we could call it": the request's own words go with the verb
+        if start == 0 or not is_route_free(clause[:start], lex, nw):
+            return None
+        return _verbed(clause[start:], lex, nw)
+    return None
+
+
 def _is_phrase(said: list[str], nw: NamingWords) -> bool:
     """ "plenty for today", "me sorted for the morning": what follows "that's" is a phrase,
     not a name, when it holds a preposition or a pronoun and no article or owner leads it
@@ -416,7 +434,12 @@ def _names_in(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> tuple[str, 
         body = lead_off(clause, lex, nw)
         if not body:
             continue
-        name = _pointed(body, lex, nw) or _verbed(body, lex, nw) or _framed(body, lex, nw)
+        name = (
+            _called_later(body, lex, nw)
+            or _pointed(body, lex, nw)
+            or _verbed(body, lex, nw)
+            or _framed(body, lex, nw)
+        )
         if name is None:
             if is_route_free(body, lex, nw):
                 continue

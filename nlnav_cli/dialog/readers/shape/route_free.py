@@ -70,10 +70,39 @@ def is_route_free(sentence: list[Sym], lex: Lexicon, nw: NamingWords) -> bool:
         return True
     if not any(s.cls in _ROUTE_WORDS for s in body):
         return True  # "a lovely room", "kids room": a noun of a place is no step
+    if handles_a_thing(body, nw):
+        return True  # "Keep it cool!", "keep the noise down": a thing kept so, no step
     said = [s.text for s in body]
     if said[0] == "you":  # "you are at the start of it" says where; "you go left" is a route
         return len(said) > 1 and said[1] in nw.states
     return said[0] in nw.subjects
+
+
+def handles_a_thing(body: list[Sym], nw: NamingWords) -> bool:
+    """ "keep it cool", "keep your voice down", "leave the lights on": a verb, a thing as
+    its object (a pronoun, or an article or owner and a noun no door or hallway is) and
+    one word of how the thing is left. A step's verb takes a way, a door or a place as
+    its object, or none; a verb that handles a thing drives nowhere. After a pronoun,
+    "down" or "up" may say the way the pronoun is ("follow it down"), so only a word of
+    state counts there."""
+    said = [s for s in body if s.cls != "SEP"]
+    if len(said) < 3 or said[0].cls != "VERB":
+        return False
+    if said[1].text in nw.things:
+        k, pronoun = 2, True
+    elif said[1].text in nw.whose:
+        k, pronoun = 2, False
+        while k < len(said) - 1 and k < 4 and said[k].cls == "OTHER" and said[k].value == "NOUN":
+            k += 1
+        if k == 2:
+            return False  # "the other way", "the door": no thing's noun after the article
+    else:
+        return False
+    if k != len(said) - 1:
+        return False
+    last = said[k]
+    state = last.text in nw.thing_states or (last.cls == "OTHER" and last.value == "ADJ")
+    return state or (not pronoun and last.cls == "DIR" and last.value in ("up", "down"))
 
 
 def unlike_steps(body: list[Sym], nw: NamingWords) -> list[Sym]:
