@@ -188,7 +188,10 @@ def _going_to(
         back = s.cls == "DIR" and s.value == "back"
         # "back down to the den", "over to the lab": how the going goes, not a step
         how = s.cls == "DIR" and after is not None and after.text in gw.toward
-        if s.cls in _STEP_CLASSES and not (back or texting_to or front or how):
+        # "back to the kitchen first, ...": an ordinal after the place, closing its
+        # clause, says when; a count of doors comes before what it counts
+        when = s.cls == "ORD" and j - 1 in inside and (after is None or after.cls == "SEP")
+        if s.cls in _STEP_CLASSES and not (back or texting_to or front or how or when):
             return None
     verbs = [j for j, s in rest if s.cls == "VERB" or (s.cls == "DIR" and s.value == "back")]
     if not verbs and (toward := _said_to(syms, mentions, gw)) is not None:
