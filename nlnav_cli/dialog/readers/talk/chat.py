@@ -12,7 +12,12 @@ beside thanks ("sorry again", "goodnight, again") repeats the thanks, not a rout
 from __future__ import annotations
 
 from nlnav_cli.dialog.readers.shape.route_free import is_route_free, lead_off, says_a_step
-from nlnav_cli.dialog.readers.shape.sentences import typed_clauses_of
+from nlnav_cli.dialog.readers.shape.sentences import (
+    sentences_of,
+    split_clauses,
+    typed_clauses_of,
+    typed_symbols_of,
+)
 from nlnav_cli.dialog.wordsets import ChatWords, NamingWords
 from nlnav_cli.language.clauses.blocks import Sym
 from nlnav_cli.language.text.lexicon import Lexicon
@@ -111,9 +116,11 @@ def is_remark(text: str, lex: Lexicon, nw: NamingWords, cw: ChatWords | None = N
     its clause states a fact (``cw``: "my cousin plays the cello"): a name with a verb
     after it is what the fact is about, not where to go. Asked about, its unknown words
     could not change a route, so it is answered, not asked."""
-    clauses = typed_clauses_of(text, lex)
-    if not clauses:
+    sentences = sentences_of(typed_symbols_of(text, lex))
+    if not sentences:
         return False
+    asked = [body for body, end in sentences if end == "?" and _asks_after(body, lex, nw)]
+    clauses = [c for body, _ in sentences if body not in asked for c in split_clauses(body)]
     for c in clauses:
         if cw is not None and states_a_fact(c, lex, cw, nw):
             continue
@@ -127,6 +134,40 @@ def is_remark(text: str, lex: Lexicon, nw: NamingWords, cw: ChatWords | None = N
 
 
 _NAMES = frozenset({"NOUN", "PROPN"})
+_ASKING = frozenset({"SCONJ", "ADV", "PRON", "ADP"})  # "how", "what", "hows"
+_SUBJECT_MAX = 2  # "your day", "the new job"
+_SUBJECTS = frozenset({"NOUN", "PROPN", "PRON", "ADJ"})
+
+
+def _asks_after(body: list[Sym], lex: Lexicon, nw: NamingWords) -> bool:
+    """ "How is your day going?", "is the party going well?", "how are things going?": a
+    question about how something other than the robot goes, its subject after the
+    question's link, its verb after the subject and at most a word of how after that.
+    The going is the day's or the party's; it asks after them and sends the robot
+    nowhere ("how do you go to the den?" is about the robot, and says where)."""
+    said = lead_off(body, lex, nw)
+    k = 1 if said and said[0].cls == "OTHER" and said[0].value in _ASKING else 0
+    if k < len(said) and said[k].text in nw.links | nw.states:
+        k += 1
+    elif k == 0:
+        return False  # neither a question word nor a link: no question's shape
+    if k < len(said) and said[k].text in nw.whose:
+        k += 1  # "your day", "the kids"
+    start = k
+    while (
+        k < len(said)
+        and k - start < _SUBJECT_MAX
+        and said[k].text not in _ADDRESSED
+        and (said[k].cls == "FILL" or (said[k].cls == "OTHER" and said[k].value in _SUBJECTS))
+    ):
+        k += 1
+    if k == start or k >= len(said):
+        return False
+    verb = said[k]
+    if not (verb.cls == "VERB" or (verb.cls == "OTHER" and verb.value == "VERB")):
+        return False
+    rest = said[k + 1 :]
+    return len(rest) <= 1 and not says_a_step(rest)
 
 
 _VERB_TAGS = frozenset({"VERB", "AUX"})
