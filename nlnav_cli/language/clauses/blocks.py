@@ -127,6 +127,7 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
     out: list[Sym] = []
     let_by: set[int] = set()  # the "pass" of "let the first door pass": said by "let"
     labelled: set[int] = set()  # the "1" of "Step 1 (orientation):": the item's number
+    narrated = _narrates_the_robot(toks, lex)  # "The robot leaves and then it turns left"
     for i, tok in enumerate(toks):
         sym = number_sym(tok.text, i) or _word_sym(tok, lex, i)
         if tok.text in lex.let_pass and (k := _passed_later(toks, i, lex)) is not None:
@@ -149,6 +150,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
         if w in ("turn", "turns", "exit", "exits") and prev is not None:
             if prev.text in _BEFORE_NOUN or prev.cls in ("ORD", "CARD", "SIDE", "NEXT", "LAST"):
                 sym = Sym("ENTR", w, w, i, plural=w.endswith("s"))
+            elif w in ("turns", "exits") and narrated and _of_the_robot(prev):
+                sym = Sym("VERB", lex.verbs[w[:-1]], w, i)  # "the robot ... and turns left"
             if w == "turn" and prev.cls == "SIDE" and _said_alone(out[:-1]):
                 sym = Sym("FILL", w, w, i)  # "Left turn.": the side alone says it, as "Left."
         elif w in ("turn", "exit"):
@@ -193,6 +196,8 @@ def symbolize(toks: tuple[Tok, ...], lex: Lexicon) -> tuple[Sym, ...]:
             sym = Sym("FILL", w, w, i)  # "the cross hallway": a hallway across, not a crossing
         placed = w == "turn" and any(t.text in _PLACED_IN for t in toks[max(0, i - 3) : i - 1])
         subject = prev is not None and prev.text in _BEND_SUBJECTS
+        if subject and narrated and prev.text in _ROBOT_PRONOUNS and not _hall_just_said(out):
+            subject = False  # "then it turns left": the robot, told of in the third person
         if sym.cls == "END" and w in ("wall", "walls") and _a_side_wall(out, toks, i, lex):
             sym = Sym("FILL", w, w, i)  # "the door in the left wall": a wall beside, no end
         if w in ("stops", "ends", "finishes") and subject:
@@ -312,6 +317,42 @@ _BEND_SUBJECTS = frozenset({"it", "hall", "hallway", "corridor", "passage", "whi
 _BEND_SUBJECTS |= {"he", "she"}  # "the corridor, he turns left": a learner's gendered noun
 _GOES = frozenset({"go", "goes", "went", "runs", "heads", "leads", "swings", "veers"})
 _IT_SUBJECTS = frozenset({"it", "he", "she", "which", "that"})  # "in the hall go right" turns
+
+
+_ROBOT_PRONOUNS = frozenset({"it", "he", "she"})
+_MODALS = frozenset({"should", "will", "must", "shall", "can", "then", "now", "first", "just"})
+_NOT_OF_THE_ROBOT = frozenset({"turn", "go", "run", "head", "lead", "swing", "veer", "bend"})
+
+
+def _narrates_the_robot(toks: tuple[Tok, ...], lex: Lexicon) -> bool:
+    """Directions told of the robot in the third person: "the robot" is said, or "it" /
+    "he" / "she" does what only the robot does ("it leaves the room", "he should enter").
+    Then "it turns left" is the robot's turn, not the hall's bend."""
+    for k, t in enumerate(toks):
+        if t.text == "robot" and k and toks[k - 1].text in ("the", "a", "our", "my", "little"):
+            return True
+        if t.text not in _ROBOT_PRONOUNS:
+            continue
+        j = k + 1
+        while j < len(toks) and toks[j].text in _MODALS:
+            j += 1
+        bends = _NOT_OF_THE_ROBOT if t.text == "it" else _NOT_OF_THE_ROBOT - {"go"}
+        if j < len(toks) and toks[j].base not in bends:  # "he goes out": the robot goes
+            verb = toks[j].text in lex.verbs or toks[j].base in lex.verbs
+            if verb and toks[j].pos in ("VERB", "AUX"):
+                return True
+    return False
+
+
+def _of_the_robot(prev: Sym) -> bool:
+    """ "and turns left", "she turns left": a verb after a join or the robot's pronoun."""
+    return prev.cls in ("SEP", "FILL", "CTX") or prev.text in _ROBOT_PRONOUNS
+
+
+def _hall_just_said(before: list[Sym]) -> bool:
+    """ "the corridor, he turns left": a hallway named just before the pronoun is its
+    subject (a learner's gendered noun)."""
+    return any(s.cls == "PATH" for s in before[-4:-1])
 
 
 def _side_soon(toks: tuple[Tok, ...], i: int) -> bool:
