@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from nlnav_cli.language.parser import parse
-from nlnav_cli.language.text.normalizing.layout import boxes_and_cells, list_marks
+from nlnav_cli.language.text.normalizing.layout import laid_out_text, list_marks
 from nlnav_cli.rcl import queue_to_json
 
 _UNITS = frozenset({"m", "meters", "feet"})
@@ -43,14 +43,14 @@ def test_other_words_are_left(words: str) -> None:
 
 
 def test_checkbox_characters_and_table_rules_part_the_items() -> None:
-    assert boxes_and_cells("\u2610 left \u2611 in") == " .  left  .  in"
-    assert boxes_and_cells("1 | turn | left") == "1  .  turn  .  left"
+    assert laid_out_text("\u2610 left \u2611 in") == " .  left  .  in"
+    assert laid_out_text("1 | turn | left") == "1  .  turn  .  left"
 
 
 def test_a_tables_header_row_goes_when_its_rows_are_numbered() -> None:
     table = "Step | Do\n1 | out\n2. | left"
-    assert boxes_and_cells(table) == "1  .  out\n2.  .  left"
-    assert boxes_and_cells("a | b\nc | d\ne | f") == "a  .  b\nc  .  d\ne  .  f"
+    assert laid_out_text(table) == "1  .  out\n2.  .  left"
+    assert laid_out_text("a | b\nc | d\ne | f") == "a  .  b\nc  .  d\ne  .  f"
 
 
 @pytest.mark.parametrize(
@@ -128,3 +128,22 @@ def test_a_turn_without_a_side_takes_the_side_said_next() -> None:
 )
 def test_a_bracketed_gloss_before_a_headings_colon_goes(words: str, read: str) -> None:
     assert " ".join(list_marks(words.split(), _UNITS)) == read
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [
+        (
+            "turn_around(); leave(); turn(right); door(3, left); enter();",
+            [["turn_around"], ["exit_room"], ["turn_right"], ["count_doors_left", 3]],
+        ),
+        ("go(); take_door(side=right, n=2)", [["count_doors_right", 2]]),
+        (
+            "00:00 out of the room\n00:08 right\n00:20 second door on the left",
+            [["exit_room"], ["turn_right"], ["count_doors_left", 2]],
+        ),
+        ("[0:05] leave the room. [0:15] turn left.", [["exit_room"], ["turn_left"]]),
+    ],
+)
+def test_steps_written_as_calls_or_on_a_timeline(text: str, rcl: list) -> None:
+    assert queue_to_json(parse(text).rcl) == rcl

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from nlnav_cli.language.text.clock import clock_positions
 from nlnav_cli.language.text.lexicon import Lexicon
 from nlnav_cli.language.text.normalizing.brackets import sides_in_brackets
-from nlnav_cli.language.text.normalizing.layout import boxes_and_cells, list_marks
+from nlnav_cli.language.text.normalizing.layout import laid_out_text, list_marks
 from nlnav_cli.language.text.normalizing.negation import (
     no_before_a_noun,
     no_before_a_verb,
@@ -80,7 +80,7 @@ def normalize(
 ) -> Normalized:
     truncated = len(text) > lex.max_chars
     text = symbols_to_words(text[: lex.max_chars], lex.symbol_words)
-    text = clean_characters(boxes_and_cells(text))
+    text = clean_characters(laid_out_text(text))
     words: list[str] = []
     units = frozenset(lex.units) | {a for a, w in lex.abbreviations.items() if w in lex.units}
     for w in list_marks(tokenize(text), units):

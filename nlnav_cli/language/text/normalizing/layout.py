@@ -24,12 +24,23 @@ _ITEM_START = frozenset({".", "!", "?", ";", ":", _CELL})
 _CHECKBOXES = "\u2610\u2611\u2612\u2705\u2714\u2713\u274e\u25a1\u25a2"  # ☐ ☑ ☒ ✅ ✔ ✓ ❎ □ ▢
 
 
-def boxes_and_cells(text: str) -> str:
-    """Checkbox characters and table rules are symbols the cleaner drops; kept as breaks
-    they still part the items ("☐ left ☐ second door", "turn | left")."""
+def laid_out_text(text: str) -> str:
+    """The text with its layout read before the characters are cleaned.
+
+    Checkbox characters and table rules are symbols the cleaner drops; kept as breaks they
+    still part the items ("☐ left ☐ second door", "turn | left"). Steps written as calls
+    ("exit(); door(2, right);") are their words ("exit ; door 2 right ;"), and a time that
+    opens a line of a timeline ("00:10 turn left") is no count."""
     for ch in _CHECKBOXES:
         text = text.replace(ch, " . ")
+    text = _CALL.sub(lambda m: f" {m[1]} {_ARGUMENT_NAME.sub(' ', m[2]).replace(',', ' ')} ", text)
+    text = _TIMESTAMP.sub(lambda m: f"{m[1]} . ", text)
     return _without_header(text).replace(_CELL, " . ")
+
+
+_CALL = re.compile(r"(\w+)\(([^()\n]{0,40})\)")  # "door(2, right)": a call, no space before
+_ARGUMENT_NAME = re.compile(r"\b[a-z_]+\s*=")  # "side=left": the value is what is said
+_TIMESTAMP = re.compile(r"(^|[.;\n]\s*|\[)\d{1,2}:\d{2}(?::\d{2})?\]?(?=\s)")  # "00:10"
 
 
 def _without_header(text: str) -> str:
