@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from nlnav_cli.language.text.clock import clock_positions
 from nlnav_cli.language.text.lexicon import Lexicon
 from nlnav_cli.language.text.normalizing.brackets import sides_in_brackets
+from nlnav_cli.language.text.normalizing.checked import pauses_in_phrases, sides_checked
 from nlnav_cli.language.text.normalizing.layout import laid_out_text, list_marks
 from nlnav_cli.language.text.normalizing.negation import (
     no_before_a_noun,
@@ -103,7 +104,7 @@ def normalize(
         words.extend(lex.contractions.get(w, w).split())
     words = [w[:-2] if w.endswith("'s") and len(w) > 2 else w for w in words]
     words = [unstretched(w, lambda p: _known(p, lex, stop_words, real_words)) for w in words]
-    words = an_for_and(words)
+    words = an_for_and(pauses_in_phrases(words, lex))
     words = clock_positions(numbers_said(words, lex), lex)
     words = demonstratives(words, lex)
     words = titles(words, lex)
@@ -112,7 +113,7 @@ def normalize(
     words = no_before_a_noun(no_before_a_verb(your_side(tag_questions(fixed)), lex), lex)
     words = no_door_said_apart(words, lex)
     words = open_as_a_noun(words, lex, stop_words)
-    words = sides_in_brackets(words, lex)
+    words = sides_in_brackets(sides_checked(words, lex), lex)
     words = apply_rewrites(words, lex.rewrites)
     words = gerund_asked_for(words, lex)
     return Normalized(tuple(words), truncated, tuple(corrections))
