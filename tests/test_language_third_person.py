@@ -1,4 +1,5 @@
-"""Directions told of the robot in the third person. Our own sentences."""
+"""Directions told of the robot in the third person, and a learner's "make turn back". Our own
+sentences."""
 
 from __future__ import annotations
 
@@ -42,3 +43,11 @@ def test_the_robot_told_of_turns_itself(text: str, rcl: list) -> None:
 )  # fmt: skip
 def test_the_hallway_as_subject_still_bends(text: str, rcl: list) -> None:
     assert rcl_of(text) == rcl
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["First you make turn back, then you go out of the door.", "Make a turn back and go out."],
+)
+def test_a_turn_back_made_is_a_turn_around(text: str) -> None:
+    assert rcl_of(text) == [["turn_around"], ["exit_room"]]

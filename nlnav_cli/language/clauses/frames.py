@@ -243,7 +243,10 @@ def block_frames(
     if verb == "face" and not side and not dirs & {"around", "back"}:
         return [Frame("note", **base)]  # "so you face the door": a description
     back_to = any(a == "back" and b == "to" for a, b in zip(texts, texts[1:], strict=False))
-    back = "back" in dirs and not back_to and verb in (None, "turn", "go", "face", "return")
+    pairs = list(zip(texts, texts[1:], strict=False))
+    turn_back = any(a in ("turn", "turns") and b == "back" for a, b in pairs)  # "make a turn back"
+    turning = verb in (None, "turn", "go", "face", "return") or turn_back
+    back = "back" in dirs and not back_to and turning
     if ("around" in dirs or back) and negated and not has_path:
         return [Frame("note", **base)]  # "not the one behind you", "don't turn back"
     if "around" in dirs or back or (verb == "return" and not side):
