@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 from nlnav_cli.language.text.lexicon import Lexicon
 from nlnav_cli.language.text.nlp import Tok
+from nlnav_cli.language.text.normalizing.tokens import SENTENCE_ENDS
 
 COUNT_CLASSES = frozenset({"ORD", "CARD", "INDEF", "NEXT", "LAST", "NUM", "BADNUM"})
 CONTENT_CLASSES = frozenset(
@@ -513,7 +514,7 @@ def _labels_an_item(before: list[Sym], toks: tuple[Tok, ...], i: int, lex: Lexic
     return number and after not in lex.units and after not in lex.entrance_nouns
 
 
-_ITEM_ENDS = frozenset({".", "!", "?", ";", ":"})
+_ITEM_ENDS = SENTENCE_ENDS | {":"}  # "Route: Step 1 ...": a heading's colon opens an item too
 
 
 def _list_marker(before: list[Sym], toks: tuple[Tok, ...], i: int, lex: Lexicon) -> bool:

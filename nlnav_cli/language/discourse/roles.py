@@ -179,9 +179,9 @@ def tidy_route(frames: list[Frame], where: list[tuple[int, str]]) -> list[Frame]
     for k, f in enumerate(out):  # "turn yourself and exit the room", "turn into it, left"
         after = [g for g in out[k + 1 :] if g.action != "note"]
         sideless = f.action == "turn" and f.problem == "missing_side"
-        sided = bool(after) and after[0].action == "turn" and after[0].bare
-        sided = sided and after[0].direction in ("left", "right")  # "turn into it, left"
-        if sideless and after and (after[0].action == "exit" or sided):
+        side_next = bool(after) and after[0].action == "turn" and after[0].bare
+        side_next = side_next and after[0].direction in ("left", "right")  # "turn into it, left"
+        if sideless and after and (after[0].action == "exit" or side_next):
             out[k] = replace(f, action="note", problem=None)
     chose = ("count", "last")
     sided = {where[k][0] for k, f in enumerate(out) if f.action in chose and f.direction}

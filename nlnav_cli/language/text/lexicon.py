@@ -84,6 +84,7 @@ class Lexicon:
     condition_openers: tuple[Phrase, ...] = ()
     arrival_view_openers: tuple[Phrase, ...] = ()  # "once you're in, ...": the room seen
     item_labels: frozenset[str] = frozenset()  # "Step 1 (orientation): ...": no count
+    unit_words: frozenset[str] = frozenset()  # the units and their short forms ("m", "ft")
     guard_phrases: tuple[Phrase, ...] = ()
     recovery_phrases: tuple[Phrase, ...] = ()
     restatement_openers: tuple[Phrase, ...] = ()
@@ -222,6 +223,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         condition_openers=_phrases(raw.get("condition_openers", [])),
         arrival_view_openers=_phrases(raw.get("arrival_view_openers", [])),
         item_labels=frozenset(raw.get("item_labels", ())),
+        unit_words=frozenset(raw["units"]) | _short_units(raw["abbreviations"], raw["units"]),
         guard_phrases=_phrases(raw.get("guard_phrases", [])),
         recovery_phrases=_phrases(raw.get("recovery_phrases", [])),
         restatement_openers=_phrases(raw.get("restatement_openers", [])),
@@ -269,6 +271,11 @@ def load_lexicon_file(path: Path) -> Lexicon:
             **{k: v for k, v in raw.get("route_rules", {}).items() if not k.startswith("_")}
         ),
     )
+
+
+def _short_units(abbreviations: dict[str, str], units: dict[str, float]) -> frozenset[str]:
+    """ "m", "ft": the short forms typed for a unit ("approx. 2.5 m")."""
+    return frozenset(a for a, w in abbreviations.items() if w in units)
 
 
 def _entries(raw: dict, key: str) -> dict:

@@ -83,8 +83,7 @@ def normalize(
     text = symbols_to_words(text[: lex.max_chars], lex.symbol_words)
     text = clean_characters(laid_out_text(text))
     words: list[str] = []
-    units = frozenset(lex.units) | {a for a, w in lex.abbreviations.items() if w in lex.units}
-    for w in list_marks(tokenize(text), units):
+    for w in list_marks(tokenize(text), lex.unit_words):
         if w == "'" and words and words[-1] + w in lex.abbreviations:
             words[-1] += w  # "an'": "and"; "goin'" and "'ere" just lose the mark
             continue

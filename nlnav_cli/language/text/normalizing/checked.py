@@ -12,6 +12,8 @@ from __future__ import annotations
 
 from nlnav_cli.language.text.lexicon import Lexicon
 
+# the lexicon's affirmations less "right" and "ok": "left, right" is two sides, "left, ok
+# left" a pause before the same turn said as a step
 _AFFIRMING = frozenset({"yes", "yeah", "yep", "yup", "exactly"})
 _SKIPPED = frozenset({",", "-", "\u2014", "\u2013", "(", ")"})
 _INSIDE = frozenset({"the", "your", "ur", "my", "on", "to", "not", "no", ",", "side", "hand"})
