@@ -1,4 +1,5 @@
-"""A side said again to be sure, and an ellipsis typed inside a phrase. Our own sentences."""
+"""A side said again to be sure, an ellipsis typed inside a phrase, and a slip fixed with a
+star. Our own sentences."""
 
 from __future__ import annotations
 
@@ -6,6 +7,7 @@ import pytest
 
 from nlnav_cli.language.text.lexicon import load_lexicon
 from nlnav_cli.language.text.normalizing.checked import pauses_in_phrases, sides_checked
+from nlnav_cli.language.text.normalizing.starred import starred_fixes
 from tests.parsed_text import rcl_of
 
 
@@ -51,3 +53,26 @@ def test_an_ellipsis_inside_a_phrase_is_a_pause(words: str, read: str) -> None:
 def test_a_trailing_typist_is_read_whole() -> None:
     text = "out the door... then right... and the third... door... on the left"
     assert rcl_of(text) == [["exit_room"], ["turn_right"], ["count_doors_left", 3]]
+
+
+@pytest.mark.parametrize(
+    ("text", "read"),
+    [
+        ("turn rigth *right and go", "turn right and go"),
+        ("then lefy. *left.", "then left."),
+        ("the thrid door *third on the left", "the third door on the left"),
+        ("turn right *right", "turn right"),
+        ("* out * left", "* out * left"),  # bullets: a star and a space
+        ("Out, left. *Up to the end, left* again.", "Out, left. Up to the end, left* again."),
+    ],
+)
+def test_a_starred_word_fixes_the_slip_before_it(text: str, read: str) -> None:
+    assert starred_fixes(text) == read
+
+
+def test_a_starred_fix_is_no_second_step() -> None:
+    assert rcl_of("Leave the room and turn rihgt. *right. Then the first door on the left.") == [
+        ["exit_room"],
+        ["turn_right"],
+        ["count_doors_left", 1],
+    ]

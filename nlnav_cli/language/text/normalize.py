@@ -39,6 +39,7 @@ from nlnav_cli.language.text.normalizing.readings import (
     your_side,
 )
 from nlnav_cli.language.text.normalizing.spelling import spelled
+from nlnav_cli.language.text.normalizing.starred import starred_fixes
 from nlnav_cli.language.text.normalizing.stretched import unstretched
 from nlnav_cli.language.text.normalizing.tokens import (
     SENTENCE_ENDS,
@@ -81,7 +82,7 @@ def normalize(
 ) -> Normalized:
     truncated = len(text) > lex.max_chars
     text = symbols_to_words(text[: lex.max_chars], lex.symbol_words)
-    text = clean_characters(laid_out_text(text))
+    text = clean_characters(laid_out_text(starred_fixes(text)))
     words: list[str] = []
     for w in list_marks(tokenize(text), lex.unit_words):
         if w == "'" and words and words[-1] + w in lex.abbreviations:
