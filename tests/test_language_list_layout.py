@@ -42,6 +42,11 @@ def test_other_words_are_left(words: str) -> None:
     assert list_marks(words.split(), _UNITS) == words.split()
 
 
+def test_one_plain_word_in_brackets_is_no_call() -> None:
+    assert laid_out_text("pass the bench(left)") == "pass the bench(left)"
+    assert laid_out_text("enter(door_ahead)") == " enter door_ahead "
+
+
 def test_checkbox_characters_and_table_rules_part_the_items() -> None:
     assert laid_out_text("\u2610 left \u2611 in") == " .  left  .  in"
     assert laid_out_text("1 | turn | left") == "1  .  turn  .  left"

@@ -15,12 +15,14 @@ from __future__ import annotations
 
 import re
 
+from nlnav_cli.language.text.normalizing.tokens import SENTENCE_ENDS
+
 _BREAK = "."
 _OUTLINE = re.compile(r"\d+\.\d+")  # "1.1", "2.3": a clause's number
 _CHECK_MARKS = frozenset({"x", "v", "*", "-", "+", "o"})  # "[x]", "[v]": a box ticked
 _CELL = "|"
 _LABEL = re.compile(r"[a-h]")  # "A) ...", "(b) ...": an item's letter
-_ITEM_START = frozenset({".", "!", "?", ";", ":", _CELL})
+_ITEM_START = SENTENCE_ENDS | {":", _CELL}
 _CHECKBOXES = "\u2610\u2611\u2612\u2705\u2714\u2713\u274e\u25a1\u25a2"  # ☐ ☑ ☒ ✅ ✔ ✓ ❎ □ ▢
 
 
@@ -38,7 +40,9 @@ def laid_out_text(text: str) -> str:
     return _without_header(text).replace(_CELL, " . ")
 
 
-_CALL = re.compile(r"(\w+)\(([^()\n]{0,40})\)")  # "door(2, right)": a call, no space before
+# "door(2, right)", "exit()", "enter(door_ahead)": a call, with no space before its
+# brackets; one plain word in them ("toilet(left)") is a side in brackets (brackets.py)
+_CALL = re.compile(r"(\w+)\(((?:[^()\n]{0,40}[,=_][^()\n]{0,40})?)\)")
 _ARGUMENT_NAME = re.compile(r"\b[a-z_]+\s*=")  # "side=left": the value is what is said
 _TIMESTAMP = re.compile(r"(^|[.;\n]\s*|\[)\d{1,2}:\d{2}(?::\d{2})?\]?(?=\s)")  # "00:10"
 
