@@ -78,7 +78,7 @@ class GoingWords:
     back_to: frozenset[str]
     began: frozenset[str]
     toward: frozenset[str]  # "now to the lab": the going said without its verb
-    goal_words: frozenset[str]  # "steer for the den": where a verb it does not know goes
+    goal_words: frozenset[str]  # "steer for the den": with ``toward``, where unheard verbs go
     there: frozenset[str]  # "... the blue room. Head over there.": the place said before
     sending: frozenset[str]  # the parser's verbs that send the robot to a place
     negations: frozenset[str]  # "don't slow down" beside a going: how, not a step

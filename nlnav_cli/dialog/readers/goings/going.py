@@ -113,7 +113,7 @@ def _unknown_verb_to(
     if any(s.cls != "FILL" or s.text not in LEAD_FILLERS for j, s in said if j < verb):
         return None  # only "now", "please" before the verb
     after = [s for j, s in said if j > verb]
-    if not after or after[0].text not in gw.goal_words:
+    if not after or after[0].text not in gw.toward | gw.goal_words:
         return None
     place = [s for s in after[1:] if s.text not in LEAD_FILLERS]  # "... the start please"
     if place and place[0].text in gw.articles:
