@@ -24,7 +24,11 @@ from nlnav_cli.language.block_loop import read_blocks
 from nlnav_cli.language.clauses.blocks import symbolize
 from nlnav_cli.language.discourse.answers import place_answer
 from nlnav_cli.language.discourse.asides import SENTENCE_JOINS
-from nlnav_cli.language.discourse.roles import drop_arrival_views, drop_guards
+from nlnav_cli.language.discourse.roles import (
+    drop_arrival_views,
+    drop_goal_descriptions,
+    drop_guards,
+)
 from nlnav_cli.language.discourse.summary import prefers_summary, route_versions
 from nlnav_cli.language.parse_result import ParseResult
 from nlnav_cli.language.text.lexicon import Lexicon, load_lexicon
@@ -102,6 +106,7 @@ def parse_tokens(
     """The part after the model, on plain tokens (tests build these by hand)."""
     all_syms = symbolize(toks, lex)
     syms = drop_arrival_views(drop_guards(all_syms, lex), lex)
+    syms = drop_goal_descriptions(syms, toks, lex)
     read = read_blocks(syms, toks, lex, known)
     return whole_route(text, toks, all_syms, read, lex, known, truncated)
 

@@ -26,6 +26,7 @@ from nlnav_cli.language.clauses.blocks import Sym
 from nlnav_cli.language.clauses.frame import Frame
 from nlnav_cli.language.names import LEAD_FILLERS
 from nlnav_cli.language.text.lexicon import Lexicon, Phrase
+from nlnav_cli.language.text.nlp import Tok
 from nlnav_cli.language.text.normalize import SENTENCE_ENDS
 from nlnav_cli.language.text.phrase_index import by_first_word
 
@@ -136,6 +137,76 @@ def drop_arrival_views(syms: tuple[Sym, ...], lex: Lexicon) -> tuple[Sym, ...]:
             continue
         kept.extend(sentence)
         entered = entered or any(s.cls == "ENTR" for s in sentence)
+    return tuple(kept)
+
+
+_THIS_HERE = frozenset({"this", "that", "these", "those", "here", "there", "it", "its"})
+_TO_BE = frozenset({"be", "lie", "sit", "locate", "situate"})  # "is", "lies", "is located"
+_FACING = frozenset({"around", "forward", "back"})  # "the door is behind you": the start
+_HAS = frozenset({"have", "contain", "hold"})  # "the hall has three doors on the left"
+_NOUN_PHRASE = frozenset({"DET", "NOUN", "PROPN", "ADJ"})
+_PICKS = frozenset({"SIDE", "ORD", "LAST", "NEXT", "END", "NUM"})  # which opening, or where
+
+
+def _describes_a_place(sentence: list[Sym], toks: tuple[Tok, ...], lex: Lexicon) -> bool:
+    """ "The staff room is the small room at the very end of the hall, on the left": a
+    sentence whose subject is a place (not the robot, not "this", not an opening picked by
+    side or count: "last door on the right is the lab" decides) and whose verb is "to be"
+    or "to lie", or whose subject is the hall and whose verb is "to have" ("this corridor
+    has five rooms on each side"), with no verb of moving and nothing of the start pose."""
+    if any(s.cls in ("VERB", "START") or s.cls == "DIR" and s.value in _FACING for s in sentence):
+        return False
+    said = [s for s in sentence if s.text.isalnum()]
+    k = 0
+    while k < len(said) and said[k].text in LEAD_FILLERS:
+        k += 1
+    lead = said[k:]
+    if not lead or toks[lead[0].index].pos not in _NOUN_PHRASE:
+        return False
+    second = toks[lead[1].index].pos if len(lead) > 1 else ""
+    if lead[0].text in _THIS_HERE and second != "NOUN":
+        return False  # "this is the kitchen" names; "this corridor has ..." describes
+    be = next((j for j, s in enumerate(lead) if _is_or_has(toks[s.index])), None)
+    if not be or any(s.cls in _PICKS for s in lead[:be]):
+        return False
+    nouns = [s.text for s in lead[:be] if toks[s.index].pos in ("NOUN", "PROPN")]
+    if not nouns:
+        return False
+    if nouns[0] in lex.path_nouns:  # "this corridor has five rooms on each side"
+        return toks[lead[be].index].lemma in _HAS
+    return toks[lead[be].index].lemma in _TO_BE
+
+
+def _is_or_has(t: Tok) -> bool:
+    return t.lemma in _TO_BE | _HAS and t.pos != "NOUN"
+
+
+def _decides(sentence: list[Sym]) -> bool:
+    """An instruction that chooses an opening: a verb, a side and which one (a count, or
+    one door: "count the doors on the left" chooses none)."""
+    classes = {s.cls for s in sentence}
+    one_door = any(s.cls == "ENTR" and not s.plural for s in sentence)
+    return {"VERB", "SIDE"} <= classes and (bool(classes & {"ORD", "LAST", "NEXT"}) or one_door)
+
+
+def drop_goal_descriptions(
+    syms: tuple[Sym, ...], toks: tuple[Tok, ...], lex: Lexicon
+) -> tuple[Sym, ...]:
+    """The symbols without the description of the goal that opens the directions.
+
+    People who name the goal first say where it is before they say how to get there: "The
+    staff room is the small room at the very end of the hall, on its left side. Drive out,
+    turn right and take the last door on your left." Read as words, the first sentence is a
+    second route ("the end ... left"). It is dropped only when the instructions after it
+    choose an opening themselves; on its own, or before a way with no choice, it decides."""
+    said = sentences(syms)
+    first = next((k for k, s in enumerate(said) if any(x.cls == "VERB" for x in s)), len(said))
+    described = [k for k in range(first) if _describes_a_place(said[k], toks, lex)]
+    if not described or not any(_decides(s) for s in said[first:]):
+        return syms
+    kept: list[Sym] = []
+    for k, sentence in enumerate(said):
+        kept.extend([s for s in sentence[-1:] if s.cls == "SEP"] if k in described else sentence)
     return tuple(kept)
 
 

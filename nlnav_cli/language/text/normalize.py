@@ -28,7 +28,7 @@ from nlnav_cli.language.text.normalizing.negation import (
     no_door_said_apart,
     tag_questions,
 )
-from nlnav_cli.language.text.normalizing.numbers_said import numbers_said
+from nlnav_cli.language.text.normalizing.numbers_said import numbers_said, part_of_the_way
 from nlnav_cli.language.text.normalizing.readings import (
     an_for_and,
     demonstratives,
@@ -115,7 +115,7 @@ def normalize(
     words = open_as_a_noun(words, lex, stop_words)
     words = sides_in_brackets(sides_checked(words, lex), lex)
     words = apply_rewrites(words, lex.rewrites)
-    words = gerund_asked_for(words, lex)
+    words = gerund_asked_for(part_of_the_way(words, lex.path_nouns), lex)
     return Normalized(tuple(words), truncated, tuple(corrections))
 
 

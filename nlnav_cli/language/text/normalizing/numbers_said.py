@@ -70,3 +70,33 @@ def _digit_by_digit(words: list[str], lex: Lexicon) -> list[int]:
         run.append(int(value))
     counting = all(b == a + 1 for a, b in zip(run, run[1:], strict=False))
     return run if len(run) >= 3 and run[0] != 0 and not counting else []
+
+
+_PARTS = frozenset({"half", "halves", "third", "thirds", "quarter", "quarters", "fifth", "fifths"})
+_HOW_MANY = frozenset({"a", "one", "two", "three", "four", "1", "2", "3", "4"})
+_TOWARDS = frozenset({"to", "towards", "toward", "down", "up", "along"})
+
+
+def part_of_the_way(words: list[str], path_nouns: frozenset[str]) -> list[str]:
+    """ "two thirds of the way to the end", "halfway to the end of the hall": where along the
+    hall a door is, said as a part of the way, is "halfway". Read as numbers and words,
+    "two thirds" counts two doors, and "to the end" drives there."""
+    out: list[str] = []
+    k = 0
+    while k < len(words):
+        w = words[k]
+        part = w in _HOW_MANY and words[k + 1 : k + 2] and words[k + 1] in _PARTS
+        if part and words[k + 2 : k + 5] == ["of", "the", "way"]:
+            k += 5
+        elif w == "halfway":
+            k += 1
+        else:
+            out.append(w)
+            k += 1
+            continue
+        if words[k : k + 1] and words[k] in _TOWARDS and words[k + 1 : k + 3] == ["the", "end"]:
+            k += 3
+            if words[k : k + 3] and words[k] == "of" and words[k + 2 : k + 3]:
+                k += 3 if words[k + 1] == "the" and words[k + 2] in path_nouns else 0
+        out.append("halfway")
+    return out
