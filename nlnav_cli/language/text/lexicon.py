@@ -84,6 +84,7 @@ class Lexicon:
     condition_openers: tuple[Phrase, ...] = ()
     arrival_view_openers: tuple[Phrase, ...] = ()  # "once you're in, ...": the room seen
     item_labels: frozenset[str] = frozenset()  # "Step 1 (orientation): ...": no count
+    time_units: frozenset[str] = frozenset()  # "drive about four seconds": no count
     unit_words: frozenset[str] = frozenset()  # the units and their short forms ("m", "ft")
     guard_phrases: tuple[Phrase, ...] = ()
     recovery_phrases: tuple[Phrase, ...] = ()
@@ -223,6 +224,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         condition_openers=_phrases(raw.get("condition_openers", [])),
         arrival_view_openers=_phrases(raw.get("arrival_view_openers", [])),
         item_labels=frozenset(raw.get("item_labels", ())),
+        time_units=frozenset(raw.get("time_units", ())),
         unit_words=frozenset(raw["units"]) | _short_units(raw["abbreviations"], raw["units"]),
         guard_phrases=_phrases(raw.get("guard_phrases", [])),
         recovery_phrases=_phrases(raw.get("recovery_phrases", [])),

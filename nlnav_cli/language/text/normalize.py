@@ -28,11 +28,17 @@ from nlnav_cli.language.text.normalizing.negation import (
     no_door_said_apart,
     tag_questions,
 )
-from nlnav_cli.language.text.normalizing.numbers_said import numbers_said, part_of_the_way
+from nlnav_cli.language.text.normalizing.numbers_said import (
+    durations,
+    numbers_said,
+    part_of_the_way,
+    ranges_said,
+)
 from nlnav_cli.language.text.normalizing.readings import (
     an_for_and,
     demonstratives,
     gerund_asked_for,
+    next_door_as_near,
     open_as_a_noun,
     titles,
     verbs_as_nouns,
@@ -105,8 +111,8 @@ def normalize(
     words = [w[:-2] if w.endswith("'s") and len(w) > 2 else w for w in words]
     words = [unstretched(w, lambda p: _known(p, lex, stop_words, real_words)) for w in words]
     words = an_for_and(pauses_in_phrases(words, lex))
-    words = clock_positions(numbers_said(words, lex), lex)
-    words = demonstratives(words, lex)
+    words = clock_positions(numbers_said(durations(ranges_said(words, lex), lex), lex), lex)
+    words = demonstratives(next_door_as_near(words), lex)
     words = titles(words, lex)
     words = verbs_as_nouns(apply_rewrites(words, lex.rewrites), lex)
     fixed, corrections = spelled(words, lex, stop_words, real_words, protected)

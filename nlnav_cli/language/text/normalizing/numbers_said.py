@@ -100,3 +100,62 @@ def part_of_the_way(words: list[str], path_nouns: frozenset[str]) -> list[str]:
                 k += 3 if words[k + 1] == "the" and words[k + 2] in path_nouns else 0
         out.append("halfway")
     return out
+
+
+_FEW = frozenset({"few", "couple"})  # "a few seconds", "a couple of minutes"
+
+
+def durations(words: list[str], lex: Lexicon) -> list[str]:
+    """ "drive for about four seconds", "5 secs": how long to drive is a rough way, "a bit";
+    read as a number and an ordinal, "four seconds" counts four doors. "Wait a second" has
+    no number, and stays."""
+    out: list[str] = []
+    k = 0
+    while k < len(words):
+        w = words[k]
+        pause = _a_pause(words, k, lex)
+        if pause and (not out or out[-1] in _BREAKS):
+            k += pause  # "Wait a sec, ...", "hang on a moment!": the speaker's pause
+            continue
+        amount = w in _FEW or _value(w, lex) is not None
+        unit = k + 1 + (words[k + 1 : k + 2] == ["of"])
+        if amount and words[unit : unit + 1] and words[unit] in lex.time_units:
+            if out and out[-1] == "a":
+                out.pop()
+            out.extend(("a", "bit"))
+            k = unit + 1
+            continue
+        out.append(w)
+        k += 1
+    return out
+
+
+def _a_pause(words: list[str], k: int, lex: Lexicon) -> int:
+    """How many words "wait a second," or "hold on a moment!" takes at ``k`` (0: none)."""
+    lead = 2 if words[k : k + 2] in (["hold", "on"], ["hang", "on"]) else int(words[k] == "wait")
+    said = words[k + lead : k + lead + 3]
+    if lead and len(said) == 3 and said[0] == "a" and said[1] in lex.time_units:
+        return lead + 2 if said[2] in _BREAKS else 0  # the break stays
+    return 0
+
+
+_BREAKS = frozenset({",", ".", "!", "-", ";", ":", "...", "?"})
+
+
+def ranges_said(words: list[str], lex: Lexicon) -> list[str]:
+    """ "two, three metres": a range said with a comma is "two or three metres", not a list."""
+    out: list[str] = []
+    for k, w in enumerate(words):
+        if w == "," and 0 < k < len(words) - 2:
+            low, high = _value(words[k - 1], lex), _value(words[k + 1], lex)
+            unit = lex.abbreviations.get(words[k + 2], words[k + 2]) in lex.units
+            if low is not None and high == low + 1 and unit:
+                w = "or"
+        out.append(w)
+    return out
+
+
+def _value(word: str, lex: Lexicon) -> float | None:
+    if re.fullmatch(r"\d+(?:\.\d+)?", word):
+        return float(word)
+    return lex.cardinals.get(word)

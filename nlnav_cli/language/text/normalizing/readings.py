@@ -153,3 +153,29 @@ def gerund_asked_for(words: list[str], lex: Lexicon) -> list[str]:
         elif out[k] in SENTENCE_ENDS:
             pending = asked = False
     return out
+
+
+_BESIDE = frozenset({"is", "are", "was", "just", "right", "room", "one", "office"})
+_SIDES = frozenset({"left", "right", "l", "r"})
+
+
+def next_door_as_near(words: list[str]) -> list[str]:
+    """ "the room next door", "it's just next door to the kitchen": the neighbour, said as a
+    whole, is "beside this one" (or "beside" the place named); read as its words, "next
+    door" counts an opening with no side and asks for one. Only after a noun or "is", with
+    no side said after it: "the very next door on your right" stays a count."""
+    out: list[str] = []
+    k = 0
+    while k < len(words):
+        neighbour = words[k : k + 2] == ["next", "door"] and bool(out) and out[-1] in _BESIDE
+        neighbour = neighbour and not _SIDES & set(words[k + 2 : k + 6])
+        if not neighbour:
+            out.append(words[k])
+            k += 1
+        elif words[k + 2 : k + 3] == ["to"]:  # "next door to the kitchen": beside the kitchen
+            out.append("beside")
+            k += 3
+        else:  # "the room next door": beside this one
+            out.extend(("beside", "this", "one"))
+            k += 2
+    return out
