@@ -109,6 +109,7 @@ def read_blocks(
     """Every block's frames in order, each read against the frames before it."""
     frames: list[Frame] = []
     unknown: list[str] = []
+    signed_off: list[tuple[int, list[str]]] = []  # words asked after the robot went in
     stops = stop_words()
     blocks = merge_blocks(split_blocks_with_joins(syms))
     starts: list[int] = []  # where each block's frames began, for corrections
@@ -345,13 +346,34 @@ def read_blocks(
                 is_narration(block, lex) or placed and any(f.action in DECISIONS for f in frames)
             )
         ):
-            unknown.extend(unplaced_words(block, toks, lex, stops))
+            asked = unplaced_words(block, toks, lex, stops)
+            moves = len(block) == 1 and (join == "and" or toks[block[0].index].pos == "VERB")
+            after = _went_in(frames) and not moves
+            if asked and after and not _STEERS_AFTER & {s.cls for s in block}:
+                signed_off.append((len(frames), asked))
+            else:
+                unknown.extend(asked)
         marked = listed
         if got:  # "the first left after the bathroom"
             found = landmarks_in(body, toks, known, lex)  # with the "pass" a list item carries on
             marks.extend((len(frames) - len(got), m, got) for m in found)
             marked = bool(found)
+    unknown.extend(w for n, asked in signed_off if len(frames) > n for w in asked)
     return BlocksRead(frames, where, marks, continued, unknown)
+
+
+_STEERS_AFTER = frozenset({"SIDE", "ORD", "NEXT", "LAST", "CARD", "DIR", "END", "BEND", "JUNC"})
+_GOES_IN = frozenset({"count", "last", "enter", "stop", "goto"})
+
+
+def _went_in(frames: list[Frame]) -> bool:
+    """The route so far ends by going in ("... the last door on the left"): a clause after it
+    with no side, count or way in it ("make yourself comfortable", "Grab me a biscuit!",
+    "thank you for choosing us") signs off. It changes no step, so it is asked about only
+    when the route goes on after it; a verb said alone ("and moonwalk", "Dance!") may be a
+    way to move, and is asked about."""
+    steps = [f for f in frames if f.action not in ("note", "save")]
+    return bool(steps) and steps[-1].action in _GOES_IN
 
 
 _DASHES = frozenset({"-", "\u2014", "\u2013"})  # a dash before a bare side: a side corrected
