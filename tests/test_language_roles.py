@@ -413,6 +413,21 @@ def test_courtesy_alone_is_neither_a_step_nor_a_question() -> None:
     assert moon.unknown == ("moonwalk",) and not moon.courtesy
 
 
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Ladies and gentlemen, our robot now takes the second left!",
+        "Okay folks, take the second left.",
+        "Take the second left, sweetheart.",
+        "Right, everyone: take the second left.",
+    ],
+)
+def test_the_people_spoken_to_are_no_question(text: str) -> None:
+    result = parse(text)
+    assert queue_to_json(result.rcl) == [["count_left", 2]]
+    assert result.understood and result.unknown == (), result.unknown
+
+
 def test_a_landmark_named_but_unknown_is_never_dropped_silently() -> None:
     got = parse("take the first left after the bathroom")
     assert got.rcl and (got.unknown or not got.understood)
