@@ -103,14 +103,17 @@ def drop_guards(syms: tuple[Sym, ...], lex: Lexicon) -> tuple[Sym, ...]:
     """The symbols without the guards.
 
     A conditional warning is dropped whole; outside a condition only the clause that
-    warns ("don't go too far, take the first left") goes."""
+    warns ("don't go too far, take the first left") goes, and a check with its condition
+    ("if you see the plant, you're on track")."""
     kept: list[Sym] = []
     for sentence in sentences(syms):
         if is_guard(sentence, lex):
             kept.extend(s for s in sentence[-1:] if s.cls == "SEP")  # keep the sentence break
             continue
-        for clause in _clauses(sentence):
-            if _contains([s.text for s in clause], lex.guard_phrases):
+        clauses = _clauses(sentence)
+        checked = _check_clauses(clauses, lex)
+        for k, clause in enumerate(clauses):
+            if k in checked or _contains([s.text for s in clause], lex.guard_phrases):
                 kept.extend(s for s in clause[-1:] if s.cls == "SEP")
             else:
                 kept.extend(clause)
@@ -118,6 +121,22 @@ def drop_guards(syms: tuple[Sym, ...], lex: Lexicon) -> tuple[Sym, ...]:
 
 
 _NAMING = frozenset({"this", "that", "it", "called", "named"})  # "once in, this is the den"
+
+
+_CHECK_CONDITIONS = frozenset({"if", "when", "once", "while", "whenever"})
+
+
+def _check_clauses(clauses: list[list[Sym]], lex: Lexicon) -> range:
+    """The clauses of a check: the one saying it holds ("you're on track", "you're right")
+    and its condition, and what lies between ("if you see the plant, you're on track,
+    take the next left" keeps only the last). Said as words, "right" in "you're right if
+    you've passed one door" turns the robot."""
+    words = [[s.text for s in c] for c in clauses]
+    says = next((k for k, w in enumerate(words) if _contains(w, lex.check_phrases)), None)
+    when = next((k for k, w in enumerate(words) if _CHECK_CONDITIONS & set(w)), None)
+    if says is None or when is None:
+        return range(0)
+    return range(min(says, when), max(says, when) + 1)
 
 
 def drop_arrival_views(syms: tuple[Sym, ...], lex: Lexicon) -> tuple[Sym, ...]:

@@ -88,6 +88,7 @@ class Lexicon:
     unit_words: frozenset[str] = frozenset()  # the units and their short forms ("m", "ft")
     guard_phrases: tuple[Phrase, ...] = ()
     recovery_phrases: tuple[Phrase, ...] = ()
+    check_phrases: tuple[Phrase, ...] = ()  # "... you're on track": a check, no step
     restatement_openers: tuple[Phrase, ...] = ()
     confirm_phrases: tuple[Phrase, ...] = ()
     bend_nouns: frozenset[str] = frozenset()
@@ -228,6 +229,7 @@ def load_lexicon_file(path: Path) -> Lexicon:
         unit_words=frozenset(raw["units"]) | _short_units(raw["abbreviations"], raw["units"]),
         guard_phrases=_phrases(raw.get("guard_phrases", [])),
         recovery_phrases=_phrases(raw.get("recovery_phrases", [])),
+        check_phrases=_phrases(raw.get("check_phrases", [])),
         restatement_openers=_phrases(raw.get("restatement_openers", [])),
         confirm_phrases=_phrases(raw.get("confirm_phrases", [])),
         bend_nouns=frozenset(raw.get("bend_nouns", ())),

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 from nlnav_cli.language.text.clock import clock_positions
 from nlnav_cli.language.text.lexicon import Lexicon
+from nlnav_cli.language.text.normalizing.bends import bends_stopped_short_of
 from nlnav_cli.language.text.normalizing.brackets import sides_in_brackets
 from nlnav_cli.language.text.normalizing.checked import pauses_in_phrases, sides_checked
 from nlnav_cli.language.text.normalizing.layout import laid_out_text, list_marks
@@ -121,7 +122,8 @@ def normalize(
     words = open_as_a_noun(words, lex, stop_words)
     words = sides_in_brackets(sides_checked(words, lex), lex)
     words = apply_rewrites(words, lex.rewrites)
-    words = gerund_asked_for(part_of_the_way(words, lex.path_nouns), lex)
+    words = part_of_the_way(bends_stopped_short_of(words, lex.path_nouns), lex.path_nouns)
+    words = gerund_asked_for(words, lex)
     return Normalized(tuple(words), truncated, tuple(corrections))
 
 

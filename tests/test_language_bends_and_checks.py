@@ -1,0 +1,48 @@
+"""A bend the robot stops short of is no turn, and a check is no step. Our own sentences."""
+
+from __future__ import annotations
+
+import pytest
+
+from nlnav_cli.language.parser import parse
+from tests.parsed_text import rcl_of
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Go up the hall almost to where it turns left, and take the door on the right there.",
+        "Drive nearly to the end where the corridor bends to the left; the den is the door on "
+        "your right.",
+        "Head up the hall nearly up to the corner, the den is on your right.",
+    ],
+)
+def test_short_of_the_bend_the_door_is_the_last_before_it(text: str) -> None:
+    assert rcl_of(text) == [["last_right", 1]]
+
+
+def test_just_before_it_bends_places_the_door() -> None:
+    text = "Go up the hall, and just before it bends left, take the door on your right."
+    assert rcl_of(text) == [["count_doors_right", 1]]
+
+
+def test_a_bend_followed_is_still_a_turn() -> None:
+    text = "Follow the hall until it turns right, then take the first door on the left."
+    assert rcl_of(text) == [["down_hall_turn", "right"], ["count_doors_left", 1]]
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Go up the hall and take the third door on the right. You're right if you've passed a "
+        "bench on the left.",
+        "Go up the hall. If you see a bench on your left, you're on track. Take the third door "
+        "on the right.",
+        "Go up the hall; when the bench is on your left you are going the right way, take the "
+        "third door on the right.",
+    ],
+)
+def test_a_check_and_its_condition_are_no_step(text: str) -> None:
+    result = parse(text)
+    assert rcl_of(text) == [["count_doors_right", 3]]
+    assert result.understood
