@@ -1,4 +1,5 @@
-"""A bend the robot stops short of is no turn, and a check is no step. Our own sentences."""
+"""A bend the robot stops short of is no turn, a check is no step, and the door gone
+through at the end is the one ahead. Our own sentences."""
 
 from __future__ import annotations
 
@@ -46,3 +47,20 @@ def test_a_check_and_its_condition_are_no_step(text: str) -> None:
     result = parse(text)
     assert rcl_of(text) == [["count_doors_right", 3]]
     assert result.understood
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Drive to the end of the hall and go through the door.",
+        "Go all the way to the end. There's a door across from you there; go straight through it.",
+        "Keep going until you can't go any further, then in through the door.",
+    ],
+)
+def test_through_the_door_at_the_end_is_the_door_ahead(text: str) -> None:
+    assert rcl_of(text) == [["cross_junction"]]
+
+
+def test_through_a_door_seen_on_a_side_is_that_door() -> None:
+    text = "Go to the end of the hall; you'll see a door on your left, go through it."
+    assert rcl_of(text)[-1] != ["cross_junction"]

@@ -69,6 +69,7 @@ _DRIVES = _AFTER_ENTERING | {"go_down_hall", "move_forward", "pass_left", "pass_
 _DRIVES |= {"exit_room", "cross_junction"}
 _OTHER = {"left": "right", "right": "left"}
 _INTO_IT = frozenset({"go", "through", "in", "inside", "it", "there", "on", "and", "then"})
+_THROUGH = frozenset({"through", "thru"})
 _LANDMARKS = frozenset({"junction", "end", "near_end", "bend"})  # pending drives to a place
 _NEGATIONS = frozenset({"not", "never", "dont"})  # "take the second left, not the first"
 _REFUSED = _NEGATIONS | {"no", "without", "need", "any"}  # "no need to enter any room"
@@ -278,6 +279,8 @@ def _apply_one(route: _Route, f: Frame) -> None:
             route.flush()
             route.emit("move_forward", f.distance_m)
             route.driven = False  # a measured drive ends where a turn is made in place
+        elif _through_at_the_end(route, f):
+            _apply_one(route, replace(f, action="cross", bare=False))
         elif f.kind == "junction":
             route.pending = "junction"  # "go to the crossing, then turn left": turn there
         elif route.pending is None and _goes_on_in(route, f):
@@ -423,6 +426,14 @@ def _at_junction(route: _Route, f: Frame) -> bool:
         return False
     route.count(str(f.direction), 1, "hall")
     return True
+
+
+def _through_at_the_end(route: _Route, f: Frame) -> bool:
+    """ "Go to the end of the hall and go through the door": at the end, with no side and
+    no opening seen on one, the door gone through is the one ahead, as in "go straight in"."""
+    return route.pending == "end" and bool(_THROUGH & set(f.words)) and not any(
+        route.mentions.values()
+    )
 
 
 def _count(route: _Route, f: Frame) -> None:
