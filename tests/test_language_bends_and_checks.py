@@ -64,3 +64,14 @@ def test_through_the_door_at_the_end_is_the_door_ahead(text: str) -> None:
 def test_through_a_door_seen_on_a_side_is_that_door() -> None:
     text = "Go to the end of the hall; you'll see a door on your left, go through it."
     assert rcl_of(text)[-1] != ["cross_junction"]
+
+
+def test_a_corridor_after_a_place_is_a_branch_not_the_end() -> None:
+    text = "Go down the hall and take the corridor on the right after the bathroom."
+    assert rcl_of(text) == [["count_halls_right", 1]]
+
+
+def test_a_corridor_said_after_the_hall_is_the_turn_at_its_end() -> None:
+    assert rcl_of("Go down the hall and take the corridor on the right.") == [
+        ["down_hall_turn", "right"]
+    ]

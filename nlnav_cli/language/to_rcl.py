@@ -455,6 +455,8 @@ def _count(route: _Route, f: Frame) -> None:
     at_end = route.pending == "end" and first
     down_hall = route.pending == "hall" and f.loose and f.kind not in ("door", "opening", "wide")
     branch = f.kind == "hall" and bool(_BRANCH & set(f.words))  # "right into the side corridor"
+    # "the corridor on the right after the pharmacy": partway down, past something, not the end
+    branch = branch or f.kind == "hall" and bool(_PAST_A_PLACE & set(f.words))
     down_hall = down_hall and not branch
     down_hall = down_hall and route.rules.hall_then_loose_turn == "down_hall_turn"
     if at_end or down_hall:
@@ -483,6 +485,7 @@ def _count(route: _Route, f: Frame) -> None:
 
 
 _BRANCH = frozenset({"side", "little", "small", "narrow", "short", "branch"})
+_PAST_A_PLACE = frozenset({"after", "past", "beyond"})
 
 
 def _nth_door_said(route: _Route, side: str, f: Frame) -> int | None:
