@@ -347,6 +347,9 @@ def read_blocks(
             )
         ):
             asked = unplaced_words(block, toks, lex, stops)
+            # after going in, a clause with no side, count or way in it signs off ("make
+            # yourself comfortable"): asked about only if the route goes on after it; a word
+            # said alone after "and" ("and moonwalk") may be a way to move, and is asked
             moves = len(block) == 1 and (join == "and" or toks[block[0].index].pos == "VERB")
             after = _went_in(frames) and not moves
             if asked and after and not _STEERS_AFTER & {s.cls for s in block}:
@@ -367,11 +370,8 @@ _GOES_IN = frozenset({"count", "last", "enter", "stop", "goto"})
 
 
 def _went_in(frames: list[Frame]) -> bool:
-    """The route so far ends by going in ("... the last door on the left"): a clause after it
-    with no side, count or way in it ("make yourself comfortable", "Grab me a biscuit!",
-    "thank you for choosing us") signs off. It changes no step, so it is asked about only
-    when the route goes on after it; a verb said alone ("and moonwalk", "Dance!") may be a
-    way to move, and is asked about."""
+    """The route so far ends by going in ("... the last door on the left"), so what is said
+    after it ("Make yourself comfortable!", "thank you for choosing us") changes no step."""
     steps = [f for f in frames if f.action not in ("note", "save")]
     return bool(steps) and steps[-1].action in _GOES_IN
 

@@ -431,8 +431,10 @@ def _at_junction(route: _Route, f: Frame) -> bool:
 def _through_at_the_end(route: _Route, f: Frame) -> bool:
     """ "Go to the end of the hall and go through the door": at the end, with no side and
     no opening seen on one, the door gone through is the one ahead, as in "go straight in"."""
-    return route.pending == "end" and bool(_THROUGH & set(f.words)) and not any(
-        route.mentions.values()
+    return (
+        route.pending == "end"
+        and bool(_THROUGH & set(f.words))
+        and not any(route.mentions.values())
     )
 
 

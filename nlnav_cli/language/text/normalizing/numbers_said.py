@@ -1,4 +1,7 @@
-"""Numbers as said: "door #2" and "door 2" counted, digits said one by one, "and a half".
+"""Numbers as said: "door #2" and "door 2" counted, digits said one by one, "and a half";
+and amounts that count no door: a part of the way ("two thirds of the way"), how long to
+drive ("about four seconds"), the speaker's pause ("wait a sec,") and a range said with a
+comma ("two, three metres").
 
 Read before the lexicon's rewrites and the typo loop, so those see "2nd" where "door 2"
 was said.
@@ -48,7 +51,7 @@ def numbers_said(words: list[str], lex: Lexicon) -> list[str]:
             out.append(str(int("".join(map(str, digits)))))  # "turn one-eight-zero": 180
             k += len(digits)
             continue
-        value = float(w) if re.fullmatch(r"\d+(?:\.\d+)?", w) else lex.cardinals.get(w)
+        value = _value(w, lex)
         if value is not None and words[k + 1 : k + 4] == ["and", "a", "half"]:
             out.append(f"{float(value) + 0.5:g}")
             k += 4
@@ -96,8 +99,8 @@ def part_of_the_way(words: list[str], path_nouns: frozenset[str]) -> list[str]:
             continue
         if words[k : k + 1] and words[k] in _TOWARDS and words[k + 1 : k + 3] == ["the", "end"]:
             k += 3
-            if words[k : k + 3] and words[k] == "of" and words[k + 2 : k + 3]:
-                k += 3 if words[k + 1] == "the" and words[k + 2] in path_nouns else 0
+            hall = words[k + 2] if k + 2 < len(words) else ""
+            k += 3 if words[k : k + 2] == ["of", "the"] and hall in path_nouns else 0
         out.append("halfway")
     return out
 
