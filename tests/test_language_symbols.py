@@ -38,3 +38,27 @@ def test_a_route_in_arrows_drives() -> None:
         ["turn_right"],
         ["count_doors_left", 2],
     ]
+
+
+RIGHT, LEFT, ROUND = "\u27a1\ufe0f", "\u2b05\ufe0f", "\U0001f504"
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [
+        (f"up the hall a bit {LEFT} 2nd door on the left", [["count_doors_left", 2]]),
+        (f"{RIGHT} the third door on your right, go in", [["count_doors_right", 3]]),
+        (
+            f"{ROUND} turn around {RIGHT} out the door {RIGHT} turn right {LEFT} 2nd door on "
+            "the left",
+            [["turn_around"], ["exit_room"], ["turn_right"], ["count_doors_left", 2]],
+        ),
+    ],
+)
+def test_an_arrow_before_a_step_that_says_its_side_is_a_picture(text: str, rcl: list) -> None:
+    assert rcl_of(text) == rcl
+
+
+def test_an_arrow_before_a_step_of_its_own_is_still_a_turn() -> None:
+    rcl = rcl_of(f"up the hall {RIGHT} then the second door on the left")
+    assert any(c[0].endswith("right") for c in rcl) and rcl[-1] == ["count_doors_left", 2]

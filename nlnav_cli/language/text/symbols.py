@@ -25,6 +25,7 @@ def symbols_to_words(text: str, words: dict[str, str]) -> str:
     if not any(ch in words or ch == _THEN_ARROW for ch in text):
         return text
     out: list[str] = []
+    marks_steps = _marks_its_steps(text, words)
     for k, ch in enumerate(text):
         word = words.get(ch)
         if ch == _THEN_ARROW:
@@ -39,11 +40,42 @@ def symbols_to_words(text: str, words: dict[str, str]) -> str:
             *_WORD.findall(done[-30:].lower())[-before:],
             *_WORD.findall(text[k + 1 : k + 30].lower())[:after],
         }
+        step = _step_after(text, k + 1, words)
         if said and set(said) <= near | {"turn"}:
             out.append(" ")  # "turn right ➡️", "⬆️⬆️": the word is said already
-            continue
-        out.append(f" {word} ")
+        elif said and said[-1] in _SIDES and said[-1] in step and not _JOINS & set(step):
+            out.append(" ")  # "➡️ first door on the right": the step says its own side
+        elif marks_steps and said and said[-1] in _SIDES and _GOES & set(step[:1]):
+            out.append(" then ")  # "➡️ out the door ➡️ turn right": an arrow between steps
+        else:
+            out.append(f" {word} ")
     return "".join(out)
+
+
+_SIDES = frozenset({"left", "right"})
+_JOINS = frozenset({"then", "and", "after"})  # "➡️ then the first right": a step of its own
+_GOES = frozenset({"out", "down", "up", "all", "along", "head", "go", "stop", "follow"})
+_STEP_ENDS = re.compile(r"[.,;!?()]")
+
+
+def _step_after(text: str, k: int, words: dict[str, str]) -> list[str]:
+    """The words after ``k`` up to the next symbol or punctuation: the step it marks."""
+    end = k
+    while end < len(text) and text[end] not in words and not _STEP_ENDS.match(text[end]):
+        end += 1
+    return _WORD.findall(text[k:end].lower())
+
+
+def _marks_its_steps(text: str, words: dict[str, str]) -> bool:
+    """The writer puts a picture before each step and says the step in words too ("🔄 turn
+    around ➡️ out the door ➡️ turn right"): an arrow right before its own word."""
+    said_again = 0
+    for k, ch in enumerate(text):
+        word = words.get(ch)
+        if word and _WORD.findall(word):
+            own = _WORD.findall(word)[-1]
+            said_again += own in _step_after(text, k + 1, words)[:2]
+    return said_again >= 1
 
 
 def _before(text: str, k: int) -> str:
