@@ -4,7 +4,10 @@ Symbols are dropped before parsing, and with them the side or the door they stoo
 Each symbol of the lexicon's ``symbol_words`` becomes its word first. A symbol said beside
 its own word ("turn right ➡️", "← left") or repeated ("⬆️⬆️") is said once. A plain
 rightwards arrow is a side only where a side goes ("on the →"); elsewhere it is the
-"then" of a list of steps ("forward → door on the right → in"), as "->" already is.
+"then" of a list of steps ("forward → door on the right → in"), as "->" already is. An
+arrow before a step that says its own side is a picture of it ("⬅️ 1st door on the
+left"); where a writer draws each step ("🔄 turn around ➡️ out the door"), an arrow
+before a step with no side is the break between steps.
 """
 
 from __future__ import annotations
@@ -69,13 +72,11 @@ def _step_after(text: str, k: int, words: dict[str, str]) -> list[str]:
 def _marks_its_steps(text: str, words: dict[str, str]) -> bool:
     """The writer puts a picture before each step and says the step in words too ("🔄 turn
     around ➡️ out the door ➡️ turn right"): an arrow right before its own word."""
-    said_again = 0
-    for k, ch in enumerate(text):
-        word = words.get(ch)
-        if word and _WORD.findall(word):
-            own = _WORD.findall(word)[-1]
-            said_again += own in _step_after(text, k + 1, words)[:2]
-    return said_again >= 1
+    return any(
+        _WORD.findall(words[ch])[-1] in _step_after(text, k + 1, words)[:2]
+        for k, ch in enumerate(text)
+        if ch in words and _WORD.findall(words[ch])
+    )
 
 
 def _before(text: str, k: int) -> str:
