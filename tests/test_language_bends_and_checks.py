@@ -63,7 +63,8 @@ def test_through_the_door_at_the_end_is_the_door_ahead(text: str) -> None:
 
 def test_through_a_door_seen_on_a_side_is_that_door() -> None:
     text = "Go to the end of the hall; you'll see a door on your left, go through it."
-    assert rcl_of(text)[-1] != ["cross_junction"]
+    rcl = rcl_of(text)
+    assert ["cross_junction"] not in rcl and rcl[-1][0].endswith("_left")
 
 
 def test_a_corridor_after_a_place_is_a_branch_not_the_end() -> None:
