@@ -175,11 +175,8 @@ def _describes_a_place(sentence: list[Sym], toks: tuple[Tok, ...], lex: Lexicon)
     has five rooms on each side"), with no verb of moving and nothing of the start pose."""
     if any(s.cls in ("VERB", "START") or s.cls == "DIR" and s.value in _FACING for s in sentence):
         return False
-    said = [s for s in sentence if s.text.isalnum()]
-    k = 0
-    while k < len(said) and said[k].text in LEAD_FILLERS:
-        k += 1
-    lead = said[k:]
+    words = [s.text for s in sentence]
+    lead = [s for s in sentence[len(words) - len(_lead(words)) :] if s.text.isalnum()]
     if not lead or toks[lead[0].index].pos not in _NOUN_PHRASE:
         return False
     second = toks[lead[1].index].pos if len(lead) > 1 else ""

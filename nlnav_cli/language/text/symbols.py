@@ -14,6 +14,8 @@ from __future__ import annotations
 
 import re
 
+from nlnav_cli.rcl import SIDES
+
 _VARIATION = re.compile("[\ufe0e\ufe0f\u200d]")  # emoji presentation marks and joiners
 _WORD = re.compile(r"[^\W\d_]+")
 _THEN_ARROW = "\u2192"  # "→": a step's "then", or a side where one goes
@@ -46,16 +48,15 @@ def symbols_to_words(text: str, words: dict[str, str]) -> str:
         step = _step_after(text, k + 1, words)
         if said and set(said) <= near | {"turn"}:
             out.append(" ")  # "turn right ➡️", "⬆️⬆️": the word is said already
-        elif said and said[-1] in _SIDES and said[-1] in step and not _JOINS & set(step):
+        elif said and said[-1] in SIDES and said[-1] in step and not _JOINS & set(step):
             out.append(" ")  # "➡️ first door on the right": the step says its own side
-        elif marks_steps and said and said[-1] in _SIDES and _GOES & set(step[:1]):
+        elif marks_steps and said and said[-1] in SIDES and _GOES & set(step[:1]):
             out.append(" then ")  # "➡️ out the door ➡️ turn right": an arrow between steps
         else:
             out.append(f" {word} ")
     return "".join(out)
 
 
-_SIDES = frozenset({"left", "right"})
 _JOINS = frozenset({"then", "and", "after"})  # "➡️ then the first right": a step of its own
 _GOES = frozenset({"out", "down", "up", "all", "along", "head", "go", "stop", "follow"})
 _STEP_ENDS = re.compile(r"[.,;!?()]")

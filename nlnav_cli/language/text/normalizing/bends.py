@@ -10,11 +10,12 @@ bends" is "before the corner", a place that drives nowhere.
 
 from __future__ import annotations
 
+from nlnav_cli.rcl import SIDES
+
 _APPROACH = frozenset({"almost", "nearly"})
 _UP_TO = frozenset({"up", "to", "till", "until", "til"})
 _BEND_VERBS = frozenset({"turns", "turn", "bends", "bend", "curves", "curve", "swings", "corners"})
 _BEND_NOUNS = frozenset({"bend", "corner", "turn", "turning", "curve"})
-_SIDES = frozenset({"left", "right"})
 
 
 def bends_stopped_short_of(words: list[str], path_nouns: frozenset[str]) -> list[str]:
@@ -69,8 +70,8 @@ def _bend_clause(words: list[str], k: int, path_nouns: frozenset[str]) -> int:
     k += 1
     if words[k : k + 2] == ["the", "corner"]:
         k += 2
-    if words[k : k + 2] == ["to", "the"] and words[k + 2 : k + 3] and words[k + 2] in _SIDES:
+    if words[k : k + 2] == ["to", "the"] and words[k + 2 : k + 3] and words[k + 2] in SIDES:
         k += 2
-    if words[k : k + 1] and words[k] in _SIDES:
+    if words[k : k + 1] and words[k] in SIDES:
         k += 1
     return k
