@@ -37,6 +37,9 @@ SPEC: dict[str, str | None] = {
     # ahead at the end of the hall"), stopping inside as count_* does, facing in
     "pass_left": "count",  # drive past N openings on that side without turning, stop just past
     "pass_right": "count",  # the Nth: "go past the first door on the right, then the next left"
+    "pass_things_left": "count",  # drive past N things standing against that side's wall (a
+    "pass_things_right": "count",  # bench, a plant), stop just past the Nth: "after the second
+    # plant, the next door on the right" ([pass_things_right, 2], [count_doors_right, 1])
     "exit_room": None,  # face the room's doorway (seen by the lidar), drive up into the door frame
     "go_down_hall": None,  # follow the hallway, round its bends, to a junction or a dead end
     "down_hall_turn": "side",  # go to the end, then turn to that side if it is open

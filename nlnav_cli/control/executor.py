@@ -23,6 +23,7 @@ from nlnav_cli.control.behaviours.doorway import exit_room, step_out_of_frame
 from nlnav_cli.control.behaviours.junction import cross_junction
 from nlnav_cli.control.behaviours.kinds import WIDE, count_kind_and_enter
 from nlnav_cli.control.behaviours.round_bend import round_bend
+from nlnav_cli.control.behaviours.things import pass_things
 from nlnav_cli.control.contracts import (
     Failure,
     Navigator,
@@ -210,6 +211,8 @@ class Executor:
             last_and_enter(drv, side, int(arg), self._on_turn, **after)
         elif name in ("pass_left", "pass_right"):
             pass_openings(drv, name.split("_")[1], int(arg), **after)
+        elif name in ("pass_things_left", "pass_things_right"):
+            pass_things(drv, name.rsplit("_", 1)[1], int(arg), **after)
         elif name == "exit_room":
             exit_room(drv, self._on_turn)
         elif name == "go_down_hall":

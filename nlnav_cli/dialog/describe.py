@@ -28,6 +28,11 @@ def describe_command(cmd: Command, words: DialogWords) -> str:
         if arg == 1:
             return say("chat.rcl_pass_first", side=side)
         return say("chat.rcl_pass", ordinal=ordinal(int(arg or 1)), side=side)
+    if name in ("pass_things_left", "pass_things_right"):
+        side = name.rsplit("_", 1)[1]
+        if arg == 1:
+            return say("chat.rcl_pass_things_first", side=side)
+        return say("chat.rcl_pass_things", ordinal=ordinal(int(arg or 1)), side=side)
     if name in ("last_left", "last_right"):
         side = name.split("_")[1]
         if arg == 1:

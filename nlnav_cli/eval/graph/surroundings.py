@@ -206,3 +206,34 @@ def abreast(r: GraphRobot, leg: Leg, side: str) -> Opening | None:
         if o.near_m <= u0 + 0.05 and o.far_m >= u0 - 0.1:
             return o
     return None
+
+
+THING_WALL_GAP_M = 0.15  # furniture "against the wall": the wall within this of its far side
+THING_MIN_DEPTH_M = 0.2  # ...and standing this far out from it (behaviours/things.py)
+
+
+def things_beside(robot: GraphRobot, leg: Leg, side: str) -> list[tuple[float, float]]:
+    """The furniture against ``side``'s wall along the leg, as (near, far) view metres along,
+    in order: what ``pass_things_*`` counts (``behaviours.things``: a thing the scan shows
+    standing out from that side's wall line, in the robot's own hallway, not in its lane).
+
+    The lane is the robot's width plus the guard's margin either side of the line; a thing
+    reaching into it is one the follower steers round, not one it drives past."""
+    g = robot.graph
+    view = g.floor.view(leg.h)
+    sign = 1.0 if side == "left" else -1.0
+    lane = g.limits.half_width_m + g.params.guard_margin_m
+    out: list[tuple[float, float]] = []
+    for f in g.world.furniture:
+        u, v = view.to_view(f.x_m, f.y_m)
+        r = 0.5 * f.size_m
+        off = sign * (v - leg.line_m)  # the centre's distance out to that side
+        if off - r < lane or off - r > g.params.far_side_m or u + r <= leg.start_m:
+            continue  # in the lane, beyond the side's reach, or already behind
+        if g.floor.region_at(*view.to_world(u, leg.line_m)) != g.floor.region_at(f.x_m, f.y_m):
+            continue  # in a room beyond the side wall, not in this hallway
+        behind = (view.to_world(u, v + sign * (r + d)) for d in (0.05, 0.1, THING_WALL_GAP_M))
+        if all(g.floor.is_free(wx, wy) for wx, wy in behind):
+            continue  # free floor behind it: it stands in the open, not by the wall
+        out.append((u - r, u + r))
+    return sorted(out)

@@ -48,6 +48,7 @@ from nlnav_cli.eval.graph.surroundings import (
     leg_behind,
     open_beside,
     sees,
+    things_beside,
 )
 from nlnav_cli.messages import ordinal
 from nlnav_cli.rcl import Command, command_from_json
@@ -61,8 +62,8 @@ _NOUNS = {"doors": "door", "halls": "hallway", "wide": "wide opening"}  # as kin
 _DRIVES = frozenset(
     {"move_forward", "count_left", "count_right", "count_doors_left", "count_doors_right",
      "count_halls_left", "count_halls_right", "count_wide_left", "count_wide_right",
-     "last_left", "last_right", "pass_left", "pass_right", "down_hall_turn", "go_down_hall",
-     "cross_junction"}
+     "last_left", "last_right", "pass_left", "pass_right", "pass_things_left",
+     "pass_things_right", "down_hall_turn", "go_down_hall", "cross_junction"}
 )  # fmt: skip
 
 
@@ -178,6 +179,8 @@ class SymbolicExecutor:
             self._last(name.split("_")[1], int(arg))  # type: ignore[arg-type]
         elif name in ("pass_left", "pass_right"):
             self._pass(name.split("_")[1], int(arg))  # type: ignore[arg-type]
+        elif name in ("pass_things_left", "pass_things_right"):
+            self._pass_things(name.rsplit("_", 1)[1], int(arg))  # type: ignore[arg-type]
         elif name == "down_hall_turn":
             leg = r.leg()
             self._end_turn(leg, str(arg))
@@ -314,6 +317,19 @@ class SymbolicExecutor:
             r.along(leg, stop)
             passed = sum(1 for o in seen if o.far_m < stop)
             raise _Fail("robot.pass_not_found", counted=passed, wanted=n, noun="opening", side=side)
+        r.along(leg, min(goal, r.stop_at(leg, 0.6 * p.stop_gap_m, doorway_ends=False)))
+
+    def _pass_things(self, side: str, n: int) -> None:
+        """``behaviours.things.pass_things``: on past the Nth thing by that side's wall."""
+        r, p = self.robot, self.robot.graph.params
+        leg = r.leg()
+        stop = r.stop_at(leg, p.stop_gap_m)
+        things = [t for t in things_beside(r, leg, side) if t[0] < stop]
+        goal = things[n - 1][1] + p.pass_beyond_m if len(things) >= n else math.inf
+        if goal - 0.1 > stop:
+            r.along(leg, stop)
+            passed = sum(1 for t in things if t[1] < stop)
+            raise _Fail("robot.things_not_found", counted=passed, wanted=n, side=side)
         r.along(leg, min(goal, r.stop_at(leg, 0.6 * p.stop_gap_m, doorway_ends=False)))
 
     def _end_turn(self, leg: Leg, side: str) -> None:
