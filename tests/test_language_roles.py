@@ -263,9 +263,9 @@ CASES = [
     # a request to go somewhere new, then the way: driven, and its end remembered
     ("Could you go to the library please? Go up the hall and take the third door on "
      "the right.", [["count_doors_right", 3], ["save_location", "library"]]),
-    # furniture counted by the wall is no opening
+    # furniture by the wall is no opening; the next door is counted from the second sofa
     ("go past the first sofa, then the second sofa on your left, and take the next door "
-     "on the left", [["count_doors_left", 1]]),
+     "on the left", [["pass_things_left", 2], ["count_doors_left", 1]]),
     # the door across named after the choice: which one is not meant
     ("take the second door on the left. the right one is the kitchen",
      [["count_doors_left", 2]]),
@@ -446,7 +446,8 @@ def test_a_landmark_named_but_unknown_is_never_dropped_silently() -> None:
          ("the sofa",)),  # furniture by the wall is no opening and no place
         ("take the second left past the bench", [["count_left", 2]], ("the bench",)),
         ("go past the kitchen and the sofa on your right, then the next door on the right",
-         [["count_doors_right", 2]], ("the kitchen",)),  # the list's side is the kitchen's
+         [["pass_things_right", 1], ["count_doors_right", 1]],
+         ("the kitchen",)),  # the list's side is the kitchen's; the next door after the sofa
         ("walk past the gym and straight over the crossing, then the first door on your left",
          [["cross_junction"], ["count_doors_left", 1]], ("the gym",)),  # counted afresh
     ],

@@ -98,9 +98,9 @@ def test_names_telegrams_and_either_side(text: str, rcl: list) -> None:
       [["down_hall_turn", "left"], ["count_doors_right", 1]]),
      ("the second door on the left. go in and rest.", [["count_doors_left", 2], ["stop"]]),
      ("go down the hall, not towards the rest of the house", [["go_down_hall"]]),
-     # a thing passed with the doors is seen, not asked about
+     # a thing passed with the doors is seen, not asked about: the next door is after it
      ("pass the first door on the left and the bench, then the next door on the left",
-      [["count_doors_left", 2]])],
+      [["pass_things_left", 1], ["count_doors_left", 1]])],
 )  # fmt: skip
 def test_angles_resting_and_things_passed(text: str, rcl: list) -> None:
     r = parse(text)

@@ -86,6 +86,7 @@ from nlnav_cli.language.discourse.sightings import (
     said_while_counting,
     sights_another,
 )
+from nlnav_cli.language.passing_things import thing_passed
 from nlnav_cli.language.text.lexicon import Lexicon
 from nlnav_cli.language.text.nlp import Tok, stop_words
 from nlnav_cli.rcl import SIDES
@@ -119,6 +120,7 @@ def read_blocks(
     sentence = 0
     where: list[tuple[int, str]] = []  # per frame: its sentence and the join before its block
     negated_before = False
+    thing_before = False  # the block before passed a thing by the wall
     dangling = False  # the block before ended in its negation ("at the end do not")
     bare_name: str | None = None  # "Kitchen." before "Remember it."
     marks: list[tuple[int, str, list[Frame]]] = []  # landmarks nobody taught: (frame, words)
@@ -135,7 +137,8 @@ def read_blocks(
         if body is not block:
             continued.add(len(frames))
         thing = "ENTR" not in {s.cls for s in block} and furniture_passed([PASS, *block], lex)
-        if body is not block and thing:
+        listed_thing = body is not block and thing
+        if listed_thing:
             body = block  # "past office 2's door and the plant": a landmark of the list, no pass
         negated = bool(NEGATIONS & {s.text for s in block})
         carried = join in ("and", "or") or dangling and join == ""  # "at the end don't | go in"
@@ -321,6 +324,13 @@ def read_blocks(
         if got and frames and same_turn(join, block, frames[-1], got[0]):
             frames.pop()  # "turn right at the second right": one command
             where.pop()
+        # "past the first sofa, then the second sofa": the list of things passed goes on
+        goes_on = thing_before and join not in SENTENCE_JOINS
+        goes_on = goes_on and not {"VERB", "ENTR", "PATH"} & {s.cls for s in block}
+        passed_thing = thing_passed([PASS, *block] if listed_thing or goes_on else block, toks, lex)
+        if passed_thing is not None:  # "after the plant, ...": a thing by the wall, passed
+            got = [passed_thing, *got]
+        thing_before = passed_thing is not None
         if got and got[0].kind != "label":  # a name said between is not what a correction fixes
             correcting = False
             starts.append(len(frames))

@@ -66,8 +66,11 @@ _AFTER_ENTERING |= {"down_hall_turn", "round_bend"}
 _AFTER_ENTERING |= {f"count_{k}s_{s}" for k in ("door", "hall") for s in ("left", "right")}
 _AFTER_ENTERING |= {"count_wide_left", "count_wide_right"}
 _DRIVES = _AFTER_ENTERING | {"go_down_hall", "move_forward", "pass_left", "pass_right"}
+_DRIVES |= {"pass_things_left", "pass_things_right"}  # "past the plant": a drive
 _DRIVES |= {"exit_room", "cross_junction"}
 _OTHER = {"left": "right", "right": "left"}
+_PASSES_ON = frozenset({"cross_junction", "pass_left", "pass_right", "move_forward"})
+_PASSES_ON |= {"pass_things_left", "pass_things_right"}  # "the first sofa, then the second"
 _INTO_IT = frozenset({"go", "through", "in", "inside", "it", "there", "on", "and", "then"})
 _THROUGH = frozenset({"through", "thru"})
 _LANDMARKS = frozenset({"junction", "end", "near_end", "bend"})  # pending drives to a place
@@ -229,6 +232,27 @@ class _Route:
             self.emit(f"pass_{other}", k)
             self.reset_skips()
 
+    def pass_things(self, side: str, n: int, stretch: bool) -> None:
+        """ "after the second plant, the next door on the right": on past the things by the
+        wall; what was passed before them is behind, and a count starts after them.
+
+        A distance said just before places the same point ("after about four metres, past
+        the plant"), so the pass replaces it. "The second plant" (``stretch``: an ordinal)
+        is counted from where this stretch of the way began, so the crossings and passes
+        said on it before ("past the side corridor, then past the second plant") are
+        driven by the pass itself; "then past the plant" is the next one from there."""
+        if self.pending == "bend":
+            self.flush()  # "round the corner, past the plant": the bend first
+        self.pending = None  # else the pass is the drive ("along the hall past the plant")
+        while self.out and (
+            self.out[-1].name in _PASSES_ON and stretch
+            or self.out[-1].name == "move_forward" and self.out[-1].arg is not None
+        ):
+            self.out.pop()
+        self.emit(f"pass_things_{side}", n)
+        self.driven = True
+        self.reset_skips()
+
     def turned_at_corner(self) -> bool:
         """The last step turned on the spot or into a side hallway, and nothing has driven
         since: a door at that corner is behind the robot, not ahead. After down_hall_turn or
@@ -326,6 +350,8 @@ def _apply_one(route: _Route, f: Frame) -> None:
         pass  # "go down the hall, turn left; skip the door at the corner": not ahead of it
     elif a == "skip" and _the_corner_itself(f) and route.just_rounded():
         pass  # "until the hall turns right. After the turn, continue": the corner just taken
+    elif a == "skip" and f.kind == "thing" and f.direction in _OTHER:
+        route.pass_things(f.direction, f.count or 1, stretch=not f.relative)
     elif a == "skip":
         route.skip_kinds.add(f.kind)
         if not f.count:  # "ignore it": what was mentioned is passed

@@ -25,6 +25,7 @@ from nlnav_cli.language.parse_result import (
     persons_named,
     problem_note,
 )
+from nlnav_cli.language.passing_things import passes_by_things
 from nlnav_cli.language.route_tidy import (
     door_to_leave_by,
     enter_named_rooms,
@@ -80,6 +81,7 @@ def whole_route(
     unknown.extend(asked)
     frames = enter_named_rooms(frames, known)
     frames = landmark_places(frames, known, lex)
+    frames = passes_by_things(frames)
     rcl = frames_to_rcl(frames, lex.max_commands, lex.route_rules)
     if not rcl:  # a name said with no way there is not a label of anything
         frames = [f for f in frames if not (f.kind == "label" and f.action == "note")]

@@ -152,6 +152,13 @@ def _sideless_openings(block: list[Sym]) -> bool:
     return not _sides(block) and "ENTR" in classes and not classes & {"PATH", "END"}
 
 
+def _sideless_pass(block: list[Sym]) -> bool:
+    """ "(On your left you'll) pass the waiting area": a pass with no side of its own, for
+    the side said first, not a turn to it."""
+    first = _first(block)
+    return first is not None and first.value == "skip" and not _sides(block)
+
+
 def _drives_to(block: list[Sym]) -> bool:
     """ "R, to the far end": a turn and then a drive to the end, not a side at the end."""
     first = _first(block)
@@ -218,6 +225,7 @@ def merge_blocks(blocks: Blocks) -> Blocks:
                 )
             )  # "on the left, at the far end"; but "end, left, end, left" is two turns
             side_pair = side_pair or (_side_first(prev) and _sideless_openings(block))
+            side_pair = side_pair or (_side_first(prev) and _sideless_pass(block))
             # "on your right-hand side, there is the first door on the right": where it is
             side_pair = side_pair or (_side_first(prev) and _sides(block) == _sides(prev))
             side_pair = side_pair or (_only_ahead(block) and "ENTR" in _classes(prev))
@@ -353,6 +361,8 @@ _VERDICT = frozenset({"it", "that", "this", "not", "no", "yes", "one", "is", "sk
 
 def _a_thing_passed(f: Frame) -> bool:
     """A note that only names something passed ("and two benches"), no verdict on it."""
+    if f.action == "note" and f.kind == "thing":
+        return True  # "past the plant" (passing_things.py)
     return f.action == "note" and f.kind is None and not _VERDICT & set(f.words)
 
 
