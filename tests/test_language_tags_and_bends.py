@@ -18,6 +18,16 @@ from tests.parsed_text import rcl_of
         ("take the first left, right? good", "take the first left ? good"),
         ("go to the end, right?", "go to the end , right ?"),  # no side yet: may ask the way
         ("is it the door on the right?", "is it the door on the right ?"),  # not said apart
+        # how things are, then a tag: "right?" asks to agree
+        (
+            "you are standing by the window, right? now turn",
+            "you are standing by the window ? now turn",
+        ),
+        ("it is the big room, simple right?", "it is the big room , simple ?"),
+        ("that is the lift. right? okay. go left", "that is the lift . ? okay . go left"),
+        # both sides offered, then the answer: the question is no step
+        ("out the door. left or right? right.", "out the door . right ."),
+        ("left or right, whichever", "left , whichever"),  # no answer: either side will do
     ],
 )
 def test_question_tags(text: str, words: str) -> None:

@@ -24,6 +24,7 @@ from nlnav_cli.language.text.normalizing.brackets import sides_in_brackets
 from nlnav_cli.language.text.normalizing.checked import pauses_in_phrases, sides_checked
 from nlnav_cli.language.text.normalizing.layout import laid_out_text, list_marks
 from nlnav_cli.language.text.normalizing.negation import (
+    choices_asked,
     no_before_a_noun,
     no_before_a_verb,
     no_door_said_apart,
@@ -111,13 +112,14 @@ def normalize(
         words.extend(lex.contractions.get(w, w).split())
     words = [w[:-2] if w.endswith("'s") and len(w) > 2 else w for w in words]
     words = [unstretched(w, lambda p: _known(p, lex, stop_words, real_words)) for w in words]
-    words = an_for_and(pauses_in_phrases(words, lex))
+    words = choices_asked(an_for_and(pauses_in_phrases(words, lex)))
     words = clock_positions(numbers_said(durations(ranges_said(words, lex), lex), lex), lex)
     words = demonstratives(next_door_as_near(words), lex)
     words = titles(words, lex)
     words = verbs_as_nouns(apply_rewrites(words, lex.rewrites), lex)
     fixed, corrections = spelled(words, lex, stop_words, real_words, protected)
-    words = no_before_a_noun(no_before_a_verb(your_side(tag_questions(fixed)), lex), lex)
+    words = your_side(tag_questions(fixed))
+    words = no_before_a_noun(no_before_a_verb(words, lex), lex)
     words = no_door_said_apart(words, lex)
     words = open_as_a_noun(words, lex, stop_words)
     words = sides_in_brackets(sides_checked(words, lex), lex)

@@ -1,5 +1,5 @@
-"""What "no" and "not" say: a question tag, "no" said for "do not", "with not door" for
-"with no door", and "no door" said of the opening before it.
+"""What "no" and "not" say: a question tag, a choice asked, "no" said for "do not", "with
+not door" for "with no door", and "no door" said of the opening before it.
 
 Read after spelling, so a dialect's "nae" is already "not".
 """
@@ -15,20 +15,45 @@ def tag_questions(words: list[str]) -> list[str]:
     """ "go out from the room, no?", "turn left at the end, right?": a question tag asks
     the listener to agree; it neither negates the clause nor turns right. "Right?" is a
     tag only after a clause that already has its side ("go to the end, right?" may ask
-    which way)."""
+    which way), or one that says how things are ("you're facing the door, right?"), or
+    said on its own and agreed to ("... the front. Right? ok.")."""
     out: list[str] = []
     for k, w in enumerate(words):
         tag = w in ("no", "right") and words[k + 1 : k + 2] == ["?"] and bool(out)
         tag = tag and out[-1] not in SENTENCE_ENDS
         if tag and w == "right":  # said apart: "... on the right?" asks about that side
-            tag = out[-1] == ","
             start = max((j + 1 for j, t in enumerate(out) if t in SENTENCE_ENDS), default=0)
-            tag = tag and bool({"left", "right"} & set(out[start:]))
+            sided = bool({"left", "right"} & set(out[start:]))
+            tag = out[-1] == "," and (sided or out[start] in _SAYING_HOW_IT_IS)
+            tag = tag or out[-1] in _EASY  # "that's the living room, easy right?"
+        if w == "right" and words[k + 1 : k + 2] == ["?"] and (not out or out[-1] in SENTENCE_ENDS):
+            tag = words[k + 2 : k + 3] in (["ok"], ["okay"], ["good"])  # "... Right? ok. Go"
         if tag:
             if out[-1] == ",":
                 out.pop()
             continue
         out.append(w)
+    return out
+
+
+# a clause that says how things are, not where to go: "you are facing the door, right?"
+_SAYING_HOW_IT_IS = frozenset({"you", "we", "it", "that", "this", "i", "there"})
+_EASY = frozenset({"easy", "simple", "ok", "okay"})
+
+
+def choices_asked(words: list[str]) -> list[str]:
+    """ "Left or right? Left.": a question that offers both sides, with its answer after it,
+    is no step of its own; only the answer turns."""
+    out: list[str] = []
+    k = 0
+    while k < len(words):
+        pair = words[k : k + 4]
+        asked = len(pair) == 4 and pair[1] == "or" and pair[3] == "?"
+        if asked and {pair[0], pair[2]} == {"left", "right"} and k + 4 < len(words):
+            k += 4
+            continue
+        out.append(words[k])
+        k += 1
     return out
 
 
