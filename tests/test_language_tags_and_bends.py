@@ -69,10 +69,24 @@ def test_tags_bends_and_landmarks(text: str, rcl: list) -> None:
             "walk till the hall turns right, then turn right, then the second door on the left",
             [["down_hall_turn", "right"], ["count_doors_left", 2]],
         ),
+        # "there" is the bend just said, when the bend leads nowhere further
+        (
+            "drive up the passage; it will curve to your left, turn left there. the second "
+            "door on the right",
+            [["down_hall_turn", "left"], ["count_doors_right", 2]],
+        ),
+        (
+            "head up to where the hall bends right. turn right there, then the first left",
+            [["down_hall_turn", "right"], ["count_left", 1]],
+        ),
         # driven round the bend to where the hall ends: the turn after is a new one
         (
             "follow the hall round to the right till it ends, then left",
             [["down_hall_turn", "right"], ["count_left", 1]],
+        ),
+        (
+            "go round the bend to the left until you reach the main hall. turn left there",
+            [["down_hall_turn", "left"], ["down_hall_turn", "left"]],
         ),
     ],
 )

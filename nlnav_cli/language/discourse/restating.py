@@ -214,13 +214,14 @@ def _leads_on(words: tuple[str, ...]) -> bool:
     its end"): a turn said next is made there, a new one ("to the right" is only a side)."""
     for k, w in enumerate(words):
         nxt = words[k + 1 : k + 3]
-        if w in ("until", "till", "end") or w == "to" and not _SIDES & set(nxt):
-            return True
+        if w in ("until", "till", "end") or w == "to" and not (_SIDES | {"where"}) & set(nxt):
+            return True  # ("up to where it turns left" is the bend itself)
     return False
 
 
 _SIDES = frozenset({"left", "right"})
-_A_NEW_TURN = frozenset({"again", "end", "corner", "then", "next", "there", "junction"})
+# ("turn right there" after a bend that leads on to somewhere is made there: ``_leads_on``)
+_A_NEW_TURN = frozenset({"again", "end", "corner", "then", "next", "junction"})
 _GOING_ROUND = frozenset({"go", "come", "head", "keep", "on", "round", "around", "then", "and"})
 
 
