@@ -92,3 +92,20 @@ def test_tags_bends_and_landmarks(text: str, rcl: list) -> None:
 )
 def test_the_turn_after_reaching_a_bend_goes_round_it(text: str, rcl: list) -> None:
     assert rcl_of(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [  # the door is what is counted; the crossing it comes after is where the count starts
+        (
+            "Go on. Over the junction. Left side door, the first after the junction, in.",
+            [["cross_junction"], ["count_doors_left", 1]],
+        ),
+        (
+            "straight over the crossroads, then the door on the right first past the crossroads",
+            [["cross_junction"], ["count_doors_right", 1]],
+        ),
+    ],
+)
+def test_a_door_counted_after_a_crossing_is_a_door(text: str, rcl: list) -> None:
+    assert rcl_of(text) == rcl

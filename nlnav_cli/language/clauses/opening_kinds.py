@@ -20,6 +20,8 @@ def opening_kind(block: list[Sym], lex: Lexicon) -> str | None:
     nouns = [s for s in block if s.cls in ("ENTR", "PATH", "JUNC")]
     if not nouns:
         return None
+    counted = [s for k, s in enumerate(block) if s in nouns and not _landmark_at(block, k)]
+    nouns = counted or nouns  # "right door, first after crossing": a door; the crossing a place
     count_at = next((k for k, s in enumerate(block) if s.cls in _COUNTING), -1)
     after = [s for s in nouns if s.index > block[count_at].index] if count_at >= 0 else []
     side_at = next((s.index for s in block if s.cls == "SIDE"), None)
@@ -36,6 +38,15 @@ def opening_kind(block: list[Sym], lex: Lexicon) -> str | None:
     if door:
         return "door"
     return "opening" if noun.text in lex.opening_nouns else None  # "the gap on the right"
+
+
+def _landmark_at(block: list[Sym], k: int) -> bool:
+    """The noun at ``k`` is where the count starts or what it is near ("after the crossing",
+    "opposite the lab door"), not what it counts."""
+    j = k - 1
+    while j >= 0 and block[j].cls in ("FILL", "INDEF"):
+        j -= 1
+    return j >= 0 and (block[j].cls in ("AFTER", "PAST") or block[j].text in _WHERE_ELSE)
 
 
 _NO_DOOR = frozenset({"no", "without"})  # "not the door" is a contrast, not a width
