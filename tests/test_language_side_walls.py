@@ -39,6 +39,11 @@ def test_out_to_the_corridor_leaves_the_room() -> None:
     ]
 
 
+def test_a_side_to_watch_holds_over_the_doors_passed() -> None:
+    text = "Up the passage. Eyes to the left. Go past two doors there, in at the third."
+    assert rcl_of(text) == [["count_left", 3]]
+
+
 def test_both_sides_is_no_count_of_doors_down() -> None:
     text = "Doors on both sides. You keep your eyes on the left. The fourth one on the left."
     assert rcl_of(text) == [["count_left", 4]]

@@ -256,8 +256,8 @@ def watched_side(frames: list[Frame], watch_words: frozenset[str]) -> list[Frame
             if g.action in ("count", "last") and g.direction in (f.direction, None):
                 out[k] = replace(f, action="note")  # "watch the left. First door left: in"
                 break
-            if g.action not in ("note", "down_hall", "move"):
-                break
+            if g.action not in ("note", "down_hall", "move", "skip"):
+                break  # ("eyes right. pass three doors, in at the fourth": passed on the way)
     return out
 
 
