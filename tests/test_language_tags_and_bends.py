@@ -1,5 +1,6 @@
-"""A question tag is not a negation or a side; turning with the hall is its bend; an opening
-said after another, with "after", places it. The sentences are our own."""
+"""A question tag is not a negation or a side, nor is "Right," that opens the directions;
+turning with the hall is its bend; an opening said after another, with "after", places it.
+The sentences are our own."""
 
 from __future__ import annotations
 
@@ -108,4 +109,21 @@ def test_the_turn_after_reaching_a_bend_goes_round_it(text: str, rcl: list) -> N
     ],
 )
 def test_a_door_counted_after_a_crossing_is_a_door(text: str, rcl: list) -> None:
+    assert rcl_of(text) == rcl
+
+
+@pytest.mark.parametrize(
+    ("text", "rcl"),
+    [  # the speaker getting started
+        ("Right then, out of the room and take the second left",
+         [["exit_room"], ["count_left", 2]]),
+        ("Right, so: the third door on your right.", [["count_doors_right", 3]]),
+        ("Okay, right, everybody ready? The first door on the left.", [["count_doors_left", 1]]),
+        # a string of turns, and a turn before "then": still the first turn
+        ("Right, left, then the second door on the left",
+         [["count_right", 1], ["count_left", 1], ["count_doors_left", 2]]),
+        ("Right, then the first left", [["count_right", 1], ["count_left", 1]]),
+    ],
+)  # fmt: skip
+def test_right_that_opens_the_directions_is_no_side(text: str, rcl: list) -> None:
     assert rcl_of(text) == rcl

@@ -42,6 +42,7 @@ from nlnav_cli.language.text.normalizing.readings import (
     gerund_asked_for,
     next_door_as_near,
     open_as_a_noun,
+    right_to_begin,
     titles,
     verbs_as_nouns,
     your_side,
@@ -112,7 +113,7 @@ def normalize(
         words.extend(lex.contractions.get(w, w).split())
     words = [w[:-2] if w.endswith("'s") and len(w) > 2 else w for w in words]
     words = [unstretched(w, lambda p: _known(p, lex, stop_words, real_words)) for w in words]
-    words = choices_asked(an_for_and(pauses_in_phrases(words, lex)))
+    words = right_to_begin(choices_asked(an_for_and(pauses_in_phrases(words, lex))))
     words = clock_positions(numbers_said(durations(ranges_said(words, lex), lex), lex), lex)
     words = demonstratives(next_door_as_near(words), lex)
     words = titles(words, lex)

@@ -1,6 +1,6 @@
 """Words read by the words beside them: "an" said for "and", a title before a name, "that"
-for "the", a verb where its noun goes, "you" for "your", "open" for an opening, and the verb
-a politeness formula asks for.
+for "the", a verb where its noun goes, "you" for "your", "open" for an opening, the verb
+a politeness formula asks for, and "Right," that opens the directions.
 
 None corrects a spelling (``spelling``) or reads a negation (``negation``); those share
 the closed word sets here (``DETERMINERS``, ``JOINING``).
@@ -29,6 +29,32 @@ def an_for_and(words: list[str]) -> list[str]:
         if out[k] == "an" and nxt.isalpha() and nxt[0] not in "aeiouh" and len(nxt) > 1:
             out[k] = "and"
     return out
+
+
+def right_to_begin(words: list[str]) -> list[str]:
+    """ "Right, so first turn around", "Right then, up the hall we go", "Right, troop, on my
+    mark": "right" that opens the directions, set off by its comma, is the speaker getting
+    started, not a side. Not when a side follows at once ("Right, left, then the second
+    door": a string of turns) or "then" does ("Right, then the first left")."""
+    k = 0
+    while k < len(words) and words[k] in _LEAD_INS:
+        k += 1
+    if words[k : k + 1] != ["right"]:
+        return words
+    after = words[k + 1 : k + 3]
+    if after[:1] == [","]:  # ("right. wide gap." is a telegram's turn)
+        cut = k + 2
+    elif after in (["then", ","], ["then", "."], ["now", ","], ["so", ","]) or after[:1] == ["so"]:
+        cut = k + (3 if after[1:] in ([","], ["."]) else 2)
+    else:
+        return words
+    rest = words[cut : cut + 3]
+    if rest[:1] == ["then"] or {"left", "right"} & set(rest):
+        return words
+    return words[:k] + words[cut:]
+
+
+_LEAD_INS = frozenset({"ok", "okay", "alright", "well", ","})
 
 
 def titles(words: list[str], lex: Lexicon) -> list[str]:
