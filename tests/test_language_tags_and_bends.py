@@ -127,3 +127,11 @@ def test_a_door_counted_after_a_crossing_is_a_door(text: str, rcl: list) -> None
 )  # fmt: skip
 def test_right_that_opens_the_directions_is_no_side(text: str, rcl: list) -> None:
     assert rcl_of(text) == rcl
+
+
+def test_the_corner_a_door_is_just_after_is_the_one_just_turned() -> None:
+    text = (
+        "Drive to the end and turn right. The first door on your right, just after the "
+        "corner, go in."
+    )
+    assert rcl_of(text) == [["down_hall_turn", "right"], ["count_doors_right", 1]]

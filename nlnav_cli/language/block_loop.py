@@ -273,7 +273,7 @@ def read_blocks(
             got
             and got[0].action == "bend"
             and steps
-            and same_corner(block, got[0], steps[-1], before_last)
+            and same_corner(block, got[0], steps[-1], before_last, _after_said(block, toks))
         ):
             last = steps[-1]  # "to the next corner, and round it to the right": its side
             if last.action == "bend" and last.direction is None and got[0].direction:
@@ -390,3 +390,13 @@ _DASHES = frozenset({"-", "\u2014", "\u2013"})  # a dash before a bare side: a s
 _NOT_SYM = Sym("OTHER", "PART", "not", -1)
 _WHERE_ACTIONS = ("move", "down_hall")  # frames a clause that only places a door may give
 _INSTEAD = frozenset({"instead", "rather", "but"})
+
+
+def _after_said(block: list[Sym], toks: tuple[Tok, ...]) -> bool:
+    """The block's "after"/"past" was taken off it (``joins._leading_after``): ", just after
+    the corner, ..." reads "just the corner"."""
+    if not block:
+        return False
+    kept = {s.index for s in block}
+    span = range(max(block[0].index - 1, 0), block[-1].index)
+    return any(k not in kept and toks[k].text in ("after", "past", "beyond") for k in span)

@@ -106,11 +106,12 @@ _AT_CORNER = frozenset({"after", "past", "beyond"})
 
 
 def same_corner(
-    block: list[Sym], bend: Frame, prev: Frame, before: Frame | None = None
+    block: list[Sym], bend: Frame, prev: Frame, before: Frame | None = None, after: bool = False
 ) -> bool:
     """ "turn left at the end. The first door on your left after the corner": the corner
     named as a place ("after the corner", no side) is the one just turned, or the one the
-    last count was counted round. "the next corner", "right again" is another one."""
+    last count was counted round. "the next corner", "right again" is another one.
+    ``after``: the block began after its "after" (", just after the corner, enter")."""
     if "REPEAT" in {s.cls for s in block}:
         return False
     for k, s in enumerate(block[1:], 1):
@@ -125,7 +126,8 @@ def same_corner(
         prev.action == "turn" and before is not None and before.destination == "end"
     )
     bare = at_end and all(s.cls in ("FILL", "BEND", "SEP", "AFTER") for s in block)
-    placed = bend.direction is None and (bool(_AT_CORNER & {s.text for s in block}) or bare)
+    placed = after or bool(_AT_CORNER & {s.text for s in block}) or bare
+    placed = placed and bend.direction is None
     return placed and prev.action in ("end_turn", "count", "turn")
 
 
