@@ -12,7 +12,7 @@ from nlnav_cli.language.clauses.blocks import Sym, split_blocks_with_joins
 from nlnav_cli.language.discourse.asides import unplaced_words
 from nlnav_cli.language.discourse.branches import turned_into_the_branch
 from nlnav_cli.language.discourse.denied import denied_across_a_relative
-from nlnav_cli.language.discourse.excluded import not_counting_the_wide
+from nlnav_cli.language.discourse.excluded import not_counting_the_wide, not_the_one_at_the_corner
 from nlnav_cli.language.discourse.landmarks import landmark_places, weigh_landmarks
 from nlnav_cli.language.discourse.roles import tidy_route
 from nlnav_cli.language.discourse.rooms import one_room_at_a_time
@@ -83,6 +83,7 @@ def whole_route(
     frames = landmark_places(frames, known, lex)
     frames = passes_by_things(frames)
     rcl = frames_to_rcl(frames, lex.max_commands, lex.route_rules)
+    rcl = not_the_one_at_the_corner(frames, rcl, [t.text for t in toks])
     if not rcl:  # a name said with no way there is not a label of anything
         frames = [f for f in frames if not (f.kind == "label" and f.action == "note")]
     small_talk = is_small_talk(all_syms, frames, lex)
