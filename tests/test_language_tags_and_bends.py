@@ -135,3 +135,11 @@ def test_the_corner_a_door_is_just_after_is_the_one_just_turned() -> None:
         "corner, go in."
     )
     assert rcl_of(text) == [["down_hall_turn", "right"], ["count_doors_right", 1]]
+
+
+def test_the_doors_a_corridor_comes_after_place_it() -> None:
+    text = (
+        "Go straight and take the passage going off to the left, just after the third door on "
+        "the left. Walk down it and enter the door on your right."
+    )
+    assert rcl_of(text) == [["count_halls_left", 1], ["count_doors_right", 1]]

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from nlnav_cli.language.clauses.blocks import Sym
 from nlnav_cli.language.clauses.frame import Frame
+from nlnav_cli.language.clauses.joins import PASS
 from nlnav_cli.language.discourse.asides import SENTENCE_JOINS
 from nlnav_cli.language.text.nlp import Tok
 
@@ -74,11 +75,14 @@ def what_it_comes_after(block: list[Sym], got: list[Frame], frames: list[Frame])
     if last is None or last.action not in ("count", "last"):
         return False
     words = [s for s in block if s.cls not in ("FILL", "SEP") and s.text not in _PLACING_WORDS]
+    if words and words[0] is PASS:  # the block's "after" read as passing (joins._leading_after)
+        words = [Sym("AFTER", "after", "after", -1), *words[1:]]
     if not words or words[0].cls != "AFTER" or any(_a_step(s) for s in words):
         return False  # "..., after enter the first door on the left": afterwards, a step
     if all(f.action == "cross" for f in got):
         return last.kind != "hall"  # "the first door on the left, just after the crossing"
-    same_side = all(f.action == "count" and f.direction == last.direction for f in got)
+    placed = ("count", "skip") if last.kind == "hall" else ("count",)  # "..., just after the
+    same_side = all(f.action in placed and f.direction == last.direction for f in got)  # 2nd"
     other = {"left": "right", "right": "left"}.get(str(last.direction))
     across = all(f.action == "count" and f.direction == other for f in got)
     return same_side and last.kind == "hall" or across  # "..., just after the 3rd on the left"
