@@ -113,6 +113,23 @@ def test_fewer_things_than_asked_is_said() -> None:
     assert none.failure is not None and none.failure.key == "robot.things_not_found"
 
 
+def test_a_thing_the_turn_landed_beside_is_still_to_pass() -> None:
+    # out of the side corridor and left: the landing stops abreast of the bench at x 8.0
+    turn = [["turn_around"], ["exit_room"], ["turn_right"], ["down_hall_turn", "left"]]
+    out = expected_outcome("clinic", "in_lab", [*turn, ["pass_things_right", 1],
+                                                 ["count_wide_right", 1]])  # fmt: skip
+    assert out.ok and out.final_region == "waiting"
+
+
+def test_a_thing_in_the_lane_stops_the_robot_before_it() -> None:
+    # turned on the spot at the side corridor's top, the robot's line runs into the bench
+    queue = [["turn_around"], ["exit_room"], ["turn_right"], ["go_down_hall"], ["turn_right"],
+             ["pass_things_right", 1]]  # fmt: skip
+    out = expected_outcome("clinic", "in_lab", queue)
+    assert out.failure is not None and out.failure.key == "robot.things_not_found"
+    assert out.pose.x_m < 11.6 - 0.25  # short of the bench's face
+
+
 @pytest.mark.slow
 def test_on_pybullet_past_both_benches_the_next_door_is_exam_1() -> None:
     queue: list[list[object]] = [

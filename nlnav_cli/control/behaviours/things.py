@@ -27,6 +27,8 @@ THING_MIN_DEPTH_M = 0.2  # stands this far out from the wall line (a bench, a pl
 LOOK_BEHIND_M = 1.0  # hits read from this far behind the robot...
 LOOK_AHEAD_M = 2.5  # ...to this far ahead (an end wall farther off is not read as a thing)
 SPLIT_M = 0.25  # hits farther apart than this along the axis are two things
+BESIDE_M = 0.3  # a thing ending this little behind the robot is beside it: still to pass
+# (the landing of a turn can stop abreast of a bench that stands right at the corner)
 MIN_HITS = 3  # a thing is seen in one sweep by at least this many hits
 
 
@@ -85,7 +87,7 @@ def pass_things(
     p = drv.params
     counter = new_counter(drv, side, seed, after_s, turned)  # keeps the wall line
     spotter = ThingSpotter(side, drv.limits.half_width_m + p.guard_margin_m)
-    s0 = drv.along()[0]
+    s0 = drv.along()[0] - BESIDE_M
     drv.counted, drv.target = 0, n
 
     def goal() -> float | None:

@@ -324,12 +324,18 @@ class SymbolicExecutor:
         r, p = self.robot, self.robot.graph.params
         leg = r.leg()
         stop = r.stop_at(leg, p.stop_gap_m)
+        face, obstacle = furniture_ahead(r, leg)  # in the lane: the guard stops before it
+        if face is not None:
+            stop = min(stop, max(face - r.graph.limits.half_length_m - p.stop_gap_m, leg.start_m))
         things = [t for t in things_beside(r, leg, side) if t[0] < stop]
         goal = things[n - 1][1] + p.pass_beyond_m if len(things) >= n else math.inf
         if goal - 0.1 > stop:
             r.along(leg, stop)
+            if obstacle:
+                raise _Fail("robot.blocked")
             passed = sum(1 for t in things if t[1] < stop)
             raise _Fail("robot.things_not_found", counted=passed, wanted=n, side=side)
+        goal = max(goal, leg.start_m)  # one beside the robot is passed already
         r.along(leg, min(goal, r.stop_at(leg, 0.6 * p.stop_gap_m, doorway_ends=False)))
 
     def _end_turn(self, leg: Leg, side: str) -> None:
