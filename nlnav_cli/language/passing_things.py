@@ -7,6 +7,8 @@ kind "thing" (how many, on which side, if said); once the route is read as a who
 that a relative count follows on the same stretch ("the next door", "the first door")
 becomes the pass. Before an ordinal counted from where the robot stands ("the second door
 on the left, after the bench") the thing only confirms the route, and stays a note.
+The note's ``relative`` is False for an ordinal ("the second plant"): that one is counted
+from where the stretch of the way began (``to_rcl``), not from here.
 """
 
 from __future__ import annotations

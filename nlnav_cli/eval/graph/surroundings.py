@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from nlnav_cli.control.behaviours.counting import CORNER_BEHIND_M
-from nlnav_cli.control.behaviours.things import BESIDE_M
+from nlnav_cli.control.behaviours.things import BESIDE_M, THING_MIN_DEPTH_M
 from nlnav_cli.eval.graph.graph_robot import GraphRobot
 from nlnav_cli.eval.graph.route_graph import Leg, Opening
 from nlnav_cli.eval.graph.side_counter import LIDAR_RANGE_M
@@ -210,7 +210,6 @@ def abreast(r: GraphRobot, leg: Leg, side: str) -> Opening | None:
 
 
 THING_WALL_GAP_M = 0.15  # furniture "against the wall": the wall within this of its far side
-THING_MIN_DEPTH_M = 0.2  # ...and standing this far out from it (behaviours/things.py)
 
 
 def things_beside(robot: GraphRobot, leg: Leg, side: str) -> list[tuple[float, float]]:
@@ -229,6 +228,8 @@ def things_beside(robot: GraphRobot, leg: Leg, side: str) -> list[tuple[float, f
         u, v = view.to_view(f.x_m, f.y_m)
         r = 0.5 * f.size_m
         off = sign * (v - leg.line_m)  # the centre's distance out to that side
+        if f.size_m < THING_MIN_DEPTH_M:
+            continue  # too slight to stand out from the wall line
         if off - r < lane or off - r > g.params.far_side_m or u + r <= leg.start_m - BESIDE_M:
             continue  # in the lane, beyond the side's reach, or already behind
         if g.floor.region_at(*view.to_world(u, leg.line_m)) != g.floor.region_at(f.x_m, f.y_m):

@@ -78,7 +78,7 @@ def not_the_one_at_the_corner(
     last, before = rcl[end - 1], rcl[end - 2]
     counts = [f for f in frames if f.action == "count"]
     said_one = bool(counts) and (counts[-1].loose or counts[-1].relative)
-    one = last.name.startswith("count_") and last.arg == 1 and not last.name.startswith("count_h")
+    one = last.name.startswith("count_") and last.arg == 1 and "_halls_" not in last.name
     if said_one and one and before.name in ("down_hall_turn", "round_bend"):
         return (*rcl[: end - 1], Command(last.name, 2), *rcl[end:])
     return rcl
