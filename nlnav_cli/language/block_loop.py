@@ -25,7 +25,6 @@ from nlnav_cli.language.discourse.asides import (
     at_a_place,
     bare_name_said,
     explains_goto,
-    how_far,
     is_narration,
     label_said,
     locates,
@@ -50,13 +49,7 @@ from nlnav_cli.language.discourse.corrections import (
 )
 from nlnav_cli.language.discourse.headings import is_heading
 from nlnav_cli.language.discourse.landmarks import landmarks_in
-from nlnav_cli.language.discourse.placing import (
-    clause_goes_on,
-    faces_the_door,
-    how_far_the_door_is,
-    places_the_door,
-    what_it_comes_after,
-)
+from nlnav_cli.language.discourse.placing import only_places, places_the_door
 from nlnav_cli.language.discourse.restating import (
     back_after_turn,
     crossed_since_turn,
@@ -151,22 +144,8 @@ def read_blocks(
         if got and is_heading(join, block, after, first=k == 0):
             got = [replace(f, action="note") for f in got]  # "Hallway: turn left"
         placing = at_a_place(block, lex) and places_the_door(frames, blocks, k)
-        where_it_is = locates(block) or how_far(block) or placing
-        if (
-            got
-            and where_it_is
-            and all(f.action in _WHERE_ACTIONS or placing and f.action == "bend" for f in got)
-            and any(f.action in DECISIONS for f in frames[sentence_start:])
-        ):
+        if got and only_places(blocks, k, got, frames, sentence_start, placing, toks):
             got = [replace(f, action="note") for f in got]  # "first door on the right, just ahead"
-        elif got and how_far_the_door_is(block, got, frames):
-            got = [replace(f, action="note") for f in got]  # "..., about six metres along"
-        elif got and join != "then" and faces_the_door(block, got, frames):
-            got = [replace(f, action="note") for f in got]  # "..., across from a door on the right"
-        elif got and join not in ("then", "and") and what_it_comes_after(block, got, frames):
-            got = [replace(f, action="note") for f in got]  # "the corridor, after the 2nd door"
-        elif got and join == "" and k and clause_goes_on(blocks[k - 1][1], block, toks):
-            got = [replace(f, action="note") for f in got]  # "where the passage | goes off"
         if counting is not None:  # "count the doors on your left: ..., go in at three"
             got = said_while_counting(got, block, *counting)
             if any(f.action in DECISIONS for f in got):
@@ -388,7 +367,6 @@ def _went_in(frames: list[Frame]) -> bool:
 
 _DASHES = frozenset({"-", "\u2014", "\u2013"})  # a dash before a bare side: a side corrected
 _NOT_SYM = Sym("OTHER", "PART", "not", -1)
-_WHERE_ACTIONS = ("move", "down_hall")  # frames a clause that only places a door may give
 _INSTEAD = frozenset({"instead", "rather", "but"})
 
 

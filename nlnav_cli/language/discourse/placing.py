@@ -8,7 +8,8 @@ from __future__ import annotations
 from nlnav_cli.language.clauses.blocks import Sym
 from nlnav_cli.language.clauses.frame import Frame
 from nlnav_cli.language.clauses.joins import PASS
-from nlnav_cli.language.discourse.asides import SENTENCE_JOINS
+from nlnav_cli.language.discourse.asides import SENTENCE_JOINS, how_far, locates
+from nlnav_cli.language.discourse.roles import DECISIONS
 from nlnav_cli.language.text.nlp import Tok
 
 
@@ -108,3 +109,36 @@ def clause_goes_on(before: list[Sym], block: list[Sym], toks: tuple[Tok, ...]) -
         return False
     opened = [k for k, s in enumerate(before) if s.text in _RELATIVES]
     return bool(opened) and not any(s.cls == "VERB" for s in before[opened[-1] :])
+
+
+_WHERE_ACTIONS = ("move", "down_hall")  # frames a clause that only places a door may give
+
+
+def only_places(
+    blocks: list[tuple[str, list[Sym]]],
+    k: int,
+    got: list[Frame],
+    frames: list[Frame],
+    sentence_start: int,
+    placing: bool,
+    toks: tuple[Tok, ...],
+) -> bool:
+    """Block ``k`` only says where the opening chosen is, no step of its own: "first door
+    on the right, just ahead", "..., about six metres along", "..., across from a door on
+    the right", "the corridor, after the 2nd door", "where the passage | goes off".
+    ``placing``: it names a place that places the door (``asides.at_a_place``)."""
+    join, block = blocks[k]
+    where_it_is = locates(block) or how_far(block) or placing
+    if (
+        where_it_is
+        and all(f.action in _WHERE_ACTIONS or placing and f.action == "bend" for f in got)
+        and any(f.action in DECISIONS for f in frames[sentence_start:])
+    ):
+        return True
+    if how_far_the_door_is(block, got, frames):
+        return True
+    if join != "then" and faces_the_door(block, got, frames):
+        return True
+    if join not in ("then", "and") and what_it_comes_after(block, got, frames):
+        return True
+    return join == "" and k > 0 and clause_goes_on(blocks[k - 1][1], block, toks)
