@@ -26,6 +26,7 @@ from tests.parsed_text import rcl_of
         ),
         ("it is the big room, simple right?", "it is the big room , simple ?"),
         ("that is the lift. right? okay. go left", "that is the lift . ? okay . go left"),
+        ("Right? ok. go left", "? okay . go left"),  # the text may open with it
         # both sides offered, then the answer: the question is no step
         ("out the door. left or right? right.", "out the door . right ."),
         ("left or right, whichever", "left , whichever"),  # no answer: either side will do

@@ -373,8 +373,8 @@ _INSTEAD = frozenset({"instead", "rather", "but"})
 def _after_said(block: list[Sym], toks: tuple[Tok, ...]) -> bool:
     """The block's "after"/"past" was taken off it (``joins._leading_after``): ", just after
     the corner, ..." reads "just the corner"."""
-    if not block:
+    kept = {s.index for s in block if s.index >= 0}  # (not the made-up PASS, index -1)
+    if not kept:
         return False
-    kept = {s.index for s in block}
-    span = range(max(block[0].index - 1, 0), block[-1].index)
+    span = range(max(min(kept) - 1, 0), max(kept))
     return any(k not in kept and toks[k].text in ("after", "past", "beyond") for k in span)

@@ -29,7 +29,7 @@ def tag_questions(words: list[str]) -> list[str]:
         if w == "right" and words[k + 1 : k + 2] == ["?"] and (not out or out[-1] in SENTENCE_ENDS):
             tag = words[k + 2 : k + 3] in (["ok"], ["okay"], ["good"])  # "... Right? ok. Go"
         if tag:
-            if out[-1] == ",":
+            if out and out[-1] == ",":  # ("Right? ok." may open the text)
                 out.pop()
             continue
         out.append(w)
