@@ -50,6 +50,18 @@ def test_the_same_thing_seen_again_from_farther_on_is_not_counted_twice() -> Non
     assert_allclose(spot.things[0].far_s, 0.9, atol=0.051)
 
 
+def test_a_thing_first_seen_in_two_parts_is_one_once_seen_whole() -> None:
+    spot = ThingSpotter("left", LANE_M)
+    xs = np.arange(-1.0, 2.5, 0.05)
+    parts = np.where((xs >= 0.5) & (xs <= 0.7) | (xs >= 1.0) & (xs <= 1.2), 0.7, 1.2)
+    spot.update(0.0, 1.2, xs, parts)  # the middle hidden: two parts 0.3 m apart
+    assert len(spot.things) == 2
+    ax, ay = wall_with_box(0.5, 1.2)
+    spot.update(0.0, 1.2, ax, ay)
+    assert len(spot.things) == 1
+    assert_allclose([spot.things[0].near_s, spot.things[0].far_s], [0.5, 1.2], atol=0.051)
+
+
 def test_two_things_apart_along_the_wall_are_two() -> None:
     xs = np.arange(-1.0, 2.5, 0.05)
     lat = np.where((xs >= 0.0) & (xs <= 0.4) | (xs >= 1.4) & (xs <= 1.8), 0.7, 1.2)

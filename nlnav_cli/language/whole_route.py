@@ -77,13 +77,14 @@ def whole_route(
     frames = name_where_it_ends(frames)
     asked, checks = weigh_landmarks(marks, frames, where, lex)
     frames = one_room_at_a_time(frames, [s for s, _ in where])
-    frames = not_counting_the_wide(frames, [t.text for t in toks], lex)
+    texts = [t.text for t in toks]
+    frames = not_counting_the_wide(frames, texts, lex)
     unknown.extend(asked)
     frames = enter_named_rooms(frames, known)
     frames = landmark_places(frames, known, lex)
     frames = passes_by_things(frames)
     rcl = frames_to_rcl(frames, lex.max_commands, lex.route_rules)
-    rcl = not_the_one_at_the_corner(frames, rcl, [t.text for t in toks])
+    rcl = not_the_one_at_the_corner(frames, rcl, texts)
     if not rcl:  # a name said with no way there is not a label of anything
         frames = [f for f in frames if not (f.kind == "label" and f.action == "note")]
     small_talk = is_small_talk(all_syms, frames, lex)

@@ -10,6 +10,7 @@ or a corner that ends a short hallway beyond it). count_doors/halls_X: behaviour
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -555,18 +556,37 @@ def pass_openings(
             return None
         return counter.openings[n - 1].far_s + p.pass_beyond_m
 
-    def hook(view: View) -> bool:
+    def seen(view: View) -> None:
         if feed(drv, counter, view) is not None:
             drv.counted = len(counter.openings)
+
+    def failed(s: float) -> Failure:
+        passed = sum(1 for o in counter.openings if o.far_s < s)
+        fields = {"counted": passed, "wanted": n, "noun": "opening", "side": side}
+        return Failure("robot.pass_not_found", fields)
+
+    drive_past(drv, goal, seen, failed)
+
+
+def drive_past(
+    drv: Driver,
+    goal: Callable[[], float | None],
+    seen: Callable[[View], None],
+    failed: Callable[[float], Failure],
+) -> None:
+    """Follow the hallway, giving ``seen`` every sweep, until the robot is at ``goal()``
+    (a point past what it passes, None until that is known), then creep onto it; where the
+    way ends first, fail with ``failed(s)``. pass_left/right and pass_things_left/right."""
+    p = drv.params
+
+    def hook(view: View) -> bool:
+        seen(view)
         g = goal()
         return g is not None and drv.along(view)[0] >= g - 0.1
 
     how = follow(drv, stop_gap_m=p.stop_gap_m, max_m=p.max_forward_m, on_view=hook)
     g = goal()
     if how != "hook" or g is None:
-        s = drv.along()[0]
-        passed = sum(1 for o in counter.openings if o.far_s < s)
-        fields = {"counted": passed, "wanted": n, "noun": "opening", "side": side}
-        raise CommandFailed(Failure("robot.pass_not_found", fields))
+        raise CommandFailed(failed(drv.along()[0]))
     if drv.along()[0] < g:
         drive_to_s(drv, g)

@@ -18,10 +18,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from nlnav_cli.control.behaviours.counting import Turned, feed, new_counter
+from nlnav_cli.control.behaviours.counting import Turned, drive_past, feed, new_counter
 from nlnav_cli.control.contracts import Failure
-from nlnav_cli.control.motion.drive import drive_to_s, follow
-from nlnav_cli.control.motion.driver import CommandFailed, Driver, View
+from nlnav_cli.control.motion.driver import Driver, View
 
 THING_MIN_DEPTH_M = 0.2  # stands this far out from the wall line (a bench, a plant: 0.3-0.6)
 LOOK_BEHIND_M = 1.0  # hits read from this far behind the robot...
@@ -63,12 +62,16 @@ class ThingSpotter:
                 self._merge(Thing(float(group[0]), float(group[-1])))
 
     def _merge(self, seen: Thing) -> None:
-        for k, t in enumerate(self.things):
-            if seen.near_s <= t.far_s + SPLIT_M and seen.far_s >= t.near_s - SPLIT_M:
-                self.things[k] = Thing(min(t.near_s, seen.near_s), max(t.far_s, seen.far_s))
-                return
-        self.things.append(seen)
-        self.things.sort(key=lambda t: t.near_s)
+        """One thing with every one it touches: a bench first seen in two parts (half of it
+        hidden) is one bench once a sweep shows the whole of it."""
+        touching = [
+            t for t in self.things
+            if seen.near_s <= t.far_s + SPLIT_M and seen.far_s >= t.near_s - SPLIT_M
+        ]  # fmt: skip
+        near = min([seen.near_s, *(t.near_s for t in touching)])
+        far = max([seen.far_s, *(t.far_s for t in touching)])
+        rest = [t for t in self.things if t not in touching]
+        self.things = sorted([*rest, Thing(near, far)], key=lambda t: t.near_s)
 
     def ahead_of(self, s: float) -> list[Thing]:
         return [t for t in self.things if t.far_s > s]
@@ -94,20 +97,14 @@ def pass_things(
         things = spotter.ahead_of(s0)
         return things[n - 1].far_s + p.pass_beyond_m if len(things) >= n else None
 
-    def hook(view: View) -> bool:
+    def seen(view: View) -> None:
         feed(drv, counter, view)
         s, l_robot = drv.along(view)
         spotter.update(s, counter.wall_distance(s, l_robot), view.ax, view.ay)
         drv.counted = sum(1 for t in spotter.ahead_of(s0) if t.far_s < s)
-        g = goal()
-        return g is not None and s >= g - 0.1
 
-    how = follow(drv, stop_gap_m=p.stop_gap_m, max_m=p.max_forward_m, on_view=hook)
-    g = goal()
-    if how != "hook" or g is None:
-        s = drv.along()[0]
+    def failed(s: float) -> Failure:
         passed = sum(1 for t in spotter.ahead_of(s0) if t.far_s < s)
-        fields = {"counted": passed, "wanted": n, "side": side}
-        raise CommandFailed(Failure("robot.things_not_found", fields))
-    if drv.along()[0] < g:
-        drive_to_s(drv, g)
+        return Failure("robot.things_not_found", {"counted": passed, "wanted": n, "side": side})
+
+    drive_past(drv, goal, seen, failed)
